@@ -3,7 +3,7 @@
  * maps onto cscene's light pass (spacing and count); its other photon-map
  * tuning knobs have no counterpart and are reported as ignored.  cscene's
  * own settings:
- *     caustics { [on|off] density D max_depth N min_power P
+ *     caustics { [on|off] density D max_depth N max_rays M min_power P
  *                fixed_kernel R negative_shadows BOOL }
  *     spectral_samples N
  */
@@ -68,6 +68,9 @@ static bool caustics_keyword(struct cursor *c, const struct item *it,
 	case KW_MAX_DEPTH:
 		k->max_depth = cur_int(c, "max_depth: a number expected");
 		break;
+	case KW_MAX_RAYS:
+		k->max_rays = cur_float(c, "max_rays: a number of rays expected");
+		break;
 	case KW_MIN_POWER:
 		k->min_power = cur_float(c, "min_power: a float expected");
 		break;
@@ -99,6 +102,9 @@ static void caustics_block(struct ev *E, const struct item *blk)
 		ev_error_item(E, blk, "caustics: density, max_depth and "
 			      "min_power must not be negative, and a fixed "
 			      "kernel needs a positive radius");
+	if (!(k->max_rays >= 1 && k->max_rays <= 1e10))
+		ev_error_item(E, blk, "caustics: max_rays must lie between 1 "
+			      "and 1e10");
 }
 
 static bool global_keyword(struct cursor *c, const struct item *it)

@@ -38,12 +38,6 @@
 /* Rays per light when the scene sets no density: enough for smooth maps
  * on a typical scene (1e5..1e6 useful rays), a few seconds of tracing. */
 #define DEFAULT_RAYS_PER_LIGHT 3.0e5
-/* Cap on the ray traces of the whole pass (cells times wavefronts over
- * all lights), whatever the density asks: some 400 MB of splats and a
- * few tens of seconds on 2 cores.  A scene's density suits its main
- * light; a lamp seeing the same casters over a wide angle would ask for
- * far more, and gets what the others leave (share_budget). */
-#define MAX_RAYS_PER_PASS 4.0e6
 /* Texel side per median ray spacing on the chart: splats of the median
  * footprint (sigma 0.7 spacing) then span about 1.4 texels. */
 #define TEXEL_PER_SPACING 0.5
@@ -1063,13 +1057,18 @@ static void coarsen_buffer(const struct pass *P, struct lp_light *L,
 	L->ib = ib;
 }
 
-/* MAX_RAYS_PER_PASS shared by water-filling: lights asking less than an
+/* The cap on the ray traces of the whole pass (cells times wavefronts over
+ * all lights), caustics { max_rays }, whatever the density asks: the
+ * default 4e6 is some 400 MB of splats and a few tens of seconds on 2
+ * cores.  A scene's density suits its main light; a lamp seeing the same
+ * casters over a wide angle would ask for far more, and gets what the
+ * others leave.  Shared by water-filling: lights asking less than an
  * equal share get what they ask, the rest split what remains. */
 static void share_budget(const struct pass *P, const double *asked,
 			 double *budget)
 {
 	size_t n = P->nlights, left = n;
-	double remaining = MAX_RAYS_PER_PASS;
+	double remaining = (double)P->scene->global.caustics.max_rays;
 	bool *done = cs_calloc(n ? n : 1, sizeof *done);
 	for (bool changed = true; changed && left;) {
 		changed = false;

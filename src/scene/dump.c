@@ -524,9 +524,9 @@ static void dump_global(struct out *o, const struct sc_scene *s)
 	if (k->fixed_kernel)
 		snprintf(kernel, sizeof kernel, " fixed_kernel %s",
 			 f1(k->fixed_radius));
-	line(o, "caustics %s density %s max_depth %d min_power %s%s "
-	     "negative_shadows %s", on_off(k->enabled), f1(k->density),
-	     k->max_depth, f1(k->min_power), kernel,
+	line(o, "caustics %s density %s max_depth %d max_rays %s min_power "
+	     "%s%s negative_shadows %s", on_off(k->enabled), f1(k->density),
+	     k->max_depth, f1(k->max_rays), f1(k->min_power), kernel,
 	     on_off(k->shadow_rays_negative));
 	if (g->photons_given)
 		line(o, "photons spacing %s count %ld", f1(k->photon_spacing),

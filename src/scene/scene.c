@@ -29,6 +29,7 @@ static struct sc_global global_default(void)
 	g.ambient_light = grey(1);
 	g.spectral_samples = 6;
 	g.caustics.max_depth = 10;
+	g.caustics.max_rays = 4e6;
 	g.caustics.min_power = 1e-4;
 	g.caustics.shadow_rays_negative = true;
 	g.caustics.enabled = true;

@@ -256,6 +256,7 @@ struct sc_caustics {
 	cs_real photon_spacing;	/* from photons { spacing }; 0: unset */
 	long photon_count;	/* from photons { count }; 0: unset */
 	int max_depth;		/* default 10 */
+	cs_real max_rays;	/* ray traces per pass (all lights); default 4e6 */
 	cs_real min_power;	/* relative power threshold, default 1e-4 */
 	bool fixed_kernel;	/* fixed-radius splats (comparison) */
 	cs_real fixed_radius;
