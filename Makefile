@@ -74,10 +74,14 @@ $(BUILD)/tools/%: tests/tools/%.c $(BUILD)/libcscene.a
 
 test-programs: $(BUILD)/cscene $(UNIT_BIN) $(TOOL_BIN)
 
-# The whole suite; the README's test command.
+# The whole suite, quick.
 test: test-programs
 	tests/run --build $(BUILD)
+
+# The README's test command and CI's: the suite, then the same suite under
+# the sanitizers (after, not beside it: both use the two cores).
 check: test
+	$(MAKE) --no-print-directory test-asan
 
 # The same suite under AddressSanitizer and UndefinedBehaviorSanitizer.
 SAN = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
