@@ -19,7 +19,8 @@
 enum { OPT_CHECK = 256, OPT_STATS, OPT_WIDTH, OPT_HEIGHT, OPT_DUMP_AST,
        OPT_DUMP_SCENE, OPT_SAMPLES, OPT_SEED, OPT_PROGRESS, OPT_NO_PROGRESS,
        OPT_PNG16, OPT_EXR_FLOAT, OPT_CLOCK, OPT_NO_AA,
-       OPT_LOOP_LIMIT, OPT_EXPORT_POV };
+       OPT_LOOP_LIMIT, OPT_EXPORT_POV, OPT_AA_THRESHOLD, OPT_AA_DEPTH,
+       OPT_NO_JITTER };
 
 static const struct option long_options[] = {
 	{ "output", required_argument, NULL, 'o' },
@@ -35,6 +36,9 @@ static const struct option long_options[] = {
 	{ "stats", no_argument, NULL, OPT_STATS },
 	{ "samples", required_argument, NULL, OPT_SAMPLES },
 	{ "no-aa", no_argument, NULL, OPT_NO_AA },
+	{ "aa-threshold", required_argument, NULL, OPT_AA_THRESHOLD },
+	{ "aa-depth", required_argument, NULL, OPT_AA_DEPTH },
+	{ "no-jitter", no_argument, NULL, OPT_NO_JITTER },
 	{ "seed", required_argument, NULL, OPT_SEED },
 	{ "progress", no_argument, NULL, OPT_PROGRESS },
 	{ "no-progress", no_argument, NULL, OPT_NO_PROGRESS },
@@ -61,8 +65,14 @@ void cli_print_usage(FILE *f)
 	      "                         (a number if VAL reads as one, else a string)\n"
 	      "  -I, --include DIR      search DIR for FILE and #include files\n"
 	      "  -j, --threads N        render threads (default: all cores)\n"
-	      "      --samples N        jittered samples per pixel\n"
-	      "      --no-aa            no adaptive anti-aliasing\n"
+	      "      --samples N        N jittered samples per pixel instead of\n"
+	      "                         adaptive anti-aliasing\n"
+	      "      --no-aa            one sample per pixel (no adaptive AA)\n"
+	      "      --aa-threshold T   adaptive AA: colour difference that splits\n"
+	      "                         a pixel (default 0.3, POV-Ray's +A)\n"
+	      "      --aa-depth N       adaptive AA: levels of splitting, 1 to 8\n"
+	      "                         (default 3, POV-Ray's +R)\n"
+	      "      --no-jitter        sample points unjittered (POV-Ray's -J)\n"
 	      "      --seed N           base random seed (default 0)\n"
 	      "      --clock F          value of the clock identifier\n"
 	      "      --loop-limit N     maximum iterations of one #while/#for\n"
@@ -159,6 +169,20 @@ static bool parse_long(const char *opt, const char *s, long lo, long hi, long *o
 	return true;
 }
 
+/* POV-Ray's +A: a difference in 0..1 colour units (3 is every channel). */
+static bool parse_threshold(const char *s, cs_real *out)
+{
+	char *end;
+	double v = strtod(s, &end);
+	if (end == s || *end || !(v >= 0 && v <= 3)) {
+		diag_plain(DIAG_ERROR, "--aa-threshold expects a number from 0 "
+			   "to 3, not '%s'", s);
+		return false;
+	}
+	*out = v;
+	return true;
+}
+
 static int online_cores(void)
 {
 	long n = sysconf(_SC_NPROCESSORS_ONLN);
@@ -193,8 +217,13 @@ static bool apply_option(struct cli_options *o, int c, const char *arg)
 	case 'V': o->action = ACT_VERSION; return true;
 	case OPT_CHECK: o->action = ACT_CHECK; return true;
 	case OPT_STATS: o->stats = true; return true;
-	case OPT_SAMPLES: return parse_long("--samples", arg, 1, 65536, &v) && (o->render.samples = (int)v);
+	case OPT_SAMPLES:
+		o->render.adaptive_aa = false;
+		return parse_long("--samples", arg, 1, 65536, &v) && (o->render.samples = (int)v);
 	case OPT_NO_AA: o->render.adaptive_aa = false; return true;
+	case OPT_AA_THRESHOLD: return parse_threshold(arg, &o->render.aa_threshold);
+	case OPT_AA_DEPTH: return parse_long("--aa-depth", arg, 1, 8, &v) && (o->render.aa_depth = (int)v);
+	case OPT_NO_JITTER: o->render.aa_jitter = false; return true;
 	case OPT_SEED: return parse_long("--seed", arg, 0, LONG_MAX, &v) && ((o->render.seed = (uint64_t)v), true);
 	case OPT_PROGRESS: o->render.progress = true; return true;
 	case OPT_NO_PROGRESS: o->render.progress = false; return true;

@@ -114,7 +114,8 @@ static uint64_t pixel_key(const struct job *job, int x, int y)
 }
 
 /* Jittered supersampling: samples stratified over an nx x ny grid of the
- * pixel; a single sample goes through the centre as in POV-Ray. */
+ * pixel (at the strata's centres without jitter); a single sample goes
+ * through the centre as in POV-Ray. */
 static struct col3 pixel_jittered(struct worker *w, int x, int y)
 {
 	struct job *job = w->job;
@@ -128,6 +129,8 @@ static struct col3 pixel_jittered(struct worker *w, int x, int y)
 	for (int j = 0; j < n; j++) {
 		struct sampler smp = sampler_start(job->seed, key, (uint64_t)j);
 		cs_real jx = sampler_next(&smp), jy = sampler_next(&smp);
+		if (!job->aa_jitter)
+			jx = jy = 0.5;
 		cs_real fx = x + (j % nx + jx) / nx, fy = y + (j / nx + jy) / ny;
 		sum = col3_add(sum, sample_at(w, fx, fy, smp));
 	}

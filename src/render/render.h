@@ -24,8 +24,9 @@ struct render_options {
 	int aa_depth;		/* default 3 */
 	bool progress;		/* progress bar on stderr */
 	uint64_t seed;		/* base seed; default 0 */
-	bool aa_jitter;		/* jitter adaptive AA's sub-pixel points (POV-Ray
-				 * +J, default on); off reproduces POV-Ray -J */
+	bool aa_jitter;		/* jitter sub-pixel points, adaptive AA's and
+				 * --samples' strata (POV-Ray +J, default on);
+				 * off reproduces POV-Ray -J */
 };
 
 struct render_stats {
