@@ -35,8 +35,9 @@
 #include "base/alloc.h"
 #include "geom/geom.h"
 
-/* world_offset_origin: offset = max(OFFSET_RELATIVE * max |p_i|,
- * OFFSET_FLOOR) along the normal.  See there. */
+/* world_hit_origin: offset = max(OFFSET_RELATIVE * scale, OFFSET_FLOOR)
+ * along the normal, scale the largest of |p_i| and the hit's extent.  See
+ * there. */
 #define OFFSET_RELATIVE 0x1p-32
 #define OFFSET_FLOOR 0x1p-40
 
@@ -61,6 +62,8 @@ struct world {
 	size_t nsolids, cap_solids;
 	struct shape **own_bvhs;	/* meshes to mesh_fini */
 	size_t nown, cap_own;
+	cs_real *extent;		/* by leaf id: see leaf_extent */
+	size_t cap_extent;
 	uint32_t next_id;
 	size_t nleaves;
 };
@@ -116,6 +119,48 @@ static struct shape *build_csg(struct world *w, const struct sc_object *o,
 	return n > 0 ? s : NULL;
 }
 
+/* The largest coordinate of s's own box, -1 when it has none. */
+static cs_real bounds_magnitude(const struct shape *s)
+{
+	struct aabb b;
+	if (!shape_bounds(s, &b))
+		return -1;
+	return fmax(v3_max_abs(b.lo), v3_max_abs(b.hi));
+}
+
+/* The magnitude of the numbers a hit point on leaf s is computed from:
+ * shape-space points as large as s's shape-space box (a plane's as its
+ * distance from the origin, at least), then M p + T.  A hit's error is
+ * relative to this, not to |p|: near the origin on a primitive 1e5
+ * across, p is a sum of terms near 1e5 that cancel. */
+static cs_real leaf_extent(const struct shape *s)
+{
+	struct shape local = *s;
+	local.inverse = false;	/* the same surface */
+	local.has_xf = false;
+	cs_real m = bounds_magnitude(&local);
+	if (m < 0)
+		m = s->kind == SHAPE_PLANE ? fabs(s->u.plane.d) : 0;
+	if (!s->has_xf)
+		return m;
+	cs_real e = 0;
+	for (int i = 0; i < 3; i++) {
+		const cs_real *row = s->xf.fwd.m[i];
+		e = fmax(e, fabs(row[3]) +
+			    m * (fabs(row[0]) + fabs(row[1]) + fabs(row[2])));
+	}
+	return e;
+}
+
+/* Gives leaf s the next primitive id and records its extent. */
+static void add_leaf(struct world *w, struct shape *s)
+{
+	s->id = w->next_id++;
+	CS_GROW(w->extent, w->cap_extent, s->id + 1);
+	w->extent[s->id] = leaf_extent(s);
+	w->nleaves++;
+}
+
 static struct shape *build_shape(struct world *w, const struct sc_object *o,
 				 bool no_shadow)
 {
@@ -135,8 +180,7 @@ static struct shape *build_shape(struct world *w, const struct sc_object *o,
 	if (!ok)
 		return NULL;
 	s->no_shadow = no_shadow || o->no_shadow;
-	s->id = w->next_id++;
-	w->nleaves++;
+	add_leaf(w, s);
 	return s;
 }
 
@@ -207,8 +251,7 @@ static void flatten_surface(struct world *w, const struct sc_object *o,
 		s->u.mesh.mesh = &o->u.mesh;
 	}
 	s->no_shadow = no_shadow || o->no_shadow;
-	s->id = w->next_id++;
-	w->nleaves++;
+	add_leaf(w, s);
 	if (o->kind == OBJ_TRIANGLE) {
 		add_triangle(w, s, 0, s->u.triangle.v);
 		return;
@@ -304,6 +347,7 @@ void world_free(struct world *w)
 	cs_free(w->unbounded);
 	cs_free(w->solids);
 	cs_free(w->own_bvhs);
+	cs_free(w->extent);
 	arena_fini(&w->arena);
 	cs_free(w);
 }
@@ -337,9 +381,10 @@ static bool other_any(void *ctx, uint32_t id, struct bvh_ray *r)
 	return shape_intersect(s, &gr, &h);
 }
 
-/* A flattened triangle's hit in world space, as shape_intersect gives. */
-static void triangle_hit(const struct world *w, const struct bvh_hit *bh,
-			 struct geom_hit *g)
+/* A flattened triangle's hit in world space, as shape_intersect gives;
+ * returns its extent (world_hit_origin), that of its own corners. */
+static cs_real triangle_hit(const struct world *w, const struct bvh_hit *bh,
+			    struct geom_hit *g)
 {
 	const struct tri_ref *ref = &w->tris[bh->id & BVH_ID_MASK];
 	const struct shape *s = ref->owner;
@@ -362,9 +407,10 @@ static void triangle_hit(const struct world *w, const struct bvh_hit *bh,
 		g->ns = v3_neg(g->ns);
 	}
 	g->leaf = s;
+	return fmax(v3_max_abs(v[0]), fmax(v3_max_abs(v[1]), v3_max_abs(v[2])));
 }
 
-static void fill_hit(const struct geom_hit *g, struct hit *h)
+static void fill_hit(const struct geom_hit *g, cs_real extent, struct hit *h)
 {
 	const struct shape *s = g->leaf;
 	h->t = g->t;
@@ -378,6 +424,7 @@ static void fill_hit(const struct geom_hit *g, struct hit *h)
 	h->prim_id = s->id;
 	h->face = g->face;
 	h->uv = g->uv;
+	h->extent = extent;
 }
 
 bool world_intersect(const struct world *w, const struct ray *ray,
@@ -388,8 +435,8 @@ bool world_intersect(const struct world *w, const struct ray *ray,
 	struct bvh_hit bh;
 	bvh_ray_init(&br, ray->org, ray->dir, ray->tmin, ray->tmax);
 	bool found = bvh_intersect(w->bvh, &br, &bh, other_closest, &c);
-	if (found && !(bh.id & BVH_ITEM_OTHER))
-		triangle_hit(w, &bh, &c.gh);
+	bool on_triangle = found && !(bh.id & BVH_ITEM_OTHER);
+	cs_real extent = on_triangle ? triangle_hit(w, &bh, &c.gh) : 0;
 	struct geom_ray gr = { ray->org, ray->dir, ray->tmin,
 			       found ? bh.t : ray->tmax };
 	for (size_t i = 0; i < w->nunbounded; i++) {
@@ -398,11 +445,15 @@ bool world_intersect(const struct world *w, const struct ray *ray,
 			c.gh = g;
 			gr.tmax = g.t;
 			found = true;
+			on_triangle = false;
 		}
 	}
-	if (found)
-		fill_hit(&c.gh, h);
-	return found;
+	if (!found)
+		return false;
+	if (!on_triangle)
+		extent = w->extent[c.gh.leaf->id];
+	fill_hit(&c.gh, extent, h);
+	return true;
 }
 
 bool world_occluded(const struct world *w, const struct ray *ray)
@@ -500,23 +551,36 @@ size_t world_solids_containing(const struct world *w, struct vec3 p,
  * normal by a fixed number of ulps of each coordinate, with a small fixed
  * offset near zero where ulps vanish.  Adapted to double: the hit points
  * given here are rebuilt on their surfaces, so their error is a few ulps of
- * the largest coordinate (not of each coordinate: a small coordinate of a
- * point on a rotated plane carries the rounding of the large ones), and the
- * offset is that many ulps of the largest coordinate, 2^20 of them
- * (OFFSET_RELATIVE = 2^-32), which leaves a margin of about 10^4 over the
- * error and is still far below anything visible.  OFFSET_FLOOR (about
- * 1e-12) only matters within about 1e-3 of the origin; it is 1e-8 of a
- * 1e-4-unit scene, and the points near the origin of a 1e5-unit scene
- * are exact on its axis planes.  The point also moves as far along the
- * ray: at an edge or corner the normal of one face does nothing for its
- * neighbour (a box's faces meet at right angles), and a point rounded a
- * hair outside that neighbour would meet it again at once, as though the
- * ray entered the solid twice.
+ * the largest number they were computed from: the largest coordinate (not
+ * each coordinate: a small coordinate of a point on a rotated plane carries
+ * the rounding of the large ones), or the hit's extent where that is
+ * larger (a point near the origin on a triangle or a transformed shape
+ * 1e5 across is a sum of terms near 1e5 that cancel, and carries their
+ * error, some 1e-11, though |p| is tiny).  The offset is 2^20 ulps of that
+ * scale (OFFSET_RELATIVE = 2^-32), which leaves a margin of about 10^4
+ * over the error and is still far below anything visible.  OFFSET_FLOOR
+ * (about 1e-12) only matters for points exact near the origin (on planes
+ * through it); it is 1e-8 of a 1e-4-unit scene.  The point also moves as
+ * far along the ray: at an edge or corner the normal of one face does
+ * nothing for its neighbour (a box's faces meet at right angles), and a
+ * point rounded a hair outside that neighbour would meet it again at once,
+ * as though the ray entered the solid twice.
  */
-struct vec3 world_offset_origin(struct vec3 p, struct vec3 ng, struct vec3 dir)
+static struct vec3 offset_origin(struct vec3 p, struct vec3 ng,
+				 struct vec3 dir, cs_real scale)
 {
 	struct vec3 n = v3_dot(ng, dir) < 0 ? v3_neg(ng) : ng;
-	cs_real delta = fmax(OFFSET_RELATIVE * v3_max_abs(p), OFFSET_FLOOR);
+	cs_real delta = fmax(OFFSET_RELATIVE * scale, OFFSET_FLOOR);
 	cs_real len = v3_length(dir);
 	return v3_madd(v3_madd(p, n, delta), dir, len > 0 ? delta / len : 0);
+}
+
+struct vec3 world_hit_origin(const struct hit *h, struct vec3 dir)
+{
+	return offset_origin(h->p, h->ng, dir, fmax(v3_max_abs(h->p), h->extent));
+}
+
+struct vec3 world_offset_origin(struct vec3 p, struct vec3 ng, struct vec3 dir)
+{
+	return offset_origin(p, ng, dir, v3_max_abs(p));
 }

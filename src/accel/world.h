@@ -45,6 +45,10 @@ struct hit {
 	 * its own); spheres, cylinders, cones, tori, lathes and sors an
 	 * angle times radius and a height or second angle times radius. */
 	struct vec2 uv;
+	/* The magnitude of the numbers p was computed from (the corners of
+	 * the triangle hit, the primitive's extent and its transform), which
+	 * its rounding error is relative to: world_hit_origin's scale. */
+	cs_real extent;
 };
 
 struct world_stats {
@@ -72,11 +76,16 @@ bool world_occluded(const struct world *w, const struct ray *ray);
 size_t world_solids_containing(const struct world *w, struct vec3 p,
 			       const struct sc_object **out, size_t max);
 
-/* A ray origin just off the surface at p (normal ng) on the side that dir
- * points to, robust at every scene scale (Waechter & Binder, RTG ch. 6,
- * adapted to double: hit points are rebuilt on their surfaces, and the
- * step is 2^-32 of p's largest coordinate, at least 2^-40; world.c).  Use
- * it with tmin 0. */
+/* A ray origin just off the surface of hit h on the side that dir points
+ * to, robust at every scene scale (Waechter & Binder, RTG ch. 6, adapted to
+ * double: hit points are rebuilt on their surfaces, and the step is 2^-32
+ * of the larger of p's largest coordinate and h->extent, at least 2^-40;
+ * world.c).  Use it with tmin 0. */
+struct vec3 world_hit_origin(const struct hit *h, struct vec3 dir);
+/* The same for a point p with normal ng known to be exact to a few ulps of
+ * its own largest coordinate (not a hit: those need world_hit_origin, as a
+ * point near the origin on a huge primitive carries the error of the large
+ * numbers it was computed from). */
 struct vec3 world_offset_origin(struct vec3 p, struct vec3 ng, struct vec3 dir);
 
 #endif

@@ -218,7 +218,7 @@ static struct col3 filtered_shadow(const struct tracer *t, struct ray *q,
 			vis = col3_mul(vis, crossing_fade(q, &h, open, &nopen,
 							  travelled));
 		}
-		q->org = world_offset_origin(h.p, h.ng, q->dir);
+		q->org = world_hit_origin(&h, q->dir);
 		q->tmax -= h.t;
 	}
 	return vis;
@@ -234,7 +234,7 @@ static struct col3 shadow_ray(struct tracer *t, cs_real lambda_nm,
 	if (!(dist > 0))
 		return col3_splat(1);
 	struct ray q = {
-		world_offset_origin(s->p, s->hit->ng, dir), dir, 0,
+		world_hit_origin(s->hit, dir), dir, 0,
 		dist * SHADOW_SHORTEN, lambda_nm
 	};
 	if (!t->ts->transparent_shadows)
@@ -468,7 +468,7 @@ static struct col3 reflect(struct tracer *t, const struct ray *r,
 			   const struct trace_media *m, cs_real weight, int level)
 {
 	struct vec3 dir = reflect_dir(s, n);
-	struct ray q = { world_offset_origin(s->p, s->hit->ng, dir), dir, 0,
+	struct ray q = { world_hit_origin(s->hit, dir), dir, 0,
 			 INFINITY, r->lambda_nm };
 	t->count.reflected++;
 	return trace_ray(t, &q, m, weight, level + 1, RAY_REFLECTED);
@@ -481,7 +481,7 @@ static struct col3 pass_through(struct tracer *t, const struct ray *r,
 				const struct trace_media *m, cs_real weight,
 				int level, enum ray_kind kind)
 {
-	struct ray q = { world_offset_origin(s->p, s->hit->ng, r->dir), r->dir,
+	struct ray q = { world_hit_origin(s->hit, r->dir), r->dir,
 			 0, INFINITY, r->lambda_nm };
 	t->count.transmitted++;
 	return trace_ray(t, &q, m, weight, level, kind);
@@ -517,7 +517,7 @@ static struct col3 refract(struct tracer *t, const struct ray *r,
 		*tir = true;
 		return reflect(t, r, s, s->n, m, weight, level);
 	}
-	struct ray q = { world_offset_origin(s->p, s->hit->ng, dir), dir, 0,
+	struct ray q = { world_hit_origin(s->hit, dir), dir, 0,
 			 INFINITY, r->lambda_nm };
 	t->count.refracted++;
 	return trace_ray(t, &q, &c->after, weight, level + 1, RAY_REFRACTED);
@@ -658,7 +658,7 @@ static bool find_hit(const struct tracer *t, const struct ray *r,
 			return true;
 		}
 		travelled += h->t;
-		q.org = world_offset_origin(h->p, h->ng, q.dir);
+		q.org = world_hit_origin(h, q.dir);
 		q.tmax = r->tmax - travelled;
 	}
 	return false;

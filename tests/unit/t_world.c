@@ -4,7 +4,8 @@
  * texture, interior, primitive, face, chart), shadows that skip no_shadow,
  * the solids around a point, robust secondary-ray origins at scene scales
  * from 1e-4 to 1e5 (a ray leaving a surface never hits it again by mistake
- * and a ray going in always finds the exit), and watertightness: 10^6 rays
+ * and a ray going in always finds the exit), also near the origin on
+ * solids 1e5 across, and watertightness: 10^6 rays
  * through the vertices and edges of a closed icosphere, none leaking.
  */
 #include "cscene.h"
@@ -407,6 +408,114 @@ static void t_offsets_at_all_scales(void **state)
 	}
 }
 
+/* A closed cube [-1, 1]^3 of 12 triangles, in the scene arena. */
+static void cube_mesh(struct scene_builder *b, struct sc_mesh *mesh)
+{
+	static const uint32_t quads[6][4] = {
+		{ 0, 1, 3, 2 }, { 4, 6, 7, 5 }, { 0, 4, 5, 1 },
+		{ 2, 3, 7, 6 }, { 0, 2, 6, 4 }, { 1, 5, 7, 3 },
+	};
+	struct vec3 *v = ARENA_ARRAY(&b->s.arena, struct vec3, 8);
+	uint32_t (*f)[3] = arena_alloc(&b->s.arena, sizeof *f * 12);
+	for (int i = 0; i < 8; i++)
+		v[i] = v3(i & 4 ? 1 : -1, i & 2 ? 1 : -1, i & 1 ? 1 : -1);
+	for (int q = 0; q < 6; q++) {
+		const uint32_t *c = quads[q];
+		uint32_t tri[2][3] = { { c[0], c[1], c[2] }, { c[0], c[2], c[3] } };
+		memcpy(f[2 * q], tri, sizeof tri);
+	}
+	memset(mesh, 0, sizeof *mesh);
+	mesh->vertices = v;
+	mesh->nvertices = 8;
+	mesh->faces = f;
+	mesh->nfaces = 12;
+}
+
+/* Rays at points within 1e-3 of the origin on a solid 2e5 across whose
+ * surface passes through the origin: the hit point is a sum of terms near
+ * 1e5 that cancel, so its error is some 1e-11 though |p| is 1e-3 (more
+ * than 2^-32 |p|, more than the floor 2^-40).  Leaving outwards must hit
+ * nothing, going in (refracted: any inward direction) must find the far
+ * side, not the same face again.  Returns the number of rays that broke
+ * either rule. */
+static long near_origin_failures(const struct world *w, struct vec3 centre,
+				 struct vec3 out_n, double size, int rays)
+{
+	long bad = 0;
+	for (int i = 0; i < rays; i++) {
+		/* a point of the surface near the origin (normal out_n there),
+		 * from outside */
+		struct vec3 e1, e2;
+		e1 = v3_normalize(v3_cross(out_n, v3(0.3, 0.5, 0.7)));
+		e2 = v3_cross(out_n, e1);
+		struct vec3 target = v3_add(v3_scale(e1, 1e-3 * (2 * rnd() - 1)),
+					    v3_scale(e2, 1e-3 * (2 * rnd() - 1)));
+		struct vec3 a = rnd_unit();
+		if (v3_dot(a, out_n) < 0.2)
+			a = v3_add(v3_scale(out_n, 2), a);
+		struct vec3 org = v3_add(target, v3_scale(v3_normalize(a), 3));
+		struct ray r = { org, v3_sub(target, org), 0, INFINITY, 0 };
+		struct hit h;
+		if (!world_intersect(w, &r, &h) || v3_length(h.p) > 1e-2) {
+			bad++;
+			continue;
+		}
+		struct vec3 n = outward(&h, centre);
+		struct vec3 d = rnd_unit();
+		if (v3_dot(d, n) < 0)
+			d = v3_neg(d);
+		struct ray out = { world_hit_origin(&h, d), d, 0, INFINITY, 0 };
+		struct hit h2;
+		if (world_intersect(w, &out, &h2) || world_occluded(w, &out))
+			bad++;
+		struct vec3 din = v3_neg(d);
+		struct ray in = { world_hit_origin(&h, din), din, 0, INFINITY, 0 };
+		if (!world_intersect(w, &in, &h2) ||
+		    (v3_length(v3_sub(h2.p, h.p)) < 1e-6 * size &&
+		     fabs(v3_dot(din, n)) > 1e-6))
+			bad++;
+	}
+	return bad;
+}
+
+/* Issue 3: a flattened mesh, a mesh with its own BVH, a turned box and a
+ * sphere, each 2e5 across with its surface through the origin. */
+static void t_offsets_near_origin_of_huge_solids(void **state)
+{
+	(void)state;
+	const double size = 1e5;
+	for (int kind = 0; kind < 4; kind++) {
+		struct scene_builder b;
+		scene_begin(&b);
+		struct sc_object *o;
+		struct xform sc, rot = xf_rotate(v3(17, 29, 41));
+		assert_true(xf_scale(v3(size, size, size), &sc));
+		if (kind == 3) {
+			o = add_sphere(&b, true, v3(0, 0, 0), 1);
+		} else if (kind == 2) {
+			o = add_box(&b, true, v3(-1, -1, -1), v3(1, 1, 1));
+		} else {
+			o = add_obj(&b, OBJ_MESH, true);
+			cube_mesh(&b, &o->u.mesh);
+			o->u.mesh.has_inside_vector = kind == 1;
+			o->u.mesh.inside_vector = v3(0, 0, 1);
+		}
+		/* the point (1, 0.3, 0.2) of the +x face, or (1, 0, 0) of the
+		 * sphere, goes to the origin */
+		struct vec3 on = kind == 3 ? v3(1, 0, 0) : v3(1, 0.3, 0.2);
+		struct xform fwd = xf_then(sc, rot);
+		struct vec3 centre = v3_neg(xf_point(&fwd.fwd, on));
+		transform(o, fwd);
+		transform(o, xf_translate(centre));
+		struct world *w = world_build(&b.s, NULL);
+		/* before the hit's extent was used: 300 to 900 of 2000 */
+		assert_int_equal(near_origin_failures(
+			w, centre, xf_dir(&rot.fwd, v3(1, 0, 0)), size, 2000), 0);
+		world_free(w);
+		arena_fini(&b.s.arena);
+	}
+}
+
 static struct vec3 as_float(struct vec3 v)
 {
 	return v3((float)v.x, (float)v.y, (float)v.z);
@@ -478,6 +587,7 @@ int main(void)
 		cmocka_unit_test(t_occluded_skips_no_shadow),
 		cmocka_unit_test(t_solids_containing),
 		cmocka_unit_test(t_offsets_at_all_scales),
+		cmocka_unit_test(t_offsets_near_origin_of_huge_solids),
 		cmocka_unit_test(t_watertight_icosphere),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
