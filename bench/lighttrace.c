@@ -1,0 +1,1055 @@
+/*
+ * lighttrace: an unbiased light tracer, the independent reference for
+ * caustics seen directly (issue 6).  Particles leave the lights that shoot
+ * caustics, follow the specular casters (Fresnel by Russian roulette,
+ * refraction at the particle's own wavelength when some interior
+ * disperses), and where they end on a diffuse receiver they are connected
+ * to the camera by a visibility ray and splatted into the pixel they
+ * project to.  Nothing of the light pass (itembuf, lightpass, splats,
+ * maps) is used: only the scene, the world, the camera, optics, spectrum,
+ * patterns and the eye pass's light attenuation.
+ *
+ * The estimate follows cscene's conventions (src/render/caustics.h):
+ * POV-Ray lights without inverse-square falloff (a particle's flux where it
+ * first meets a surface is the eye pass's direct irradiance C cos fade
+ * profile over its cross-section: C att(D) D^2 dw for point lights and
+ * spotlights, C att dA for parallel and cylinder beams), physical from
+ * there on; casters and receivers as the light pass picks them; a light's
+ * photons {} flags; max_depth specular events.  A receiver shows
+ * diffuse * opacity * pigment * E (photons collect on), box-filtered over
+ * each pixel as the eye pass's jittered samples, linear RGB as the film.
+ * So the image holds the caustic term of the pixels that see a receiver
+ * directly; pixels that see it through glass or a mirror get nothing.
+ * Casters' bounds aim the particles (cones for point lights, discs for
+ * beams); every direction that can reach a caster is sampled.
+ *
+ * Out: OUT.exr (N particles), OUT.n2.exr and OUT.n4.exr (the first N/2
+ * and N/4 of the same particles, for the convergence: N/2 against N is an
+ * estimate of N's own error); alpha is the share of the pixel (4x4
+ * samples) whose camera ray meets a receiver first.  With --base B.exr
+ * --fallback F.exr each image is the reference instead: B (cscene with an
+ * empty caustic map) plus the caustic term where alpha is 1, F elsewhere.
+ * --direct also splats particles whose first hit is a receiver (then the
+ * image is the eye pass's direct light, for validation).  --probe
+ * X0,Y0,X1,Y1 prints the mean of the pixels x0 <= x < x1, y0 <= y < y1
+ * of the N image, and of image C with --compare C.exr.
+ *
+ *   lighttrace [-W w] [-H h] [-n particles] [-j threads] [-s seed]
+ *              [-I dir]... [-D NAME=VALUE]... [--direct]
+ *              [--probe X0,Y0,X1,Y1 [--compare C.exr]]
+ *              [--base B.exr --fallback F.exr] -o OUT.exr SCENE
+ *
+ * Exit status: 0 done, 1 scene error, 2 usage or I/O error.
+ */
+#include "cscene.h"
+
+#include <getopt.h>
+#include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "accel/world.h"
+#include "base/alloc.h"
+#include "image/film.h"
+#include "lang/eval.h"
+#include "render/camera.h"
+#include "render/light.h"
+#include "render/pattern.h"
+#include "render/sampler.h"
+#include "render/shade.h"
+#include "scene/scene.h"
+#include "spectral/optics.h"
+#include "spectral/spectrum.h"
+
+#define PI 3.14159265358979323846
+#define CHUNK 8192		/* particles per job */
+#define MAX_THREADS 64
+#define MAX_MEDIA 8
+#define MAX_PASSES 64		/* no_image surfaces a camera ray may pass */
+#define COVER_SIDE 4		/* coverage samples per pixel side */
+#define BOUND_MARGIN 1.02	/* casters' bounding sphere, widened */
+#define STAGES 3		/* particles [0, N/4), [N/4, N/2), [N/2, N) */
+
+/* ------------------------------------------------------------ numbers */
+
+struct rng {
+	uint64_t state;
+};
+
+static double rng_next(struct rng *r)
+{
+	r->state += 0x9e3779b97f4a7c15ULL;
+	return (double)(sampler_mix(r->state) >> 11) * 0x1p-53;
+}
+
+/* ------------------------------------------------------------ casters */
+
+struct casters {
+	const struct sc_object **obj;	/* sorted by address */
+	size_t n, cap;
+	struct aabb box;
+	bool unbounded;
+	bool dispersive;	/* some interior's index varies */
+};
+
+static bool is_csg(const struct sc_object *o)
+{
+	return o->kind == OBJ_UNION || o->kind == OBJ_MERGE ||
+	       o->kind == OBJ_INTERSECTION || o->kind == OBJ_DIFFERENCE;
+}
+
+static bool any_target(const struct sc_object *o)
+{
+	if (o->photons.target)
+		return true;
+	for (size_t i = 0; is_csg(o) && i < o->u.csg.nchildren; i++)
+		if (any_target(o->u.csg.children[i]))
+			return true;
+	return false;
+}
+
+static bool transmits(const struct rgbft *c)
+{
+	return c->f > 0 || c->t > 0;
+}
+
+static bool pigment_may_transmit(const struct sc_pigment *pig)
+{
+	const struct sc_pattern *pat = &pig->pattern;
+	bool any = pat->kind == PAT_SOLID && transmits(&pig->colour);
+	for (size_t i = 0; i < pat->nmap; i++)
+		any |= transmits(&pat->map[i].colour);
+	for (int i = 0; i < 3 && pat->kind != PAT_SOLID && !pat->nmap; i++)
+		any |= transmits(&pat->list[i]);
+	return any;
+}
+
+/* Without photons { target } anywhere, a caster is what refracts under a
+ * pigment that lets light through, or what reflects (caustics.h). */
+static bool is_specular(const struct sc_object *o)
+{
+	const struct sc_texture *tex = o->texture;
+	const struct sc_interior *in = o->interior;
+	const struct sc_finish *f = tex ? tex->finish : NULL;
+	bool refracts = in && (in->ior != 1 || in->glass.kind != GLASS_NONE) &&
+			tex && tex->pigment && pigment_may_transmit(tex->pigment);
+	bool reflects = f && (f->reflection_max.r > 0 || f->reflection_max.g > 0 ||
+			      f->reflection_max.b > 0 || f->reflection_min.r > 0 ||
+			      f->reflection_min.g > 0 || f->reflection_min.b > 0);
+	return refracts || reflects;
+}
+
+static struct aabb box_around(struct vec3 c, double r)
+{
+	return (struct aabb){ v3_sub(c, v3(r, r, r)), v3_add(c, v3(r, r, r)) };
+}
+
+static struct aabb points_box(const struct vec3 *p, size_t n)
+{
+	struct aabb b = aabb_empty();
+	for (size_t i = 0; i < n; i++)
+		b = aabb_add_point(b, p[i]);
+	return b;
+}
+
+/* Profile points (x, y) swept about y, or extruded along y between y0
+ * and y1; splines may bulge past their points, hence the margin. */
+static struct aabb profile_box(const struct vec2 *p, size_t n, double y0,
+			       double y1, bool sweep)
+{
+	double r = 0, lo = y0, hi = y1;
+	for (size_t i = 0; i < n; i++) {
+		r = fmax(r, sweep ? fabs(p[i].x) : fmax(fabs(p[i].x), fabs(p[i].y)));
+		if (sweep) {
+			lo = fmin(lo, p[i].y);
+			hi = fmax(hi, p[i].y);
+		}
+	}
+	double m = 0.25 * (r + hi - lo);
+	return (struct aabb){ v3(-r - m, lo - m, -r - m), v3(r + m, hi + m, r + m) };
+}
+
+/* A leaf's box in its own space; false when it has none (planes,
+ * inverse objects, conic prisms). */
+static bool leaf_box(const struct sc_object *o, struct aabb *b)
+{
+	switch (o->kind) {
+	case OBJ_SPHERE:
+		*b = box_around(o->u.sphere.centre, o->u.sphere.radius);
+		return true;
+	case OBJ_BOX:
+		*b = points_box(&o->u.box.corner1, 1);
+		*b = aabb_add_point(*b, o->u.box.corner2);
+		return true;
+	case OBJ_CYLINDER:
+		*b = aabb_union(box_around(o->u.cylinder.base, o->u.cylinder.radius),
+				box_around(o->u.cylinder.cap, o->u.cylinder.radius));
+		return true;
+	case OBJ_CONE: {
+		double r = fmax(o->u.cone.base_radius, o->u.cone.cap_radius);
+		*b = aabb_union(box_around(o->u.cone.base, r),
+				box_around(o->u.cone.cap, r));
+		return true;
+	}
+	case OBJ_DISC:
+		*b = box_around(o->u.disc.centre, o->u.disc.radius);
+		return true;
+	case OBJ_TORUS: {
+		double r = o->u.torus.major + o->u.torus.minor;
+		*b = (struct aabb){ v3(-r, -o->u.torus.minor, -r),
+				    v3(r, o->u.torus.minor, r) };
+		return true;
+	}
+	case OBJ_TRIANGLE:
+		*b = points_box(o->u.triangle.v, 3);
+		return true;
+	case OBJ_POLYGON:
+		*b = points_box(o->u.polygon.points, o->u.polygon.npoints);
+		return true;
+	case OBJ_MESH:
+		*b = points_box(o->u.mesh.vertices, o->u.mesh.nvertices);
+		return true;
+	case OBJ_PRISM:
+		*b = profile_box(o->u.prism.points, o->u.prism.npoints,
+				 fmin(o->u.prism.h1, o->u.prism.h2),
+				 fmax(o->u.prism.h1, o->u.prism.h2), false);
+		return !o->u.prism.conic_sweep;
+	case OBJ_LATHE:
+	case OBJ_SOR:
+		*b = profile_box(o->u.lathe.points, o->u.lathe.npoints,
+				 INFINITY, -INFINITY, true);
+		return true;
+	default:
+		return false;
+	}
+}
+
+static void add_caster(struct casters *c, const struct sc_object *o)
+{
+	CS_GROW(c->obj, c->cap, c->n + 1);
+	c->obj[c->n++] = o;
+	struct aabb b;
+	if (o->inverse || !leaf_box(o, &b))
+		c->unbounded = true;
+	else
+		c->box = aabb_union(c->box, o->has_xf ? xf_aabb(&o->xf.fwd, b) : b);
+}
+
+static void collect_casters(struct casters *c, const struct sc_object *o,
+			    bool targets_only, bool inherited)
+{
+	bool target = inherited || o->photons.target;
+	if (o->interior && optics_is_dispersive(o->interior))
+		c->dispersive = true;
+	if (is_csg(o)) {
+		for (size_t i = 0; i < o->u.csg.nchildren; i++)
+			collect_casters(c, o->u.csg.children[i], targets_only, target);
+		return;
+	}
+	if (targets_only ? target : is_specular(o))
+		add_caster(c, o);
+}
+
+static int compare_ptr(const void *a, const void *b)
+{
+	uintptr_t x = (uintptr_t)*(const void *const *)a;
+	uintptr_t y = (uintptr_t)*(const void *const *)b;
+	return (x > y) - (x < y);
+}
+
+static void find_casters(const struct sc_scene *s, struct casters *c)
+{
+	memset(c, 0, sizeof *c);
+	c->box = aabb_empty();
+	bool targets = false;
+	for (size_t i = 0; i < s->nobjects; i++)
+		targets |= any_target(s->objects[i]);
+	for (size_t i = 0; i < s->nobjects; i++)
+		collect_casters(c, s->objects[i], targets, false);
+	if (c->n)
+		qsort(c->obj, c->n, sizeof *c->obj, compare_ptr);
+}
+
+static bool is_caster(const struct casters *c, const struct sc_object *o)
+{
+	return c->n && bsearch(&o, c->obj, c->n, sizeof *c->obj, compare_ptr);
+}
+
+static const struct sc_texture *texture_of(const struct hit *h)
+{
+	return h->texture ? h->texture : h->obj->texture;
+}
+
+static bool is_receiver(const struct casters *c, const struct hit *h)
+{
+	const struct sc_texture *t = texture_of(h);
+	return !is_caster(c, h->obj) && t && t->finish && t->finish->diffuse > 0;
+}
+
+/* ------------------------------------------------------------- lights */
+
+enum sample_kind { SAMPLE_CONE, SAMPLE_DISC };
+
+/* A light that shoots particles, and the region they leave from: a cone
+ * of directions (a sphere when cos_max is -1) or a disc of a beam. */
+struct lt_light {
+	struct light shape;
+	enum sample_kind kind;
+	struct vec3 axis, u, v;	/* cone or beam axis and its frame */
+	struct vec3 centre;	/* disc centre, in the light's plane */
+	double cos_max, radius;
+	double measure;		/* solid angle or area sampled */
+	const struct sc_interior *media[MAX_MEDIA];
+	int nmedia;
+	bool reflect, refract;
+};
+
+static void frame_of(struct vec3 d, struct vec3 *u, struct vec3 *v)
+{
+	struct vec3 t = fabs(d.x) < 0.9 ? v3(1, 0, 0) : v3(0, 1, 0);
+	*u = v3_normalize(v3_cross(d, t));
+	*v = v3_cross(d, *u);
+}
+
+static void set_cone(struct lt_light *L, struct vec3 axis, double cos_max)
+{
+	L->kind = SAMPLE_CONE;
+	L->axis = axis;
+	L->cos_max = cos_max;
+	L->measure = 2 * PI * (1 - cos_max);
+	frame_of(axis, &L->u, &L->v);
+}
+
+/* Point lights and spotlights: the cone around the casters' bounding
+ * sphere, or the spotlight's own cone where that is narrower. */
+static bool aim_cone(struct lt_light *L, const struct casters *c, bool direct)
+{
+	const struct sc_light *l = L->shape.sc;
+	struct vec3 centre = v3_scale(v3_add(c->box.lo, c->box.hi), 0.5);
+	double r = BOUND_MARGIN * 0.5 * v3_length(v3_sub(c->box.hi, c->box.lo));
+	struct vec3 to = v3_sub(centre, l->location);
+	double d = v3_length(to);
+	set_cone(L, v3(0, 1, 0), -1);
+	if (!direct && !c->unbounded && d > r)
+		set_cone(L, v3_scale(to, 1 / d), sqrt(1 - (r / d) * (r / d)));
+	double spot_deg = fmax(l->radius, l->falloff);
+	if (l->kind == LIGHT_SPOT && spot_deg < 90) {
+		double cos_spot = cos(spot_deg * PI / 180);
+		if (2 * PI * (1 - cos_spot) < L->measure)
+			set_cone(L, L->shape.axis, cos_spot);
+	}
+	return true;
+}
+
+static void set_disc(struct lt_light *L, struct vec3 centre, double radius)
+{
+	L->kind = SAMPLE_DISC;
+	L->centre = centre;
+	L->radius = radius;
+	L->measure = PI * radius * radius;
+}
+
+/* Beams: the disc in the light's plane under the casters' bounding
+ * sphere, or a cylinder's falloff disc where that is smaller. */
+static bool aim_disc(struct lt_light *L, const struct casters *c)
+{
+	const struct sc_light *l = L->shape.sc;
+	L->axis = L->shape.axis;
+	frame_of(L->axis, &L->u, &L->v);
+	L->measure = INFINITY;
+	if (!c->unbounded) {
+		struct vec3 centre = v3_scale(v3_add(c->box.lo, c->box.hi), 0.5);
+		double r = BOUND_MARGIN * 0.5 * v3_length(v3_sub(c->box.hi, c->box.lo));
+		struct vec3 rel = v3_sub(centre, l->location);
+		set_disc(L, v3_madd(centre, L->axis, -v3_dot(rel, L->axis)), r);
+	}
+	if (l->kind == LIGHT_CYLINDER && l->falloff > 0 &&
+	    PI * l->falloff * l->falloff < L->measure)
+		set_disc(L, l->location, l->falloff);
+	return isfinite(L->measure);
+}
+
+static int prepare_lights(const struct sc_scene *s, const struct world *w,
+			  const struct casters *c, bool direct,
+			  struct lt_light **out)
+{
+	struct lt_light *v = cs_calloc(s->nlights ? s->nlights : 1, sizeof *v);
+	int n = 0;
+	for (size_t i = 0; i < s->nlights; i++) {
+		const struct sc_light *l = &s->lights[i];
+		if (!l->photons_refraction && !l->photons_reflection && !direct)
+			continue;
+		struct lt_light *L = &v[n];
+		light_prepare(&L->shape, l);
+		L->reflect = l->photons_reflection || direct;
+		L->refract = l->photons_refraction || direct;
+		bool beam = l->kind == LIGHT_PARALLEL || l->kind == LIGHT_CYLINDER;
+		if (!(beam ? aim_disc(L, c) : aim_cone(L, c, direct))) {
+			fprintf(stderr, "lighttrace: light %zu: no bounds to aim "
+				"its beam at (unbounded casters)\n", i + 1);
+			continue;
+		}
+		const struct sc_object *in[MAX_MEDIA];
+		size_t k = beam ? 0 : world_solids_containing(w, l->location, in, MAX_MEDIA);
+		for (size_t j = 0; j < k && j < MAX_MEDIA; j++)
+			if (in[j]->interior)
+				L->media[L->nmedia++] = in[j]->interior;
+		n++;
+	}
+	*out = v;
+	return n;
+}
+
+/* A particle's ray from L and the measure it stands for. */
+static void sample_light(const struct lt_light *L, struct rng *g, struct ray *r)
+{
+	double a = rng_next(g), b = 2 * PI * rng_next(g);
+	if (L->kind == SAMPLE_CONE) {
+		double cz = 1 - a * (1 - L->cos_max), sz = sqrt(fmax(0, 1 - cz * cz));
+		r->org = L->shape.sc->location;
+		r->dir = v3_add(v3_scale(L->axis, cz),
+				v3_add(v3_scale(L->u, sz * cos(b)),
+				       v3_scale(L->v, sz * sin(b))));
+	} else {
+		double rr = L->radius * sqrt(a);
+		r->org = v3_add(L->centre, v3_add(v3_scale(L->u, rr * cos(b)),
+						   v3_scale(L->v, rr * sin(b))));
+		r->dir = L->axis;
+	}
+	r->tmin = 0;
+	r->tmax = INFINITY;
+}
+
+/* ------------------------------------------------------------- camera */
+
+struct eye {
+	struct camera cam;
+	struct vec3 m;		/* unit normal of the film plane */
+	double plane_area;	/* |right x up| */
+	int width, height;
+};
+
+static void eye_init(struct eye *e, const struct sc_scene *s, int w, int h)
+{
+	camera_init(&e->cam, &s->camera, w, h);
+	struct vec3 n = v3_cross(e->cam.right, e->cam.up);
+	e->plane_area = v3_length(n);
+	e->m = v3_scale(n, 1 / e->plane_area);
+	e->width = w;
+	e->height = h;
+}
+
+/* The first hit of a camera ray that the eye pass sees (no_image
+ * surfaces are passed). */
+static bool eye_hit(const struct world *w, struct ray r, struct hit *h)
+{
+	for (int i = 0; i < MAX_PASSES; i++) {
+		if (!world_intersect(w, &r, h))
+			return false;
+		if (!h->obj->no_image)
+			return true;
+		r.org = world_offset_origin(h->p, h->ng, r.dir);
+		r.tmin = 0;
+		r.tmax = INFINITY;
+	}
+	return false;
+}
+
+/* Where the camera sees the receiver point h: the pixel, and the film
+ * area (pixels^2) per unit of surface area there; false when h is
+ * hidden from the camera or off the film. */
+static bool eye_project(const struct eye *e, const struct world *w,
+			const struct hit *h, int *px, double *jacobian)
+{
+	struct vec3 to = v3_sub(h->p, e->cam.location);
+	double dist = v3_length(to);
+	struct vec3 om = v3_scale(to, 1 / dist);
+	double om_m = v3_dot(om, e->m), dir_m = v3_dot(e->cam.direction, e->m);
+	if (!(om_m * dir_m > 0))
+		return false;
+	/* the film plane point along om: direction + sx right + sy up */
+	struct vec3 q = v3_sub(v3_scale(om, dir_m / om_m), e->cam.direction);
+	struct vec3 rxu = v3_cross(e->cam.right, e->cam.up);
+	double sx = v3_dot(v3_cross(q, e->cam.up), rxu) / v3_dot(rxu, rxu);
+	double sy = v3_dot(v3_cross(e->cam.right, q), rxu) / v3_dot(rxu, rxu);
+	double fx = (sx + 0.5) * e->width, fy = (0.5 - sy) * e->height;
+	if (!(fx >= 0 && fx < e->width && fy >= 0 && fy < e->height))
+		return false;
+	struct ray r = { e->cam.location, om, 0, INFINITY, 0 };
+	struct hit s;
+	if (!eye_hit(w, r, &s) || s.prim_id != h->prim_id || s.face != h->face ||
+	    fabs(s.t - dist) > 1e-6 * dist + 1e-9)
+		return false;
+	*px = (int)fy * e->width + (int)fx;
+	double cos_x = fabs(v3_dot(om, h->ng));
+	*jacobian = (double)e->width * e->height * cos_x * dir_m * dir_m /
+		    (dist * dist * fabs(om_m * om_m * om_m) * e->plane_area);
+	return true;
+}
+
+/* ------------------------------------------------------------- tracing */
+
+struct lt_run {
+	const struct sc_scene *scene;
+	const struct world *world;
+	const struct casters *casters;
+	const struct lt_light *lights;
+	int nlights;
+	struct eye eye;
+	bool direct, spectral;
+	int max_depth;
+	uint64_t seed;
+	size_t nchunks;
+	atomic_size_t next;
+};
+
+struct particle {
+	struct ray ray;
+	double power[3];
+	const struct sc_interior *media[MAX_MEDIA];
+	int nmedia;
+};
+
+struct worker {
+	struct lt_run *run;
+	pthread_t thread;
+	double *acc[STAGES];	/* width * height * 3 */
+	uint64_t shot, to_casters, splats;
+};
+
+static const struct sc_interior *top_medium(const struct particle *p)
+{
+	return p->nmedia ? p->media[p->nmedia - 1] : NULL;
+}
+
+static double ior_of(const struct sc_interior *in, cs_real lambda_nm)
+{
+	return in ? optics_ior_at(in, lambda_nm) : 1;
+}
+
+static void leave_medium(struct particle *p, const struct sc_interior *in)
+{
+	for (int i = p->nmedia - 1; i >= 0; i--)
+		if (p->media[i] == in) {
+			memmove(&p->media[i], &p->media[i + 1],
+				(size_t)(p->nmedia - 1 - i) * sizeof p->media[0]);
+			p->nmedia--;
+			return;
+		}
+}
+
+static void enter_medium(struct particle *p, const struct sc_interior *in)
+{
+	if (p->nmedia == MAX_MEDIA)
+		memmove(&p->media[0], &p->media[1], (MAX_MEDIA - 1) * sizeof p->media[0]);
+	else
+		p->nmedia++;
+	p->media[p->nmedia - 1] = in;
+}
+
+static void fade(const struct particle *p, double dist, double power[3])
+{
+	const struct sc_interior *in = top_medium(p);
+	if (!shade_has_fade(in))
+		return;
+	struct col3 fc = col3(in->fade_colour.r, in->fade_colour.g, in->fade_colour.b);
+	struct col3 t = shade_fade(in, fc, dist);
+	power[0] *= t.r;
+	power[1] *= t.g;
+	power[2] *= t.b;
+}
+
+/* The light's colour carried by a particle of wavelength lambda (0: an
+ * RGB particle): its spectrum there, as linear RGB, whose mean over
+ * uniform wavelengths is the colour itself. */
+static void light_rgb(const struct sc_light *l, cs_real lambda_nm, double out[3])
+{
+	cs_real c[3] = { l->colour.r, l->colour.g, l->colour.b };
+	if (lambda_nm == 0) {
+		for (int k = 0; k < 3; k++)
+			out[k] = c[k];
+		return;
+	}
+	cs_real w[3];
+	spec_rgb_weight(lambda_nm, w);
+	double value = spec_rgb_to_value(c, lambda_nm);
+	for (int k = 0; k < 3; k++)
+		out[k] = w[k] * value;
+}
+
+/* The reflectance of the finish at h, the eye pass's (POV-Ray's) rule:
+ * a dielectric that lets light through reflects by Fresnel. */
+static void reflectance(const struct hit *h, const struct rgbft *pig,
+			double cos_i, double fres, bool dielectric, double r[3])
+{
+	const struct sc_finish *f = texture_of(h)->finish;
+	if (dielectric) {
+		r[0] = r[1] = r[2] = fres;
+		return;
+	}
+	struct col3 lo = col3(f->reflection_min.r, f->reflection_min.g, f->reflection_min.b);
+	struct col3 hi = col3(f->reflection_max.r, f->reflection_max.g, f->reflection_max.b);
+	cs_real wf;
+	struct col3 c = shade_reflectivity(f, lo, hi, cos_i, fres, &wf);
+	if (f->reflection_metallic || f->metallic)
+		c = shade_metallic_reflection(c, cos_i, col3(pig->r, pig->g, pig->b));
+	r[0] = c.r;
+	r[1] = c.g;
+	r[2] = c.b;
+}
+
+static double mean3(const double v[3])
+{
+	return (v[0] + v[1] + v[2]) / 3;
+}
+
+/* A particle at caster h goes on reflected or transmitted, chosen with
+ * probability in proportion to the two shares; false: absorbed. */
+static bool scatter(const struct lt_light *L, struct particle *p,
+		    const struct hit *h, struct rng *g)
+{
+	const struct sc_texture *tex = texture_of(h);
+	struct vec3 d = p->ray.dir;
+	struct vec3 n = tex->normal ? pattern_perturb_normal(tex->normal, h->p, h->ns)
+				    : h->ns;
+	if (v3_dot(d, n) > 0)
+		n = v3_neg(n);
+	double cos_i = fmin(1, fmax(0, -v3_dot(d, n)));
+	bool entering = v3_dot(d, h->ng) < 0;
+	cs_real lambda = p->ray.lambda_nm;
+	struct particle next = *p;
+	double eta_i = ior_of(top_medium(p), lambda), eta_t = eta_i;
+	if (h->interior && entering) {
+		eta_t = ior_of(h->interior, lambda);
+		enter_medium(&next, h->interior);
+	} else if (h->interior) {
+		eta_i = ior_of(h->interior, lambda);
+		leave_medium(&next, h->interior);
+		eta_t = ior_of(top_medium(&next), lambda);
+	}
+	struct rgbft pig = pattern_pigment(tex->pigment, h->p);
+	bool lets_through = pig.f + pig.t > 0;
+	double fres = optics_fresnel(cos_i, eta_i, eta_t), refl[3], trans[3];
+	reflectance(h, &pig, cos_i, fres, lets_through && eta_i != eta_t, refl);
+	const double filt[3] = { pig.f * pig.r + pig.t, pig.f * pig.g + pig.t,
+				 pig.f * pig.b + pig.t };
+	for (int k = 0; k < 3; k++)
+		trans[k] = (1 - refl[k]) * filt[k];
+	struct vec3 rdir = optics_reflect(d, n), tdir;
+	double side = v3_dot(d, h->ng);
+	double pr = L->reflect && v3_dot(rdir, h->ng) * side < 0 ? mean3(refl) : 0;
+	double pt = L->refract && lets_through &&
+		    optics_refract(d, n, eta_i, eta_t, &tdir) &&
+		    v3_dot(tdir, h->ng) * side > 0 ? mean3(trans) : 0;
+	if (!(pr + pt > 0))
+		return false;
+	bool reflect = rng_next(g) * (pr + pt) < pr;
+	const double *f = reflect ? refl : trans;
+	double prob = (reflect ? pr : pt) / (pr + pt);
+	if (!reflect)
+		*p = next;
+	for (int k = 0; k < 3; k++)
+		p->power[k] *= f[k] / prob;
+	p->ray.dir = reflect ? rdir : tdir;
+	p->ray.org = world_offset_origin(h->p, h->ng, p->ray.dir);
+	p->ray.tmin = 0;
+	p->ray.tmax = INFINITY;
+	return true;
+}
+
+/* A particle ending on receiver h: its share of the pixel the camera
+ * sees h in, diffuse * opacity * pigment * E as the eye pass adds it. */
+static void splat(struct worker *wk, const struct hit *h, const double power[3],
+		  double *acc)
+{
+	if (!h->obj->photons.collect)
+		return;
+	const struct sc_texture *tex = texture_of(h);
+	int px;
+	double jac;
+	if (!eye_project(&wk->run->eye, wk->run->world, h, &px, &jac))
+		return;
+	struct rgbft pig = pattern_pigment(tex->pigment, h->p);
+	double k = tex->finish->diffuse * (1 - pig.f - pig.t) * jac;
+	const double c[3] = { pig.r, pig.g, pig.b };
+	for (int i = 0; i < 3; i++)
+		acc[3 * px + i] += k * c[i] * power[i];
+	wk->splats++;
+}
+
+static void trace_particle(struct worker *wk, const struct lt_light *L,
+			   double weight, struct rng *g, double *acc)
+{
+	const struct lt_run *run = wk->run;
+	struct particle p;
+	sample_light(L, g, &p.ray);
+	p.ray.lambda_nm = run->spectral ? SPEC_LAMBDA_MIN_NM +
+		(SPEC_LAMBDA_MAX_NM - SPEC_LAMBDA_MIN_NM) * rng_next(g) : 0;
+	p.nmedia = L->nmedia;
+	memcpy(p.media, L->media, sizeof p.media);
+	wk->shot++;
+	struct hit h;
+	if (!world_intersect(run->world, &p.ray, &h))
+		return;
+	bool caster = is_caster(run->casters, h.obj);
+	if (!caster && !(run->direct && is_receiver(run->casters, &h)))
+		return;
+	/* the flux that makes the first hit's irradiance the eye pass's */
+	struct vec3 dir;
+	cs_real dist;
+	light_toward(&L->shape, v3(0, 0, 0), h.p, &dir, &dist);
+	double geom = L->kind == SAMPLE_DISC ? 1 : h.t * h.t;
+	double s = weight * L->measure * geom *
+		   light_attenuation(&L->shape, h.p, dir, dist);
+	light_rgb(L->shape.sc, p.ray.lambda_nm, p.power);
+	for (int k = 0; k < 3; k++)
+		p.power[k] *= s;
+	fade(&p, h.t, p.power);
+	if (!caster) {
+		splat(wk, &h, p.power, acc);
+		return;
+	}
+	wk->to_casters++;
+	for (int depth = 0; depth < run->max_depth; depth++) {
+		if (!scatter(L, &p, &h, g) || !world_intersect(run->world, &p.ray, &h))
+			return;
+		fade(&p, h.t, p.power);
+		if (is_caster(run->casters, h.obj))
+			continue;
+		if (is_receiver(run->casters, &h))
+			splat(wk, &h, p.power, acc);
+		return;
+	}
+}
+
+static int stage_of(const struct lt_run *run, size_t chunk)
+{
+	size_t q = 4 * chunk / run->nchunks;
+	return q < 2 ? (int)q : 2;
+}
+
+static void *worker_main(void *arg)
+{
+	struct worker *wk = arg;
+	struct lt_run *run = wk->run;
+	while (run->nlights) {
+		size_t c = atomic_fetch_add(&run->next, 1);
+		if (c >= run->nchunks)
+			return NULL;
+		struct rng g = { sampler_hash3(run->seed, c, 0x6c74) };
+		double *acc = wk->acc[stage_of(run, c)];
+		for (int i = 0; i < CHUNK; i++) {
+			int l = (int)(rng_next(&g) * run->nlights);
+			l = l < run->nlights ? l : run->nlights - 1;
+			trace_particle(wk, &run->lights[l], run->nlights, &g, acc);
+		}
+	}
+	return NULL;
+}
+
+/* ------------------------------------------------------------- images */
+
+/* The share of each pixel whose camera samples meet a receiver first. */
+static void coverage(const struct lt_run *run, float *cov)
+{
+	const struct eye *e = &run->eye;
+	for (int y = 0; y < e->height; y++)
+		for (int x = 0; x < e->width; x++) {
+			int n = 0;
+			for (int j = 0; j < COVER_SIDE * COVER_SIDE; j++) {
+				struct ray r;
+				camera_ray(&e->cam, x + (j % COVER_SIDE + 0.5) / COVER_SIDE,
+					   y + (j / COVER_SIDE + 0.5) / COVER_SIDE, &r);
+				struct hit h;
+				n += eye_hit(run->world, r, &h) &&
+				     is_receiver(run->casters, &h) && h.obj->photons.collect;
+			}
+			cov[y * e->width + x] = (float)n / (COVER_SIDE * COVER_SIDE);
+		}
+}
+
+struct outputs {
+	const char *path, *base, *fallback;
+	const char *compare;	/* an image whose probe mean is printed too */
+	int probe[4];
+	bool has_probe;
+};
+
+static bool load_same_size(const char *path, int w, int h, struct film *f)
+{
+	if (!image_read(path, f))
+		return false;
+	if (f->width == w && f->height == h)
+		return true;
+	fprintf(stderr, "lighttrace: %s is %dx%d, not %dx%d\n", path, f->width,
+		f->height, w, h);
+	film_fini(f);
+	return false;
+}
+
+/* The image of sum over count particles: the caustic term, or with a base
+ * and a fallback the composed reference. */
+static void fill_film(struct film *f, const double *sum, double count,
+		      const float *cov, const struct film *base,
+		      const struct film *fallback)
+{
+	for (int i = 0; i < f->width * f->height; i++) {
+		float *o = f->rgba + 4 * i;
+		for (int k = 0; k < 3; k++)
+			o[k] = (float)(sum[3 * i + k] / count);
+		o[3] = cov[i];
+		if (!base)
+			continue;
+		bool direct = cov[i] == 1;
+		for (int k = 0; k < 3; k++)
+			o[k] = direct ? base->rgba[4 * i + k] + o[k]
+				      : fallback->rgba[4 * i + k];
+		o[3] = 1;
+	}
+}
+
+static char *stage_path(const char *path, const char *tag)
+{
+	size_t n = strlen(path);
+	size_t stem = n > 4 && strcmp(path + n - 4, ".exr") == 0 ? n - 4 : n;
+	char *s = cs_malloc(stem + strlen(tag) + 5);
+	memcpy(s, path, stem);
+	strcpy(s + stem, tag);
+	strcat(s, ".exr");
+	return s;
+}
+
+static void print_probe(const char *what, const struct film *f, const int r[4])
+{
+	double sum[3] = { 0, 0, 0 };
+	int n = 0;
+	for (int y = r[1]; y < r[3] && y < f->height; y++)
+		for (int x = r[0]; x < r[2] && x < f->width; x++, n++)
+			for (int k = 0; k < 3; k++)
+				sum[k] += (double)f->rgba[4 * (y * f->width + x) + k];
+	n = n ? n : 1;
+	printf("probe %s %d,%d,%d,%d mean %.6g %.6g %.6g\n", what, r[0], r[1],
+	       r[2], r[3], sum[0] / n, sum[1] / n, sum[2] / n);
+}
+
+static bool write_images(const struct lt_run *run, double *const *stage,
+			 const float *cov, const struct outputs *o)
+{
+	struct film base, fallback, f;
+	bool compose = o->base != NULL, ok = true;
+	int w = run->eye.width, h = run->eye.height;
+	if (compose && !load_same_size(o->base, w, h, &base))
+		return false;
+	if (compose && !load_same_size(o->fallback, w, h, &fallback)) {
+		film_fini(&base);
+		return false;
+	}
+	film_init(&f, w, h);
+	size_t npx = (size_t)w * h * 3;
+	double *sum = cs_calloc(npx, sizeof *sum);
+	double per_stage = (double)run->nchunks / 4 * CHUNK;
+	static const char *const tags[STAGES] = { ".n4", ".n2", "" };
+	for (int s = 0; s < STAGES; s++) {
+		for (size_t i = 0; i < npx; i++)
+			sum[i] += stage[s][i];
+		fill_film(&f, sum, per_stage * (s == 2 ? 4 : s + 1), cov,
+			  compose ? &base : NULL, compose ? &fallback : NULL);
+		char *path = stage_path(o->path, tags[s]);
+		struct image_write_options wo = { 8, false };
+		ok &= image_write(&f, path, &wo);
+		cs_free(path);
+	}
+	if (o->has_probe)
+		print_probe("image", &f, o->probe);
+	struct film cmp;
+	if (o->has_probe && o->compare && load_same_size(o->compare, w, h, &cmp)) {
+		print_probe("compare", &cmp, o->probe);
+		film_fini(&cmp);
+	}
+	cs_free(sum);
+	film_fini(&f);
+	if (compose) {
+		film_fini(&base);
+		film_fini(&fallback);
+	}
+	return ok;
+}
+
+/* ---------------------------------------------------------------- main */
+
+struct args {
+	int width, height, threads;
+	double particles;
+	uint64_t seed;
+	bool direct;
+	const char *scene;
+	const char *include[32];
+	size_t ninclude;
+	struct eval_define defines[64];
+	size_t ndefines;
+	struct outputs out;
+};
+
+static void usage(void)
+{
+	fputs("usage: lighttrace [-W w] [-H h] [-n particles] [-j threads] [-s seed]\n"
+	      "                  [-I dir]... [-D NAME=VALUE]... [--direct]\n"
+	      "                  [--probe X0,Y0,X1,Y1 [--compare C.exr]]\n"
+	      "                  [--base B.exr --fallback F.exr] -o OUT.exr SCENE\n",
+	      stderr);
+	exit(2);
+}
+
+static void parse_args(int argc, char **argv, struct args *a)
+{
+	static const struct option longs[] = {
+		{ "direct", no_argument, NULL, 'd' },
+		{ "probe", required_argument, NULL, 'p' },
+		{ "base", required_argument, NULL, 'b' },
+		{ "fallback", required_argument, NULL, 'f' },
+		{ "compare", required_argument, NULL, 'c' },
+		{ NULL, 0, NULL, 0 },
+	};
+	*a = (struct args){ .width = 96, .height = 72, .threads = 2,
+			    .particles = 1e6 };
+	int c;
+	while ((c = getopt_long(argc, argv, "W:H:n:j:s:I:D:o:", longs, NULL)) != -1) {
+		switch (c) {
+		case 'W': a->width = atoi(optarg); break;
+		case 'H': a->height = atoi(optarg); break;
+		case 'n': a->particles = atof(optarg); break;
+		case 'j': a->threads = atoi(optarg); break;
+		case 's': a->seed = strtoull(optarg, NULL, 10); break;
+		case 'o': a->out.path = optarg; break;
+		case 'd': a->direct = true; break;
+		case 'b': a->out.base = optarg; break;
+		case 'f': a->out.fallback = optarg; break;
+		case 'c': a->out.compare = optarg; break;
+		case 'p':
+			a->out.has_probe = sscanf(optarg, "%d,%d,%d,%d", &a->out.probe[0],
+				&a->out.probe[1], &a->out.probe[2], &a->out.probe[3]) == 4;
+			if (!a->out.has_probe)
+				usage();
+			break;
+		case 'I':
+			if (a->ninclude == 31)
+				usage();
+			a->include[a->ninclude++] = optarg;
+			break;
+		case 'D': {
+			char *eq = strchr(optarg, '=');
+			if (!eq || a->ndefines == 64)
+				usage();
+			*eq = '\0';
+			a->defines[a->ndefines++] = (struct eval_define){ optarg, eq + 1 };
+			break;
+		}
+		default: usage();
+		}
+	}
+	if (optind != argc - 1 || !a->out.path || a->width < 1 || a->height < 1 ||
+	    a->threads < 1 || a->threads > MAX_THREADS || !(a->particles >= 1) ||
+	    !a->out.base != !a->out.fallback)
+		usage();
+	a->scene = argv[optind];
+#ifdef CSCENE_SRCDIR
+	a->include[a->ninclude++] = CSCENE_SRCDIR "/stdlib";
+#endif
+}
+
+static bool load_scene(const struct args *a, struct sc_scene *s)
+{
+	struct eval_options eo = { .include_dirs = a->include,
+				   .ninclude_dirs = a->ninclude,
+				   .defines = a->defines, .ndefines = a->ndefines,
+				   .image_width = a->width,
+				   .image_height = a->height };
+	sc_scene_init(s);
+	if (!eval_scene_file(a->scene, &eo, s))
+		return false;
+	if (s->camera.kind != CAM_PERSPECTIVE || s->global.assumed_gamma != 1) {
+		fprintf(stderr, "lighttrace: only perspective cameras and "
+			"assumed_gamma 1\n");
+		return false;
+	}
+	return true;
+}
+
+static double now_seconds(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void run_workers(struct lt_run *run, struct worker *wk, int threads)
+{
+	size_t npx = (size_t)run->eye.width * run->eye.height * 3;
+	for (int t = 0; t < threads; t++) {
+		wk[t] = (struct worker){ .run = run };
+		for (int s = 0; s < STAGES; s++)
+			wk[t].acc[s] = cs_calloc(npx, sizeof(double));
+	}
+	for (int t = 1; t < threads; t++)
+		if (pthread_create(&wk[t].thread, NULL, worker_main, &wk[t]) != 0)
+			wk[t].thread = 0;
+	worker_main(&wk[0]);
+	for (int t = 1; t < threads; t++)
+		if (wk[t].thread)
+			pthread_join(wk[t].thread, NULL);
+	for (int t = 1; t < threads; t++) {
+		for (int s = 0; s < STAGES; s++) {
+			for (size_t i = 0; i < npx; i++)
+				wk[0].acc[s][i] += wk[t].acc[s][i];
+			cs_free(wk[t].acc[s]);
+		}
+		wk[0].shot += wk[t].shot;
+		wk[0].to_casters += wk[t].to_casters;
+		wk[0].splats += wk[t].splats;
+	}
+}
+
+int main(int argc, char **argv)
+{
+	struct args a;
+	parse_args(argc, argv, &a);
+	struct sc_scene scene;
+	if (!load_scene(&a, &scene))
+		return 1;
+	double t0 = now_seconds();
+	struct world_stats ws;
+	struct world *w = world_build(&scene, &ws);
+	struct casters cast;
+	find_casters(&scene, &cast);
+	struct lt_run run = { .scene = &scene, .world = w, .casters = &cast,
+			      .direct = a.direct, .spectral = cast.dispersive,
+			      .max_depth = scene.global.caustics.max_depth,
+			      .seed = a.seed };
+	run.nlights = prepare_lights(&scene, w, &cast, a.direct,
+				     (struct lt_light **)&run.lights);
+	eye_init(&run.eye, &scene, a.width, a.height);
+	run.nchunks = 4 * (size_t)ceil(a.particles / (4.0 * CHUNK));
+	atomic_init(&run.next, 0);
+	struct worker wk[MAX_THREADS];
+	run_workers(&run, wk, a.threads);
+	float *cov = cs_malloc((size_t)a.width * a.height * sizeof *cov);
+	coverage(&run, cov);
+	printf("lighttrace: %zu particles from %d lights, %llu to casters, "
+	       "%llu splats, %s, %.2f s\n",
+	       run.nchunks * CHUNK, run.nlights, (unsigned long long)wk[0].to_casters,
+	       (unsigned long long)wk[0].splats, run.spectral ? "spectral" : "RGB",
+	       now_seconds() - t0);
+	bool ok = write_images(&run, wk[0].acc, cov, &a.out);
+	for (int s = 0; s < STAGES; s++)
+		cs_free(wk[0].acc[s]);
+	cs_free(cov);
+	cs_free((void *)run.lights);
+	cs_free(cast.obj);
+	world_free(w);
+	sc_scene_fini(&scene);
+	return ok ? 0 : 2;
+}

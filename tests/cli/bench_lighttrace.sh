@@ -1,0 +1,75 @@
+# shellcheck shell=bash source-path=SCRIPTDIR
+# bench/lighttrace, the benchmarks' independent caustics reference, against
+# closed forms (bench/README.md, "References"):
+#  - a diffuse floor under a point light and a fading point light, every
+#    particle splatted (--direct), equals the eye pass's direct light: the
+#    power convention (no 1/r^2 without fade), the fade, the camera
+#    connection and its pixel Jacobian (region means within 1 %, and the
+#    difference to cscene no larger than the tracer's own noise);
+#  - a glass slab (n = 1.5) under a parallel beam 30 degrees off vertical:
+#    the floor in its shadow gets (1 - R)/(1 + R) of the beam (R the
+#    unpolarised Fresnel reflectance at 30 degrees, internal reflections
+#    summed), i.e. 0.6 cos 30 (1 - R)/(1 + R) in the image, within 1.5 %;
+#    the directly lit floor gets no caustic.
+. "$(dirname "$0")/lib.sh"
+case $CSCENE in *build-asan/*) exit 77 ;; esac
+root=$(cd "$(dirname "$0")/../.." && pwd)
+build=$(dirname "$CSCENE")
+lt=$TEST_TMP/lighttrace
+${CC:-cc} -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -I"$root/src" -I"$build" \
+	-I/usr/include/OpenEXR -std=c11 -O2 -o "$lt" "$root/bench/lighttrace.c" \
+	"$build/libcscene.a" -lpng -lOpenEXRCore -lpthread -lm 2>"$TEST_TMP/stderr" ||
+	die "cannot build bench/lighttrace.c"
+fail() { echo "$*"; exit 1; }
+# within A B TOL: |A/B - 1| <= TOL
+within() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a / b - 1; exit !(d <= t && -d <= t) }'; }
+probe() {	# PROBE_OUTPUT WHICH: the red mean of "probe WHICH ..."
+	awk -v w="$2" '$1 == "probe" && $2 == w { print $5 }' "$1"
+}
+
+cd "$TEST_TMP" || exit 1
+cat >floor.csc <<'EOF'
+#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0, 3, -4> look_at <0, 0, 0> angle 50 }
+light_source { <1, 2, 0> color rgb <1, 0.8, 0.6> }
+light_source { <-2, 1.5, 1> color rgb 0.7 fade_distance 1 fade_power 2 }
+plane { y, 0 pigment { rgb <0.9, 0.7, 0.5> } finish { ambient 0 diffuse 0.7 } }
+EOF
+run -q -W 48 -H 36 --no-aa --samples 4 -o eye.exr floor.csc
+expect_status 0
+for region in 0,15,48,36 0,0,24,18; do
+	"$lt" -W 48 -H 36 -n 2e6 --direct --probe "$region" --compare eye.exr \
+		-o floor.exr floor.csc >probe.txt 2>"$TEST_TMP/stderr" || die "lighttrace failed on the floor"
+	a=$(probe probe.txt image) b=$(probe probe.txt compare)
+	within "$a" "$b" 0.01 || fail "floor, pixels $region: light tracer $a, eye pass $b"
+done
+noise=$("$IMGDIFF" --metric mse --tol 1e9 floor.n2.exr floor.exr | awk '{ print $4 }')
+diff=$("$IMGDIFF" --metric mse --tol 1e9 floor.exr eye.exr | awk '{ print $4 }')
+awk -v d="$diff" -v n="$noise" 'BEGIN { exit !(d < 2 * n) }' ||
+	fail "floor: mse against the eye pass $diff, the tracer's own noise $noise"
+
+cat >slab.csc <<'EOF'
+#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <1.2, 1.2, -3> look_at <1.2, 0, 0> angle 40 }
+light_source { <-1.732, 3, 0> color rgb 1 parallel point_at <0, 0, 0> }
+plane { y, 0 pigment { rgb 1 } finish { ambient 0 diffuse 0.6 } }
+box { <-0.6, 2, -0.6>, <0.6, 2.2, 0.6>
+  pigment { rgbf 1 } finish { ambient 0 diffuse 0 }
+  interior { ior 1.5 }
+  photons { target refraction on reflection on }
+}
+EOF
+"$lt" -W 64 -H 48 -n 2e6 --probe 26,22,38,28 -o slab.exr slab.csc >probe.txt \
+	2>"$TEST_TMP/stderr" || die "lighttrace failed on the slab"
+a=$(probe probe.txt image)
+expect=$(awk 'BEGIN { pi = atan2(0, -1); c = cos(pi / 6); n = 1.5; s = 0.5 / n
+	ct = sqrt(1 - s * s); rs = (c - n * ct) / (c + n * ct); rp = (n * c - ct) / (n * c + ct)
+	r = (rs * rs + rp * rp) / 2; print 0.6 * c * (1 - r) / (1 + r) }')
+within "$a" "$expect" 0.015 || fail "slab: the floor in its shadow $a, expected $expect"
+"$lt" -W 64 -H 48 -n 2e5 --probe 0,0,64,8 -o lit.exr slab.csc >probe.txt \
+	2>"$TEST_TMP/stderr" || die "lighttrace failed on the slab"
+awk -v a="$(probe probe.txt image)" 'BEGIN { exit !(a == 0) }' ||
+	fail "slab: the directly lit floor has caustic light $(probe probe.txt image)"
+exit 0
