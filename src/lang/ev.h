@@ -73,7 +73,10 @@ struct ev {
 	const struct frame *frame;	/* innermost macro call */
 	int depth;		/* macro calls and includes in progress */
 	uintptr_t stack_base;	/* frame address where evaluation began */
-	long loop_limit;
+	long work;		/* loop iterations, macro calls, includes */
+	long work_limit;
+	size_t memory_limit;	/* bytes of perm, parse and scratch */
+	size_t reserved;	/* bytes of arrays not yet allocated */
 	int recursion_limit;
 	size_t max_array;
 	struct sc_texture *default_texture;	/* #default; shared, never changed */
@@ -115,6 +118,14 @@ struct item *ev_block_item(struct ev *E, const struct ast *blk);
 /* Runs the items of a parsed file in a new local table (an #include). */
 void ev_run_file(struct ev *E, const char *name, struct cs_span at,
 		 struct item_list *out);
+/* One unit of the evaluation's work budget (a loop iteration, a macro call,
+ * an include) spent at span; also checks the memory budget.  Errors out
+ * when either runs out. */
+void ev_tick(struct ev *E, struct cs_span span);
+/* Errors out at span when more bytes would pass the memory budget. */
+void ev_check_memory(struct ev *E, struct cs_span span, size_t more);
+/* value_persist into perm, within the memory budget. */
+struct value ev_persist(struct ev *E, struct cs_span span, struct value v);
 /* Called where scratch may be reset: at the top level, between items. */
 void ev_safe_point(struct ev *E);
 /* #ifdef and defined(): an identifier, or an assigned array element. */

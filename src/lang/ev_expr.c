@@ -157,14 +157,14 @@ static struct value binary(struct ev *E, const struct ast *n)
 	struct value a = ev_expr(E, n->a), b = ev_expr(E, n->b);
 	if (a.type == VT_STRING && b.type == VT_STRING && is_relational(n->op))
 		return value_float(compare_strings(n, strcmp(a.u.s, b.u.s)));
-	char what[40];
-	snprintf(what, sizeof what, "operator '%s'", op_name(n->op));
-	if (!is_numeric(&a))
-		ev_type_error(E, n->a, what, "float or vector", &a);
-	if (!is_numeric(&b))
-		ev_type_error(E, n->b, what, "float or vector", &b);
 	if (a.type == VT_FLOAT && b.type == VT_FLOAT)
 		return value_float(apply(E, n, a.u.f, b.u.f));
+	if (!is_numeric(&a) || !is_numeric(&b)) {
+		char what[40];
+		snprintf(what, sizeof what, "operator '%s'", op_name(n->op));
+		ev_type_error(E, is_numeric(&a) ? n->b : n->a, what,
+			      "float or vector", is_numeric(&a) ? &b : &a);
+	}
 	int k = terms(&a) > terms(&b) ? terms(&a) : terms(&b);
 	double x[5], y[5], r[5];
 	value_promote(&a, k, x);
@@ -177,10 +177,11 @@ static struct value binary(struct ev *E, const struct ast *n)
 static struct value unary(struct ev *E, const struct ast *n)
 {
 	struct value a = ev_expr(E, n->a);
-	char what[40];
-	snprintf(what, sizeof what, "operator '%c'", n->op);
-	if (!is_numeric(&a))
+	if (!is_numeric(&a)) {
+		char what[40];
+		snprintf(what, sizeof what, "operator '%c'", n->op);
 		ev_type_error(E, n->a, what, "float or vector", &a);
+	}
 	int k = terms(&a);
 	double *c = a.type == VT_FLOAT ? &a.u.f : a.u.v;
 	for (int i = 0; i < k; i++)
@@ -262,7 +263,7 @@ static struct value index_value(struct ev *E, const struct ast *n)
 				 a->dims[d] - 1);
 		k = k * a->dims[d] + (size_t)f;
 	}
-	if (a->elems[k].type == VT_NONE)
+	if (!a->elems || a->elems[k].type == VT_NONE)
 		ev_error(E, n->span, E->frame,
 			 "array element used before it was assigned");
 	return a->elems[k];
@@ -395,8 +396,9 @@ static struct value array(struct ev *E, const struct ast *n)
 				 E->max_array);
 		a->n *= a->dims[d];
 	}
-	a->elems = ARENA_ARRAY(&E->scratch, struct value, a->n);
 	if (n->a) {
+		ev_check_memory(E, n->span, a->n * sizeof *a->elems);
+		a->elems = ARENA_ARRAY(&E->scratch, struct value, a->n);
 		size_t k = 0;
 		fill_array(E, a, 0, n->a, &k);
 	}
@@ -418,7 +420,7 @@ static void bind_arguments(struct ev *E, const struct ast *call,
 			 nparams, nparams == 1 ? "" : "s", nargs);
 	for (uint32_t i = 0; i < nargs; i++) {
 		const struct ast *a = call->list->v[i];
-		args[i] = value_persist(E->perm, ev_expr(E, a));
+		args[i] = ev_persist(E, a->span, ev_expr(E, a));
 		if (args[i].type == VT_NONE)
 			ev_error(E, a->span, E->frame, "argument %u has no value",
 				 i + 1);
@@ -431,8 +433,9 @@ void ev_call_macro(struct ev *E, const struct ast *call, const struct ast *m,
 		   struct item_list *out)
 {
 	uint32_t nparams = m->list2 ? m->list2->n : 0;
-	struct value *args = ARENA_ARRAY(&E->scratch, struct value,
-					 nparams ? nparams : 1);
+	struct value few[8];
+	struct value *args = nparams <= 8 ? few
+			   : ARENA_ARRAY(&E->scratch, struct value, nparams);
 	bind_arguments(E, call, m, args);
 	if (E->depth >= E->recursion_limit)
 		ev_error(E, call->span, E->frame,
@@ -446,7 +449,13 @@ void ev_call_macro(struct ev *E, const struct ast *call, const struct ast *m,
 		ev_error(E, call->span, E->frame,
 			 "macro calls use more than %d MiB of stack in '%s'",
 			 EV_STACK_BUDGET_BYTES >> 20, m->str);
-	struct frame *f = ARENA_NEW(E->perm, struct frame);
+	ev_tick(E, call->span);
+	/* The items the body leaves in out name the frame in their messages
+	 * and live in scratch, which is not dropped while out collects them;
+	 * items handed to the scene are used up before the call returns. */
+	struct frame local;
+	struct frame *f = out ? ARENA_NEW(&E->scratch, struct frame)
+			      : &local;
 	*f = (struct frame){ m->str, call->span, E->frame };
 	scope_push(&E->scope);
 	for (uint32_t i = 0; i < nparams; i++) {

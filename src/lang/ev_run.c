@@ -37,6 +37,57 @@ struct item *ev_list_push(struct ev *E, struct item_list *l)
 	return &l->v[l->n++];
 }
 
+/* ------------------------------------------------------------ budgets */
+
+/* Everything else an evaluation does is bounded by the size of the script
+ * times these units, so one count bounds its run time: nested loops or a
+ * macro calling itself twice cannot multiply a per-loop limit. */
+void ev_tick(struct ev *E, struct cs_span span)
+{
+	if (++E->work > E->work_limit)
+		ev_error(E, span, E->frame,
+			 "evaluation stopped after %ld loop iterations, macro "
+			 "calls and includes (the limit; see --loop-limit)",
+			 E->work_limit);
+	ev_check_memory(E, span, 0);
+}
+
+void ev_check_memory(struct ev *E, struct cs_span span, size_t more)
+{
+	size_t used = E->perm->used_bytes + E->parse.used_bytes +
+		      E->scratch.used_bytes + E->reserved;
+	if (more > E->memory_limit || used > E->memory_limit - more)
+		ev_error(E, span, E->frame,
+			 "evaluation needs more than %zu MiB of memory (the "
+			 "limit)", E->memory_limit >> 20);
+}
+
+/* What value_persist will allocate for v, counting the elements of an
+ * array none of whose elements is assigned yet as if they were. */
+static size_t persist_bytes(const struct value *v)
+{
+	if (v->type == VT_STRING)
+		return strlen(v->u.s) + 1;
+	if (v->type != VT_ARRAY)
+		return 0;
+	const struct value_array *a = v->u.arr;
+	size_t n = sizeof *a + a->n * sizeof *a->elems;
+	for (size_t i = 0; a->elems && i < a->n; i++)
+		n += persist_bytes(&a->elems[i]);
+	return n;
+}
+
+struct value ev_persist(struct ev *E, struct cs_span span, struct value v)
+{
+	size_t bytes = persist_bytes(&v), before = E->perm->used_bytes;
+	ev_check_memory(E, span, bytes);
+	v = value_persist(E->perm, v);
+	/* the elements of empty arrays, allocated at their first assignment */
+	size_t made = E->perm->used_bytes - before;
+	E->reserved += bytes > made ? bytes - made : 0;
+	return v;
+}
+
 /* Scratch is dropped once it holds this much: often enough to bound it,
  * seldom enough that the heap does not shrink and regrow per object.  A
  * sanitizer build may define it as 0 to drop scratch at every chance. */
@@ -159,7 +210,13 @@ static void declare_element(struct ev *E, const struct ast *n, struct value v)
 			 "array '%s'", n->str);
 	struct value_array *a = s->val.u.arr;
 	size_t k = element_index(E, n, a, n->list);
-	a->elems[k] = value_persist(E->perm, v);
+	if (!a->elems) {
+		/* its memory was counted when it was declared */
+		size_t bytes = a->n * sizeof *a->elems;
+		E->reserved -= bytes < E->reserved ? bytes : E->reserved;
+		a->elems = ARENA_ARRAY(E->perm, struct value, a->n);
+	}
+	a->elems[k] = ev_persist(E, n->span, v);
 }
 
 static void run_declare(struct ev *E, const struct ast *n)
@@ -172,7 +229,7 @@ static void run_declare(struct ev *E, const struct ast *n)
 		return;
 	}
 	check_declarable(E, n, scope_find(&E->scope, n->str));
-	v = value_persist(E->perm, v);
+	v = ev_persist(E, n->span, v);
 	struct sym *s = n->op ? scope_slot(&E->scope, E->scope.ntables - 1, n->str)
 			      : scope_declare_slot(&E->scope, n->str);
 	if (s->kind == SYM_MACRO)
@@ -216,7 +273,7 @@ bool ev_is_defined(struct ev *E, const struct ast *n)
 			return false;
 		k = k * a->dims[d] + (size_t)f;
 	}
-	return a->elems[k].type != VT_NONE;
+	return a->elems && a->elems[k].type != VT_NONE;
 }
 
 static void run_undef(struct ev *E, const struct ast *n)
@@ -231,19 +288,10 @@ static void run_undef(struct ev *E, const struct ast *n)
 
 /* ---------------------------------------------------------------- loops */
 
-static void count_iteration(struct ev *E, const struct ast *n, long *count)
-{
-	if (++*count > E->loop_limit)
-		ev_error(E, n->span, E->frame,
-			 "loop stopped after %ld iterations (the limit; see "
-			 "--loop-limit)", E->loop_limit);
-}
-
 static void run_while(struct ev *E, const struct ast *n, struct item_list *out)
 {
-	long count = 0;
 	while (ev_truth(E, n->a)) {
-		count_iteration(E, n, &count);
+		ev_tick(E, n->span);
 		if (ev_run(E, n->list, out))
 			break;
 		if (!out)
@@ -283,10 +331,9 @@ static void run_for(struct ev *E, const struct ast *n, struct item_list *out)
 	double step = n->c ? ev_float(E, n->c, "#for step") : 1;
 	if (step == 0)
 		ev_error(E, n->c->span, E->frame, "#for step must not be zero");
-	long count = 0;
 	set_for_variable(E, n, v);
 	while (step > 0 ? v <= end + FOR_EPSILON : v >= end - FOR_EPSILON) {
-		count_iteration(E, n, &count);
+		ev_tick(E, n->span);
 		if (ev_run(E, n->list, out))
 			return;
 		v = get_for_variable(E, n) + step;
@@ -514,6 +561,7 @@ void ev_run_file(struct ev *E, const char *name, struct cs_span at,
 		ev_error(E, at, E->frame,
 			 "includes nested deeper than %d (the limit)",
 			 E->recursion_limit);
+	ev_tick(E, at);
 	const struct ast_list *items = read_include(E, name, at);
 	E->depth++;
 	scope_push(&E->scope);

@@ -273,8 +273,10 @@ static void ev_init(struct ev *E, const struct eval_options *opt,
 	arena_init(&E->parse);
 	arena_init(&E->scratch);
 	scope_init(&E->scope);
-	E->loop_limit = opt->loop_limit > 0 ? opt->loop_limit
+	E->work_limit = opt->loop_limit > 0 ? opt->loop_limit
 					     : EVAL_DEFAULT_LOOP_LIMIT;
+	E->memory_limit = opt->memory_limit > 0 ? opt->memory_limit
+						 : EVAL_DEFAULT_MEMORY_LIMIT;
 	E->recursion_limit = opt->recursion_limit > 0
 				     ? opt->recursion_limit
 				     : EVAL_DEFAULT_RECURSION_LIMIT;

@@ -22,9 +22,14 @@ struct eval_options {
 	size_t ninclude_dirs;
 	const struct eval_define *defines;
 	size_t ndefines;
-	long loop_limit;	/* #while/#for iterations per loop; 0: default */
+	/* The whole evaluation's work: loop iterations, macro calls and
+	 * includes together; 0: default */
+	long loop_limit;
 	int recursion_limit;	/* macro and include depth; 0: default */
-	size_t max_array_elements;	/* 0: default */
+	size_t max_array_elements;	/* one array; 0: default */
+	/* Bytes the evaluation may hold: values, arrays, strings, meshes,
+	 * evaluated items and syntax trees; 0: default */
+	size_t memory_limit;
 	cs_real clock;
 	int image_width, image_height;	/* values of image_width/height */
 };
@@ -32,6 +37,7 @@ struct eval_options {
 #define EVAL_DEFAULT_LOOP_LIMIT 10000000L
 #define EVAL_DEFAULT_RECURSION_LIMIT 200
 #define EVAL_DEFAULT_MAX_ARRAY 50000000
+#define EVAL_DEFAULT_MEMORY_LIMIT ((size_t)4 << 30)
 
 /* Finds name: as given when it contains a '/' or exists relative to the
  * current directory, else in include_dirs in order.  Returns a malloc'd

@@ -75,6 +75,8 @@ static struct value_array *persist_array(struct arena *arena,
 					 const struct value_array *a)
 {
 	struct value_array *c = arena_memdup(arena, a, sizeof *a);
+	if (!a->elems)
+		return c;
 	c->elems = ARENA_ARRAY(arena, struct value, a->n ? a->n : 1);
 	for (size_t i = 0; i < a->n; i++)
 		c->elems[i] = value_persist(arena, a->elems[i]);

@@ -44,7 +44,9 @@ struct value_array {
 	int ndims;
 	size_t dims[VALUE_MAX_DIMS];
 	size_t n;		/* product of dims */
-	struct value *elems;	/* row-major; VT_NONE until assigned */
+	/* row-major; VT_NONE until assigned; NULL until the first element
+	 * is, so that an array costs memory only once it is used */
+	struct value *elems;
 };
 
 

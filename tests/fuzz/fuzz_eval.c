@@ -31,6 +31,7 @@ static const struct eval_options fuzz_options = {
 	.loop_limit = 10000,
 	.recursion_limit = 50,
 	.max_array_elements = 100000,
+	.memory_limit = 256u << 20,
 	.image_width = 320,
 	.image_height = 240,
 };

@@ -1,0 +1,1 @@
+#declare Included = 1;
