@@ -532,8 +532,12 @@ static const struct builtin builtins[] = {
 
 #define NBUILTINS (sizeof builtins / sizeof builtins[0])
 
+/* Every builtin is named in lower case: a macro call such as P(I, J) is
+ * told from one without a search. */
 static const struct builtin *find_builtin(const char *name)
 {
+	if (!(*name >= 'a' && *name <= 'z'))
+		return NULL;
 	size_t lo = 0, hi = NBUILTINS;
 	while (lo < hi) {
 		size_t mid = (lo + hi) / 2;

@@ -72,22 +72,37 @@ void scope_init(struct scope *s)
 
 void scope_fini(struct scope *s)
 {
-	while (s->ntables)
-		scope_pop(s);
+	for (size_t i = 0; i < s->cap; i++)
+		table_fini(&s->tables[i]);
 	cs_free(s->tables);
 	s->tables = NULL;
-	s->cap = 0;
+	s->ntables = s->cap = 0;
 }
+
+/* A popped table keeps its slots, emptied, for the next push, so that a
+ * macro call costs no allocation; a big one (an include's) is freed
+ * rather than cleared at every call that reuses it. */
+#define TABLE_KEEP_CAP 64
 
 void scope_push(struct scope *s)
 {
-	CS_GROW(s->tables, s->cap, s->ntables + 1);
-	table_init(&s->tables[s->ntables++]);
+	if (s->ntables == s->cap) {
+		size_t old = s->cap;
+		CS_GROW(s->tables, s->cap, s->ntables + 1);
+		for (size_t i = old; i < s->cap; i++)
+			table_init(&s->tables[i]);
+	}
+	s->ntables++;
 }
 
 void scope_pop(struct scope *s)
 {
-	table_fini(&s->tables[--s->ntables]);
+	struct scope_table *t = &s->tables[--s->ntables];
+	if (t->cap > TABLE_KEEP_CAP)
+		table_fini(t);
+	else if (t->used)
+		memset(t->slots, 0, t->cap * sizeof *t->slots);
+	t->used = 0;
 }
 
 struct sym *scope_find(struct scope *s, const char *name)
