@@ -16,6 +16,18 @@
  * ior + dispersion, the cosine_waves normal a function normal, and the
  * light pass's ray density a photon spacing.  Writing the text is left to
  * one pass over the scene; the file itself is replaced atomically.
+ *
+ * Interiors.  cscene pushes a CSG's interior down to every leaf, and a
+ * leaf's surface where it is subtracted bounds the difference's own
+ * solid.  POV-Ray copies a CSG's interior into every child instead, and a
+ * subtracted child with it is a solid of that interior too, so a ray
+ * crossing into the hole would enter glass again (a goblet's bowl renders
+ * filled).  So a difference's interior is written on its first child only:
+ * not on the difference, not on the subtracted children that inherited
+ * it, and not on a CSG around a difference (POV-Ray would copy it down
+ * again); leaves carry their own.  A subtracted child then has POV-Ray's
+ * default interior, the air of the hole.  (Read back by cscene, such a
+ * child has no interior, so the export is for POV-Ray there.)
  */
 #include "cscene.h"
 
@@ -75,6 +87,9 @@ struct pov {
 	bool targets_only;	/* some object is a photons target */
 	bool photons;		/* caustics on and some object casts them */
 	int width, height;
+	/* the interior of the difference whose subtracted children are being
+	 * written: they do not write it (see the head comment) */
+	const struct sc_interior *held;
 };
 
 /* ---------------------------------------------------------------- output */
@@ -1145,6 +1160,36 @@ static const char *csg_word(enum sc_object_kind k)
 	}
 }
 
+/* A CSG's children; a difference's subtracted ones hold its interior
+ * back. */
+static void write_children(struct pov *p, const struct sc_object *o,
+			   bool may_target)
+{
+	const struct sc_interior *outer = p->held;
+	for (size_t i = 0; i < o->u.csg.nchildren; i++) {
+		if (i == 1 && o->kind == OBJ_DIFFERENCE && o->interior)
+			p->held = o->interior;
+		write_object(p, o->u.csg.children[i], may_target, NULL);
+	}
+	p->held = outer;
+}
+
+static bool has_difference(const struct sc_object *o)
+{
+	if (o->kind == OBJ_DIFFERENCE)
+		return true;
+	for (size_t i = 0; is_csg(o) && i < o->u.csg.nchildren; i++)
+		if (has_difference(o->u.csg.children[i]))
+			return true;
+	return false;
+}
+
+static bool writes_interior(const struct pov *p, const struct sc_object *o)
+{
+	return o->interior && o->interior != p->held &&
+	       !(is_csg(o) && has_difference(o));
+}
+
 /* The object's keyword and geometry; leaves the block open, one deeper. */
 static void write_head(struct pov *p, const struct sc_object *o, bool may_target)
 {
@@ -1171,8 +1216,7 @@ static void write_head(struct pov *p, const struct sc_object *o, bool may_target
 	case OBJ_INTERSECTION:
 	case OBJ_DIFFERENCE:
 		open_block(p, csg_word(o->kind));
-		for (size_t i = 0; i < o->u.csg.nchildren; i++)
-			write_object(p, o->u.csg.children[i], may_target, NULL);
+		write_children(p, o, may_target);
 		break;
 	default:
 		write_simple_head(p, o);
@@ -1227,10 +1271,11 @@ static void write_object(struct pov *p, const struct sc_object *o,
 	bool target = may_target && is_photon_target(p, o);
 	write_head(p, o, may_target && !target && o->kind == OBJ_UNION);
 	/* a CSG's texture and interior are on its leaves already, where they
-	 * win; they are written on the CSG too so the scene reads back whole */
+	 * win; they are written on the CSG too so the scene reads back whole,
+	 * but for interiors about differences (see the head comment) */
 	if (o->texture)
 		write_texture(p, o->texture, &o->xf);
-	if (o->interior)
+	if (writes_interior(p, o))
 		write_interior(p, o->interior);
 	if (o->has_xf)
 		line_matrix(p, &o->xf);
