@@ -4,11 +4,17 @@
 //   Spectral       spectral_samples, wavelengths per dispersive split (6)
 //   Kernel         0: adaptive splats; R > 0: caustics { fixed_kernel R }
 //   Caustics       1: light pass on; 0: off (the caustic mask's render)
+//   Deposit        1: as usual; 0: the light pass deposits nothing and the
+//                  casters shadow by the eye pass's shadow rays (the base
+//                  the light tracer's caustics are added to)
+//   Max_Rays       the light pass's ray budget, caustics { max_rays } (the
+//                  scene's or cscene's default when not set)
 // A scene includes this file, then calls Bench_Settings(its own density).
 #ifndef (Density_Scale) #declare Density_Scale = 1; #end
 #ifndef (Spectral) #declare Spectral = 6; #end
 #ifndef (Kernel) #declare Kernel = 0; #end
 #ifndef (Caustics) #declare Caustics = 1; #end
+#ifndef (Deposit) #declare Deposit = 1; #end
 
 #macro Bench_Settings(Density)
   global_settings {
@@ -18,6 +24,8 @@
       Caustics
       density Density * Density_Scale
       #if (Kernel > 0) fixed_kernel Kernel #end
+      #if (Deposit = 0) min_power 2 negative_shadows off #end
+      #ifdef (Max_Rays) max_rays Max_Rays #end
     }
   }
 #end

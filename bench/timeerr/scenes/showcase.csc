@@ -12,5 +12,10 @@
 #include Scene
 global_settings {
   spectral_samples Spectral
-  caustics { Caustics #if (Kernel > 0) fixed_kernel Kernel #end }
+  caustics {
+    Caustics
+    #if (Kernel > 0) fixed_kernel Kernel #end
+    #if (Deposit = 0) min_power 2 negative_shadows off #end
+    #ifdef (Max_Rays) max_rays Max_Rays #end
+  }
 }
