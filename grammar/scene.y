@@ -70,6 +70,8 @@ void yyerror(YYLTYPE *loc, void *scanner, struct cs_parser *P,
 %token <enum kw> COMPONENT "colour component"	// red green ... grey
 %token <enum kw> COLOUR_OP "colour operator"	// rgb rgbf ... srgbft
 %token ARRAY "'array'"
+%token FUNCTION "'function'"
+%token DEPRECATED "'deprecated'"
 %token INDEX "'['"		// a '[' glued to a name or ']': A[i], A[i][j]
 %token LE "'<='" GE "'>='" NE "'!='"
 %token DECLARE "'#declare'" LOCAL "'#local'" UNDEF "'#undef'"
@@ -79,13 +81,15 @@ void yyerror(YYLTYPE *loc, void *scanner, struct cs_parser *P,
 %token WHILE "'#while'" FOR "'#for'" MACRO "'#macro'"
 %token INCLUDE "'#include'" VERSION "'#version'" DEFAULT "'#default'"
 %token DEBUG "'#debug'" WARNING "'#warning'" ERROR "'#error'"
+%token FOPEN "'#fopen'" FCLOSE "'#fclose'" READ "'#read'" WRITE "'#write'"
 
 %nterm <struct ast_list *> items vcomps args arglist dims init_elems
 %nterm <struct ast_list *> init_list indices else_part clauses params
-%nterm <struct ast_list *> param_list
+%nterm <struct ast_list *> param_list case_list
+%nterm <struct ast *> deprecation
 %nterm <struct ast *> item block bracket directive value cond name_ref
 %nterm <struct ast *> expr arith postfix primary colour arg init init_elem
-%nterm <struct ast *> clause switch_else
+%nterm <struct ast *> clause
 
 // Lowest first.  ITEM: an expression that could go on ends an item.
 %precedence ITEM
@@ -123,6 +127,8 @@ item:
 block:
 	  KEYWORD '{' items '}'			{ $$ = ast_block(P, @$, $1, $3); }
 	| IDENT '{' items '}'			{ $$ = ast_unknown_block(P, @1, $1); }
+	| FUNCTION '{' items '}'		{ $$ = ast_block(P, @$, KW_FUNCTION, $3); }
+	| FUNCTION '(' params ')' '{' items '}'	{ $$ = ast_block(P, @$, KW_FUNCTION, $6); }
 	;
 
 // A colour_map entry; both spellings of '[' open one in item position.
@@ -137,8 +143,17 @@ directive:
 		{ $$ = ast_declare(P, @$, false, $2, $3, $5); }
 	| LOCAL IDENT indices '=' value opt_semi
 		{ $$ = ast_declare(P, @$, true, $2, $3, $5); }
+	| DECLARE DEPRECATED deprecation IDENT indices '=' value opt_semi
+		{ $$ = ast_deprecated(P, @$, false, $3, $4, $5, $7); }
+	| LOCAL DEPRECATED deprecation IDENT indices '=' value opt_semi
+		{ $$ = ast_deprecated(P, @$, true, $3, $4, $5, $7); }
 	| UNDEF IDENT				{ $$ = ast_undef(P, @$, $2); }
 	| IF cond items else_part END		{ $$ = ast_if(P, @$, $2, $3, $4); }
+	/* POV-Ray's directives work on tokens, so #if may choose the
+	 * opening of a block: "#if (M) merge { #else union { #end ... }".
+	 * Both blocks get the items that follow. */
+	| IF cond items KEYWORD '{' ELSE KEYWORD '{' END items '}'
+		{ $$ = ast_if_split(P, @$, $2, $3, @4, $4, @7, $7, $10); }
 	| IFDEF '(' name_ref ')' items else_part END
 		{ $$ = ast_ifdef(P, @$, false, $3, $5, $6); }
 	| IFNDEF '(' name_ref ')' items else_part END
@@ -148,7 +163,7 @@ directive:
 		{ $$ = ast_for(P, @$, $3, $5, $7, NULL, $9); }
 	| FOR '(' IDENT ',' expr ',' expr ',' expr ')' items END
 		{ $$ = ast_for(P, @$, $3, $5, $7, $9, $11); }
-	| SWITCH cond clauses switch_else END	{ $$ = ast_switch(P, @$, $2, $3, $4); }
+	| SWITCH cond clauses END		{ $$ = ast_switch(P, @$, $2, $3, NULL); }
 	| BREAK					{ $$ = ast_break(P, @$); }
 	| MACRO IDENT '(' params ')' items END
 		{ $$ = ast_macro(P, @$, $2, $4, $6); }
@@ -160,6 +175,23 @@ directive:
 	| DEBUG arith %prec ITEM			{ $$ = ast_message(P, @$, MSG_DEBUG, $2); }
 	| WARNING arith %prec ITEM		{ $$ = ast_message(P, @$, MSG_WARNING, $2); }
 	| ERROR arith %prec ITEM			{ $$ = ast_message(P, @$, MSG_ERROR, $2); }
+	// parsed, to be reported as unsupported when run
+	| FOPEN IDENT arith word		{ $$ = ast_keyword(P, @$, KW_DIR_FOPEN); }
+	| FCLOSE IDENT				{ $$ = ast_keyword(P, @$, KW_DIR_FCLOSE); }
+	| READ '(' items ')'			{ $$ = ast_keyword(P, @$, KW_DIR_READ); }
+	| WRITE '(' items ')'			{ $$ = ast_keyword(P, @$, KW_DIR_WRITE); }
+	;
+
+// #fopen's mode: read, write or append
+word:
+	  IDENT
+	| KEYWORD
+	;
+
+// #declare deprecated [once] "message" Name = ...
+deprecation:
+	  STRING				{ $$ = ast_string(P, @$, $1); }
+	| KEYWORD STRING			{ $$ = ast_once(P, @1, $1, ast_string(P, @2, $2)); }
 	;
 
 opt_semi:
@@ -199,20 +231,22 @@ else_part:
 	| ELSEIF cond items else_part		{ $$ = ast_elseif(P, @$, $2, $3, $4); }
 	;
 
+// As in POV-Ray, #else may stand between clauses, but not first: it runs
+// when no clause before it matched, and falls through as they do.
 clauses:
 	  %empty				{ $$ = ast_list_new(P); }
-	| clauses clause			{ $$ = ast_list_append(P, $1, $2); }
+	| case_list
+	;
+
+case_list:
+	  clause				{ $$ = ast_list_append(P, NULL, $1); }
+	| case_list clause			{ $$ = ast_list_append(P, $1, $2); }
+	| case_list ELSE items			{ $$ = ast_list_append(P, $1, ast_else(P, @2, $3)); }
 	;
 
 clause:
 	  CASE cond items			{ $$ = ast_case(P, @$, $2, NULL, $3); }
 	| RANGE '(' expr ',' expr ')' items	{ $$ = ast_case(P, @$, $3, $5, $7); }
-	;
-
-// #else comes last in a #switch.
-switch_else:
-	  %empty				{ $$ = NULL; }
-	| ELSE items				{ $$ = ast_else(P, @$, $2); }
 	;
 
 params:
@@ -278,14 +312,21 @@ primary:
 	| IDENT %prec ITEM			{ $$ = ast_ident(P, @$, $1); }
 	| IDENT '(' args ')'			{ $$ = ast_call(P, @$, $1, $3); }
 	| '(' expr ')'				{ $$ = $2; }
+	// math.inc's "(#if (M) A #else #local X = 1; B #end)": the branch
+	// run must leave one value
+	| '(' IF cond items else_part END ')'	{ $$ = ast_if(P, @$, $3, $4, $5); }
 	| '<' vcomps '>'			{ $$ = ast_vector(P, @$, $2); }
 	| ARRAY dims %prec ITEM			{ $$ = ast_array(P, @$, $2, NULL); }
 	| ARRAY dims init			{ $$ = ast_array(P, @$, $2, $3); }
 	;
 
+// Commas between components may be left out, as in POV-Ray, where
+// "< -1 0 0 >" is a 3-vector and, expressions being greedy, "<1 -1 0>" is
+// the 2-vector <1-1, 0>.
 vcomps:
-	  arith					{ $$ = ast_list_append(P, NULL, $1); }
-	| vcomps ',' arith			{ $$ = ast_list_append(P, $1, $3); }
+	  arith %prec ITEM			{ $$ = ast_list_append(P, NULL, $1); }
+	| vcomps ',' arith %prec ITEM		{ $$ = ast_list_append(P, $1, $3); }
+	| vcomps arith %prec ITEM		{ $$ = ast_list_append(P, $1, $2); }
 	;
 
 args:

@@ -341,6 +341,25 @@ struct ast *ast_declare(struct cs_parser *P, struct cs_span span, bool local,
 	return with_depth(P, n);
 }
 
+struct ast *ast_deprecated(struct cs_parser *P, struct cs_span span,
+			   bool local, struct ast *message, const char *name,
+			   struct ast_list *indices, struct ast *value)
+{
+	struct ast *n = ast_declare(P, span, local, name, indices, value);
+	n->b = message;
+	return n;
+}
+
+struct ast *ast_once(struct cs_parser *P, struct cs_span span, enum kw kw,
+		     struct ast *message)
+{
+	if (kw != KW_ONCE)
+		parse_error(P, span, "'once' or a string expected after "
+			    "'deprecated', found '%s'", kw_name(kw));
+	message->op = 1;
+	return message;
+}
+
 struct ast *ast_undef(struct cs_parser *P, struct cs_span span,
 		      const char *name)
 {
@@ -356,6 +375,19 @@ struct ast *ast_if(struct cs_parser *P, struct cs_span span, struct ast *cond,
 	n->a = cond;
 	n->list2 = otherwise;
 	return with_depth(P, n);
+}
+
+struct ast *ast_if_split(struct cs_parser *P, struct cs_span span,
+			 struct ast *cond, struct ast_list *before,
+			 struct cs_span span1, enum kw kw1,
+			 struct cs_span span2, enum kw kw2,
+			 struct ast_list *body)
+{
+	struct ast_list *then = ast_list_append(P, before,
+						ast_block(P, span1, kw1, body));
+	struct ast_list *otherwise =
+		ast_list_append(P, NULL, ast_block(P, span2, kw2, body));
+	return ast_if(P, span, cond, then, otherwise);
 }
 
 /* else_part -> ELSEIF cond items else_part: a list holding one AST_IF. */

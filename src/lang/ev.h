@@ -130,6 +130,9 @@ struct value ev_persist(struct ev *E, struct cs_span span, struct value v);
 void ev_safe_point(struct ev *E);
 /* #ifdef and defined(): an identifier, or an assigned array element. */
 bool ev_is_defined(struct ev *E, const struct ast *n);
+/* The use of name, which holds a VT_UNSUPPORTED value: an error. */
+_Noreturn void ev_use_unsupported(struct ev *E, struct cs_span span,
+				  const char *name, const struct value *v);
 /* What the top level does with an item (eval.c). */
 void ev_scene_item(struct ev *E, const struct item *it);
 

@@ -45,6 +45,12 @@ bool ev_truth(struct ev *E, const struct ast *n)
 static struct value identifier(struct ev *E, const struct ast *n)
 {
 	struct sym *s = scope_find(&E->scope, n->str);
+	if (s && s->deprecated && !(s->warned && s->deprecated->op)) {
+		s->warned = true;
+		ev_warning(E, n->span, "%s", s->deprecated->str);
+	}
+	if (s && s->kind == SYM_VALUE && s->val.type == VT_UNSUPPORTED)
+		ev_use_unsupported(E, n->span, n->str, &s->val);
 	if (s && s->kind == SYM_VALUE)
 		return s->val;
 	if (s)
@@ -477,6 +483,29 @@ void ev_call_macro(struct ev *E, const struct ast *call, const struct ast *m,
 	scope_pop(&E->scope);
 }
 
+/* (#if (c) A #else B #end): the branch taken must leave one value. */
+static struct value directive_value(struct ev *E, const struct ast *n)
+{
+	struct item_list *l = ev_list_new(E);
+	struct ast *node = (struct ast *)n;
+	struct ast_list one = { &node, 1, 1 };
+	E->collecting++;
+	if (ev_run(E, &one, l))
+		ev_error(E, n->span, E->frame,
+			 "#break outside #switch, #while or #for");
+	E->collecting--;
+	if (l->n != 1)
+		ev_error(E, n->span, E->frame,
+			 "#if used as a value produced %zu items, not one", l->n);
+	const struct item *it = &l->v[0];
+	if (it->kind == IT_VALUE)
+		return it->val;
+	if (it->kind == IT_BLOCK)
+		return ev_block_value(E, it);
+	ev_error_item(E, it, "#if used as a value produced %s",
+		      ev_describe(E, it));
+}
+
 /* A macro called inside an expression must produce exactly one value. */
 static struct value macro_value(struct ev *E, const struct ast *call,
 				const struct ast *m)
@@ -505,6 +534,8 @@ static struct value call(struct ev *E, const struct ast *n)
 	struct sym *s = scope_find(&E->scope, n->str);
 	if (!s)
 		ev_unknown(E, n->span, n->str);
+	if (s->kind == SYM_VALUE && s->val.type == VT_UNSUPPORTED)
+		ev_use_unsupported(E, n->span, n->str, &s->val);
 	if (s->kind != SYM_MACRO)
 		ev_error(E, n->span, E->frame, "'%s' is a %s, not a macro",
 			 n->str, value_type_name(&s->val));
@@ -529,6 +560,7 @@ struct value ev_expr(struct ev *E, const struct ast *n)
 	case AST_COLOUR: return colour(E, n);
 	case AST_ARRAY: return array(E, n);
 	case AST_BLOCK: return ev_block_value(E, ev_block_item(E, n));
+	case AST_IF: return directive_value(E, n);
 	case AST_INIT:
 		ev_error(E, n->span, E->frame,
 			 "'{ ... }' is an array initialiser: 'array[N]' must "

@@ -219,9 +219,32 @@ static void declare_element(struct ev *E, const struct ast *n, struct value v)
 	a->elems[k] = ev_persist(E, n->span, v);
 }
 
+/* A #declare'd block cscene cannot build, such as function { }, is an
+ * error only where it is used (ev_use_unsupported). */
+static struct value declared_value(struct ev *E, const struct ast *a)
+{
+	if (a->kind == AST_BLOCK && kw_class_of(a->kw) == KWC_UNSUPPORTED)
+		return value_ptr(VT_UNSUPPORTED, a);
+	return ev_expr(E, a);
+}
+
+_Noreturn void ev_use_unsupported(struct ev *E, struct cs_span span,
+				  const char *name, const struct value *v)
+{
+	const struct ast *blk = v->u.p;
+	char what[96];
+	if (blk->kw == KW_TEXTURE)
+		snprintf(what, sizeof what, "a layered texture (texture { } "
+			 "after texture { }, declared as '%s')", name);
+	else
+		snprintf(what, sizeof what, "'%s' (the %s declared as '%s')",
+			 kw_name(blk->kw), kw_name(blk->kw), name);
+	ev_unsupported(E, span, E->frame, what);
+}
+
 static void run_declare(struct ev *E, const struct ast *n)
 {
-	struct value v = ev_expr(E, n->a);
+	struct value v = declared_value(E, n->a);
 	if (v.type == VT_NONE)
 		ev_error(E, n->a->span, E->frame, "no value to declare");
 	if (n->list && n->list->n) {
@@ -236,6 +259,8 @@ static void run_declare(struct ev *E, const struct ast *n)
 		check_declarable(E, n, s);
 	s->kind = SYM_VALUE;
 	s->val = v;
+	s->deprecated = n->b;
+	s->warned = false;
 }
 
 /* --------------------------------------------------- #ifdef, #undef */
@@ -432,6 +457,8 @@ static void run_call(struct ev *E, const struct ast *n, struct item_list *out)
 	struct sym *s = scope_find(&E->scope, n->str);
 	if (!s)
 		ev_unknown(E, n->span, n->str);
+	if (s->kind == SYM_VALUE && s->val.type == VT_UNSUPPORTED)
+		ev_use_unsupported(E, n->span, n->str, &s->val);
 	if (s->kind != SYM_MACRO)
 		ev_error(E, n->span, E->frame, "'%s' is a %s, not a macro",
 			 n->str, value_type_name(&s->val));
@@ -503,13 +530,50 @@ static bool run_node(struct ev *E, const struct ast *n, struct item_list *out)
 	}
 }
 
+static bool is_texture_block(const struct ast *n)
+{
+	return n->kind == AST_BLOCK && n->kw == KW_TEXTURE;
+}
+
+/* #declare T = texture { } texture { } ...: POV-Ray's layered texture,
+ * which cscene lacks.  The name holds it as unsupported, so that
+ * textures.inc and woods.inc run; the textures after the first are used
+ * up here.  Returns the number of nodes taken after the #declare. */
+static uint32_t declare_layers(struct ev *E, const struct ast_list *list,
+			       uint32_t i)
+{
+	const struct ast *n = list->v[i];
+	uint32_t j = i + 1;
+	while (j < list->n && is_texture_block(list->v[j]))
+		j++;
+	struct sym *s = n->op ? scope_slot(&E->scope, E->scope.ntables - 1,
+					   n->str)
+			      : scope_declare_slot(&E->scope, n->str);
+	check_declarable(E, n, s);
+	s->kind = SYM_VALUE;
+	s->val = value_ptr(VT_UNSUPPORTED, list->v[i + 1]);
+	s->deprecated = n->b;
+	s->warned = false;
+	return j - i - 1;
+}
+
+static bool is_layered_declare(const struct ast_list *list, uint32_t i)
+{
+	const struct ast *n = list->v[i];
+	return n->kind == AST_DECLARE && !n->list && is_texture_block(n->a) &&
+	       i + 1 < list->n && is_texture_block(list->v[i + 1]);
+}
+
 bool ev_run(struct ev *E, const struct ast_list *list, struct item_list *out)
 {
 	if (!list)
 		return false;
-	for (uint32_t i = 0; i < list->n; i++)
-		if (run_node(E, list->v[i], out))
+	for (uint32_t i = 0; i < list->n; i++) {
+		if (is_layered_declare(list, i))
+			i += declare_layers(E, list, i);
+		else if (run_node(E, list->v[i], out))
 			return true;
+	}
 	return false;
 }
 

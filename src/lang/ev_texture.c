@@ -45,6 +45,56 @@ static void map_entry(struct cursor *mc, const struct item *br,
 		cur_unexpected(&c, cur_peek(&c));
 }
 
+static struct rgbft lerp_entry(const struct sc_map_entry *a,
+				const struct sc_map_entry *b, double v)
+{
+	double t = (v - a->value) / (b->value - a->value);
+	struct rgbft c;
+	c.r = (cs_real)(a->colour.r + t * (b->colour.r - a->colour.r));
+	c.g = (cs_real)(a->colour.g + t * (b->colour.g - a->colour.g));
+	c.b = (cs_real)(a->colour.b + t * (b->colour.b - a->colour.b));
+	c.f = (cs_real)(a->colour.f + t * (b->colour.f - a->colour.f));
+	c.t = (cs_real)(a->colour.t + t * (b->colour.t - a->colour.t));
+	return c;
+}
+
+static void push_entry(struct sc_map_entry *out, size_t *n, double v,
+		       struct rgbft c)
+{
+	if (*n && out[*n - 1].value == v &&
+	    memcmp(&out[*n - 1].colour, &c, sizeof c) == 0)
+		return;
+	out[(*n)++] = (struct sc_map_entry){ v, c };
+}
+
+/* A map whose values decrease somewhere (woods.inc has one), rewritten as
+ * the sorted map POV-Ray's lookup makes of it: a value at or past the
+ * last entry's takes the last colour; below that, the first entry at or
+ * above the value and the one before it are blended, so entry k is
+ * reached only above the largest value before it. */
+static void sort_as_povray(struct ev *E, struct ev_colour_map *m)
+{
+	const struct sc_map_entry *e = m->v;
+	size_t n = m->n, k_out = 0;
+	double last = e[n - 1].value, top = e[0].value;
+	struct sc_map_entry *out = ARENA_ARRAY(E->perm, struct sc_map_entry,
+					       2 * n + 2);
+	if (top < last)
+		push_entry(out, &k_out, top, e[0].colour);
+	for (size_t k = 1; k < n; k++) {
+		double hi = e[k].value < last ? e[k].value : last;
+		if (hi > top) {
+			push_entry(out, &k_out, top, lerp_entry(&e[k - 1], &e[k], top));
+			push_entry(out, &k_out, hi, lerp_entry(&e[k - 1], &e[k], hi));
+		}
+		if (e[k].value > top)
+			top = e[k].value;
+	}
+	push_entry(out, &k_out, last, e[n - 1].colour);
+	m->v = out;
+	m->n = k_out;
+}
+
 /* colour_map { [IDENT] [value colour] ... } */
 const struct ev_colour_map *ev_colour_map(struct ev *E, const struct item *blk)
 {
@@ -66,16 +116,16 @@ const struct ev_colour_map *ev_colour_map(struct ev *E, const struct item *blk)
 		if (m->n >= MAX_MAP_ENTRIES)
 			ev_error_item(E, it, "colour_map: more than %d entries",
 				      MAX_MAP_ENTRIES);
-		size_t before = m->n;
 		map_entry(&c, it, v, &m->n);
-		for (size_t i = before; i < m->n; i++)
-			if (i > 0 && v[i].value < v[i - 1].value)
-				ev_error_item(E, it, "colour_map: values must "
-					      "not decrease");
 	}
 	if (!m->n)
 		cur_missing(&c, "entries [value colour] expected");
 	m->v = v;
+	for (size_t i = 1; i < m->n; i++)
+		if (v[i].value < v[i - 1].value) {
+			sort_as_povray(E, m);
+			break;
+		}
 	return m;
 }
 

@@ -263,6 +263,8 @@ static const char *suggest_keyword(const char *word)
 	size_t limit = strlen(word) < 6 ? 1 : 2, best = limit + 1;
 	const char *near = NULL;
 	for (int k = 0; k < KW__COUNT; k++) {
+		if (kw_name((enum kw)k)[0] == '#')
+			continue;
 		size_t d = edit_distance(word, kw_name((enum kw)k), limit);
 		if (d < best) {
 			best = d;
@@ -392,6 +394,11 @@ int lex_word(struct cs_parser *P, union YYSTYPE *val, const char *text,
 	case KWC_ARRAY:
 		return TOK_ARRAY;
 	default:
+		/* function (x, y) { ... } has a parameter list */
+		if (k == KW_FUNCTION)
+			return TOK_FUNCTION;
+		if (k == KW_DEPRECATED)
+			return TOK_DEPRECATED;
 		val->TOK_KEYWORD = (enum kw)k;
 		return TOK_KEYWORD;
 	}
@@ -427,6 +434,10 @@ static const struct directive {
 	{ "#debug", TOK_DEBUG, DIR_PLAIN },
 	{ "#warning", TOK_WARNING, DIR_PLAIN },
 	{ "#error", TOK_ERROR, DIR_PLAIN },
+	{ "#fopen", TOK_FOPEN, DIR_PLAIN },
+	{ "#fclose", TOK_FCLOSE, DIR_PLAIN },
+	{ "#read", TOK_READ, DIR_PLAIN },
+	{ "#write", TOK_WRITE, DIR_PLAIN },
 };
 
 /* Where #elseif, #else and #case/#range may appear. */
@@ -437,7 +448,7 @@ static const char *const switch_openers[] = { "#switch", NULL };
 
 /* POV-Ray directives cscene knows of but does not implement. */
 static const char *const unsupported_directives[] = {
-	"fopen", "read", "write", "fclose", "render", "statistics",
+	"render", "statistics",
 };
 
 static const struct directive *find_directive(const char *word, size_t len)

@@ -138,10 +138,25 @@ struct ast *ast_bracket(struct cs_parser *P, struct cs_span span,
 struct ast *ast_declare(struct cs_parser *P, struct cs_span span, bool local,
 			const char *name, struct ast_list *indices,
 			struct ast *value);
+/* #declare deprecated [once] "message" name = value: the AST_DECLARE gets
+ * the message in b (an AST_STRING whose op is 1 for 'once'). */
+struct ast *ast_deprecated(struct cs_parser *P, struct cs_span span,
+			   bool local, struct ast *message, const char *name,
+			   struct ast_list *indices, struct ast *value);
+/* deprecation -> KEYWORD STRING: the keyword must be 'once'. */
+struct ast *ast_once(struct cs_parser *P, struct cs_span span, enum kw kw,
+		     struct ast *message);
 struct ast *ast_undef(struct cs_parser *P, struct cs_span span,
 		      const char *name);
 struct ast *ast_if(struct cs_parser *P, struct cs_span span, struct ast *cond,
 		   struct ast_list *then, struct ast_list *otherwise);
+/* #if (cond) before KW1 { #else KW2 { #end body }: an AST_IF whose
+ * branches end in a block of each keyword, both holding body. */
+struct ast *ast_if_split(struct cs_parser *P, struct cs_span span,
+			 struct ast *cond, struct ast_list *before,
+			 struct cs_span span1, enum kw kw1,
+			 struct cs_span span2, enum kw kw2,
+			 struct ast_list *body);
 struct ast_list *ast_elseif(struct cs_parser *P, struct cs_span span,
 			    struct ast *cond, struct ast_list *then,
 			    struct ast_list *otherwise);
@@ -153,7 +168,8 @@ struct ast *ast_while(struct cs_parser *P, struct cs_span span,
 struct ast *ast_for(struct cs_parser *P, struct cs_span span, const char *name,
 		    struct ast *from, struct ast *to, struct ast *step,
 		    struct ast_list *body);
-/* otherwise: the AST_ELSE clause, or NULL; it ends the clause list. */
+/* otherwise: an AST_ELSE clause to append, or NULL; clauses may hold
+ * AST_ELSE clauses of their own, between #case clauses. */
 struct ast *ast_switch(struct cs_parser *P, struct cs_span span,
 		       struct ast *cond, struct ast_list *clauses,
 		       struct ast *otherwise);

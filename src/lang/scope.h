@@ -24,6 +24,10 @@ struct sym {
 	enum sym_kind kind;
 	struct value val;
 	const struct ast *macro;	/* SYM_MACRO: the #macro node */
+	/* #declare deprecated: the message (an AST_STRING, op 1 for
+	 * 'once'), shown where the name is used; NULL: none */
+	const struct ast *deprecated;
+	bool warned;
 };
 
 struct scope_table {

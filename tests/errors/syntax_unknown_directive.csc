@@ -1,1 +1,1 @@
-#fopen F "data.txt" read
+#render "x"

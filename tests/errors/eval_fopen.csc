@@ -1,0 +1,5 @@
+#macro Log(S)
+  #fopen Out "log.txt" append
+  #write (Out, S)
+#end
+Log("x")

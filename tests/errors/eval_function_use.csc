@@ -1,0 +1,2 @@
+#declare F = function(x) { x * x }
+#declare A = F(2);

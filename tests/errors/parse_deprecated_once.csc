@@ -1,0 +1,1 @@
+#declare deprecated twice "old" A = 1;
