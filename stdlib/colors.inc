@@ -10,7 +10,8 @@
 // The list: primaries and secondaries; Gray05 .. Gray95 in steps of 0.05;
 // the named greys; the common named colours (many, such as Pink and
 // Salmon, are darker than their HTML namesakes: they come from an old
-// X11/Inventor table, kept for compatibility); metals and woods.
+// X11/Inventor table, kept for compatibility); metals and woods; and
+// POV-Ray's colour-space macros CHSL2RGB, CRGB2HSL, CHSV2RGB, CRGB2HSV.
 
 #ifndef (Colors_Inc_Included)
 #declare Colors_Inc_Included = 1;
@@ -143,5 +144,110 @@
 #declare LightWood  = rgb <0.91, 0.76, 0.65>;
 #declare MediumWood = rgb <0.65, 0.50, 0.39>;
 #declare DarkWood   = rgb <0.52, 0.37, 0.26>;
+
+// the rest of POV-Ray's table: more metals, woods, browns and purples
+#declare Bronze2         = rgb <0.65, 0.49, 0.24>;
+#declare CoolCopper      = rgb <0.85, 0.53, 0.10>;
+#declare GreenCopper     = rgb <0.32, 0.49, 0.46>;
+#declare DkGreenCopper   = rgb <0.29, 0.46, 0.43>;
+#declare Feldspar        = rgb <0.82, 0.57, 0.46>;
+#declare Quartz          = rgb <0.85, 0.85, 0.95>;
+#declare Mica            = rgb 0;	// black, as textures.inc expects
+#declare MediumGoldenrod = rgb <0.917647, 0.917647, 0.678431>;
+#declare SpicyPink       = rgb <1.00, 0.11, 0.68>;
+#declare DustyRose       = rgb <0.52, 0.39, 0.39>;
+#declare Flesh           = rgb <0.96, 0.80, 0.69>;
+#declare SemiSweetChoc   = rgb <0.42, 0.26, 0.15>;
+#declare BakersChoc      = rgb <0.36, 0.20, 0.09>;
+#declare VeryDarkBrown   = rgb <0.35, 0.16, 0.14>;
+#declare DarkTan         = rgb <0.59, 0.41, 0.31>;
+#declare NewTan          = rgb <0.92, 0.78, 0.62>;
+#declare NewMidnightBlue = rgb <0.00, 0.00, 0.61>;
+#declare Med_Purple      = rgb <0.73, 0.16, 0.96>;
+#declare Light_Purple    = rgb <0.87, 0.58, 0.98>;
+#declare Very_Light_Purple = rgb <0.94, 0.81, 0.99>;
+
+// Colour spaces, with POV-Ray's macros and results.  Hue H is in degrees;
+// saturation, lightness and value in [0, 1]; filter and transmit pass
+// through.  The colours are taken as they are (linear values), as
+// POV-Ray's macros take them.
+
+// The fully saturated colour of hue H: <R, G, B> on the hue hexagon.
+#macro CH2RGB(HH)
+  #local H = mod(HH, 360);
+  #local H = (H < 0 ? H + 360 : H);
+  #switch (H)
+    #range (0, 120)
+      #local R = (120 - H) / 60;  #local G = H / 60;  #local B = 0;
+    #break
+    #range (120, 240)
+      #local R = 0;  #local G = (240 - H) / 60;  #local B = (H - 120) / 60;
+    #break
+    #range (240, 360)
+      #local R = (H - 240) / 60;  #local G = 0;  #local B = (360 - H) / 60;
+    #break
+  #end
+  <min(R, 1), min(G, 1), min(B, 1)>
+#end
+
+// The hue of RGB, whose largest component is Max and whose largest minus
+// smallest is Span; 0 for a grey.
+#macro CRGB2H(RGB, Max, Span)
+  #local H = 0;
+  #local R = RGB.red;
+  #local G = RGB.green;
+  #local B = RGB.blue;
+  #if (Span > 0)
+    #local H = ((R = Max & G != Max ? (G - B) / Span : 0)
+              + (G = Max & B != Max ? 2 + (B - R) / Span : 0)
+              + (B = Max & R != Max ? 4 + (R - G) / Span : 0)) * 60;
+  #end
+  H
+#end
+
+// <H, S, L, F, T> to <R, G, B, F, T>
+#macro CHSL2RGB(Color)
+  #local C = color Color;
+  #local S = C.green;
+  #local L = C.blue;
+  #local Tint = 2 * S * CH2RGB(C.red) + (1 - S) * <1, 1, 1>;
+  #if (L < 0.5)
+    #local RGB = L * Tint;
+  #else
+    #local RGB = (1 - L) * Tint + (2 * L - 1) * <1, 1, 1>;
+  #end
+  <RGB.x, RGB.y, RGB.z, C.filter, C.transmit>
+#end
+
+// <R, G, B, F, T> to <H, S, L, F, T>
+#macro CRGB2HSL(Color)
+  #local C = color Color;
+  #local Min = min(C.red, C.green, C.blue);
+  #local Max = max(C.red, C.green, C.blue);
+  #local L = (Min + Max) / 2;
+  #local S = 0;
+  #if (L != 0 & L != 1)
+    #local S = (Max - Min) / (L < 0.5 ? L * 2 : 2 - L * 2);
+  #end
+  <CRGB2H(<C.red, C.green, C.blue>, Max, Max - Min), S, L, C.filter,
+   C.transmit>
+#end
+
+// <H, S, V, F, T> to <R, G, B, F, T>
+#macro CHSV2RGB(Color)
+  #local C = color Color;
+  #local RGB = ((1 - C.green) * <1, 1, 1> + C.green * CH2RGB(C.red)) * C.blue;
+  <RGB.x, RGB.y, RGB.z, C.filter, C.transmit>
+#end
+
+// <R, G, B, F, T> to <H, S, V, F, T>
+#macro CRGB2HSV(Color)
+  #local C = color Color;
+  #local Min = min(C.red, C.green, C.blue);
+  #local Max = max(C.red, C.green, C.blue);
+  #local S = (Max != 0 ? (Max - Min) / Max : 0);
+  <CRGB2H(<C.red, C.green, C.blue>, Max, Max - Min), S, Max, C.filter,
+   C.transmit>
+#end
 
 #end
