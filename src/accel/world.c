@@ -356,7 +356,8 @@ void world_free(struct world *w)
 
 struct trace_ctx {
 	const struct world *w;
-	struct geom_hit gh;	/* the closest shape hit so far */
+	struct geom_hit gh;	/* the closest shape hit so far, unfinished */
+	const struct shape *shape;	/* the shape it is on */
 };
 
 static bool other_closest(void *ctx, uint32_t id, struct bvh_ray *r)
@@ -365,9 +366,10 @@ static bool other_closest(void *ctx, uint32_t id, struct bvh_ray *r)
 	const struct shape *s = c->w->bounded[id & BVH_ID_MASK];
 	struct geom_ray gr = { r->org, r->dir, r->tmin, r->tmax };
 	struct geom_hit h;
-	if (!shape_intersect(s, &gr, &h))
+	if (!shape_intersect_local(s, &gr, &h))
 		return false;
 	c->gh = h;
+	c->shape = s;
 	bvh_ray_set_tmax(r, h.t);
 	return true;
 }
@@ -378,7 +380,7 @@ static bool other_any(void *ctx, uint32_t id, struct bvh_ray *r)
 	const struct shape *s = c->w->bounded[id & BVH_ID_MASK];
 	struct geom_ray gr = { r->org, r->dir, r->tmin, r->tmax };
 	struct geom_hit h;
-	return shape_intersect(s, &gr, &h);
+	return shape_intersect_local(s, &gr, &h);
 }
 
 /* A flattened triangle's hit in world space, as shape_intersect gives;
@@ -410,7 +412,10 @@ static cs_real triangle_hit(const struct world *w, const struct bvh_hit *bh,
 	return fmax(v3_max_abs(v[0]), fmax(v3_max_abs(v[1]), v3_max_abs(v[2])));
 }
 
-static void fill_hit(const struct geom_hit *g, cs_real extent, struct hit *h)
+/* h from g, finished; the chart is left to world_hit_chart unless it was
+ * made already (flattened triangles: chart_leaf NULL). */
+static void fill_hit(const struct geom_hit *g, cs_real extent,
+		     const struct shape *chart_leaf, struct hit *h)
 {
 	const struct shape *s = g->leaf;
 	h->t = g->t;
@@ -425,12 +430,15 @@ static void fill_hit(const struct geom_hit *g, cs_real extent, struct hit *h)
 	h->face = g->face;
 	h->uv = g->uv;
 	h->extent = extent;
+	h->chart_leaf = chart_leaf;
+	h->chart_local = g->local;
 }
 
-bool world_intersect(const struct world *w, const struct ray *ray,
-		     struct hit *h)
+bool world_intersect_nochart(const struct world *w, const struct ray *ray,
+			     struct hit *h)
 {
-	struct trace_ctx c = { .w = w };
+	struct trace_ctx c;	/* gh and shape are set with the first hit */
+	c.w = w;
 	struct bvh_ray br;
 	struct bvh_hit bh;
 	bvh_ray_init(&br, ray->org, ray->dir, ray->tmin, ray->tmax);
@@ -441,8 +449,9 @@ bool world_intersect(const struct world *w, const struct ray *ray,
 			       found ? bh.t : ray->tmax };
 	for (size_t i = 0; i < w->nunbounded; i++) {
 		struct geom_hit g;
-		if (shape_intersect(w->unbounded[i], &gr, &g)) {
+		if (shape_intersect_local(w->unbounded[i], &gr, &g)) {
 			c.gh = g;
+			c.shape = w->unbounded[i];
 			gr.tmax = g.t;
 			found = true;
 			on_triangle = false;
@@ -450,15 +459,43 @@ bool world_intersect(const struct world *w, const struct ray *ray,
 	}
 	if (!found)
 		return false;
-	if (!on_triangle)
-		extent = w->extent[c.gh.leaf->id];
-	fill_hit(&c.gh, extent, h);
+	if (on_triangle) {
+		fill_hit(&c.gh, extent, NULL, h);
+		return true;
+	}
+	shape_hit_finish(c.shape, &c.gh);
+	fill_hit(&c.gh, w->extent[c.gh.leaf->id], c.gh.leaf, h);
+	return true;
+}
+
+void world_hit_chart(struct hit *h)
+{
+	if (!h->chart_leaf)
+		return;
+	struct geom_hit g;
+	memset(&g, 0, sizeof g);
+	g.uv = h->uv;
+	g.local = h->chart_local;
+	g.face = h->face;
+	g.leaf = h->chart_leaf;
+	shape_hit_chart(&g);
+	h->uv = g.uv;
+	h->chart_leaf = NULL;
+}
+
+bool world_intersect(const struct world *w, const struct ray *ray,
+		     struct hit *h)
+{
+	if (!world_intersect_nochart(w, ray, h))
+		return false;
+	world_hit_chart(h);
 	return true;
 }
 
 bool world_occluded(const struct world *w, const struct ray *ray)
 {
-	struct trace_ctx c = { .w = w };
+	struct trace_ctx c;
+	c.w = w;
 	struct bvh_ray br;
 	bvh_ray_init(&br, ray->org, ray->dir, ray->tmin, ray->tmax);
 	if (bvh_occluded(w->bvh, &br, other_any, &c))
@@ -467,7 +504,7 @@ bool world_occluded(const struct world *w, const struct ray *ray)
 	for (size_t i = 0; i < w->nunbounded; i++) {
 		struct geom_hit g;
 		if (!w->unbounded[i]->no_shadow &&
-		    shape_intersect(w->unbounded[i], &gr, &g))
+		    shape_intersect_local(w->unbounded[i], &gr, &g))
 			return true;
 	}
 	return false;
@@ -566,21 +603,33 @@ size_t world_solids_containing(const struct world *w, struct vec3 p,
  * point rounded a hair outside that neighbour would meet it again at once,
  * as though the ray entered the solid twice.
  */
+/* The larger of two numbers that are not NaN, without the call that
+ * fmax is at -O2. */
+static cs_real larger(cs_real a, cs_real b)
+{
+	return a > b ? a : b;
+}
+
+static cs_real largest_abs(struct vec3 a)
+{
+	return larger(fabs(a.x), larger(fabs(a.y), fabs(a.z)));
+}
+
 static struct vec3 offset_origin(struct vec3 p, struct vec3 ng,
 				 struct vec3 dir, cs_real scale)
 {
 	struct vec3 n = v3_dot(ng, dir) < 0 ? v3_neg(ng) : ng;
-	cs_real delta = fmax(OFFSET_RELATIVE * scale, OFFSET_FLOOR);
+	cs_real delta = larger(OFFSET_RELATIVE * scale, OFFSET_FLOOR);
 	cs_real len = v3_length(dir);
 	return v3_madd(v3_madd(p, n, delta), dir, len > 0 ? delta / len : 0);
 }
 
 struct vec3 world_hit_origin(const struct hit *h, struct vec3 dir)
 {
-	return offset_origin(h->p, h->ng, dir, fmax(v3_max_abs(h->p), h->extent));
+	return offset_origin(h->p, h->ng, dir, larger(largest_abs(h->p), h->extent));
 }
 
 struct vec3 world_offset_origin(struct vec3 p, struct vec3 ng, struct vec3 dir)
 {
-	return offset_origin(p, ng, dir, v3_max_abs(p));
+	return offset_origin(p, ng, dir, largest_abs(p));
 }

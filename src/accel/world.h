@@ -17,6 +17,8 @@
 #include "base/vec.h"
 #include "scene/scene.h"
 
+struct shape;
+
 struct ray {
 	struct vec3 org, dir;	/* dir need not be unit length */
 	cs_real tmin, tmax;	/* parametric, in units of |dir| */
@@ -49,6 +51,10 @@ struct hit {
 	 * the triangle hit, the primitive's extent and its transform), which
 	 * its rounding error is relative to: world_hit_origin's scale. */
 	cs_real extent;
+	/* world_intersect_nochart's: the primitive whose chart is still to
+	 * be made by world_hit_chart, and what it needs; NULL: uv is set. */
+	const struct shape *chart_leaf;
+	struct vec3 chart_local;
 };
 
 struct world_stats {
@@ -67,6 +73,13 @@ void world_free(struct world *w);
 /* Closest hit with t in (ray->tmin, ray->tmax); fills *h. */
 bool world_intersect(const struct world *w, const struct ray *ray,
 		     struct hit *h);
+/* The same but for the chart: h->uv is made by world_hit_chart, only for
+ * the hits that need it (the chart of a sphere or a torus costs as much as
+ * finding the hit; shadow walks and most shaded points never ask). */
+bool world_intersect_nochart(const struct world *w, const struct ray *ray,
+			     struct hit *h);
+/* Sets h->uv of a hit of world_intersect_nochart (once; then nothing). */
+void world_hit_chart(struct hit *h);
 /* Any hit in (tmin, tmax) by an object that casts shadows. */
 bool world_occluded(const struct world *w, const struct ray *ray);
 /* Number of solids (objects with an interior) containing p, written to

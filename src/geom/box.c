@@ -86,10 +86,17 @@ bool box_intersect(const struct shape *s, const struct geom_ray *r,
 	h->n = v3(axis == 0 ? sign : 0, axis == 1 ? sign : 0,
 		  axis == 2 ? sign : 0);
 	h->face = (uint32_t)f;
-	struct vec3 q = v3_sub(h->p, lo);
-	int u = (axis + 1) % 3, v = (axis + 2) % 3;
-	h->uv = (struct vec2){ v3_get(q, u), v3_get(q, v) };
+	h->local = h->p;
 	return true;
+}
+
+/* The face's two other coordinates, from the low corner. */
+struct vec2 box_chart(const struct shape *s, const struct geom_hit *h)
+{
+	struct vec3 q = v3_sub(h->local, s->u.box.lo);
+	int axis = (int)h->face / 2;
+	int u = (axis + 1) % 3, v = (axis + 2) % 3;
+	return (struct vec2){ v3_get(q, u), v3_get(q, v) };
 }
 
 bool box_inside(const struct shape *s, struct vec3 p)

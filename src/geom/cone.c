@@ -148,15 +148,26 @@ bool cone_intersect(const struct shape *s, const struct geom_ray *r,
 		h->n = v3(p.x, p.y, -k * rho);
 		if (q == 0)
 			h->n = v3(0, 0, k > 0 ? -1 : 1);
-		h->uv = (struct vec2){ atan2(p.y, p.x) * rho,
-				       p.z * sqrt(1 + k * k) };
 	} else {
 		p.z = b.face == 1 ? 0 : len;
 		h->n = v3(0, 0, b.face == 1 ? -1 : 1);
-		h->uv = (struct vec2){ p.x, p.y };
 	}
 	h->p = p;
+	h->local = p;
 	return true;
+}
+
+/* The side: angle times radius, and length along the slant; the caps: x
+ * and y. */
+struct vec2 cone_chart(const struct shape *s, const struct geom_hit *h)
+{
+	struct vec3 p = h->local;
+	if (h->face != 0)
+		return (struct vec2){ p.x, p.y };
+	cs_real len = s->u.cone.len, r0 = s->u.cone.r0;
+	cs_real k = (s->u.cone.r1 - r0) / len;
+	cs_real rho = r0 + k * p.z;
+	return (struct vec2){ atan2(p.y, p.x) * rho, p.z * sqrt(1 + k * k) };
 }
 
 bool cone_inside(const struct shape *s, struct vec3 p)

@@ -76,7 +76,8 @@ bool csg_intersect(const struct shape *s, const struct geom_ray *r,
 		const struct shape *c = s->u.csg.children[i];
 		struct geom_hit ch;
 		cr.tmin = r->tmin;
-		while (shape_intersect(c, &cr, &ch)) {
+		while (shape_intersect_local(c, &cr, &ch)) {
+			shape_hit_finish(c, &ch);
 			if (keeps(s, op, i, ch.p)) {
 				if (op == CSG_DIFFERENCE && i > 0) {
 					ch.n = v3_neg(ch.n);

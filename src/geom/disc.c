@@ -41,8 +41,14 @@ bool disc_intersect(const struct shape *s, const struct geom_ray *r,
 	h->p = v3(x, y, 0);
 	h->n = v3(0, 0, 1);
 	h->face = 0;
-	h->uv = (struct vec2){ x, y };
+	h->local = h->p;
 	return true;
+}
+
+struct vec2 disc_chart(const struct shape *s, const struct geom_hit *h)
+{
+	(void)s;
+	return (struct vec2){ h->local.x, h->local.y };
 }
 
 bool disc_inside(const struct shape *s, struct vec3 p)

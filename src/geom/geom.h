@@ -16,6 +16,13 @@
  * inside (tmin, tmax), in shape space), NAME_inside (point-in-solid, shape
  * space) and NAME_bounds (shape-space box).  "Strictly" matters: CSG walks
  * all the hits along a ray by asking again from the last t found.
+ *
+ * Shading data is made only for the hit that is shaded: NAME_intersect
+ * leaves the chart to NAME_chart (it keeps what the chart needs in
+ * h->local), and a hit goes to world space only when it is the closest
+ * (shape_intersect_local, shape_hit_finish, shape_hit_chart: the BVH tries
+ * many candidates, shadow rays want none of it).  Triangles, meshes, sors
+ * and lathes still make their chart in NAME_intersect.
  */
 #ifndef CSCENE_GEOM_H
 #define CSCENE_GEOM_H
@@ -55,6 +62,7 @@ struct geom_hit {
 	struct vec3 n;		/* outward geometric normal, any length */
 	struct vec3 ns;		/* shading normal, any length; zero: same as n */
 	struct vec2 uv;		/* chart coordinates, shape-space lengths */
+	struct vec3 local;	/* shape space: what NAME_chart needs */
 	uint32_t face;		/* which face (box 0..5, mesh triangle, ...) */
 	const struct shape *leaf;	/* the primitive hit (set by shape_*) */
 };
@@ -134,9 +142,19 @@ struct shape {
 /* ------------------------------------------------------ world-space API */
 
 /* Closest hit of the world ray (org, dir) with t in (tmin, tmax): h in
- * world space with unit outward normals, h->leaf the primitive hit. */
+ * world space with unit outward normals and chart, h->leaf the primitive
+ * hit.  The same as the three steps below. */
 bool shape_intersect(const struct shape *s, const struct geom_ray *ray,
 		     struct geom_hit *h);
+/* The hit alone: t, and the rest in shape space for shape_hit_finish (CSG:
+ * finished already, from its kept child). */
+bool shape_intersect_local(const struct shape *s, const struct geom_ray *ray,
+			   struct geom_hit *h);
+/* A hit of shape_intersect_local on s to world space, unit normals, leaf
+ * set: all of shape_intersect but the chart. */
+void shape_hit_finish(const struct shape *s, struct geom_hit *h);
+/* The chart of a finished hit, h->uv in world lengths. */
+void shape_hit_chart(struct geom_hit *h);
 /* Whether world point p is inside the solid (inverse applied). */
 bool shape_inside(const struct shape *s, struct vec3 p);
 /* World-space bounds; false: unbounded (planes, inverse, ...). */
@@ -161,17 +179,20 @@ bool sphere_intersect(const struct shape *s, const struct geom_ray *r,
 		      struct geom_hit *h);
 bool sphere_inside(const struct shape *s, struct vec3 p);
 struct aabb sphere_bounds(const struct shape *s);
+struct vec2 sphere_chart(const struct shape *s, const struct geom_hit *h);
 
 bool box_init(struct shape *s, const struct sc_object *o);
 bool box_intersect(const struct shape *s, const struct geom_ray *r,
 		   struct geom_hit *h);
 bool box_inside(const struct shape *s, struct vec3 p);
 struct aabb box_bounds(const struct shape *s);
+struct vec2 box_chart(const struct shape *s, const struct geom_hit *h);
 
 bool plane_init(struct shape *s, const struct sc_object *o);
 bool plane_intersect(const struct shape *s, const struct geom_ray *r,
 		     struct geom_hit *h);
 bool plane_inside(const struct shape *s, struct vec3 p);
+struct vec2 plane_chart(const struct shape *s, const struct geom_hit *h);
 
 /* cylinder.c: a cylinder is a cone with equal radii, in the same frame */
 bool cylinder_init(struct shape *s, const struct sc_object *o);
@@ -180,6 +201,7 @@ bool cone_intersect(const struct shape *s, const struct geom_ray *r,
 		    struct geom_hit *h);
 bool cone_inside(const struct shape *s, struct vec3 p);
 struct aabb cone_bounds(const struct shape *s);
+struct vec2 cone_chart(const struct shape *s, const struct geom_hit *h);
 /* An orthonormal frame with z along axis from base: frame -> object. */
 struct xform cone_frame(struct vec3 base, struct vec3 axis_unit);
 
@@ -188,12 +210,14 @@ bool disc_intersect(const struct shape *s, const struct geom_ray *r,
 		    struct geom_hit *h);
 bool disc_inside(const struct shape *s, struct vec3 p);
 struct aabb disc_bounds(const struct shape *s);
+struct vec2 disc_chart(const struct shape *s, const struct geom_hit *h);
 
 bool torus_init(struct shape *s, const struct sc_object *o);
 bool torus_intersect(const struct shape *s, const struct geom_ray *r,
 		     struct geom_hit *h);
 bool torus_inside(const struct shape *s, struct vec3 p);
 struct aabb torus_bounds(const struct shape *s);
+struct vec2 torus_chart(const struct shape *s, const struct geom_hit *h);
 
 /* triangle.c: triangle and smooth_triangle, in world space */
 bool triangle_init(struct shape *s, const struct sc_object *o);
@@ -216,6 +240,7 @@ bool polygon_init(struct shape *s, const struct sc_object *o,
 bool polygon_intersect(const struct shape *s, const struct geom_ray *r,
 		       struct geom_hit *h);
 struct aabb polygon_bounds(const struct shape *s);
+struct vec2 polygon_chart(const struct shape *s, const struct geom_hit *h);
 
 /* mesh.c: meshes with their own BVH (solids and CSG children) */
 bool mesh_init_own(struct shape *s, const struct sc_object *o,
@@ -244,6 +269,7 @@ bool prism_intersect(const struct shape *s, const struct geom_ray *r,
 		     struct geom_hit *h);
 bool prism_inside(const struct shape *s, struct vec3 p);
 struct aabb prism_bounds(const struct shape *s);
+struct vec2 prism_chart(const struct shape *s, const struct geom_hit *h);
 
 bool lathe_init(struct shape *s, const struct sc_object *o,
 		struct arena *arena);

@@ -33,14 +33,20 @@ bool plane_intersect(const struct shape *s, const struct geom_ray *r,
 	struct vec3 p = v3_madd(r->org, r->dir, t);
 	/* onto the plane: the error left is relative to |p| */
 	p = v3_madd(p, n, s->u.plane.d - v3_dot(p, n));
-	struct vec3 e1, e2;
-	geom_basis(n, &e1, &e2);
 	h->t = t;
 	h->p = p;
 	h->n = n;
 	h->face = 0;
-	h->uv = (struct vec2){ v3_dot(p, e1), v3_dot(p, e2) };
+	h->local = p;
 	return true;
+}
+
+/* Coordinates along a basis of the plane. */
+struct vec2 plane_chart(const struct shape *s, const struct geom_hit *h)
+{
+	struct vec3 e1, e2;
+	geom_basis(s->u.plane.normal, &e1, &e2);
+	return (struct vec2){ v3_dot(h->local, e1), v3_dot(h->local, e2) };
 }
 
 bool plane_inside(const struct shape *s, struct vec3 p)

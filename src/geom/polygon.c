@@ -125,8 +125,15 @@ bool polygon_intersect(const struct shape *s, const struct geom_ray *r,
 		       s->u.polygon.e2, q.y);
 	h->n = n;
 	h->face = 0;
-	h->uv = q;
+	h->local = v3(q.x, q.y, 0);
 	return true;
+}
+
+/* The coordinates in the polygon's plane frame. */
+struct vec2 polygon_chart(const struct shape *s, const struct geom_hit *h)
+{
+	(void)s;
+	return (struct vec2){ h->local.x, h->local.y };
 }
 
 struct aabb polygon_bounds(const struct shape *s)

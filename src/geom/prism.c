@@ -175,16 +175,26 @@ bool prism_intersect(const struct shape *s, const struct geom_ray *r,
 	h->face = (uint32_t)b.face;
 	if (b.face < 2) {
 		h->n = v3(0, b.face == 0 ? -1 : 1, 0);
-		h->uv = (struct vec2){ b.p.x, b.p.z };
+		h->local = b.p;
 		return true;
 	}
+	h->local = v3(b.s, b.p.y, 0);
 	const struct spline_seg *g = &s->u.prism.segs[b.face - 2];
 	h->n = side_normal(s, g, b.s);
 	if (!(v3_dot(h->n, h->n) > 0))
 		h->n = v3_neg(r->dir);
-	struct vec2 chord = spline_tangent(g, 0.5);
-	h->uv = (struct vec2){ b.s * hypot(chord.x, chord.y), b.p.y };
 	return true;
+}
+
+/* The caps: x and z of the point (local); a side: the outline parameter
+ * (local.x) times the piece's chord, and the height (local.y). */
+struct vec2 prism_chart(const struct shape *s, const struct geom_hit *h)
+{
+	if (h->face < 2)
+		return (struct vec2){ h->local.x, h->local.z };
+	const struct spline_seg *g = &s->u.prism.segs[h->face - 2];
+	struct vec2 chord = spline_tangent(g, 0.5);
+	return (struct vec2){ h->local.x * hypot(chord.x, chord.y), h->local.y };
 }
 
 bool prism_inside(const struct shape *s, struct vec3 p)

@@ -83,8 +83,8 @@ static bool primitive_intersect(const struct shape *s,
 	return false;
 }
 
-bool shape_intersect(const struct shape *s, const struct geom_ray *ray,
-		     struct geom_hit *h)
+bool shape_intersect_local(const struct shape *s, const struct geom_ray *ray,
+			   struct geom_hit *h)
 {
 	if (s->kind == SHAPE_CSG)
 		return csg_intersect(s, ray, h);
@@ -94,8 +94,14 @@ bool shape_intersect(const struct shape *s, const struct geom_ray *ray,
 		r.dir = xf_dir(&s->xf.inv, ray->dir);
 	}
 	h->ns = v3(0, 0, 0);
-	if (!primitive_intersect(s, &r, h))
-		return false;
+	h->uv = (struct vec2){ 0, 0 };
+	return primitive_intersect(s, &r, h);
+}
+
+void shape_hit_finish(const struct shape *s, struct geom_hit *h)
+{
+	if (s->kind == SHAPE_CSG)
+		return;
 	if (s->has_xf) {
 		h->p = xf_point(&s->xf.fwd, h->p);
 		h->n = xf_normal(&s->xf, h->n);
@@ -108,9 +114,47 @@ bool shape_intersect(const struct shape *s, const struct geom_ray *ray,
 		h->n = v3_neg(h->n);
 		h->ns = v3_neg(h->ns);
 	}
-	h->uv.x *= s->uv_scale;
-	h->uv.y *= s->uv_scale;
 	h->leaf = s;
+}
+
+/* The chart in shape-space lengths; the kinds that make it while they
+ * intersect have left it in h->uv. */
+static struct vec2 primitive_chart(const struct shape *s,
+				   const struct geom_hit *h)
+{
+	switch (s->kind) {
+	case SHAPE_SPHERE: return sphere_chart(s, h);
+	case SHAPE_BOX: return box_chart(s, h);
+	case SHAPE_PLANE: return plane_chart(s, h);
+	case SHAPE_CYLINDER:
+	case SHAPE_CONE: return cone_chart(s, h);
+	case SHAPE_DISC: return disc_chart(s, h);
+	case SHAPE_TORUS: return torus_chart(s, h);
+	case SHAPE_POLYGON: return polygon_chart(s, h);
+	case SHAPE_PRISM: return prism_chart(s, h);
+	case SHAPE_TRIANGLE:
+	case SHAPE_MESH:
+	case SHAPE_LATHE:
+	case SHAPE_SOR:
+	case SHAPE_CSG: break;
+	}
+	return h->uv;
+}
+
+void shape_hit_chart(struct geom_hit *h)
+{
+	const struct shape *s = h->leaf;
+	struct vec2 uv = primitive_chart(s, h);
+	h->uv = (struct vec2){ uv.x * s->uv_scale, uv.y * s->uv_scale };
+}
+
+bool shape_intersect(const struct shape *s, const struct geom_ray *ray,
+		     struct geom_hit *h)
+{
+	if (!shape_intersect_local(s, ray, h))
+		return false;
+	shape_hit_finish(s, h);
+	shape_hit_chart(h);
 	return true;
 }
 

@@ -58,10 +58,17 @@ bool sphere_intersect(const struct shape *s, const struct geom_ray *r,
 	h->n = n;
 	h->p = v3_madd(c, n, radius);
 	h->face = 0;
-	/* longitude and colatitude, times the radius */
-	h->uv = (struct vec2){ atan2(n.z, n.x) * radius,
-			       acos(fmax(-1.0, fmin(1.0, n.y))) * radius };
+	h->local = n;
 	return true;
+}
+
+/* Longitude and colatitude, times the radius. */
+struct vec2 sphere_chart(const struct shape *s, const struct geom_hit *h)
+{
+	struct vec3 n = h->local;
+	cs_real radius = s->u.sphere.radius;
+	return (struct vec2){ atan2(n.z, n.x) * radius,
+			      acos(fmax(-1.0, fmin(1.0, n.y))) * radius };
 }
 
 bool sphere_inside(const struct shape *s, struct vec3 p)

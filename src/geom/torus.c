@@ -79,9 +79,17 @@ bool torus_intersect(const struct shape *s, const struct geom_ray *r,
 	h->n = n_out;
 	h->p = v3_madd(c, n_out, rr);
 	h->face = 0;
-	h->uv = (struct vec2){ atan2(p.z, p.x) * R,
-			       atan2(p.y, q - R) * rr };
+	h->local = p;
 	return true;
+}
+
+/* Both angles, times their radii. */
+struct vec2 torus_chart(const struct shape *s, const struct geom_hit *h)
+{
+	struct vec3 p = h->local;
+	cs_real R = s->u.torus.major, rr = s->u.torus.minor;
+	cs_real q = sqrt(p.x * p.x + p.z * p.z);
+	return (struct vec2){ atan2(p.z, p.x) * R, atan2(p.y, q - R) * rr };
 }
 
 bool torus_inside(const struct shape *s, struct vec3 p)

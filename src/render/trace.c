@@ -208,7 +208,7 @@ static struct col3 filtered_shadow(const struct tracer *t, struct ray *q,
 	cs_real travelled = 0;
 	for (int i = 0; i < MAX_PASSES && q->tmax > 0; i++) {
 		struct hit h;
-		if (!world_intersect(t->ts->world, q, &h))
+		if (!world_intersect_nochart(t->ts->world, q, &h))
 			return vis;
 		travelled += h.t;
 		if (!shadow_ignores(t, &h, l)) {
@@ -364,8 +364,10 @@ static struct col3 one_light(struct tracer *t, const struct ray *r,
 static struct col3 caustic_light(const struct tracer *t, const struct ray *r,
 				 const struct surface *s)
 {
+	struct hit charted = *s->hit;
+	world_hit_chart(&charted);
 	cs_real e[3];
-	caustics_irradiance(t->ts->maps, s->hit, e);
+	caustics_irradiance(t->ts->maps, &charted, e);
 	struct col3 irradiance = in_mode(r, e[0], e[1], e[2]);
 	return col3_scale(col3_mul(s->pigment, irradiance),
 			  s->fin->diffuse * s->opacity);
@@ -651,7 +653,7 @@ static bool find_hit(const struct tracer *t, const struct ray *r,
 	struct ray q = *r;
 	cs_real travelled = 0;
 	for (int i = 0; i < MAX_PASSES; i++) {
-		if (!world_intersect(t->ts->world, &q, h))
+		if (!world_intersect_nochart(t->ts->world, &q, h))
 			return false;
 		if (!skips(h->obj, kind)) {
 			h->t += travelled;

@@ -795,6 +795,95 @@ static void t_sor_vase(void **state)
 	}
 }
 
+/* The chart is the surface's own, in shape space, scaled to world
+ * lengths: the same object turned, moved and scaled by k, hit by the ray
+ * moved with it, gives the same face and k times the chart.  (The chart is
+ * made apart from the hit, from what the hit kept in shape space; taking
+ * a world-space number there breaks this.)  Returns the hits compared. */
+static int chart_follows_transform(struct sc_object *o, struct vec3 centre,
+				   double size, int rays)
+{
+	const double k = 2.5;
+	struct shape *plain = make(o);
+	struct xform sc, t;
+	assert_true(xf_scale(v3(k, k, k), &sc));
+	t = xf_then(xf_then(sc, xf_rotate(v3(23, -41, 67))),
+		    xf_translate(v3(3, -7, 11)));
+	struct sc_object *moved = new_obj(o->kind);
+	*moved = *o;
+	transform(moved, t);
+	struct shape *turned = make(moved);
+	int n = 0;
+	for (int i = 0; i < rays; i++) {
+		struct vec3 org = v3_add(centre, v3_scale(rnd_unit(), 4 * size));
+		struct vec3 to = v3_add(centre, v3_scale(rnd_unit(), size));
+		struct vec3 d = v3_sub(to, org);
+		struct geom_hit a, b;
+		if (!hit(plain, org, d, &a))
+			continue;
+		assert_true(hit(turned, xf_point(&t.fwd, org), xf_dir(&t.fwd, d),
+				&b));
+		assert_int_equal(a.face, b.face);
+		double tol = 1e-9 * k * (size + fabs(a.uv.x) + fabs(a.uv.y));
+		assert_near(b.uv.x, k * a.uv.x, tol);
+		assert_near(b.uv.y, k * a.uv.y, tol);
+		n++;
+	}
+	return n;
+}
+
+static void t_chart_follows_transform(void **state)
+{
+	(void)state;
+	struct sc_object *o;
+	assert_true(chart_follows_transform(sphere_obj(v3(1, 0.5, 0), 1),
+					    v3(1, 0.5, 0), 1, 500) > 100);
+	assert_true(chart_follows_transform(box_obj(v3(-1, -0.5, -2),
+						    v3(1, 0.5, 2)),
+					    v3(0, 0, 0), 2, 500) > 100);
+	o = new_obj(OBJ_PLANE);
+	o->u.plane.normal = v3(0.3, 1, 0.2);
+	o->u.plane.distance = 0.5;
+	assert_true(chart_follows_transform(o, v3(0, 0, 0), 1, 500) > 100);
+	assert_true(chart_follows_transform(cylinder_obj(v3(0, 0, 0),
+							 v3(1, 2, 0), 0.6,
+							 false),
+					    v3(0.5, 1, 0), 1.2, 500) > 100);
+	o = new_obj(OBJ_CONE);
+	o->u.cone.base = v3(0, 0, 0);
+	o->u.cone.base_radius = 1;
+	o->u.cone.cap = v3(0, 1, 0.5);
+	o->u.cone.cap_radius = 0.3;
+	assert_true(chart_follows_transform(o, v3(0, 0.5, 0.25), 1, 500) > 100);
+	o = new_obj(OBJ_DISC);
+	o->u.disc.centre = v3(1, 1, 1);
+	o->u.disc.normal = v3(0.5, 0, 3);
+	o->u.disc.radius = 2;
+	o->u.disc.hole_radius = 0.5;
+	assert_true(chart_follows_transform(o, v3(1, 1, 1), 2, 500) > 100);
+	o = new_obj(OBJ_TORUS);
+	o->u.torus.major = 1;
+	o->u.torus.minor = 0.4;
+	assert_true(chart_follows_transform(o, v3(0, 0, 0), 1.4, 500) > 100);
+	static struct vec3 pts[] = {
+		{ -2, -2, 1 }, { 2, -2, 1 }, { 2, 2, 1 }, { -2, 2, 1 }, { -2, -2, 1 },
+	};
+	o = new_obj(OBJ_POLYGON);
+	o->u.polygon.points = pts;
+	o->u.polygon.npoints = sizeof pts / sizeof pts[0];
+	assert_true(chart_follows_transform(o, v3(0, 0, 1), 2, 500) > 100);
+	struct vec2 outline[] = { { -1, -1 }, { 1, -1 }, { 1.2, 0.5 },
+				  { -0.5, 1 }, { -1, -1 } };
+	for (int conic = 0; conic < 2; conic++) {
+		o = outline_obj(OBJ_PRISM, SPLINE_LINEAR, outline, 5);
+		o->u.prism.h1 = conic ? 0.5 : -1;
+		o->u.prism.h2 = 1.5;
+		o->u.prism.conic_sweep = conic;
+		assert_true(chart_follows_transform(o, v3(0, 0.5, 0), 1.5, 500) >
+			    100);
+	}
+}
+
 static void t_entry_law_all_solids(void **state)
 {
 	(void)state;
@@ -977,6 +1066,7 @@ int main(void)
 		cmocka_unit_test(t_sor_is_cylinder),
 		cmocka_unit_test(t_sor_vase),
 		cmocka_unit_test(t_entry_law_all_solids),
+		cmocka_unit_test(t_chart_follows_transform),
 		cmocka_unit_test(t_csg_difference_sequence),
 		cmocka_unit_test(t_csg_union_merge_intersection),
 		cmocka_unit_test(t_inverse_primitive),
