@@ -3,8 +3,10 @@
 #
 #   tests/fuzz/make_corpus.sh [OUT]	(OUT: build-fuzz by default)
 #
-# Seeds are the scenes of the test suite and the standard library, copied to
-# OUT/seeds under names saying where they came from.  The dictionary,
+# Seeds are the scenes of the test suite and the standard library, and
+# POV-Ray 3.7's include files when the povray package is installed (the
+# language's POV-Ray syntax), copied to OUT/seeds under names saying where
+# they came from.  The dictionary,
 # OUT/fuzz_eval.dict, holds every keyword of src/lang/keywords.def, the
 # builtin names of src/lang/builtin.c, the directives and the punctuation,
 # so it follows the language as it grows.
@@ -13,7 +15,7 @@ cd "$(dirname "$0")/../.."
 out=${1:-build-fuzz}
 mkdir -p "$out/seeds"
 for f in tests/parse/*.csc tests/eval/*.csc tests/errors/*.csc \
-	 stdlib/*.inc stdlib/*.csc; do
+	 stdlib/*.inc stdlib/*.csc /usr/share/povray-3.7/include/*.inc; do
 	[ -e "$f" ] || continue
 	cp "$f" "$out/seeds/$(echo "$f" | tr / _)"
 done
