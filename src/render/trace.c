@@ -67,10 +67,14 @@ struct surface {
 };
 
 /* Crossing the surface of an interior: from which medium into which, and
- * the stack after it. */
+ * the stack after it; the two indices at one wavelength, kept because the
+ * Fresnel term and the refraction both need them (a glass's Sellmeier
+ * index costs three divisions and a root). */
 struct crossing {
 	const struct sc_interior *from, *to;	/* NULL: the atmosphere */
 	struct trace_media after;
+	cs_real lambda_nm;	/* of n_from and n_to; -1: none yet */
+	cs_real n_from, n_to;
 };
 
 static struct col3 trace_ray(struct tracer *t, const struct ray *r,
@@ -419,6 +423,7 @@ static void media_remove(struct trace_media *m, int k)
 static void cross(const struct trace_media *m, const struct sc_interior *in,
 		  bool entering, struct crossing *c)
 {
+	c->lambda_nm = -1;
 	c->after = *m;
 	const struct sc_interior *back = m->n ? m->in[m->n - 1] : NULL;
 	if (entering) {
@@ -444,6 +449,20 @@ static void cross(const struct trace_media *m, const struct sc_interior *in,
 		media_remove(&c->after, k);
 		c->from = c->to = back;
 	}
+}
+
+/* The indices on both sides of c at lambda_nm (0: RGB), each computed
+ * once per crossing and wavelength. */
+static void crossing_iors(struct crossing *c, cs_real lambda_nm, cs_real *n1,
+			  cs_real *n2)
+{
+	if (c->lambda_nm != lambda_nm) {
+		c->n_from = ior_of(c->from, lambda_nm);
+		c->n_to = ior_of(c->to, lambda_nm);
+		c->lambda_nm = lambda_nm;
+	}
+	*n1 = c->n_from;
+	*n2 = c->n_to;
 }
 
 /* ------------------------------------------------------ secondary rays */
@@ -503,10 +522,11 @@ static bool refract_at(const struct surface *s, struct vec3 n, cs_real n1,
  * the light was totally reflected instead. */
 static struct col3 refract(struct tracer *t, const struct ray *r,
 			   const struct surface *s, const struct trace_media *m,
-			   const struct crossing *c, cs_real weight, int level,
+			   struct crossing *c, cs_real weight, int level,
 			   enum ray_kind kind, bool *tir)
 {
-	cs_real n1 = ior_of(c->from, r->lambda_nm), n2 = ior_of(c->to, r->lambda_nm);
+	cs_real n1, n2;
+	crossing_iors(c, r->lambda_nm, &n1, &n2);
 	if (fabs(n1 / n2 - 1) < IOR_EPSILON)
 		return pass_through(t, r, s, &c->after, weight, level, kind);
 	struct vec3 dir;
@@ -532,7 +552,7 @@ static struct col3 refract(struct tracer *t, const struct ray *r,
  * white, and colour noise comes only from colour. */
 static struct col3 split(struct tracer *t, const struct ray *r,
 			 const struct surface *s, const struct trace_media *m,
-			 const struct crossing *c, cs_real weight, int level)
+			 struct crossing *c, cs_real weight, int level)
 {
 	int n = t->ts->nspectral;
 	double u[MAX_SPECTRAL];
@@ -553,31 +573,28 @@ static struct col3 split(struct tracer *t, const struct ray *r,
 	return col3_scale(sum, 1.0 / n);
 }
 
-/* The light from behind s: straight through a surface without interior,
- * refracted (or split into wavelengths) at an interior's surface. */
+/* The light from behind s: straight through a surface without interior
+ * (c NULL), refracted (or split into wavelengths) at an interior's
+ * surface. */
 static struct col3 transmit(struct tracer *t, const struct ray *r,
 			    const struct surface *s, const struct trace_media *m,
-			    cs_real weight, int level, enum ray_kind kind,
-			    bool *tir)
+			    struct crossing *c, cs_real weight, int level,
+			    enum ray_kind kind, bool *tir)
 {
-	const struct sc_interior *in = s->hit->interior;
-	if (!in)
+	if (!c)
 		return pass_through(t, r, s, m, weight, level, kind);
-	struct crossing c;
-	cross(m, in, s->entering, &c);
 	if (t->ts->spectral && r->lambda_nm == 0 &&
-	    (is_dispersive(c.from) || is_dispersive(c.to)))
-		return split(t, r, s, m, &c, weight, level);
-	return refract(t, r, s, m, &c, weight, level, kind, tir);
+	    (is_dispersive(c->from) || is_dispersive(c->to)))
+		return split(t, r, s, m, c, weight, level);
+	return refract(t, r, s, m, c, weight, level, kind, tir);
 }
 
 /* ------------------------------------------------------ one ray */
 
 /* The reflection colour of s and its weight factor; the Fresnel term sees
- * the same media as the refraction would. */
+ * the same media as the refraction would (c; NULL: s has no interior). */
 static struct col3 reflectivity(const struct ray *r, const struct surface *s,
-				const struct trace_media *m,
-				cs_real *weight_factor)
+				struct crossing *c, cs_real *weight_factor)
 {
 	const struct sc_finish *f = s->fin;
 	struct col3 rmin = rgbft_in_mode(r, f->reflection_min);
@@ -588,12 +605,10 @@ static struct col3 reflectivity(const struct ray *r, const struct surface *s,
 	}
 	cs_real cos_i = -v3_dot(s->d, s->n);
 	cs_real fresnel = 0;
-	if (f->reflection_fresnel && s->hit->interior) {
-		struct crossing c;
-		cross(m, s->hit->interior, s->entering, &c);
-		fresnel = optics_fresnel(fmax(fabs(cos_i), 1e-9),
-					 ior_of(c.from, r->lambda_nm),
-					 ior_of(c.to, r->lambda_nm));
+	if (f->reflection_fresnel && c) {
+		cs_real n1, n2;
+		crossing_iors(c, r->lambda_nm, &n1, &n2);
+		fresnel = optics_fresnel(fmax(fabs(cos_i), 1e-9), n1, n2);
 	}
 	struct col3 reflec = shade_reflectivity(f, rmin, rmax, cos_i, fresnel,
 						weight_factor);
@@ -622,12 +637,17 @@ static struct col3 shade(struct tracer *t, const struct ray *r,
 	struct surface s;
 	surface_init(t, r, h, &s);
 	struct col3 out = local_light(t, r, &s);
+	struct crossing crossing, *c = NULL;
+	if (h->interior) {
+		cross(m, h->interior, s.entering, &crossing);
+		c = &crossing;
+	}
 	cs_real rweight;
-	struct col3 reflec = reflectivity(r, &s, m, &rweight);
+	struct col3 reflec = reflectivity(r, &s, c, &rweight);
 	struct col3 fil = filter_colour(&s, reflec);
 	bool tir = false;
 	if (fmin(1.0, fabs(col3_grey(fil))) > t->ts->bailout) {
-		struct col3 through = transmit(t, r, &s, m,
+		struct col3 through = transmit(t, r, &s, m, c,
 					       weight * col3_max_abs(fil), level,
 					       kind, &tir);
 		/* totally reflected light is not filtered (POV-Ray) */
