@@ -92,6 +92,11 @@ void render_request_stop(void)
 	atomic_store(&stop_requested, true);
 }
 
+bool render_stop_requested(void)
+{
+	return atomic_load(&stop_requested);
+}
+
 /* ------------------------------------------------------------ samples */
 
 /* One camera sample through film position (fx, fy). */

@@ -59,5 +59,7 @@ void render_print_stats(FILE *f, const struct render_stats *s);
  * tiles and return false.  Async-signal-safe: a SIGINT handler may call
  * it. */
 void render_request_stop(void);
+/* Whether a stop was asked for: the light pass polls it between jobs. */
+bool render_stop_requested(void);
 
 #endif
