@@ -5,7 +5,10 @@
  * and vertices, and grazing ones), prisms, lathes and sors compared with
  * the box or cylinder they equal, the law that a ray entering a solid goes
  * from outside to inside at its first hit (for every solid kind and
- * spline), and the entering/leaving sequence of CSG along a ray.
+ * spline), and the entering/leaving sequence of CSG along a ray.  Also:
+ * the root solver against what a Sturm sequence would find (close root
+ * pairs, near misses, rays grazing a torus anywhere), and charts that
+ * follow their object's transform.
  */
 #include "cscene.h"
 
@@ -206,6 +209,61 @@ static void t_poly_degenerate(void **state)
 	double e[4] = { -1, 0, 0, 1 };
 	assert_int_equal(poly_roots(e, 3, 0, 1, out), 1);
 	assert_near(out[0], 1, 1e-15);
+}
+
+/* Multiplies c (degree *deg) by x^2 + b x + k. */
+static void times_quadratic(double *c, int *deg, double b, double k)
+{
+	double out[7] = { 0 };
+	for (int i = 0; i <= *deg; i++) {
+		out[i] += k * c[i];
+		out[i + 1] += b * c[i];
+		out[i + 2] += c[i];
+	}
+	*deg += 2;
+	memcpy(c, out, sizeof out);
+}
+
+/* What POV-Ray's sturm would add: a Sturm sequence counts every distinct
+ * real root, including a pair so close that a solver looking for sign
+ * changes on a coarse grid misses it.  poly_roots brackets each root
+ * between the critical points, so it finds the same: polynomials of degree
+ * 3 to 6 with a pair of roots 1e-1 to 1e-7 apart (both found, as exactly
+ * as their double coefficients define them: 1e-15 over the spacing) and a
+ * complex pair 1e-1 to 1e-7 off the real axis (no root there), beside
+ * spread simple roots. */
+static void t_poly_close_pairs_and_near_misses(void **state)
+{
+	(void)state;
+	for (int trial = 0; trial < 4000; trial++) {
+		int deg = 0, extra = 1 + trial % 3;	/* degree 3 + 1..3 */
+		bool pair = trial % 2 == 0;
+		double c[7] = { 1 }, want[6];
+		int nwant = 0;
+		double a = rnd_in(0.2, 0.8), d = pow(10, -1 - (trial / 2) % 7);
+		/* (x - a)(x - a - d), or (x - a)^2 + d^2 */
+		times_quadratic(c, &deg, -(2 * a + (pair ? d : 0)),
+				pair ? a * (a + d) : a * a + d * d);
+		if (pair) {
+			want[nwant++] = a;
+			want[nwant++] = a + d;
+		}
+		for (int i = 0; i < extra; i++) {
+			double r = i == 0 ? rnd_in(-0.9, -0.1) : rnd_in(1.1, 1.9) + i;
+			double next[7] = { 0 };
+			for (int k = 0; k <= deg; k++) {
+				next[k] -= r * c[k];
+				next[k + 1] += c[k];
+			}
+			deg++;
+			memcpy(c, next, sizeof next);
+		}
+		double out[6];
+		int m = poly_roots(c, deg, 0, 1, out);
+		assert_int_equal(m, nwant);
+		for (int i = 0; i < m; i++)
+			assert_near(out[i], want[i], 1e-15 / d + 1e-12);
+	}
 }
 
 /* ---------------------------------------------------------- spheres */
@@ -884,6 +942,63 @@ static void t_chart_follows_transform(void **state)
 	}
 }
 
+/* Rays grazing a turned torus (R 1, r 0.4) at random points of its outer
+ * half (where it curves the same way in every direction, cos of the tube
+ * angle > 0.5), along random tangent directions, moved h = 1e-4 .. 1e-14
+ * off the tangent plane: moved in, the ray meets the surface twice near
+ * the point of tangency, 2 sqrt(2 h / kappa) apart (kappa the normal
+ * curvature along the ray, Euler's formula; to 5e-8 once h is below
+ * 1e-6, where the rounding of the quartic's coefficients starts to show);
+ * moved out, not at all.  This is where a solver that needs sturm loses
+ * roots. */
+static void t_torus_grazing_everywhere(void **state)
+{
+	(void)state;
+	const double R = 1, r = 0.4;
+	struct sc_object *o = new_obj(OBJ_TORUS);
+	o->u.torus.major = R;
+	o->u.torus.minor = r;
+	struct xform t = xf_then(xf_rotate(v3(20, 35, -50)),
+				 xf_translate(v3(0.3, -0.2, 0.7)));
+	transform(o, t);
+	struct shape *s = make(o);
+	for (int trial = 0; trial < 3000; trial++) {
+		double theta = rnd_in(0, 2 * M_PI), phi = rnd_in(-1, 1);
+		double ct = cos(theta), st = sin(theta);
+		/* shape space: point, outward normal, and the two principal
+		 * directions with their curvatures */
+		struct vec3 n = v3(cos(phi) * ct, sin(phi), cos(phi) * st);
+		struct vec3 q = v3_add(v3(R * ct, 0, R * st), v3_scale(n, r));
+		struct vec3 e_tube = v3(-sin(phi) * ct, cos(phi), -sin(phi) * st);
+		struct vec3 e_ring = v3(-st, 0, ct);
+		double k_tube = 1 / r, k_ring = cos(phi) / (R + r * cos(phi));
+		double alpha = rnd_in(0, M_PI);
+		struct vec3 d = v3_add(v3_scale(e_tube, cos(alpha)),
+				       v3_scale(e_ring, sin(alpha)));
+		double kappa = k_tube * cos(alpha) * cos(alpha) +
+			       k_ring * sin(alpha) * sin(alpha);
+		double h = pow(10, -4 - trial % 11);
+		bool in = trial % 2 == 0;
+		struct vec3 at = v3_madd(q, n, in ? -h : h);
+		struct vec3 org = v3_madd(at, d, -2);
+		struct geom_hit hits[8];
+		int nh = all_hits(s, xf_point(&t.fwd, org), xf_dir(&t.fwd, d),
+				  hits, 8);
+		double half = sqrt(2 * h / kappa), window = 4 * half + 1e-9;
+		int near = 0;
+		double tnear[2] = { 0, 0 };
+		for (int i = 0; i < nh; i++) {
+			if (fabs(hits[i].t - 2) < window && near < 2)
+				tnear[near] = hits[i].t;
+			near += fabs(hits[i].t - 2) < window;
+		}
+		assert_int_equal(near, in ? 2 : 0);
+		if (in && h <= 1e-6)
+			assert_near(tnear[1] - tnear[0], 2 * half,
+				    1e-3 * half + 5e-8);
+	}
+}
+
 static void t_entry_law_all_solids(void **state)
 {
 	(void)state;
@@ -1045,6 +1160,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(t_poly_known_roots),
 		cmocka_unit_test(t_poly_degenerate),
+		cmocka_unit_test(t_poly_close_pairs_and_near_misses),
 		cmocka_unit_test(t_sphere_analytic),
 		cmocka_unit_test(t_sphere_transformed),
 		cmocka_unit_test(t_box_faces_edges_vertices),
@@ -1066,6 +1182,7 @@ int main(void)
 		cmocka_unit_test(t_sor_is_cylinder),
 		cmocka_unit_test(t_sor_vase),
 		cmocka_unit_test(t_entry_law_all_solids),
+		cmocka_unit_test(t_torus_grazing_everywhere),
 		cmocka_unit_test(t_chart_follows_transform),
 		cmocka_unit_test(t_csg_difference_sequence),
 		cmocka_unit_test(t_csg_union_merge_intersection),
