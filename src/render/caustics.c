@@ -654,15 +654,28 @@ struct chart_work {
 static bool make_kernel(const struct chart_work *cw, const struct lp_splat *sp,
 			struct splat_kernel *k)
 {
-	double it = 1 / cw->texel, it2 = it * it;
+	double it = 1 / cw->texel, it2 = it * it, cu = sp->u * it, cv = sp->v * it;
 	double cov[3] = { (double)sp->cov[0] * it2, (double)sp->cov[1] * it2,
 			  (double)sp->cov[2] * it2 };
+	double fan[4][2];
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 2; j++)
+			fan[i][j] = (double)sp->fan[i][j] * it;
 	if (cw->sigma_fixed > 0) {
 		cov[0] = cov[2] = cw->sigma_fixed * cw->sigma_fixed;
 		cov[1] = 0;
+	} else if (splat_tent_init(k, cu, cv, fan)) {
+		return true;
 	}
-	return splat_kernel_init(k, sp->u * it, sp->v * it, cov,
-				 SIGMA_MIN_TEXELS, SIGMA_MAX_TEXELS);
+	/* a gaussian is centred on the ray's footprint, the cell between
+	 * the midpoints to its neighbours (lightpass.c's footprint_centre;
+	 * a zero fan: already there) */
+	for (int i = 0; i < 4; i++) {
+		cu += 0.25 * fan[i][0];
+		cv += 0.25 * fan[i][1];
+	}
+	return splat_kernel_init(k, cu, cv, cov, SIGMA_MIN_TEXELS,
+				 SIGMA_MAX_TEXELS);
 }
 
 /* The texel rows of one parallel deposit job: BAND_TILES tile rows, so

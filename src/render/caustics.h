@@ -2,9 +2,15 @@
  * caustics: the light pass (paper sections 3 and 4.1).  Rays are shot from
  * each light on a regular grid of directions where the light's item buffer
  * sees a caustic caster, traced through specular surfaces, and their power
- * is deposited as footprint-scaled gaussian splats in sparse illumination
- * maps on the diffuse surfaces they reach.  The eye pass then reads the
- * irradiance there.
+ * is deposited as footprint-shaped splats in sparse illumination maps on
+ * the diffuse surfaces they reach.  The eye pass then reads the
+ * irradiance there.  A splat is a tent reaching exactly to the ray's grid
+ * neighbours' hits (splat.h), so that where the wavefront's spacing grows
+ * fast (toward the horizon, where each ray's cell is several times its
+ * inner neighbour's and carries as much more power) no ray lays its power
+ * over its narrower neighbours' ground; gaussians (paper 3.2.2) take the
+ * splats a tent cannot shape: sub-texel ones, folds, and rays through
+ * dispersion, which spread over their band of wavelengths too.
  *
  * Casters: when any object of the scene has photons { target } (POV-Ray's
  * flag; a target CSG makes all its leaves targets), exactly those objects.

@@ -539,6 +539,56 @@ double lp_footprint(const struct lp_hitpos *c, const struct lp_hitpos *nb[4],
 	return fabs(eu[0] * ev[1] - eu[1] * ev[0]);
 }
 
+void lp_fan(const struct lp_hitpos *c, const struct lp_hitpos *nb[4],
+	    double a0, double fan[4][2])
+{
+	bool ok[4];
+	for (int k = 0; k < 4; k++) {
+		ok[k] = nb[k] && same_sheet(c, nb[k]);
+		fan[k][0] = ok[k] ? nb[k]->u - c->u : 0;
+		fan[k][1] = ok[k] ? nb[k]->v - c->v : 0;
+	}
+	for (int a = 0; a < 4; a += 2)
+		for (int j = 0; j < 2; j++) {
+			if (ok[a] && !ok[a + 1])
+				fan[a + 1][j] = -fan[a][j];
+			if (ok[a + 1] && !ok[a])
+				fan[a][j] = -fan[a + 1][j];
+		}
+	bool hu = ok[0] || ok[1], hv = ok[2] || ok[3];
+	if (hu && hv)
+		return;
+	/* lp_footprint's completion of the missing axis */
+	double eu[2] = { 0.5 * (fan[0][0] - fan[1][0]), 0.5 * (fan[0][1] - fan[1][1]) };
+	double ev[2] = { 0.5 * (fan[2][0] - fan[3][0]), 0.5 * (fan[2][1] - fan[3][1]) };
+	double lu = hypot(eu[0], eu[1]), lv = hypot(ev[0], ev[1]);
+	double tiny = 1e-6 * sqrt(a0);
+	bool fill_u = true, fill_v = true;
+	if (hu && lu > tiny) {
+		ev[0] = -eu[1] / lu * (a0 / lu);
+		ev[1] = eu[0] / lu * (a0 / lu);
+		fill_u = false;
+	} else if (hv && lv > tiny) {
+		eu[0] = ev[1] / lv * (a0 / lv);
+		eu[1] = -ev[0] / lv * (a0 / lv);
+		fill_v = false;
+	} else {
+		double s = sqrt(a0);
+		eu[0] = s; eu[1] = 0;
+		ev[0] = 0; ev[1] = s;
+	}
+	for (int j = 0; j < 2; j++) {
+		if (fill_u) {
+			fan[0][j] = eu[j];
+			fan[1][j] = -eu[j];
+		}
+		if (fill_v) {
+			fan[2][j] = ev[j];
+			fan[3][j] = -ev[j];
+		}
+	}
+}
+
 /*
  * A ray's footprint is the cell between the midpoints to its neighbours;
  * where the wavefront diverges fast (a floor at grazing incidence far
@@ -578,13 +628,17 @@ static const struct rec *find_rec(const struct lp_scratch *s, uint64_t sig,
 }
 
 static void add_splat(struct lp_result *out, const struct rec *r,
-		      const struct lp_hitpos *centre, const double cov[3])
+		      const struct lp_hitpos *centre, const double cov[3],
+		      const double fan[4][2])
 {
 	CS_GROW(out->splats, out->cap, out->nsplats + 1);
 	struct lp_splat *sp = &out->splats[out->nsplats++];
 	sp->chart = r->chart;
 	sp->u = centre->u;
 	sp->v = centre->v;
+	for (int k = 0; k < 4; k++)
+		for (int j = 0; j < 2; j++)
+			sp->fan[k][j] = fan ? (float)fan[k][j] : 0;
 	for (int k = 0; k < 3; k++) {
 		sp->cov[k] = (float)cov[k];
 		sp->power[k] = (float)r->power[k];
@@ -599,20 +653,22 @@ static void add_splat(struct lp_result *out, const struct rec *r,
  * so its splat also spreads the way its landing point moves from one
  * wavelength to the next (with the same sigma per spacing as in space).
  * A prism's spectrum then comes out continuous rather than as one image
- * of the beam per wavelength.
+ * of the beam per wavelength.  Such a splat is a gaussian (a tent has no
+ * third axis); false when there is no spread to add.
  */
-static void add_spectral_spread(const struct lp_hitpos *c,
+static bool add_spectral_spread(const struct lp_hitpos *c,
 				const struct rec *plus, const struct rec *minus,
 				double cov[3])
 {
 	double e[2];
 	if (!grid_axis(c, plus ? &plus->pos : NULL, minus ? &minus->pos : NULL,
 		       e))
-		return;
+		return false;
 	const double k2 = LP_SIGMA_PER_SPACING * LP_SIGMA_PER_SPACING;
 	cov[0] += k2 * e[0] * e[0];
 	cov[1] += k2 * e[0] * e[1];
 	cov[2] += k2 * e[1] * e[1];
+	return true;
 }
 
 static void splat_own_recs(const struct lp_scratch *s, const struct region *g,
@@ -637,14 +693,16 @@ static void splat_own_recs(const struct lp_scratch *s, const struct region *g,
 		const struct lp_hitpos *nb[4];
 		for (int k = 0; k < 4; k++)
 			nb[k] = nr[k] ? &nr[k]->pos : NULL;
-		double cov[3];
+		double cov[3], fan[4][2];
 		lp_footprint(&r->pos, nb, r->a0, cov);
-		struct lp_hitpos centre = r->pos;
-		footprint_centre(&centre, nb);
-		add_spectral_spread(&r->pos,
+		lp_fan(&r->pos, nb, r->a0, fan);
+		bool banded = add_spectral_spread(&r->pos,
 			wave + 1 < nwaves ? find_rec(s, r->sig, r->cell + ncells) : NULL,
 			wave > 0 ? find_rec(s, r->sig, r->cell - ncells) : NULL, cov);
-		add_splat(out, r, &centre, cov);
+		struct lp_hitpos centre = r->pos;
+		if (banded)
+			footprint_centre(&centre, nb);
+		add_splat(out, r, &centre, cov, banded ? NULL : fan);
 	}
 }
 

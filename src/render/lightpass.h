@@ -9,7 +9,8 @@
  * path, plus the receiving chart) says which hits of neighbouring rays
  * belong to the same wavefront; from those the footprint of the ray on the
  * receiver is estimated, and the ray becomes one splat: power, chart
- * position and footprint covariance.  Rasterising splats into maps is the
+ * position, the fan of offsets to its neighbours' hits and the footprint
+ * covariance.  Rasterising splats into maps is the
  * caller's (caustics.c).
  *
  * Work is cut into blocks of LP_BLOCK x LP_BLOCK cells; a block traces a
@@ -69,13 +70,18 @@ struct lp_block {
 	int32_t x0, y0;		/* first cell */
 };
 
-/* A ray's deposit, before rasterisation.  Chart units are world units. */
+/* A ray's deposit, before rasterisation.  Chart units are world units.
+ * It is a tent over its fan (splat.h) centred on the ray's hit, or,
+ * where the fan is zero (a ray through dispersion stands for a band of
+ * wavelengths and spreads across it too), a gaussian of covariance cov
+ * centred on its footprint. */
 struct lp_splat {
 	uint64_t chart;		/* prim_id << 32 | face */
 	double u, v;		/* chart position */
 	float cov[3];		/* footprint covariance xx, xy, yy; the
 				 * footprint's area is sqrt(det) / sigma^2
 				 * per spacing squared */
+	float fan[4][2];	/* lp_fan, or zero */
 	float power[3];		/* linear RGB, negative for shadow rays */
 };
 
@@ -127,5 +133,13 @@ double lp_chart_stretch(const struct hit *h);
  * returns the footprint area |det J|. */
 double lp_footprint(const struct lp_hitpos *c, const struct lp_hitpos *nb[4],
 		    double a0, double cov[3]);
+
+/* The tent's fan of the ray landing at c (neighbours and a0 as for
+ * lp_footprint): the vectors in the chart from c to its neighbours' hits
+ * at +u, -u, +v, -v.  A missing neighbour's is its opposite's mirrored;
+ * a missing axis is completed as lp_footprint does, so the fan's central
+ * Jacobian is lp_footprint's J. */
+void lp_fan(const struct lp_hitpos *c, const struct lp_hitpos *nb[4],
+	    double a0, double fan[4][2]);
 
 #endif

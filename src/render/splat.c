@@ -1,8 +1,8 @@
 /*
- * splat.c: anisotropic gaussian kernels and their exact-power deposit.
- * A kernel's weights are computed once (splat_weigh) and both summed and
- * deposited from there, which is what makes the deposited total equal
- * the carried power.
+ * splat.c: anisotropic gaussian and tent kernels and their exact-power
+ * deposit.  A kernel's weights are computed once (splat_weigh) and both
+ * summed and deposited from there, which is what makes the deposited
+ * total equal the carried power.
  */
 #include "cscene.h"
 
@@ -55,6 +55,7 @@ bool splat_kernel_init(struct splat_kernel *k, double cx, double cy,
 {
 	double l1, l2, ex, ey;
 	double lo = sigma_min * sigma_min, hi = sigma_max * sigma_max;
+	k->tent = false;
 	if (isfinite(cov[0]) && isfinite(cov[1]) && isfinite(cov[2])) {
 		eigen2(cov[0], cov[1], cov[2], &l1, &l2, &ex, &ey);
 	} else {	/* no shape known: the widest kernel allowed */
@@ -88,6 +89,170 @@ bool splat_kernel_init(struct splat_kernel *k, double cx, double cy,
 	return true;
 }
 
+/* A tent's quadrants, each between two half-axes of its fan (+u, -u, +v,
+ * -v), in turning order: a fan that does not fold turns one way. */
+static const int tent_quadrant[4][2] = { { 0, 2 }, { 2, 1 }, { 1, 3 },
+					 { 3, 0 } };
+
+static double cross2(const double a[2], const double b[2])
+{
+	return a[0] * b[1] - a[1] * b[0];
+}
+
+/* Lengthens the fan's half-axes along one grid axis (their own
+ * directions, so the fan does not shear) where the tent is thinner than
+ * SPLAT_TENT_MIN_WIDTH across the other axis's half-axes; false when it
+ * is degenerate, thinner than that across both (a point at this
+ * resolution, which a gaussian of the least sigma renders), or when
+ * widening by more than half would make a half-axis longer than 4
+ * widths. */
+static bool widen_fan(double f[4][2])
+{
+	const double w = SPLAT_TENT_MIN_WIDTH;
+	double across[2] = { INFINITY, INFINITY };	/* of the u, v half-axes */
+	for (int q = 0; q < 4; q++) {
+		const double *a = f[tent_quadrant[q][0]], *b = f[tent_quadrant[q][1]];
+		double det = fabs(cross2(a, b));
+		/* a is a u half-axis in quadrants 0 and 2 */
+		const double *u = q % 2 ? b : a, *v = q % 2 ? a : b;
+		across[0] = fmin(across[0], det / hypot(v[0], v[1]));
+		across[1] = fmin(across[1], det / hypot(u[0], u[1]));
+	}
+	if (across[0] < w && across[1] < w)
+		return false;	/* a point at this resolution */
+	for (int axis = 0; axis < 2; axis++) {
+		if (across[axis] >= w)
+			continue;
+		if (!(across[axis] > 1e-3 * w))
+			return false;
+		double g = w / across[axis];
+		for (int i = 2 * axis; i < 2 * axis + 2; i++) {
+			f[i][0] *= g;
+			f[i][1] *= g;
+			/* thin for its axes' near-parallel, not short: a
+			 * fold's neighbourhood */
+			if (g > 1.5 && !(hypot(f[i][0], f[i][1]) <= 4 * w))
+				return false;
+		}
+	}
+	return true;
+}
+
+bool splat_tent_init(struct splat_kernel *k, double cx, double cy,
+		     const double fan[4][2])
+{
+	double f[4][2], reach = 0;
+	for (int i = 0; i < 4; i++) {
+		f[i][0] = fan[i][0];
+		f[i][1] = fan[i][1];
+		reach = fmax(reach, hypot(f[i][0], f[i][1]));
+	}
+	if (!isfinite(reach))
+		return false;
+	if (reach > SPLAT_TENT_MAX_REACH / 2)
+		for (int i = 0; i < 4; i++)
+			for (int j = 0; j < 2; j++)
+				f[i][j] *= SPLAT_TENT_MAX_REACH / 2 / reach;
+	if (!widen_fan(f))
+		return false;
+	for (int i = 0; i < 4; i++)	/* a widened fan of nearly parallel axes */
+		if (!(hypot(f[i][0], f[i][1]) <= SPLAT_TENT_MAX_REACH / 2))
+			return false;
+	memset(k, 0, sizeof *k);
+	k->tent = true;
+	k->cx = cx;
+	k->cy = cy;
+	double lo[2] = { 0, 0 }, hi[2] = { 0, 0 }, turn = 0, narrow = INFINITY;
+	for (int q = 0; q < 4; q++) {
+		const double *a = f[tent_quadrant[q][0]], *b = f[tent_quadrant[q][1]];
+		double det = cross2(a, b);
+		double height = fabs(det) / fmax(hypot(a[0], a[1]), hypot(b[0], b[1]));
+		if (!(height >= 0.999 * SPLAT_TENT_MIN_WIDTH) ||
+		    (q > 0 && (det > 0) != (turn > 0)))
+			return false;
+		turn = det;
+		narrow = fmin(narrow, height);
+		double *m = k->qinv[q];
+		m[0] = b[1] / det;
+		m[1] = -b[0] / det;
+		m[2] = -a[1] / det;
+		m[3] = a[0] / det;
+		for (int j = 0; j < 2; j++) {
+			lo[j] = fmin(lo[j], fmin(fmin(a[j], b[j]), a[j] + b[j]));
+			hi[j] = fmax(hi[j], fmax(fmax(a[j], b[j]), a[j] + b[j]));
+		}
+	}
+	if (!(fabs(cx) + hi[0] - lo[0] < SPLAT_COORD_LIMIT &&
+	      fabs(cy) + hi[1] - lo[1] < SPLAT_COORD_LIMIT))
+		return false;
+	k->sub = (int)fmin(8, ceil(SPLAT_TENT_SAMPLING / narrow));
+	/* with sub > 1, texels the tent only partly covers weigh too */
+	double m = k->sub > 1 ? 0.5 : 0;
+	k->x0 = (int32_t)ceil(cx + lo[0] - 0.5 - m);
+	k->x1 = (int32_t)floor(cx + hi[0] - 0.5 + m);
+	k->y0 = (int32_t)ceil(cy + lo[1] - 0.5 - m);
+	k->y1 = (int32_t)floor(cy + hi[1] - 0.5 + m);
+	return true;
+}
+
+/* The tent's weight at offset (dx, dy) from its centre: in the quadrant
+ * whose coordinates s, t of the offset are both >= 0, (1 - s)(1 - t). */
+static double tent_weight(const struct splat_kernel *k, double dx, double dy)
+{
+	for (int q = 0; q < 4; q++) {
+		const double *m = k->qinv[q];
+		double s = m[0] * dx + m[1] * dy, t = m[2] * dx + m[3] * dy;
+		if (s >= 0 && t >= 0)
+			return s < 1 && t < 1 ? (1 - s) * (1 - t) : 0;
+	}
+	return 0;
+}
+
+/* The tent's weight of the texel at offset (dx, dy): the mean over its
+ * sub x sub points. */
+static double tent_texel(const struct splat_kernel *k, double dx, double dy)
+{
+	double centre = tent_weight(k, dx, dy);
+	if (k->sub == 1)
+		return centre;
+	/* a tent at least a texel wide that misses the texel's centre and
+	 * corners misses the texel (to slivers at its outer corners, where
+	 * it is near 0) */
+	if (centre == 0 && tent_weight(k, dx - 0.5, dy - 0.5) == 0 &&
+	    tent_weight(k, dx + 0.5, dy - 0.5) == 0 &&
+	    tent_weight(k, dx - 0.5, dy + 0.5) == 0 &&
+	    tent_weight(k, dx + 0.5, dy + 0.5) == 0)
+		return 0;
+	double sum = 0, step = 1.0 / k->sub, o = 0.5 * step - 0.5;
+	for (int j = 0; j < k->sub; j++)
+		for (int i = 0; i < k->sub; i++)
+			sum += tent_weight(k, dx + o + i * step, dy + o + j * step);
+	return sum * step * step;
+}
+
+/* Row y's tent weights, packed into w from the first texel of weight > 0
+ * to the last: [*xa, *xb]; false when none. */
+static bool tent_row(const struct splat_kernel *k, int32_t y, double *w,
+		     int32_t *xa, int32_t *xb)
+{
+	double dy = y + 0.5 - k->cy;
+	int32_t a = k->x1 + 1, b = k->x0 - 1;
+	for (int32_t x = k->x0; x <= k->x1; x++) {
+		double v = tent_texel(k, x + 0.5 - k->cx, dy);
+		if (v > 0) {
+			a = a > x ? x : a;
+			b = x;
+		}
+		w[x - k->x0] = v;
+	}
+	if (a > b)
+		return false;
+	memmove(w, w + (a - k->x0), (size_t)(b - a + 1) * sizeof *w);
+	*xa = a;
+	*xb = b;
+	return true;
+}
+
 static double mahalanobis2(const struct splat_kernel *k, double dx, double dy)
 {
 	return k->ia * dx * dx + 2 * k->ib * dx * dy + k->ic * dy * dy;
@@ -98,6 +263,9 @@ static double mahalanobis2(const struct splat_kernel *k, double dx, double dy)
  * the plainly truncated one ripples by 1 %. */
 double splat_weight(const struct splat_kernel *k, int32_t x, int32_t y)
 {
+	if (k->tent)
+		return x < k->x0 || x > k->x1 || y < k->y0 || y > k->y1 ? 0 :
+		       tent_texel(k, x + 0.5 - k->cx, y + 0.5 - k->cy);
 	const double c2 = SPLAT_CUTOFF * SPLAT_CUTOFF;
 	double q = mahalanobis2(k, x + 0.5 - k->cx, y + 0.5 - k->cy);
 	return q < c2 ? exp(-0.5 * q) - exp(-0.5 * c2) : 0;
@@ -188,12 +356,15 @@ void splat_weigh(const struct splat_kernel *k, int32_t y_lo, int32_t y_hi,
 	double sum = 0, *w = s->w;
 	for (int32_t r = 0; r < s->nrows; r++) {
 		int32_t *xa = &s->xa[r], *xb = &s->xb[r];
-		if (!splat_row_span(k, ya + r, xa, xb)) {
+		bool any = k->tent ? tent_row(k, ya + r, w, xa, xb) :
+			   splat_row_span(k, ya + r, xa, xb);
+		if (!any) {
 			*xa = 1;
 			*xb = 0;
 			continue;
 		}
-		row_weights(k, ya + r, *xa, *xb, w);
+		if (!k->tent)
+			row_weights(k, ya + r, *xa, *xb, w);
 		for (int32_t i = 0; i <= *xb - *xa; i++)
 			sum += w[i];
 		w += *xb - *xa + 1;

@@ -1,12 +1,25 @@
 /*
- * splat: the gaussian kernels the light pass deposits power with (paper
- * 3.2.2, w = exp(-r^2 / 2 sigma^2)).  A kernel is an anisotropic gaussian
- * in texel units, its covariance taken from the ray's footprint; it is
- * truncated at SPLAT_CUTOFF standard deviations (Mahalanobis distance) and
- * sampled at texel centres.  Depositing divides by the kernel's weight sum
- * over exactly the texels it touches, so the power written equals the
- * power carried to float precision, whatever the kernel's size or
- * position.
+ * splat: the kernels the light pass deposits power with.  Two kinds, both
+ * in texel units and sampled at texel centres:
+ *
+ * Gaussian (paper 3.2.2, w = exp(-r^2 / 2 sigma^2)): anisotropic, its
+ * covariance taken from the ray's footprint, truncated at SPLAT_CUTOFF
+ * standard deviations (Mahalanobis distance).
+ *
+ * Tent: the bilinear hat of the ray grid, mapped onto the chart through
+ * the ray's four neighbours.  Its fan is the four half-axes from the
+ * ray's hit to its neighbours' hits (+u, -u, +v, -v); in the quadrant
+ * between half-axes a and b a point c + s a + t b (s, t in [0, 1]) weighs
+ * (1 - s)(1 - t).  The kernel ends exactly at the neighbours, so where
+ * the wavefront's spacing changes fast (toward the horizon each ray's
+ * cell is several times its inner neighbour's) a wide ray cannot lay its
+ * power over its narrower neighbours' ground, as a gaussian reaching 2.1
+ * spacings does; and neighbouring tents add up to one along their shared
+ * half-axes whatever the spacing.
+ *
+ * Depositing divides by the kernel's weight sum over exactly the texels
+ * it touches, so the power written equals the power carried to float
+ * precision, whatever the kernel's kind, size or position.
  */
 #ifndef CSCENE_SPLAT_H
 #define CSCENE_SPLAT_H
@@ -23,7 +36,12 @@
 #define SPLAT_ROW_MAX 400
 
 struct splat_kernel {
+	bool tent;
 	double cx, cy;		/* centre in texel units */
+	/* tent: per quadrant (+u+v, -u+v, -u-v, +u-v) the inverse of the
+	 * matrix of its two half-axes, and the signs s, t must have */
+	double qinv[4][4];
+	int sub;		/* tent samples per texel side */
 	double ia, ib, ic;	/* inverse covariance: q = ia dx^2 + 2 ib dx dy + ic dy^2 */
 	double curve;		/* exp(-ia), for the weights' recurrence */
 	double cov[3];		/* the clamped covariance xx, xy, yy */
@@ -38,13 +56,38 @@ struct splat_kernel {
 bool splat_kernel_init(struct splat_kernel *k, double cx, double cy,
 		       const double cov[3], double sigma_min, double sigma_max);
 
-/* The unnormalised weight of texel (x, y) at squared Mahalanobis distance
- * q from the centre: exp(-q/2) - exp(-cutoff^2/2) inside the cutoff, else
+/* Smallest tent width, in texels, that splat_tent_init accepts after
+ * widening: a narrower tent could fall between texel centres. */
+#define SPLAT_TENT_MIN_WIDTH 1.0
+/* A tent's narrowest quadrant height, in texels, times its samples per
+ * texel side is at least this: a tent sampled only at texel centres sums
+ * to its integral within about 1 / (pi width)^2, which for the narrow
+ * tents of a chart's finest level is percents; averaging over sub x sub
+ * points of each texel brings it under one percent. */
+#define SPLAT_TENT_SAMPLING 6.0
+/* Largest tent extent, in texels from its centre: larger fans are shrunk
+ * (only kernels far beyond the pyramid's coarsest level are). */
+#define SPLAT_TENT_MAX_REACH 150.0
+
+/* A tent centred at (cx, cy) with half-axes fan[0..3] = +u, -u, +v, -v
+ * (vectors from the centre to the neighbours' hits, texel units).  Too
+ * thin a fan is widened across its narrow direction to
+ * SPLAT_TENT_MIN_WIDTH.  False where the fan folds (its quadrants do not
+ * turn one way: a caustic's fold) or stays too thin or degenerate, or
+ * the kernel lies beyond the range of texel coordinates: then use a
+ * gaussian. */
+bool splat_tent_init(struct splat_kernel *k, double cx, double cy,
+		     const double fan[4][2]);
+
+/* The unnormalised weight of texel (x, y): for a tent its hat value; for
+ * a gaussian, at squared Mahalanobis distance
+ * q from the centre, exp(-q/2) - exp(-cutoff^2/2) inside the cutoff, else
  * 0.  (Sums and deposits evaluate it by a recurrence along each row that
  * agrees with this to about 1e-13.) */
 double splat_weight(const struct splat_kernel *k, int32_t x, int32_t y);
 
-/* Texels of row y inside the cutoff: [*xa, *xb]; false when none. */
+/* Texels of row y inside a gaussian's cutoff: [*xa, *xb]; false when
+ * none. */
 bool splat_row_span(const struct splat_kernel *k, int32_t y, int32_t *xa,
 		    int32_t *xb);
 

@@ -102,6 +102,43 @@ static void t_footprint_rejects_chart_seam(void **state)
 	assert_true(fabs(lp_footprint(&c, nb, 5, cov) - 0.01) < 1e-12);
 }
 
+/* The tent's fan: the offsets to the neighbours' hits where the grid
+ * map is not linear (a spacing growing along u), mirrored where one
+ * neighbour is missing, completed as lp_footprint completes a missing
+ * axis; its central Jacobian is lp_footprint's in every case. */
+static void t_fan_reaches_the_neighbours(void **state)
+{
+	(void)state;
+	struct lp_hitpos c = { 1, 2, v3(1, 0, 2), 1 };
+	struct lp_hitpos n[4] = { { 1.5, 2.02, v3(1.5, 0, 2.02), 1 },
+				  { 0.8, 1.99, v3(0.8, 0, 1.99), 1 },
+				  { 1.01, 2.1, v3(1.01, 0, 2.1), 1 },
+				  { 0.99, 1.9, v3(0.99, 0, 1.9), 1 } };
+	const bool cases[4][4] = { { true, true, true, true },
+				   { false, true, true, true },
+				   { true, true, false, false },
+				   { false, false, false, false } };
+	for (int k = 0; k < 4; k++) {
+		const struct lp_hitpos *nb[4];
+		for (int i = 0; i < 4; i++)
+			nb[i] = cases[k][i] ? &n[i] : NULL;
+		double fan[4][2], cov[3];
+		lp_fan(&c, nb, 0.03, fan);
+		lp_footprint(&c, nb, 0.03, cov);
+		for (int i = 0; i < 4; i++)
+			if (cases[k][i]) {
+				assert_true(fabs(fan[i][0] - (n[i].u - c.u)) < 1e-15);
+				assert_true(fabs(fan[i][1] - (n[i].v - c.v)) < 1e-15);
+			}
+		const double k2 = LP_SIGMA_PER_SPACING * LP_SIGMA_PER_SPACING;
+		double ju[2] = { 0.5 * (fan[0][0] - fan[1][0]), 0.5 * (fan[0][1] - fan[1][1]) };
+		double jv[2] = { 0.5 * (fan[2][0] - fan[3][0]), 0.5 * (fan[2][1] - fan[3][1]) };
+		assert_true(fabs(cov[0] - k2 * (ju[0] * ju[0] + jv[0] * jv[0])) < 1e-12);
+		assert_true(fabs(cov[1] - k2 * (ju[0] * ju[1] + jv[0] * jv[1])) < 1e-12);
+		assert_true(fabs(cov[2] - k2 * (ju[1] * ju[1] + jv[1] * jv[1])) < 1e-12);
+	}
+}
+
 /* ----------------------------------------------------------- item buffer */
 
 struct ball {
@@ -638,10 +675,17 @@ static double spot_profile(double cos_theta, double radius_deg,
  * cone blocked by an absorbing target box, so its shadow starts 17 away
  * and runs along the floor at grazing incidence, the wavefront spreading
  * ever faster.  The map must cancel the eye pass's direct light
- * C cos profile there (which ignores casters): over x in [20, 60] the
- * residue direct + map is within 3 % of C cos at every point and 0.5 % on
- * the mean (splats centred on their hits instead of their footprints
- * took 1 % too much on the mean and 3 % at x = 52).  In all, such a
+ * C cos profile there (which ignores casters).  Over x in [24, 60] on
+ * the cone's axis (z = 0) the residue direct + map is within 1 % of
+ * C cos at every point and 0.5 % on the mean: gaussians reaching 2.1
+ * ray spacings over a wavefront whose spacing grows toward the horizon
+ * left a residue falling to -2 % at x = 60; tents leave the second-order
+ * +0.4 % of neighbour-to-neighbour footprints on a convex spread.  Off
+ * the axis, z = 0.01 (x + 6) (half the hotspot's 1 degree) stays within
+ * 3 %, and z = 0.02 (x + 6) (1.15 degrees, in the falloff) within 5 %:
+ * there the map's texel (0.25 across at x = 50, a quarter degree) blurs
+ * the profile's curvature, |p''| sigma^2 / 2 of about 3 %.  From x = 20
+ * the residue is within 3 % (the shadow starts at 17).  In all, such a
  * shadow takes far more power than the box intercepted, as POV-Ray's
  * lights do not fall off (caustics.h); the stats say so apart.
  */
@@ -663,22 +707,34 @@ static void t_negative_shadow_takes_only_what_was_blocked(void **state)
 	t.light.falloff = 2;
 	struct run r;
 	run_pass(&r, &t, 2);
-	double sum = 0, worst = 0;
+	double sum = 0, worst_axis = 0, worst = 0, worst_falloff = 0;
 	int n = 0;
 	for (double x = 20; x <= 60; x += 1)
-		for (int j = -2; j <= 2; j++, n++) {
+		for (int j = -2; j <= 2; j++) {
 			double z = 0.01 * j * (x + 6);
 			struct vec3 to = v3_sub(v3(x, 0, z), at);
 			double d = v3_length(to), c_cos = 0.6 / d;
 			double direct = c_cos * spot_profile(to.x / d, 1, 2);
 			cs_real e[3];
 			floor_irradiance(r.m, r.w, x, z, e);
-			double residue = (direct + e[0]) / c_cos;
-			sum += residue;
-			worst = fmax(worst, fabs(residue));
+			double residue = fabs((direct + e[0]) / c_cos);
+			if (j == -2 || j == 2)
+				worst_falloff = fmax(worst_falloff, residue);
+			else
+				worst = fmax(worst, residue);
+			if (j == 0 && x >= 24) {
+				sum += (direct + e[0]) / c_cos;
+				n++;
+				worst_axis = fmax(worst_axis, residue);
+			}
 		}
-	assert_true(worst < 0.03);
+	print_message("# grazing negative shadow: residue on the axis worst %.4f, "
+		      "mean %+.4f; hotspot %.4f; falloff %.4f\n", worst_axis,
+		      sum / n, worst, worst_falloff);
+	assert_true(worst_axis < 0.01);
 	assert_true(fabs(sum / n) < 0.005);
+	assert_true(worst < 0.03);
+	assert_true(worst_falloff < 0.05);
 	/* one achromatic shadow ray per blocked cell, all of it taken */
 	assert_true(r.st.power_shadow < -10 * r.st.power_sent);
 	assert_true(fabs(r.st.power_carried - r.st.power_shadow) <
@@ -925,6 +981,7 @@ int main(void)
 		cmocka_unit_test(t_footprint_regular_and_sheared),
 		cmocka_unit_test(t_footprint_at_wavefront_edges),
 		cmocka_unit_test(t_footprint_rejects_chart_seam),
+		cmocka_unit_test(t_fan_reaches_the_neighbours),
 		cmocka_unit_test(t_cube_geometry),
 		cmocka_unit_test(t_cube_marks_conservatively),
 		cmocka_unit_test(t_cube_marks_tiny_casters),

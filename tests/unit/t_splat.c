@@ -1,8 +1,10 @@
 /*
- * t_splat: gaussian splat kernels.  Laws checked: the deposited power
- * equals the carried power (any size, shape, position, sign); the kernel's
- * second moments equal the truncated gaussian's analytic ones; a lattice
- * of kernels at the light pass's spacing sums to a flat field.
+ * t_splat: gaussian and tent splat kernels.  Laws checked: the deposited
+ * power equals the carried power (any size, shape, position, sign); the
+ * gaussian's second moments equal the truncated gaussian's analytic ones;
+ * a lattice of kernels at the light pass's spacing sums to a flat field,
+ * and tents do so too where the spacing grows from ray to ray; folded or
+ * sub-texel fans are left to gaussians.
  */
 #include "cscene.h"
 
@@ -189,6 +191,130 @@ static void t_lattice_sums_flat(void **state)
 	imap_free(m);
 }
 
+/* A fan of half-axes lu+, lu-, lv+, lv- texels, turned by angle and
+ * sheared a little, as a wavefront's neighbours give it. */
+static void make_fan(double f[4][2], const double len[4], double angle,
+		     double shear)
+{
+	double c = cos(angle), s = sin(angle);
+	const double dir[4][2] = { { 1, shear }, { -1, shear }, { shear, 1 },
+				   { shear, -1 } };
+	for (int i = 0; i < 4; i++) {
+		double x = dir[i][0] * len[i], y = dir[i][1] * len[i];
+		f[i][0] = c * x - s * y;
+		f[i][1] = s * x + c * y;
+	}
+}
+
+static void t_tent_normalisation_exact(void **state)
+{
+	(void)state;
+	for (int i = 0; i < 300; i++) {
+		struct imap *m = imap_new(1);
+		struct splat_kernel k;
+		double f[4][2], len[4];
+		for (int j = 0; j < 4; j++)
+			len[j] = i % 3 ? 1 + 20 * rnd() : 1.2 + rnd();
+		make_fan(f, len, 2 * M_PI * rnd(), 0.3 * (rnd() - 0.5));
+		double cx = (rnd() - 0.5) * 200, cy = (rnd() - 0.5) * 200;
+		assert_true(splat_tent_init(&k, cx, cy, f));
+		assert_true(k.tent);
+		double p[3] = { 1 + rnd(), -rnd(), 1e3 * rnd() };
+		deposit(m, &k, p);
+		double tot[3];
+		imap_total_power(m, tot);
+		for (int c = 0; c < 3; c++)
+			assert_true(fabs(tot[c] - p[c]) <= 1e-6 * fabs(p[c]) + 1e-30);
+		imap_free(m);
+	}
+}
+
+/*
+ * Rays whose spacing grows by a quarter from each to the next (a
+ * wavefront running toward the horizon), unit irradiance: each carries
+ * its cell's power, the cell reaching halfway to its neighbours.  Tents
+ * reach exactly to the neighbours and sum to a field flat within 1 %;
+ * gaussians of sigma 0.7 spacing (the central spacing, centred on the
+ * cell) reach 2.1 spacings, the wider rays' power over their narrower
+ * neighbours', and miss by several percent.
+ */
+static double growing_lattice(bool tents, double *lo, double *hi)
+{
+	const double h = 4, q = 1.25;
+	double x[14];
+	x[0] = 0;
+	for (int i = 1; i < 14; i++)
+		x[i] = x[i - 1] + 4 * pow(q, i - 1);
+	struct imap *m = imap_new(1);
+	for (int j = 0; j < 30; j++)
+		for (int i = 1; i < 13; i++) {
+			double cell = 0.5 * (x[i + 1] - x[i - 1]), p[3];
+			p[0] = p[1] = p[2] = cell * h;
+			struct splat_kernel k;
+			if (tents) {
+				double f[4][2] = { { x[i + 1] - x[i], 0 },
+						   { x[i - 1] - x[i], 0 },
+						   { 0, h }, { 0, -h } };
+				assert_true(splat_tent_init(&k, x[i], j * h, f));
+			} else {
+				double s = 0.7 * cell, t = 0.7 * h;
+				double cov[3] = { s * s, 0, t * t };
+				double c = x[i] + 0.25 * (x[i + 1] + x[i - 1] - 2 * x[i]);
+				assert_true(splat_kernel_init(&k, c, j * h, cov, 0.5,
+							      64));
+			}
+			deposit(m, &k, p);
+		}
+	*lo = 1e9;
+	*hi = -1e9;
+	for (int y = 40; y < 80; y++)
+		for (int xt = (int)x[3]; xt < (int)x[10]; xt++) {
+			double e = imap_texel(m, xt, y)[1];
+			*lo = fmin(*lo, e);
+			*hi = fmax(*hi, e);
+		}
+	imap_free(m);
+	return fmax(fabs(*lo - 1), fabs(*hi - 1));
+}
+
+static void t_tents_flat_where_spacing_grows(void **state)
+{
+	(void)state;
+	double lo, hi;
+	double tent = growing_lattice(true, &lo, &hi);
+	print_message("# spacing growing 25 %% a ray: tents %.4f .. %.4f, ", lo, hi);
+	double gauss = growing_lattice(false, &lo, &hi);
+	print_message("gaussians %.4f .. %.4f\n", lo, hi);
+	assert_true(tent < 0.01);
+	assert_true(gauss > 3 * tent);
+}
+
+static void t_tent_refuses_folds_and_points(void **state)
+{
+	(void)state;
+	struct splat_kernel k;
+	const double len[4] = { 3, 3, 3, 3 };
+	double f[4][2];
+	make_fan(f, len, 0.3, 0);
+	assert_true(splat_tent_init(&k, 5, 5, f));
+	/* the -u neighbour landed on the +u side: the wavefront folds */
+	f[1][0] = -0.5 * f[1][0] + f[0][0];
+	f[1][1] = -0.5 * f[1][1] + f[0][1];
+	assert_false(splat_tent_init(&k, 5, 5, f));
+	/* under a texel across both axes: a point, for a gaussian */
+	const double tiny[4] = { 0.3, 0.2, 0.4, 0.3 };
+	make_fan(f, tiny, 0.3, 0);
+	assert_false(splat_tent_init(&k, 5, 5, f));
+	/* thin across one axis only: widened to a texel, and it weighs */
+	const double thin[4] = { 6, 5, 0.1, 0.1 };
+	make_fan(f, thin, 0.7, 0);
+	assert_true(splat_tent_init(&k, 5.3, 5.1, f));
+	assert_true(splat_weight_sum(&k) > 0);
+	double far[4][2];
+	make_fan(far, len, 0, 0);
+	assert_false(splat_tent_init(&k, 3e9, 0, far));
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -197,6 +323,9 @@ int main(void)
 		cmocka_unit_test(t_second_moments_match_gaussian),
 		cmocka_unit_test(t_clamped_to_sigma_max),
 		cmocka_unit_test(t_lattice_sums_flat),
+		cmocka_unit_test(t_tent_normalisation_exact),
+		cmocka_unit_test(t_tents_flat_where_spacing_grows),
+		cmocka_unit_test(t_tent_refuses_folds_and_points),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

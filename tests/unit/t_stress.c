@@ -715,9 +715,6 @@ static double floor_error(const struct pass *p, bool negative,
 static void t_light_inside_glass(void **state)
 {
 	(void)state;
-	/* Known bug, skipped until fixed: a wavefront that runs to the
-	 * horizon lays its far, wide splats over the near field (issue 6). */
-	skip();
 	struct pass p;
 	const char *const plain[] = { "Negative", "0", NULL };
 	run_text(&p, light_in_sphere, plain);
@@ -742,7 +739,13 @@ static void t_light_inside_glass(void **state)
  * bends nothing; what lies below it is one medium) and 1.2 above a floor:
  * the light spreads from the plane on, so the floor must get cos(theta)
  * (0.5 / 1.2)^2, and with negative shadows that minus cos(theta).  The
- * plane reaches the horizon, so the wavefront does too. */
+ * plane reaches the horizon, so the wavefront does too: each ray's cell
+ * there is several times its inner neighbour's, and carries as much more
+ * power.  Gaussian splats reaching 2.1 ray spacings laid the last two
+ * rows' power (landing 60 to 160 away) over the near field: 24 % too
+ * bright under the light, 62 % at x = 4; tents, which end at the
+ * neighbours, leave 1.8 %.  The light inside glass has the same horizon
+ * in its negative shadow (63 % at x = 4 with gaussians). */
 static const char light_over_plane[] =
 	"global_settings { assumed_gamma 1 caustics { density 1000\n"
 	"  min_power 1e-6 negative_shadows Negative } }\n"
@@ -754,9 +757,6 @@ static const char light_over_plane[] =
 static void t_light_over_clear_plane(void **state)
 {
 	(void)state;
-	/* Known bug, skipped until fixed: a wavefront that runs to the
-	 * horizon lays its far, wide splats over the near field (issue 6). */
-	skip();
 	struct pass p;
 	double err[2];
 	for (int neg = 0; neg < 2; neg++) {
