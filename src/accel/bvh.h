@@ -77,11 +77,12 @@ struct bvh {
 struct bvh_ray {
 	struct vec3 org, dir;
 	cs_real tmin, tmax;	/* tmax drops as closer hits are found */
-	/* boxes: per axis which plane is near (0: lo, 1: hi) and which far,
-	 * and the float origin rounded so that the distance to each is never
-	 * overestimated (near) or underestimated (far) */
-	float rcp[3], near_org[3], far_org[3], ftmin, ftmax;
-	uint8_t near[3], far[3];
+	/* boxes: per axis the reciprocal (for the far planes scaled up, see
+	 * bvh_trace.c), the byte offsets in a node of the near and the far
+	 * plane's row, and the float origin rounded so that the distance to
+	 * each is never overestimated (near) or underestimated (far) */
+	float rcp[3], rcp_far[3], near_org[3], far_org[3], ftmin, ftmax;
+	uint32_t near_off[3], far_off[3];
 	/* triangles: Woop's axis permutation, shear and permuted origin */
 	int kx, ky, kz;
 	cs_real sx, sy, sz, ox, oy, oz;

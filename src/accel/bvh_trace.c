@@ -4,9 +4,11 @@
  * Closest hit visits a node's children nearest first and skips stacked
  * ones beyond the closest hit so far; any hit stops at the first.  Boxes
  * are tested in float, conservatively: the float origin is rounded away
- * from each slab plane and the far distance is scaled by ROBUST_SCALE
- * (Ize, Robust BVH Ray Traversal, JCGT 2013: 1 + 2 gamma(3), with room for
- * the rounded reciprocal), so no box culls a hit of the exact test.  The
+ * from each slab plane and the far planes' distances use the reciprocal
+ * scaled by ROBUST_SCALE, rounded away from zero (Ize, Robust BVH Ray
+ * Traversal, JCGT 2013: the near distance errs up by (1 + u)^3 at most,
+ * the far one down by (1 - u)^2, so 1 + 5u would do; ROBUST_SCALE is 1 + 8u,
+ * u = 2^-24), so no box culls a hit of the exact test.  The
  * triangles of a leaf are tested exactly, in double, all lanes at once
  * (Woop, Benthin and Wald's watertight test, the same operations as
  * bvh_tri_intersect, so the same results to the bit).
@@ -50,8 +52,10 @@ static float nudge(float f, bool move, int step)
 {
 	uint32_t u;
 	memcpy(&u, &f, sizeof u);
-	uint32_t away = (u >> 31) ? (uint32_t)-step : (uint32_t)step;
-	u += move ? away : 0;
+	/* a negative f moves the other way: step negated by its sign mask */
+	uint32_t sign = (uint32_t)-(int32_t)(u >> 31);
+	uint32_t away = ((uint32_t)step ^ sign) - sign;
+	u += away & (uint32_t)-(int32_t)move;
 	memcpy(&f, &u, sizeof f);
 	return f;
 }
@@ -75,6 +79,59 @@ void bvh_ray_set_tmax(struct bvh_ray *r, cs_real tmax)
 	r->ftmax = up(tmax);
 }
 
+/* x rounded to a float not nearer zero. */
+static float away(double x)
+{
+	float f = (float)x;
+	uint32_t u;
+	memcpy(&u, &f, sizeof u);
+	u += fabs((double)f) < fabs(x);
+	memcpy(&f, &u, sizeof f);
+	return f;
+}
+
+/* a when c, else b, without a branch. */
+static float pick(bool c, float a, float b)
+{
+	uint32_t ua, ub, m = (uint32_t)-(int32_t)c;
+	memcpy(&ua, &a, sizeof ua);
+	memcpy(&ub, &b, sizeof ub);
+	ua = (ua & m) | (ub & ~m);
+	memcpy(&a, &ua, sizeof a);
+	return a;
+}
+
+/* Byte offset in a node of row a of the lo (hi false) or hi planes. */
+static uint32_t row_offset(int a, bool hi)
+{
+	size_t row = hi ? offsetof(struct bvh_node, hi) :
+		offsetof(struct bvh_node, lo);
+	return (uint32_t)(row + sizeof(float[BVH_WIDTH]) * (size_t)a);
+}
+
+/* The box part of the ray for axis a: reciprocal, rounded origins and
+ * rows.  Written without branches (the signs are random). */
+static inline __attribute__((always_inline)) void
+init_axis(struct bvh_ray *r, int a, cs_real o, cs_real d, cs_real *inv)
+{
+	/* a zero component gets a huge finite reciprocal, which keeps NaN
+	 * (0 * inf) out of the slab distances */
+	cs_real da = fabs(d) < 1e-30 ? copysign(1e-30, d) : d;
+	*inv = 1 / da;
+	r->rcp[a] = (float)*inv;
+	r->rcp_far[a] = away(*inv * (cs_real)ROBUST_SCALE);
+	/* lo planes pair with the high origin, hi planes with the low one:
+	 * each distance errs long (the sign is taken from da so as not to
+	 * wait for the division) */
+	float f = (float)o;
+	float lo = nudge(f, (double)f > o, -1), hi = nudge(f, (double)f < o, 1);
+	bool neg = signbit(da) != 0;
+	r->near_org[a] = pick(neg, lo, hi);
+	r->far_org[a] = pick(neg, hi, lo);
+	r->near_off[a] = row_offset(a, neg);
+	r->far_off[a] = row_offset(a, !neg);
+}
+
 void bvh_ray_init(struct bvh_ray *r, struct vec3 org, struct vec3 dir,
 		  cs_real tmin, cs_real tmax)
 {
@@ -83,31 +140,20 @@ void bvh_ray_init(struct bvh_ray *r, struct vec3 org, struct vec3 dir,
 	r->tmin = tmin;
 	r->ftmin = down(tmin);
 	bvh_ray_set_tmax(r, tmax);
-	cs_real d[3] = { dir.x, dir.y, dir.z }, o[3] = { org.x, org.y, org.z };
 	cs_real inv[3];
-	for (int a = 0; a < 3; a++) {
-		/* a zero component gets a huge finite reciprocal, which keeps
-		 * NaN (0 * inf) out of the slab distances */
-		cs_real da = fabs(d[a]) < 1e-30 ? copysign(1e-30, d[a]) : d[a];
-		inv[a] = 1 / da;
-		/* lo planes pair with the high origin, hi planes with the low
-		 * one: each distance errs long (the sign is the reciprocal's,
-		 * taken from da so as not to wait for the division) */
-		float org2[2] = { up(o[a]), down(o[a]) };
-		int neg = signbit(da) != 0;
-		r->near[a] = (uint8_t)neg, r->far[a] = (uint8_t)!neg;
-		r->near_org[a] = org2[neg];
-		r->far_org[a] = org2[!neg];
-	}
-	for (int a = 0; a < 3; a++)
-		r->rcp[a] = (float)inv[a];
+	init_axis(r, 0, org.x, dir.x, &inv[0]);
+	init_axis(r, 1, org.y, dir.y, &inv[1]);
+	init_axis(r, 2, org.z, dir.z, &inv[2]);
+	const cs_real d[3] = { dir.x, dir.y, dir.z }, o[3] = { org.x, org.y, org.z };
 	cs_real ax = fabs(d[0]), ay = fabs(d[1]), az = fabs(d[2]);
-	int kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
-	int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
-	if (d[kz] < 0) {
-		int k = kx;
-		kx = ky, ky = k;
-	}
+	/* the axis of the largest component, in arithmetic (no branch) */
+	int xy = ax > ay;
+	cs_real mxy = xy ? ax : ay;
+	int kz = 2 - (mxy > az) * (1 + xy);
+	/* kx, ky the other two axes, swapped when d[kz] < 0 (Woop) */
+	int kx = (kz + 1) % 3, ky = (kz + 2) % 3;
+	int swap = (kx ^ ky) & -(d[kz] < 0);
+	kx ^= swap, ky ^= swap;
 	r->kx = kx, r->ky = ky, r->kz = kz;
 	/* the shear of every triangle test of this ray: any rounding here
 	 * is the same for all triangles, so it costs no watertightness */
@@ -173,10 +219,9 @@ typedef unsigned block_test_fn(const struct bvh_block *blk,
  * SSE box test keeps in registers. */
 struct box_ray {
 #if defined(__SSE2__)
-	__m128 rcp[3], near_org[3], far_org[3], tmin, tmax;
+	__m128 rcp[3], rcp_far[3], near_org[3], far_org[3], tmin, tmax;
 #endif
 	struct bvh_ray *r;
-	size_t near_off[3], far_off[3];	/* byte offsets into a node */
 };
 
 typedef unsigned node_test_fn(const struct bvh_node *n,
@@ -207,22 +252,24 @@ static void lane_kinds(const struct bvh_block *blk, uint32_t count,
 /* ----------------------------------------------------- SSE2 tests */
 
 #if defined(__SSE2__)
+/* The distances to the near or far planes of axis a of boxes g..g + 3. */
+#define SLAB4(n, g, w, side, a, rcp) _mm_mul_ps(_mm_sub_ps(_mm_load_ps( \
+	plane(n, (w)->r->side##_off[a]) + (g)), (w)->side##_org[a]), (w)->rcp[a])
+
 static inline __attribute__((always_inline)) unsigned
 node_hits_sse(const struct bvh_node *n, const struct box_ray *w, float *tnear)
 {
 	unsigned mask = 0;
 	for (int g = 0; g < BVH_WIDTH; g += 4) {
-		__m128 tn = w->tmin, tf = w->tmax;
-		for (int a = 0; a < 3; a++) {
-			__m128 pn = _mm_load_ps(plane(n, w->near_off[a]) + g);
-			__m128 pf = _mm_load_ps(plane(n, w->far_off[a]) + g);
-			tn = _mm_max_ps(tn, _mm_mul_ps(_mm_sub_ps(pn, w->near_org[a]),
-						       w->rcp[a]));
-			tf = _mm_min_ps(tf, _mm_mul_ps(_mm_sub_ps(pf, w->far_org[a]),
-						       w->rcp[a]));
-		}
+		/* as a tree, which shortens the chain of dependent steps */
+		__m128 tn = _mm_max_ps(_mm_max_ps(SLAB4(n, g, w, near, 0, rcp),
+						  SLAB4(n, g, w, near, 1, rcp)),
+				       _mm_max_ps(SLAB4(n, g, w, near, 2, rcp), w->tmin));
+		__m128 tf = _mm_min_ps(_mm_min_ps(SLAB4(n, g, w, far, 0, rcp_far),
+						  SLAB4(n, g, w, far, 1, rcp_far)),
+				       _mm_min_ps(SLAB4(n, g, w, far, 2, rcp_far),
+						  w->tmax));
 		_mm_store_ps(tnear + g, tn);
-		tf = _mm_mul_ps(tf, _mm_set1_ps(ROBUST_SCALE));
 		mask |= (unsigned)_mm_movemask_ps(_mm_cmple_ps(tn, tf)) << g;
 	}
 	return mask;
@@ -307,15 +354,15 @@ node_hits_sse(const struct bvh_node *n, const struct box_ray *w, float *tnear)
 	for (int k = 0; k < BVH_WIDTH; k++) {
 		float tn = r->ftmin, tf = r->ftmax;
 		for (int a = 0; a < 3; a++) {
-			float pn = plane(n, w->near_off[a])[k];
-			float pf = plane(n, w->far_off[a])[k];
+			float pn = plane(n, w->r->near_off[a])[k];
+			float pf = plane(n, w->r->far_off[a])[k];
 			float dn = (pn - r->near_org[a]) * r->rcp[a];
-			float df = (pf - r->far_org[a]) * r->rcp[a];
+			float df = (pf - r->far_org[a]) * r->rcp_far[a];
 			tn = dn > tn ? dn : tn;
 			tf = df < tf ? df : tf;
 		}
 		tnear[k] = tn;
-		mask |= (unsigned)(tn <= tf * ROBUST_SCALE) << k;
+		mask |= (unsigned)(tn <= tf) << k;
 	}
 	return mask;
 }
@@ -334,24 +381,26 @@ block_hits_sse(const struct bvh_block *blk, const struct bvh_ray *r,
 /* ----------------------------------------------------- AVX2 tests */
 
 #if HAVE_AVX2_PATH
+/* The distances to the near or far planes of axis a of all eight boxes. */
+#define SLAB8(n, r, side, a, rcp) _mm256_mul_ps(_mm256_sub_ps( \
+	_mm256_load_ps(plane(n, (r)->side##_off[a])), \
+	_mm256_broadcast_ss(&(r)->side##_org[a])), _mm256_broadcast_ss(&(r)->rcp[a]))
+
 __attribute__((target("avx2"), always_inline)) static inline unsigned
 node_hits_avx2(const struct bvh_node *n, const struct box_ray *w,
 	       float *tnear)
 {
 	const struct bvh_ray *r = w->r;
-	__m256 tn = _mm256_broadcast_ss(&r->ftmin);
-	__m256 tf = _mm256_broadcast_ss(&r->ftmax);
-	for (int a = 0; a < 3; a++) {
-		__m256 rcp = _mm256_broadcast_ss(&r->rcp[a]);
-		__m256 pn = _mm256_load_ps(plane(n, w->near_off[a]));
-		__m256 pf = _mm256_load_ps(plane(n, w->far_off[a]));
-		tn = _mm256_max_ps(tn, _mm256_mul_ps(_mm256_sub_ps(
-			pn, _mm256_broadcast_ss(&r->near_org[a])), rcp));
-		tf = _mm256_min_ps(tf, _mm256_mul_ps(_mm256_sub_ps(
-			pf, _mm256_broadcast_ss(&r->far_org[a])), rcp));
-	}
+	/* as a tree, which shortens the chain of dependent steps */
+	__m256 tn = _mm256_max_ps(_mm256_max_ps(SLAB8(n, r, near, 0, rcp),
+						SLAB8(n, r, near, 1, rcp)),
+				  _mm256_max_ps(SLAB8(n, r, near, 2, rcp),
+						_mm256_broadcast_ss(&r->ftmin)));
+	__m256 tf = _mm256_min_ps(_mm256_min_ps(SLAB8(n, r, far, 0, rcp_far),
+						SLAB8(n, r, far, 1, rcp_far)),
+				  _mm256_min_ps(SLAB8(n, r, far, 2, rcp_far),
+						_mm256_broadcast_ss(&r->ftmax)));
 	_mm256_store_ps(tnear, tn);
-	tf = _mm256_mul_ps(tf, _mm256_set1_ps(ROBUST_SCALE));
 	return (unsigned)_mm256_movemask_ps(_mm256_cmp_ps(tn, tf, _CMP_LE_OQ));
 }
 
@@ -417,23 +466,16 @@ block_hits_avx2(const struct bvh_block *blk, const struct bvh_ray *r,
 
 /* ------------------------------------------------------- traversal */
 
-static void box_ray_init(struct box_ray *w, struct bvh_ray *r)
+static inline void box_ray_init(struct box_ray *w, struct bvh_ray *r)
 {
 	w->r = r;
-	for (int a = 0; a < 3; a++) {
-		size_t lo = offsetof(struct bvh_node, lo) +
-			    sizeof(float[BVH_WIDTH]) * (size_t)a;
-		size_t hi = offsetof(struct bvh_node, hi) +
-			    sizeof(float[BVH_WIDTH]) * (size_t)a;
-		w->near_off[a] = r->near[a] == 0 ? lo : hi;
-		w->far_off[a] = r->near[a] == 0 ? hi : lo;
 #if defined(__SSE2__)
+	for (int a = 0; a < 3; a++) {
 		w->rcp[a] = _mm_set1_ps(r->rcp[a]);
+		w->rcp_far[a] = _mm_set1_ps(r->rcp_far[a]);
 		w->near_org[a] = _mm_set1_ps(r->near_org[a]);
 		w->far_org[a] = _mm_set1_ps(r->far_org[a]);
-#endif
 	}
-#if defined(__SSE2__)
 	w->tmin = _mm_set1_ps(r->ftmin);
 	w->tmax = _mm_set1_ps(r->ftmax);
 #endif
@@ -604,16 +646,15 @@ static inline void prefetch_node(const struct bvh_node *n)
 #endif
 }
 
-static void prefetch_entry(const struct bvh *b, const struct stack_entry *e)
+static inline void prefetch_entry(const struct bvh *b,
+				  const struct stack_entry *e)
 {
 #if defined(__GNUC__)
-	/* all the lines of a node or of a leaf block */
+	/* the first four lines of a node (all of it) or of a leaf (its
+	 * first block and most of the second), chosen without a branch */
 	const char *p = e->count == 0 ? (const char *)&b->nodes[e->ref] :
 		(const char *)&b->blocks[e->ref];
-	size_t n = e->count == 0 ? sizeof(struct bvh_node) :
-		sizeof(struct bvh_block) *
-		(((e->count & BVH_COUNT_MASK) + BVH_BLOCK - 1) / BVH_BLOCK);
-	for (size_t k = 0; k < n; k += 64)
+	for (size_t k = 0; k < 256; k += 64)
 		__builtin_prefetch(p + k);
 #else
 	(void)b, (void)e;
@@ -623,33 +664,48 @@ static void prefetch_entry(const struct bvh *b, const struct stack_entry *e)
 /* Pushes the hit children of n, farthest first, and returns the nearest
  * in *next; false when none was hit.  Each pushed one is prefetched, so
  * that the misses of siblings overlap. */
-static inline bool push_children(const struct bvh *b, const struct bvh_node *n,
-				 unsigned mask, const float *tnear,
-				 struct stack_entry *stack, int *sp,
-				 struct stack_entry *next)
+static inline __attribute__((always_inline)) bool
+push_children(const struct bvh *b, const struct bvh_node *n, unsigned mask,
+	      const float *tnear, struct stack_entry *stack, int *sp,
+	      struct stack_entry *next)
 {
 	if (mask == 0)
 		return false;
-	if ((mask & (mask - 1)) == 0) {
-		int k = __builtin_ctz(mask);
-		*next = (struct stack_entry){ n->child[k], n->count[k], tnear[k] };
+	int k = __builtin_ctz(mask);
+	struct stack_entry e = { n->child[k], n->count[k], tnear[k] };
+	mask &= mask - 1;
+	if (mask == 0) {
+		*next = e;
 		return true;
 	}
-	struct stack_entry hit[BVH_WIDTH];
-	int m = 0;
+	prefetch_entry(b, &e);
+	k = __builtin_ctz(mask);
+	struct stack_entry f = { n->child[k], n->count[k], tnear[k] };
+	prefetch_entry(b, &f);
+	mask &= mask - 1;
+	if (mask == 0) {
+		/* two hits, the usual case after one */
+		bool near_e = e.tnear <= f.tnear;
+		stack[(*sp)++] = near_e ? f : e;
+		*next = near_e ? e : f;
+		return true;
+	}
+	struct stack_entry hit[BVH_WIDTH] = { e.tnear < f.tnear ? f : e,
+					      e.tnear < f.tnear ? e : f };
+	int m = 2;
 	for (; mask; mask &= mask - 1) {
-		int k = __builtin_ctz(mask);
-		struct stack_entry e = { n->child[k], n->count[k], tnear[k] };
-		prefetch_entry(b, &e);
+		k = __builtin_ctz(mask);
+		struct stack_entry g = { n->child[k], n->count[k], tnear[k] };
+		prefetch_entry(b, &g);
 		int j = m++;
 		/* insertion sort, farthest first */
-		while (j > 0 && hit[j - 1].tnear < e.tnear) {
+		while (j > 0 && hit[j - 1].tnear < g.tnear) {
 			hit[j] = hit[j - 1];
 			j--;
 		}
-		hit[j] = e;
+		hit[j] = g;
 	}
-	for (int k = 0; k < m - 1; k++)
+	for (k = 0; k < m - 1; k++)
 		stack[(*sp)++] = hit[k];
 	*next = hit[m - 1];
 	return true;
