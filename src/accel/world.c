@@ -68,6 +68,18 @@ struct world {
 	size_t nleaves;
 };
 
+/* The larger of two numbers that are not NaN, without the call that
+ * fmax is at -O2. */
+static cs_real larger(cs_real a, cs_real b)
+{
+	return a > b ? a : b;
+}
+
+static cs_real largest_abs(struct vec3 a)
+{
+	return larger(fabs(a.x), larger(fabs(a.y), fabs(a.z)));
+}
+
 /* ------------------------------------------------------------- build */
 
 static struct shape *build_shape(struct world *w, const struct sc_object *o,
@@ -125,7 +137,7 @@ static cs_real bounds_magnitude(const struct shape *s)
 	struct aabb b;
 	if (!shape_bounds(s, &b))
 		return -1;
-	return fmax(v3_max_abs(b.lo), v3_max_abs(b.hi));
+	return larger(largest_abs(b.lo), largest_abs(b.hi));
 }
 
 /* The magnitude of the numbers a hit point on leaf s is computed from:
@@ -409,7 +421,8 @@ static cs_real triangle_hit(const struct world *w, const struct bvh_hit *bh,
 		g->ns = v3_neg(g->ns);
 	}
 	g->leaf = s;
-	return fmax(v3_max_abs(v[0]), fmax(v3_max_abs(v[1]), v3_max_abs(v[2])));
+	return larger(largest_abs(v[0]),
+		      larger(largest_abs(v[1]), largest_abs(v[2])));
 }
 
 /* h from g, finished; the chart is left to world_hit_chart unless it was
@@ -603,18 +616,6 @@ size_t world_solids_containing(const struct world *w, struct vec3 p,
  * point rounded a hair outside that neighbour would meet it again at once,
  * as though the ray entered the solid twice.
  */
-/* The larger of two numbers that are not NaN, without the call that
- * fmax is at -O2. */
-static cs_real larger(cs_real a, cs_real b)
-{
-	return a > b ? a : b;
-}
-
-static cs_real largest_abs(struct vec3 a)
-{
-	return larger(fabs(a.x), larger(fabs(a.y), fabs(a.z)));
-}
-
 static struct vec3 offset_origin(struct vec3 p, struct vec3 ng,
 				 struct vec3 dir, cs_real scale)
 {
@@ -626,7 +627,8 @@ static struct vec3 offset_origin(struct vec3 p, struct vec3 ng,
 
 struct vec3 world_hit_origin(const struct hit *h, struct vec3 dir)
 {
-	return offset_origin(h->p, h->ng, dir, larger(largest_abs(h->p), h->extent));
+	return offset_origin(h->p, h->ng, dir,
+			     larger(largest_abs(h->p), h->extent));
 }
 
 struct vec3 world_offset_origin(struct vec3 p, struct vec3 ng, struct vec3 dir)
