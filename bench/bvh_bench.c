@@ -4,8 +4,8 @@
  * million triangles; the rays are primary rays from a camera above it
  * (coherent) and diffuse bounce rays from their hits (incoherent, origins
  * offset as the renderer offsets them).  Prints build Mtriangles/s and
- * trace Mrays/s for closest hit and any hit, the ratio cscene/Embree, and
- * how often the two agree on the hit.
+ * trace Mrays/s for closest hit and any hit, the ratio cscene/Embree, how
+ * often the two agree on the hit, and the size of each BVH.
  *
  * Times are CPU time of the thread; rays go in chunks that alternate the
  * engines, each chunk timed as its best over REPEATS passes, so that a busy
@@ -14,7 +14,10 @@
  * Fair terms: Embree gets one thread (threads=1), RTC_SCENE_FLAG_NONE,
  * medium build quality (its default) and rtcIntersect1/rtcOccluded1 per
  * ray, as cscene traces one ray at a time.  cscene's build time includes
- * turning the indexed mesh into its compact triangles.
+ * turning the indexed mesh into its compact triangles.  Embree picks its
+ * widest kernels at run time (AVX-512 where there is), cscene its AVX2
+ * path (the first line says whether); the library is built with the
+ * Makefile's CFLAGS (-O2, no -march).
  *
  * Usage: bvh_bench [grid]  (grid^2 * 2 triangles; default 708)
  */
@@ -186,6 +189,16 @@ static void cscene_occluded(const struct bvh *b, const struct rays *r,
 }
 
 /* ----------------------------------------------------------- embree */
+
+/* Embree's live bytes, as its memory monitor reports them (main takes
+ * away the scene's vertex and index buffers, which cscene's BVH has no
+ * need of: its triangles are stored in its leaves). */
+static bool embree_memory(void *ptr, ssize_t bytes, bool post)
+{
+	(void)post;
+	*(ssize_t *)ptr += bytes;
+	return true;
+}
 
 static RTCScene embree_build(RTCDevice dev, const struct terrain *t)
 {
@@ -393,20 +406,26 @@ int main(int argc, char **argv)
 	int grid = argc > 1 ? atoi(argv[1]) : 708;
 	struct terrain tr = make_terrain(grid);
 	printf("bvh_bench: %zu triangles, %d rays per kind, one thread, "
-	       "embree %s\n", tr.ntris, NRAYS, RTC_VERSION_STRING);
+	       "embree %s, cscene AVX2 path %s\n", tr.ntris, NRAYS,
+	       RTC_VERSION_STRING, bvh_use_avx2(true) ? "yes" : "no");
 
 	double t0 = now();
 	struct bvh *b = cscene_build(&tr);
 	double build_a = now() - t0;
 	RTCDevice dev = rtcNewDevice("threads=1");
+	ssize_t embree_bytes = 0;
+	rtcSetDeviceMemoryMonitorFunction(dev, embree_memory, &embree_bytes);
 	t0 = now();
 	RTCScene scene = embree_build(dev, &tr);
 	double build_b = now() - t0;
+	embree_bytes -= (ssize_t)(sizeof(float[3]) * tr.nverts +
+				  sizeof(unsigned[3]) * tr.ntris);
 	double mta = (double)tr.ntris / build_a * 1e-6;
 	double mtb = (double)tr.ntris / build_b * 1e-6;
 	printf("%-18s cscene %7.2f Mtris/s   embree %7.2f Mtris/s   ratio %.2f"
-	       "  (cscene %zu nodes, depth %d, %.1f MB)\n", "build", mta, mtb,
-	       mta / mtb, b->nnodes, b->depth, (double)bvh_bytes(b) / 1e6);
+	       "  (cscene %zu nodes, depth %d, %.1f MB; embree %.1f MB)\n",
+	       "build", mta, mtb, mta / mtb, b->nnodes, b->depth,
+	       (double)bvh_bytes(b) / 1e6, (double)embree_bytes / 1e6);
 
 	double *ta = cs_malloc(sizeof *ta * NRAYS), *tb = cs_malloc(sizeof *tb * NRAYS);
 	uint32_t *pa = cs_malloc(sizeof *pa * NRAYS), *pb = cs_malloc(sizeof *pb * NRAYS);
