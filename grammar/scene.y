@@ -93,6 +93,7 @@ void yyerror(YYLTYPE *loc, void *scanner, struct cs_parser *P,
 
 // Lowest first.  ITEM: an expression that could go on ends an item.
 %precedence ITEM
+%precedence ';'			// a ';' after a #declare ends it
 %right '?' ':'
 %left '|' '&'				// one level in POV-Ray 3.7
 %left '<' LE '=' GE '>' NE
@@ -112,6 +113,7 @@ items:
 	  %empty				{ $$ = ast_list_new(P); }
 	| items item				{ $$ = ast_list_append(P, $1, $2); }
 	| items ','				{ $$ = $1; }
+	| items ';'				{ $$ = $1; }	// meshmaker.inc's "P + Q;"
 	| items error				{ $$ = ast_error_item(P, $1, @2); }
 	;
 

@@ -69,3 +69,7 @@ Pick(4)
   #fclose Out
 #end
 #ifdef (F) #ifdef (T) #debug "declared\n" #end #end
+// A semicolon between items is ignored (meshmaker.inc's FindPoint).
+#macro Point(U) #local P = U * x; P + y; #end
+#declare Q = Point(2);
+#debug concat(vstr(3, Q, ",", 0, 1), "\n")

@@ -12,6 +12,7 @@
 #include "glass_old.inc"
 #include "golds.inc"
 #include "math.inc"
+#include "meshmaker.inc"
 #include "metals.inc"
 #include "rad_def.inc"
 #include "rand.inc"
