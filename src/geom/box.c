@@ -82,12 +82,18 @@ bool box_intersect(const struct shape *s, const struct geom_ray *r,
 	h->t = t;
 	h->p = v3_madd(r->org, r->dir, t);
 	set_coord(&h->p, axis, f & 1 ? v3_get(hi, axis) : v3_get(lo, axis));
-	h->p = v3_max(lo, v3_min(hi, h->p));
 	h->n = v3(axis == 0 ? sign : 0, axis == 1 ? sign : 0,
 		  axis == 2 ? sign : 0);
 	h->face = (uint32_t)f;
-	h->local = h->p;
 	return true;
+}
+
+/* The point clamped into the box (six comparisons), only for the hit that
+ * is kept. */
+void box_finish(const struct shape *s, struct geom_hit *h)
+{
+	h->p = v3_max(s->u.box.lo, v3_min(s->u.box.hi, h->p));
+	h->local = h->p;
 }
 
 /* The face's two other coordinates, from the low corner. */

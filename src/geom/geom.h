@@ -21,8 +21,9 @@
  * leaves the chart to NAME_chart (it keeps what the chart needs in
  * h->local), and a hit goes to world space only when it is the closest
  * (shape_intersect_local, shape_hit_finish, shape_hit_chart: the BVH tries
- * many candidates, shadow rays want none of it).  Triangles, meshes, sors
- * and lathes still make their chart in NAME_intersect.
+ * many candidates, shadow rays want none of it); spheres and boxes leave
+ * the rest of their hit (root, clamp) to NAME_finish too.  Triangles,
+ * meshes, sors and lathes still make their chart in NAME_intersect.
  */
 #ifndef CSCENE_GEOM_H
 #define CSCENE_GEOM_H
@@ -180,6 +181,7 @@ bool sphere_intersect(const struct shape *s, const struct geom_ray *r,
 bool sphere_inside(const struct shape *s, struct vec3 p);
 struct aabb sphere_bounds(const struct shape *s);
 struct vec2 sphere_chart(const struct shape *s, const struct geom_hit *h);
+void sphere_finish(const struct shape *s, struct geom_hit *h);
 
 bool box_init(struct shape *s, const struct sc_object *o);
 bool box_intersect(const struct shape *s, const struct geom_ray *r,
@@ -187,6 +189,7 @@ bool box_intersect(const struct shape *s, const struct geom_ray *r,
 bool box_inside(const struct shape *s, struct vec3 p);
 struct aabb box_bounds(const struct shape *s);
 struct vec2 box_chart(const struct shape *s, const struct geom_hit *h);
+void box_finish(const struct shape *s, struct geom_hit *h);
 
 bool plane_init(struct shape *s, const struct sc_object *o);
 bool plane_intersect(const struct shape *s, const struct geom_ray *r,

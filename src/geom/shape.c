@@ -102,6 +102,10 @@ void shape_hit_finish(const struct shape *s, struct geom_hit *h)
 {
 	if (s->kind == SHAPE_CSG)
 		return;
+	if (s->kind == SHAPE_SPHERE)
+		sphere_finish(s, h);
+	else if (s->kind == SHAPE_BOX)
+		box_finish(s, h);
 	if (s->has_xf) {
 		h->p = xf_point(&s->xf.fwd, h->p);
 		h->n = xf_normal(&s->xf, h->n);

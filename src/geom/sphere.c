@@ -53,13 +53,19 @@ bool sphere_intersect(const struct shape *s, const struct geom_ray *r,
 		t = t1;
 	else
 		return false;
-	struct vec3 n = v3_normalize(v3_madd(f, r->dir, t));
 	h->t = t;
-	h->n = n;
-	h->p = v3_madd(c, n, radius);
 	h->face = 0;
-	h->local = n;
+	h->local = v3_madd(f, r->dir, t);
 	return true;
+}
+
+/* The normal's root and the point, only for the hit that is kept. */
+void sphere_finish(const struct shape *s, struct geom_hit *h)
+{
+	struct vec3 n = v3_normalize(h->local);
+	h->n = n;
+	h->p = v3_madd(s->u.sphere.centre, n, s->u.sphere.radius);
+	h->local = n;
 }
 
 /* Longitude and colatitude, times the radius. */
