@@ -424,18 +424,20 @@ static struct itembuf *beam_buffer(const struct sc_scene *scene,
 
 /* Rays per steradian (cube) or per unit area (beam) for this light. */
 static double light_density(const struct sc_caustics *cs,
-			    const struct itembuf *ib, size_t nlights)
+			    const struct lp_light *L, size_t nlights)
 {
+	const struct itembuf *ib = L->ib;
 	double d = ib->caster_distance > 0 ? ib->caster_distance : 1;
 	if (cs->density > 0)
-		return ib->beam ? cs->density / (d * d) : cs->density;
+		return L->share * (ib->beam ? cs->density / (d * d) : cs->density);
 	if (cs->photon_spacing > 0) {
 		double s = cs->photon_spacing;
-		return ib->beam ? 1 / (s * s) : (d / s) * (d / s);
+		return L->share * (ib->beam ? 1 / (s * s) : (d / s) * (d / s));
 	}
+	/* a count is split over all the points shot */
 	double rays = cs->photon_count > 0 ?
 		      (double)cs->photon_count / (double)nlights :
-		      DEFAULT_RAYS_PER_LIGHT;
+		      L->share * DEFAULT_RAYS_PER_LIGHT;
 	return rays / ib->marked_measure;
 }
 
@@ -1010,6 +1012,8 @@ struct pass {
 	struct casters *casters;
 	struct lp_light *lights;
 	size_t nlights;
+	struct sc_light *points;	/* the lights shot, area lights split */
+	size_t npoints;
 	struct job *jobs;
 	size_t njobs, cap_jobs;
 };
@@ -1025,27 +1029,105 @@ static struct itembuf *light_buffer(const struct pass *P,
 			    P->casters->nbounds);
 }
 
-/* Item buffers for every light; lights that see no caster are dropped. */
+/* Points an area light shoots from, per axis at most: its caustics are
+ * the sum of as many sharp ones, each from one point of its grid with its
+ * share of the power and of the rays, which blurs them as the area's
+ * penumbra blurs its shadows.  (Beams shoot from their whole cross-section
+ * already.) */
+#define AREA_POINTS 5
+
+static int area_points(const struct sc_light *l, int axis)
+{
+	int n = axis ? l->area_size2 : l->area_size1;
+	if (is_beam(l) || l->area_size1 <= 0 || l->area_size2 <= 0)
+		return 1;
+	return n < AREA_POINTS ? n : AREA_POINTS;
+}
+
+/* Centre of the casters' bounded boxes, toward which an orient area
+ * light turns (the eye pass turns it toward each point it lights). */
+static bool casters_centre(const struct casters *c, struct vec3 *centre)
+{
+	struct aabb b = aabb_empty();
+	for (size_t i = 0; i < c->nbounds; i++)
+		if (isfinite(c->bounds[i].radius))
+			b = aabb_union(b, around(c->bounds[i].centre,
+						 c->bounds[i].radius));
+	*centre = v3_scale(v3_add(b.lo, b.hi), 0.5);
+	return box_is_finite(b);
+}
+
+/* Light l as the point lights the pass shoots (appended to P->points):
+ * itself, or its area grid's points. */
+static void split_light(struct pass *P, const struct sc_light *l)
+{
+	int m1 = area_points(l, 0), m2 = area_points(l, 1);
+	struct light shape;
+	light_prepare(&shape, l);
+	struct vec3 a1 = l->area_axis1, a2 = l->area_axis2, centre;
+	if (l->orient && casters_centre(P->casters, &centre)) {
+		struct vec3 dir;
+		cs_real dist;
+		light_toward(&shape, v3(0, 0, 0), centre, &dir, &dist);
+		light_area_axes(&shape, dir, &a1, &a2);
+	}
+	double share = 1.0 / (m1 * m2);
+	for (int j = 0; j < m2; j++)
+		for (int i = 0; i < m1; i++) {
+			struct sc_light *p = &P->points[P->npoints++];
+			*p = *l;
+			if (m1 * m2 == 1)
+				continue;
+			/* POV-Ray's grid spans the axes corner to corner */
+			double u = m1 > 1 ? i * (l->area_size1 - 1.0) / (m1 - 1) : 0;
+			double v = m2 > 1 ? j * (l->area_size2 - 1.0) / (m2 - 1) : 0;
+			struct vec3 o = light_area_offset(&shape, a1, a2, u, v);
+			p->location = v3_add(l->location, o);
+			p->point_at = v3_add(l->point_at, o);	/* spots aim parallel */
+			p->colour.r *= share;
+			p->colour.g *= share;
+			p->colour.b *= share;
+			p->area_size1 = p->area_size2 = 0;
+		}
+}
+
+/* Item buffers for every light (every point of an area light); lights
+ * that see no caster are dropped. */
 static void setup_lights(struct pass *P, struct caustics_stats *st)
 {
 	const struct sc_scene *sc = P->scene;
-	P->lights = cs_calloc(sc->nlights, sizeof *P->lights);
+	size_t n = 0;
+	for (size_t i = 0; i < sc->nlights; i++)
+		n += (size_t)(area_points(&sc->lights[i], 0) *
+			      area_points(&sc->lights[i], 1));
+	P->points = cs_calloc(n ? n : 1, sizeof *P->points);
+	P->lights = cs_calloc(n ? n : 1, sizeof *P->lights);
 	for (size_t i = 0; i < sc->nlights; i++) {
-		const struct sc_light *l = &sc->lights[i];
-		if (!l->photons_refraction && !l->photons_reflection)
+		const struct sc_light *src = &sc->lights[i];
+		if (!src->photons_refraction && !src->photons_reflection)
 			continue;	/* POV-Ray: this light shoots no photons */
-		struct itembuf *ib = light_buffer(P, l, is_beam(l) ? BEAM_RES
-								    : CUBE_RES);
-		if (!ib || !ib->nmarked) {
-			itembuf_free(ib);
-			continue;
+		size_t first = P->npoints;
+		split_light(P, src);
+		bool shot = false;
+		for (size_t k = first; k < P->npoints; k++) {
+			const struct sc_light *l = &P->points[k];
+			struct itembuf *ib = light_buffer(P, l, is_beam(l) ? BEAM_RES
+									    : CUBE_RES);
+			if (!ib || !ib->nmarked) {
+				itembuf_free(ib);
+				continue;
+			}
+			struct lp_light *L = &P->lights[P->nlights++];
+			*L = (struct lp_light){ .light = l, .source = src, .ib = ib,
+						.share = 1.0 / (double)(P->npoints - first),
+						.reflect = l->photons_reflection,
+						.refract = l->photons_refraction };
+			light_prepare(&L->shape, l);
+			st->sphere_fraction_sampled += ib->marked_measure /
+						       ib->total_measure;
+			shot = true;
 		}
-		struct lp_light *L = &P->lights[P->nlights++];
-		*L = (struct lp_light){ .light = l, .ib = ib,
-					.reflect = l->photons_reflection,
-					.refract = l->photons_refraction };
-		light_prepare(&L->shape, l);
-		st->sphere_fraction_sampled += ib->marked_measure / ib->total_measure;
+		st->nlights_shot += shot;
 	}
 	if (P->nlights)
 		st->sphere_fraction_sampled /= (double)P->nlights;
@@ -1108,8 +1190,8 @@ static void setup_grids(struct pass *P, struct caustics_stats *st)
 	for (size_t i = 0; i < P->nlights; i++) {
 		struct lp_light *L = &P->lights[i];
 		choose_waves(L, P->scene, P->casters->dispersive);
-		coarsen_buffer(P, L, light_density(cs, L->ib, P->nlights));
-		density[i] = light_density(cs, L->ib, P->nlights);
+		coarsen_buffer(P, L, light_density(cs, L, P->nlights));
+		density[i] = light_density(cs, L, P->nlights);
 		asked[i] = traces_asked(L, density[i]);
 	}
 	share_budget(P, asked, budget);
@@ -1241,6 +1323,7 @@ static void free_pass(struct pass *P)
 	for (size_t i = 0; i < P->nlights; i++)
 		itembuf_free((struct itembuf *)P->lights[i].ib);
 	cs_free(P->lights);
+	cs_free(P->points);
 	cs_free(P->jobs);
 }
 
@@ -1260,7 +1343,6 @@ struct caustic_maps *caustics_build(const struct sc_scene *scene,
 	struct pass P = { .scene = scene, .w = w, .casters = &c };
 	if (c.n)
 		setup_lights(&P, st);
-	st->nlights_shot = P.nlights;
 	if (!P.nlights) {
 		free_pass(&P);
 		free_casters(&c);
@@ -1280,7 +1362,7 @@ struct caustic_maps *caustics_build(const struct sc_scene *scene,
 	m->covering = cs_malloc(P.nlights * sizeof *m->covering);
 	for (size_t i = 0; i < P.nlights; i++)
 		if (P.lights[i].refract)
-			m->covering[m->ncovering++] = P.lights[i].light;
+			m->covering[m->ncovering++] = P.lights[i].source;
 	build_maps(m, res, P.njobs, &scene->global.caustics, threads);
 	for (size_t j = 0; j < P.njobs; j++)
 		lp_result_fini(&res[j]);

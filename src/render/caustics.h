@@ -20,9 +20,14 @@
  * finish diffuse > 0.  Rays end on a receiver, past max_depth specular
  * events, below min_power of their starting power, or when absorbed.
  *
- * Limits.  Every light shoots from its centre: an area light's caustics
- * are those of a point light there, sharp where the eye pass's direct
- * light (which samples the area) has soft shadows.  A receiver's chart is
+ * Area lights shoot from up to 5 x 5 points of their grid (POV-Ray's
+ * corner-to-corner layout, circular and orient as the eye pass has them;
+ * orient turns toward the casters' centre), each with its share of the
+ * power and of the rays: the caustic is the sum of the points' sharp
+ * ones, blurred as the area's shadows are (a lens's focus spreads over
+ * the image of the light).  Jitter is not applied.
+ *
+ * Limits.  A receiver's chart is
  * one primitive face: each triangle of a mesh is its own chart, so a
  * wavefront landing on a mesh breaks at the triangle edges (the rays
  * there take edge footprints, which keep their power but not the

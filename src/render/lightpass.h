@@ -49,6 +49,10 @@ struct lp_scene {
 /* One light's ray grids and spectral split. */
 struct lp_light {
 	const struct sc_light *light;
+	/* the scene's light: light itself, or the area light of which light
+	 * is one point, carrying share of its power and of its rays */
+	const struct sc_light *source;
+	double share;
 	struct light shape;	/* the eye pass's attenuation of it */
 	bool reflect, refract;	/* the light's photons {} flags */
 	const struct itembuf *ib;	/* cube or beam */

@@ -480,6 +480,137 @@ static void t_ball_lens_focus(void **state)
 	assert_true(lens_peak(f, true) < 0.2 * best);
 }
 
+/* Spread (standard deviations along x and z) of the floor's caustic
+ * irradiance over [-0.5, 0.5]^2. */
+static void spot_spread(const struct run *r, double sd[2])
+{
+	double m0 = 0, mx = 0, mz = 0, mxx = 0, mzz = 0, h = 0.004;
+	for (double z = -0.5; z <= 0.5; z += h)
+		for (double x = -0.5; x <= 0.5; x += h) {
+			cs_real e[3];
+			floor_irradiance(r->m, r->w, x, z, e);
+			m0 += e[1];
+			mx += e[1] * x;
+			mz += e[1] * z;
+			mxx += e[1] * x * x;
+			mzz += e[1] * z * z;
+		}
+	sd[0] = sqrt(mxx / m0 - (mx / m0) * (mx / m0));
+	sd[1] = sqrt(mzz / m0 - (mz / m0) * (mz / m0));
+}
+
+/* A ball lens (R = 1, n = 1.5, focal length f = 1.5 from its centre)
+ * stopped down to a 0.5 square hole, d = 20 under a point or an area
+ * light (a = 4 square, 5 x 5 points); it images the light at
+ * zi = f d / (d - f) below its centre, and the floor is 0.1 beyond, so
+ * that each image is a small square, not a point between samples.  Each
+ * point of the area light at offset o lands at -o zf / d, zf the floor's
+ * depth below the centre (the chief ray through the centre is not
+ * bent), so the area light's spot is the point light's shifted over a
+ * 5 x 5 grid of pitch zf / d, and variances add: its spread beyond the
+ * point light's is (zf / d) sqrt(2) (the offsets' RMS, sqrt(2) for
+ * -2..2), or rather, as the stop lies 1.1 above the centre, the spread
+ * of where the rays through the stop's centre land, traced here by
+ * Snell's law, within 5 %.  Shot from its centre, the area light gave the
+ * point light's spot.  The share of the power sent that the floor gets
+ * is the lens's transmission either way. */
+static double lens_under(bool area, double sd[2])
+{
+	const double f = 1.5, d = 20, zf = f * d / (d - f) + 0.1, w = 0.25;
+	struct tscene t;
+	tscene_init(&t);
+	t.s.global.caustics.density = 1.2e8;
+	t.s.global.caustics.min_power = 0.05;	/* the refracted path only */
+	add_floor(&t, 0);
+	add_ball(&t, v3(0, zf, 0), 1, 1.5);
+	double y0 = zf + 1.1, y1 = y0 + 0.05;
+	const double stop[4][4] = { { -3, -w, -3, 3 }, { w, 3, -3, 3 },
+				    { -w, w, -3, -w }, { -w, w, w, 3 } };
+	for (int i = 0; i < 4; i++) {
+		struct sc_object *o = add_object(&t, OBJ_BOX, 0, 0, 0.6, 0, 0);
+		o->u.box.corner1 = v3(stop[i][0], y0, stop[i][2]);
+		o->u.box.corner2 = v3(stop[i][1], y1, stop[i][3]);
+	}
+	set_light(&t, LIGHT_POINT, v3(0, zf + d, 0), v3(0, 0, 0), 1);
+	if (area) {
+		t.light.area_axis1 = v3(4, 0, 0);
+		t.light.area_axis2 = v3(0, 0, 4);
+		t.light.area_size1 = t.light.area_size2 = 5;
+	}
+	struct run r;
+	run_pass(&r, &t, 2);
+	spot_spread(&r, sd);
+	double share = r.st.power_deposited / r.st.power_sent;
+	run_free(&r);
+	return share;
+}
+
+/* Snell's law in the plane: unit d through unit normal n (against d)
+ * from index n1 into n2. */
+static void refract2(double d[2], const double n[2], double n1, double n2)
+{
+	double c = -(d[0] * n[0] + d[1] * n[1]), r = n1 / n2;
+	double k = sqrt(1 - r * r * (1 - c * c));
+	for (int i = 0; i < 2; i++)
+		d[i] = r * d[i] + (r * c - k) * n[i];
+}
+
+/* Where the ray from the light's point at lateral offset o through the
+ * stop's centre lands on the floor (lens_under's geometry, in the plane
+ * of o and the axis; centre at height zf, floor at 0). */
+static double chief_landing(double o, double zf, double d, double stop_y)
+{
+	double p[2] = { o, zf + d }, dir[2] = { -o, stop_y - zf - d };
+	double len = hypot(dir[0], dir[1]);
+	dir[0] /= len;
+	dir[1] /= len;
+	for (int pass = 0; pass < 2; pass++) {
+		/* the ball's far or near side from p along dir */
+		double q[2] = { p[0], p[1] - zf };
+		double b = q[0] * dir[0] + q[1] * dir[1];
+		double c = q[0] * q[0] + q[1] * q[1] - 1;
+		double t = pass ? -b + sqrt(b * b - c) : -b - sqrt(b * b - c);
+		p[0] += t * dir[0];
+		p[1] += t * dir[1];
+		double n[2] = { p[0], p[1] - zf };
+		if (pass)
+			n[0] = -n[0], n[1] = -n[1];
+		refract2(dir, n, pass ? 1.5 : 1, pass ? 1 : 1.5);
+	}
+	return p[0] - p[1] / dir[1] * dir[0];
+}
+
+static void t_area_light_blurs_the_focus(void **state)
+{
+	(void)state;
+	const double f = 1.5, d = 20, zf = f * d / (d - f) + 0.1;
+	/* the spread of the 5 x 5 points' landings along x; for a stop at
+	 * the centre it would be (zf / d) sqrt(2) */
+	double sum = 0;
+	for (int j = -2; j <= 2; j++)
+		for (int i = -2; i <= 2; i++) {
+			double r = hypot(i, j), x = r > 0 ?
+				chief_landing(r, zf, d, zf + 1.1) * i / r : 0;
+			sum += x * x;
+		}
+	const double want = sqrt(sum / 25);
+	print_message("# chief rays: spread %.4f, (zf / d) sqrt 2 = %.4f\n",
+		      want, zf / d * sqrt(2));
+	double sp[2], sa[2];
+	double tp = lens_under(false, sp), ta = lens_under(true, sa);
+	print_message("# ball lens under a point light: spot sd %.4f %.4f; "
+		      "under a 4 x 4 area light %.4f %.4f (its own spread "
+		      "%.4f, %.4f by the chief rays); floor gets %.4f, %.4f "
+		      "of the power sent\n", sp[0], sp[1], sa[0], sa[1],
+		      sqrt(sa[0] * sa[0] - sp[0] * sp[0]), want, tp, ta);
+	for (int k = 0; k < 2; k++) {
+		assert_true(sp[k] < 0.25 * want);
+		double own = sqrt(sa[k] * sa[k] - sp[k] * sp[k]);
+		assert_true(fabs(own - want) < 0.05 * want);
+	}
+	assert_true(fabs(ta - tp) < 0.01 * tp);
+}
+
 /* Flat water (a box of n = 1.33) under a parallel light 30 degrees off
  * the vertical: the floor under it is lit uniformly with
  * E = cos(30) (1 - R)/(1 + R), R the Fresnel reflectance at 30 degrees. */
@@ -988,6 +1119,7 @@ int main(void)
 		cmocka_unit_test(t_beam_marks_disc),
 		cmocka_unit_test(t_slab_energy),
 		cmocka_unit_test(t_ball_lens_focus),
+		cmocka_unit_test(t_area_light_blurs_the_focus),
 		cmocka_unit_test(t_flat_water_uniform),
 		cmocka_unit_test(t_threads_do_not_matter),
 		cmocka_unit_test(t_pass_through_matches_direct),
