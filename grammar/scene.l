@@ -34,7 +34,7 @@ DIGIT	[0-9]
 EXP	[eE][+-]?{DIGIT}+
 WORD	[A-Za-z_][A-Za-z0-9_]*
 
-%x COMMENT
+%x COMMENT SKIP
 
 %%
 %{
@@ -79,7 +79,30 @@ WORD	[A-Za-z_][A-Za-z0-9_]*
 "!="			{ return TOK_NE; }
 "{"|"("			{ return lex_open(P, yytext[0], *yylloc); }
 "["			{ return lex_bracket(P, *yylloc); }
-"}"|")"|"]"		{ return lex_close(P, yytext[0]); }
+"}"|")"|"]"		{
+				int t = lex_close(P, yytext[0]);
+				if (yyextra->skip_from &&
+				    yyextra->offset == yyextra->skip_from)
+					BEGIN(SKIP);
+				return t;
+			}
+<SKIP>[^#]+|"#"		{
+				/* a macro body read as one token (see
+				 * try_macro_body), up to its #end */
+				uint32_t to = yyextra->skip_to;
+				if (yyextra->offset > to) {
+					yyless(yyleng - (int)(yyextra->offset - to));
+					yyextra->offset = to;
+				}
+				if (yyextra->offset == to) {
+					yylloc->start = yyextra->skip_from;
+					yylloc->end = to;
+					yyextra->skip_from = yyextra->skip_to = 0;
+					BEGIN(INITIAL);
+					return TOK_MACRO_TOKENS;
+				}
+			}
+<SKIP><<EOF>>		{ BEGIN(INITIAL); return lex_eof(P, yylloc); }
 [<>,;=+\-*/?:&|!.]	{ return yytext[0]; }
 [\xc2-\xf4][\x80-\xbf]{1,3}	|
 .			{

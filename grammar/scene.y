@@ -72,6 +72,7 @@ void yyerror(YYLTYPE *loc, void *scanner, struct cs_parser *P,
 %token ARRAY "'array'"
 %token FUNCTION "'function'"
 %token DEPRECATED "'deprecated'"
+%token MACRO_TOKENS "macro body"	// one that is no list of items
 %token INDEX "'['"		// a '[' glued to a name or ']': A[i], A[i][j]
 %token LE "'<='" GE "'>='" NE "'!='"
 %token DECLARE "'#declare'" LOCAL "'#local'" UNDEF "'#undef'"
@@ -169,6 +170,8 @@ directive:
 	| BREAK					{ $$ = ast_break(P, @$); }
 	| MACRO IDENT '(' params ')' items END
 		{ $$ = ast_macro(P, @$, $2, $4, $6); }
+	| MACRO IDENT '(' params ')' MACRO_TOKENS END
+		{ $$ = ast_macro_tokens(P, @$, $2, $4, @6); }
 	| INCLUDE arith %prec ITEM
 		{ $$ = ast_directive(P, @$, AST_INCLUDE, $2); }
 	| VERSION arith opt_semi
@@ -251,14 +254,18 @@ clause:
 	| RANGE '(' expr ',' expr ')' items	{ $$ = ast_case(P, @$, $3, $5, $7); }
 	;
 
+// Commas as POV-Ray takes them: one may end the list (shapes3.inc's
+// Rounded_Tube) or be left out (its Half_Hollowed_Rounded_Cylinder2).
 params:
 	  %empty				{ $$ = ast_list_new(P); }
 	| param_list
+	| param_list ','
 	;
 
 param_list:
 	  IDENT					{ $$ = ast_param(P, NULL, @1, $1); }
 	| param_list ',' IDENT			{ $$ = ast_param(P, $1, @3, $3); }
+	| param_list IDENT			{ $$ = ast_param(P, $1, @2, $2); }
 	;
 
 //////////////////////////// Expressions ///////////////////////////////

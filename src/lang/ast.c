@@ -469,6 +469,16 @@ struct ast *ast_macro(struct cs_parser *P, struct cs_span span,
 	return with_depth(P, n);
 }
 
+struct ast *ast_macro_tokens(struct cs_parser *P, struct cs_span span,
+			     const char *name, struct ast_list *params,
+			     struct cs_span body)
+{
+	struct ast *n = ast_macro(P, span, name, params, ast_list_new(P));
+	n->op = 1;
+	n->a = ast_new(P, AST_ERROR, body);
+	return n;
+}
+
 /* param_list -> IDENT | param_list ',' IDENT */
 struct ast_list *ast_param(struct cs_parser *P, struct ast_list *params,
 			   struct cs_span span, const char *name)

@@ -12,7 +12,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "base/diag.h"
 #include "lang/ev.h"
+#include "lang/parse.h"
 
 _Noreturn void ev_type_error(struct ev *E, const struct ast *n,
 			     const char *what, const char *expected,
@@ -433,11 +435,26 @@ static void bind_arguments(struct ev *E, const struct ast *call,
 	}
 }
 
+/* A macro whose body the parser skipped (ast_macro_tokens): the error,
+ * then the syntax errors of its body. */
+static _Noreturn void tokens_macro(struct ev *E, const struct ast *call,
+				   const struct ast *m)
+{
+	diag_at(DIAG_ERROR, call->span, "macro '%s' works on tokens, which "
+		"cscene does not support: its body is no list of whole items "
+		"(a directive splits a block or a list)", m->str);
+	parse_report_range(&E->parse, m->a->span.src, m->a->span.start,
+			   m->a->span.end);
+	ev_fail(E);
+}
+
 /* Parameters are passed by value: the macro gets copies of its arguments
  * in a new local table (POV-Ray passes a lone identifier by reference). */
 void ev_call_macro(struct ev *E, const struct ast *call, const struct ast *m,
 		   struct item_list *out)
 {
+	if (m->op == 1)
+		tokens_macro(E, call, m);
 	uint32_t nparams = m->list2 ? m->list2->n : 0;
 	struct value few[8];
 	struct value *args = nparams <= 8 ? few

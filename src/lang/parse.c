@@ -127,6 +127,10 @@ void parse_error(struct cs_parser *P, struct cs_span span, const char *fmt,
 {
 	if (P->nerr >= PARSE_MAX_ERRORS)
 		return;
+	if (P->quiet) {
+		P->nerr++;
+		return;
+	}
 	va_list ap;
 	va_start(ap, fmt);
 	diag_vat(DIAG_ERROR, span, fmt, ap);
@@ -311,8 +315,10 @@ static void close_opener(struct cs_lexstate *L, const char *close)
 		L->nopen--;
 		return;
 	}
-	if (top)
+	if (top) {
 		L->unclosed = *top;
+		L->crossed = true;
+	}
 	for (size_t i = L->nopen; i-- > 0;) {
 		if (strcmp(L->open[i].close, close) == 0) {
 			L->nopen = i;
@@ -332,6 +338,7 @@ static void check_clause(struct cs_lexstate *L, const char *const *allowed)
 		if (strcmp(top->open, *allowed) == 0)
 			return;
 	L->unclosed = *top;
+	L->crossed = true;
 }
 
 int lex_open(struct cs_parser *P, int c, struct cs_span span)
@@ -472,6 +479,155 @@ static bool is_unsupported_directive(const char *word, size_t len)
 	return false;
 }
 
+/* ------------------------------------- macro bodies that work on tokens */
+
+static bool is_word_char(char c)
+{
+	return c == '_' || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+	       (c >= '0' && c <= '9');
+}
+
+/* Past the string or comment starting at t[i], if one does. */
+static size_t skip_text(const char *t, size_t len, size_t i)
+{
+	if (t[i] == '"') {
+		for (i++; i < len && t[i] != '"'; i++)
+			if (t[i] == '\\' && i + 1 < len)
+				i++;
+		return i + 1;
+	}
+	if (t[i] == '/' && i + 1 < len && t[i + 1] == '/') {
+		while (i < len && t[i] != '\n')
+			i++;
+		return i;
+	}
+	if (t[i] == '/' && i + 1 < len && t[i + 1] == '*') {
+		int depth = 0;
+		while (i + 1 < len) {
+			if (t[i] == '/' && t[i + 1] == '*') {
+				depth++;
+				i += 2;
+			} else if (t[i] == '*' && t[i + 1] == '/') {
+				i += 2;
+				if (--depth == 0)
+					return i;
+			} else {
+				i++;
+			}
+		}
+		return len;
+	}
+	return i;
+}
+
+/* The directive word at t[i] == '#', or NULL; *wlen its length. */
+static const char *directive_word(const char *t, size_t len, size_t i,
+				  size_t *wlen)
+{
+	for (i++; i < len && (t[i] == ' ' || t[i] == '\t'); i++)
+		;
+	size_t n = 0;
+	while (i + n < len && is_word_char(t[i + n]))
+		n++;
+	*wlen = n;
+	return n ? t + i : NULL;
+}
+
+static bool word_is(const char *w, size_t n, const char *name)
+{
+	return strlen(name) == n && memcmp(w, name, n) == 0;
+}
+
+/* After "#macro" at from: the body of the macro, from past the ')' of its
+ * parameters to the '#' of its #end, found token by token as POV-Ray
+ * reads it.  False when there is none. */
+static bool find_macro_body(const char *t, size_t len, size_t from,
+			    uint32_t *start, uint32_t *end)
+{
+	size_t i = from;
+	while (i < len && t[i] != ')' && t[i] != '{' && t[i] != '#') {
+		size_t next = skip_text(t, len, i);
+		i = next != i ? next : i + 1;
+	}
+	if (i >= len || t[i] != ')')
+		return false;
+	*start = (uint32_t)(i + 1);
+	int depth = 1;
+	for (i++; i < len;) {
+		size_t next = skip_text(t, len, i);
+		if (next != i) {
+			i = next;
+			continue;
+		}
+		size_t n;
+		const char *w = t[i] == '#' ? directive_word(t, len, i, &n) : NULL;
+		if (w && (word_is(w, n, "if") || word_is(w, n, "ifdef") ||
+			  word_is(w, n, "ifndef") || word_is(w, n, "while") ||
+			  word_is(w, n, "for") || word_is(w, n, "switch") ||
+			  word_is(w, n, "macro")))
+			depth++;
+		else if (w && word_is(w, n, "end") && --depth == 0) {
+			*end = (uint32_t)i;
+			return true;
+		}
+		i++;
+	}
+	return false;
+}
+
+static int parse_range(struct cs_parser *Q, uint32_t start, uint32_t end)
+{
+	Q->lex.src = Q->src;
+	Q->lex.offset = start;
+	yyscan_t scanner;
+	yylex_init_extra(&Q->lex, &scanner);
+	YY_BUFFER_STATE buf = yy_scan_bytes(Q->src->text + start,
+					    (int)(end - start), scanner);
+	int rc = yyparse(scanner, Q);
+	yy_delete_buffer(buf, scanner);
+	yylex_destroy(scanner);
+	cs_free(Q->lex.open);
+	return rc != 0 && Q->nerr == 0 ? 1 : Q->nerr;
+}
+
+int parse_report_range(struct arena *arena, const struct cs_source *src,
+		       uint32_t start, uint32_t end)
+{
+	struct cs_parser Q = { .arena = arena, .src = src };
+	return parse_range(&Q, start, end);
+}
+
+static bool inside_macro(const struct cs_lexstate *L)
+{
+	for (size_t i = 0; i < L->nopen; i++)
+		if (strcmp(L->open[i].open, "#macro") == 0)
+			return true;
+	return false;
+}
+
+/* POV-Ray reads a macro's body only when it is called, token by token, so
+ * a body may split a block or an argument list across #if branches
+ * (shapes.inc's HFCreate_).  Such a body, which a quiet trial parse does
+ * not read as items because a bracket and a directive cross (a closer or
+ * #else meets the wrong opener), is skipped here and is an error only
+ * when called; any other syntax error, such as a brace left open at the
+ * macro's #end, is reported where it is.  The outermost macro is
+ * tried alone: a nested one was read with it. */
+static void try_macro_body(struct cs_parser *P, struct cs_span at)
+{
+	struct cs_lexstate *L = &P->lex;
+	uint32_t start, end;
+	if (P->quiet || inside_macro(L) ||
+	    !find_macro_body(P->src->text, P->src->len, at.end, &start, &end))
+		return;
+	struct cs_parser Q = { .arena = P->arena, .src = P->src,
+			       .quiet = true };
+	if (parse_range(&Q, start, end) == 0 || !Q.lex.crossed)
+		return;
+	L->skip_from = start;
+	L->skip_to = end;
+}
+
 /* '#', optional blanks, a word.  An unknown directive is reported here and
  * handed to the parser as an error token, which it recovers from quietly. */
 int lex_directive(struct cs_parser *P, struct cs_span span, const char *text,
@@ -493,6 +649,8 @@ int lex_directive(struct cs_parser *P, struct cs_span span, const char *text,
 	struct cs_lexstate *L = &P->lex;
 	switch (d->role) {
 	case DIR_OPENS:
+		if (d->token == TOK_MACRO)
+			try_macro_body(P, span);
 		push_opener(L, d->name, "#end", span.start);
 		break;
 	case DIR_END:

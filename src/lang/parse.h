@@ -28,4 +28,10 @@ const struct cs_source *source_from_string(struct arena *arena,
 struct ast_list *parse_source(struct arena *arena,
 			      const struct cs_source *src, int *nerr);
 
+/* Parses the bytes [start, end) of src as a list of items, reporting its
+ * syntax errors as parse_source does; returns how many there were.  For
+ * the message about a macro body that is no list of whole items. */
+int parse_report_range(struct arena *arena, const struct cs_source *src,
+		       uint32_t start, uint32_t end);
+
 #endif

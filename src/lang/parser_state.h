@@ -34,6 +34,11 @@ struct cs_lexstate {
 	 * #else-like directive that does not fit); .open is NULL if none. */
 	struct lex_opener unclosed;
 	bool eof_error;		/* a lexer error already ran to EOF */
+	/* A #macro body that is no list of whole items (POV-Ray's macros
+	 * work on tokens) is skipped, [skip_from, skip_to), as one token;
+	 * 0: none */
+	uint32_t skip_from, skip_to;
+	bool crossed;		/* a closer or clause met the wrong opener */
 };
 
 /* Parsing stops after this: an unclosed opener leaves the rest of the file
@@ -47,6 +52,7 @@ struct cs_parser {
 	bool stopped;			/* see PARSE_STOPPED */
 	uint32_t last_error;		/* offset of the last error reported */
 	struct ast_list *items;		/* the result */
+	bool quiet;			/* a trial parse: errors only counted */
 	struct cs_lexstate lex;
 };
 
@@ -181,6 +187,11 @@ struct ast *ast_break(struct cs_parser *P, struct cs_span span);
 struct ast *ast_macro(struct cs_parser *P, struct cs_span span,
 		      const char *name, struct ast_list *params,
 		      struct ast_list *body);
+/* A macro whose body [body) was skipped (cs_lexstate.skip_from): op 1,
+ * the body's span in a, an AST_ERROR never run. */
+struct ast *ast_macro_tokens(struct cs_parser *P, struct cs_span span,
+			     const char *name, struct ast_list *params,
+			     struct cs_span body);
 struct ast_list *ast_param(struct cs_parser *P, struct ast_list *params,
 			   struct cs_span span, const char *name);
 struct ast *ast_directive(struct cs_parser *P, struct cs_span span,

@@ -1,6 +1,8 @@
 // args: -I /usr/share/povray-3.7/include
 // POV-Ray 3.7's own include files (Debian's povray package, which .ci/run
-// installs) that cscene runs unchanged, all in one scene.
+// installs) that cscene runs unchanged, all in one scene, in an order that
+// gives each what it needs (stdcam.inc and shapes2.inc use colors.inc's
+// and shapes.inc's names, as in POV-Ray).
 #include "arrays.inc"
 #include "chars.inc"
 #include "colors.inc"
@@ -11,14 +13,21 @@
 #include "glass.inc"
 #include "glass_old.inc"
 #include "golds.inc"
+#include "makegrass.inc"
 #include "math.inc"
 #include "meshmaker.inc"
 #include "metals.inc"
 #include "rad_def.inc"
 #include "rand.inc"
 #include "screen.inc"
+#include "shapes.inc"
+#include "shapes2.inc"
+#include "shapes3.inc"
 #include "shapes_old.inc"
+#include "stage1.inc"
 #include "stars.inc"
+#include "stdcam.inc"
+#include "stdinc.inc"
 #include "strings.inc"
 #include "sunpos.inc"
 #include "textures.inc"

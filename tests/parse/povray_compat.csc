@@ -13,3 +13,8 @@
 #write (Out, "x", uint8 3)
 #read (Out, V)
 #fclose Out
+#macro Pair(A B,) A + B #end
+#macro Split(ToFile)
+  #if (ToFile) #write (F, "{", #else sphere { #end 0, 1
+  #if (ToFile) "}") #else } #end
+#end
