@@ -57,14 +57,23 @@
 struct caster_slot {
 	const struct sc_object *obj;
 	int id;
+	int group;		/* index of its spacing multiplier */
 };
+
+/* Casters with different photons { target M } multipliers are shot as
+ * separate wavefronts, each at its own density (1 / M^2 of the light's):
+ * groups, one per distinct multiplier. */
+#define MAX_GROUPS 16
 
 struct casters {
 	struct caster_slot *slots;
 	size_t nslots, n;
 	bool dispersive;	/* some caster's index varies with lambda */
 	struct itembuf_bound *bounds;
-	size_t nbounds, cap_bounds;
+	int *bound_group;
+	size_t nbounds, cap_bounds, cap_bound_group;
+	double mult[MAX_GROUPS];
+	int ngroups;
 };
 
 static size_t ptr_hash(const void *p)
@@ -91,6 +100,27 @@ static int caster_lookup(const void *ctx, const struct sc_object *o)
 		return -1;
 	size_t i = caster_slot(c, o);
 	return c->slots[i].obj ? c->slots[i].id : -1;
+}
+
+static int caster_group(const void *ctx, const struct sc_object *o)
+{
+	const struct casters *c = ctx;
+	if (!c->nslots || !o)
+		return -1;
+	size_t i = caster_slot(c, o);
+	return c->slots[i].obj ? c->slots[i].group : -1;
+}
+
+/* The group of multiplier m (the last one takes any beyond MAX_GROUPS). */
+static int group_of(struct casters *c, double m)
+{
+	for (int g = 0; g < c->ngroups; g++)
+		if (c->mult[g] == m)
+			return g;
+	if (c->ngroups == MAX_GROUPS)
+		return MAX_GROUPS - 1;
+	c->mult[c->ngroups] = m;
+	return c->ngroups++;
 }
 
 static bool is_csg(const struct sc_object *o)
@@ -281,7 +311,8 @@ static bool box_is_finite(struct aabb b)
 	       isfinite(b.hi.x) && isfinite(b.hi.y) && isfinite(b.hi.z);
 }
 
-static void add_caster(struct casters *c, const struct sc_object *o)
+static void add_caster(struct casters *c, const struct sc_object *o,
+		       int group)
 {
 	if (2 * (c->n + 1) > c->nslots) {
 		struct casters g = { .nslots = c->nslots ? 2 * c->nslots : 64 };
@@ -296,14 +327,16 @@ static void add_caster(struct casters *c, const struct sc_object *o)
 	size_t i = caster_slot(c, o);
 	if (c->slots[i].obj)
 		return;
-	c->slots[i] = (struct caster_slot){ o, (int)c->n++ };
+	c->slots[i] = (struct caster_slot){ o, (int)c->n++, group };
 	if (o->interior && optics_is_dispersive(o->interior))
 		c->dispersive = true;
 }
 
-static void add_bound(struct casters *c, struct aabb b)
+static void add_bound(struct casters *c, struct aabb b, int group)
 {
 	CS_GROW(c->bounds, c->cap_bounds, c->nbounds + 1);
+	CS_GROW(c->bound_group, c->cap_bound_group, c->nbounds + 1);
+	c->bound_group[c->nbounds] = group;
 	struct itembuf_bound *bd = &c->bounds[c->nbounds++];
 	if (!box_is_finite(b)) {
 		*bd = (struct itembuf_bound){ v3(0, 0, 0), INFINITY };
@@ -313,19 +346,23 @@ static void add_bound(struct casters *c, struct aabb b)
 	bd->radius = 0.5 * v3_length(v3_sub(b.hi, b.lo));
 }
 
+/* inherited: a CSG above o is a target, with multiplier mult. */
 static void collect_casters(struct casters *c, const struct sc_object *o,
-			    bool targets_only, bool inherited)
+			    bool targets_only, bool inherited, double mult)
 {
 	bool target = inherited || o->photons.target;
+	if (o->photons.target && o->photons.spacing_mult > 0)
+		mult = o->photons.spacing_mult;
 	if (is_csg(o)) {
 		for (size_t i = 0; i < o->u.csg.nchildren; i++)
 			collect_casters(c, o->u.csg.children[i], targets_only,
-					target);
+					target, mult);
 		return;
 	}
 	if (targets_only ? target : is_specular(o)) {
-		add_caster(c, o);
-		add_bound(c, object_box(o));
+		int g = group_of(c, mult);
+		add_caster(c, o, g);
+		add_bound(c, object_box(o), g);
 	}
 }
 
@@ -335,7 +372,7 @@ static void find_casters(const struct sc_scene *scene, struct casters *c)
 	for (size_t i = 0; i < scene->nobjects; i++)
 		targets |= any_target(scene->objects[i]);
 	for (size_t i = 0; i < scene->nobjects; i++)
-		collect_casters(c, scene->objects[i], targets, false);
+		collect_casters(c, scene->objects[i], targets, false, 1);
 }
 
 static struct aabb bounded_scene_box(const struct sc_scene *scene)
@@ -354,6 +391,7 @@ static struct aabb bounded_scene_box(const struct sc_scene *scene)
 struct probe_ctx {
 	const struct world *w;
 	const struct casters *c;
+	int group;		/* of the casters sought; -1: any */
 };
 
 static bool probe_sees_caster(void *ctx, struct vec3 org, struct vec3 dir,
@@ -362,7 +400,8 @@ static bool probe_sees_caster(void *ctx, struct vec3 org, struct vec3 dir,
 	const struct probe_ctx *p = ctx;
 	struct ray r = { org, dir, 0, INFINITY, 0 };
 	struct hit h;
-	if (!world_intersect(p->w, &r, &h) || caster_lookup(p->c, h.obj) < 0)
+	if (!world_intersect(p->w, &r, &h) || caster_lookup(p->c, h.obj) < 0 ||
+	    (p->group >= 0 && caster_group(p->c, h.obj) != p->group))
 		return false;
 	*dist = h.t;
 	return true;
@@ -387,15 +426,16 @@ static void frame_of(struct vec3 d, struct vec3 *u, struct vec3 *v)
 static struct itembuf *beam_buffer(const struct sc_scene *scene,
 				   const struct sc_light *l,
 				   const struct itembuf_probe *probe,
-				   const struct casters *c, int res)
+				   const struct itembuf_bound *bounds,
+				   size_t nbounds, int res)
 {
 	struct vec3 dir = v3_normalize(v3_sub(l->point_at, l->location)), u, v;
 	frame_of(dir, &u, &v);
 	struct aabb clip = bounded_scene_box(scene);
 	double lo[2] = { INFINITY, INFINITY }, hi[2] = { -INFINITY, -INFINITY };
-	for (size_t i = 0; i < c->nbounds; i++) {
-		struct aabb b = around(c->bounds[i].centre, c->bounds[i].radius);
-		if (!isfinite(c->bounds[i].radius))
+	for (size_t i = 0; i < nbounds; i++) {
+		struct aabb b = around(bounds[i].centre, bounds[i].radius);
+		if (!isfinite(bounds[i].radius))
 			b = clip;
 		if (!box_is_finite(b))
 			continue;
@@ -419,7 +459,7 @@ static struct itembuf *beam_buffer(const struct sc_scene *scene,
 	struct vec3 org = v3_add(l->location, v3_add(v3_scale(u, lo[0]),
 						      v3_scale(v, lo[1])));
 	return itembuf_beam(probe, org, u, v, hi[0] - lo[0], hi[1] - lo[1], dir,
-			    res, c->bounds, c->nbounds);
+			    res, bounds, nbounds);
 }
 
 /* Rays per steradian (cube) or per unit area (beam) for this light. */
@@ -428,16 +468,17 @@ static double light_density(const struct sc_caustics *cs,
 {
 	const struct itembuf *ib = L->ib;
 	double d = ib->caster_distance > 0 ? ib->caster_distance : 1;
+	double k = L->share * L->density_mult;
 	if (cs->density > 0)
-		return L->share * (ib->beam ? cs->density / (d * d) : cs->density);
+		return k * (ib->beam ? cs->density / (d * d) : cs->density);
 	if (cs->photon_spacing > 0) {
 		double s = cs->photon_spacing;
-		return L->share * (ib->beam ? 1 / (s * s) : (d / s) * (d / s));
+		return k * (ib->beam ? 1 / (s * s) : (d / s) * (d / s));
 	}
 	/* a count is split over all the points shot */
 	double rays = cs->photon_count > 0 ?
-		      (double)cs->photon_count / (double)nlights :
-		      L->share * DEFAULT_RAYS_PER_LIGHT;
+		      L->density_mult * (double)cs->photon_count / (double)nlights :
+		      k * DEFAULT_RAYS_PER_LIGHT;
 	return rays / ib->marked_measure;
 }
 
@@ -1018,15 +1059,25 @@ struct pass {
 	size_t njobs, cap_jobs;
 };
 
+/* Light l's item buffer for the casters of group (-1: all). */
 static struct itembuf *light_buffer(const struct pass *P,
-				    const struct sc_light *l, int res)
+				    const struct sc_light *l, int res,
+				    int group)
 {
-	struct probe_ctx pc = { P->w, P->casters };
+	const struct casters *c = P->casters;
+	struct probe_ctx pc = { P->w, c, group };
 	struct itembuf_probe probe = { probe_sees_caster, &pc };
-	if (is_beam(l))
-		return beam_buffer(P->scene, l, &probe, P->casters, res);
-	return itembuf_cube(&probe, l->location, res, P->casters->bounds,
-			    P->casters->nbounds);
+	struct itembuf_bound *b = cs_malloc((c->nbounds ? c->nbounds : 1) *
+					    sizeof *b);
+	size_t n = 0;
+	for (size_t i = 0; i < c->nbounds; i++)
+		if (group < 0 || c->bound_group[i] == group)
+			b[n++] = c->bounds[i];
+	struct itembuf *ib = is_beam(l) ?
+		beam_buffer(P->scene, l, &probe, b, n, res) :
+		itembuf_cube(&probe, l->location, res, b, n);
+	cs_free(b);
+	return ib;
 }
 
 /* Points an area light shoots from, per axis at most: its caustics are
@@ -1101,7 +1152,8 @@ static void setup_lights(struct pass *P, struct caustics_stats *st)
 		n += (size_t)(area_points(&sc->lights[i], 0) *
 			      area_points(&sc->lights[i], 1));
 	P->points = cs_calloc(n ? n : 1, sizeof *P->points);
-	P->lights = cs_calloc(n ? n : 1, sizeof *P->lights);
+	size_t ng = (size_t)P->casters->ngroups;
+	P->lights = cs_calloc(n * (ng > 1 ? ng : 1) + 1, sizeof *P->lights);
 	for (size_t i = 0; i < sc->nlights; i++) {
 		const struct sc_light *src = &sc->lights[i];
 		if (!src->photons_refraction && !src->photons_reflection)
@@ -1109,24 +1161,29 @@ static void setup_lights(struct pass *P, struct caustics_stats *st)
 		size_t first = P->npoints;
 		split_light(P, src);
 		bool shot = false;
-		for (size_t k = first; k < P->npoints; k++) {
-			const struct sc_light *l = &P->points[k];
-			struct itembuf *ib = light_buffer(P, l, is_beam(l) ? BEAM_RES
-									    : CUBE_RES);
-			if (!ib || !ib->nmarked) {
-				itembuf_free(ib);
-				continue;
+		for (size_t k = first; k < P->npoints; k++)
+			for (size_t gi = 0; gi < (ng > 1 ? ng : 1); gi++) {
+				int g = ng > 1 ? (int)gi : -1;
+				const struct sc_light *l = &P->points[k];
+				struct itembuf *ib = light_buffer(P, l,
+					is_beam(l) ? BEAM_RES : CUBE_RES, g);
+				if (!ib || !ib->nmarked) {
+					itembuf_free(ib);
+					continue;
+				}
+				double m = P->casters->mult[g < 0 ? 0 : g];
+				struct lp_light *L = &P->lights[P->nlights++];
+				*L = (struct lp_light){ .light = l, .source = src,
+					.ib = ib, .group = g,
+					.share = 1.0 / (double)(P->npoints - first),
+					.density_mult = 1 / (m * m),
+					.reflect = l->photons_reflection,
+					.refract = l->photons_refraction };
+				light_prepare(&L->shape, l);
+				st->sphere_fraction_sampled += ib->marked_measure /
+							       ib->total_measure;
+				shot = true;
 			}
-			struct lp_light *L = &P->lights[P->nlights++];
-			*L = (struct lp_light){ .light = l, .source = src, .ib = ib,
-						.share = 1.0 / (double)(P->npoints - first),
-						.reflect = l->photons_reflection,
-						.refract = l->photons_refraction };
-			light_prepare(&L->shape, l);
-			st->sphere_fraction_sampled += ib->marked_measure /
-						       ib->total_measure;
-			shot = true;
-		}
 		st->nlights_shot += shot;
 	}
 	if (P->nlights)
@@ -1143,7 +1200,7 @@ static void coarsen_buffer(const struct pass *P, struct lp_light *L,
 		return;
 	int res = (int)ceil(L->ib->res_u * raw);
 	struct itembuf *ib = light_buffer(P, L->light, res < MIN_RES ? MIN_RES
-								      : res);
+								      : res, L->group);
 	if (!ib || !ib->nmarked) {
 		itembuf_free(ib);
 		return;
@@ -1255,7 +1312,8 @@ static void trace_all(struct pass *P, int threads, struct lp_result *res,
 {
 	const struct sc_caustics *cs = &P->scene->global.caustics;
 	struct lp_scene S = {
-		.w = P->w, .caster_id = caster_lookup, .ctx = P->casters,
+		.w = P->w, .caster_id = caster_lookup,
+		.caster_group = caster_group, .ctx = P->casters,
 		.max_depth = cs->max_depth > 0 ? cs->max_depth : 10,
 		.min_power = cs->min_power >= 0 ? cs->min_power : 1e-4,
 		.negative_shadows = cs->shadow_rays_negative,
@@ -1316,6 +1374,7 @@ static void free_casters(struct casters *c)
 {
 	cs_free(c->slots);
 	cs_free(c->bounds);
+	cs_free(c->bound_group);
 }
 
 static void free_pass(struct pass *P)

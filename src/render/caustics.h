@@ -20,6 +20,12 @@
  * finish diffuse > 0.  Rays end on a receiver, past max_depth specular
  * events, below min_power of their starting power, or when absorbed.
  *
+ * A caster's photons { target M } multiplies the ray spacing toward it by
+ * M (POV-Ray's spacing_mult; a CSG's M holds for its leaves): casters
+ * of each distinct M are shot as their own wavefront, at 1 / M^2 of the
+ * light's density, from an item buffer of the directions where they are
+ * the first thing seen.
+ *
  * Area lights shoot from up to 5 x 5 points of their grid (POV-Ray's
  * corner-to-corner layout, circular and orient as the eye pass has them;
  * orient turns toward the casters' centre), each with its share of the

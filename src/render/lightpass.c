@@ -431,8 +431,9 @@ static void trace_cell(struct tracer *t, int face, int32_t x, int32_t y,
 		return;
 	struct hit h = fh->h;
 	int id = t->S->caster_id(t->S->ctx, h.obj);
-	if (id < 0)
-		return;
+	if (id < 0 || (t->L->group >= 0 &&
+		       t->S->caster_group(t->S->ctx, h.obj) != t->L->group))
+		return;	/* another group's wavefront takes this ray */
 	struct branch b = { .ray = cr.ray, .length = h.t };
 	b.nmedia = t->L->nmedia;
 	memcpy(b.media, t->L->media, sizeof b.media);

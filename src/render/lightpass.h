@@ -40,6 +40,8 @@ struct lp_scene {
 	const struct world *w;
 	/* A stable index of caster o (scene order), or -1: not a caster. */
 	int (*caster_id)(const void *ctx, const struct sc_object *o);
+	/* The spacing group of caster o (caustics.c). */
+	int (*caster_group)(const void *ctx, const struct sc_object *o);
 	const void *ctx;
 	int max_depth;
 	double min_power;	/* of a ray's starting power */
@@ -53,6 +55,10 @@ struct lp_light {
 	 * is one point, carrying share of its power and of its rays */
 	const struct sc_light *source;
 	double share;
+	/* the casters it shoots at: the group of those whose first hit
+	 * counts (-1: all), and their density multiplier */
+	int group;
+	double density_mult;
 	struct light shape;	/* the eye pass's attenuation of it */
 	bool reflect, refract;	/* the light's photons {} flags */
 	const struct itembuf *ib;	/* cube or beam */

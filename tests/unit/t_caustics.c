@@ -435,6 +435,69 @@ static void t_slab_energy(void **state)
 	run_free(&r);
 }
 
+/* photons { target M } scales the ray spacing toward that caster by M
+ * (POV-Ray's spacing multiplier): M = 0.5 halves the spacing of the rays
+ * at a slab (1.5 to 2.2 times as many across: the grid's cells per item
+ * buffer pixel round up, here from 2.3 to 3 and 4.7 to 5); two slabs side
+ * by side at M = 1 and 0.5 get the rays each gets alone (within 1 %),
+ * and both pass (1 - R)/(1 + R) of the light onto the one floor map,
+ * whatever their densities. */
+static size_t slabs_under_beam(double mult_a, double mult_b, bool two,
+			       double *ea, double *eb)
+{
+	struct tscene t;
+	tscene_init(&t);
+	t.s.global.caustics.photon_spacing = 0.01;
+	add_floor(&t, 0);
+	struct sc_object *b = add_box(&t, v3(0.2, 1, -1), v3(2.2, 1.5, 1), 1.5);
+	b->photons.target = true;
+	b->photons.spacing_mult = mult_b;
+	if (two) {
+		struct sc_object *a = add_box(&t, v3(-2.2, 1, -1),
+					      v3(-0.2, 1.5, 1), 1.5);
+		a->photons.target = true;
+		a->photons.spacing_mult = mult_a;
+	}
+	set_light(&t, LIGHT_PARALLEL, v3(0, 10, 0), v3(0, 0, 0), 1);
+	struct run r;
+	run_pass(&r, &t, 2);
+	*ea = *eb = 1;
+	double R = 0.04, T = (1 - R) / (1 + R);
+	for (int i = 0; i < 9; i++) {
+		cs_real e[3];
+		floor_irradiance(r.m, r.w, 0.4 + 0.2 * i, 0.1 * i - 0.4, e);
+		*eb = fmax(*eb, fabs(e[1] / T - 1) + 1);
+		if (two) {
+			floor_irradiance(r.m, r.w, -0.4 - 0.2 * i, 0.1 * i - 0.4, e);
+			*ea = fmax(*ea, fabs(e[1] / T - 1) + 1);
+		}
+	}
+	size_t n = (size_t)r.st.rays_to_casters;
+	run_free(&r);
+	return n;
+}
+
+static void t_spacing_mult_scales_density(void **state)
+{
+	(void)state;
+	double ea, eb;
+	size_t n1 = slabs_under_beam(1, 1, false, &ea, &eb);
+	double e1 = eb;
+	size_t n2 = slabs_under_beam(1, 0.5, false, &ea, &eb);
+	double e2 = eb;
+	size_t n3 = slabs_under_beam(1, 0.5, true, &ea, &eb);
+	print_message("# spacing_mult: rays at a slab %zu (1), %zu (0.5), "
+		      "ratio %.2f; worst floor error %.4f, %.4f; two slabs "
+		      "(1, 0.5): %zu rays, %.4f, %.4f\n", n1, n2,
+		      (double)n2 / (double)n1, e1 - 1, e2 - 1, n3, ea - 1,
+		      eb - 1);
+	double across = sqrt((double)n2 / (double)n1);
+	assert_true(across > 1.5 && across < 2.2);
+	assert_true(fabs((double)n3 - (double)(n1 + n2)) < 0.01 * (double)n3);
+	assert_true(e1 - 1 < 0.005 && e2 - 1 < 0.005);
+	assert_true(ea - 1 < 0.005 && eb - 1 < 0.005);
+}
+
 /* On-axis irradiance under a ball lens (R = 1, n = 1.5) lit by a thin
  * cylinder beam (radius 0.15 R, paraxial) with the floor at distance z
  * below the centre. */
@@ -1118,6 +1181,7 @@ int main(void)
 		cmocka_unit_test(t_cube_marks_tiny_casters),
 		cmocka_unit_test(t_beam_marks_disc),
 		cmocka_unit_test(t_slab_energy),
+		cmocka_unit_test(t_spacing_mult_scales_density),
 		cmocka_unit_test(t_ball_lens_focus),
 		cmocka_unit_test(t_area_light_blurs_the_focus),
 		cmocka_unit_test(t_flat_water_uniform),
