@@ -82,6 +82,7 @@ struct ev {
 	struct sc_texture *default_texture;	/* #default; shared, never changed */
 	struct ev_glass *glasses;
 	bool glass_inc_tried;
+	bool crand_warned;	/* crand is ignored; said once */
 	struct cs_span break_span;	/* the last #break run */
 	unsigned *rand_streams;
 	size_t nstreams, streams_cap;

@@ -475,6 +475,15 @@ static bool finish_keyword(struct cursor *c, enum kw k, struct sc_finish *f)
 	case KW_ROUGHNESS: f->roughness = cur_float(c, "roughness: a float expected"); break;
 	case KW_METALLIC: f->metallic = cur_opt_float(c, 1) > 0; break;
 	case KW_CONSERVE_ENERGY: f->conserve_energy = cur_opt_bool(c); break;
+	case KW_CRAND: {
+		struct cs_span at = c->l->v[c->i - 1].span;
+		cur_float(c, "crand: a float expected");
+		if (!c->E->crand_warned)
+			ev_warning(c->E, at, "crand has no effect in cscene "
+				   "(said once)");
+		c->E->crand_warned = true;
+		break;
+	}
 	case KW_REFLECTION: {
 		struct rgbft r = cur_colour(c, "reflection: a value or { } expected");
 		f->reflection_min = f->reflection_max = r;

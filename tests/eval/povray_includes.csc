@@ -28,6 +28,7 @@
 #include "stars.inc"
 #include "stdcam.inc"
 #include "stdinc.inc"
+#include "stones.inc"
 #include "strings.inc"
 #include "sunpos.inc"
 #include "textures.inc"
