@@ -1341,29 +1341,25 @@ static void trace_all(struct pass *P, int threads, struct lp_result *res,
 	st->waves = P->nlights ? P->lights[0].nwaves : 0;
 }
 
+/* The dense comparison is a pyramid like the sparse one, each level one
+ * dense RGB float map over the bounding rectangle of its tiles: a single
+ * dense map at the finest texel over everything a chart received would
+ * count a floor lit to the horizon at its finest resolution out there
+ * (terabytes for a point light over a plane). */
 static void map_stats(const struct caustic_maps *m, struct caustics_stats *st)
 {
 	st->nmaps = m->ncharts;
 	for (size_t c = 0; c < m->ncharts; c++) {
 		const struct chart *ch = &m->charts[c];
-		double lo[2] = { INFINITY, INFINITY }, hi[2] = { -INFINITY, -INFINITY };
 		for (int L = 0; L < MAP_LEVELS; L++) {
 			if (!ch->level[L])
 				continue;
-			double tot[3], a[2], b[2];
+			double tot[3];
 			imap_total_power(ch->level[L], tot);
 			st->power_deposited += m->power_scale * mean3(tot);
 			st->map_bytes += imap_bytes(ch->level[L]);
-			imap_bounds(ch->level[L], a, b);
-			for (int k = 0; k < 2; k++) {
-				lo[k] = fmin(lo[k], a[k]);
-				hi[k] = fmax(hi[k], b[k]);
-			}
+			st->dense_map_bytes += imap_dense_bytes(ch->level[L]);
 		}
-		/* one dense RGB float map at the finest texel over it all */
-		if (hi[0] > lo[0])
-			st->dense_map_bytes += (size_t)(ceil((hi[0] - lo[0]) / ch->texel) *
-				ceil((hi[1] - lo[1]) / ch->texel) * 3 * sizeof(float));
 	}
 	double c = fabs(st->power_carried);
 	st->energy_error = c > 0 ? fabs(st->power_deposited - st->power_carried) / c
@@ -1530,7 +1526,8 @@ void caustics_print_stats(FILE *f, const struct caustics_stats *s)
 		100 * s->sphere_fraction_sampled,
 		s->capped ? " (density cut to the ray budget)" : "");
 	fprintf(f, "  splats %llu in %zu maps, map memory %.2f MiB sparse, "
-		"%.2f MiB dense\n", (unsigned long long)s->splats, s->nmaps,
+		"%.2f MiB dense (each level over its tiles' bounds)\n",
+		(unsigned long long)s->splats, s->nmaps,
 		(double)s->map_bytes / 1048576.0,
 		(double)s->dense_map_bytes / 1048576.0);
 	fprintf(f, "  power sent %.6g, at receivers %.6g, in maps %.6g "

@@ -93,7 +93,9 @@
 struct caustics_stats {
 	uint64_t rays_shot, rays_to_casters, splats;
 	double sphere_fraction_sampled;	/* of all directions, per light mean */
-	size_t map_bytes, dense_map_bytes;
+	size_t map_bytes;
+	size_t dense_map_bytes;	/* the pyramid's levels dense over their
+				 * tiles' bounding rectangles */
 	size_t nmaps;
 	double seconds;
 	double power_sent, power_deposited;	/* watts, summed over lights */

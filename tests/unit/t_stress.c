@@ -764,6 +764,15 @@ static void t_light_over_clear_plane(void **state)
 		run_text(&p, light_over_plane, defs);
 		assert_stats_finite(&p.st);
 		err[neg] = floor_error(&p, neg, 0, 0.5 / 1.2);
+		/* the dense comparison (each level dense over its tiles'
+		 * bounds) of a floor lit to the horizon stays within a few
+		 * times the sparse maps (one finest map over everything
+		 * came to 1400 times) */
+		print_message("# maps %.2f MiB sparse, %.2f MiB dense\n",
+			      (double)p.st.map_bytes / 1048576.0,
+			      (double)p.st.dense_map_bytes / 1048576.0);
+		assert_true(p.st.dense_map_bytes < 4 * p.st.map_bytes);
+		assert_true(2 * p.st.dense_map_bytes > p.st.map_bytes);
 		pass_free(&p);
 	}
 	print_message("# light over a clear plane: floor irradiance error %.4f, "
