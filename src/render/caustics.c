@@ -1462,13 +1462,11 @@ static const struct chart *find_chart(const struct caustic_maps *m,
 							   : NULL;
 }
 
-void caustics_irradiance(const struct caustic_maps *m, const struct hit *h,
-			 cs_real rgb[3])
+/* Adds the irradiance of chart key at h. */
+static void add_chart(const struct caustic_maps *m, uint64_t key,
+		      const struct hit *h, cs_real rgb[3])
 {
-	rgb[0] = rgb[1] = rgb[2] = 0;
-	if (!m)
-		return;
-	const struct chart *ch = find_chart(m, (uint64_t)h->prim_id << 32 | h->face);
+	const struct chart *ch = find_chart(m, key);
 	if (!ch)
 		return;
 	for (int L = 0; L < MAP_LEVELS; L++) {
@@ -1479,10 +1477,36 @@ void caustics_irradiance(const struct caustic_maps *m, const struct hit *h,
 		for (int k = 0; k < 3; k++)
 			rgb[k] += e[k];
 	}
+}
+
+/* Both sides (back_too) or the one a ray along dir meets. */
+static void irradiance(const struct caustic_maps *m, const struct hit *h,
+		       struct vec3 dir, bool back_too, cs_real rgb[3])
+{
+	rgb[0] = rgb[1] = rgb[2] = 0;
+	if (!m)
+		return;
+	uint64_t key = lp_chart_key(h, dir);
+	add_chart(m, key, h, rgb);
+	if (back_too)
+		add_chart(m, key ^ LP_BACK_SIDE, h, rgb);
 	/* per chart area to per world area, and back to absolute power */
 	double f = m->power_scale / lp_chart_stretch(h);
 	for (int k = 0; k < 3; k++)
 		rgb[k] *= f;
+}
+
+void caustics_irradiance(const struct caustic_maps *m, const struct hit *h,
+			 cs_real rgb[3])
+{
+	irradiance(m, h, h->ng, true, rgb);
+}
+
+void caustics_irradiance_facing(const struct caustic_maps *m,
+				const struct hit *h, struct vec3 dir,
+				cs_real rgb[3])
+{
+	irradiance(m, h, dir, false, rgb);
 }
 
 bool caustics_is_caster(const struct caustic_maps *m,

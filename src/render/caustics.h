@@ -122,10 +122,17 @@ struct caustic_maps *caustics_build(const struct sc_scene *scene,
 void caustics_free(struct caustic_maps *m);
 
 /* Irradiance in linear RGB arriving by specular paths at the diffuse
- * point h (filtered from the map of surface h->prim_id, h->face); zero
- * where nothing was deposited. */
+ * point h (filtered from the maps of surface h->prim_id, h->face); zero
+ * where nothing was deposited.  Each side of a surface has its own map:
+ * caustics_irradiance_facing reads the side that a ray along dir (the
+ * eye ray's direction) meets, caustics_irradiance the sum of both (what
+ * a surface seen from both sides would get; one map per surface gave
+ * that to either side). */
 void caustics_irradiance(const struct caustic_maps *m, const struct hit *h,
 			 cs_real rgb[3]);
+void caustics_irradiance_facing(const struct caustic_maps *m,
+				const struct hit *h, struct vec3 dir,
+				cs_real rgb[3]);
 
 /* Whether obj is a caustic caster of this light pass (false for m NULL). */
 bool caustics_is_caster(const struct caustic_maps *m,

@@ -158,6 +158,11 @@ static uint64_t chart_key(const struct hit *h)
 	return (uint64_t)h->prim_id << 32 | h->face;
 }
 
+uint64_t lp_chart_key(const struct hit *h, struct vec3 dir)
+{
+	return chart_key(h) | (v3_dot(dir, h->ng) > 0 ? LP_BACK_SIDE : 0);
+}
+
 /* The identity of the specular surface hit: a smooth mesh is one surface
  * (its triangles continue one wavefront), any other primitive face is its
  * own (a ray through a box's top and its neighbour through a side are not
@@ -353,7 +358,7 @@ static void record(struct tracer *t, const struct hit *h, uint64_t sig,
 		   const double power[3], double length, struct vec3 dir)
 {
 	struct rec *r = new_rec(t->s);
-	r->chart = chart_key(h);
+	r->chart = lp_chart_key(h, dir);
 	r->sig = sig_step(sig, r->chart, EV_RECEIVE);
 	r->cell = t->cell;
 	r->pos = (struct lp_hitpos){ h->uv.x, h->uv.y, h->p,

@@ -80,13 +80,21 @@ struct lp_block {
 	int32_t x0, y0;		/* first cell */
 };
 
+/* The chart a ray along dir meets at h: one per side of each primitive
+ * face, so a thin receiver lit from both sides (a wall with a lamp on
+ * each) keeps each side's caustic on its own side.  The side is the
+ * back one (LP_BACK_SIDE set) where dir runs along the outward normal;
+ * face indices stay under 2^31. */
+#define LP_BACK_SIDE ((uint64_t)1 << 31)
+uint64_t lp_chart_key(const struct hit *h, struct vec3 dir);
+
 /* A ray's deposit, before rasterisation.  Chart units are world units.
  * It is a tent over its fan (splat.h) centred on the ray's hit, or,
  * where the fan is zero (a ray through dispersion stands for a band of
  * wavelengths and spreads across it too), a gaussian of covariance cov
  * centred on its footprint. */
 struct lp_splat {
-	uint64_t chart;		/* prim_id << 32 | face */
+	uint64_t chart;		/* lp_chart_key */
 	double u, v;		/* chart position */
 	float cov[3];		/* footprint covariance xx, xy, yy; the
 				 * footprint's area is sqrt(det) / sigma^2

@@ -435,6 +435,40 @@ static void t_slab_energy(void **state)
 	run_free(&r);
 }
 
+/* Each side of a receiver has its own map: under a slab lit from above
+ * the floor's top carries (1 - R)/(1 + R), its underside nothing, and
+ * caustics_irradiance the sum.  (One map per surface showed the top's
+ * caustic on the underside too: a wall lit from both sides would mix.) */
+static void t_sides_have_their_own_maps(void **state)
+{
+	(void)state;
+	struct tscene t;
+	tscene_init(&t);
+	t.s.global.caustics.photon_spacing = 0.02;
+	add_floor(&t, 0);
+	add_box(&t, v3(-1, 1, -1), v3(1, 1.5, 1), 1.5);
+	set_light(&t, LIGHT_PARALLEL, v3(0, 10, 0), v3(0, 0, 0), 1);
+	struct run r;
+	run_pass(&r, &t, 2);
+	double T = (1 - 0.04) / (1 + 0.04);
+	for (int i = 0; i < 5; i++) {
+		/* from between the slab and the floor, down */
+		struct ray ray = { v3(-0.6 + 0.3 * i, 0.5, 0.2 * i - 0.4),
+				   v3(0, -1, 0), 0, INFINITY, 0 };
+		struct hit h;
+		assert_true(world_intersect(r.w, &ray, &h));
+		assert_int_equal(h.prim_id, 0);
+		cs_real top[3], under[3], both[3];
+		caustics_irradiance_facing(r.m, &h, v3(0, -1, 0), top);
+		caustics_irradiance_facing(r.m, &h, v3(0, 1, 0), under);
+		caustics_irradiance(r.m, &h, both);
+		assert_true(fabs(top[1] - T) < 0.005 * T);
+		assert_true(under[1] == 0);
+		assert_true(both[1] == top[1]);
+	}
+	run_free(&r);
+}
+
 /* photons { target M } scales the ray spacing toward that caster by M
  * (POV-Ray's spacing multiplier): M = 0.5 halves the spacing of the rays
  * at a slab (1.5 to 2.2 times as many across: the grid's cells per item
@@ -1181,6 +1215,7 @@ int main(void)
 		cmocka_unit_test(t_cube_marks_tiny_casters),
 		cmocka_unit_test(t_beam_marks_disc),
 		cmocka_unit_test(t_slab_energy),
+		cmocka_unit_test(t_sides_have_their_own_maps),
 		cmocka_unit_test(t_spacing_mult_scales_density),
 		cmocka_unit_test(t_ball_lens_focus),
 		cmocka_unit_test(t_area_light_blurs_the_focus),
