@@ -4,7 +4,8 @@
  * with opaque items answered by a callback: the same hit and the same t on
  * 10^4 random rays.  The invariants: every item in exactly one leaf, every
  * child's bounds inside its parent's, every leaf's bounds around its items.
- * Boxes never cull a hit, even for rays from far away aimed at corners.
+ * Boxes never cull a hit, even for rays from far away aimed at corners,
+ * and each ray's box constants keep the bounds that guarantee it.
  * Both instances of the traversal (SSE2 and, where the processor has it,
  * AVX2) are checked.
  */
@@ -395,6 +396,55 @@ static void t_conservative_boxes(void **state)
 	cs_free(t);
 }
 
+/* The ray's box constants obey the bounds the traversal's proof needs:
+ * the far reciprocal at least (1 + 5u) |1/d| (u = 2^-24; Ize's bound with
+ * the near distance erring up by (1 + u)^3 and the far one down by
+ * (1 - u)^2), the rounded origins on the right side of the origin within
+ * one float, the near planes the lo ones when d >= 0, and Woop's axes a
+ * permutation with kz the largest component, odd when d[kz] < 0. */
+static void t_ray_setup(void **state)
+{
+	(void)state;
+	const long double u = 0x1p-24L, need = 1 + 5 * u;
+	for (int i = 0; i < 20000; i++) {
+		double scale = i % 4 == 0 ? 1e5 : 1;
+		struct vec3 org = rnd_point(scale), dir = rnd_point(1);
+		if (i % 5 == 0)
+			dir = v3(i % 10 ? 0 : -0.0, dir.y, dir.z);
+		struct bvh_ray r;
+		bvh_ray_init(&r, org, dir, 0, INFINITY);
+		const double o[3] = { org.x, org.y, org.z };
+		const double d[3] = { dir.x, dir.y, dir.z };
+		for (int a = 0; a < 3; a++) {
+			double da = fabs(d[a]) < 1e-30 ? copysign(1e-30, d[a]) : d[a];
+			long double inv = 1.0L / da;
+			assert_true(fabsl((long double)r.rcp_far[a]) >= fabsl(inv) * need);
+			assert_true(fabsl((long double)r.rcp_far[a]) <=
+				    fabsl(inv) * (1 + 11 * u));
+			assert_true(fabsl((long double)r.rcp[a] - inv) <=
+				    fabsl(inv) * u * (1 + 1e-6L));
+			/* lo the largest float not above o, hi the smallest not
+			 * below it */
+			bool neg = signbit(da) != 0;
+			float hi = neg ? r.far_org[a] : r.near_org[a];
+			float lo = neg ? r.near_org[a] : r.far_org[a];
+			assert_true((double)lo <= o[a] && o[a] <= (double)hi);
+			assert_true((double)nextafterf(lo, INFINITY) > o[a]);
+			assert_true((double)nextafterf(hi, -INFINITY) < o[a]);
+			size_t row = sizeof(float[BVH_WIDTH]) * (size_t)a;
+			size_t lo_off = offsetof(struct bvh_node, lo) + row;
+			size_t hi_off = offsetof(struct bvh_node, hi) + row;
+			assert_int_equal(r.near_off[a], neg ? hi_off : lo_off);
+			assert_int_equal(r.far_off[a], neg ? lo_off : hi_off);
+		}
+		assert_int_equal(1 << r.kx | 1 << r.ky | 1 << r.kz, 7);
+		for (int a = 0; a < 3; a++)
+			assert_true(fabs(d[r.kz]) >= fabs(d[a]));
+		bool even = r.kx == (r.kz + 1) % 3;
+		assert_true(even == !(d[r.kz] < 0));
+	}
+}
+
 static void t_no_shadow_items(void **state)
 {
 	(void)state;
@@ -420,6 +470,7 @@ int main(void)
 		cmocka_unit_test(t_degenerate_soups),
 		cmocka_unit_test(t_empty_and_single),
 		cmocka_unit_test(t_conservative_boxes),
+		cmocka_unit_test(t_ray_setup),
 		cmocka_unit_test(t_no_shadow_items),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
