@@ -472,7 +472,7 @@ static void t_sides_have_their_own_maps(void **state)
 /* photons { target M } scales the ray spacing toward that caster by M
  * (POV-Ray's spacing multiplier): M = 0.5 halves the spacing of the rays
  * at a slab (1.5 to 2.2 times as many across: the grid's cells per item
- * buffer pixel round up, here from 2.3 to 3 and 4.7 to 5); two slabs side
+ * buffer pixel round up, here from 1.95 to 2 and 3.9 to 4); two slabs side
  * by side at M = 1 and 0.5 get the rays each gets alone (within 1 %),
  * and both pass (1 - R)/(1 + R) of the light onto the one floor map,
  * whatever their densities. */
@@ -481,14 +481,14 @@ static size_t slabs_under_beam(double mult_a, double mult_b, bool two,
 {
 	struct tscene t;
 	tscene_init(&t);
-	t.s.global.caustics.photon_spacing = 0.01;
+	t.s.global.caustics.photon_spacing = 0.006;
 	add_floor(&t, 0);
-	struct sc_object *b = add_box(&t, v3(0.2, 1, -1), v3(2.2, 1.5, 1), 1.5);
+	struct sc_object *b = add_box(&t, v3(0.2, 1, -0.5), v3(1.2, 1.5, 0.5), 1.5);
 	b->photons.target = true;
 	b->photons.spacing_mult = mult_b;
 	if (two) {
-		struct sc_object *a = add_box(&t, v3(-2.2, 1, -1),
-					      v3(-0.2, 1.5, 1), 1.5);
+		struct sc_object *a = add_box(&t, v3(-1.2, 1, -0.5),
+					      v3(-0.2, 1.5, 0.5), 1.5);
 		a->photons.target = true;
 		a->photons.spacing_mult = mult_a;
 	}
@@ -499,10 +499,10 @@ static size_t slabs_under_beam(double mult_a, double mult_b, bool two,
 	double R = 0.04, T = (1 - R) / (1 + R);
 	for (int i = 0; i < 9; i++) {
 		cs_real e[3];
-		floor_irradiance(r.m, r.w, 0.4 + 0.2 * i, 0.1 * i - 0.4, e);
+		floor_irradiance(r.m, r.w, 0.3 + 0.1 * i, 0.05 * i - 0.2, e);
 		*eb = fmax(*eb, fabs(e[1] / T - 1) + 1);
 		if (two) {
-			floor_irradiance(r.m, r.w, -0.4 - 0.2 * i, 0.1 * i - 0.4, e);
+			floor_irradiance(r.m, r.w, -0.3 - 0.1 * i, 0.05 * i - 0.2, e);
 			*ea = fmax(*ea, fabs(e[1] / T - 1) + 1);
 		}
 	}
@@ -581,7 +581,7 @@ static void t_ball_lens_focus(void **state)
  * irradiance over [-0.5, 0.5]^2. */
 static void spot_spread(const struct run *r, double sd[2])
 {
-	double m0 = 0, mx = 0, mz = 0, mxx = 0, mzz = 0, h = 0.004;
+	double m0 = 0, mx = 0, mz = 0, mxx = 0, mzz = 0, h = 0.005;
 	for (double z = -0.5; z <= 0.5; z += h)
 		for (double x = -0.5; x <= 0.5; x += h) {
 			cs_real e[3];
@@ -616,7 +616,7 @@ static double lens_under(bool area, double sd[2])
 	const double f = 1.5, d = 20, zf = f * d / (d - f) + 0.1, w = 0.25;
 	struct tscene t;
 	tscene_init(&t);
-	t.s.global.caustics.density = 1.2e8;
+	t.s.global.caustics.density = 4e7;
 	t.s.global.caustics.min_power = 0.05;	/* the refracted path only */
 	add_floor(&t, 0);
 	add_ball(&t, v3(0, zf, 0), 1, 1.5);
