@@ -139,6 +139,11 @@ static void piece_hits(const struct geom_ray *r, const struct radial *rd,
 	cs_real lo, hi;
 	if (!piece_range(r, rd, g->rmax, g->y0, g->y1, &lo, &hi))
 		return;
+	/* only roots that could beat the best hit so far need solving */
+	lo = fmax(lo, r->tmin);
+	hi = fmin(hi, fmin(r->tmax, b->t));
+	if (lo > hi)
+		return;
 	/* r^2(u) with u = e + t dy, against A t^2 + 2 B t + C */
 	cs_real e = r->org.y - g->y0, dy = r->dir.y;
 	cs_real c[4] = {
