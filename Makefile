@@ -72,7 +72,8 @@ $(BUILD)/tools/%: tests/tools/%.c $(BUILD)/libcscene.a
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
 
-test-programs: $(BUILD)/cscene $(UNIT_BIN) $(TOOL_BIN)
+# bench/lighttrace is also the tests' check of the reference it computes.
+test-programs: $(BUILD)/cscene $(UNIT_BIN) $(TOOL_BIN) $(BUILD)/bench/lighttrace
 
 # The whole suite, quick.
 test: test-programs

@@ -12,14 +12,8 @@
 #    summed), i.e. 0.6 cos 30 (1 - R)/(1 + R) in the image, within 1.5 %;
 #    the directly lit floor gets no caustic.
 . "$(dirname "$0")/lib.sh"
-case $CSCENE in *build-asan/*) exit 77 ;; esac
-root=$(cd "$(dirname "$0")/../.." && pwd)
-build=$(dirname "$CSCENE")
-lt=$TEST_TMP/lighttrace
-${CC:-cc} -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -I"$root/src" -I"$build" \
-	-I/usr/include/OpenEXR -std=c11 -O2 -o "$lt" "$root/bench/lighttrace.c" \
-	"$build/libcscene.a" -lpng -lOpenEXRCore -lpthread -lm 2>"$TEST_TMP/stderr" ||
-	die "cannot build bench/lighttrace.c"
+lt=$(dirname "$CSCENE")/bench/lighttrace	# built by make test-programs
+[ -x "$lt" ] || { echo "$lt is not built"; exit 1; }
 fail() { echo "$*"; exit 1; }
 # within A B TOL: |A/B - 1| <= TOL
 within() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a / b - 1; exit !(d <= t && -d <= t) }'; }
