@@ -371,7 +371,7 @@ static struct col3 caustic_light(const struct tracer *t, const struct ray *r,
 	struct hit charted = *s->hit;
 	world_hit_chart(&charted);
 	cs_real e[3];
-	caustics_irradiance(t->ts->maps, &charted, e);
+	caustics_irradiance_facing(t->ts->maps, &charted, r->dir, e);
 	struct col3 irradiance = in_mode(r, e[0], e[1], e[2]);
 	return col3_scale(col3_mul(s->pigment, irradiance),
 			  s->fin->diffuse * s->opacity);
