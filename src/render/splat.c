@@ -106,7 +106,7 @@ static double cross2(const double a[2], const double b[2])
  * resolution, which a gaussian of the least sigma renders), or when
  * widening by more than half would make a half-axis longer than 4
  * widths. */
-static bool widen_fan(double f[4][2])
+static bool widen_fan(double f[4][2], double *unwidened)
 {
 	const double w = SPLAT_TENT_MIN_WIDTH;
 	double across[2] = { INFINITY, INFINITY };	/* of the u, v half-axes */
@@ -120,6 +120,8 @@ static bool widen_fan(double f[4][2])
 	}
 	if (across[0] < w && across[1] < w)
 		return false;	/* a point at this resolution */
+	*unwidened = fmin(across[0] >= w ? across[0] : HUGE_VAL,
+			  across[1] >= w ? across[1] : HUGE_VAL);
 	for (int axis = 0; axis < 2; axis++) {
 		if (across[axis] >= w)
 			continue;
@@ -153,7 +155,8 @@ bool splat_tent_init(struct splat_kernel *k, double cx, double cy,
 		for (int i = 0; i < 4; i++)
 			for (int j = 0; j < 2; j++)
 				f[i][j] *= SPLAT_TENT_MAX_REACH / 2 / reach;
-	if (!widen_fan(f))
+	double narrow_sampled;
+	if (!widen_fan(f, &narrow_sampled))
 		return false;
 	for (int i = 0; i < 4; i++)	/* a widened fan of nearly parallel axes */
 		if (!(hypot(f[i][0], f[i][1]) <= SPLAT_TENT_MAX_REACH / 2))
@@ -185,7 +188,17 @@ bool splat_tent_init(struct splat_kernel *k, double cx, double cy,
 	if (!(fabs(cx) + hi[0] - lo[0] < SPLAT_COORD_LIMIT &&
 	      fabs(cy) + hi[1] - lo[1] < SPLAT_COORD_LIMIT))
 		return false;
-	k->sub = (int)fmin(8, ceil(SPLAT_TENT_SAMPLING / narrow));
+	/* a widened axis needs no samples between texel centres: its
+	 * neighbours, closer than a texel, overlap it and average the
+	 * sampling out */
+	narrow = fmax(narrow, narrow_sampled);
+	k->sub = narrow >= SPLAT_TENT_SAMPLED ? 1 :
+		 (int)fmin(6, ceil(SPLAT_TENT_SAMPLING / narrow));
+	for (int q = 0; q < 4; q++) {
+		const double *m = k->qinv[q];
+		k->texel_reach = fmax(k->texel_reach, 0.5 * fmax(fabs(m[0]) + fabs(m[1]),
+							  fabs(m[2]) + fabs(m[3])));
+	}
 	/* with sub > 1, texels the tent only partly covers weigh too */
 	double m = k->sub > 1 ? 0.5 : 0;
 	k->x0 = (int32_t)ceil(cx + lo[0] - 0.5 - m);
@@ -212,17 +225,20 @@ static double tent_weight(const struct splat_kernel *k, double dx, double dy)
  * sub x sub points. */
 static double tent_texel(const struct splat_kernel *k, double dx, double dy)
 {
-	double centre = tent_weight(k, dx, dy);
 	if (k->sub == 1)
-		return centre;
-	/* a tent at least a texel wide that misses the texel's centre and
-	 * corners misses the texel (to slivers at its outer corners, where
-	 * it is near 0) */
-	if (centre == 0 && tent_weight(k, dx - 0.5, dy - 0.5) == 0 &&
-	    tent_weight(k, dx + 0.5, dy - 0.5) == 0 &&
-	    tent_weight(k, dx - 0.5, dy + 0.5) == 0 &&
-	    tent_weight(k, dx + 0.5, dy + 0.5) == 0)
-		return 0;
+		return tent_weight(k, dx, dy);
+	/* beyond the far edges of the centre's quadrant by more than the
+	 * texel's reach in its coordinates: nothing of the texel is inside
+	 * (near a half-axis, the quadrant beside shares that coordinate) */
+	for (int q = 0; q < 4; q++) {
+		const double *m = k->qinv[q];
+		double s = m[0] * dx + m[1] * dy, t = m[2] * dx + m[3] * dy;
+		if (s >= 0 && t >= 0) {
+			if (s >= 1 + k->texel_reach || t >= 1 + k->texel_reach)
+				return 0;
+			break;
+		}
+	}
 	double sum = 0, step = 1.0 / k->sub, o = 0.5 * step - 0.5;
 	for (int j = 0; j < k->sub; j++)
 		for (int i = 0; i < k->sub; i++)
@@ -230,24 +246,72 @@ static double tent_texel(const struct splat_kernel *k, double dx, double dy)
 	return sum * step * step;
 }
 
+/* The offsets dx at which the row at offset dy crosses the tent's
+ * quadrants: [*lo, *hi] (lo > hi: none).  Each quadrant is the
+ * parallelogram 0 <= s, t <= 1 with s, t linear in dx. */
+static void tent_row_span(const struct splat_kernel *k, double dy,
+			  double *lo, double *hi)
+{
+	*lo = INFINITY;
+	*hi = -INFINITY;
+	for (int q = 0; q < 4; q++) {
+		const double *m = k->qinv[q];
+		double a = -INFINITY, b = INFINITY;
+		for (int r = 0; r < 4; r += 2) {
+			double slope = m[r], at0 = m[r + 1] * dy;	/* s or t */
+			if (slope == 0) {
+				if (at0 < 0 || at0 > 1)
+					a = INFINITY;
+				continue;
+			}
+			double e0 = -at0 / slope, e1 = (1 - at0) / slope;
+			double el = e0 < e1 ? e0 : e1, eh = e0 < e1 ? e1 : e0;
+			a = a > el ? a : el;
+			b = b < eh ? b : eh;
+		}
+		if (a <= b) {
+			*lo = *lo < a ? *lo : a;
+			*hi = *hi > b ? *hi : b;
+		}
+	}
+}
+
 /* Row y's tent weights, packed into w from the first texel of weight > 0
- * to the last: [*xa, *xb]; false when none. */
+ * to the last: [*xa, *xb]; false when none.  Only texels the row's span
+ * reaches are weighed (with sub > 1, the spans a texel's height covers,
+ * widened by half a texel). */
 static bool tent_row(const struct splat_kernel *k, int32_t y, double *w,
 		     int32_t *xa, int32_t *xb)
 {
-	double dy = y + 0.5 - k->cy;
-	int32_t a = k->x1 + 1, b = k->x0 - 1;
-	for (int32_t x = k->x0; x <= k->x1; x++) {
+	double dy = y + 0.5 - k->cy, lo, hi;
+	tent_row_span(k, dy, &lo, &hi);
+	if (k->sub > 1) {
+		double l2, h2;
+		for (int e = -1; e <= 1; e += 2) {
+			tent_row_span(k, dy + 0.5 * e, &l2, &h2);
+			lo = lo < l2 ? lo : l2;
+			hi = hi > h2 ? hi : h2;
+		}
+		lo -= 0.5;
+		hi += 0.5;
+	}
+	if (!(lo <= hi))
+		return false;
+	double fa = ceil(k->cx + lo - 0.5), fb = floor(k->cx + hi - 0.5);
+	int32_t xs = fa > k->x0 ? (int32_t)fa : k->x0;
+	int32_t xe = fb < k->x1 ? (int32_t)fb : k->x1;
+	int32_t a = xe + 1, b = xs - 1;
+	for (int32_t x = xs; x <= xe; x++) {
 		double v = tent_texel(k, x + 0.5 - k->cx, dy);
 		if (v > 0) {
 			a = a > x ? x : a;
 			b = x;
 		}
-		w[x - k->x0] = v;
+		w[x - xs] = v;
 	}
 	if (a > b)
 		return false;
-	memmove(w, w + (a - k->x0), (size_t)(b - a + 1) * sizeof *w);
+	memmove(w, w + (a - xs), (size_t)(b - a + 1) * sizeof *w);
 	*xa = a;
 	*xb = b;
 	return true;

@@ -42,6 +42,7 @@ struct splat_kernel {
 	 * matrix of its two half-axes, and the signs s, t must have */
 	double qinv[4][4];
 	int sub;		/* tent samples per texel side */
+	double texel_reach;	/* of half a texel, in quadrant coordinates */
 	double ia, ib, ic;	/* inverse covariance: q = ia dx^2 + 2 ib dx dy + ic dy^2 */
 	double curve;		/* exp(-ia), for the weights' recurrence */
 	double cov[3];		/* the clamped covariance xx, xy, yy */
@@ -65,6 +66,9 @@ bool splat_kernel_init(struct splat_kernel *k, double cx, double cy,
  * tents of a chart's finest level is percents; averaging over sub x sub
  * points of each texel brings it under one percent. */
 #define SPLAT_TENT_SAMPLING 6.0
+/* Tents at least this wide (texels) are sampled at texel centres only:
+ * 1 / (pi width)^2 is then under 0.7 %. */
+#define SPLAT_TENT_SAMPLED 4.0
 /* Largest tent extent, in texels from its centre: larger fans are shrunk
  * (only kernels far beyond the pyramid's coarsest level are). */
 #define SPLAT_TENT_MAX_REACH 150.0
