@@ -20,7 +20,7 @@ enum { OPT_CHECK = 256, OPT_STATS, OPT_WIDTH, OPT_HEIGHT, OPT_DUMP_AST,
        OPT_DUMP_SCENE, OPT_SAMPLES, OPT_SEED, OPT_PROGRESS, OPT_NO_PROGRESS,
        OPT_PNG16, OPT_EXR_FLOAT, OPT_CLOCK, OPT_NO_AA,
        OPT_LOOP_LIMIT, OPT_EXPORT_POV, OPT_AA_THRESHOLD, OPT_AA_DEPTH,
-       OPT_NO_JITTER };
+       OPT_NO_JITTER, OPT_MEMORY_LIMIT };
 
 static const struct option long_options[] = {
 	{ "output", required_argument, NULL, 'o' },
@@ -46,6 +46,7 @@ static const struct option long_options[] = {
 	{ "exr-float", no_argument, NULL, OPT_EXR_FLOAT },
 	{ "clock", required_argument, NULL, OPT_CLOCK },
 	{ "loop-limit", required_argument, NULL, OPT_LOOP_LIMIT },
+	{ "memory-limit", required_argument, NULL, OPT_MEMORY_LIMIT },
 	{ "dump-ast", no_argument, NULL, OPT_DUMP_AST },
 	{ "dump-scene", no_argument, NULL, OPT_DUMP_SCENE },
 	{ "export-pov", required_argument, NULL, OPT_EXPORT_POV },
@@ -75,7 +76,9 @@ void cli_print_usage(FILE *f)
 	      "      --no-jitter        sample points unjittered (POV-Ray's -J)\n"
 	      "      --seed N           base random seed (default 0)\n"
 	      "      --clock F          value of the clock identifier\n"
-	      "      --loop-limit N     maximum iterations of one #while/#for\n"
+	      "      --loop-limit N     loop iterations, macro calls and includes\n"
+	      "                         the whole evaluation may run (default 1e7)\n"
+	      "      --memory-limit MIB memory the evaluation may hold (default 4096)\n"
 	      "      --png16            16-bit PNG\n"
 	      "      --exr-float        32-bit float EXR (default half)\n"
 	      "      --check            parse and evaluate only; write no image\n"
@@ -230,6 +233,7 @@ static bool apply_option(struct cli_options *o, int c, const char *arg)
 	case OPT_PNG16: o->image.png_bits = 16; return true;
 	case OPT_EXR_FLOAT: o->image.exr_half = false; return true;
 	case OPT_LOOP_LIMIT: return parse_long("--loop-limit", arg, 1, LONG_MAX, &v) && ((o->eval.loop_limit = v), true);
+	case OPT_MEMORY_LIMIT: return parse_long("--memory-limit", arg, 1, 1L << 30, &v) && ((o->eval.memory_limit = (size_t)v << 20), true);
 	case OPT_CLOCK: {
 		char *end;
 		o->eval.clock = strtod(arg, &end);

@@ -59,7 +59,7 @@ void ev_check_memory(struct ev *E, struct cs_span span, size_t more)
 	if (more > E->memory_limit || used > E->memory_limit - more)
 		ev_error(E, span, E->frame,
 			 "evaluation needs more than %zu MiB of memory (the "
-			 "limit)", E->memory_limit >> 20);
+			 "limit; see --memory-limit)", E->memory_limit >> 20);
 }
 
 /* What value_persist will allocate for v, counting the elements of an
