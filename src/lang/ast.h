@@ -66,29 +66,37 @@ enum ast_kind {
 	/* ---------------------------------------------------------- items */
 	AST_BLOCK,	/* kw '{' list '}': kw is the keyword, list the items */
 	AST_KEYWORD,	/* a bare keyword item such as 'hollow' or 'ambient'
-			 * (its argument, if any, is the next item): kw */
+			 * (its argument, if any, is the next item): kw;
+			 * kw KW_DIR_* stands for a file directive (#fopen,
+			 * #read, ...), an error only when it runs */
 	AST_BRACKET,	/* '[' list ']': a map entry in colour_map etc. */
 
 	/* ----------------------------------------------------- directives */
 	AST_DECLARE,	/* #declare (op 0) or #local (op 1): str is the
 			 * name, list the index expressions of 'A[i][j] ='
 			 * (NULL when none), a the value (expression or
-			 * block) */
+			 * block); b: 'deprecated' message (a string
+			 * expression whose op is 1 for 'once') or NULL */
 	AST_UNDEF,	/* str */
 	AST_IF,		/* #if (a) list [#else list2] #end; #elseif
-			 * becomes a nested AST_IF alone in list2 */
+			 * becomes a nested AST_IF alone in list2; also an
+			 * expression, '(#if (c) x #else y #end)' */
 	AST_IFDEF,	/* #ifdef (op 0) / #ifndef (op 1) (a) list [#else
 			 * list2] #end; a is an AST_IDENT or AST_INDEX */
 	AST_WHILE,	/* #while (a) list #end */
 	AST_FOR,	/* #for (str, a, b [, c]) list #end; c NULL: step 1 */
-	AST_SWITCH,	/* #switch (a) list #end; list holds AST_CASE nodes
-			 * in order (and AST_ELSE last, if present) */
+	AST_SWITCH,	/* #switch (a) list #end; list holds AST_CASE and
+			 * AST_ELSE clauses in order (an AST_ELSE anywhere
+			 * but first, as POV-Ray allows) */
 	AST_CASE,	/* #case (a) list, or #range (a, b) list (b NULL for
 			 * #case); the list runs until #break or the next
 			 * clause (POV-Ray falls through; see eval) */
 	AST_ELSE,	/* #else list, inside #switch */
 	AST_BREAK,	/* #break */
-	AST_MACRO,	/* #macro str (list2: AST_IDENT parameters) list #end */
+	AST_MACRO,	/* #macro str (list2: AST_IDENT parameters) list #end;
+			 * op 1: a body whose brackets and directives cross
+			 * (token-level), kept unparsed with its span in a
+			 * (an AST_ERROR) and reported when called */
 	AST_INCLUDE,	/* #include a */
 	AST_VERSION,	/* #version a */
 	AST_DEFAULT,	/* #default { list } */
