@@ -20,7 +20,12 @@
  * Meshes (and triangle objects) that are not solids are flattened too:
  * their triangles go straight into the world BVH in its compact form.  A
  * mesh with inside_vector keeps its own BVH (mesh.c) because its inside
- * test walks its hits.
+ * test walks its hits.  So does a mesh far from the origin for its size
+ * (mesh_far): the world BVH holds world-space float corners, which
+ * would quantise it (a mesh 1 across at 1e5 to steps of 2^-7), where its
+ * own BVH holds them relative to its centre; the one ray of the world BVH
+ * cannot be moved for each mesh in it.  A far triangle object stays an
+ * analytic item (triangle.c, in double) for the same reason.
  */
 #include "cscene.h"
 
@@ -247,7 +252,8 @@ static void add_triangle(struct world *w, const struct shape *owner,
 	w->tris[w->ntris++] = (struct tri_ref){ owner, face };
 }
 
-/* A mesh without inside_vector, or a triangle: its faces join the BVH. */
+/* A mesh without inside_vector, or a triangle: its faces join the BVH
+ * (a far triangle joins as an analytic item). */
 static void flatten_surface(struct world *w, const struct sc_object *o,
 			    bool no_shadow)
 {
@@ -261,11 +267,15 @@ static void flatten_surface(struct world *w, const struct sc_object *o,
 		s->xf = xf_identity();
 		s->uv_scale = 1;
 		s->u.mesh.mesh = &o->u.mesh;
+		s->u.mesh.centre = v3(0, 0, 0);
 	}
 	s->no_shadow = no_shadow || o->no_shadow;
 	add_leaf(w, s);
 	if (o->kind == OBJ_TRIANGLE) {
-		add_triangle(w, s, 0, s->u.triangle.v);
+		if (mesh_far(o))
+			add_item(w, s);
+		else
+			add_triangle(w, s, 0, s->u.triangle.v);
 		return;
 	}
 	for (size_t f = 0; f < o->u.mesh.nfaces; f++) {
@@ -284,7 +294,8 @@ static void flatten(struct world *w, const struct sc_object *o, bool no_shadow)
 		return;
 	}
 	if (o->kind == OBJ_TRIANGLE ||
-	    (o->kind == OBJ_MESH && !o->u.mesh.has_inside_vector)) {
+	    (o->kind == OBJ_MESH && !o->u.mesh.has_inside_vector &&
+	     !mesh_far(o))) {
 		flatten_surface(w, o, no_shadow);
 		return;
 	}

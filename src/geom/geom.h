@@ -113,6 +113,11 @@ struct shape {
 			bool solid;		/* inside_vector given */
 			uint8_t *flip;		/* solid: face normal points in */
 			struct vec3 inside_dir;	/* world space */
+			/* own BVH of a far mesh (mesh_far): its corners are
+			 * stored less this (the centre of the mesh's box), so
+			 * that it keeps float precision of its size; else
+			 * zero */
+			struct vec3 centre;
 		} mesh;
 		struct {
 			struct spline_seg *segs;
@@ -256,11 +261,18 @@ void mesh_fini(struct shape *s);
 struct bvh_tri;
 void mesh_store_face(const struct sc_object *o, size_t f, uint32_t id,
 		     struct bvh_tri *t);
+/* Whether mesh or triangle object o is small for its distance from the
+ * origin (its box's centre more than 8 half sizes away): world-space float
+ * corners would quantise it, so world.c gives it its own BVH (a mesh, whose
+ * corners are then stored relative to its centre) or keeps it analytic (a
+ * triangle) instead of flattening it into the world BVH. */
+bool mesh_far(const struct sc_object *o);
 /* World-space corners of face f of mesh m under xf. */
 void mesh_face_corners(const struct sc_mesh *m, const struct xform *xf,
 		       bool has_xf, size_t f, struct vec3 v[3]);
 /* Fills h (world) for a hit on face f at barycentrics (u, w): normals
- * (outward for solids), smooth normal, point, chart. */
+ * (outward for solids), smooth normal, point, chart.  v are the corners
+ * as stored, less s->u.mesh.centre (which is added back to the point). */
 void mesh_face_hit(const struct shape *s, size_t f, const struct vec3 v[3],
 		   cs_real u, cs_real w, struct geom_hit *h);
 /* The texture of face f (face textures resolved). */

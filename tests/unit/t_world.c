@@ -579,6 +579,133 @@ static void t_watertight_icosphere(void **state)
 	arena_fini(&b.s.arena);
 }
 
+/* The hits of rays on a closed glass icosphere (radius 1, corners that are
+ * floats) at the origin, and of the same rays moved with it to
+ * (1e5, 1e5, 1e5): entry and exit at the same t, on the same face, with
+ * the same normal and point, to 1e-9 of its size; the same points inside.
+ * Before corners were stored relative to the mesh's centre, the far one
+ * was quantised to float steps of 2^-7.  kind 0: a solid (its own BVH),
+ * 1: a surface (flattened into the world BVH when near the origin).  Rays
+ * leaving the far one from world_hit_origin outwards meet nothing, inwards
+ * the far side. */
+static void t_far_mesh_hits_as_at_origin(void **state)
+{
+	(void)state;
+	const struct vec3 far = v3(1e5, 1e5, 1e5);
+	static struct sc_interior glass = { .ior = 1.5 };
+	for (int kind = 0; kind < 2; kind++) {
+		struct scene_builder b[2];
+		struct world *w[2];
+		for (int k = 0; k < 2; k++) {
+			scene_begin(&b[k]);
+			struct sc_object *o = add_obj(&b[k], OBJ_MESH, true);
+			icosphere(&b[k], &o->u.mesh, 2);
+			struct vec3 *v = o->u.mesh.vertices;
+			for (size_t i = 0; i < o->u.mesh.nvertices; i++)
+				v[i] = as_float(v[i]);
+			o->u.mesh.has_inside_vector = kind == 0;
+			o->u.mesh.inside_vector = v3(0, 0, 1);
+			o->interior = kind == 0 ? &glass : NULL;
+			if (k == 1)
+				transform(o, xf_translate(far));
+			w[k] = world_build(&b[k].s, NULL);
+		}
+		double worst = 0;
+		for (int i = 0; i < 2000; i++) {
+			struct vec3 org = v3_scale(rnd_unit(), 3);
+			struct vec3 aim = v3_scale(rnd_unit(), 0.9 * rnd());
+			struct ray r[2] = {
+				{ org, v3_sub(aim, org), 0, INFINITY, 0 },
+				{ v3_add(org, far), v3_sub(aim, org), 0, INFINITY, 0 },
+			};
+			double len = v3_length(r[0].dir);
+			for (int pass = 0; pass < 2; pass++) {
+				struct hit h[2];
+				for (int k = 0; k < 2; k++)
+					assert_true(world_intersect(w[k], &r[k], &h[k]));
+				assert_int_equal(h[0].face, h[1].face);
+				struct vec3 dp = v3_sub(v3_sub(h[1].p, far), h[0].p);
+				worst = fmax(worst, fabs(h[1].t - h[0].t) * len);
+				worst = fmax(worst, v3_length(dp));
+				worst = fmax(worst, v3_length(v3_sub(h[1].ng, h[0].ng)));
+				/* the exit: the next hit along the same line */
+				r[0].tmin = r[1].tmin = h[0].t + 1e-6 / len;
+				/* the far one's secondary origins: leaving
+				 * outwards meets nothing, going in meets the
+				 * far side */
+				struct vec3 n = outward(&h[1], far), d = rnd_unit();
+				if (v3_dot(d, n) < 0)
+					d = v3_neg(d);
+				struct ray out = { world_hit_origin(&h[1], d), d, 0,
+						   INFINITY, 0 };
+				struct ray in = { world_hit_origin(&h[1], v3_neg(d)),
+						  v3_neg(d), 0, INFINITY, 0 };
+				struct hit h2;
+				assert_false(world_intersect(w[1], &out, &h2));
+				assert_true(world_intersect(w[1], &in, &h2));
+				assert_true(v3_length(v3_sub(h2.p, h[1].p)) > 1e-6 ||
+					    fabs(v3_dot(in.dir, n)) < 1e-6);
+			}
+			if (kind == 0) {
+				struct vec3 q = v3_scale(rnd_unit(), 2 * rnd());
+				const struct sc_object *in[2][2];
+				assert_int_equal(
+					world_solids_containing(w[0], q, in[0], 2),
+					world_solids_containing(w[1], v3_add(q, far),
+								in[1], 2));
+			}
+		}
+		assert_true(worst <= 1e-9);
+		for (int k = 0; k < 2; k++) {
+			world_free(w[k]);
+			arena_fini(&b[k].s.arena);
+		}
+	}
+}
+
+/* A triangle object far from the origin for its size is hit as the same
+ * triangle at the origin (not through world-space float corners). */
+static void t_far_triangle_hits_as_at_origin(void **state)
+{
+	(void)state;
+	const struct vec3 far = v3(1e5, -1e5, 1e5);
+	struct scene_builder b[2];
+	struct world *w[2];
+	for (int k = 0; k < 2; k++) {
+		scene_begin(&b[k]);
+		struct sc_object *o = add_obj(&b[k], OBJ_TRIANGLE, true);
+		/* floats: as the one at the origin holds them */
+		o->u.triangle.v[0] = as_float(v3(-0.7, -0.4, 0.1));
+		o->u.triangle.v[1] = as_float(v3(0.6, -0.5, -0.2));
+		o->u.triangle.v[2] = as_float(v3(0.1, 0.8, 0.05));
+		if (k == 1)
+			transform(o, xf_translate(far));
+		w[k] = world_build(&b[k].s, NULL);
+	}
+	double worst = 0;
+	int hits = 0;
+	for (int i = 0; i < 1000; i++) {
+		struct vec3 org = v3_scale(rnd_unit(), 3);
+		struct vec3 dir = v3_sub(v3_scale(rnd_unit(), 0.6 * rnd()), org);
+		struct ray r0 = { org, dir, 0, INFINITY, 0 };
+		struct ray r1 = { v3_add(org, far), dir, 0, INFINITY, 0 };
+		struct hit h0, h1;
+		bool hit0 = world_intersect(w[0], &r0, &h0);
+		assert_true(hit0 == world_intersect(w[1], &r1, &h1));
+		if (!hit0)
+			continue;
+		hits++;
+		worst = fmax(worst, v3_length(v3_sub(v3_sub(h1.p, far), h0.p)));
+		worst = fmax(worst, v3_length(v3_sub(v3_sub(h1.p, far), h0.p)));
+	}
+	assert_true(hits > 200);
+	assert_true(worst <= 1e-9);
+	for (int k = 0; k < 2; k++) {
+		world_free(w[k]);
+		arena_fini(&b[k].s.arena);
+	}
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -589,6 +716,8 @@ int main(void)
 		cmocka_unit_test(t_offsets_at_all_scales),
 		cmocka_unit_test(t_offsets_near_origin_of_huge_solids),
 		cmocka_unit_test(t_watertight_icosphere),
+		cmocka_unit_test(t_far_mesh_hits_as_at_origin),
+		cmocka_unit_test(t_far_triangle_hits_as_at_origin),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
