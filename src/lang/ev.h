@@ -50,6 +50,31 @@ struct item {
 struct item_list {
 	struct item *v;
 	size_t n, cap;
+	struct ev_stream *stream;	/* NULL: every item is kept */
+};
+
+/* A block whose items are consumed as they are produced, so that a long
+ * one (a mesh of 10^7 triangles) is never a list of items: take() uses
+ * an item up and returns true, or returns false to keep it in the
+ * block's list.  Until a kept item may point into scratch (closed), the
+ * scratch memory of the items taken is dropped as they go; so the list,
+ * the kept items and the frames of macros that emit into the block live
+ * in keep, an arena that outlives those drops. */
+#define EV_STREAM_FRAMES 8
+struct ev;
+struct ev_stream {
+	bool (*take)(struct ev *E, struct ev_stream *s, const struct item *it);
+	bool closed;
+	struct arena *keep;
+	struct frame *frames[EV_STREAM_FRAMES];	/* recent, for reuse */
+	unsigned nframes;
+};
+
+/* A scratch arena put aside by a streamed block: alive until scratch is
+ * dropped at the top level. */
+struct ev_retired {
+	struct arena arena;
+	struct ev_retired *next;
 };
 
 /* A registered catalogue glass (glass { name "X" ... }). */
@@ -68,6 +93,7 @@ struct ev {
 	struct arena *perm;	/* the scene arena: values that outlive items */
 	struct arena parse;	/* ASTs of every file read, kept for macros */
 	struct arena scratch;	/* evaluated items and temporaries */
+	struct ev_retired *retired;	/* more scratch, dropped with it */
 	int collecting;		/* > 0: items go to a list, not to the scene */
 	struct scope scope;
 	const struct frame *frame;	/* innermost macro call */
@@ -114,8 +140,16 @@ struct item *ev_list_push(struct ev *E, struct item_list *l);
  * appended to out, or handed to the scene when out is NULL (top level).
  * Returns true when a #break stopped it. */
 bool ev_run(struct ev *E, const struct ast_list *list, struct item_list *out);
-/* Evaluates a block node's items into a new list (scratch). */
+/* Evaluates a block node's items into a new list (scratch); a mesh's
+ * through its stream (ev_mesh_stream). */
 struct item *ev_block_item(struct ev *E, const struct ast *blk);
+/* The frame of a macro call emitting into out: in scratch, or in the
+ * stream's keep arena (reusing an equal one), or at local when out is
+ * NULL (the scene uses items up before the call returns). */
+struct frame *ev_frame(struct ev *E, struct item_list *out,
+		       struct frame *local, struct frame f);
+/* Drops scratch and the retired arenas (ev_fini, safe points). */
+void ev_drop_scratch(struct ev *E);
 /* Runs the items of a parsed file in a new local table (an #include). */
 void ev_run_file(struct ev *E, const char *name, struct cs_span at,
 		 struct item_list *out);
@@ -269,6 +303,8 @@ void ev_polygon_params(struct cursor *c, struct ev_object *o);
 void ev_prism_params(struct cursor *c, struct ev_object *o);
 void ev_lathe_params(struct cursor *c, struct ev_object *o);
 void ev_sor_params(struct cursor *c, struct ev_object *o);
+/* A new stream (in keep) that builds a mesh's triangles as they come. */
+struct ev_stream *ev_mesh_stream(struct ev *E, struct arena *keep);
 const struct ev_object *ev_object(struct ev *E, const struct item *blk);
 /* The finished scene object (world transforms, textures pushed down). */
 struct sc_object *ev_object_bake(struct ev *E, const struct ev_object *o);

@@ -474,12 +474,10 @@ void ev_call_macro(struct ev *E, const struct ast *call, const struct ast *m,
 			 EV_STACK_BUDGET_BYTES >> 20, m->str);
 	ev_tick(E, call->span);
 	/* The items the body leaves in out name the frame in their messages
-	 * and live in scratch, which is not dropped while out collects them;
-	 * items handed to the scene are used up before the call returns. */
+	 * (ev_frame says where it lives). */
 	struct frame local;
-	struct frame *f = out ? ARENA_NEW(&E->scratch, struct frame)
-			      : &local;
-	*f = (struct frame){ m->str, call->span, E->frame };
+	struct frame *f = ev_frame(E, out, &local,
+				   (struct frame){ m->str, call->span, E->frame });
 	scope_push(&E->scope);
 	for (uint32_t i = 0; i < nparams; i++) {
 		struct sym *s = scope_slot(&E->scope, E->scope.ntables - 1,

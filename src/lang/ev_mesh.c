@@ -36,13 +36,50 @@ struct mesh_build {
 	struct sc_mesh *m;
 	size_t vcap, ncap, fcap, tcap;
 	bool any_smooth, any_texture;
+	uint32_t *slots;	/* vertex index + 1 by hash; 0: empty */
+	size_t nslots;		/* a power of two, over twice nvertices */
 };
 
+static size_t vertex_hash(struct vec3 v)
+{
+	uint64_t h = 1469598103934665603u, bits[3];
+	memcpy(bits, &v, sizeof bits);
+	for (int i = 0; i < 3; i++)
+		h = (h ^ bits[i]) * 1099511628211u ^ (bits[i] >> 29);
+	return (size_t)(h ^ h >> 32);
+}
+
+/* The slot holding v, or the empty one where it belongs. */
+static uint32_t *vertex_slot(struct mesh_build *b, struct vec3 v)
+{
+	size_t mask = b->nslots - 1, k = vertex_hash(v) & mask;
+	while (b->slots[k] &&
+	       memcmp(&b->m->vertices[b->slots[k] - 1], &v, sizeof v))
+		k = (k + 1) & mask;
+	return &b->slots[k];
+}
+
+static void rehash_vertices(struct mesh_build *b)
+{
+	b->nslots = b->nslots ? b->nslots * 2 : 64;
+	b->slots = ARENA_ARRAY(b->E->perm, uint32_t, b->nslots);
+	for (size_t i = 0; i < b->m->nvertices; i++)
+		*vertex_slot(b, b->m->vertices[i]) = (uint32_t)i + 1;
+}
+
+/* Corners shared by several triangles are stored once, as POV-Ray does
+ * (Mesh_Hash_Vertex); equal means the same bits. */
 static uint32_t add_vertex(struct mesh_build *b, struct vec3 v)
 {
 	struct sc_mesh *m = b->m;
+	if (2 * (m->nvertices + 1) > b->nslots)
+		rehash_vertices(b);
+	uint32_t *slot = vertex_slot(b, v);
+	if (*slot)
+		return *slot - 1;
 	ARENA_PUSH(b->E, m->vertices, m->nvertices, b->vcap);
 	m->vertices[m->nvertices - 1] = v;
+	*slot = (uint32_t)m->nvertices;
 	return (uint32_t)(m->nvertices - 1);
 }
 
@@ -65,6 +102,23 @@ static int32_t texture_index(struct mesh_build *b, struct sc_texture *t)
 	return (int32_t)(m->ntextures - 1);
 }
 
+/* A per-face array (elem bytes a face) resized to b->fcap faces, or made
+ * once a face needs it, the i faces before that getting all bits set
+ * (UINT32_MAX normal indices, texture -1): a mesh of flat untextured
+ * triangles has neither. */
+static void *face_array(struct mesh_build *b, void *arr, size_t elem,
+			size_t old_cap, bool need, size_t i)
+{
+	if ((!arr && !need) || (arr && old_cap == b->fcap))
+		return arr;
+	void *v = arena_alloc(b->E->perm, b->fcap * elem);
+	if (arr)
+		memcpy(v, arr, i * elem);
+	else
+		memset(v, 0xff, i * elem);
+	return v;
+}
+
 /* Appends a face; normal indices and texture may be absent (NULL, -1). */
 static void add_face(struct mesh_build *b, const uint32_t v[3],
 		     const uint32_t *n, int32_t tex)
@@ -73,24 +127,18 @@ static void add_face(struct mesh_build *b, const uint32_t v[3],
 	size_t cap = b->fcap;
 	ARENA_PUSH(b->E, m->faces, m->nfaces, b->fcap);
 	size_t i = m->nfaces - 1;
-	if (b->fcap != cap) {
-		uint32_t(*fn)[3] = arena_alloc(b->E->perm,
-					       b->fcap * sizeof *fn);
-		int32_t *ft = arena_alloc(b->E->perm, b->fcap * sizeof *ft);
-		if (i) {
-			memcpy(fn, m->face_normals, i * sizeof *fn);
-			memcpy(ft, m->face_texture, i * sizeof *ft);
-		}
-		m->face_normals = fn;
-		m->face_texture = ft;
-	}
+	m->face_normals = face_array(b, m->face_normals, sizeof *m->face_normals,
+				     cap, n != NULL, i);
+	m->face_texture = face_array(b, m->face_texture, sizeof *m->face_texture,
+				     cap, tex >= 0, i);
 	memcpy(m->faces[i], v, sizeof m->faces[i]);
 	if (n)
 		memcpy(m->face_normals[i], n, sizeof m->face_normals[i]);
-	else
+	else if (m->face_normals)
 		m->face_normals[i][0] = m->face_normals[i][1] =
 			m->face_normals[i][2] = UINT32_MAX;
-	m->face_texture[i] = tex;
+	if (m->face_texture)
+		m->face_texture[i] = tex;
 	b->any_smooth |= n != NULL;
 	b->any_texture |= tex >= 0;
 }
@@ -176,25 +224,78 @@ static void inside_vector(struct cursor *c, struct sc_mesh *m)
 	m->inside_vector = v3_normalize(v);
 }
 
+/* A mesh block's triangles are built as its body emits them (ev_stream);
+ * the block's list keeps the rest, read by ev_mesh_params: inside_vector
+ * and its vector, and everything from the first item that is neither a
+ * triangle nor those on (a triangle there is then unexpected, as it is
+ * after the modifiers begin). */
+struct mesh_stream {
+	struct ev_stream s;	/* first: the stream is the mesh_stream */
+	struct mesh_build b;
+	struct sc_mesh m;
+	bool after_inside;	/* the last item kept was inside_vector */
+	bool finished;
+};
+
+static bool is_triangle(const struct item *it)
+{
+	return it->kind == IT_BLOCK && (it->kw == KW_TRIANGLE ||
+					it->kw == KW_SMOOTH_TRIANGLE);
+}
+
+/* A kept item that holds no pointer (into scratch or anywhere). */
+static bool is_plain(const struct item *it)
+{
+	return it->kind == IT_KEYWORD ||
+	       (it->kind == IT_VALUE && (it->val.type == VT_FLOAT ||
+					 it->val.type == VT_VECTOR));
+}
+
+static bool mesh_take(struct ev *E, struct ev_stream *s, const struct item *it)
+{
+	(void)E;
+	struct mesh_stream *ms = (struct mesh_stream *)s;
+	bool after_inside = ms->after_inside;
+	ms->after_inside = false;
+	if (s->closed)
+		return false;
+	if (!after_inside && is_triangle(it)) {
+		mesh_triangle(&ms->b, it);
+		return true;
+	}
+	ms->after_inside = !after_inside && it->kind == IT_KEYWORD &&
+			   it->kw == KW_INSIDE_VECTOR;
+	s->closed = !ms->after_inside && !(after_inside && is_plain(it));
+	return false;
+}
+
+struct ev_stream *ev_mesh_stream(struct ev *E, struct arena *keep)
+{
+	struct mesh_stream *ms = ARENA_NEW(keep, struct mesh_stream);
+	ms->s.take = mesh_take;
+	ms->s.keep = keep;
+	ms->b.E = E;
+	ms->b.m = &ms->m;
+	return &ms->s;
+}
+
 void ev_mesh_params(struct cursor *c, struct ev_object *o)
 {
-	struct mesh_build b = { .E = c->E, .m = &o->o.u.mesh };
+	struct mesh_stream *ms = (struct mesh_stream *)c->l->stream;
+	struct sc_mesh *m = &o->o.u.mesh;
 	while (!cur_done(c)) {
 		const struct item *it = cur_peek(c);
-		if (it->kind == IT_BLOCK && (it->kw == KW_TRIANGLE ||
-					     it->kw == KW_SMOOTH_TRIANGLE)) {
-			c->i++;
-			mesh_triangle(&b, it);
-		} else if (it->kind == IT_KEYWORD && it->kw == KW_INSIDE_VECTOR) {
-			c->i++;
-			inside_vector(c, b.m);
-		} else {
+		if (it->kind != IT_KEYWORD || it->kw != KW_INSIDE_VECTOR)
 			break;
-		}
+		c->i++;
+		inside_vector(c, &ms->m);
 	}
-	if (!b.m->nfaces)
+	if (!ms->m.nfaces)
 		cur_missing(c, "no triangles in the mesh");
-	finish_mesh(&b);
+	if (!ms->finished)
+		finish_mesh(&ms->b);
+	ms->finished = true;
+	*m = ms->m;
 }
 
 /* ----------------------------------------------------------------- mesh2 */

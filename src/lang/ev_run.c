@@ -28,7 +28,8 @@ struct item *ev_list_push(struct ev *E, struct item_list *l)
 {
 	if (l->n == l->cap) {
 		size_t cap = l->cap ? l->cap * 2 : 8;
-		struct item *v = ARENA_ARRAY(&E->scratch, struct item, cap);
+		struct arena *a = l->stream ? l->stream->keep : &E->scratch;
+		struct item *v = ARENA_ARRAY(a, struct item, cap);
 		if (l->n)
 			memcpy(v, l->v, l->n * sizeof *v);
 		l->v = v;
@@ -52,10 +53,18 @@ void ev_tick(struct ev *E, struct cs_span span)
 	ev_check_memory(E, span, 0);
 }
 
+static size_t scratch_bytes(const struct ev *E)
+{
+	size_t n = E->scratch.used_bytes;
+	for (const struct ev_retired *r = E->retired; r; r = r->next)
+		n += r->arena.used_bytes;
+	return n;
+}
+
 void ev_check_memory(struct ev *E, struct cs_span span, size_t more)
 {
 	size_t used = E->perm->used_bytes + E->parse.used_bytes +
-		      E->scratch.used_bytes + E->reserved;
+		      scratch_bytes(E) + E->reserved;
 	if (more > E->memory_limit || used > E->memory_limit - more)
 		ev_error(E, span, E->frame,
 			 "evaluation needs more than %zu MiB of memory (the "
@@ -102,20 +111,82 @@ struct value ev_persist(struct ev *E, struct cs_span span, struct value v)
  * items (collecting > 0) nothing is dropped. */
 void ev_safe_point(struct ev *E)
 {
-	if (E->collecting || E->scratch.used_bytes < SCRATCH_RESET_BYTES)
+	if (E->collecting || scratch_bytes(E) < SCRATCH_RESET_BYTES)
 		return;
+	ev_drop_scratch(E);
+}
+
+void ev_drop_scratch(struct ev *E)
+{
 	arena_fini(&E->scratch);
 	arena_init(&E->scratch);
+	while (E->retired) {
+		struct ev_retired *r = E->retired;
+		E->retired = r->next;
+		arena_fini(&r->arena);
+		cs_free(r);
+	}
+}
+
+/* An item taken by a stream was emitted straight into the streamed block
+ * (out), so the C stack between the block and here holds no pointer into
+ * scratch: the same reasoning as ev_safe_point's, with macro frames kept
+ * in the stream (ev_frame).  Everything else in scratch was made since
+ * the block began, for items already used up. */
+static void stream_item(struct ev *E, struct item_list *out,
+			const struct item *it)
+{
+	struct ev_stream *s = out->stream;
+	if (!s->take(E, s, it)) {
+		*ev_list_push(E, out) = *it;
+		return;
+	}
+	if (!s->closed && E->scratch.used_bytes >= SCRATCH_RESET_BYTES) {
+		arena_fini(&E->scratch);
+		arena_init(&E->scratch);
+	}
 }
 
 static void emit(struct ev *E, struct item_list *out, const struct item *it)
 {
+	if (out && out->stream) {
+		stream_item(E, out, it);
+		return;
+	}
 	if (out) {
 		*ev_list_push(E, out) = *it;
 		return;
 	}
 	ev_scene_item(E, it);
 	ev_safe_point(E);
+}
+
+static bool same_frame(const struct frame *a, const struct frame *b)
+{
+	return a->macro == b->macro && a->parent == b->parent &&
+	       a->call.src == b->call.src && a->call.start == b->call.start &&
+	       a->call.end == b->call.end;
+}
+
+/* A macro called once per triangle from one place has one frame. */
+struct frame *ev_frame(struct ev *E, struct item_list *out,
+		       struct frame *local, struct frame f)
+{
+	struct frame *p = local;
+	struct ev_stream *s = out ? out->stream : NULL;
+	if (s) {
+		unsigned n = s->nframes < EV_STREAM_FRAMES ? s->nframes
+							   : EV_STREAM_FRAMES;
+		for (unsigned i = 0; i < n; i++)
+			if (same_frame(s->frames[i], &f))
+				return s->frames[i];
+		p = ARENA_NEW(s->keep, struct frame);
+		s->frames[s->nframes++ % EV_STREAM_FRAMES] = p;
+	} else if (out) {
+		p = ARENA_NEW(&E->scratch, struct frame);
+	}
+	*p = f;
+	return p;
 }
 
 static struct item make_item(struct ev *E, enum item_kind kind,
@@ -151,6 +222,26 @@ static struct item_list *run_nested(struct ev *E, const struct ast_list *list,
 	return l;
 }
 
+/* A mesh's items, taken by its stream as they come.  Scratch so far is
+ * put aside (it holds the lists this block belongs to), and the block's
+ * own list lives there. */
+static struct item_list *run_streamed(struct ev *E, const struct ast *blk)
+{
+	struct ev_retired *r = cs_malloc(sizeof *r);
+	r->arena = E->scratch;
+	r->next = E->retired;
+	E->retired = r;
+	arena_init(&E->scratch);
+	struct item_list *l = ARENA_NEW(&r->arena, struct item_list);
+	l->stream = ev_mesh_stream(E, &r->arena);
+	E->collecting++;
+	if (blk->list && ev_run(E, blk->list, l))
+		ev_error(E, blk->span, E->frame,
+			 "#break outside #switch, #while or #for");
+	E->collecting--;
+	return l;
+}
+
 struct item *ev_block_item(struct ev *E, const struct ast *blk)
 {
 	if (blk->kind == AST_BLOCK)
@@ -158,7 +249,9 @@ struct item *ev_block_item(struct ev *E, const struct ast *blk)
 	struct item *it = ARENA_NEW(&E->scratch, struct item);
 	*it = make_item(E, blk->kind == AST_BRACKET ? IT_BRACKET : IT_BLOCK,
 			blk);
-	it->list = run_nested(E, blk->list, blk->span);
+	it->list = blk->kind == AST_BLOCK && blk->kw == KW_MESH
+			   ? run_streamed(E, blk)
+			   : run_nested(E, blk->list, blk->span);
 	return it;
 }
 

@@ -290,7 +290,7 @@ static void ev_fini(struct ev *E)
 {
 	scope_fini(&E->scope);
 	arena_fini(&E->parse);
-	arena_fini(&E->scratch);
+	ev_drop_scratch(E);
 	cs_free(E->rand_streams);
 }
 

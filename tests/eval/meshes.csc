@@ -1,7 +1,8 @@
 // mesh (flat and smooth triangles, per-triangle textures, inside_vector)
 // and mesh2 (vertex_vectors, normal_vectors, texture_list, face_indices
 // with texture indices, normal_indices) become one indexed mesh; a flat
-// face in a mesh that has smooth ones gets its geometric normal.
+// face in a mesh that has smooth ones gets its geometric normal; a corner
+// shared by triangles is one vertex (the first mesh has four).
 #declare Red = texture { pigment { rgb <1, 0, 0> } }
 mesh {
 	triangle { <0, 0, 0>, <1, 0, 0>, <0, 1, 0> }
