@@ -22,8 +22,8 @@
  * h->local), and a hit goes to world space only when it is the closest
  * (shape_intersect_local, shape_hit_finish, shape_hit_chart: the BVH tries
  * many candidates, shadow rays want none of it); spheres and boxes leave
- * the rest of their hit (root, clamp) to NAME_finish too.  Triangles,
- * meshes, sors and lathes still make their chart in NAME_intersect.
+ * the rest of their hit (root, clamp) to NAME_finish too.  Triangles and
+ * meshes still make their chart in NAME_intersect.
  */
 #ifndef CSCENE_GEOM_H
 #define CSCENE_GEOM_H
@@ -292,6 +292,7 @@ bool lathe_intersect(const struct shape *s, const struct geom_ray *r,
 		     struct geom_hit *h);
 bool lathe_inside(const struct shape *s, struct vec3 p);
 struct aabb lathe_bounds(const struct shape *s);
+struct vec2 lathe_chart(const struct shape *s, const struct geom_hit *h);
 
 bool sor_init(struct shape *s, const struct sc_object *o,
 	      struct arena *arena);
@@ -299,6 +300,7 @@ bool sor_intersect(const struct shape *s, const struct geom_ray *r,
 		   struct geom_hit *h);
 bool sor_inside(const struct shape *s, struct vec3 p);
 struct aabb sor_bounds(const struct shape *s);
+struct vec2 sor_chart(const struct shape *s, const struct geom_hit *h);
 
 /* spline.c: POV-Ray's linear, quadratic, cubic (Catmull-Rom) and bezier
  * splines as cubic pieces.  Lathe: consecutive pieces.  Prism: closed

@@ -224,8 +224,17 @@ bool lathe_intersect(const struct shape *s, const struct geom_ray *r,
 	if (!(v3_dot(h->n, h->n) > 0))
 		h->n = v3_neg(d);
 	h->face = (uint32_t)b.seg;
-	h->uv = (struct vec2){ atan2(p.z, p.x) * radius, q.y };
+	/* for lathe_chart: the ray's point (its angle) and the outline's
+	 * parameter */
+	h->local = v3(p.x, b.s, p.z);
 	return true;
+}
+
+/* The angle times the outline's radius, and the height. */
+struct vec2 lathe_chart(const struct shape *s, const struct geom_hit *h)
+{
+	struct vec2 q = spline_at(&s->u.lathe.segs[h->face], h->local.y);
+	return (struct vec2){ atan2(h->local.z, h->local.x) * fabs(q.x), q.y };
 }
 
 bool lathe_inside(const struct shape *s, struct vec3 p)

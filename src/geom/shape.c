@@ -136,10 +136,10 @@ static struct vec2 primitive_chart(const struct shape *s,
 	case SHAPE_TORUS: return torus_chart(s, h);
 	case SHAPE_POLYGON: return polygon_chart(s, h);
 	case SHAPE_PRISM: return prism_chart(s, h);
+	case SHAPE_LATHE: return lathe_chart(s, h);
+	case SHAPE_SOR: return sor_chart(s, h);
 	case SHAPE_TRIANGLE:
 	case SHAPE_MESH:
-	case SHAPE_LATHE:
-	case SHAPE_SOR:
 	case SHAPE_CSG: break;
 	}
 	return h->uv;

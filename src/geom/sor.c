@@ -190,7 +190,7 @@ bool sor_intersect(const struct shape *s, const struct geom_ray *r,
 		p.y = b.face == 0 ? s->u.sor.ymin : s->u.sor.ymax;
 		h->p = p;
 		h->n = v3(0, b.face == 0 ? -1 : 1, 0);
-		h->uv = (struct vec2){ p.x, p.z };
+		h->local = p;
 		return true;
 	}
 	const struct sor_seg *g = &s->u.sor.segs[b.face - 2];
@@ -204,8 +204,20 @@ bool sor_intersect(const struct shape *s, const struct geom_ray *r,
 	h->n = v3(p.x, -0.5 * dr2, p.z);
 	if (!(v3_dot(h->n, h->n) > 0))
 		h->n = v3_neg(d);
-	h->uv = (struct vec2){ atan2(p.z, p.x) * radius, p.y };
+	h->local = p;
 	return true;
+}
+
+/* Caps: their plane's x and z; pieces: the angle times the radius there,
+ * and the height (from the shape-space point kept in h->local). */
+struct vec2 sor_chart(const struct shape *s, const struct geom_hit *h)
+{
+	struct vec3 p = h->local;
+	if (h->face < 2)
+		return (struct vec2){ p.x, p.z };
+	const struct sor_seg *g = &s->u.sor.segs[h->face - 2];
+	cs_real radius = sqrt(fmax(0.0, seg_r2(g, p.y - g->y0)));
+	return (struct vec2){ atan2(p.z, p.x) * radius, p.y };
 }
 
 bool sor_inside(const struct shape *s, struct vec3 p)

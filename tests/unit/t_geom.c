@@ -940,6 +940,52 @@ static void t_chart_follows_transform(void **state)
 		assert_true(chart_follows_transform(o, v3(0, 0.5, 0), 1.5, 500) >
 			    100);
 	}
+	struct vec2 cu[] = { { 0, -0.2 }, { 0, 0 }, { 1, 0.2 }, { 0.6, 1 },
+			     { 0.9, 2 }, { 0, 2.2 }, { 0, 2.4 } };
+	o = outline_obj(OBJ_LATHE, SPLINE_CUBIC, cu, 7);
+	assert_true(chart_follows_transform(o, v3(0, 1.1, 0), 1.2, 500) > 100);
+	struct vec2 vase[] = { { 0.5, -0.5 }, { 0.6, 0 }, { 1, 0.5 },
+			       { 0.4, 1.2 }, { 0.7, 2 }, { 0.8, 2.5 } };
+	o = outline_obj(OBJ_SOR, SPLINE_CUBIC, vase, 6);
+	assert_true(chart_follows_transform(o, v3(0, 1, 0), 1.2, 500) > 100);
+}
+
+/* The chart of a lathe or sor side is the angle about the axis times the
+ * radius there, and the height; of a sor cap its x and z: checked on the
+ * hit point (untransformed: shape space is world space). */
+static int revolved_chart(const struct shape *s, struct vec3 centre,
+			  double size, int rays)
+{
+	int sides = 0;
+	for (int i = 0; i < rays; i++) {
+		struct vec3 org = v3_add(centre, v3_scale(rnd_unit(), 4 * size));
+		struct vec3 to = v3_add(centre, v3_scale(rnd_unit(), size));
+		struct geom_hit h;
+		if (!hit(s, org, v3_sub(to, org), &h))
+			continue;
+		struct vec3 p = h.p;
+		bool cap = s->kind == SHAPE_SOR && h.face < 2;
+		double rho = sqrt(p.x * p.x + p.z * p.z);
+		struct vec2 want = cap ? (struct vec2){ p.x, p.z } :
+			(struct vec2){ atan2(p.z, p.x) * rho, p.y };
+		assert_near(h.uv.x, want.x, 1e-9);
+		assert_near(h.uv.y, want.y, 1e-9);
+		sides += !cap;
+	}
+	return sides;
+}
+
+static void t_revolved_chart(void **state)
+{
+	(void)state;
+	struct vec2 cu[] = { { 0, -0.2 }, { 0, 0 }, { 1, 0.2 }, { 0.6, 1 },
+			     { 0.9, 2 }, { 0, 2.2 }, { 0, 2.4 } };
+	struct shape *l = make(outline_obj(OBJ_LATHE, SPLINE_CUBIC, cu, 7));
+	assert_true(revolved_chart(l, v3(0, 1.1, 0), 1.2, 500) > 100);
+	struct vec2 vase[] = { { 0.5, -0.5 }, { 0.6, 0 }, { 1, 0.5 },
+			       { 0.4, 1.2 }, { 0.7, 2 }, { 0.8, 2.5 } };
+	struct shape *s = make(outline_obj(OBJ_SOR, SPLINE_CUBIC, vase, 6));
+	assert_true(revolved_chart(s, v3(0, 1, 0), 1.2, 500) > 100);
 }
 
 /* Rays grazing a turned torus (R 1, r 0.4) at random points of its outer
@@ -1184,6 +1230,7 @@ int main(void)
 		cmocka_unit_test(t_entry_law_all_solids),
 		cmocka_unit_test(t_torus_grazing_everywhere),
 		cmocka_unit_test(t_chart_follows_transform),
+		cmocka_unit_test(t_revolved_chart),
 		cmocka_unit_test(t_csg_difference_sequence),
 		cmocka_unit_test(t_csg_union_merge_intersection),
 		cmocka_unit_test(t_inverse_primitive),
