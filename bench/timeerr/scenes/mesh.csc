@@ -1,6 +1,8 @@
 // mesh.csc: a generated mesh of about Triangles triangles (-D Triangles=N,
 // default 1000) for the scaling runs: a rippled sheet of N/2 quads, each
-// split in two, diffuse, over a floor, no caustics.
+// split in two, diffuse, over a floor, no caustics.  It spends about 3.5
+// units of the evaluation budget a triangle: from about 3e6 triangles it
+// needs --loop-limit above the default 1e7.
 #version 3.7;
 #ifndef (Triangles) #declare Triangles = 1000; #end
 global_settings { assumed_gamma 1 caustics { off } }
