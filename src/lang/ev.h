@@ -6,7 +6,8 @@
  *      #while, #for, #switch, macro calls, #include, messages) and emits a
  *      flat stream of evaluated items: values, bare keywords, and blocks
  *      whose own items are already evaluated the same way.  A macro called
- *      among items splices its items into the stream.
+ *      among items splices its items into the stream.  A mesh block's
+ *      triangles are used up as they come instead (struct ev_stream).
  *   2. Interpreters (ev_object.c, ev_texture.c, ev_camera.c, ...) read an
  *      evaluated block's items with a cursor and build the scene model.
  *

@@ -4,7 +4,9 @@
  * texture_list, face_indices, normal_indices, inside_vector), polygon,
  * prism, lathe and sor, with POV-Ray 3.7's counts and checks (closing a
  * polygon or linear prism that is left open, spline point counts, sor
- * heights).  Both mesh forms become one indexed sc_mesh.
+ * heights).  Both mesh forms become one indexed sc_mesh; a mesh's
+ * triangles are added while its body runs, so that a long one is never
+ * a list of items.
  */
 #include "cscene.h"
 
