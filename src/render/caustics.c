@@ -24,6 +24,7 @@
 #include "render/itembuf.h"
 #include "render/light.h"
 #include "render/lightpass.h"
+#include "render/render.h"
 #include "render/splat.h"
 #include "spectral/optics.h"
 #include "spectral/spectrum.h"
@@ -567,6 +568,7 @@ struct par {
 	void (*fn)(void *ctx, size_t job, int worker);
 	void *ctx;
 	size_t njobs;
+	bool stoppable;		/* drop the remaining jobs after a Ctrl-C */
 	atomic_size_t next;
 	int worker_seq;
 	pthread_mutex_t lock;
@@ -580,7 +582,7 @@ static void *par_worker(void *arg)
 	pthread_mutex_unlock(&p->lock);
 	for (;;) {
 		size_t j = atomic_fetch_add(&p->next, 1);
-		if (j >= p->njobs)
+		if (j >= p->njobs || (p->stoppable && render_stop_requested()))
 			return NULL;
 		p->fn(p->ctx, j, me);
 	}
@@ -588,11 +590,13 @@ static void *par_worker(void *arg)
 
 /* Runs fn(ctx, j, worker) for j in [0, njobs) on threads workers
  * (worker in [0, threads)); the order of jobs is free, so fn must write
- * only job j's own results. */
-static void parallel_for(int threads, size_t njobs,
+ * only job j's own results.  A stoppable loop ends early once a stop is
+ * requested, leaving the jobs not run as they were. */
+static void parallel_for(int threads, size_t njobs, bool stoppable,
 			 void (*fn)(void *, size_t, int), void *ctx)
 {
-	struct par p = { .fn = fn, .ctx = ctx, .njobs = njobs };
+	struct par p = { .fn = fn, .ctx = ctx, .njobs = njobs,
+			 .stoppable = stoppable };
 	atomic_init(&p.next, 0);
 	pthread_mutex_init(&p.lock, NULL);
 	if (threads < 1)
@@ -900,10 +904,10 @@ static struct imap *build_level(struct chart_work *cw, int threads)
 	cw->map = imap_new(cw->texel);
 	cw->bounds = cs_malloc((cw->n ? cw->n : 1) * sizeof *cw->bounds);
 	cw->weights = cs_calloc((size_t)threads, sizeof *cw->weights);
-	parallel_for(threads, (cw->n + SPLAT_CHUNK - 1) / SPLAT_CHUNK,
+	parallel_for(threads, (cw->n + SPLAT_CHUNK - 1) / SPLAT_CHUNK, false,
 		     bound_chunk, cw);
 	bin_rows(cw);
-	parallel_for(threads, cw->nrows, deposit_row, cw);
+	parallel_for(threads, cw->nrows, false, deposit_row, cw);
 	for (int i = 0; i < threads; i++)
 		splat_weights_fini(&cw->weights[i]);
 	cs_free(cw->weights);
@@ -1323,7 +1327,7 @@ static void trace_all(struct pass *P, int threads, struct lp_result *res,
 	for (int i = 0; i < nw; i++)
 		scratch[i] = lp_scratch_new();
 	struct trace_ctx t = { &S, P->lights, P->jobs, res, scratch };
-	parallel_for(nw, P->njobs, trace_job, &t);
+	parallel_for(nw, P->njobs, true, trace_job, &t);
 	for (int i = 0; i < nw; i++)
 		lp_scratch_free(scratch[i]);
 	for (size_t j = 0; j < P->njobs; j++) {
@@ -1410,6 +1414,14 @@ struct caustic_maps *caustics_build(const struct sc_scene *scene,
 	scale_lights(&P, ref);
 	struct lp_result *res = cs_calloc(P.njobs ? P.njobs : 1, sizeof *res);
 	trace_all(&P, threads, res, ref, st);
+	if (render_stop_requested()) {	/* after a Ctrl-C: no image follows */
+		for (size_t j = 0; j < P.njobs; j++)
+			lp_result_fini(&res[j]);
+		cs_free(res);
+		free_pass(&P);
+		free_casters(&c);
+		return NULL;
+	}
 	double t1 = now_seconds(), c1 = cpu_seconds();
 	struct caustic_maps *m = cs_calloc(1, sizeof *m);
 	m->power_scale = ref;
