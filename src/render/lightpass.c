@@ -284,7 +284,7 @@ static void push_branch(struct tracer *t, const struct branch *parent,
 		return;
 	b.depth++;
 	b.sig = sig_step(b.sig, caster_surface(h, id), event);
-	b.ray.org = world_offset_origin(h->p, h->ng, dir);
+	b.ray.org = world_hit_origin(h, dir);
 	b.ray.dir = dir;
 	b.ray.tmin = 0;
 	b.ray.tmax = INFINITY;
@@ -398,7 +398,7 @@ static void shadow_ray(struct tracer *t, const struct hit *first)
 	struct ray ray = t->cr->ray;
 	struct hit h = *first;
 	for (int i = 0; i < MAX_SHADOW_SKIPS; i++) {
-		ray.org = world_offset_origin(h.p, h.ng, ray.dir);
+		ray.org = world_hit_origin(&h, ray.dir);
 		ray.tmin = 0;
 		ray.tmax = INFINITY;
 		if (!world_intersect(t->S->w, &ray, &h))
