@@ -108,7 +108,7 @@ struct shape {
 		} polygon;
 		struct {
 			const struct sc_mesh *mesh;
-			struct bvh *bvh;	/* own BVH (solids, CSG); else NULL */
+			struct bvh *bvh;	/* own BVH (solids, CSG, far); else NULL */
 			uint32_t first_tri;	/* flattened: first world triangle */
 			bool solid;		/* inside_vector given */
 			uint8_t *flip;		/* solid: face normal points in */
