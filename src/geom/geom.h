@@ -257,10 +257,6 @@ bool mesh_intersect(const struct shape *s, const struct geom_ray *r,
 		    struct geom_hit *h);
 bool mesh_inside(const struct shape *s, struct vec3 p);
 void mesh_fini(struct shape *s);
-/* Face f of mesh object o as a BVH triangle with the given id. */
-struct bvh_tri;
-void mesh_store_face(const struct sc_object *o, size_t f, uint32_t id,
-		     struct bvh_tri *t);
 /* Whether mesh or triangle object o is small for its distance from the
  * origin (its box's centre more than 8 half sizes away): world-space float
  * corners would quantise it, so world.c gives it its own BVH (a mesh, whose

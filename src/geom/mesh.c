@@ -70,12 +70,6 @@ static void store_face_from(const struct sc_object *o, size_t f,
 	t->id = id;
 }
 
-void mesh_store_face(const struct sc_object *o, size_t f, uint32_t id,
-		     struct bvh_tri *t)
-{
-	store_face_from(o, f, v3(0, 0, 0), id, t);
-}
-
 /* The box of the world-space corners of mesh or triangle o. */
 static struct aabb corner_box(const struct sc_object *o)
 {
