@@ -95,6 +95,8 @@ struct ev {
 	struct arena parse;	/* ASTs of every file read, kept for macros */
 	struct arena scratch;	/* evaluated items and temporaries */
 	struct ev_retired *retired;	/* more scratch, dropped with it */
+	struct mesh_build *open_meshes;	/* meshes being built (ev_mesh.c) */
+	size_t mesh_heap;	/* bytes of their arrays */
 	int collecting;		/* > 0: items go to a list, not to the scene */
 	struct scope scope;
 	const struct frame *frame;	/* innermost macro call */
@@ -306,6 +308,9 @@ void ev_lathe_params(struct cursor *c, struct ev_object *o);
 void ev_sor_params(struct cursor *c, struct ev_object *o);
 /* A new stream (in keep) that builds a mesh's triangles as they come. */
 struct ev_stream *ev_mesh_stream(struct ev *E, struct arena *keep);
+/* Frees the arrays of the meshes not done (with scratch, which holds
+ * their streams). */
+void ev_mesh_drop_open(struct ev *E);
 const struct ev_object *ev_object(struct ev *E, const struct item *blk);
 /* The finished scene object (world transforms, textures pushed down). */
 struct sc_object *ev_object_bake(struct ev *E, const struct ev_object *o);

@@ -33,6 +33,11 @@
 
 /* ------------------------------------------------------------------ mesh */
 
+/* A mesh's vertices, faces and their hash grow on the heap, where
+ * realloc moves a big array without copying it, and go to the scene arena
+ * at their final size when the mesh is done (heap_done): growing them in
+ * the arena would leave every smaller copy behind, three times the mesh.
+ * The bytes count in the evaluation's memory budget (E->mesh_heap). */
 struct mesh_build {
 	struct ev *E;
 	struct sc_mesh *m;
@@ -40,7 +45,15 @@ struct mesh_build {
 	bool any_smooth, any_texture;
 	uint32_t *slots;	/* vertex index + 1 by hash; 0: empty */
 	size_t nslots;		/* a power of two, over twice nvertices */
+	struct mesh_build *next_open;	/* E->open_meshes */
 };
+
+static void *heap_grow(struct mesh_build *b, void *arr, size_t cap,
+		       size_t new_cap, size_t elem)
+{
+	b->E->mesh_heap += (new_cap - cap) * elem;
+	return cs_realloc(arr, new_cap * elem);
+}
 
 static size_t vertex_hash(struct vec3 v)
 {
@@ -63,8 +76,11 @@ static uint32_t *vertex_slot(struct mesh_build *b, struct vec3 v)
 
 static void rehash_vertices(struct mesh_build *b)
 {
-	b->nslots = b->nslots ? b->nslots * 2 : 64;
-	b->slots = ARENA_ARRAY(b->E->perm, uint32_t, b->nslots);
+	size_t n = b->nslots ? b->nslots * 2 : 64;
+	cs_free(b->slots);
+	b->slots = heap_grow(b, NULL, b->nslots, n, sizeof *b->slots);
+	memset(b->slots, 0, n * sizeof *b->slots);
+	b->nslots = n;
 	for (size_t i = 0; i < b->m->nvertices; i++)
 		*vertex_slot(b, b->m->vertices[i]) = (uint32_t)i + 1;
 }
@@ -79,8 +95,13 @@ static uint32_t add_vertex(struct mesh_build *b, struct vec3 v)
 	uint32_t *slot = vertex_slot(b, v);
 	if (*slot)
 		return *slot - 1;
-	ARENA_PUSH(b->E, m->vertices, m->nvertices, b->vcap);
-	m->vertices[m->nvertices - 1] = v;
+	if (m->nvertices == b->vcap) {
+		size_t c = b->vcap ? b->vcap * 2 : 16;
+		m->vertices = heap_grow(b, m->vertices, b->vcap, c,
+					sizeof *m->vertices);
+		b->vcap = c;
+	}
+	m->vertices[m->nvertices++] = v;
 	*slot = (uint32_t)m->nvertices;
 	return (uint32_t)(m->nvertices - 1);
 }
@@ -104,20 +125,20 @@ static int32_t texture_index(struct mesh_build *b, struct sc_texture *t)
 	return (int32_t)(m->ntextures - 1);
 }
 
-/* A per-face array (elem bytes a face) resized to b->fcap faces, or made
- * once a face needs it, the i faces before that getting all bits set
- * (UINT32_MAX normal indices, texture -1): a mesh of flat untextured
- * triangles has neither. */
+/* A per-face array (elem bytes a face) grown from old_cap to b->fcap
+ * faces, or made once a face needs it, the i faces before that getting
+ * all bits set (UINT32_MAX normal indices, texture -1): a mesh of flat
+ * untextured triangles has neither. */
 static void *face_array(struct mesh_build *b, void *arr, size_t elem,
 			size_t old_cap, bool need, size_t i)
 {
-	if ((!arr && !need) || (arr && old_cap == b->fcap))
-		return arr;
-	void *v = arena_alloc(b->E->perm, b->fcap * elem);
+	if (!arr && !need)
+		return NULL;
 	if (arr)
-		memcpy(v, arr, i * elem);
-	else
-		memset(v, 0xff, i * elem);
+		return old_cap == b->fcap ? arr
+					  : heap_grow(b, arr, old_cap, b->fcap, elem);
+	void *v = heap_grow(b, NULL, 0, b->fcap, elem);
+	memset(v, 0xff, i * elem);
 	return v;
 }
 
@@ -126,9 +147,11 @@ static void add_face(struct mesh_build *b, const uint32_t v[3],
 		     const uint32_t *n, int32_t tex)
 {
 	struct sc_mesh *m = b->m;
-	size_t cap = b->fcap;
-	ARENA_PUSH(b->E, m->faces, m->nfaces, b->fcap);
-	size_t i = m->nfaces - 1;
+	size_t cap = b->fcap, i = m->nfaces++;
+	if (i == cap) {
+		b->fcap = cap ? cap * 2 : 16;
+		m->faces = heap_grow(b, m->faces, cap, b->fcap, sizeof *m->faces);
+	}
 	m->face_normals = face_array(b, m->face_normals, sizeof *m->face_normals,
 				     cap, n != NULL, i);
 	m->face_texture = face_array(b, m->face_texture, sizeof *m->face_texture,
@@ -143,6 +166,57 @@ static void add_face(struct mesh_build *b, const uint32_t v[3],
 		m->face_texture[i] = tex;
 	b->any_smooth |= n != NULL;
 	b->any_texture |= tex >= 0;
+}
+
+static size_t heap_bytes(const struct mesh_build *b)
+{
+	const struct sc_mesh *m = b->m;
+	size_t face = sizeof *m->faces +
+		      (m->face_normals ? sizeof *m->face_normals : 0) +
+		      (m->face_texture ? sizeof *m->face_texture : 0);
+	return b->vcap * sizeof *m->vertices + b->nslots * sizeof *b->slots +
+	       b->fcap * face;
+}
+
+/* The heap arrays freed: the mesh is done, or given up (an error, or a
+ * block nothing used). */
+static void heap_free(struct mesh_build *b)
+{
+	struct sc_mesh *m = b->m;
+	b->E->mesh_heap -= heap_bytes(b);
+	cs_free(b->slots);
+	cs_free(m->vertices);
+	cs_free(m->faces);
+	cs_free(m->face_normals);
+	cs_free(m->face_texture);
+	b->slots = NULL;
+	m->vertices = NULL;
+	m->faces = NULL;
+	m->face_normals = NULL;
+	m->face_texture = NULL;
+	b->nslots = b->vcap = b->fcap = 0;
+}
+
+static void *to_arena(struct mesh_build *b, const void *arr, size_t n,
+		      size_t elem)
+{
+	return arr && n ? arena_memdup(b->E->perm, arr, n * elem) : NULL;
+}
+
+/* The arrays moved into the scene arena at their size. */
+static void heap_done(struct mesh_build *b)
+{
+	struct sc_mesh *m = b->m;
+	struct sc_mesh kept = *m;
+	kept.vertices = to_arena(b, m->vertices, m->nvertices,
+				 sizeof *m->vertices);
+	kept.faces = to_arena(b, m->faces, m->nfaces, sizeof *m->faces);
+	kept.face_normals = to_arena(b, m->face_normals, m->nfaces,
+				     sizeof *m->face_normals);
+	kept.face_texture = to_arena(b, m->face_texture, m->nfaces,
+				     sizeof *m->face_texture);
+	heap_free(b);
+	*m = kept;
 }
 
 /* Flat faces of a mesh that also has smooth ones get their geometric
@@ -278,7 +352,26 @@ struct ev_stream *ev_mesh_stream(struct ev *E, struct arena *keep)
 	ms->s.keep = keep;
 	ms->b.E = E;
 	ms->b.m = &ms->m;
+	ms->b.next_open = E->open_meshes;
+	E->open_meshes = &ms->b;
 	return &ms->s;
+}
+
+void ev_mesh_drop_open(struct ev *E)
+{
+	for (struct mesh_build *b = E->open_meshes; b; b = b->next_open)
+		heap_free(b);
+	E->open_meshes = NULL;
+}
+
+static void close_mesh(struct mesh_build *b)
+{
+	struct mesh_build **p = &b->E->open_meshes;
+	while (*p != b)
+		p = &(*p)->next_open;
+	*p = b->next_open;
+	finish_mesh(b);
+	heap_done(b);
 }
 
 void ev_mesh_params(struct cursor *c, struct ev_object *o)
@@ -295,7 +388,7 @@ void ev_mesh_params(struct cursor *c, struct ev_object *o)
 	if (!ms->m.nfaces)
 		cur_missing(c, "no triangles in the mesh");
 	if (!ms->finished)
-		finish_mesh(&ms->b);
+		close_mesh(&ms->b);
 	ms->finished = true;
 	*m = ms->m;
 }

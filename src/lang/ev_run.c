@@ -64,7 +64,7 @@ static size_t scratch_bytes(const struct ev *E)
 void ev_check_memory(struct ev *E, struct cs_span span, size_t more)
 {
 	size_t used = E->perm->used_bytes + E->parse.used_bytes +
-		      scratch_bytes(E) + E->reserved;
+		      scratch_bytes(E) + E->mesh_heap + E->reserved;
 	if (more > E->memory_limit || used > E->memory_limit - more)
 		ev_error(E, span, E->frame,
 			 "evaluation needs more than %zu MiB of memory (the "
@@ -118,6 +118,7 @@ void ev_safe_point(struct ev *E)
 
 void ev_drop_scratch(struct ev *E)
 {
+	ev_mesh_drop_open(E);
 	arena_fini(&E->scratch);
 	arena_init(&E->scratch);
 	while (E->retired) {
