@@ -1,6 +1,6 @@
 # A mesh of 2e5 triangles written in the language is built as its body
 # emits the triangles, so evaluating it fits in 128 MiB of address space
-# (it needs about 24 MiB; before the triangles streamed, the body was one
+# (it needs about 20 MiB; before the triangles streamed, the body was one
 # list of items first: about 1.7 KB a triangle, 370 MB here).  The counts
 # are the grid's: 317 x 317 shared corners, 2 x 316 x 316 triangles and
 # one textured triangle more, which reuses three corners.
