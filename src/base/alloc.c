@@ -90,22 +90,67 @@ struct arena_block {
 	max_align_t data[];
 };
 
+#ifdef __SANITIZE_ADDRESS__
+#define ARENA_SPARE_BLOCKS 0
+#else
+#define ARENA_SPARE_BLOCKS 128	/* 8 MiB, above the evaluator's 4 MiB resets */
+#endif
+
 void arena_init(struct arena *a)
 {
 	a->head = NULL;
+	a->spare = NULL;
+	a->nspare = 0;
 	a->used_bytes = 0;
 }
 
-void arena_fini(struct arena *a)
+static void free_blocks(struct arena_block *b)
 {
-	struct arena_block *b = a->head;
 	while (b) {
 		struct arena_block *next = b->next;
 		cs_free(b);
 		b = next;
 	}
+}
+
+void arena_fini(struct arena *a)
+{
+	free_blocks(a->head);
+	free_blocks(a->spare);
+	arena_init(a);
+}
+
+void arena_reset(struct arena *a)
+{
+	struct arena_block *b = a->head;
+	while (b) {
+		struct arena_block *next = b->next;
+		if (b->size == ARENA_BLOCK_BYTES && a->nspare < ARENA_SPARE_BLOCKS) {
+			b->next = a->spare;
+			a->spare = b;
+			a->nspare++;
+		} else {
+			cs_free(b);
+		}
+		b = next;
+	}
 	a->head = NULL;
 	a->used_bytes = 0;
+}
+
+static struct arena_block *new_block(struct arena *a, size_t size)
+{
+	size_t bsize = size > ARENA_BLOCK_BYTES ? size : ARENA_BLOCK_BYTES;
+	struct arena_block *b = a->spare;
+	if (b && bsize == ARENA_BLOCK_BYTES)
+		a->spare = b->next, a->nspare--;
+	else
+		b = cs_malloc(sizeof *b + bsize);
+	b->size = bsize;
+	b->used = 0;
+	b->next = a->head;
+	a->head = b;
+	return b;
 }
 
 void *arena_alloc(struct arena *a, size_t size)
@@ -113,14 +158,8 @@ void *arena_alloc(struct arena *a, size_t size)
 	size_t align = sizeof(max_align_t);
 	size = (size + align - 1) / align * align;
 	struct arena_block *b = a->head;
-	if (!b || b->size - b->used < size) {
-		size_t bsize = size > ARENA_BLOCK_BYTES ? size : ARENA_BLOCK_BYTES;
-		b = cs_malloc(sizeof *b + bsize);
-		b->size = bsize;
-		b->used = 0;
-		b->next = a->head;
-		a->head = b;
-	}
+	if (!b || b->size - b->used < size)
+		b = new_block(a, size);
 	void *p = (char *)b->data + b->used;
 	b->used += size;
 	a->used_bytes += size;

@@ -25,11 +25,19 @@ void cs_grow(void **array, size_t *cap, size_t need, size_t elem_size);
 /* A bump allocator: blocks freed all at once with arena_fini. */
 struct arena {
 	struct arena_block *head;
+	struct arena_block *spare;	/* kept by arena_reset for reuse */
+	size_t nspare;
 	size_t used_bytes;	/* total handed out, for --stats */
 };
 
 void arena_init(struct arena *a);
 void arena_fini(struct arena *a);
+/* Everything allocated is dropped, as by arena_fini, but up to a few MiB
+ * of blocks are kept for the next allocations: an arena emptied often (the
+ * evaluator's scratch) then does not hand pages back to the system and
+ * fault them in again each time.  Sanitizer builds keep none, so a
+ * pointer used after the reset is still caught. */
+void arena_reset(struct arena *a);
 /* Zeroed memory aligned for any type; lives until arena_fini. */
 void *arena_alloc(struct arena *a, size_t size);
 char *arena_strdup(struct arena *a, const char *s);

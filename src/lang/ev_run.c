@@ -119,8 +119,7 @@ void ev_safe_point(struct ev *E)
 void ev_drop_scratch(struct ev *E)
 {
 	ev_mesh_drop_open(E);
-	arena_fini(&E->scratch);
-	arena_init(&E->scratch);
+	arena_reset(&E->scratch);
 	while (E->retired) {
 		struct ev_retired *r = E->retired;
 		E->retired = r->next;
@@ -142,10 +141,8 @@ static void stream_item(struct ev *E, struct item_list *out,
 		*ev_list_push(E, out) = *it;
 		return;
 	}
-	if (!s->closed && E->scratch.used_bytes >= SCRATCH_RESET_BYTES) {
-		arena_fini(&E->scratch);
-		arena_init(&E->scratch);
-	}
+	if (!s->closed && E->scratch.used_bytes >= SCRATCH_RESET_BYTES)
+		arena_reset(&E->scratch);
 }
 
 static void emit(struct ev *E, struct item_list *out, const struct item *it)
