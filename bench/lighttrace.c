@@ -61,6 +61,7 @@
 #include "render/pattern.h"
 #include "render/sampler.h"
 #include "render/shade.h"
+#include "scene/query.h"
 #include "scene/scene.h"
 #include "spectral/optics.h"
 #include "spectral/spectrum.h"
@@ -96,147 +97,15 @@ struct casters {
 	bool dispersive;	/* some interior's index varies */
 };
 
-static bool is_csg(const struct sc_object *o)
-{
-	return o->kind == OBJ_UNION || o->kind == OBJ_MERGE ||
-	       o->kind == OBJ_INTERSECTION || o->kind == OBJ_DIFFERENCE;
-}
-
-static bool any_target(const struct sc_object *o)
-{
-	if (o->photons.target)
-		return true;
-	for (size_t i = 0; is_csg(o) && i < o->u.csg.nchildren; i++)
-		if (any_target(o->u.csg.children[i]))
-			return true;
-	return false;
-}
-
-static bool transmits(const struct rgbft *c)
-{
-	return c->f > 0 || c->t > 0;
-}
-
-static bool pigment_may_transmit(const struct sc_pigment *pig)
-{
-	const struct sc_pattern *pat = &pig->pattern;
-	bool any = pat->kind == PAT_SOLID && transmits(&pig->colour);
-	for (size_t i = 0; i < pat->nmap; i++)
-		any |= transmits(&pat->map[i].colour);
-	for (int i = 0; i < 3 && pat->kind != PAT_SOLID && !pat->nmap; i++)
-		any |= transmits(&pat->list[i]);
-	return any;
-}
-
-/* Without photons { target } anywhere, a caster is what refracts under a
- * pigment that lets light through, or what reflects (caustics.h). */
-static bool is_specular(const struct sc_object *o)
-{
-	const struct sc_texture *tex = o->texture;
-	const struct sc_interior *in = o->interior;
-	const struct sc_finish *f = tex ? tex->finish : NULL;
-	bool refracts = in && (in->ior != 1 || in->glass.kind != GLASS_NONE) &&
-			tex && tex->pigment && pigment_may_transmit(tex->pigment);
-	bool reflects = f && (f->reflection_max.r > 0 || f->reflection_max.g > 0 ||
-			      f->reflection_max.b > 0 || f->reflection_min.r > 0 ||
-			      f->reflection_min.g > 0 || f->reflection_min.b > 0);
-	return refracts || reflects;
-}
-
-static struct aabb box_around(struct vec3 c, double r)
-{
-	return (struct aabb){ v3_sub(c, v3(r, r, r)), v3_add(c, v3(r, r, r)) };
-}
-
-static struct aabb points_box(const struct vec3 *p, size_t n)
-{
-	struct aabb b = aabb_empty();
-	for (size_t i = 0; i < n; i++)
-		b = aabb_add_point(b, p[i]);
-	return b;
-}
-
-/* Profile points (x, y) swept about y, or extruded along y between y0
- * and y1; splines may bulge past their points, hence the margin. */
-static struct aabb profile_box(const struct vec2 *p, size_t n, double y0,
-			       double y1, bool sweep)
-{
-	double r = 0, lo = y0, hi = y1;
-	for (size_t i = 0; i < n; i++) {
-		r = fmax(r, sweep ? fabs(p[i].x) : fmax(fabs(p[i].x), fabs(p[i].y)));
-		if (sweep) {
-			lo = fmin(lo, p[i].y);
-			hi = fmax(hi, p[i].y);
-		}
-	}
-	double m = 0.25 * (r + hi - lo);
-	return (struct aabb){ v3(-r - m, lo - m, -r - m), v3(r + m, hi + m, r + m) };
-}
-
-/* A leaf's box in its own space; false when it has none (planes,
- * inverse objects, conic prisms). */
-static bool leaf_box(const struct sc_object *o, struct aabb *b)
-{
-	switch (o->kind) {
-	case OBJ_SPHERE:
-		*b = box_around(o->u.sphere.centre, o->u.sphere.radius);
-		return true;
-	case OBJ_BOX:
-		*b = points_box(&o->u.box.corner1, 1);
-		*b = aabb_add_point(*b, o->u.box.corner2);
-		return true;
-	case OBJ_CYLINDER:
-		*b = aabb_union(box_around(o->u.cylinder.base, o->u.cylinder.radius),
-				box_around(o->u.cylinder.cap, o->u.cylinder.radius));
-		return true;
-	case OBJ_CONE: {
-		double r = fmax(o->u.cone.base_radius, o->u.cone.cap_radius);
-		*b = aabb_union(box_around(o->u.cone.base, r),
-				box_around(o->u.cone.cap, r));
-		return true;
-	}
-	case OBJ_DISC:
-		*b = box_around(o->u.disc.centre, o->u.disc.radius);
-		return true;
-	case OBJ_TORUS: {
-		double r = o->u.torus.major + o->u.torus.minor;
-		*b = (struct aabb){ v3(-r, -o->u.torus.minor, -r),
-				    v3(r, o->u.torus.minor, r) };
-		return true;
-	}
-	case OBJ_TRIANGLE:
-		*b = points_box(o->u.triangle.v, 3);
-		return true;
-	case OBJ_POLYGON:
-		*b = points_box(o->u.polygon.points, o->u.polygon.npoints);
-		return true;
-	case OBJ_MESH:
-		*b = points_box(o->u.mesh.vertices, o->u.mesh.nvertices);
-		return true;
-	case OBJ_PRISM:
-		*b = profile_box(o->u.prism.points, o->u.prism.npoints,
-				 fmin(o->u.prism.h1, o->u.prism.h2),
-				 fmax(o->u.prism.h1, o->u.prism.h2), false);
-		return !o->u.prism.conic_sweep;
-	case OBJ_LATHE:
-	case OBJ_SOR:
-		*b = profile_box(o->u.lathe.points, o->u.lathe.npoints,
-				 INFINITY, -INFINITY, true);
-		return true;
-	default:
-		return false;
-	}
-}
-
 static void add_caster(struct casters *c, const struct sc_object *o)
 {
 	CS_GROW(c->obj, c->cap, c->n + 1);
 	c->obj[c->n++] = o;
-	struct aabb b;
-	if (o->inverse || !leaf_box(o, &b))
-		c->unbounded = true;
+	struct aabb b = sc_object_bounds(o);
+	if (sc_bounds_finite(b))
+		c->box = aabb_union(c->box, b);
 	else
-		c->box = aabb_union(c->box, o->has_xf ? xf_aabb(&o->xf.fwd, b) : b);
+		c->unbounded = true;
 }
 
 static void collect_casters(struct casters *c, const struct sc_object *o,
@@ -245,12 +114,12 @@ static void collect_casters(struct casters *c, const struct sc_object *o,
 	bool target = inherited || o->photons.target;
 	if (o->interior && optics_is_dispersive(o->interior))
 		c->dispersive = true;
-	if (is_csg(o)) {
+	if (sc_is_csg(o)) {
 		for (size_t i = 0; i < o->u.csg.nchildren; i++)
 			collect_casters(c, o->u.csg.children[i], targets_only, target);
 		return;
 	}
-	if (targets_only ? target : is_specular(o))
+	if (targets_only ? target : sc_is_specular(o))
 		add_caster(c, o);
 }
 
@@ -267,7 +136,7 @@ static void find_casters(const struct sc_scene *s, struct casters *c)
 	c->box = aabb_empty();
 	bool targets = false;
 	for (size_t i = 0; i < s->nobjects; i++)
-		targets |= any_target(s->objects[i]);
+		targets |= sc_any_photon_target(s->objects[i]);
 	for (size_t i = 0; i < s->nobjects; i++)
 		collect_casters(c, s->objects[i], targets, false);
 	if (c->n)

@@ -101,5 +101,11 @@ static inline struct aabb aabb_add_point(struct aabb a, struct vec3 p)
 {
 	return (struct aabb){ v3_min(a.lo, p), v3_max(a.hi, p) };
 }
+/* The cube of half side r about c: the box of a ball. */
+static inline struct aabb aabb_around(struct vec3 c, cs_real r)
+{
+	struct vec3 d = v3(r, r, r);
+	return (struct aabb){ v3_sub(c, d), v3_add(c, d) };
+}
 
 #endif

@@ -44,6 +44,7 @@
 #include "base/vec.h"
 #include "base/xform.h"
 #include "cli/export_pov.h"
+#include "scene/query.h"
 #include "spectral/optics.h"
 
 /* POV-Ray 3.7's spectral band (SpectralBand in source/core/render/ray.h):
@@ -231,68 +232,9 @@ static void line_matrix(struct pov *p, const struct xform *x)
 
 /* ------------------------------------------------------ caustic casters */
 
-static bool colour_transmits(struct rgbft c)
-{
-	return c.f > 0 || c.t > 0;
-}
-
-static bool pigment_transmits(const struct sc_pigment *pig)
-{
-	const struct sc_pattern *pat = &pig->pattern;
-	int nlist = pat->kind == PAT_HEXAGON ? 3 : 2;
-	switch (pat->kind) {
-	case PAT_SOLID:
-		return colour_transmits(pig->colour);
-	case PAT_CHECKER:
-	case PAT_HEXAGON:
-	case PAT_BRICK:
-		for (int i = 0; i < nlist; i++)
-			if (colour_transmits(pat->list[i]))
-				return true;
-		return false;
-	default:
-		for (size_t i = 0; i < pat->nmap; i++)
-			if (colour_transmits(pat->map[i].colour))
-				return true;
-		return false;
-	}
-}
-
 static bool colour_positive(struct rgbft c)
 {
 	return c.r > 0 || c.g > 0 || c.b > 0;
-}
-
-/* Reflective, or refractive through an interior that bends light: the
- * light pass's rule for a specular surface (render/caustics.c). */
-static bool is_specular(const struct sc_object *o)
-{
-	const struct sc_texture *t = o->texture;
-	const struct sc_interior *in = o->interior;
-	if (!t)
-		return false;
-	if (t->finish && (colour_positive(t->finish->reflection_max) ||
-			  colour_positive(t->finish->reflection_min)))
-		return true;
-	bool bends = in && (in->ior != 1 || in->glass.kind != GLASS_NONE);
-	return bends && t->pigment && pigment_transmits(t->pigment);
-}
-
-static bool is_csg(const struct sc_object *o)
-{
-	return o->kind == OBJ_UNION || o->kind == OBJ_MERGE ||
-	       o->kind == OBJ_INTERSECTION || o->kind == OBJ_DIFFERENCE;
-}
-
-static bool has_target(const struct sc_object *o)
-{
-	if (o->photons.target)
-		return true;
-	if (is_csg(o))
-		for (size_t i = 0; i < o->u.csg.nchildren; i++)
-			if (has_target(o->u.csg.children[i]))
-				return true;
-	return false;
 }
 
 /* As the light pass decides: in a scene with photons { target }, the
@@ -300,8 +242,8 @@ static bool has_target(const struct sc_object *o)
  * cast caustics; in one without, every specular leaf. */
 static bool casts_caustics(const struct pov *p, const struct sc_object *o)
 {
-	if (!is_csg(o))
-		return p->targets_only ? o->photons.target : is_specular(o);
+	if (!sc_is_csg(o))
+		return p->targets_only ? o->photons.target : sc_is_specular(o);
 	for (size_t i = 0; i < o->u.csg.nchildren; i++)
 		if (casts_caustics(p, o->u.csg.children[i]))
 			return true;
@@ -319,133 +261,12 @@ static bool is_photon_target(const struct pov *p, const struct sc_object *o)
 	return o->kind != OBJ_UNION && casts_caustics(p, o);
 }
 
-static struct aabb points_box(const struct vec3 *pts, size_t n)
-{
-	struct aabb b = aabb_empty();
-	for (size_t i = 0; i < n; i++)
-		b = aabb_add_point(b, pts[i]);
-	return b;
-}
-
-static struct aabb cube_around(struct vec3 c, cs_real r)
-{
-	struct vec3 d = v3(r, r, r);
-	return (struct aabb){ v3_sub(c, d), v3_add(c, d) };
-}
-
-/* Object-space box of a (radius, height) profile turned about y. */
-static struct aabb profile_box(const struct vec2 *pts, size_t n)
-{
-	cs_real r = 0, lo = INFINITY, hi = -INFINITY;
-	for (size_t i = 0; i < n; i++) {
-		r = fmax(r, fabs(pts[i].x));
-		lo = fmin(lo, pts[i].y);
-		hi = fmax(hi, pts[i].y);
-	}
-	return (struct aabb){ v3(-r, lo, -r), v3(r, hi, r) };
-}
-
-/* A prism's points are (x, z); a conic sweep scales them by the height. */
-static struct aabb prism_box(const struct sc_object *o)
-{
-	cs_real s = o->u.prism.conic_sweep
-			    ? fmax(fabs(o->u.prism.h1), fabs(o->u.prism.h2)) : 1;
-	struct aabb b = aabb_empty();
-	for (size_t i = 0; i < o->u.prism.npoints; i++) {
-		struct vec2 q = o->u.prism.points[i];
-		b = aabb_add_point(b, v3(q.x * s, o->u.prism.h1, q.y * s));
-		b = aabb_add_point(b, v3(-q.x * s, o->u.prism.h2, -q.y * s));
-		b = aabb_add_point(b, v3(q.x * s, o->u.prism.h2, q.y * s));
-	}
-	return b;
-}
-
-static bool object_bounds(const struct sc_object *o, struct aabb *out);
-
-/* Bounds of a CSG node: a union needs all its children bounded, an
- * intersection any one, a difference its first. */
-static bool csg_bounds(const struct sc_object *o, struct aabb *out)
-{
-	*out = aabb_empty();
-	bool any = false;
-	for (size_t i = 0; i < o->u.csg.nchildren; i++) {
-		struct aabb b;
-		bool bounded = object_bounds(o->u.csg.children[i], &b);
-		if (bounded) {
-			*out = aabb_union(*out, b);
-			any = true;
-		} else if (o->kind == OBJ_UNION || o->kind == OBJ_MERGE ||
-			   (o->kind == OBJ_DIFFERENCE && i == 0)) {
-			return false;
-		}
-		if (o->kind == OBJ_DIFFERENCE)
-			break;
-	}
-	return any;
-}
-
-/* Object-space bounds of a primitive; false when unbounded. */
-static bool shape_box(const struct sc_object *o, struct aabb *b)
-{
-	switch (o->kind) {
-	case OBJ_SPHERE:
-		*b = cube_around(o->u.sphere.centre, o->u.sphere.radius);
-		return true;
-	case OBJ_BOX:
-		*b = aabb_add_point(aabb_add_point(aabb_empty(), o->u.box.corner1),
-				    o->u.box.corner2);
-		return true;
-	case OBJ_CYLINDER:
-		*b = aabb_union(cube_around(o->u.cylinder.base, o->u.cylinder.radius),
-				cube_around(o->u.cylinder.cap, o->u.cylinder.radius));
-		return true;
-	case OBJ_CONE:
-		*b = aabb_union(cube_around(o->u.cone.base, o->u.cone.base_radius),
-				cube_around(o->u.cone.cap, o->u.cone.cap_radius));
-		return true;
-	case OBJ_DISC:
-		*b = cube_around(o->u.disc.centre, o->u.disc.radius);
-		return true;
-	case OBJ_TORUS: {
-		cs_real r = o->u.torus.major + o->u.torus.minor;
-		*b = (struct aabb){ v3(-r, -o->u.torus.minor, -r),
-				    v3(r, o->u.torus.minor, r) };
-		return true;
-	}
-	case OBJ_TRIANGLE:
-		*b = points_box(o->u.triangle.v, 3);
-		return true;
-	case OBJ_POLYGON:
-		*b = points_box(o->u.polygon.points, o->u.polygon.npoints);
-		return true;
-	case OBJ_MESH:
-		*b = points_box(o->u.mesh.vertices, o->u.mesh.nvertices);
-		return true;
-	case OBJ_PRISM:
-		*b = prism_box(o);
-		return true;
-	case OBJ_LATHE:
-	case OBJ_SOR:
-		*b = profile_box(o->u.lathe.points, o->u.lathe.npoints);
-		return true;
-	default:
-		return false;
-	}
-}
-
-/* World bounds (rough: control points stand for their curves); false for
- * unbounded objects.  Only the photon spacing uses them. */
+/* World bounds; false for unbounded objects.  Only the photon spacing
+ * uses them. */
 static bool object_bounds(const struct sc_object *o, struct aabb *out)
 {
-	if (o->inverse)
-		return false;
-	if (is_csg(o))
-		return csg_bounds(o, out);
-	struct aabb b;
-	if (!shape_box(o, &b))
-		return false;
-	*out = o->has_xf ? xf_aabb(&o->xf.fwd, b) : b;
-	return true;
+	*out = sc_object_bounds(o);
+	return sc_bounds_finite(*out);
 }
 
 /* What the photon spacing is derived from, summed over the pairs of a
@@ -1178,7 +999,7 @@ static bool has_difference(const struct sc_object *o)
 {
 	if (o->kind == OBJ_DIFFERENCE)
 		return true;
-	for (size_t i = 0; is_csg(o) && i < o->u.csg.nchildren; i++)
+	for (size_t i = 0; sc_is_csg(o) && i < o->u.csg.nchildren; i++)
 		if (has_difference(o->u.csg.children[i]))
 			return true;
 	return false;
@@ -1187,7 +1008,7 @@ static bool has_difference(const struct sc_object *o)
 static bool writes_interior(const struct pov *p, const struct sc_object *o)
 {
 	return o->interior && o->interior != p->held &&
-	       !(is_csg(o) && has_difference(o));
+	       !(sc_is_csg(o) && has_difference(o));
 }
 
 /* The object's keyword and geometry; leaves the block open, one deeper. */
@@ -1366,7 +1187,7 @@ bool export_pov_print(FILE *f, const struct sc_scene *s,
 	struct pov p = { .f = f, .scene = s, .width = ro->width,
 			 .height = ro->height };
 	for (size_t i = 0; i < s->nobjects; i++)
-		p.targets_only |= has_target(s->objects[i]);
+		p.targets_only |= sc_any_photon_target(s->objects[i]);
 	p.photons = scene_has_casters(&p);
 	put(&p, "// Written by cscene " CSCENE_VERSION " --export-pov: the "
 	    "evaluated scene as POV-Ray 3.7 SDL.\n"
