@@ -7,7 +7,8 @@
  *      flat stream of evaluated items: values, bare keywords, and blocks
  *      whose own items are already evaluated the same way.  A macro called
  *      among items splices its items into the stream.  A mesh block's
- *      triangles are used up as they come instead (struct ev_stream).
+ *      triangles, and a mesh2 section's entries, are used up as they
+ *      come instead (struct ev_stream).
  *   2. Interpreters (ev_object.c, ev_texture.c, ev_camera.c, ...) read an
  *      evaluated block's items with a cursor and build the scene model.
  *
@@ -97,6 +98,7 @@ struct ev {
 	struct ev_retired *retired;	/* more scratch, dropped with it */
 	struct mesh_build *open_meshes;	/* meshes being built (ev_mesh.c) */
 	size_t mesh_heap;	/* bytes of their arrays */
+	struct mesh2_open *mesh2_open;	/* mesh2 bodies running (ev_mesh.c) */
 	int collecting;		/* > 0: items go to a list, not to the scene */
 	struct scope scope;
 	const struct frame *frame;	/* innermost macro call */
@@ -308,6 +310,17 @@ void ev_lathe_params(struct cursor *c, struct ev_object *o);
 void ev_sor_params(struct cursor *c, struct ev_object *o);
 /* A new stream (in keep) that builds a mesh's triangles as they come. */
 struct ev_stream *ev_mesh_stream(struct ev *E, struct arena *keep);
+/* A mesh2 body runs between begin and end; its sections (vertex_vectors,
+ * normal_vectors, face_indices, normal_indices) stream when
+ * ev_mesh2_streams, in a stream made by ev_mesh2_stream (in keep) for the
+ * section's item blk; every block made is shown to ev_mesh2_block_done
+ * (a texture_list's count is what face_indices' texture indices need). */
+void ev_mesh2_begin(struct ev *E);
+void ev_mesh2_end(struct ev *E);
+bool ev_mesh2_streams(const struct ev *E, enum kw k);
+struct ev_stream *ev_mesh2_stream(struct ev *E, const struct item *blk,
+				  struct arena *keep);
+void ev_mesh2_block_done(struct ev *E, const struct item *blk);
 /* Frees the arrays of the meshes not done (with scratch, which holds
  * their streams). */
 void ev_mesh_drop_open(struct ev *E);

@@ -5,8 +5,9 @@
  * prism, lathe and sor, with POV-Ray 3.7's counts and checks (closing a
  * polygon or linear prism that is left open, spline point counts, sor
  * heights).  Both mesh forms become one indexed sc_mesh; a mesh's
- * triangles are added while its body runs, so that a long one is never
- * a list of items.
+ * triangles are added while its body runs, and a mesh2 section's entries
+ * are read while the section's body runs, so that a long one is never a
+ * list of items.
  */
 #include "cscene.h"
 
@@ -359,6 +360,7 @@ struct ev_stream *ev_mesh_stream(struct ev *E, struct arena *keep)
 
 void ev_mesh_drop_open(struct ev *E)
 {
+	E->mesh2_open = NULL;
 	for (struct mesh_build *b = E->open_meshes; b; b = b->next_open)
 		heap_free(b);
 	E->open_meshes = NULL;
@@ -395,71 +397,69 @@ void ev_mesh_params(struct cursor *c, struct ev_object *o)
 
 /* ----------------------------------------------------------------- mesh2 */
 
+/* A mesh2 section (vertex_vectors, normal_vectors, face_indices,
+ * normal_indices) is read one item at a time, so that its entries can be
+ * used up as its body emits them (a stream on the section's list) and a
+ * mesh2 of 10^7 faces is never a list of items.  The stream takes only
+ * items that read without an error; from the first other one on it keeps
+ * them, and ev_mesh2_params reads those with the same code when the
+ * sections are read in order, so every error is the one, and at the place,
+ * that reading the whole list would give.  Entries grow in arena (the
+ * stream's keep, or scratch) and are copied to the scene arena at their
+ * size. */
+struct mesh2_section {
+	struct ev_stream s;	/* first: the stream is the mesh2_section */
+	const struct item *blk;
+	struct arena *arena;
+	bool have_count, after_face, after_texture;
+	size_t n, i;		/* announced, read */
+	size_t items;		/* items read after the count */
+	size_t ntextures;	/* streamed face_indices: the texture_list's */
+	struct vec3 *vec;
+	uint32_t (*idx)[3];
+	int32_t *tex;
+	size_t cap;
+};
+
+/* The mesh2 bodies running: a section directly in one (at depth) streams. */
+struct mesh2_open {
+	int depth;
+	size_t ntextures;
+	struct mesh2_open *prev;
+};
+
+static void *arena_grow(struct arena *a, void *arr, size_t n, size_t cap,
+			size_t elem)
+{
+	void *v = arena_alloc(a, cap * elem);
+	if (n)
+		memcpy(v, arr, n * elem);
+	return v;
+}
+
+static void section_grow(struct mesh2_section *st)
+{
+	if (st->i < st->cap)
+		return;
+	size_t c = st->cap ? st->cap * 2 : 16;
+	if (st->blk->kw == KW_VERTEX_VECTORS || st->blk->kw == KW_NORMAL_VECTORS)
+		st->vec = arena_grow(st->arena, st->vec, st->i, c, sizeof *st->vec);
+	else
+		st->idx = arena_grow(st->arena, st->idx, st->i, c, sizeof *st->idx);
+	if (st->blk->kw == KW_FACE_INDICES)
+		st->tex = arena_grow(st->arena, st->tex, st->i, c, sizeof *st->tex);
+	st->cap = c;
+}
+
 /* "N, entries...": the count the block announces. */
-static size_t section_count(struct cursor *c)
+static void section_count(struct mesh2_section *st, struct cursor *c)
 {
 	const struct item *it = cur_peek(c);
 	int n = cur_int(c, "the number of entries expected");
 	if (n < 0)
 		ev_error_item(c->E, it, "%s: a negative count", c->what);
-	/* the entries are all items by now: no count may allocate beyond them */
-	if ((size_t)n > c->l->n - c->i)
-		cur_missing(c, "fewer entries than announced");
-	return (size_t)n;
-}
-
-static void section_end(struct cursor *c, size_t n)
-{
-	if (!cur_done(c))
-		ev_error_item(c->E, cur_peek(c), "%s: more than the %zu entries "
-			      "announced", c->what, n);
-}
-
-static struct vec3 *vector_section(struct ev *E, const struct item *blk,
-				   size_t *count, bool normalise)
-{
-	struct cursor c;
-	cur_init(&c, E, blk, kw_name(blk->kw));
-	size_t n = section_count(&c);
-	struct vec3 *v = ARENA_ARRAY(E->perm, struct vec3, n ? n : 1);
-	for (size_t i = 0; i < n; i++) {
-		if (cur_done(&c))
-			cur_missing(&c, "fewer entries than announced");
-		v[i] = cur_vector(&c, "vector expected");
-		if (normalise)
-			v[i] = v3_length(v[i]) > 0 ? v3_normalize(v[i])
-						   : v3(1, 0, 0);
-	}
-	section_end(&c, n);
-	*count = n;
-	return v;
-}
-
-struct mesh2_parts {
-	struct vec3 *vertices, *normals;
-	size_t nvertices, nnormals;
-	struct sc_texture **textures;
-	size_t ntextures;
-	uint32_t (*faces)[3], (*normal_faces)[3];
-	int32_t *face_texture;
-	size_t nfaces, nnormal_faces;
-	const struct item *faces_blk, *normals_blk;
-};
-
-static struct sc_texture **texture_section(struct ev *E, const struct item *blk,
-					   size_t *count)
-{
-	struct cursor c;
-	cur_init(&c, E, blk, "texture_list");
-	size_t n = section_count(&c);
-	struct sc_texture **t = ARENA_ARRAY(E->perm, struct sc_texture *,
-					    n ? n : 1);
-	for (size_t i = 0; i < n; i++)
-		t[i] = ev_texture(E, cur_block(&c, KW_TEXTURE,
-					       "texture { } expected"), NULL);
-	section_end(&c, n);
-	*count = n;
-	return t;
+	st->n = (size_t)n;
+	st->have_count = true;
 }
 
 static void index_triple(struct cursor *c, uint32_t out[3])
@@ -475,51 +475,251 @@ static void index_triple(struct cursor *c, uint32_t out[3])
 	}
 }
 
-/* face_indices { N, <a,b,c> [, texture index], ... } */
+/* face_indices { N, <a,b,c> [, texture index], ... }: the texture index
+ * of the face before, if the item is one. */
+static bool face_texture_index(struct mesh2_section *st, struct cursor *c)
+{
+	if (!(st->after_face || st->after_texture) || !cur_at_float(c))
+		return false;
+	const struct item *t = cur_peek(c);
+	if (st->after_texture)
+		ev_unsupported(c->E, t->span, t->frame,
+			       "three textures per mesh2 face");
+	double f = cur_float(c, "texture index");
+	if (!(f >= 0 && f < (double)st->ntextures))
+		ev_error_item(c->E, t, "face_indices: texture index %g is "
+			      "not in the texture_list", f);
+	st->tex[st->i - 1] = (int32_t)f;
+	st->after_face = false;
+	st->after_texture = true;
+	return true;
+}
+
+/* Reads the item at c. */
+static void section_item(struct mesh2_section *st, struct cursor *c)
+{
+	if (!st->have_count) {
+		section_count(st, c);
+		return;
+	}
+	st->items++;
+	enum kw k = st->blk->kw;
+	if (k == KW_FACE_INDICES && face_texture_index(st, c))
+		return;
+	if (st->i == st->n)
+		ev_error_item(c->E, cur_peek(c), "%s: more than the %zu entries "
+			      "announced", c->what, st->n);
+	section_grow(st);
+	if (k == KW_VERTEX_VECTORS || k == KW_NORMAL_VECTORS) {
+		struct vec3 v = cur_vector(c, "vector expected");
+		if (k == KW_NORMAL_VECTORS)
+			v = v3_length(v) > 0 ? v3_normalize(v) : v3(1, 0, 0);
+		st->vec[st->i] = v;
+	} else {
+		index_triple(c, st->idx[st->i]);
+	}
+	if (k == KW_FACE_INDICES) {
+		st->tex[st->i] = -1;
+		st->after_face = true;
+		st->after_texture = false;
+	}
+	st->i++;
+}
+
+static bool is_index(double f)
+{
+	return f >= 0 && f < 4294967295.0;
+}
+
+/* Whether section_item reads it without an error. */
+static bool reads_cleanly(const struct mesh2_section *st, const struct item *it)
+{
+	if (it->kind != IT_VALUE)
+		return false;
+	const struct value *v = &it->val;
+	bool fl = v->type == VT_FLOAT;
+	if (!fl && (v->type != VT_VECTOR || v->n > 3))
+		return false;
+	if (!st->have_count)
+		return fl && v->u.f >= 0 && v->u.f < 2147483648.0;
+	enum kw k = st->blk->kw;
+	if (k == KW_FACE_INDICES && fl && (st->after_face || st->after_texture))
+		return st->after_face && v->u.f >= 0 &&
+		       v->u.f < (double)st->ntextures;
+	if (st->i == st->n)
+		return false;
+	if (k == KW_VERTEX_VECTORS || k == KW_NORMAL_VECTORS)
+		return true;
+	for (int i = 0; i < 3; i++)
+		if (!is_index(fl ? v->u.f : v->u.v[i]))
+			return false;
+	return true;
+}
+
+static bool section_take(struct ev *E, struct ev_stream *s,
+			 const struct item *it)
+{
+	struct mesh2_section *st = (struct mesh2_section *)s;
+	if (s->closed || !reads_cleanly(st, it)) {
+		s->closed = true;
+		return false;
+	}
+	struct item_list one = { .v = (struct item *)it, .n = 1 };
+	struct cursor c = { E, st->blk, &one, 0, kw_name(st->blk->kw) };
+	section_item(st, &c);
+	return true;
+}
+
+static bool is_section(enum kw k)
+{
+	return k == KW_VERTEX_VECTORS || k == KW_NORMAL_VECTORS ||
+	       k == KW_FACE_INDICES || k == KW_NORMAL_INDICES;
+}
+
+void ev_mesh2_begin(struct ev *E)
+{
+	struct mesh2_open *o = ARENA_NEW(&E->scratch, struct mesh2_open);
+	o->depth = E->collecting + 1;	/* run_nested's */
+	o->prev = E->mesh2_open;
+	E->mesh2_open = o;
+}
+
+void ev_mesh2_end(struct ev *E)
+{
+	E->mesh2_open = E->mesh2_open->prev;
+}
+
+static bool in_mesh2_body(const struct ev *E)
+{
+	return E->mesh2_open && E->collecting == E->mesh2_open->depth;
+}
+
+bool ev_mesh2_streams(const struct ev *E, enum kw k)
+{
+	return in_mesh2_body(E) && is_section(k);
+}
+
+/* A texture_list's count, when it reads cleanly (if not, reading it
+ * later fails before face_indices). */
+void ev_mesh2_block_done(struct ev *E, const struct item *blk)
+{
+	if (!in_mesh2_body(E) || blk->kind != IT_BLOCK ||
+	    blk->kw != KW_TEXTURE_LIST)
+		return;
+	const struct item_list *l = blk->list;
+	bool ok = l->n && l->v[0].kind == IT_VALUE &&
+		  l->v[0].val.type == VT_FLOAT && l->v[0].val.u.f >= 0 &&
+		  l->v[0].val.u.f < 2147483648.0;
+	E->mesh2_open->ntextures = ok ? (size_t)(int)l->v[0].val.u.f : 0;
+}
+
+static struct mesh2_section *section_new(struct arena *a, const struct item *blk)
+{
+	struct mesh2_section *st = ARENA_NEW(a, struct mesh2_section);
+	st->blk = blk;
+	st->arena = a;
+	return st;
+}
+
+struct ev_stream *ev_mesh2_stream(struct ev *E, const struct item *blk,
+				  struct arena *keep)
+{
+	struct mesh2_section *st = section_new(keep, blk);
+	st->ntextures = E->mesh2_open->ntextures;
+	st->s.take = section_take;
+	st->s.keep = keep;
+	return &st->s;
+}
+
+struct mesh2_parts {
+	struct vec3 *vertices, *normals;
+	size_t nvertices, nnormals;
+	struct sc_texture **textures;
+	size_t ntextures;
+	uint32_t (*faces)[3], (*normal_faces)[3];
+	int32_t *face_texture;
+	size_t nfaces, nnormal_faces;
+	const struct item *faces_blk, *normals_blk;
+};
+
+/* The rest of a section read (all of it, if it did not stream), with
+ * the checks of the whole: the count against the items there are first. */
+static struct mesh2_section *section_finish(struct ev *E, const struct item *blk,
+					    size_t ntextures)
+{
+	struct mesh2_section *st = (struct mesh2_section *)blk->list->stream;
+	if (!st) {
+		st = section_new(&E->scratch, blk);
+		st->ntextures = ntextures;
+	}
+	struct cursor c;
+	cur_init(&c, E, blk, kw_name(blk->kw));
+	if (!st->have_count)
+		section_item(st, &c);
+	if (st->n > st->items + (c.l->n - c.i))
+		cur_missing(&c, "fewer entries than announced");
+	st->ntextures = ntextures;
+	while (!cur_done(&c))
+		section_item(st, &c);
+	if (st->i < st->n)
+		cur_missing(&c, blk->kw == KW_FACE_INDICES
+					? "fewer faces than announced"
+					: "fewer entries than announced");
+	return st;
+}
+
+static void *section_copy(struct ev *E, const void *arr, size_t n, size_t elem)
+{
+	return arena_memdup(E->perm, arr ? arr : "", n ? n * elem : 1);
+}
+
+static struct vec3 *vector_section(struct ev *E, const struct item *blk,
+				   size_t *count)
+{
+	struct mesh2_section *st = section_finish(E, blk, 0);
+	*count = st->n;
+	return section_copy(E, st->vec, st->n, sizeof *st->vec);
+}
+
+static struct sc_texture **texture_section(struct ev *E, const struct item *blk,
+					   size_t *count)
+{
+	struct cursor c;
+	cur_init(&c, E, blk, "texture_list");
+	struct mesh2_section st = { .blk = blk };
+	section_count(&st, &c);
+	size_t n = st.n;
+	/* the entries are all items by now: no count may allocate beyond them */
+	if (n > c.l->n - c.i)
+		cur_missing(&c, "fewer entries than announced");
+	struct sc_texture **t = ARENA_ARRAY(E->perm, struct sc_texture *,
+					    n ? n : 1);
+	for (size_t i = 0; i < n; i++)
+		t[i] = ev_texture(E, cur_block(&c, KW_TEXTURE,
+					       "texture { } expected"), NULL);
+	if (!cur_done(&c))
+		ev_error_item(E, cur_peek(&c), "%s: more than the %zu entries "
+			      "announced", c.what, n);
+	*count = n;
+	return t;
+}
+
 static void face_section(struct ev *E, const struct item *blk,
 			 struct mesh2_parts *p)
 {
-	struct cursor c;
-	cur_init(&c, E, blk, "face_indices");
-	size_t n = section_count(&c);
-	p->faces = arena_alloc(E->perm, (n ? n : 1) * sizeof(uint32_t[3]));
-	p->face_texture = ARENA_ARRAY(E->perm, int32_t, n ? n : 1);
-	for (size_t i = 0; i < n; i++) {
-		if (cur_done(&c))
-			cur_missing(&c, "fewer faces than announced");
-		index_triple(&c, p->faces[i]);
-		p->face_texture[i] = -1;
-		if (!cur_at_float(&c))
-			continue;
-		const struct item *t = cur_peek(&c);
-		double f = cur_float(&c, "texture index");
-		if (!(f >= 0 && f < (double)p->ntextures))
-			ev_error_item(E, t, "face_indices: texture index %g is "
-				      "not in the texture_list", f);
-		p->face_texture[i] = (int32_t)f;
-		if (cur_at_float(&c))
-			ev_unsupported(E, cur_peek(&c)->span, cur_peek(&c)->frame,
-				       "three textures per mesh2 face");
-	}
-	section_end(&c, n);
-	p->nfaces = n;
+	struct mesh2_section *st = section_finish(E, blk, p->ntextures);
+	p->faces = section_copy(E, st->idx, st->n, sizeof *st->idx);
+	p->face_texture = section_copy(E, st->tex, st->n, sizeof *st->tex);
+	p->nfaces = st->n;
 	p->faces_blk = blk;
 }
 
 static void normal_index_section(struct ev *E, const struct item *blk,
 				 struct mesh2_parts *p)
 {
-	struct cursor c;
-	cur_init(&c, E, blk, "normal_indices");
-	size_t n = section_count(&c);
-	p->normal_faces = arena_alloc(E->perm, (n ? n : 1) * sizeof(uint32_t[3]));
-	for (size_t i = 0; i < n; i++) {
-		if (cur_done(&c))
-			cur_missing(&c, "fewer entries than announced");
-		index_triple(&c, p->normal_faces[i]);
-	}
-	section_end(&c, n);
-	p->nnormal_faces = n;
+	struct mesh2_section *st = section_finish(E, blk, 0);
+	p->normal_faces = section_copy(E, st->idx, st->n, sizeof *st->idx);
+	p->nnormal_faces = st->n;
 	p->normals_blk = blk;
 }
 
@@ -539,10 +739,10 @@ static bool mesh2_section(struct cursor *c, struct mesh2_parts *p,
 		return false;
 	switch (it->kw) {
 	case KW_VERTEX_VECTORS:
-		p->vertices = vector_section(E, it, &p->nvertices, false);
+		p->vertices = vector_section(E, it, &p->nvertices);
 		break;
 	case KW_NORMAL_VECTORS:
-		p->normals = vector_section(E, it, &p->nnormals, true);
+		p->normals = vector_section(E, it, &p->nnormals);
 		break;
 	case KW_TEXTURE_LIST:
 		p->textures = texture_section(E, it, &p->ntextures);

@@ -220,10 +220,12 @@ static struct item_list *run_nested(struct ev *E, const struct ast_list *list,
 	return l;
 }
 
-/* A mesh's items, taken by its stream as they come.  Scratch so far is
- * put aside (it holds the lists this block belongs to), and the block's
- * own list lives there. */
-static struct item_list *run_streamed(struct ev *E, const struct ast *blk)
+/* A mesh's items, or a mesh2 section's entries, taken by its stream as
+ * they come.  Scratch so far is put aside (it holds the lists this block
+ * belongs to, and the block's item it), and the block's own list lives
+ * there. */
+static struct item_list *run_streamed(struct ev *E, const struct ast *blk,
+				      const struct item *it)
 {
 	struct ev_retired *r = cs_malloc(sizeof *r);
 	r->arena = E->scratch;
@@ -231,7 +233,8 @@ static struct item_list *run_streamed(struct ev *E, const struct ast *blk)
 	E->retired = r;
 	arena_init(&E->scratch);
 	struct item_list *l = ARENA_NEW(&r->arena, struct item_list);
-	l->stream = ev_mesh_stream(E, &r->arena);
+	l->stream = blk->kw == KW_MESH ? ev_mesh_stream(E, &r->arena)
+				       : ev_mesh2_stream(E, it, &r->arena);
 	E->collecting++;
 	if (blk->list && ev_run(E, blk->list, l))
 		ev_error(E, blk->span, E->frame,
@@ -247,9 +250,17 @@ struct item *ev_block_item(struct ev *E, const struct ast *blk)
 	struct item *it = ARENA_NEW(&E->scratch, struct item);
 	*it = make_item(E, blk->kind == AST_BRACKET ? IT_BRACKET : IT_BLOCK,
 			blk);
-	it->list = blk->kind == AST_BLOCK && blk->kw == KW_MESH
-			   ? run_streamed(E, blk)
-			   : run_nested(E, blk->list, blk->span);
+	bool block = blk->kind == AST_BLOCK;
+	if (block && (blk->kw == KW_MESH || ev_mesh2_streams(E, blk->kw))) {
+		it->list = run_streamed(E, blk, it);
+	} else if (block && blk->kw == KW_MESH2) {
+		ev_mesh2_begin(E);
+		it->list = run_nested(E, blk->list, blk->span);
+		ev_mesh2_end(E);
+	} else {
+		it->list = run_nested(E, blk->list, blk->span);
+	}
+	ev_mesh2_block_done(E, it);
 	return it;
 }
 
