@@ -90,10 +90,19 @@ struct arena_block {
 	max_align_t data[];
 };
 
+/* Whether arena_reset may keep one more block: up to 8 MiB, above the
+ * evaluator's 4 MiB resets. */
 #ifdef __SANITIZE_ADDRESS__
-#define ARENA_SPARE_BLOCKS 0
+static bool may_keep_spare(const struct arena *a)
+{
+	(void)a;
+	return false;
+}
 #else
-#define ARENA_SPARE_BLOCKS 128	/* 8 MiB, above the evaluator's 4 MiB resets */
+static bool may_keep_spare(const struct arena *a)
+{
+	return a->nspare < 128;
+}
 #endif
 
 void arena_init(struct arena *a)
@@ -125,7 +134,7 @@ void arena_reset(struct arena *a)
 	struct arena_block *b = a->head;
 	while (b) {
 		struct arena_block *next = b->next;
-		if (b->size == ARENA_BLOCK_BYTES && a->nspare < ARENA_SPARE_BLOCKS) {
+		if (b->size == ARENA_BLOCK_BYTES && may_keep_spare(a)) {
 			b->next = a->spare;
 			a->spare = b;
 			a->nspare++;

@@ -17,7 +17,7 @@
 
 #define NNAMES 5000
 
-static char names[NNAMES][16];
+static char names[NNAMES][24];
 
 static void make_names(void)
 {
