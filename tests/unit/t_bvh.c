@@ -23,23 +23,12 @@
 #include "accel/bvh.h"
 #include "base/alloc.h"
 
+#define TEST_SEED 0x9e3779b97f4a7c15ull
+#include "test_random.h"
+
 #define assert_near(a, b, tol) \
 	assert_true(fabs((double)(a) - (double)(b)) <= (tol))
 
-static uint64_t rng_state = 0x9e3779b97f4a7c15ull;
-
-static double rnd(void)
-{
-	rng_state ^= rng_state << 13;
-	rng_state ^= rng_state >> 7;
-	rng_state ^= rng_state << 17;
-	return (double)(rng_state >> 11) * 0x1p-53;
-}
-
-static double rnd_in(double lo, double hi)
-{
-	return lo + (hi - lo) * rnd();
-}
 
 static struct vec3 rnd_point(double size)
 {

@@ -26,35 +26,14 @@
 #include "geom/geom.h"
 #include "scene/scene.h"
 
+#define TEST_SEED 88172645463325252ull
+#include "test_random.h"
+
 #define assert_near(a, b, tol) \
 	assert_true(fabs((double)(a) - (double)(b)) <= (tol))
 
 static struct arena arena;
 
-static uint64_t rng_state = 88172645463325252ull;
-
-static double rnd(void)
-{
-	rng_state ^= rng_state << 13;
-	rng_state ^= rng_state >> 7;
-	rng_state ^= rng_state << 17;
-	return (double)(rng_state >> 11) * 0x1p-53;
-}
-
-static double rnd_in(double lo, double hi)
-{
-	return lo + (hi - lo) * rnd();
-}
-
-static struct vec3 rnd_unit(void)
-{
-	for (;;) {
-		struct vec3 v = v3(rnd_in(-1, 1), rnd_in(-1, 1), rnd_in(-1, 1));
-		double l = v3_length(v);
-		if (l > 0.1 && l <= 1)
-			return v3_scale(v, 1 / l);
-	}
-}
 
 static struct sc_object *new_obj(enum sc_object_kind kind)
 {

@@ -34,25 +34,8 @@
 #include "render/caustics.h"
 #include "scene/scene.h"
 
-static uint64_t rng_state = 0x9e3779b97f4a7c15ull;
-
-static double rnd(void)
-{
-	rng_state ^= rng_state << 13;
-	rng_state ^= rng_state >> 7;
-	rng_state ^= rng_state << 17;
-	return (double)(rng_state >> 11) * 0x1p-53;
-}
-
-static struct vec3 rnd_unit(void)
-{
-	for (;;) {
-		struct vec3 v = v3(2 * rnd() - 1, 2 * rnd() - 1, 2 * rnd() - 1);
-		double l = v3_length(v);
-		if (l > 0.1 && l <= 1)
-			return v3_scale(v, 1 / l);
-	}
-}
+#define TEST_SEED 0x9e3779b97f4a7c15ull
+#include "test_random.h"
 
 /* ------------------------------------------------- hand-made solids */
 

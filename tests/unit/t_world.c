@@ -24,28 +24,12 @@
 #include "base/xform.h"
 #include "scene/scene.h"
 
+#define TEST_SEED 0x2545f4914f6cdd1dull
+#include "test_random.h"
+
 #define assert_near(a, b, tol) \
 	assert_true(fabs((double)(a) - (double)(b)) <= (tol))
 
-static uint64_t rng_state = 0x2545f4914f6cdd1dull;
-
-static double rnd(void)
-{
-	rng_state ^= rng_state << 13;
-	rng_state ^= rng_state >> 7;
-	rng_state ^= rng_state << 17;
-	return (double)(rng_state >> 11) * 0x1p-53;
-}
-
-static struct vec3 rnd_unit(void)
-{
-	for (;;) {
-		struct vec3 v = v3(2 * rnd() - 1, 2 * rnd() - 1, 2 * rnd() - 1);
-		double l = v3_length(v);
-		if (l > 0.1 && l <= 1)
-			return v3_scale(v, 1 / l);
-	}
-}
 
 /* A scene filled by hand in its own arena. */
 struct scene_builder {
