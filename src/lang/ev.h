@@ -86,6 +86,13 @@ struct ev_glass {
 	struct ev_glass *next;
 };
 
+/* A block whose items are being evaluated, and the block it is in: what
+ * a misspelt parameter among them is reported against. */
+struct ev_open {
+	enum kw kw;		/* KW__COUNT: a bracket, not a block */
+	const struct ev_open *parent;
+};
+
 /* Evaluation recurses on the C stack; the main thread has 8 MiB. */
 #define EV_STACK_BUDGET_BYTES (4 << 20)
 
@@ -102,6 +109,7 @@ struct ev {
 	int collecting;		/* > 0: items go to a list, not to the scene */
 	struct scope scope;
 	const struct frame *frame;	/* innermost macro call */
+	const struct ev_open *open;	/* innermost block being evaluated */
 	int depth;		/* macro calls and includes in progress */
 	uintptr_t stack_base;	/* frame address where evaluation began */
 	long work;		/* loop iterations, macro calls, includes */

@@ -14,6 +14,7 @@
 #include "base/diag.h"
 #include "lang/ev.h"
 #include "lang/parse.h"
+#include "lang/schema.h"
 
 /* POV-Ray's #for end test and #case equality allow for rounding in the
  * accumulated loop variable: #for (I, 0, 0.3, 0.1) runs four times. */
@@ -247,6 +248,9 @@ struct item *ev_block_item(struct ev *E, const struct ast *blk)
 {
 	if (blk->kind == AST_BLOCK)
 		check_supported(E, blk);
+	struct ev_open open = { blk->kind == AST_BLOCK ? blk->kw : KW__COUNT,
+				E->open };
+	E->open = &open;
 	struct item *it = ARENA_NEW(&E->scratch, struct item);
 	*it = make_item(E, blk->kind == AST_BRACKET ? IT_BRACKET : IT_BLOCK,
 			blk);
@@ -260,6 +264,7 @@ struct item *ev_block_item(struct ev *E, const struct ast *blk)
 	} else {
 		it->list = run_nested(E, blk->list, blk->span);
 	}
+	E->open = open.parent;
 	ev_mesh2_block_done(E, it);
 	return it;
 }
@@ -600,6 +605,23 @@ static bool run_directive(struct ev *E, const struct ast *n,
 	return false;
 }
 
+/* A bare identifier among a block's items that names nothing, but is
+ * near one of the block's parameters, is that parameter misspelt. */
+static void check_parameter(struct ev *E, const struct ast *n)
+{
+	struct value v;
+	if (!E->open || scope_find(&E->scope, n->str) ||
+	    builtin_constant(E, n->str, &v) || builtin_is_function(n->str))
+		return;
+	const struct ev_open *o = E->open;
+	const struct sch_block *b =
+		sch_block_for(o->kw, o->parent ? o->parent->kw : KW__COUNT);
+	const char *near = b ? sch_suggest(b, n->str) : NULL;
+	if (near)
+		ev_error(E, n->span, E->frame, "unknown parameter '%s' in %s "
+			 "(did you mean '%s'?)", n->str, kw_name(o->kw), near);
+}
+
 /* One node of an item list; true when it was a #break. */
 static bool run_node(struct ev *E, const struct ast *n, struct item_list *out)
 {
@@ -619,7 +641,10 @@ static bool run_node(struct ev *E, const struct ast *n, struct item_list *out)
 		return false;
 	case AST_ERROR:
 		ev_fail(E);
-	case AST_NUMBER: case AST_STRING: case AST_IDENT: case AST_VECTOR:
+	case AST_IDENT:
+		check_parameter(E, n);
+		/* fall through */
+	case AST_NUMBER: case AST_STRING: case AST_VECTOR:
 	case AST_UNARY: case AST_BINARY: case AST_TERNARY: case AST_MEMBER:
 	case AST_INDEX: case AST_COLOUR: case AST_COMPONENT: case AST_ARRAY:
 	case AST_INIT:

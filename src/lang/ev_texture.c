@@ -16,9 +16,11 @@
 #include "cscene.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "lang/ev.h"
+#include "lang/schema.h"
 
 #define MAX_MAP_ENTRIES 256	/* POV-Ray's limit for a colour_map */
 
@@ -433,68 +435,111 @@ struct sc_normal *ev_normal(struct ev *E, const struct item *blk,
 
 /* ------------------------------------------------------------------ finish */
 
-static void reflection_block(struct cursor *fc, const struct item *blk,
-			     struct sc_finish *f)
+#define FIN(field) offsetof(struct sc_finish, field)
+
+/* reflection COLOUR: the same colour head-on and grazing, no fresnel. */
+static void reflection_colour(struct cursor *c, const struct item *it,
+			      void *obj)
 {
-	struct cursor c;
-	cur_init(&c, fc->E, blk, "reflection");
-	f->reflection_min = cur_colour(&c, "colour expected");
-	bool second = cur_at_number(&c);
-	f->reflection_max = second ? cur_colour(&c, "colour expected")
-				   : f->reflection_min;
-	for (const struct item *it; (it = cur_next(&c));) {
-		switch (it->kind == IT_KEYWORD ? it->kw : KW__COUNT) {
-		case KW_FRESNEL:
-			f->reflection_fresnel = cur_opt_bool(&c);
-			if (f->reflection_fresnel && !second)
-				f->reflection_min = (struct rgbft){ 0, 0, 0, 0, 0 };
-			break;
-		case KW_FALLOFF:
-			f->reflection_falloff = cur_float(&c, "falloff: a float "
-							  "expected");
-			break;
-		case KW_METALLIC:
-			f->reflection_metallic = cur_opt_float(&c, 1) > 0;
-			break;
-		default:
-			cur_unexpected(&c, it);
-		}
-	}
+	(void)it;
+	struct sc_finish *f = obj;
+	struct rgbft r = cur_colour(c, "reflection: a value or { } expected");
+	f->reflection_min = f->reflection_max = r;
+	f->reflection_falloff = 1;
+	f->reflection_fresnel = false;
 }
 
-static bool finish_keyword(struct cursor *c, enum kw k, struct sc_finish *f)
+/* The finish a reflection { } block changes, and whether it gave a
+ * second (grazing) colour. */
+struct reflection_read {
+	struct sc_finish f;
+	bool second;
+};
+#define REFL(field) offsetof(struct reflection_read, f.field)
+
+/* fresnel without a grazing colour: from nothing head-on to the colour */
+static void fresnel_from_zero(struct cursor *c, const struct item *it,
+			      void *obj)
 {
-	switch (k) {
-	case KW_AMBIENT: f->ambient = cur_colour(c, "ambient: colour expected"); break;
-	case KW_EMISSION: f->emission = cur_colour(c, "emission: colour expected"); break;
-	case KW_DIFFUSE: f->diffuse = cur_float(c, "diffuse: a float expected"); break;
-	case KW_BRILLIANCE: f->brilliance = cur_float(c, "brilliance: a float expected"); break;
-	case KW_PHONG: f->phong = cur_float(c, "phong: a float expected"); break;
-	case KW_PHONG_SIZE: f->phong_size = cur_float(c, "phong_size: a float expected"); break;
-	case KW_SPECULAR: f->specular = cur_float(c, "specular: a float expected"); break;
-	case KW_ROUGHNESS: f->roughness = cur_float(c, "roughness: a float expected"); break;
-	case KW_METALLIC: f->metallic = cur_opt_float(c, 1) > 0; break;
-	case KW_CONSERVE_ENERGY: f->conserve_energy = cur_opt_bool(c); break;
-	case KW_CRAND: {
-		struct cs_span at = c->l->v[c->i - 1].span;
-		cur_float(c, "crand: a float expected");
-		if (!c->E->crand_warned)
-			ev_warning(c->E, at, "crand has no effect in cscene "
-				   "(said once)");
-		c->E->crand_warned = true;
-		break;
-	}
-	case KW_REFLECTION: {
-		struct rgbft r = cur_colour(c, "reflection: a value or { } expected");
-		f->reflection_min = f->reflection_max = r;
-		f->reflection_falloff = 1;
-		f->reflection_fresnel = false;
-		break;
-	}
-	default: return false;
-	}
-	return true;
+	(void)c, (void)it;
+	struct reflection_read *r = obj;
+	if (r->f.reflection_fresnel && !r->second)
+		r->f.reflection_min = (struct rgbft){ 0, 0, 0, 0, 0 };
 }
+
+static const struct sch_param reflection_rows[] = {
+	{ KW_FRESNEL, SCH_BOOL, REFL(reflection_fresnel),
+	  .after = fresnel_from_zero, .dflt = "off", .pov = "Fresnel Reflection" },
+	{ KW_FALLOFF, SCH_FLOAT, REFL(reflection_falloff), .dflt = "1",
+	  .pov = "Falloff" },
+	{ KW_METALLIC, SCH_BOOL, REFL(reflection_metallic), .dflt = "off",
+	  .pov = "Metallic Reflection" },
+};
+const struct sch_block sch_reflection = {
+	.name = "reflection", .kw = KW_REFLECTION, .parent = KW_FINISH,
+	.pov = "Reference:Finish",
+	SCH_ROWS(reflection_rows),
+};
+
+/* reflection { MIN [, MAX] ITEMS } */
+static void reflection_block(struct cursor *fc, const struct item *blk,
+			     void *obj)
+{
+	struct sc_finish *f = obj;
+	struct cursor c;
+	cur_init(&c, fc->E, blk, "reflection");
+	struct reflection_read r = { *f, false };
+	r.f.reflection_min = cur_colour(&c, "colour expected");
+	r.second = cur_at_number(&c);
+	r.f.reflection_max = r.second ? cur_colour(&c, "colour expected")
+				      : r.f.reflection_min;
+	for (const struct item *it; (it = cur_next(&c));)
+		if (!sch_apply(&sch_reflection, &c, it, &r))
+			cur_unexpected(&c, it);
+	*f = r.f;
+}
+
+static void crand(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)obj;
+	cur_float(c, "crand: a float expected");
+	if (!c->E->crand_warned)
+		ev_warning(c->E, it->span, "crand has no effect in cscene "
+			   "(said once)");
+	c->E->crand_warned = true;
+}
+
+static const struct sch_param finish_rows[] = {
+	{ KW_AMBIENT, SCH_COLOUR, FIN(ambient), .dflt = "0.1", .pov = "Ambient" },
+	{ KW_EMISSION, SCH_COLOUR, FIN(emission), .dflt = "0",
+	  .pov = "Emission" },
+	{ KW_DIFFUSE, SCH_FLOAT, FIN(diffuse), .dflt = "0.6", .pov = "Diffuse" },
+	{ KW_BRILLIANCE, SCH_FLOAT, FIN(brilliance), .dflt = "1",
+	  .pov = "Brilliance" },
+	{ KW_PHONG, SCH_FLOAT, FIN(phong), .dflt = "0",
+	  .pov = "Phong Highlights" },
+	{ KW_PHONG_SIZE, SCH_FLOAT, FIN(phong_size), .dflt = "40",
+	  .pov = "Phong Highlights" },
+	{ KW_SPECULAR, SCH_FLOAT, FIN(specular), .dflt = "0",
+	  .pov = "Specular Highlight" },
+	{ KW_ROUGHNESS, SCH_FLOAT, FIN(roughness), .dflt = "0.05",
+	  .pov = "Specular Highlight" },
+	{ KW_METALLIC, SCH_BOOL, FIN(metallic), .dflt = "off",
+	  .pov = "Metallic Highlight Modifier" },
+	{ KW_CONSERVE_ENERGY, SCH_BOOL, FIN(conserve_energy), .dflt = "off",
+	  .pov = "Conserve Energy for Reflection" },
+	{ KW_CRAND, SCH_CUSTOM, SCH_NO_FIELD, .after = crand, .dflt = "0",
+	  .pov = "Crand Graininess" },
+	{ KW_REFLECTION, SCH_CUSTOM, SCH_NO_FIELD, .after = reflection_colour,
+	  .dflt = "0", .pov = "Specular Reflection" },
+	{ KW_REFLECTION, SCH_BLOCK, SCH_NO_FIELD, .after = reflection_block,
+	  .pov = "Specular Reflection" },
+};
+const struct sch_block sch_finish = {
+	.name = "finish", .kw = KW_FINISH, .parent = KW__COUNT,
+	.pov = "Reference:Finish",
+	SCH_ROWS(finish_rows),
+};
 
 struct sc_finish *ev_finish(struct ev *E, const struct item *blk,
 			    const struct sc_finish *base)
@@ -505,12 +550,9 @@ struct sc_finish *ev_finish(struct ev *E, const struct item *blk,
 	if (!src)
 		src = base ? base : E->default_texture->finish;
 	struct sc_finish *f = arena_memdup(E->perm, src, sizeof *f);
-	for (const struct item *it; (it = cur_next(&c));) {
-		if (it->kind == IT_BLOCK && it->kw == KW_REFLECTION)
-			reflection_block(&c, it, f);
-		else if (it->kind != IT_KEYWORD || !finish_keyword(&c, it->kw, f))
+	for (const struct item *it; (it = cur_next(&c));)
+		if (!sch_apply(&sch_finish, &c, it, f))
 			cur_unexpected(&c, it);
-	}
 	return f;
 }
 
