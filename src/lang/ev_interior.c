@@ -13,9 +13,11 @@
 #include "cscene.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "lang/ev.h"
+#include "lang/schema.h"
 
 #define GLASS_INC "glass.inc"
 
@@ -125,27 +127,48 @@ static void sellmeier_block(struct ev *E, const struct item *blk,
 	g->abbe = (nd - 1) / dn;
 }
 
-static void glass_item(struct cursor *c, const struct item *it,
-		       struct sc_glass *g, bool *has_nd, bool *has_abbe)
+/* The glass a glass { } block builds, and which of nd and abbe it gave. */
+struct glass_read {
+	struct sc_glass g;
+	bool has_nd, has_abbe;
+};
+#define GLS(field) offsetof(struct glass_read, field)
+
+static void glass_name(struct cursor *c, const struct item *it, void *obj)
 {
-	struct ev *E = c->E;
-	if (it->kind == IT_BLOCK && it->kw == KW_SELLMEIER) {
-		sellmeier_block(E, it, g);
-	} else if (it->kind == IT_VALUE && it->val.type == VT_FLOAT) {
-		glass_code(E, it, it->val.u.f, g);
-	} else if (it->kind == IT_KEYWORD && it->kw == KW_NAME) {
-		g->name = arena_strdup(E->perm, cur_string(c, "name: a string "
-							   "expected"));
-	} else if (it->kind == IT_KEYWORD && it->kw == KW_ND) {
-		g->nd = cur_float(c, "nd: a float expected");
-		*has_nd = true;
-	} else if (it->kind == IT_KEYWORD && it->kw == KW_ABBE) {
-		g->abbe = cur_float(c, "abbe: a float expected");
-		*has_abbe = true;
-	} else {
-		cur_unexpected(c, it);
-	}
+	(void)it;
+	struct glass_read *r = obj;
+	r->g.name = arena_strdup(c->E->perm, cur_string(c, "name: a string "
+							  "expected"));
 }
+
+static void nd_given(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)c, (void)it;
+	((struct glass_read *)obj)->has_nd = true;
+}
+
+static void abbe_given(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)c, (void)it;
+	((struct glass_read *)obj)->has_abbe = true;
+}
+
+static void sellmeier(struct cursor *c, const struct item *it, void *obj)
+{
+	sellmeier_block(c->E, it, &((struct glass_read *)obj)->g);
+}
+
+static const struct sch_param glass_rows[] = {
+	{ KW_NAME, SCH_CUSTOM, SCH_NO_FIELD, .after = glass_name },
+	{ KW_ND, SCH_FLOAT, GLS(g.nd), .after = nd_given },
+	{ KW_ABBE, SCH_FLOAT, GLS(g.abbe), .after = abbe_given },
+	{ KW_SELLMEIER, SCH_BLOCK, SCH_NO_FIELD, .after = sellmeier },
+};
+const struct sch_block sch_glass = {
+	.name = "glass", .kw = KW_GLASS, .parent = KW__COUNT,
+	SCH_ROWS(glass_rows),
+};
 
 /* glass { [IDENT] [CODE] [name "X"] [nd N abbe V] [sellmeier {...}] } */
 const struct sc_glass *ev_glass_block(struct ev *E, const struct item *blk)
@@ -158,13 +181,18 @@ const struct sc_glass *ev_glass_block(struct ev *E, const struct item *blk)
 		*g = *(const struct sc_glass *)first->val.u.p;
 		c.i++;
 	}
-	bool has_nd = false, has_abbe = false;
-	for (const struct item *it; (it = cur_next(&c));)
-		glass_item(&c, it, g, &has_nd, &has_abbe);
-	if (has_nd != has_abbe)
-		cur_missing(&c, has_nd ? "abbe expected with nd"
-				       : "nd expected with abbe");
-	if (has_nd) {
+	struct glass_read r = { *g, false, false };
+	for (const struct item *it; (it = cur_next(&c));) {
+		if (it->kind == IT_VALUE && it->val.type == VT_FLOAT)
+			glass_code(E, it, it->val.u.f, &r.g);
+		else if (!sch_apply(&sch_glass, &c, it, &r))
+			cur_unexpected(&c, it);
+	}
+	*g = r.g;
+	if (r.has_nd != r.has_abbe)
+		cur_missing(&c, r.has_nd ? "abbe expected with nd"
+					 : "nd expected with abbe");
+	if (r.has_nd) {
 		if (!(g->nd > 1) || !(g->abbe > 0))
 			ev_error_item(E, blk, "glass: nd must exceed 1 and abbe "
 				      "be positive");
@@ -200,39 +228,51 @@ static const struct sc_glass *glass_argument(struct cursor *c)
 
 /* ---------------------------------------------------------------- interior */
 
-static bool interior_keyword(struct cursor *c, const struct item *it,
-			     struct sc_interior *in)
+#define INTERIOR(field) offsetof(struct sc_interior, field)
+
+/* POV-Ray traces at least two wavelengths */
+static void at_least_two(struct cursor *c, const struct item *it, void *obj)
 {
-	switch (it->kw) {
-	case KW_IOR: in->ior = cur_float(c, "ior: a float expected"); break;
-	case KW_DISPERSION:
-		in->dispersion = cur_float(c, "dispersion: a float expected");
-		break;
-	case KW_DISPERSION_SAMPLES: {
-		int n = cur_int(c, "dispersion_samples: a number expected");
-		in->dispersion_samples = n < 2 ? 2 : n;
-		break;
-	}
-	case KW_FADE_DISTANCE:
-		in->fade_distance = cur_float(c, "fade_distance: a float expected");
-		break;
-	case KW_FADE_POWER:
-		in->fade_power = cur_float(c, "fade_power: a float expected");
-		break;
-	case KW_FADE_COLOR: case KW_FADE_COLOUR:
-		in->fade_colour = cur_colour(c, "fade_colour: colour expected");
-		break;
-	case KW_CAUSTICS:
-		in->caustics = cur_float(c, "caustics: a float expected");
-		break;
-	case KW_GLASS:
-		in->glass = *glass_argument(c);
-		break;
-	default:
-		return false;
-	}
-	return true;
+	(void)c, (void)it;
+	struct sc_interior *in = obj;
+	if (in->dispersion_samples < 2)
+		in->dispersion_samples = 2;
 }
+
+static void glass_keyword(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)it;
+	((struct sc_interior *)obj)->glass = *glass_argument(c);
+}
+
+static void glass_block(struct cursor *c, const struct item *it, void *obj)
+{
+	((struct sc_interior *)obj)->glass = *ev_glass_block(c->E, it);
+}
+
+static const struct sch_param interior_rows[] = {
+	{ KW_IOR, SCH_FLOAT, INTERIOR(ior), .dflt = "1", .pov = "Refraction" },
+	{ KW_DISPERSION, SCH_FLOAT, INTERIOR(dispersion), .dflt = "1",
+	  .pov = "Dispersion" },
+	{ KW_DISPERSION_SAMPLES, SCH_INT, INTERIOR(dispersion_samples),
+	  .after = at_least_two, .dflt = "7", .pov = "Dispersion" },
+	{ KW_FADE_DISTANCE, SCH_FLOAT, INTERIOR(fade_distance), .dflt = "0",
+	  .pov = "Attenuation" },
+	{ KW_FADE_POWER, SCH_FLOAT, INTERIOR(fade_power), .dflt = "0",
+	  .pov = "Attenuation" },
+	{ KW_FADE_COLOUR, SCH_COLOUR, INTERIOR(fade_colour), .dflt = "0",
+	  .pov = "Attenuation" },
+	{ KW_FADE_COLOR, SCH_COLOUR, INTERIOR(fade_colour), .dflt = "0",
+	  .pov = "Attenuation" },
+	{ KW_CAUSTICS, SCH_FLOAT, INTERIOR(caustics), .dflt = "0",
+	  .pov = "Faked Caustics" },
+	{ KW_GLASS, SCH_CUSTOM, SCH_NO_FIELD, .after = glass_keyword },
+	{ KW_GLASS, SCH_BLOCK, SCH_NO_FIELD, .after = glass_block },
+};
+const struct sch_block sch_interior = {
+	.name = "interior", .kw = KW_INTERIOR, .parent = KW__COUNT,
+	.pov = "Reference:Interior", SCH_ROWS(interior_rows),
+};
 
 struct sc_interior *ev_interior(struct ev *E, const struct item *blk,
 				const struct sc_interior *base)
@@ -246,18 +286,40 @@ struct sc_interior *ev_interior(struct ev *E, const struct item *blk,
 		*in = *(const struct sc_interior *)first->val.u.p;
 		c.i++;
 	}
-	for (const struct item *it; (it = cur_next(&c));) {
-		if (it->kind == IT_BLOCK && it->kw == KW_GLASS)
-			in->glass = *ev_glass_block(E, it);
-		else if (it->kind != IT_KEYWORD || !interior_keyword(&c, it, in))
+	for (const struct item *it; (it = cur_next(&c));)
+		if (!sch_apply(&sch_interior, &c, it, in))
 			cur_unexpected(&c, it);
-	}
 	if (in->glass.kind != GLASS_NONE)
 		in->ior = in->glass.nd;
 	return in;
 }
 
 /* ---------------------------------------------------------------- material */
+
+static void material_texture(struct cursor *c, const struct item *it,
+			     void *obj)
+{
+	((struct ev_material *)obj)->texture = ev_texture(c->E, it, NULL);
+}
+
+static void material_interior(struct cursor *c, const struct item *it,
+			      void *obj)
+{
+	struct ev_material *m = obj;
+	m->interior = ev_interior(c->E, it, m->interior);
+}
+
+static const struct sch_param material_rows[] = {
+	{ KW_TEXTURE, SCH_BLOCK, SCH_NO_FIELD, .after = material_texture,
+	  .pov = "Material" },
+	{ KW_INTERIOR, SCH_BLOCK, SCH_NO_FIELD, .after = material_interior,
+	  .pov = "Material" },
+};
+const struct sch_block sch_material = {
+	.name = "material", .kw = KW_MATERIAL, .parent = KW__COUNT,
+	.pov = "Reference:Material", SCH_ROWS(material_rows),
+	.transforms = true,
+};
 
 /* material { [IDENT] texture {...} interior {...} transforms } */
 struct ev_material *ev_material(struct ev *E, const struct item *blk,
@@ -275,11 +337,9 @@ struct ev_material *ev_material(struct ev *E, const struct item *blk,
 	}
 	struct xform xf;
 	for (const struct item *it; (it = cur_next(&c));) {
-		if (it->kind == IT_BLOCK && it->kw == KW_TEXTURE)
-			m->texture = ev_texture(E, it, NULL);
-		else if (it->kind == IT_BLOCK && it->kw == KW_INTERIOR)
-			m->interior = ev_interior(E, it, m->interior);
-		else if (!ev_try_transform(&c, it, &xf))
+		if (sch_apply(&sch_material, &c, it, m))
+			continue;
+		if (!ev_try_transform(&c, it, &xf))
 			cur_unexpected(&c, it);
 		else if (m->texture)
 			m->texture = ev_texture_transformed(E, m->texture, &xf);

@@ -75,7 +75,7 @@ const struct sch_block sch_transforms = {
 /* Every block, in the order the manual describes them. */
 static const struct sch_block *const blocks[] = {
 	&sch_object, &sch_object_photons, &sch_transforms, &sch_finish,
-	&sch_reflection,
+	&sch_reflection, &sch_interior, &sch_glass, &sch_material,
 };
 #define NBLOCKS (sizeof blocks / sizeof blocks[0])
 

@@ -1,0 +1,1 @@
+#declare G = glass { nd 1.52 abe 64 }
