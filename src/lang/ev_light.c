@@ -9,9 +9,11 @@
  */
 #include "cscene.h"
 
+#include <stddef.h>
 #include <string.h>
 
 #include "lang/ev.h"
+#include "lang/schema.h"
 
 static void move_light(struct ev_light *el, const struct xform *t)
 {
@@ -28,10 +30,9 @@ static bool is_spot_or_cylinder(const struct sc_light *l)
 	return l->kind == LIGHT_SPOT || l->kind == LIGHT_CYLINDER;
 }
 
-static void need_spot(struct cursor *c, const struct item *it,
-		      const struct sc_light *l)
+static void need_spot(struct cursor *c, const struct item *it, void *obj)
 {
-	if (!is_spot_or_cylinder(l))
+	if (!is_spot_or_cylinder(&((struct ev_light *)obj)->l))
 		ev_error_item(c->E, it, "light_source: '%s' needs a spotlight "
 			      "or cylinder light", kw_name(it->kw));
 }
@@ -46,8 +47,10 @@ static int area_size(struct cursor *c, const char *msg)
 	return n;
 }
 
-static void area_light(struct cursor *c, struct sc_light *l)
+static void area_light(struct cursor *c, const struct item *it, void *obj)
 {
+	(void)it;
+	struct sc_light *l = &((struct ev_light *)obj)->l;
 	l->area_axis1 = cur_vector(c, "area_light: first axis expected");
 	l->area_axis2 = cur_vector(c, "area_light: second axis expected");
 	l->area_size1 = area_size(c, "area_light: size along the first axis "
@@ -56,28 +59,38 @@ static void area_light(struct cursor *c, struct sc_light *l)
 				  "expected");
 }
 
-static void photons_block(struct ev *E, const struct item *blk,
-			  struct sc_light *l)
+#define PHO(field) offsetof(struct sc_light, field)
+
+static const struct sch_param light_photons_rows[] = {
+	{ KW_REFRACTION, SCH_BOOL, PHO(photons_refraction), .dflt = "on",
+	  .pov = "Photons" },
+	{ KW_REFLECTION, SCH_BOOL, PHO(photons_reflection), .dflt = "on",
+	  .pov = "Photons" },
+};
+const struct sch_block sch_light_photons = {
+	.name = "photons", .kw = KW_PHOTONS, .parent = KW_LIGHT_SOURCE,
+	.pov = "Reference:Light Source", SCH_ROWS(light_photons_rows),
+};
+
+static void photons_block(struct cursor *lc, const struct item *blk,
+			  void *obj)
 {
+	struct sc_light *l = &((struct ev_light *)obj)->l;
 	struct cursor c;
-	cur_init(&c, E, blk, "photons");
+	cur_init(&c, lc->E, blk, "photons");
 	for (const struct item *it; (it = cur_next(&c));) {
-		if (it->kind == IT_KEYWORD && it->kw == KW_REFRACTION)
-			l->photons_refraction = cur_opt_bool(&c);
-		else if (it->kind == IT_KEYWORD && it->kw == KW_REFLECTION)
-			l->photons_reflection = cur_opt_bool(&c);
-		else if (it->kind == IT_KEYWORD && it->kw == KW_AREA_LIGHT)
-			ev_unsupported(E, it->span, it->frame,
+		if (it->kind == IT_KEYWORD && it->kw == KW_AREA_LIGHT)
+			ev_unsupported(c.E, it->span, it->frame,
 				       "'area_light' in a light's photons");
-		else
+		else if (!sch_apply(&sch_light_photons, &c, it, l))
 			cur_unexpected(&c, it);
 	}
 }
 
 /* looks_like { OBJECT }: the object starts at the light's location. */
-static void looks_like(struct cursor *c, const struct item *blk,
-		       struct ev_light *el)
+static void looks_like(struct cursor *c, const struct item *blk, void *obj)
 {
+	struct ev_light *el = obj;
 	struct cursor lc;
 	cur_init(&lc, c->E, blk, "looks_like");
 	const struct item *it = cur_next(&lc);
@@ -95,70 +108,80 @@ static void looks_like(struct cursor *c, const struct item *blk,
 	el->looks_like_xf = xf_translate(el->l.location);
 }
 
-static bool light_kind(struct cursor *c, const struct item *it,
-		       struct sc_light *l)
+/* spotlight and cylinder bring their own radius, falloff and tightness */
+static void spotlight(struct cursor *c, const struct item *it, void *obj)
 {
-	switch (it->kw) {
-	case KW_SPOTLIGHT:
-		l->kind = LIGHT_SPOT;
-		l->radius = 30, l->falloff = 45, l->tightness = 0;
-		return true;
-	case KW_CYLINDER:
-		l->kind = LIGHT_CYLINDER;
-		l->radius = 0.75, l->falloff = 1, l->tightness = 0;
-		return true;
-	case KW_PARALLEL:
-		if (l->kind == LIGHT_SPOT)
-			ev_unsupported(c->E, it->span, it->frame,
-				       "a parallel spotlight");
-		if (l->kind == LIGHT_POINT)
-			l->kind = LIGHT_PARALLEL;
-		return true;
-	default:
-		return false;
-	}
+	(void)c, (void)it;
+	struct sc_light *l = &((struct ev_light *)obj)->l;
+	l->kind = LIGHT_SPOT;
+	l->radius = 30, l->falloff = 45, l->tightness = 0;
 }
 
-static bool light_keyword(struct cursor *c, const struct item *it,
-			  struct sc_light *l)
+static void cylinder(struct cursor *c, const struct item *it, void *obj)
 {
-	if (light_kind(c, it, l))
-		return true;
-	switch (it->kw) {
-	case KW_POINT_AT:
-		if (l->kind == LIGHT_POINT)
-			ev_error_item(c->E, it, "light_source: 'point_at' needs a "
-				      "spotlight, cylinder or parallel light");
-		l->point_at = cur_vector(c, "point_at: vector expected");
-		break;
-	case KW_RADIUS:
-		need_spot(c, it, l);
-		l->radius = cur_float(c, "radius: a float expected");
-		break;
-	case KW_FALLOFF:
-		need_spot(c, it, l);
-		l->falloff = cur_float(c, "falloff: a float expected");
-		break;
-	case KW_TIGHTNESS:
-		need_spot(c, it, l);
-		l->tightness = cur_float(c, "tightness: a float expected");
-		break;
-	case KW_FADE_DISTANCE:
-		l->fade_distance = cur_float(c, "fade_distance: a float expected");
-		break;
-	case KW_FADE_POWER:
-		l->fade_power = cur_float(c, "fade_power: a float expected");
-		break;
-	case KW_AREA_LIGHT: area_light(c, l); break;
-	case KW_JITTER: l->jitter = true; break;
-	case KW_ORIENT: l->orient = true; break;
-	case KW_CIRCULAR: l->circular = true; break;
-	case KW_ADAPTIVE: l->adaptive = cur_int(c, "adaptive: a number expected"); break;
-	case KW_SHADOWLESS: l->shadowless = true; break;
-	default: return false;
-	}
-	return true;
+	(void)c, (void)it;
+	struct sc_light *l = &((struct ev_light *)obj)->l;
+	l->kind = LIGHT_CYLINDER;
+	l->radius = 0.75, l->falloff = 1, l->tightness = 0;
 }
+
+static void parallel(struct cursor *c, const struct item *it, void *obj)
+{
+	struct sc_light *l = &((struct ev_light *)obj)->l;
+	if (l->kind == LIGHT_SPOT)
+		ev_unsupported(c->E, it->span, it->frame, "a parallel spotlight");
+	if (l->kind == LIGHT_POINT)
+		l->kind = LIGHT_PARALLEL;
+}
+
+static void need_direction(struct cursor *c, const struct item *it,
+			   void *obj)
+{
+	if (((struct ev_light *)obj)->l.kind == LIGHT_POINT)
+		ev_error_item(c->E, it, "light_source: 'point_at' needs a "
+			      "spotlight, cylinder or parallel light");
+}
+
+#define LIGHT(field) offsetof(struct ev_light, l.field)
+
+static const struct sch_param light_rows[] = {
+	{ KW_SPOTLIGHT, SCH_CUSTOM, SCH_NO_FIELD, .after = spotlight,
+	  .pov = "Spotlights" },
+	{ KW_CYLINDER, SCH_CUSTOM, SCH_NO_FIELD, .after = cylinder,
+	  .pov = "Cylindrical Lights" },
+	{ KW_PARALLEL, SCH_CUSTOM, SCH_NO_FIELD, .after = parallel,
+	  .pov = "Parallel Lights" },
+	{ KW_POINT_AT, SCH_VECTOR, LIGHT(point_at), .before = need_direction,
+	  .dflt = "<0, 0, 1>", .pov = "Spotlights" },
+	{ KW_RADIUS, SCH_FLOAT, LIGHT(radius), .before = need_spot,
+	  .dflt = "30 (cylinder 0.75)", .pov = "Spotlights" },
+	{ KW_FALLOFF, SCH_FLOAT, LIGHT(falloff), .before = need_spot,
+	  .dflt = "45 (cylinder 1)", .pov = "Spotlights" },
+	{ KW_TIGHTNESS, SCH_FLOAT, LIGHT(tightness), .before = need_spot,
+	  .dflt = "0", .pov = "Spotlights" },
+	{ KW_FADE_DISTANCE, SCH_FLOAT, LIGHT(fade_distance), .dflt = "0",
+	  .pov = "Light Fading" },
+	{ KW_FADE_POWER, SCH_FLOAT, LIGHT(fade_power), .dflt = "0",
+	  .pov = "Light Fading" },
+	{ KW_AREA_LIGHT, SCH_CUSTOM, SCH_NO_FIELD, .after = area_light,
+	  .pov = "Area Lights" },
+	{ KW_JITTER, SCH_FLAG, LIGHT(jitter), .pov = "Area Lights" },
+	{ KW_ORIENT, SCH_FLAG, LIGHT(orient), .pov = "Area Lights" },
+	{ KW_CIRCULAR, SCH_FLAG, LIGHT(circular), .pov = "Area Lights" },
+	{ KW_ADAPTIVE, SCH_INT, LIGHT(adaptive), .dflt = "0",
+	  .pov = "Area Lights" },
+	{ KW_SHADOWLESS, SCH_FLAG, LIGHT(shadowless),
+	  .pov = "Shadowless Lights" },
+	{ KW_PHOTONS, SCH_BLOCK, SCH_NO_FIELD, .after = photons_block,
+	  .pov = "Photons" },
+	{ KW_LOOKS_LIKE, SCH_BLOCK, SCH_NO_FIELD, .after = looks_like,
+	  .pov = "Looks_like" },
+};
+const struct sch_block sch_light = {
+	.name = "light_source", .kw = KW_LIGHT_SOURCE, .parent = KW__COUNT,
+	.pov = "Reference:Light Source", SCH_ROWS(light_rows),
+	.transforms = true,
+};
 
 static void light_items(struct cursor *c, struct ev_light *el)
 {
@@ -166,13 +189,7 @@ static void light_items(struct cursor *c, struct ev_light *el)
 	for (const struct item *it; (it = cur_next(c));) {
 		if (ev_try_transform(c, it, &t))
 			move_light(el, &t);
-		else if (it->kind == IT_KEYWORD && light_keyword(c, it, &el->l))
-			continue;
-		else if (it->kind == IT_BLOCK && it->kw == KW_PHOTONS)
-			photons_block(c->E, it, &el->l);
-		else if (it->kind == IT_BLOCK && it->kw == KW_LOOKS_LIKE)
-			looks_like(c, it, el);
-		else
+		else if (!sch_apply(&sch_light, c, it, el))
 			cur_unexpected(c, it);
 	}
 }

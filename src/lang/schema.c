@@ -76,6 +76,7 @@ const struct sch_block sch_transforms = {
 static const struct sch_block *const blocks[] = {
 	&sch_object, &sch_object_photons, &sch_transforms, &sch_finish,
 	&sch_reflection, &sch_interior, &sch_glass, &sch_material,
+	&sch_light, &sch_light_photons,
 };
 #define NBLOCKS (sizeof blocks / sizeof blocks[0])
 
@@ -168,21 +169,24 @@ static bool opens(const struct sch_block *b, enum kw k)
 	return b->kw == KW__COUNT ? ev_is_object_keyword(k) : b->kw == k;
 }
 
-/* A block whose parent is not known (a #declare'd photons { }) is taken
- * to be the first one the keyword opens. */
+/* The block made for parent, else one for any parent; a block whose
+ * parent is not known (a #declare'd photons { }) is taken to be the first
+ * one the keyword opens. */
 const struct sch_block *sch_block_for(enum kw k, enum kw parent)
 {
-	const struct sch_block *any = NULL;
+	const struct sch_block *any = NULL, *first = NULL;
 	for (size_t i = 0; i < NBLOCKS; i++) {
 		const struct sch_block *b = blocks[i];
 		if (!opens(b, k))
 			continue;
-		if (b->parent == KW__COUNT || b->parent == parent)
+		if (b->parent == parent)
 			return b;
-		if (!any)
+		if (b->parent == KW__COUNT && !any)
 			any = b;
+		if (!first)
+			first = b;
 	}
-	return parent == KW__COUNT ? any : NULL;
+	return any ? any : parent == KW__COUNT ? first : NULL;
 }
 
 /* ---------------------------------------------------------- suggestions */
