@@ -9,8 +9,10 @@
 #include "cscene.h"
 
 #include <math.h>
+#include <stddef.h>
 
 #include "lang/ev.h"
+#include "lang/schema.h"
 
 #define CAMERA_EPSILON 1e-10
 
@@ -94,39 +96,74 @@ static void apply_orthographic(struct ev_camera *ec)
 	}
 }
 
-static bool camera_vector(struct cursor *c, const struct item *it,
-			  struct ev_camera *ec, struct camera_given *g)
+/* The camera a camera { } block builds, and what it gave. */
+struct camera_read {
+	struct ev_camera ec;
+	struct camera_given g;
+};
+#define CAM(field) offsetof(struct camera_read, ec.field)
+
+static void look_at_given(struct cursor *c, const struct item *it, void *obj)
 {
-	struct sc_camera *cam = &ec->cam;
-	switch (it->kw) {
-	case KW_LOCATION: cam->location = cur_vector(c, "location: vector expected"); break;
-	case KW_DIRECTION: cam->direction = cur_vector(c, "direction: vector expected"); break;
-	case KW_SKY: cam->sky = cur_vector(c, "sky: vector expected"); break;
-	case KW_LOOK_AT:
-		ec->look_at = cur_vector(c, "look_at: vector expected");
-		g->look_at = it;
-		break;
-	case KW_UP:
-		cam->up = cur_vector(c, "up: vector expected");
-		g->up = true;
-		break;
-	case KW_RIGHT:
-		cam->right = cur_vector(c, "right: vector expected");
-		g->right = true;
-		break;
-	case KW_ANGLE:
-		ec->angle = cam->kind == CAM_ORTHOGRAPHIC
-				    ? cur_opt_float(c, 0)
-				    : cur_float(c, "angle: a float expected");
-		if (ec->angle < 0)
-			ev_error_item(c->E, it, "camera: negative viewing angle");
-		g->angle = it;
-		break;
-	default:
-		return false;
-	}
-	return true;
+	(void)c;
+	((struct camera_read *)obj)->g.look_at = it;
 }
+
+static void up_given(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)c, (void)it;
+	((struct camera_read *)obj)->g.up = true;
+}
+
+static void right_given(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)c, (void)it;
+	((struct camera_read *)obj)->g.right = true;
+}
+
+/* angle [F]: the float is optional for an orthographic camera */
+static void angle(struct cursor *c, const struct item *it, void *obj)
+{
+	struct camera_read *r = obj;
+	r->ec.angle = r->ec.cam.kind == CAM_ORTHOGRAPHIC
+			      ? cur_opt_float(c, 0)
+			      : cur_float(c, "angle: a float expected");
+	if (r->ec.angle < 0)
+		ev_error_item(c->E, it, "camera: negative viewing angle");
+	r->g.angle = it;
+}
+
+/* the type is read before the loop (camera_type) */
+static void type_not_first(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)obj;
+	ev_error_item(c->E, it, "camera: the camera type must come first");
+}
+
+static const struct sch_param camera_rows[] = {
+	{ KW_PERSPECTIVE, SCH_CUSTOM, SCH_NO_FIELD, .before = type_not_first,
+	  .dflt = "on", .pov = "Perspective projection" },
+	{ KW_ORTHOGRAPHIC, SCH_CUSTOM, SCH_NO_FIELD, .before = type_not_first,
+	  .pov = "Orthographic projection" },
+	{ KW_LOCATION, SCH_VECTOR, CAM(cam.location), .dflt = "<0, 0, 0>",
+	  .pov = "Location and Look_At" },
+	{ KW_LOOK_AT, SCH_VECTOR, CAM(look_at), .after = look_at_given,
+	  .dflt = "<0, 0, 1>", .pov = "Location and Look_At" },
+	{ KW_DIRECTION, SCH_VECTOR, CAM(cam.direction), .dflt = "<0, 0, 1>",
+	  .pov = "The Direction Vector" },
+	{ KW_RIGHT, SCH_VECTOR, CAM(cam.right), .after = right_given,
+	  .dflt = "<1.33, 0, 0>", .pov = "Up and Right Vectors" },
+	{ KW_UP, SCH_VECTOR, CAM(cam.up), .after = up_given,
+	  .dflt = "<0, 1, 0>", .pov = "Up and Right Vectors" },
+	{ KW_SKY, SCH_VECTOR, CAM(cam.sky), .dflt = "<0, 1, 0>",
+	  .pov = "The Sky Vector" },
+	{ KW_ANGLE, SCH_CUSTOM, SCH_NO_FIELD, .after = angle, .dflt = "90",
+	  .pov = "Angles" },
+};
+const struct sch_block sch_camera = {
+	.name = "camera", .kw = KW_CAMERA, .parent = KW__COUNT,
+	.pov = "Reference:Camera", SCH_ROWS(camera_rows), .transforms = true,
+};
 
 static void camera_type(struct cursor *c, struct sc_camera *cam)
 {
@@ -141,23 +178,16 @@ static void camera_type(struct cursor *c, struct sc_camera *cam)
 	}
 }
 
-static void camera_items(struct cursor *c, struct ev_camera *ec,
-			 struct camera_given *g)
+static void camera_items(struct cursor *c, struct camera_read *r)
 {
 	struct xform t;
 	for (const struct item *it; (it = cur_next(c));) {
 		if (ev_try_transform(c, it, &t))
-			ec->trans = xf_then(ec->trans, t);
-		else if (it->kind == IT_KEYWORD && camera_vector(c, it, ec, g))
-			continue;
-		else if (it->kind == IT_KEYWORD && (it->kw == KW_PERSPECTIVE ||
-						    it->kw == KW_ORTHOGRAPHIC))
-			ev_error_item(c->E, it, "camera: the camera type must "
-				      "come first");
+			r->ec.trans = xf_then(r->ec.trans, t);
 		else if (it->kind == IT_BLOCK && it->kw == KW_NORMAL)
 			ev_unsupported(c->E, it->span, it->frame,
 				       "a normal in camera");
-		else
+		else if (!sch_apply(&sch_camera, c, it, r))
 			cur_unexpected(c, it);
 	}
 }
@@ -187,10 +217,12 @@ const void *ev_camera(struct ev *E, const struct item *blk)
 		camera_from_identifier(&c, ec);
 		return ec;
 	}
-	*ec = default_camera(blk);
-	struct camera_given g = { NULL, NULL, false, false };
-	camera_type(&c, &ec->cam);
-	camera_items(&c, ec, &g);
+	struct camera_read r = { default_camera(blk),
+				 { NULL, NULL, false, false } };
+	camera_type(&c, &r.ec.cam);
+	camera_items(&c, &r);
+	*ec = r.ec;
+	struct camera_given g = r.g;
 	if (g.angle)
 		apply_angle(&c, ec, g.angle);
 	if (g.look_at)
