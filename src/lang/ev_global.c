@@ -9,93 +9,110 @@
  */
 #include "cscene.h"
 
-#include "lang/ev.h"
+#include <stddef.h>
 
-/* photons { } words that tune POV-Ray's photon map, meaningless here. */
-static bool is_photon_map_knob(const struct item *it)
+#include "lang/ev.h"
+#include "lang/schema.h"
+
+/* ------------------------------------------------------------- photons */
+
+#define CAU(field) offsetof(struct sc_caustics, field)
+
+static void spacing_positive(struct cursor *c, const struct item *it,
+			     void *obj)
 {
-	static const enum kw knobs[] = {
-		KW_AUTOSTOP, KW_EXPAND_THRESHOLDS, KW_GATHER, KW_JITTER,
-		KW_RADIUS, KW_MAX_TRACE_LEVEL, KW_ADC_BAILOUT,
-	};
-	if (it->kind != IT_KEYWORD)
-		return false;
-	for (size_t i = 0; i < sizeof knobs / sizeof knobs[0]; i++)
-		if (it->kw == knobs[i])
-			return true;
-	return false;
+	if (!(((struct sc_caustics *)obj)->photon_spacing > 0))
+		ev_error_item(c->E, it, "photons: spacing must be positive");
 }
 
-static void skip_numbers(struct cursor *c)
+static void photon_count(struct cursor *c, const struct item *it, void *obj)
 {
+	(void)it;
+	((struct sc_caustics *)obj)->photon_count =
+		cur_int(c, "count: a number expected");
+}
+
+/* A word that tunes POV-Ray's photon map, meaningless here: its numbers
+ * are skipped. */
+static void photon_map_knob(struct cursor *c, const struct item *it,
+			    void *obj)
+{
+	(void)obj;
+	ev_warning(c->E, it->span, "'%s' tunes POV-Ray's photon map; "
+		   "cscene's light pass ignores it", kw_name(it->kw));
 	while (cur_at_number(c))
 		c->i++;
 }
 
-static void photons_block(struct ev *E, const struct item *blk)
+#define KNOB(k) { k, SCH_CUSTOM, SCH_NO_FIELD, .after = photon_map_knob, \
+		  .dflt = "ignored", .pov = "Photons" }
+
+static const struct sch_param global_photons_rows[] = {
+	{ KW_SPACING, SCH_FLOAT, CAU(photon_spacing), .after = spacing_positive,
+	  .pov = "Photons" },
+	{ KW_COUNT, SCH_CUSTOM, SCH_NO_FIELD, .after = photon_count,
+	  .pov = "Photons" },
+	KNOB(KW_AUTOSTOP), KNOB(KW_EXPAND_THRESHOLDS), KNOB(KW_GATHER),
+	KNOB(KW_JITTER), KNOB(KW_RADIUS), KNOB(KW_MAX_TRACE_LEVEL),
+	KNOB(KW_ADC_BAILOUT),
+};
+const struct sch_block sch_global_photons = {
+	.name = "photons", .kw = KW_PHOTONS, .parent = KW_GLOBAL_SETTINGS,
+	.pov = "Reference:Global Settings", SCH_ROWS(global_photons_rows),
+};
+
+static void photons_block(struct cursor *gc, const struct item *blk,
+			  void *obj)
 {
+	(void)obj;
+	struct ev *E = gc->E;
 	struct cursor c;
 	cur_init(&c, E, blk, "photons");
-	struct sc_caustics *k = &E->scene->global.caustics;
 	E->scene->global.photons_given = true;
-	for (const struct item *it; (it = cur_next(&c));) {
-		if (it->kind == IT_KEYWORD && it->kw == KW_SPACING) {
-			k->photon_spacing = cur_float(&c, "spacing: a float "
-						      "expected");
-			if (!(k->photon_spacing > 0))
-				ev_error_item(E, it, "photons: spacing must be "
-					      "positive");
-		} else if (it->kind == IT_KEYWORD && it->kw == KW_COUNT) {
-			k->photon_count = cur_int(&c, "count: a number expected");
-		} else if (is_photon_map_knob(it)) {
-			ev_warning(E, it->span, "'%s' tunes POV-Ray's photon map; "
-				   "cscene's light pass ignores it",
-				   kw_name(it->kw));
-			skip_numbers(&c);
-		} else {
+	for (const struct item *it; (it = cur_next(&c));)
+		if (!sch_apply(&sch_global_photons, &c, it,
+			       &E->scene->global.caustics))
 			cur_unexpected(&c, it);
-		}
-	}
 }
 
-static bool caustics_keyword(struct cursor *c, const struct item *it,
-			     struct sc_caustics *k)
+/* ------------------------------------------------------------ caustics */
+
+static void fixed_kernel(struct cursor *c, const struct item *it, void *obj)
 {
-	switch (it->kw) {
-	case KW_DENSITY:
-		k->density = cur_float(c, "density: rays per steradian expected");
-		break;
-	case KW_MAX_DEPTH:
-		k->max_depth = cur_int(c, "max_depth: a number expected");
-		break;
-	case KW_MAX_RAYS:
-		k->max_rays = cur_float(c, "max_rays: a number of rays expected");
-		break;
-	case KW_MIN_POWER:
-		k->min_power = cur_float(c, "min_power: a float expected");
-		break;
-	case KW_FIXED_KERNEL:
-		k->fixed_kernel = true;
-		k->fixed_radius = cur_float(c, "fixed_kernel: a radius expected");
-		break;
-	case KW_NEGATIVE_SHADOWS:
-		k->shadow_rays_negative = cur_opt_bool(c);
-		break;
-	default:
-		return false;
-	}
-	return true;
+	(void)c, (void)it;
+	((struct sc_caustics *)obj)->fixed_kernel = true;
 }
 
-static void caustics_block(struct ev *E, const struct item *blk)
+static const struct sch_param caustics_rows[] = {
+	{ KW_DENSITY, SCH_FLOAT, CAU(density), .dflt = "from the scene",
+	  .expect = "rays per steradian expected" },
+	{ KW_MAX_RAYS, SCH_FLOAT, CAU(max_rays), .dflt = "4e6",
+	  .expect = "a number of rays expected" },
+	{ KW_MAX_DEPTH, SCH_INT, CAU(max_depth), .dflt = "10" },
+	{ KW_MIN_POWER, SCH_FLOAT, CAU(min_power), .dflt = "1e-4" },
+	{ KW_NEGATIVE_SHADOWS, SCH_BOOL, CAU(shadow_rays_negative),
+	  .dflt = "on" },
+	{ KW_FIXED_KERNEL, SCH_FLOAT, CAU(fixed_radius), .before = fixed_kernel,
+	  .dflt = "off", .expect = "a radius expected" },
+};
+const struct sch_block sch_caustics = {
+	.name = "caustics", .kw = KW_CAUSTICS, .parent = KW_GLOBAL_SETTINGS,
+	SCH_ROWS(caustics_rows),
+};
+
+/* caustics { [on|off] ITEMS } */
+static void caustics_block(struct cursor *gc, const struct item *blk,
+			   void *obj)
 {
+	(void)obj;
+	struct ev *E = gc->E;
 	struct cursor c;
 	cur_init(&c, E, blk, "caustics");
 	struct sc_caustics *k = &E->scene->global.caustics;
 	if (cur_at_float(&c))
 		k->enabled = cur_next(&c)->val.u.f != 0;
 	for (const struct item *it; (it = cur_next(&c));)
-		if (it->kind != IT_KEYWORD || !caustics_keyword(&c, it, k))
+		if (!sch_apply(&sch_caustics, &c, it, k))
 			cur_unexpected(&c, it);
 	if (k->density < 0 || k->max_depth < 0 || k->min_power < 0 ||
 	    (k->fixed_kernel && !(k->fixed_radius > 0)))
@@ -107,54 +124,66 @@ static void caustics_block(struct ev *E, const struct item *blk)
 			      "and 1e10");
 }
 
-static bool global_keyword(struct cursor *c, const struct item *it)
+/* ----------------------------------------------------- global_settings */
+
+#define GLO(field) offsetof(struct sc_global, field)
+
+static void at_least_one_level(struct cursor *c, const struct item *it,
+			       void *obj)
 {
-	struct sc_global *g = &c->E->scene->global;
-	switch (it->kw) {
-	case KW_ASSUMED_GAMMA:
-		g->assumed_gamma = cur_float(c, "assumed_gamma: a float expected");
-		break;
-	case KW_MAX_TRACE_LEVEL: {
-		int n = cur_int(c, "max_trace_level: a number expected");
-		g->max_trace_level = n < 1 ? 1 : n;
-		break;
-	}
-	case KW_ADC_BAILOUT:
-		g->adc_bailout = cur_float(c, "adc_bailout: a float expected");
-		break;
-	case KW_AMBIENT_LIGHT:
-		g->ambient_light = cur_colour(c, "ambient_light: colour expected");
-		break;
-	case KW_SPECTRAL_SAMPLES:
-		g->spectral_samples = cur_int(c, "spectral_samples: a number "
-					      "expected");
-		if (g->spectral_samples < 1)
-			ev_error_item(c->E, it, "spectral_samples must be at "
-				      "least 1");
-		break;
-	case KW_MAX_INTERSECTIONS:
-		ev_warning(c->E, it->span, "'max_intersections' has no effect "
-			   "(as in POV-Ray 3.7)");
-		cur_float(c, "max_intersections: a number expected");
-		break;
-	default:
-		return false;
-	}
-	return true;
+	(void)c, (void)it;
+	struct sc_global *g = obj;
+	if (g->max_trace_level < 1)
+		g->max_trace_level = 1;
 }
+
+static void spectral_samples(struct cursor *c, const struct item *it,
+			     void *obj)
+{
+	if (((struct sc_global *)obj)->spectral_samples < 1)
+		ev_error_item(c->E, it, "spectral_samples must be at least 1");
+}
+
+static void max_intersections(struct cursor *c, const struct item *it,
+			      void *obj)
+{
+	(void)obj;
+	ev_warning(c->E, it->span, "'max_intersections' has no effect "
+		   "(as in POV-Ray 3.7)");
+	cur_float(c, "max_intersections: a number expected");
+}
+
+static const struct sch_param global_rows[] = {
+	{ KW_ASSUMED_GAMMA, SCH_FLOAT, GLO(assumed_gamma), .dflt = "1",
+	  .pov = "Assumed_Gamma" },
+	{ KW_MAX_TRACE_LEVEL, SCH_INT, GLO(max_trace_level),
+	  .after = at_least_one_level, .dflt = "5", .pov = "Max_Trace_Level" },
+	{ KW_ADC_BAILOUT, SCH_FLOAT, GLO(adc_bailout), .dflt = "1/255",
+	  .pov = "Adc_Bailout" },
+	{ KW_AMBIENT_LIGHT, SCH_COLOUR, GLO(ambient_light), .dflt = "1",
+	  .pov = "Ambient_Light" },
+	{ KW_SPECTRAL_SAMPLES, SCH_INT, GLO(spectral_samples),
+	  .after = spectral_samples, .dflt = "6" },
+	{ KW_MAX_INTERSECTIONS, SCH_CUSTOM, SCH_NO_FIELD,
+	  .after = max_intersections, .dflt = "ignored",
+	  .pov = "Max_Intersections" },
+	{ KW_CAUSTICS, SCH_BLOCK, SCH_NO_FIELD, .after = caustics_block },
+	{ KW_PHOTONS, SCH_BLOCK, SCH_NO_FIELD, .after = photons_block,
+	  .pov = "Photons" },
+};
+const struct sch_block sch_global = {
+	.name = "global_settings", .kw = KW_GLOBAL_SETTINGS,
+	.parent = KW__COUNT, .pov = "Reference:Global Settings",
+	SCH_ROWS(global_rows),
+};
 
 void ev_global_settings(struct ev *E, const struct item *blk)
 {
 	struct cursor c;
 	cur_init(&c, E, blk, "global_settings");
-	for (const struct item *it; (it = cur_next(&c));) {
-		if (it->kind == IT_BLOCK && it->kw == KW_PHOTONS)
-			photons_block(E, it);
-		else if (it->kind == IT_BLOCK && it->kw == KW_CAUSTICS)
-			caustics_block(E, it);
-		else if (it->kind != IT_KEYWORD || !global_keyword(&c, it))
+	for (const struct item *it; (it = cur_next(&c));)
+		if (!sch_apply(&sch_global, &c, it, &E->scene->global))
 			cur_unexpected(&c, it);
-	}
 }
 
 /* background { COLOUR } */

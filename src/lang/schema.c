@@ -76,7 +76,8 @@ const struct sch_block sch_transforms = {
 static const struct sch_block *const blocks[] = {
 	&sch_object, &sch_object_photons, &sch_transforms, &sch_finish,
 	&sch_reflection, &sch_interior, &sch_glass, &sch_material,
-	&sch_light, &sch_light_photons, &sch_camera,
+	&sch_light, &sch_light_photons, &sch_camera, &sch_global,
+	&sch_global_photons, &sch_caustics,
 };
 #define NBLOCKS (sizeof blocks / sizeof blocks[0])
 
