@@ -138,24 +138,41 @@ static bool is_list_pattern(enum sc_pattern_kind k)
 	return k == PAT_CHECKER || k == PAT_HEXAGON || k == PAT_BRICK;
 }
 
-/* A keyword naming a pattern, and its kind. */
-static bool pattern_keyword(enum kw k, enum sc_pattern_kind *out)
+#define PATTERN(k, kind, section) { k, SCH_CUSTOM, SCH_NO_FIELD, \
+	.value = kind, .pov = section }
+
+/* The pattern keywords of pigments and normals; a row's value is its
+ * kind, which set_pattern applies (the arguments are the kind's). */
+static const struct sch_param pattern_kind_rows[] = {
+	PATTERN(KW_CHECKER, PAT_CHECKER, "Checker"),
+	PATTERN(KW_HEXAGON, PAT_HEXAGON, "Hexagon"),
+	PATTERN(KW_BRICK, PAT_BRICK, "Brick"),
+	PATTERN(KW_GRADIENT, PAT_GRADIENT, "Gradient"),
+	PATTERN(KW_RADIAL, PAT_RADIAL, "Radial"),
+	PATTERN(KW_ONION, PAT_ONION, "Onion"),
+	PATTERN(KW_LEOPARD, PAT_LEOPARD, "Leopard"),
+	PATTERN(KW_MARBLE, PAT_MARBLE, "Marble"),
+	PATTERN(KW_WOOD, PAT_WOOD, "Wood"),
+	PATTERN(KW_AGATE, PAT_AGATE, "Agate"),
+	PATTERN(KW_BOZO, PAT_BOZO, "Bozo"),
+	PATTERN(KW_GRANITE, PAT_GRANITE, "Granite"),
+	PATTERN(KW_SPOTTED, PAT_SPOTTED, "Spotted"),
+	PATTERN(KW_WAVES, PAT_WAVES, "Waves"),
+	PATTERN(KW_RIPPLES, PAT_RIPPLES, "Ripples"),
+	PATTERN(KW_BUMPS, PAT_BUMPS, "Bumps"),
+	PATTERN(KW_DENTS, PAT_DENTS, "Dents"),
+	PATTERN(KW_WRINKLES, PAT_WRINKLES, "Wrinkles"),
+};
+const struct sch_block sch_patterns = {
+	.name = "pattern", .kw = KW__COUNT, .parent = KW__COUNT,
+	.pov = "Reference:Pattern", SCH_ROWS(pattern_kind_rows),
+	.names_only = true,
+};
+
+/* The pattern keyword it names, or NULL. */
+static const struct sch_param *pattern_keyword(const struct item *it)
 {
-	static const struct { enum kw kw; enum sc_pattern_kind kind; } map[] = {
-		{ KW_CHECKER, PAT_CHECKER }, { KW_HEXAGON, PAT_HEXAGON },
-		{ KW_BRICK, PAT_BRICK }, { KW_GRADIENT, PAT_GRADIENT },
-		{ KW_RADIAL, PAT_RADIAL }, { KW_ONION, PAT_ONION },
-		{ KW_LEOPARD, PAT_LEOPARD }, { KW_MARBLE, PAT_MARBLE },
-		{ KW_WOOD, PAT_WOOD }, { KW_AGATE, PAT_AGATE },
-		{ KW_BOZO, PAT_BOZO }, { KW_GRANITE, PAT_GRANITE },
-		{ KW_SPOTTED, PAT_SPOTTED }, { KW_WAVES, PAT_WAVES },
-		{ KW_RIPPLES, PAT_RIPPLES }, { KW_BUMPS, PAT_BUMPS },
-		{ KW_DENTS, PAT_DENTS }, { KW_WRINKLES, PAT_WRINKLES },
-	};
-	for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
-		if (map[i].kw == k)
-			return *out = map[i].kind, true;
-	return false;
+	return it->kind == IT_KEYWORD ? sch_find(&sch_patterns, it) : NULL;
 }
 
 /* The colours after checker/hexagon/brick; missing ones keep POV-Ray's
@@ -200,45 +217,63 @@ static void set_pattern(struct cursor *c, struct sc_pattern *pat,
 		list_colours(c, pat);
 }
 
+/* The waves of a cosine_waves { } block, in perm. */
+struct wave_list {
+	struct sc_cosine_wave *v;
+	size_t n, cap;
+};
+
+/* wave <DIRECTION>, AMPLITUDE, WAVELENGTH [, PHASE] */
+static void wave(struct cursor *c, const struct item *it, void *obj)
+{
+	struct ev *E = c->E;
+	struct wave_list *w = obj;
+	struct vec3 d = cur_vector(c, "wave: direction expected");
+	if (!(v3_length(d) > 0))
+		ev_error_item(E, it, "cosine_waves: a wave's direction is zero");
+	if (w->n == w->cap) {
+		w->cap = w->cap ? w->cap * 2 : 8;
+		struct sc_cosine_wave *nw = ARENA_ARRAY(
+			E->perm, struct sc_cosine_wave, w->cap);
+		if (w->n)
+			memcpy(nw, w->v, w->n * sizeof *w->v);
+		w->v = nw;
+	}
+	struct sc_cosine_wave *cw = &w->v[w->n++];
+	cw->direction = v3_normalize(d);
+	cw->amplitude = cur_float(c, "wave: amplitude expected after the "
+				  "direction");
+	cw->wavelength = cur_float(c, "wave: wavelength expected after the "
+				   "amplitude");
+	if (!(cw->wavelength > 0))
+		ev_error_item(E, it, "cosine_waves: a wavelength must be "
+			      "positive");
+	cw->phase_radians = cur_opt_float(c, 0) * (M_PI / 180);
+}
+
+static const struct sch_param cosine_waves_rows[] = {
+	{ KW_WAVE, SCH_CUSTOM, SCH_NO_FIELD, .after = wave },
+};
+const struct sch_block sch_cosine_waves = {
+	.name = "cosine_waves", .kw = KW_COSINE_WAVES, .parent = KW__COUNT,
+	SCH_ROWS(cosine_waves_rows),
+};
+
 static void cosine_waves(struct ev *E, const struct item *blk,
 			 struct sc_pattern *pat)
 {
 	struct cursor c;
 	cur_init(&c, E, blk, "cosine_waves");
-	struct sc_cosine_wave *w = NULL;
-	size_t n = 0, cap = 0;
-	for (const struct item *it; (it = cur_next(&c));) {
-		if (it->kind != IT_KEYWORD || it->kw != KW_WAVE)
+	struct wave_list w = { NULL, 0, 0 };
+	for (const struct item *it; (it = cur_next(&c));)
+		if (!sch_apply(&sch_cosine_waves, &c, it, &w))
 			cur_unexpected(&c, it);
-		struct vec3 d = cur_vector(&c, "wave: direction expected");
-		if (!(v3_length(d) > 0))
-			ev_error_item(E, it, "cosine_waves: a wave's direction "
-				      "is zero");
-		if (n == cap) {
-			cap = cap ? cap * 2 : 8;
-			struct sc_cosine_wave *nw = ARENA_ARRAY(
-				E->perm, struct sc_cosine_wave, cap);
-			if (n)
-				memcpy(nw, w, n * sizeof *w);
-			w = nw;
-		}
-		struct sc_cosine_wave *cw = &w[n++];
-		cw->direction = v3_normalize(d);
-		cw->amplitude = cur_float(&c, "wave: amplitude expected after "
-					  "the direction");
-		cw->wavelength = cur_float(&c, "wave: wavelength expected after "
-					   "the amplitude");
-		if (!(cw->wavelength > 0))
-			ev_error_item(E, it, "cosine_waves: a wavelength must be "
-				      "positive");
-		cw->phase_radians = cur_opt_float(&c, 0) * (M_PI / 180);
-	}
-	if (!n)
+	if (!w.n)
 		cur_missing(&c, "at least one 'wave <direction>, amplitude, "
 			    "wavelength' expected");
 	pat->kind = PAT_COSINE_WAVES;
-	pat->waves = w;
-	pat->nwaves = n;
+	pat->waves = w.v;
+	pat->nwaves = w.n;
 }
 
 static void set_colour_map(struct cursor *c, const struct item *it,
@@ -253,31 +288,60 @@ static void set_colour_map(struct cursor *c, const struct item *it,
 	pat->nmap = m->n;
 }
 
-static bool wave_keyword(struct cursor *c, enum kw k, struct sc_pattern *pat)
+static void poly_exponent(struct cursor *c, const struct item *it, void *obj)
 {
-	switch (k) {
-	case KW_RAMP_WAVE: pat->wave_type = WAVE_RAMP; return true;
-	case KW_TRIANGLE_WAVE: pat->wave_type = WAVE_TRIANGLE; return true;
-	case KW_SINE_WAVE: pat->wave_type = WAVE_SINE; return true;
-	case KW_SCALLOP_WAVE: pat->wave_type = WAVE_SCALLOP; return true;
-	case KW_CUBIC_WAVE: pat->wave_type = WAVE_CUBIC; return true;
-	case KW_POLY_WAVE:
-		pat->wave_type = WAVE_POLY;
-		pat->wave_exponent = cur_opt_float(c, pat->wave_exponent);
-		return true;
-	default: return false;
-	}
+	(void)it;
+	struct sc_pattern *pat = obj;
+	pat->wave_exponent = cur_opt_float(c, pat->wave_exponent);
 }
 
-static void need_brick(struct cursor *c, const struct item *it,
-		       const struct sc_pattern *pat)
+static void octaves_1_to_10(struct cursor *c, const struct item *it,
+			    void *obj)
 {
-	if (pat->kind != PAT_BRICK)
+	(void)c, (void)it;
+	struct sc_pattern *pat = obj;
+	pat->octaves = pat->octaves < 1 ? 1 : pat->octaves > 10 ? 10
+								 : pat->octaves;
+}
+
+static void need_brick(struct cursor *c, const struct item *it, void *obj)
+{
+	if (((struct sc_pattern *)obj)->kind != PAT_BRICK)
 		ev_error_item(c->E, it, "%s: '%s' needs the brick pattern",
 			      c->what, kw_name(it->kw));
 }
 
+#define PAT(field) offsetof(struct sc_pattern, field)
+#define WAVE(k, type) { k, SCH_CHOICE, PAT(wave_type), .value = type, \
+	.pov = "Wave Types" }
+
 /* Modifiers every pattern takes (Parse_Pattern's pattern_modifier). */
+static const struct sch_param pattern_rows[] = {
+	WAVE(KW_RAMP_WAVE, WAVE_RAMP), WAVE(KW_TRIANGLE_WAVE, WAVE_TRIANGLE),
+	WAVE(KW_SINE_WAVE, WAVE_SINE), WAVE(KW_SCALLOP_WAVE, WAVE_SCALLOP),
+	WAVE(KW_CUBIC_WAVE, WAVE_CUBIC),
+	{ KW_POLY_WAVE, SCH_CHOICE, PAT(wave_type), .value = WAVE_POLY,
+	  .after = poly_exponent, .pov = "Wave Types" },
+	{ KW_FREQUENCY, SCH_FLOAT, PAT(frequency), .dflt = "1",
+	  .pov = "Frequency" },
+	{ KW_PHASE, SCH_FLOAT, PAT(phase), .dflt = "0", .pov = "Phase" },
+	{ KW_TURBULENCE, SCH_VECTOR, PAT(turbulence), .dflt = "0",
+	  .pov = "Turbulence", .expect = "amount expected" },
+	{ KW_OCTAVES, SCH_INT, PAT(octaves), .after = octaves_1_to_10,
+	  .dflt = "6", .pov = "Octaves" },
+	{ KW_OMEGA, SCH_FLOAT, PAT(omega), .dflt = "0.5", .pov = "Omega" },
+	{ KW_LAMBDA, SCH_FLOAT, PAT(lambda), .dflt = "2", .pov = "Lambda" },
+	{ KW_BRICK_SIZE, SCH_VECTOR, PAT(brick_size), .before = need_brick,
+	  .dflt = "<8, 3, 4.5>", .pov = "Brick", .expect = "a vector expected" },
+	{ KW_MORTAR, SCH_FLOAT, PAT(mortar), .before = need_brick,
+	  .dflt = "0.5", .pov = "Brick" },
+};
+const struct sch_block sch_pattern = {
+	.name = "pattern modifiers", .kw = KW__COUNT, .parent = KW__COUNT,
+	.pov = "Reference:Pattern Modifiers", SCH_ROWS(pattern_rows),
+	.also = &sch_patterns, .transforms = true,
+};
+
 static bool pattern_modifier(struct cursor *c, const struct item *it,
 			     struct sc_pattern *pat)
 {
@@ -286,36 +350,7 @@ static bool pattern_modifier(struct cursor *c, const struct item *it,
 		pat->xf = xf_then(pat->xf, t);
 		return true;
 	}
-	if (it->kind != IT_KEYWORD)
-		return false;
-	if (wave_keyword(c, it->kw, pat))
-		return true;
-	switch (it->kw) {
-	case KW_TURBULENCE:
-		pat->turbulence = cur_vector(c, "turbulence: amount expected");
-		return true;
-	case KW_OCTAVES: {
-		int n = cur_int(c, "octaves: a number expected");
-		pat->octaves = n < 1 ? 1 : n > 10 ? 10 : n;
-		return true;
-	}
-	case KW_OMEGA: pat->omega = cur_float(c, "omega: a float expected"); return true;
-	case KW_LAMBDA: pat->lambda = cur_float(c, "lambda: a float expected"); return true;
-	case KW_FREQUENCY:
-		pat->frequency = cur_float(c, "frequency: a float expected");
-		return true;
-	case KW_PHASE: pat->phase = cur_float(c, "phase: a float expected"); return true;
-	case KW_BRICK_SIZE:
-		need_brick(c, it, pat);
-		pat->brick_size = cur_vector(c, "brick_size: a vector expected");
-		return true;
-	case KW_MORTAR:
-		need_brick(c, it, pat);
-		pat->mortar = cur_float(c, "mortar: a float expected");
-		return true;
-	default:
-		return false;
-	}
+	return sch_apply(&sch_pattern, c, it, pat);
 }
 
 /* ----------------------------------------------------------------- pigment */
@@ -325,24 +360,54 @@ static bool is_colour_item(const struct item *it)
 	return it->kind == IT_VALUE && it->val.type == VT_VECTOR && it->val.n >= 3;
 }
 
+static void pigment_cosine_waves(struct cursor *c, const struct item *it,
+				 void *obj)
+{
+	cosine_waves(c->E, it, &((struct sc_pigment *)obj)->pattern);
+}
+
+static void pigment_colour_map(struct cursor *c, const struct item *it,
+			       void *obj)
+{
+	set_colour_map(c, it, &((struct sc_pigment *)obj)->pattern);
+}
+
+/* read for POV-Ray's preview renders, which cscene has none of */
+static void quick_colour(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)it, (void)obj;
+	cur_colour(c, "quick_color: colour expected");
+}
+
+static const struct sch_param pigment_rows[] = {
+	{ KW_COLOR_MAP, SCH_BLOCK, SCH_NO_FIELD, .after = pigment_colour_map,
+	  .pov = "Color Maps" },
+	{ KW_COLOUR_MAP, SCH_BLOCK, SCH_NO_FIELD, .after = pigment_colour_map,
+	  .pov = "Color Maps" },
+	{ KW_COSINE_WAVES, SCH_BLOCK, SCH_NO_FIELD,
+	  .after = pigment_cosine_waves },
+	{ KW_QUICK_COLOR, SCH_CUSTOM, SCH_NO_FIELD, .after = quick_colour,
+	  .dflt = "ignored", .pov = "Quick Color" },
+	{ KW_QUICK_COLOUR, SCH_CUSTOM, SCH_NO_FIELD, .after = quick_colour,
+	  .dflt = "ignored", .pov = "Quick Color" },
+};
+const struct sch_block sch_pigment = {
+	.name = "pigment", .kw = KW_PIGMENT, .parent = KW__COUNT,
+	.pov = "Reference:Pigment", SCH_ROWS(pigment_rows),
+	.also = &sch_pattern,
+};
+
 static void pigment_item(struct cursor *c, const struct item *it,
 			 struct sc_pigment *p)
 {
-	enum sc_pattern_kind k;
+	const struct sch_param *pattern = pattern_keyword(it);
 	if (is_colour_item(it)) {
 		p->pattern.kind = PAT_SOLID;
 		p->colour = ev_value_colour(&it->val);
-	} else if (it->kind == IT_KEYWORD && pattern_keyword(it->kw, &k)) {
-		set_pattern(c, &p->pattern, k, true);
-	} else if (it->kind == IT_BLOCK && it->kw == KW_COSINE_WAVES) {
-		cosine_waves(c->E, it, &p->pattern);
-	} else if (it->kind == IT_BLOCK && (it->kw == KW_COLOR_MAP ||
-					    it->kw == KW_COLOUR_MAP)) {
-		set_colour_map(c, it, &p->pattern);
-	} else if (it->kind == IT_KEYWORD && (it->kw == KW_QUICK_COLOR ||
-					      it->kw == KW_QUICK_COLOUR)) {
-		cur_colour(c, "quick_color: colour expected");
-	} else if (!pattern_modifier(c, it, &p->pattern)) {
+	} else if (pattern) {
+		set_pattern(c, &p->pattern, pattern->value, true);
+	} else if (!sch_apply(&sch_pigment, c, it, p) &&
+		   !pattern_modifier(c, it, &p->pattern)) {
 		cur_unexpected(c, it);
 	}
 }
@@ -384,23 +449,56 @@ static void set_bump_amount(struct sc_normal *n, double a)
 		n->amount = a;
 }
 
-static void normal_item(struct cursor *c, const struct item *it,
-			struct sc_normal *n, bool *has_pattern)
+/* The normal a normal { } block changes, and whether it has a pattern. */
+struct normal_read {
+	struct sc_normal *n;
+	bool has_pattern;
+};
+
+/* A pattern, and the amount that may follow it. */
+static void normal_pattern_amount(struct cursor *c, struct normal_read *r)
 {
-	enum sc_pattern_kind k;
-	if (it->kind == IT_KEYWORD && pattern_keyword(it->kw, &k)) {
-		set_pattern(c, &n->pattern, k, false);
-		*has_pattern = true;
-		if (cur_at_float(c))
-			set_bump_amount(n, cur_float(c, "amount"));
-	} else if (it->kind == IT_BLOCK && it->kw == KW_COSINE_WAVES) {
-		cosine_waves(c->E, it, &n->pattern);
-		*has_pattern = true;
-		if (cur_at_float(c))
-			set_bump_amount(n, cur_float(c, "amount"));
-	} else if (it->kind == IT_KEYWORD && it->kw == KW_BUMP_SIZE) {
-		set_bump_amount(n, cur_float(c, "bump_size: a float expected"));
-	} else if (!pattern_modifier(c, it, &n->pattern)) {
+	r->has_pattern = true;
+	if (cur_at_float(c))
+		set_bump_amount(r->n, cur_float(c, "amount"));
+}
+
+static void normal_cosine_waves(struct cursor *c, const struct item *it,
+				void *obj)
+{
+	struct normal_read *r = obj;
+	cosine_waves(c->E, it, &r->n->pattern);
+	normal_pattern_amount(c, r);
+}
+
+static void bump_size(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)it;
+	struct normal_read *r = obj;
+	set_bump_amount(r->n, cur_float(c, "bump_size: a float expected"));
+}
+
+static const struct sch_param normal_rows[] = {
+	{ KW_COSINE_WAVES, SCH_BLOCK, SCH_NO_FIELD,
+	  .after = normal_cosine_waves },
+	{ KW_BUMP_SIZE, SCH_CUSTOM, SCH_NO_FIELD, .after = bump_size,
+	  .dflt = "0.5 (cosine_waves 1)", .pov = "Bump_Size" },
+};
+const struct sch_block sch_normal = {
+	.name = "normal", .kw = KW_NORMAL, .parent = KW__COUNT,
+	.pov = "Reference:Normal", SCH_ROWS(normal_rows),
+	.also = &sch_pattern,
+};
+
+static void normal_item(struct cursor *c, const struct item *it,
+			struct normal_read *r)
+{
+	const struct sch_param *pattern = pattern_keyword(it);
+	if (pattern) {
+		set_pattern(c, &r->n->pattern, pattern->value, false);
+		normal_pattern_amount(c, r);
+	} else if (!sch_apply(&sch_normal, c, it, r) &&
+		   !pattern_modifier(c, it, &r->n->pattern)) {
 		cur_unexpected(c, it);
 	}
 }
@@ -425,9 +523,10 @@ struct sc_normal *ev_normal(struct ev *E, const struct item *blk,
 		src = base ? base : E->default_texture->normal;
 	struct sc_normal *n = src ? arena_memdup(E->perm, src, sizeof *n)
 				  : fresh_normal(E);
+	struct normal_read r = { n, has_pattern };
 	for (const struct item *it; (it = cur_next(&c));)
-		normal_item(&c, it, n, &has_pattern);
-	if (!has_pattern)
+		normal_item(&c, it, &r);
+	if (!r.has_pattern)
 		cur_missing(&c, "a pattern (bumps, dents, ripples, waves, "
 			    "wrinkles, ...) expected");
 	return n;
@@ -602,27 +701,53 @@ bool ev_texture_is_opaque(const struct sc_texture *t)
 	return true;
 }
 
+static void texture_pigment(struct cursor *c, const struct item *it,
+			    void *obj)
+{
+	struct sc_texture *t = obj;
+	t->pigment = ev_pigment(c->E, it, t->pigment);
+}
+
+static void texture_finish(struct cursor *c, const struct item *it, void *obj)
+{
+	struct sc_texture *t = obj;
+	t->finish = ev_finish(c->E, it, t->finish);
+}
+
+static void texture_normal(struct cursor *c, const struct item *it, void *obj)
+{
+	struct sc_texture *t = obj;
+	t->normal = ev_normal(c->E, it, t->normal);
+}
+
+static const struct sch_param texture_rows[] = {
+	{ KW_PIGMENT, SCH_BLOCK, SCH_NO_FIELD, .after = texture_pigment,
+	  .pov = "Pigment" },
+	{ KW_FINISH, SCH_BLOCK, SCH_NO_FIELD, .after = texture_finish,
+	  .pov = "Finish" },
+	{ KW_NORMAL, SCH_BLOCK, SCH_NO_FIELD, .after = texture_normal,
+	  .pov = "Normal" },
+};
+const struct sch_block sch_texture = {
+	.name = "texture", .kw = KW_TEXTURE, .parent = KW__COUNT,
+	.pov = "Reference:Texture", SCH_ROWS(texture_rows), .transforms = true,
+};
+
+/* A transform, an identifier of a part, or a part's block. */
 static void texture_item(struct cursor *c, const struct item *it,
 			 struct sc_texture **tp)
 {
-	struct ev *E = c->E;
 	struct sc_texture *t = *tp;
 	struct xform xf;
 	if (ev_try_transform(c, it, &xf)) {
-		*tp = ev_texture_transformed(E, t, &xf);
+		*tp = ev_texture_transformed(c->E, t, &xf);
 	} else if (it->kind == IT_VALUE && it->val.type == VT_PIGMENT) {
 		t->pigment = (struct sc_pigment *)it->val.u.p;
 	} else if (it->kind == IT_VALUE && it->val.type == VT_FINISH) {
 		t->finish = (struct sc_finish *)it->val.u.p;
 	} else if (it->kind == IT_VALUE && it->val.type == VT_NORMAL) {
 		t->normal = (struct sc_normal *)it->val.u.p;
-	} else if (it->kind == IT_BLOCK && it->kw == KW_PIGMENT) {
-		t->pigment = ev_pigment(E, it, t->pigment);
-	} else if (it->kind == IT_BLOCK && it->kw == KW_FINISH) {
-		t->finish = ev_finish(E, it, t->finish);
-	} else if (it->kind == IT_BLOCK && it->kw == KW_NORMAL) {
-		t->normal = ev_normal(E, it, t->normal);
-	} else {
+	} else if (!sch_apply(&sch_texture, c, it, t)) {
 		cur_unexpected(c, it);
 	}
 }

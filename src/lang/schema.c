@@ -39,7 +39,8 @@ static const struct sch_param object_rows[] = {
 const struct sch_block sch_object = {
 	.name = "object", .kw = KW__COUNT, .parent = KW__COUNT,
 	.pov = "Reference:Object Modifiers",
-	SCH_ROWS(object_rows), .transforms = true, .names_only = true,
+	SCH_ROWS(object_rows), .transforms = true, .objects = true,
+	.names_only = true,
 };
 
 static const struct sch_param object_photons_rows[] = {
@@ -77,7 +78,8 @@ static const struct sch_block *const blocks[] = {
 	&sch_object, &sch_object_photons, &sch_transforms, &sch_finish,
 	&sch_reflection, &sch_interior, &sch_glass, &sch_material,
 	&sch_light, &sch_light_photons, &sch_camera, &sch_global,
-	&sch_global_photons, &sch_caustics,
+	&sch_global_photons, &sch_caustics, &sch_texture, &sch_pigment,
+	&sch_patterns, &sch_pattern, &sch_normal, &sch_cosine_waves,
 };
 #define NBLOCKS (sizeof blocks / sizeof blocks[0])
 
@@ -167,7 +169,9 @@ bool sch_apply(const struct sch_block *b, struct cursor *c,
 
 static bool opens(const struct sch_block *b, enum kw k)
 {
-	return b->kw == KW__COUNT ? ev_is_object_keyword(k) : b->kw == k;
+	if (b->objects)
+		return ev_is_object_keyword(k);
+	return b->kw != KW__COUNT && b->kw == k;
 }
 
 /* The block made for parent, else one for any parent; a block whose
@@ -245,10 +249,12 @@ static void consider(struct nearest *n, const struct sch_block *b)
 const char *sch_suggest(const struct sch_block *b, const char *word)
 {
 	struct nearest n = { word, NULL, (size_t)-1 };
-	consider(&n, b);
-	if (b->also)
-		consider(&n, b->also);
-	if (b->transforms)
+	bool transforms = false;
+	for (const struct sch_block *x = b; x; x = x->also) {
+		consider(&n, x);
+		transforms |= x->transforms;
+	}
+	if (transforms)
 		consider(&n, &sch_transforms);
 	size_t len = strlen(word), limit = len > 5 ? len / 3 : 1;
 	return n.distance <= limit ? n.name : NULL;

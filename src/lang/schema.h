@@ -57,7 +57,8 @@ struct sch_param {
 
 struct sch_block {
 	const char *name;	/* "finish": in messages and the manual */
-	enum kw kw;		/* the keyword that opens it; KW__COUNT: an object */
+	enum kw kw;		/* the keyword that opens it; KW__COUNT: none,
+				 * its rows are part of other blocks */
 	enum kw parent;		/* the block it is in; KW__COUNT: any */
 	const char *pov;	/* POV-Ray 3.7's reference page; NULL: cscene's own */
 	const struct sch_param *params;
@@ -66,6 +67,7 @@ struct sch_block {
 	 * modifiers of a pigment): for names only */
 	const struct sch_block *also;
 	bool transforms;	/* takes translate, rotate, ... (sch_transforms) */
+	bool objects;		/* opened by every object keyword instead */
 	bool names_only;	/* read by hand-written code (ev_object.c) */
 };
 
@@ -75,7 +77,7 @@ struct sch_block {
 extern const struct sch_block sch_finish, sch_reflection;
 extern const struct sch_block sch_pattern, sch_patterns;
 extern const struct sch_block sch_pigment, sch_normal, sch_texture;
-extern const struct sch_block sch_cosine_waves, sch_default;
+extern const struct sch_block sch_cosine_waves;
 extern const struct sch_block sch_interior, sch_glass, sch_material;
 extern const struct sch_block sch_light, sch_light_photons;
 extern const struct sch_block sch_camera;

@@ -1,0 +1,1 @@
+sphere { 0, 1 texture { pigment { rgb 1 } translat x } }
