@@ -101,8 +101,10 @@ BENCH_LIBS_bvh_bench = -lembree3
 bench: $(BENCH_BIN) $(BUILD)/cscene
 	bench/run --build $(BUILD)
 
-lint-man:
+# mandoc's lint, and cscene.5 against the parameters cscene accepts
+lint-man: $(BUILD)/cscene
 	mandoc -Tlint -Wwarning man/*.[157]
+	CSCENE=$(CURDIR)/$(BUILD)/cscene sh tests/cli/man_params.sh
 
 install: $(BUILD)/cscene
 	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man5 \

@@ -15,12 +15,13 @@
 #include "base/alloc.h"
 #include "base/diag.h"
 #include "cli/options.h"
+#include "lang/schema.h"
 
 enum { OPT_CHECK = 256, OPT_STATS, OPT_WIDTH, OPT_HEIGHT, OPT_DUMP_AST,
        OPT_DUMP_SCENE, OPT_SAMPLES, OPT_SEED, OPT_PROGRESS, OPT_NO_PROGRESS,
        OPT_PNG16, OPT_EXR_FLOAT, OPT_CLOCK, OPT_NO_AA,
        OPT_LOOP_LIMIT, OPT_EXPORT_POV, OPT_AA_THRESHOLD, OPT_AA_DEPTH,
-       OPT_NO_JITTER, OPT_MEMORY_LIMIT };
+       OPT_NO_JITTER, OPT_MEMORY_LIMIT, OPT_LIST_PARAMETERS };
 
 static const struct option long_options[] = {
 	{ "output", required_argument, NULL, 'o' },
@@ -50,6 +51,7 @@ static const struct option long_options[] = {
 	{ "dump-ast", no_argument, NULL, OPT_DUMP_AST },
 	{ "dump-scene", no_argument, NULL, OPT_DUMP_SCENE },
 	{ "export-pov", required_argument, NULL, OPT_EXPORT_POV },
+	{ "list-parameters", no_argument, NULL, OPT_LIST_PARAMETERS },
 	{ NULL, 0, NULL, 0 },
 };
 
@@ -88,6 +90,7 @@ void cli_print_usage(FILE *f)
 	      "      --dump-ast         print the syntax tree and stop\n"
 	      "      --dump-scene       print the evaluated scene and stop\n"
 	      "      --export-pov OUT   write the evaluated scene as POV-Ray SDL\n"
+	      "      --list-parameters  print every block's parameters and stop\n"
 	      "  -q, --quiet            no progress bar\n"
 	      "  -h, --help             show this help\n"
 	      "  -V, --version          show the version\n"
@@ -246,6 +249,7 @@ static bool apply_option(struct cli_options *o, int c, const char *arg)
 	case OPT_DUMP_AST: o->action = ACT_DUMP_AST; return true;
 	case OPT_DUMP_SCENE: o->action = ACT_DUMP_SCENE; return true;
 	case OPT_EXPORT_POV: o->export_pov = arg; return true;
+	case OPT_LIST_PARAMETERS: o->action = ACT_LIST_PARAMETERS; return true;
 	default: return false;	/* getopt already said what was wrong */
 	}
 }
@@ -267,6 +271,10 @@ int cli_parse(int argc, char **argv, struct cli_options *o)
 	}
 	if (o->action == ACT_VERSION) {
 		printf("cscene %s\n", CSCENE_VERSION);
+		return -1;
+	}
+	if (o->action == ACT_LIST_PARAMETERS) {
+		sch_print(stdout);
 		return -1;
 	}
 	if (optind != argc - 1) {

@@ -13,7 +13,7 @@
 #include "render/render.h"
 
 enum cli_action { ACT_RENDER, ACT_CHECK, ACT_DUMP_AST, ACT_DUMP_SCENE,
-		  ACT_HELP, ACT_VERSION };
+		  ACT_HELP, ACT_VERSION, ACT_LIST_PARAMETERS };
 
 struct cli_options {
 	enum cli_action action;

@@ -57,7 +57,8 @@ static const struct sch_param global_photons_rows[] = {
 	KNOB(KW_ADC_BAILOUT),
 };
 const struct sch_block sch_global_photons = {
-	.name = "photons", .kw = KW_PHOTONS, .parent = KW_GLOBAL_SETTINGS,
+	.name = "global_settings.photons", .kw = KW_PHOTONS,
+	.parent = KW_GLOBAL_SETTINGS,
 	.pov = "Reference:Global Settings", SCH_ROWS(global_photons_rows),
 };
 
@@ -96,7 +97,8 @@ static const struct sch_param caustics_rows[] = {
 	  .dflt = "off", .expect = "a radius expected" },
 };
 const struct sch_block sch_caustics = {
-	.name = "caustics", .kw = KW_CAUSTICS, .parent = KW_GLOBAL_SETTINGS,
+	.name = "global_settings.caustics", .kw = KW_CAUSTICS,
+	.parent = KW_GLOBAL_SETTINGS,
 	SCH_ROWS(caustics_rows),
 };
 

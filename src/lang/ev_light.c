@@ -68,7 +68,8 @@ static const struct sch_param light_photons_rows[] = {
 	  .pov = "Photons" },
 };
 const struct sch_block sch_light_photons = {
-	.name = "photons", .kw = KW_PHOTONS, .parent = KW_LIGHT_SOURCE,
+	.name = "light_source.photons", .kw = KW_PHOTONS,
+	.parent = KW_LIGHT_SOURCE,
 	.pov = "Reference:Light Source", SCH_ROWS(light_photons_rows),
 };
 

@@ -337,7 +337,7 @@ static const struct sch_param pattern_rows[] = {
 	  .dflt = "0.5", .pov = "Brick" },
 };
 const struct sch_block sch_pattern = {
-	.name = "pattern modifiers", .kw = KW__COUNT, .parent = KW__COUNT,
+	.name = "pattern_modifier", .kw = KW__COUNT, .parent = KW__COUNT,
 	.pov = "Reference:Pattern Modifiers", SCH_ROWS(pattern_rows),
 	.also = &sch_patterns, .transforms = true,
 };
@@ -575,7 +575,7 @@ static const struct sch_param reflection_rows[] = {
 	  .pov = "Metallic Reflection" },
 };
 const struct sch_block sch_reflection = {
-	.name = "reflection", .kw = KW_REFLECTION, .parent = KW_FINISH,
+	.name = "finish.reflection", .kw = KW_REFLECTION, .parent = KW_FINISH,
 	.pov = "Reference:Finish",
 	SCH_ROWS(reflection_rows),
 };

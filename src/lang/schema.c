@@ -52,7 +52,7 @@ static const struct sch_param object_photons_rows[] = {
 	{ KW_PASS_THROUGH, SCH_BOOL, SCH_NO_FIELD, .dflt = "off", .pov = "Photons" },
 };
 const struct sch_block sch_object_photons = {
-	.name = "photons", .kw = KW_PHOTONS, .parent = KW__COUNT,
+	.name = "object.photons", .kw = KW_PHOTONS, .parent = KW__COUNT,
 	.pov = "Reference:Object Modifiers",
 	SCH_ROWS(object_photons_rows), .names_only = true,
 };
@@ -274,29 +274,18 @@ static const char *type_name(enum sch_type t)
 	return names[t];
 }
 
-/* A block in another block is named after it: "light_source.photons". */
-static void block_name(const struct sch_block *b, char *buf, size_t size)
-{
-	if (b->parent == KW__COUNT)
-		snprintf(buf, size, "%s", b->name);
-	else
-		snprintf(buf, size, "%s.%s", kw_name(b->parent), b->name);
-}
-
 void sch_print(FILE *out)
 {
 	for (size_t i = 0; i < NBLOCKS; i++) {
 		const struct sch_block *b = blocks[i];
-		char name[64];
-		block_name(b, name, sizeof name);
 		for (size_t j = 0; j < b->nparams; j++) {
 			const struct sch_param *p = &b->params[j];
-			fprintf(out, "%s\t%s\t%s\t%s\t", name, kw_name(p->kw),
+			fprintf(out, "%s\t%s\t%s\t%s\t", b->name, kw_name(p->kw),
 				type_name(p->type), p->dflt ? p->dflt : "-");
-			if (b->pov && p->pov)
+			if (p->pov)
 				fprintf(out, "%s#%s\n", b->pov, p->pov);
 			else
-				fprintf(out, "%s\n", b->pov ? b->pov : "cscene");
+				fputs("cscene\n", out);
 		}
 	}
 }

@@ -56,7 +56,9 @@ struct sch_param {
 };
 
 struct sch_block {
-	const char *name;	/* "finish": in messages and the manual */
+	/* "finish", "light_source.photons": as --list-parameters and the
+	 * manual's markers name it (messages name the keyword written) */
+	const char *name;
 	enum kw kw;		/* the keyword that opens it; KW__COUNT: none,
 				 * its rows are part of other blocks */
 	enum kw parent;		/* the block it is in; KW__COUNT: any */
@@ -98,7 +100,8 @@ const struct sch_block *sch_block_for(enum kw k, enum kw parent);
 /* The parameter of b (with its also and transforms) nearest to word, when
  * it is near enough to be a misspelling of it; NULL otherwise. */
 const char *sch_suggest(const struct sch_block *b, const char *word);
-/* One line per parameter: "BLOCK PARAMETER TYPE DEFAULT POV-RAY". */
+/* One line per row, tab-separated: block, keyword, type, default ("-":
+ * none) and POV-Ray's reference page#section ("cscene": an extension). */
 void sch_print(FILE *out);
 
 #endif
