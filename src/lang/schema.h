@@ -70,7 +70,10 @@ struct sch_block {
 	const struct sch_block *also;
 	bool transforms;	/* takes translate, rotate, ... (sch_transforms) */
 	bool objects;		/* opened by every object keyword instead */
-	bool names_only;	/* read by hand-written code (ev_object.c) */
+	/* not read through sch_apply but by code that says what each row
+	 * does (ev_object.c, ev_xform.c, set_pattern): its rows name the
+	 * parameters for messages and the manual */
+	bool names_only;
 };
 
 #define SCH_ROWS(a) .params = (a), .nparams = sizeof (a) / sizeof (a)[0]
