@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "lang/ev.h"
+#include "lang/schema.h"
 
 void cur_init(struct cursor *c, struct ev *E, const struct item *blk,
 	      const char *what)
@@ -65,8 +66,13 @@ _Noreturn void cur_missing(struct cursor *c, const char *msg)
 	ev_error(c->E, block_end(c->blk), c->blk->frame, "%s: %s", c->what, msg);
 }
 
+/* A parameter of another block says which. */
 _Noreturn void cur_unexpected(struct cursor *c, const struct item *it)
 {
+	const char *owner = sch_owner(it, c->blk->kw);
+	if (owner)
+		ev_error_item(c->E, it, "unexpected %s in %s (a parameter of %s)",
+			      ev_describe(c->E, it), c->what, owner);
 	ev_error_item(c->E, it, "unexpected %s in %s", ev_describe(c->E, it),
 		      c->what);
 }

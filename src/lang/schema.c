@@ -194,6 +194,30 @@ const struct sch_block *sch_block_for(enum kw k, enum kw parent)
 	return any ? any : parent == KW__COUNT ? first : NULL;
 }
 
+static bool takes(const struct sch_block *b, const struct item *it)
+{
+	for (const struct sch_block *x = b; x; x = x->also)
+		if (sch_find(x, it))
+			return true;
+	return b->transforms && sch_find(&sch_transforms, it);
+}
+
+/* Rows of blocks opened by no keyword (the pattern rows) are named after
+ * the blocks that take them. */
+const char *sch_owner(const struct item *it, enum kw k)
+{
+	if (it->kind != IT_KEYWORD && it->kind != IT_BLOCK)
+		return NULL;
+	for (size_t i = 0; i < NBLOCKS; i++) {
+		const struct sch_block *b = blocks[i];
+		if ((b->kw == KW__COUNT && !b->objects) || opens(b, k) ||
+		    !takes(b, it))
+			continue;
+		return b->objects ? "an object" : kw_name(b->kw);
+	}
+	return NULL;
+}
+
 /* ---------------------------------------------------------- suggestions */
 
 #define MAX_WORD 64

@@ -103,6 +103,10 @@ const struct sch_block *sch_block_for(enum kw k, enum kw parent);
 /* The parameter of b (with its also and transforms) nearest to word, when
  * it is near enough to be a misspelling of it; NULL otherwise. */
 const char *sch_suggest(const struct sch_block *b, const char *word);
+/* The keyword of another block than the one opened by k that takes the
+ * item it ("interior" for 'ior'; "object" for an object modifier), or
+ * NULL when none does. */
+const char *sch_owner(const struct item *it, enum kw k);
 /* One line per row, tab-separated: block, keyword, type, default ("-":
  * none) and POV-Ray's reference page#section ("cscene": an extension). */
 void sch_print(FILE *out);
