@@ -73,13 +73,15 @@ const struct sch_block sch_transforms = {
 
 /* ------------------------------------------------------------ the blocks */
 
-/* Every block, in the order the manual describes them. */
+/* Every block: the blocks an item is most often misplaced from first,
+ * since sch_owner names the first that takes it ('reflection' in a
+ * sphere belongs in a finish, not in a light's photons). */
 static const struct sch_block *const blocks[] = {
-	&sch_object, &sch_object_photons, &sch_transforms, &sch_finish,
-	&sch_reflection, &sch_interior, &sch_glass, &sch_material,
-	&sch_light, &sch_light_photons, &sch_camera, &sch_global,
-	&sch_global_photons, &sch_caustics, &sch_texture, &sch_pigment,
-	&sch_patterns, &sch_pattern, &sch_normal, &sch_cosine_waves,
+	&sch_object, &sch_texture, &sch_pigment, &sch_normal, &sch_finish,
+	&sch_interior, &sch_material, &sch_camera, &sch_light, &sch_global,
+	&sch_reflection, &sch_glass, &sch_cosine_waves, &sch_object_photons,
+	&sch_light_photons, &sch_global_photons, &sch_caustics,
+	&sch_transforms, &sch_pattern, &sch_patterns,
 };
 #define NBLOCKS (sizeof blocks / sizeof blocks[0])
 
@@ -296,6 +298,11 @@ static const char *type_name(enum sch_type t)
 		[SCH_CUSTOM] = "items",
 	};
 	return names[t];
+}
+
+const struct sch_block *sch_block_at(size_t i)
+{
+	return i < NBLOCKS ? blocks[i] : NULL;
 }
 
 void sch_print(FILE *out)

@@ -107,6 +107,8 @@ const char *sch_suggest(const struct sch_block *b, const char *word);
  * item it ("interior" for 'ior'; "object" for an object modifier), or
  * NULL when none does. */
 const char *sch_owner(const struct item *it, enum kw k);
+/* The i-th of all blocks; NULL past the last. */
+const struct sch_block *sch_block_at(size_t i);
 /* One line per row, tab-separated: block, keyword, type, default ("-":
  * none) and POV-Ray's reference page#section ("cscene": an extension). */
 void sch_print(FILE *out);
