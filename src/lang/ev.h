@@ -248,7 +248,8 @@ bool cur_opt_bool(struct cursor *c);
 /* A block item of keyword k must follow. */
 const struct item *cur_block(struct cursor *c, enum kw k, const char *msg);
 _Noreturn void cur_missing(struct cursor *c, const char *msg);
-/* "unexpected 'hollow' in finish" (or "unknown identifier" style). */
+/* "unexpected 'hollow' in finish (a parameter of an object)": the hint
+ * when another block of the schema takes it. */
 _Noreturn void cur_unexpected(struct cursor *c, const struct item *it);
 struct rgbft ev_value_colour(const struct value *v);
 

@@ -114,6 +114,7 @@ static const char *expected(const struct sch_param *p, char *buf, size_t size)
 		[SCH_VECTOR] = "vector expected",
 		[SCH_COLOUR] = "colour expected",
 	};
+	assert(p->type < sizeof by_type / sizeof by_type[0]);
 	const char *what = p->expect ? p->expect : by_type[p->type];
 	assert(what);
 	snprintf(buf, size, "%s: %s", kw_name(p->kw), what);
