@@ -23,5 +23,10 @@ enum kw {
 int kw_lookup(const char *word, size_t len, enum kw_class *cls);
 const char *kw_name(enum kw k);
 enum kw_class kw_class_of(enum kw k);
+/* How many edits (a letter changed, added or dropped, or two neighbours
+ * swapped) turn word into name, when that few make a likely slip: one in
+ * a word of under six letters, two in a longer one; else SIZE_MAX.  The
+ * one rule behind every "did you mean" of the parser and the schema. */
+size_t kw_slip_distance(const char *word, const char *name);
 
 #endif

@@ -233,43 +233,16 @@ void yyerror(YYLTYPE *loc, void *scanner, struct cs_parser *P,
 	parse_error(P, *loc, "%s", msg);
 }
 
-/* Levenshtein distance of a and b, or more than limit (stopping early). */
-static size_t edit_distance(const char *a, const char *b, size_t limit)
-{
-	enum { LONGEST = 32 };
-	size_t na = strlen(a), nb = strlen(b);
-	if (na >= LONGEST || nb >= LONGEST)
-		return limit + 1;
-	size_t row[LONGEST + 1];
-	for (size_t j = 0; j <= nb; j++)
-		row[j] = j;
-	for (size_t i = 1; i <= na; i++) {
-		size_t diag = row[0], best = row[0] = i;
-		for (size_t j = 1; j <= nb; j++) {
-			size_t up = row[j];
-			size_t sub = diag + (a[i - 1] != b[j - 1]);
-			size_t del = (up < row[j - 1] ? up : row[j - 1]) + 1;
-			row[j] = sub < del ? sub : del;
-			diag = up;
-			if (row[j] < best)
-				best = row[j];
-		}
-		if (best > limit)
-			return limit + 1;
-	}
-	return row[nb];
-}
-
 /* The keyword nearest to word, or NULL if none is close enough to be a
- * likely slip: one edit in a short word, two in a longer one. */
+ * likely slip (kw_slip_distance). */
 static const char *suggest_keyword(const char *word)
 {
-	size_t limit = strlen(word) < 6 ? 1 : 2, best = limit + 1;
+	size_t best = SIZE_MAX;
 	const char *near = NULL;
 	for (int k = 0; k < KW__COUNT; k++) {
 		if (kw_name((enum kw)k)[0] == '#')
 			continue;
-		size_t d = edit_distance(word, kw_name((enum kw)k), limit);
+		size_t d = kw_slip_distance(word, kw_name((enum kw)k));
 		if (d < best) {
 			best = d;
 			near = kw_name((enum kw)k);

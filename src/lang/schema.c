@@ -7,6 +7,7 @@
 #include "cscene.h"
 
 #include <assert.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "lang/ev.h"
@@ -223,35 +224,6 @@ const char *sch_owner(const struct item *it, enum kw k)
 
 /* ---------------------------------------------------------- suggestions */
 
-#define MAX_WORD 64
-
-/* The optimal string alignment distance (Damerau-Levenshtein without
- * repeated edits of a substring): 'ambeint' is one swap from 'ambient'. */
-static size_t edit_distance(const char *a, const char *b)
-{
-	size_t na = strlen(a), nb = strlen(b);
-	if (na >= MAX_WORD || nb >= MAX_WORD)
-		return (size_t)-1;
-	size_t d[MAX_WORD + 1][MAX_WORD + 1];
-	for (size_t i = 0; i <= na; i++)
-		d[i][0] = i;
-	for (size_t j = 0; j <= nb; j++)
-		d[0][j] = j;
-	for (size_t i = 1; i <= na; i++) {
-		for (size_t j = 1; j <= nb; j++) {
-			size_t sub = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
-			size_t del = d[i - 1][j] + 1, ins = d[i][j - 1] + 1;
-			size_t best = sub < del ? sub : del;
-			best = best < ins ? best : ins;
-			if (i > 1 && j > 1 && a[i - 1] == b[j - 2] &&
-			    a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < best)
-				best = d[i - 2][j - 2] + 1;
-			d[i][j] = best;
-		}
-	}
-	return d[na][nb];
-}
-
 struct nearest {
 	const char *word;
 	const char *name;
@@ -262,7 +234,7 @@ static void consider(struct nearest *n, const struct sch_block *b)
 {
 	for (size_t i = 0; i < b->nparams; i++) {
 		const char *name = kw_name(b->params[i].kw);
-		size_t d = edit_distance(n->word, name);
+		size_t d = kw_slip_distance(n->word, name);
 		if (d < n->distance) {
 			n->distance = d;
 			n->name = name;
@@ -270,12 +242,9 @@ static void consider(struct nearest *n, const struct sch_block *b)
 	}
 }
 
-/* Near enough: a third of the word's letters wrong at most (one in a
- * word of up to five letters), as a typing slip is, not a different
- * word. */
 const char *sch_suggest(const struct sch_block *b, const char *word)
 {
-	struct nearest n = { word, NULL, (size_t)-1 };
+	struct nearest n = { word, NULL, SIZE_MAX };
 	bool transforms = false;
 	for (const struct sch_block *x = b; x; x = x->also) {
 		consider(&n, x);
@@ -283,8 +252,7 @@ const char *sch_suggest(const struct sch_block *b, const char *word)
 	}
 	if (transforms)
 		consider(&n, &sch_transforms);
-	size_t len = strlen(word), limit = len > 5 ? len / 3 : 1;
-	return n.distance <= limit ? n.name : NULL;
+	return n.name;
 }
 
 /* ------------------------------------------------------------ printing */

@@ -3,13 +3,14 @@
  * a value has a field, a row no value has a hook; no row shadows another;
  * every keyword reaches the evaluator as a keyword), blocks are found by
  * their parent, and misspellings get the nearest parameter and nothing
- * far from them.
+ * far from them, by the distance the parser's suggestions use too.
  */
 #include "cscene.h"
 
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <string.h>
 
 #include <cmocka.h>
@@ -131,6 +132,23 @@ static void t_suggestions_are_near(void **state)
 	assert_null(sch_suggest(&sch_camera, "Cam"));
 }
 
+/* A swap of neighbours is one edit; one edit is a slip in a short word,
+ * two in a long one, and more is another word. */
+static void t_slip_distance(void **state)
+{
+	(void)state;
+	assert_int_equal(kw_slip_distance("ambeint", "ambient"), 1);
+	assert_int_equal(kw_slip_distance("pigmnet", "pigment"), 1);
+	assert_int_equal(kw_slip_distance("sphre", "sphere"), 1);
+	assert_int_equal(kw_slip_distance("ambient", "ambient"), 0);
+	assert_int_equal(kw_slip_distance("diffsue_", "diffuse"), 2);
+	assert_true(kw_slip_distance("bxo", "box") == 1);
+	assert_true(kw_slip_distance("bax", "box") == 1);
+	assert_true(kw_slip_distance("bzz", "box") == SIZE_MAX);
+	assert_true(kw_slip_distance("phong", "emission") == SIZE_MAX);
+	assert_true(kw_slip_distance("abcdefghij", "abcdefg") == SIZE_MAX);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -139,6 +157,7 @@ int main(void)
 		cmocka_unit_test(t_row_keywords_are_scene_keywords),
 		cmocka_unit_test(t_block_names_are_unique),
 		cmocka_unit_test(t_blocks_found_by_parent),
+		cmocka_unit_test(t_slip_distance),
 		cmocka_unit_test(t_suggestions_are_near),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
