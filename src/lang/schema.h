@@ -4,9 +4,17 @@
  * names the keyword, what follows it, the field it sets or the hook that
  * reads it, its default and the section of POV-Ray's reference page that
  * defines it.  A block's rows sit beside its evaluator (ev_texture.c holds
- * finish's), which reads its items through sch_apply; schema.c lists the
- * blocks, draws "did you mean" suggestions from them and prints them for
- * --list-parameters, which the man page check compares with cscene.5.
+ * finish's), which reads its items through sch_apply: the hooks are that
+ * file's static functions on its private structs (a camera being read,
+ * a reflection block's grazing colour), so the rows and what they do are
+ * read in one place.  schema.c lists the blocks, draws "did you mean"
+ * suggestions from them and prints them for --list-parameters, which the
+ * man page check compares with cscene.5.
+ *
+ * A new parameter is one row in its block's table (finish_rows for a
+ * finish), plus a hook when a field and a type cannot say it, and an .It
+ * in the list of cscene.5 marked for the block; tests/cli/man_params.sh
+ * fails until the manual has it.
  */
 #ifndef CSCENE_SCHEMA_H
 #define CSCENE_SCHEMA_H
