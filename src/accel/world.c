@@ -17,15 +17,17 @@
  * takes part in the classification.  no_shadow on a union passes to the
  * children it is flattened into.
  *
- * Meshes (and triangle objects) that are not solids are flattened too:
- * their triangles go straight into the world BVH in its compact form.  A
- * mesh with inside_vector keeps its own BVH (mesh.c) because its inside
- * test walks its hits.  So does a mesh far from the origin for its size
- * (mesh_far): the world BVH holds world-space float corners, which
- * would quantise it (a mesh 1 across at 1e5 to steps of 2^-7), where its
- * own BVH holds them relative to its centre; the one ray of the world BVH
- * cannot be moved for each mesh in it.  A far triangle object stays an
- * analytic item (triangle.c, in double) for the same reason.
+ * Surfaces made of triangles (the kinds with faces: meshes, triangles)
+ * are flattened too: their triangles go straight into the world BVH in its
+ * compact form, unless the kind keeps the object an item of its own
+ * (sc_kind.own_item): a mesh with inside_vector keeps its own BVH
+ * (mesh_bvh.c) because its inside test walks its hits.  So does a mesh far
+ * from the origin for its size (geom_box_far): the world BVH holds
+ * world-space float corners, which would quantise it (a mesh 1 across at
+ * 1e5 to steps of 2^-7), where its own BVH holds them relative to its
+ * centre; the one ray of the world BVH cannot be moved for each mesh in
+ * it.  A far triangle object stays an analytic item (in double) for the
+ * same reason.
  */
 #include "cscene.h"
 
@@ -36,6 +38,7 @@
 #include <time.h>
 
 #include "accel/bvh.h"
+#include "accel/mesh_bvh.h"
 #include "accel/world.h"
 #include "base/alloc.h"
 #include "geom/geom.h"
@@ -65,7 +68,7 @@ struct world {
 	size_t nunbounded, cap_unbounded;
 	struct shape **solids;		/* top-level shapes with an interior */
 	size_t nsolids, cap_solids;
-	struct shape **own_bvhs;	/* meshes to mesh_fini */
+	struct shape **own_bvhs;	/* meshes to mesh_bvh_fini */
 	size_t nown, cap_own;
 	cs_real *extent;		/* by leaf id: see leaf_extent */
 	size_t cap_extent;
@@ -117,9 +120,8 @@ static struct shape *build_csg(struct world *w, const struct sc_object *o,
 			       bool no_shadow)
 {
 	struct shape *s = new_shape(w);
-	shape_init_common(s, SHAPE_CSG, o);
+	shape_init_csg(s, csg_op_of(o->kind), o);
 	s->no_shadow = no_shadow || o->no_shadow;
-	s->u.csg.op = csg_op_of(o->kind);
 	s->u.csg.children = ARENA_ARRAY(&w->arena, struct shape *,
 					 o->u.csg.nchildren + 1);
 	size_t n = 0;
@@ -136,28 +138,21 @@ static struct shape *build_csg(struct world *w, const struct sc_object *o,
 	return n > 0 ? s : NULL;
 }
 
-/* The largest coordinate of s's own box, -1 when it has none. */
-static cs_real bounds_magnitude(const struct shape *s)
-{
-	struct aabb b;
-	if (!shape_bounds(s, &b))
-		return -1;
-	return larger(largest_abs(b.lo), largest_abs(b.hi));
-}
-
 /* The magnitude of the numbers a hit point on leaf s is computed from:
- * shape-space points as large as s's shape-space box (a plane's as its
- * distance from the origin, at least), then M p + T.  A hit's error is
+ * shape-space points as large as s's shape-space box (or what its kind
+ * says: a plane's as its distance from the origin), then M p + T.  A hit's error is
  * relative to this, not to |p|: near the origin on a primitive 1e5
  * across, p is a sum of terms near 1e5 that cancel. */
 static cs_real leaf_extent(const struct shape *s)
 {
-	struct shape local = *s;
-	local.inverse = false;	/* the same surface */
-	local.has_xf = false;
-	cs_real m = bounds_magnitude(&local);
-	if (m < 0)
-		m = s->kind == SHAPE_PLANE ? fabs(s->u.plane.d) : 0;
+	const struct shape_ops *ops = s->ops;
+	cs_real m = 0;
+	if (ops->magnitude) {
+		m = ops->magnitude(s);
+	} else if (ops->bounds) {
+		struct aabb b = ops->bounds(s);
+		m = larger(largest_abs(b.lo), largest_abs(b.hi));
+	}
 	if (!s->has_xf)
 		return m;
 	cs_real e = 0;
@@ -184,10 +179,12 @@ static struct shape *build_shape(struct world *w, const struct sc_object *o,
 	if (is_csg(o->kind))
 		return build_csg(w, o, no_shadow);
 	struct shape *s = new_shape(w);
+	const struct sc_kind *k = sc_kind_of(o->kind);
 	bool ok;
-	if (o->kind == OBJ_MESH) {
-		ok = mesh_init_own(s, o, &w->arena);
-		if (s->u.mesh.bvh) {
+	if (k && !k->shape->intersect) {
+		/* faces with no test of their own: a BVH of its own */
+		ok = mesh_bvh_init(s, o, &w->arena);
+		if (mesh_bvh_of(s)) {
 			CS_GROW(w->own_bvhs, w->cap_own, w->nown + 1);
 			w->own_bvhs[w->nown++] = s;
 		}
@@ -205,7 +202,7 @@ static bool has_interior(const struct shape *s)
 {
 	if (s->obj->interior)
 		return true;
-	if (s->kind != SHAPE_CSG)
+	if (!s->csg)
 		return false;
 	for (size_t i = 0; i < s->u.csg.nchildren; i++)
 		if (has_interior(s->u.csg.children[i]))
@@ -252,35 +249,20 @@ static void add_triangle(struct world *w, const struct shape *owner,
 	w->tris[w->ntris++] = (struct tri_ref){ owner, face };
 }
 
-/* A mesh without inside_vector, or a triangle: its faces join the BVH
- * (a far triangle joins as an analytic item). */
+/* A surface of faces (a mesh without inside_vector, a triangle): its
+ * faces join the BVH. */
 static void flatten_surface(struct world *w, const struct sc_object *o,
 			    bool no_shadow)
 {
 	struct shape *s = new_shape(w);
-	if (o->kind == OBJ_TRIANGLE) {
-		if (!triangle_init(s, o))
-			return;
-	} else {
-		shape_init_common(s, SHAPE_MESH, o);
-		s->has_xf = false;
-		s->xf = xf_identity();
-		s->uv_scale = 1;
-		s->u.mesh.mesh = &o->u.mesh;
-		s->u.mesh.centre = v3(0, 0, 0);
-	}
+	if (!shape_init_primitive(s, o, &w->arena))
+		return;
 	s->no_shadow = no_shadow || o->no_shadow;
 	add_leaf(w, s);
-	if (o->kind == OBJ_TRIANGLE) {
-		if (mesh_far(o))
-			add_item(w, s);
-		else
-			add_triangle(w, s, 0, s->u.triangle.v);
-		return;
-	}
-	for (size_t f = 0; f < o->u.mesh.nfaces; f++) {
+	size_t n = s->ops->nfaces(s);
+	for (size_t f = 0; f < n; f++) {
 		struct vec3 v[3];
-		mesh_face_corners(&o->u.mesh, &o->xf, o->has_xf, f, v);
+		s->ops->face(s, f, v);
 		add_triangle(w, s, (uint32_t)f, v);
 	}
 }
@@ -293,9 +275,8 @@ static void flatten(struct world *w, const struct sc_object *o, bool no_shadow)
 			flatten(w, o->u.csg.children[i], no_shadow);
 		return;
 	}
-	if (o->kind == OBJ_TRIANGLE ||
-	    (o->kind == OBJ_MESH && !o->u.mesh.has_inside_vector &&
-	     !mesh_far(o))) {
+	const struct sc_kind *k = sc_kind_of(o->kind);
+	if (k && k->own_item && !k->own_item(o)) {
 		flatten_surface(w, o, no_shadow);
 		return;
 	}
@@ -347,7 +328,7 @@ struct world *world_build(const struct sc_scene *scene,
 		stats->bvh_nodes = w->bvh->nnodes;
 		stats->bvh_bytes = bvh_bytes(w->bvh);
 		for (size_t i = 0; i < w->nown; i++) {
-			const struct bvh *b = w->own_bvhs[i]->u.mesh.bvh;
+			const struct bvh *b = mesh_bvh_of(w->own_bvhs[i]);
 			stats->ntriangles += b->nitems;
 			stats->bvh_nodes += b->nnodes;
 			stats->bvh_bytes += bvh_bytes(b);
@@ -362,7 +343,7 @@ void world_free(struct world *w)
 	if (!w)
 		return;
 	for (size_t i = 0; i < w->nown; i++)
-		mesh_fini(w->own_bvhs[i]);
+		mesh_bvh_fini(w->own_bvhs[i]);
 	bvh_free(w->bvh);
 	cs_free(w->tris);
 	cs_free(w->tri_items);
@@ -418,11 +399,7 @@ static cs_real triangle_hit(const struct world *w, const struct bvh_hit *bh,
 	bvh_item(w->bvh, bh->item, &t);
 	bvh_tri_corners(&t, v);
 	g->t = bh->t;
-	if (s->kind == SHAPE_TRIANGLE)
-		triangle_fill_hit(v, s->u.triangle.smooth ? s->u.triangle.n : NULL,
-				  bh->u, bh->v, g);
-	else
-		mesh_face_hit(s, ref->face, v, bh->u, bh->v, g);
+	s->ops->face_hit(s, ref->face, v, bh->u, bh->v, g);
 	g->face = ref->face;
 	g->n = v3_normalize(g->n);
 	g->ns = g->ns.x == 0 && g->ns.y == 0 && g->ns.z == 0 ?
@@ -447,7 +424,7 @@ static void fill_hit(const struct geom_hit *g, cs_real extent,
 	h->ng = g->n;
 	h->ns = g->ns;
 	h->obj = s->obj;
-	h->texture = s->kind == SHAPE_MESH ? mesh_face_texture(s, g->face) :
+	h->texture = s->ops->face_texture ? s->ops->face_texture(s, g->face) :
 		s->obj->texture;
 	h->interior = s->obj->interior;
 	h->prim_id = s->id;
@@ -540,7 +517,7 @@ bool world_occluded(const struct world *w, const struct ray *ray)
 static const struct sc_object *interior_at(const struct shape *s,
 					   struct vec3 p)
 {
-	if (s->kind != SHAPE_CSG)
+	if (!s->csg)
 		return s->obj->interior ? s->obj : NULL;
 	if (s->inverse)
 		return s->obj->interior ? s->obj : NULL;

@@ -34,18 +34,16 @@ struct hit {
 	const struct sc_texture *texture;	/* resolved (mesh face textures) */
 	const struct sc_interior *interior;	/* NULL: not a solid with one */
 	uint32_t prim_id;	/* index of the primitive: a surface's identity */
-	/* Which face of the primitive: box 0..5 (-x +x -y +y -z +z);
-	 * cylinder and cone 0 side, 1 base cap, 2 far cap; prism 0 cap at
-	 * h1, 1 cap at h2, 2 + k side of outline piece k; sor 0 base, 1 top,
-	 * 2 + k piece k; lathe the outline piece; mesh the triangle's index
-	 * (prim_id is then the mesh); else 0.  A hit on CSG reports the leaf
-	 * primitive it is on. */
+	/* Which face of the primitive, as its kind numbers them (the head
+	 * comment of geom/KIND.c); a surface of faces gives the triangle's
+	 * index (prim_id is then the whole surface); else 0.  A hit on CSG
+	 * reports the leaf primitive it is on. */
 	uint32_t face;
 	/* Chart coordinates of the surface (prim_id, face), in world length
 	 * units and roughly isometric, for illumination maps: planar
-	 * surfaces use 2D coordinates in their plane (each mesh triangle in
-	 * its own); spheres, cylinders, cones, tori, lathes and sors an
-	 * angle times radius and a height or second angle times radius. */
+	 * surfaces use 2D coordinates in their plane (each triangle of a
+	 * surface of faces in its own); curved surfaces an angle times radius
+	 * and a height or second angle times radius. */
 	struct vec2 uv;
 	/* The magnitude of the numbers p was computed from (the corners of
 	 * the triangle hit, the primitive's extent and its transform), which
@@ -74,7 +72,7 @@ void world_free(struct world *w);
 bool world_intersect(const struct world *w, const struct ray *ray,
 		     struct hit *h);
 /* The same but for the chart: h->uv is made by world_hit_chart, only for
- * the hits that need it (the chart of a sphere or a torus costs as much as
+ * the hits that need it (the chart of a curved surface costs as much as
  * finding the hit; shadow walks and most shaded points never ask). */
 bool world_intersect_nochart(const struct world *w, const struct ray *ray,
 			     struct hit *h);

@@ -44,6 +44,7 @@
 #include "base/vec.h"
 #include "base/xform.h"
 #include "cli/export_pov.h"
+#include "scene/kind.h"
 #include "scene/query.h"
 #include "spectral/optics.h"
 
@@ -770,205 +771,74 @@ static void write_interior(struct pov *p, const struct sc_interior *in)
 static void write_object(struct pov *p, const struct sc_object *o,
 			 bool may_target, const struct vec3 *shift);
 
-static const char *spline_word(enum sc_spline_kind k)
+/* The writer a kind's export hook writes through (scene/kind.h). */
+struct pov_writer {
+	struct sc_writer w;
+	struct pov *p;
+	bool at_line_start;
+};
+
+static struct pov_writer *pov_writer_of(struct sc_writer *w)
 {
-	switch (k) {
-	case SPLINE_LINEAR:	return "linear_spline";
-	case SPLINE_QUADRATIC:	return "quadratic_spline";
-	case SPLINE_CUBIC:	return "cubic_spline";
-	case SPLINE_BEZIER:	return "bezier_spline";
-	}
-	return "linear_spline";
+	return (struct pov_writer *)w;
 }
 
-static void write_vec_list(struct pov *p, const char *word,
-			   const struct vec3 *v, size_t n)
+static struct pov *line_of(struct sc_writer *w)
 {
-	open_block(p, word);
-	line(p, "%zu,", n);
-	for (size_t i = 0; i < n; i++) {
-		indent(p);
-		put_vec(p, v[i]);
-		put(p, i + 1 < n ? ",\n" : "\n");
-	}
-	close_block(p);
+	struct pov_writer *pw = pov_writer_of(w);
+	if (pw->at_line_start)
+		indent(pw->p);
+	pw->at_line_start = false;
+	return pw->p;
 }
 
-static void write_vec2_list(struct pov *p, const struct vec2 *v, size_t n)
+static void pw_text(struct sc_writer *w, const char *s)
 {
-	for (size_t i = 0; i < n; i++) {
-		indent(p);
-		put_vec2(p, v[i]);
-		put(p, i + 1 < n ? ",\n" : "\n");
-	}
+	fputs(s, line_of(w)->f);
 }
 
-static void write_index_list(struct pov *p, const char *word,
-			     const uint32_t (*idx)[3], size_t n,
-			     const int32_t *tex)
+static void pw_num(struct sc_writer *w, cs_real x)
 {
-	open_block(p, word);
-	line(p, "%zu,", n);
-	for (size_t i = 0; i < n; i++) {
-		indent(p);
-		put(p, "<%" PRIu32 ", %" PRIu32 ", %" PRIu32 ">", idx[i][0],
-		    idx[i][1], idx[i][2]);
-		if (tex && tex[i] >= 0)
-			put(p, ", %" PRId32, tex[i]);
-		put(p, i + 1 < n ? ",\n" : "\n");
-	}
-	close_block(p);
+	put_num(line_of(w), x);
 }
 
-/* mesh2's blocks.  Without normal indices, normals given per vertex go
- * with the face indices, as in POV-Ray. */
-static void write_mesh_body(struct pov *p, const struct sc_object *o)
+static void pw_vec3(struct sc_writer *w, struct vec3 v)
 {
-	const struct sc_mesh *m = &o->u.mesh;
-	bool smooth = m->normals && (m->face_normals || m->nnormals == m->nvertices);
-	write_vec_list(p, "vertex_vectors", m->vertices, m->nvertices);
-	if (smooth)
-		write_vec_list(p, "normal_vectors", m->normals, m->nnormals);
-	if (m->ntextures > 0) {
-		open_block(p, "texture_list");
-		line(p, "%zu,", m->ntextures);
-		for (size_t i = 0; i < m->ntextures; i++)
-			write_texture(p, m->textures[i], &o->xf);
-		close_block(p);
-	}
-	write_index_list(p, "face_indices", (const uint32_t(*)[3])m->faces,
-			 m->nfaces, m->ntextures > 0 ? m->face_texture : NULL);
-	if (smooth)
-		write_index_list(p, "normal_indices",
-				 (const uint32_t(*)[3])(m->face_normals
-							    ? m->face_normals
-							    : m->faces),
-				 m->nfaces, NULL);
-	if (m->has_inside_vector)
-		line_vec(p, "inside_vector", m->inside_vector);
+	put_vec(line_of(w), v);
 }
 
-static void write_prism_head(struct pov *p, const struct sc_object *o)
+static void pw_vec2(struct sc_writer *w, struct vec2 v)
 {
-	indent(p);
-	put(p, "prism { %s %s ", spline_word(o->u.prism.spline),
-	    o->u.prism.conic_sweep ? "conic_sweep" : "linear_sweep");
-	put_num(p, o->u.prism.h1);
-	put(p, ", ");
-	put_num(p, o->u.prism.h2);
-	put(p, ", %zu,\n", o->u.prism.npoints);
-	p->depth++;
-	write_vec2_list(p, o->u.prism.points, o->u.prism.npoints);
-	if (o->u.prism.open)
-		line(p, "open");
+	put_vec2(line_of(w), v);
 }
 
-/* lathe and sor; POV-Ray's lathe has no open (its ends are open). */
-static void write_profile_head(struct pov *p, const struct sc_object *o)
+static void pw_end_line(struct sc_writer *w)
 {
-	indent(p);
-	if (o->kind == OBJ_LATHE)
-		put(p, "lathe { %s %zu,\n", spline_word(o->u.lathe.spline),
-		    o->u.lathe.npoints);
-	else
-		put(p, "sor { %zu,\n", o->u.lathe.npoints);
-	p->depth++;
-	write_vec2_list(p, o->u.lathe.points, o->u.lathe.npoints);
-	if (o->kind == OBJ_SOR && o->u.lathe.open)
-		line(p, "open");
+	fputc('\n', line_of(w)->f);
+	pov_writer_of(w)->at_line_start = true;
 }
 
-static void write_triangle_head(struct pov *p, const struct sc_object *o)
+static void pw_nest(struct sc_writer *w, int change)
 {
-	indent(p);
-	put(p, o->u.triangle.smooth ? "smooth_triangle { " : "triangle { ");
-	for (int i = 0; i < 3; i++) {
-		put_vec(p, o->u.triangle.v[i]);
-		if (o->u.triangle.smooth) {
-			put(p, ", ");
-			put_vec(p, o->u.triangle.n[i]);
-		}
-		put(p, i < 2 ? ", " : "\n");
-	}
-	p->depth++;
+	pov_writer_of(w)->p->depth += change;
 }
 
-static void write_polygon_head(struct pov *p, const struct sc_object *o)
+static void pw_texture(struct sc_writer *w, const struct sc_texture *t,
+		       const struct xform *xf)
 {
-	line(p, "polygon { %zu,", o->u.polygon.npoints);
-	p->depth++;
-	const struct vec3 *pts = o->u.polygon.points;
-	for (size_t i = 0; i < o->u.polygon.npoints; i++) {
-		indent(p);
-		put_vec(p, pts[i]);
-		put(p, i + 1 < o->u.polygon.npoints ? ",\n" : "\n");
-	}
+	write_texture(pov_writer_of(w)->p, t, xf);
 }
 
-/* "sphere { <c>, r" for the simple shapes, with the geometry on one line. */
-static void write_simple_head(struct pov *p, const struct sc_object *o)
+/* A primitive's keyword and geometry, by its kind. */
+static void write_primitive_head(struct pov *p, const struct sc_kind *k,
+				 const struct sc_object *o)
 {
-	indent(p);
-	switch (o->kind) {
-	case OBJ_SPHERE:
-		put(p, "sphere { ");
-		put_vec(p, o->u.sphere.centre);
-		put(p, ", ");
-		put_num(p, o->u.sphere.radius);
-		break;
-	case OBJ_BOX:
-		put(p, "box { ");
-		put_vec(p, o->u.box.corner1);
-		put(p, ", ");
-		put_vec(p, o->u.box.corner2);
-		break;
-	case OBJ_PLANE:
-		put(p, "plane { ");
-		put_vec(p, o->u.plane.normal);
-		put(p, ", ");
-		put_num(p, o->u.plane.distance);
-		break;
-	case OBJ_CYLINDER:
-		put(p, "cylinder { ");
-		put_vec(p, o->u.cylinder.base);
-		put(p, ", ");
-		put_vec(p, o->u.cylinder.cap);
-		put(p, ", ");
-		put_num(p, o->u.cylinder.radius);
-		put(p, o->u.cylinder.open ? " open" : "");
-		break;
-	case OBJ_CONE:
-		put(p, "cone { ");
-		put_vec(p, o->u.cone.base);
-		put(p, ", ");
-		put_num(p, o->u.cone.base_radius);
-		put(p, ", ");
-		put_vec(p, o->u.cone.cap);
-		put(p, ", ");
-		put_num(p, o->u.cone.cap_radius);
-		put(p, o->u.cone.open ? " open" : "");
-		break;
-	case OBJ_DISC:
-		put(p, "disc { ");
-		put_vec(p, o->u.disc.centre);
-		put(p, ", ");
-		put_vec(p, o->u.disc.normal);
-		put(p, ", ");
-		put_num(p, o->u.disc.radius);
-		put(p, ", ");
-		put_num(p, o->u.disc.hole_radius);
-		break;
-	case OBJ_TORUS:
-		put(p, "torus { ");
-		put_num(p, o->u.torus.major);
-		put(p, ", ");
-		put_num(p, o->u.torus.minor);
-		break;
-	default:
-		break;
-	}
-	put(p, "\n");
-	p->depth++;
+	struct pov_writer pw = {
+		{ pw_text, pw_num, pw_vec3, pw_vec2, pw_end_line, pw_nest,
+		  pw_texture },
+		p, true,
+	};
+	k->export_pov(&pw.w, o);
 }
 
 static const char *csg_word(enum sc_object_kind k)
@@ -1014,35 +884,13 @@ static bool writes_interior(const struct pov *p, const struct sc_object *o)
 /* The object's keyword and geometry; leaves the block open, one deeper. */
 static void write_head(struct pov *p, const struct sc_object *o, bool may_target)
 {
-	switch (o->kind) {
-	case OBJ_TRIANGLE:
-		write_triangle_head(p, o);
-		break;
-	case OBJ_POLYGON:
-		write_polygon_head(p, o);
-		break;
-	case OBJ_MESH:
-		open_block(p, "mesh2");
-		write_mesh_body(p, o);
-		break;
-	case OBJ_PRISM:
-		write_prism_head(p, o);
-		break;
-	case OBJ_LATHE:
-	case OBJ_SOR:
-		write_profile_head(p, o);
-		break;
-	case OBJ_UNION:
-	case OBJ_MERGE:
-	case OBJ_INTERSECTION:
-	case OBJ_DIFFERENCE:
-		open_block(p, csg_word(o->kind));
-		write_children(p, o, may_target);
-		break;
-	default:
-		write_simple_head(p, o);
-		break;
+	const struct sc_kind *k = sc_kind_of(o->kind);
+	if (k) {
+		write_primitive_head(p, k, o);
+		return;
 	}
+	open_block(p, csg_word(o->kind));
+	write_children(p, o, may_target);
 }
 
 static void write_photons(struct pov *p, const struct sc_object *o, bool target)

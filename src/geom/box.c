@@ -9,11 +9,59 @@
 
 #include "geom/geom.h"
 
-bool box_init(struct shape *s, const struct sc_object *o)
+struct box_data {
+	struct vec3 lo, hi;
+};
+_Static_assert(sizeof(struct box_data) <= SHAPE_DATA_BYTES, "room");
+
+static struct box_data *data(const struct shape *s)
 {
-	shape_init_common(s, SHAPE_BOX, o);
-	s->u.box.lo = v3_min(o->u.box.corner1, o->u.box.corner2);
-	s->u.box.hi = v3_max(o->u.box.corner1, o->u.box.corner2);
+	return shape_data(s);
+}
+
+/* ---------------------------------------------------------- language */
+
+static void box_read(struct sc_reader *r, struct sc_object *o)
+{
+	o->u.box.corner1 = r->vector(r, "first corner expected");
+	o->u.box.corner2 = r->vector(r, "second corner expected after the "
+				     "first");
+}
+
+static bool box_extent(const struct sc_object *o, struct aabb *out)
+{
+	*out = (struct aabb){ v3_min(o->u.box.corner1, o->u.box.corner2),
+			      v3_max(o->u.box.corner1, o->u.box.corner2) };
+	return true;
+}
+
+static void box_dump(struct sc_writer *w, const struct sc_object *o)
+{
+	w->text(w, "corners ");
+	w->vec3(w, o->u.box.corner1);
+	w->text(w, " ");
+	w->vec3(w, o->u.box.corner2);
+	w->end_line(w);
+}
+
+static void box_export(struct sc_writer *w, const struct sc_object *o)
+{
+	w->text(w, "box { ");
+	w->vec3(w, o->u.box.corner1);
+	w->text(w, ", ");
+	w->vec3(w, o->u.box.corner2);
+	w->end_line(w);
+	w->nest(w, 1);
+}
+
+/* ---------------------------------------------------------- geometry */
+
+static bool box_init(struct shape *s, const struct sc_object *o,
+		     struct arena *arena)
+{
+	(void)arena;
+	data(s)->lo = v3_min(o->u.box.corner1, o->u.box.corner2);
+	data(s)->hi = v3_max(o->u.box.corner1, o->u.box.corner2);
 	return true;
 }
 
@@ -62,10 +110,10 @@ static void set_coord(struct vec3 *p, int axis, cs_real v)
 		p->z = v;
 }
 
-bool box_intersect(const struct shape *s, const struct geom_ray *r,
-		   struct geom_hit *h)
+static bool box_intersect(const struct shape *s, const struct geom_ray *r,
+			  struct geom_hit *h)
 {
-	struct vec3 lo = s->u.box.lo, hi = s->u.box.hi;
+	struct vec3 lo = data(s)->lo, hi = data(s)->hi;
 	struct slab_hits sh;
 	if (!box_slabs(lo, hi, r, &sh))
 		return false;
@@ -90,29 +138,48 @@ bool box_intersect(const struct shape *s, const struct geom_ray *r,
 
 /* The point clamped into the box (six comparisons), only for the hit that
  * is kept. */
-void box_finish(const struct shape *s, struct geom_hit *h)
+static void box_finish(const struct shape *s, struct geom_hit *h)
 {
-	h->p = v3_max(s->u.box.lo, v3_min(s->u.box.hi, h->p));
+	h->p = v3_max(data(s)->lo, v3_min(data(s)->hi, h->p));
 	h->local = h->p;
 }
 
 /* The face's two other coordinates, from the low corner. */
-struct vec2 box_chart(const struct shape *s, const struct geom_hit *h)
+static struct vec2 box_chart(const struct shape *s, const struct geom_hit *h)
 {
-	struct vec3 q = v3_sub(h->local, s->u.box.lo);
+	struct vec3 q = v3_sub(h->local, data(s)->lo);
 	int axis = (int)h->face / 2;
 	int u = (axis + 1) % 3, v = (axis + 2) % 3;
 	return (struct vec2){ v3_get(q, u), v3_get(q, v) };
 }
 
-bool box_inside(const struct shape *s, struct vec3 p)
+static bool box_inside(const struct shape *s, struct vec3 p)
 {
-	struct vec3 lo = s->u.box.lo, hi = s->u.box.hi;
+	struct vec3 lo = data(s)->lo, hi = data(s)->hi;
 	return p.x > lo.x && p.x < hi.x && p.y > lo.y && p.y < hi.y &&
 	       p.z > lo.z && p.z < hi.z;
 }
 
-struct aabb box_bounds(const struct shape *s)
+static struct aabb box_bounds(const struct shape *s)
 {
-	return (struct aabb){ s->u.box.lo, s->u.box.hi };
+	return (struct aabb){ data(s)->lo, data(s)->hi };
 }
+
+static const struct shape_ops box_shape = {
+	.init = box_init,
+	.intersect = box_intersect,
+	.finish = box_finish,
+	.chart = box_chart,
+	.inside = box_inside,
+	.bounds = box_bounds,
+};
+
+const struct sc_kind box_kind = {
+	.name = "box",
+	.kind = OBJ_BOX,
+	.read = box_read,
+	.extent = box_extent,
+	.dump = box_dump,
+	.export_pov = box_export,
+	.shape = &box_shape,
+};

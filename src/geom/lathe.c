@@ -19,21 +19,77 @@
 
 #include "geom/geom.h"
 
-bool lathe_init(struct shape *s, const struct sc_object *o,
-		struct arena *arena)
+struct lathe_data {
+	struct spline_seg *segs;
+	size_t nsegs;
+	struct vec2 lo, hi;	/* (r, y) bounds */
+};
+_Static_assert(sizeof(struct lathe_data) <= SHAPE_DATA_BYTES, "room");
+
+static struct lathe_data *data(const struct shape *s)
 {
-	shape_init_common(s, SHAPE_LATHE, o);
+	return shape_data(s);
+}
+
+/* ------------------------------------------------------------ scene */
+
+/* its block is read by the evaluator (ev_mesh.c) */
+
+/* bounded by the control points, which hold the curve for Bezier pieces
+ * and nearly so for the others */
+static bool lathe_extent(const struct sc_object *o, struct aabb *out)
+{
+	cs_real r = 0, lo = INFINITY, hi = -INFINITY;
+	for (size_t i = 0; i < o->u.lathe.npoints; i++) {
+		struct vec2 p = o->u.lathe.points[i];
+		r = fmax(r, fabs(p.x));
+		lo = fmin(lo, p.y);
+		hi = fmax(hi, p.y);
+	}
+	*out = (struct aabb){ v3(-r, lo, -r), v3(r, hi, r) };
+	return true;
+}
+
+static struct aabb lathe_reach(const struct sc_object *o)
+{
+	return spline_profile_reach(o->u.lathe.points, o->u.lathe.npoints);
+}
+
+static void lathe_dump(struct sc_writer *w, const struct sc_object *o)
+{
+	sc_write(w, "%s%s", spline_keyword(o->u.lathe.spline),
+		 o->u.lathe.open ? " open" : "");
+	w->end_line(w);
+	spline_write_points(w, "point ", o->u.lathe.points, o->u.lathe.npoints,
+			    "");
+}
+
+/* POV-Ray's lathe has no open (its ends are open). */
+static void lathe_export(struct sc_writer *w, const struct sc_object *o)
+{
+	sc_write(w, "lathe { %s %zu,", spline_keyword(o->u.lathe.spline),
+		 o->u.lathe.npoints);
+	w->end_line(w);
+	w->nest(w, 1);
+	spline_write_points(w, "", o->u.lathe.points, o->u.lathe.npoints, ",");
+}
+
+/* ---------------------------------------------------------- geometry */
+
+static bool lathe_init(struct shape *s, const struct sc_object *o,
+		       struct arena *arena)
+{
 	size_t n = o->u.lathe.npoints;
 	if (n < 2)
 		return false;
-	s->u.lathe.segs = ARENA_ARRAY(arena, struct spline_seg, n);
-	s->u.lathe.nsegs = spline_lathe_segments(o->u.lathe.spline,
+	data(s)->segs = ARENA_ARRAY(arena, struct spline_seg, n);
+	data(s)->nsegs = spline_profile_segments(o->u.lathe.spline,
 						 o->u.lathe.points, n,
-						 s->u.lathe.segs);
-	if (s->u.lathe.nsegs == 0)
+						 data(s)->segs);
+	if (data(s)->nsegs == 0)
 		return false;
-	spline_orient(s->u.lathe.segs, s->u.lathe.nsegs);
-	spline_bounds(s->u.lathe.segs, s->u.lathe.nsegs, &s->u.lathe.lo, &s->u.lathe.hi);
+	spline_orient(data(s)->segs, data(s)->nsegs);
+	spline_bounds(data(s)->segs, data(s)->nsegs, &data(s)->lo, &data(s)->hi);
 	return true;
 }
 
@@ -63,10 +119,10 @@ static int half_quadratic(cs_real a, cs_real b, cs_real c, cs_real t[2])
 		t[0] = -c / (2 * b);
 		return 1;
 	}
-	cs_real disc = b * b - a * c;
-	if (disc < 0)
+	cs_real discr = b * b - a * c;
+	if (discr < 0)
 		return 0;
-	cs_real q = -(b + copysign(sqrt(disc), b));
+	cs_real q = -(b + copysign(sqrt(discr), b));
 	t[0] = q / a;
 	if (q == 0)
 		return 1;
@@ -196,15 +252,15 @@ static void curved_piece(const struct geom_ray *r, const struct radial *rd,
 			       poly_eval(yp, 3, roots[i]) / dy, b);
 }
 
-bool lathe_intersect(const struct shape *s, const struct geom_ray *r,
-		     struct geom_hit *h)
+static bool lathe_intersect(const struct shape *s, const struct geom_ray *r,
+			    struct geom_hit *h)
 {
 	struct vec3 o = r->org, d = r->dir;
 	struct radial rd = { d.x * d.x + d.z * d.z, o.x * d.x + o.z * d.z,
 			     o.x * o.x + o.z * o.z };
 	struct lathe_best b = { INFINITY, 0, -1 };
-	for (size_t k = 0; k < s->u.lathe.nsegs; k++) {
-		const struct spline_seg *g = &s->u.lathe.segs[k];
+	for (size_t k = 0; k < data(s)->nsegs; k++) {
+		const struct spline_seg *g = &data(s)->segs[k];
 		if (g->a.x == 0 && g->a.y == 0 && g->b.x == 0 && g->b.y == 0)
 			linear_piece(r, &rd, g, (int)k, &b);
 		else
@@ -212,7 +268,7 @@ bool lathe_intersect(const struct shape *s, const struct geom_ray *r,
 	}
 	if (b.seg < 0)
 		return false;
-	const struct spline_seg *g = &s->u.lathe.segs[b.seg];
+	const struct spline_seg *g = &data(s)->segs[b.seg];
 	struct vec2 q = spline_at(g, b.s), tg = spline_tangent(g, b.s);
 	struct vec3 p = v3_madd(o, d, b.t);
 	cs_real rho = sqrt(p.x * p.x + p.z * p.z), radius = fabs(q.x);
@@ -231,21 +287,40 @@ bool lathe_intersect(const struct shape *s, const struct geom_ray *r,
 }
 
 /* The angle times the outline's radius, and the height. */
-struct vec2 lathe_chart(const struct shape *s, const struct geom_hit *h)
+static struct vec2 lathe_chart(const struct shape *s, const struct geom_hit *h)
 {
-	struct vec2 q = spline_at(&s->u.lathe.segs[h->face], h->local.y);
+	struct vec2 q = spline_at(&data(s)->segs[h->face], h->local.y);
 	return (struct vec2){ atan2(h->local.z, h->local.x) * fabs(q.x), q.y };
 }
 
-bool lathe_inside(const struct shape *s, struct vec3 p)
+static bool lathe_inside(const struct shape *s, struct vec3 p)
 {
 	struct vec2 q = { sqrt(p.x * p.x + p.z * p.z), p.y };
-	return spline_encloses(s->u.lathe.segs, s->u.lathe.nsegs, q);
+	return spline_encloses(data(s)->segs, data(s)->nsegs, q);
 }
 
-struct aabb lathe_bounds(const struct shape *s)
+static struct aabb lathe_bounds(const struct shape *s)
 {
-	cs_real r = fmax(fabs(s->u.lathe.lo.x), fabs(s->u.lathe.hi.x));
-	return (struct aabb){ v3(-r, s->u.lathe.lo.y, -r),
-			      v3(r, s->u.lathe.hi.y, r) };
+	cs_real r = fmax(fabs(data(s)->lo.x), fabs(data(s)->hi.x));
+	return (struct aabb){ v3(-r, data(s)->lo.y, -r),
+			      v3(r, data(s)->hi.y, r) };
 }
+
+static const struct shape_ops lathe_shape = {
+	.init = lathe_init,
+	.intersect = lathe_intersect,
+	.chart = lathe_chart,
+	.inside = lathe_inside,
+	.bounds = lathe_bounds,
+};
+
+const struct sc_kind lathe_kind = {
+	.name = "lathe",
+	.kind = OBJ_LATHE,
+	.sturm = true,
+	.extent = lathe_extent,
+	.reach = lathe_reach,
+	.dump = lathe_dump,
+	.export_pov = lathe_export,
+	.shape = &lathe_shape,
+};

@@ -1,6 +1,6 @@
 /*
  * poly.c: real roots of a polynomial inside a bounded interval, for the
- * torus (quartic), lathe (up to degree 6), sor and prism (cubic) solvers.
+ * curved kinds' solvers (quartics, sextics, cubics).
  *
  * The method is Yuksel's (High-Performance Polynomial Root Finding for
  * Graphics, HPG 2022): the roots of the derivative, found recursively,
@@ -70,10 +70,10 @@ static int quadratic_roots(const cs_real *c, cs_real lo, cs_real hi,
 			   cs_real *roots)
 {
 	cs_real a = c[2], b = c[1], k = c[0];
-	cs_real disc = b * b - 4 * a * k;
-	if (disc < 0)
+	cs_real discr = b * b - 4 * a * k;
+	if (discr < 0)
 		return 0;
-	cs_real q = -0.5 * (b + copysign(sqrt(disc), b));
+	cs_real q = -0.5 * (b + copysign(sqrt(discr), b));
 	cs_real r0 = q / a, r1 = q != 0 ? k / q : 0;
 	if (r0 > r1) {
 		cs_real s = r0;

@@ -11,6 +11,53 @@
 
 #include "geom/geom.h"
 
+struct polygon_data {
+	struct vec3 origin, e1, e2, normal;	/* plane frame */
+	struct vec2 *pts;	/* edges pts[2k] -> pts[2k+1] */
+	size_t nedges;
+	struct vec2 lo, hi;
+};
+_Static_assert(sizeof(struct polygon_data) <= SHAPE_DATA_BYTES, "room");
+
+static struct polygon_data *data(const struct shape *s)
+{
+	return shape_data(s);
+}
+
+/* ------------------------------------------------------------ scene */
+
+/* its block is read by the evaluator (ev_mesh.c) */
+
+static bool polygon_extent(const struct sc_object *o, struct aabb *out)
+{
+	*out = geom_points_box(o->u.polygon.points, o->u.polygon.npoints);
+	return true;
+}
+
+static void polygon_dump(struct sc_writer *w, const struct sc_object *o)
+{
+	for (size_t i = 0; i < o->u.polygon.npoints; i++) {
+		w->text(w, "point ");
+		w->vec3(w, o->u.polygon.points[i]);
+		w->end_line(w);
+	}
+}
+
+static void polygon_export(struct sc_writer *w, const struct sc_object *o)
+{
+	size_t n = o->u.polygon.npoints;
+	sc_write(w, "polygon { %zu,", n);
+	w->end_line(w);
+	w->nest(w, 1);
+	for (size_t i = 0; i < n; i++) {
+		w->vec3(w, o->u.polygon.points[i]);
+		w->text(w, i + 1 < n ? "," : "");
+		w->end_line(w);
+	}
+}
+
+/* ---------------------------------------------------------- geometry */
+
 static bool same_point(struct vec3 a, struct vec3 b)
 {
 	return a.x == b.x && a.y == b.y && a.z == b.z;
@@ -40,24 +87,23 @@ static size_t first_outline(const struct vec3 *p, size_t n)
 
 static struct vec2 to_plane(const struct shape *s, struct vec3 p)
 {
-	struct vec3 q = v3_sub(p, s->u.polygon.origin);
-	return (struct vec2){ v3_dot(q, s->u.polygon.e1),
-			      v3_dot(q, s->u.polygon.e2) };
+	struct vec3 q = v3_sub(p, data(s)->origin);
+	return (struct vec2){ v3_dot(q, data(s)->e1),
+			      v3_dot(q, data(s)->e2) };
 }
 
 static void add_edge(struct shape *s, struct vec3 a, struct vec3 b)
 {
 	if (same_point(a, b))
 		return;
-	struct vec2 *e = s->u.polygon.pts + 2 * s->u.polygon.nedges++;
+	struct vec2 *e = data(s)->pts + 2 * data(s)->nedges++;
 	e[0] = to_plane(s, a);
 	e[1] = to_plane(s, b);
 }
 
-bool polygon_init(struct shape *s, const struct sc_object *o,
-		  struct arena *arena)
+static bool polygon_init(struct shape *s, const struct sc_object *o,
+			 struct arena *arena)
 {
-	shape_init_common(s, SHAPE_POLYGON, o);
 	const struct vec3 *p = o->u.polygon.points;
 	size_t n = o->u.polygon.npoints;
 	if (n < 3)
@@ -66,10 +112,10 @@ bool polygon_init(struct shape *s, const struct sc_object *o,
 	if (!(v3_dot(normal, normal) > 0))
 		return false;
 	normal = v3_normalize(normal);
-	s->u.polygon.normal = normal;
-	s->u.polygon.origin = p[0];
-	geom_basis(normal, &s->u.polygon.e1, &s->u.polygon.e2);
-	s->u.polygon.pts = ARENA_ARRAY(arena, struct vec2, 2 * (n + 1));
+	data(s)->normal = normal;
+	data(s)->origin = p[0];
+	geom_basis(normal, &data(s)->e1, &data(s)->e2);
+	data(s)->pts = ARENA_ARRAY(arena, struct vec2, 2 * (n + 1));
 	size_t start = 0;
 	for (size_t i = 1; i < n; i++) {
 		add_edge(s, p[i - 1], p[i]);
@@ -80,25 +126,25 @@ bool polygon_init(struct shape *s, const struct sc_object *o,
 	}
 	add_edge(s, p[n - 1], p[start]);	/* close the last, if open */
 	struct vec2 lo = { INFINITY, INFINITY }, hi = { -INFINITY, -INFINITY };
-	for (size_t i = 0; i < 2 * s->u.polygon.nedges; i++) {
-		struct vec2 q = s->u.polygon.pts[i];
+	for (size_t i = 0; i < 2 * data(s)->nedges; i++) {
+		struct vec2 q = data(s)->pts[i];
 		lo.x = fmin(lo.x, q.x), lo.y = fmin(lo.y, q.y);
 		hi.x = fmax(hi.x, q.x), hi.y = fmax(hi.y, q.y);
 	}
-	s->u.polygon.lo = lo;
-	s->u.polygon.hi = hi;
-	return s->u.polygon.nedges >= 3;
+	data(s)->lo = lo;
+	data(s)->hi = hi;
+	return data(s)->nedges >= 3;
 }
 
 /* Even-odd crossing number of q against the edges. */
 static bool polygon_covers(const struct shape *s, struct vec2 q)
 {
-	if (q.x < s->u.polygon.lo.x || q.x > s->u.polygon.hi.x ||
-	    q.y < s->u.polygon.lo.y || q.y > s->u.polygon.hi.y)
+	if (q.x < data(s)->lo.x || q.x > data(s)->hi.x ||
+	    q.y < data(s)->lo.y || q.y > data(s)->hi.y)
 		return false;
 	bool in = false;
-	const struct vec2 *e = s->u.polygon.pts;
-	for (size_t i = 0; i < s->u.polygon.nedges; i++, e += 2) {
+	const struct vec2 *e = data(s)->pts;
+	for (size_t i = 0; i < data(s)->nedges; i++, e += 2) {
 		struct vec2 a = e[0], b = e[1];
 		if ((a.y > q.y) != (b.y > q.y) &&
 		    q.x < a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y))
@@ -107,22 +153,22 @@ static bool polygon_covers(const struct shape *s, struct vec2 q)
 	return in;
 }
 
-bool polygon_intersect(const struct shape *s, const struct geom_ray *r,
-		       struct geom_hit *h)
+static bool polygon_intersect(const struct shape *s, const struct geom_ray *r,
+			      struct geom_hit *h)
 {
-	struct vec3 n = s->u.polygon.normal;
+	struct vec3 n = data(s)->normal;
 	cs_real denom = v3_dot(r->dir, n);
 	if (denom == 0)
 		return false;
-	cs_real t = v3_dot(v3_sub(s->u.polygon.origin, r->org), n) / denom;
+	cs_real t = v3_dot(v3_sub(data(s)->origin, r->org), n) / denom;
 	if (!(t > r->tmin && t < r->tmax))
 		return false;
 	struct vec2 q = to_plane(s, v3_madd(r->org, r->dir, t));
 	if (!polygon_covers(s, q))
 		return false;
 	h->t = t;
-	h->p = v3_madd(v3_madd(s->u.polygon.origin, s->u.polygon.e1, q.x),
-		       s->u.polygon.e2, q.y);
+	h->p = v3_madd(v3_madd(data(s)->origin, data(s)->e1, q.x),
+		       data(s)->e2, q.y);
 	h->n = n;
 	h->face = 0;
 	h->local = v3(q.x, q.y, 0);
@@ -130,21 +176,37 @@ bool polygon_intersect(const struct shape *s, const struct geom_ray *r,
 }
 
 /* The coordinates in the polygon's plane frame. */
-struct vec2 polygon_chart(const struct shape *s, const struct geom_hit *h)
+static struct vec2 polygon_chart(const struct shape *s, const struct geom_hit *h)
 {
 	(void)s;
 	return (struct vec2){ h->local.x, h->local.y };
 }
 
-struct aabb polygon_bounds(const struct shape *s)
+static struct aabb polygon_bounds(const struct shape *s)
 {
 	struct aabb b = aabb_empty();
-	struct vec2 lo = s->u.polygon.lo, hi = s->u.polygon.hi;
+	struct vec2 lo = data(s)->lo, hi = data(s)->hi;
 	for (int c = 0; c < 4; c++) {
 		struct vec2 q = { c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y };
-		b = aabb_add_point(b, v3_madd(v3_madd(s->u.polygon.origin,
-						      s->u.polygon.e1, q.x),
-					      s->u.polygon.e2, q.y));
+		b = aabb_add_point(b, v3_madd(v3_madd(data(s)->origin,
+						      data(s)->e1, q.x),
+					      data(s)->e2, q.y));
 	}
 	return b;
 }
+
+static const struct shape_ops polygon_shape = {
+	.init = polygon_init,
+	.intersect = polygon_intersect,
+	.chart = polygon_chart,
+	.bounds = polygon_bounds,
+};
+
+const struct sc_kind polygon_kind = {
+	.name = "polygon",
+	.kind = OBJ_POLYGON,
+	.extent = polygon_extent,
+	.dump = polygon_dump,
+	.export_pov = polygon_export,
+	.shape = &polygon_shape,
+};

@@ -14,27 +14,115 @@
 
 #include "geom/geom.h"
 
-bool prism_init(struct shape *s, const struct sc_object *o,
-		struct arena *arena)
+struct prism_data {
+	struct spline_seg *segs;
+	size_t nsegs;
+	cs_real h1, h2;
+	bool conic, open;
+	struct vec2 lo, hi;
+};
+_Static_assert(sizeof(struct prism_data) <= SHAPE_DATA_BYTES, "room");
+
+static struct prism_data *data(const struct shape *s)
 {
-	shape_init_common(s, SHAPE_PRISM, o);
+	return shape_data(s);
+}
+
+/* ------------------------------------------------------------ scene */
+
+/* its block is read by the evaluator (ev_mesh.c) */
+
+static void prism_open(struct sc_object *o)
+{
+	o->u.prism.open = true;
+}
+
+/* The outline in x-z, height along y, bounded by its control points
+ * (which hold the curve for Bezier pieces and nearly so for the others);
+ * a conic sweep scales the outline by the height. */
+static bool prism_extent(const struct sc_object *o, struct aabb *out)
+{
+	struct aabb b = aabb_empty();
+	cs_real h[2] = { o->u.prism.h1, o->u.prism.h2 };
+	for (size_t i = 0; i < o->u.prism.npoints; i++) {
+		struct vec2 p = o->u.prism.points[i];
+		for (int k = 0; k < 2; k++) {
+			cs_real f = o->u.prism.conic_sweep ? h[k] : 1;
+			b = aabb_add_point(b, v3(p.x * f, h[k], p.y * f));
+		}
+	}
+	*out = b;
+	return true;
+}
+
+/* A conservative box: the outline's largest coordinate all round (a
+ * curve may bulge past its points), scaled by the largest height for a
+ * conic sweep. */
+static struct aabb prism_reach(const struct sc_object *o)
+{
+	double scale = o->u.prism.conic_sweep ?
+		fmax(1, fmax(fabs(o->u.prism.h1), fabs(o->u.prism.h2))) : 1;
+	double r = 0;
+	for (size_t i = 0; i < o->u.prism.npoints; i++)
+		r = fmax(r, fmax(fabs(o->u.prism.points[i].x),
+				 fabs(o->u.prism.points[i].y)));
+	r *= scale;
+	double y0 = o->u.prism.h1, y1 = o->u.prism.h2;
+	return (struct aabb){ v3(-r, fmin(y0, y1), -r), v3(r, fmax(y0, y1), r) };
+}
+
+static void prism_dump(struct sc_writer *w, const struct sc_object *o)
+{
+	sc_write(w, "%s %s heights ", spline_keyword(o->u.prism.spline),
+		 o->u.prism.conic_sweep ? "conic_sweep" : "linear_sweep");
+	w->num(w, o->u.prism.h1);
+	w->text(w, " ");
+	w->num(w, o->u.prism.h2);
+	w->text(w, o->u.prism.open ? " open" : "");
+	w->end_line(w);
+	spline_write_points(w, "point ", o->u.prism.points, o->u.prism.npoints,
+			    "");
+}
+
+static void prism_export(struct sc_writer *w, const struct sc_object *o)
+{
+	sc_write(w, "prism { %s %s ", spline_keyword(o->u.prism.spline),
+		 o->u.prism.conic_sweep ? "conic_sweep" : "linear_sweep");
+	w->num(w, o->u.prism.h1);
+	w->text(w, ", ");
+	w->num(w, o->u.prism.h2);
+	sc_write(w, ", %zu,", o->u.prism.npoints);
+	w->end_line(w);
+	w->nest(w, 1);
+	spline_write_points(w, "", o->u.prism.points, o->u.prism.npoints, ",");
+	if (o->u.prism.open) {
+		w->text(w, "open");
+		w->end_line(w);
+	}
+}
+
+/* ---------------------------------------------------------- geometry */
+
+static bool prism_init(struct shape *s, const struct sc_object *o,
+		       struct arena *arena)
+{
 	size_t n = o->u.prism.npoints;
 	cs_real h1 = fmin(o->u.prism.h1, o->u.prism.h2);
 	cs_real h2 = fmax(o->u.prism.h1, o->u.prism.h2);
 	if (n < 2 || !(h2 > h1))
 		return false;
-	s->u.prism.segs = ARENA_ARRAY(arena, struct spline_seg, n);
-	s->u.prism.nsegs = spline_prism_segments(o->u.prism.spline,
+	data(s)->segs = ARENA_ARRAY(arena, struct spline_seg, n);
+	data(s)->nsegs = spline_outline_segments(o->u.prism.spline,
 						 o->u.prism.points, n,
-						 s->u.prism.segs);
-	if (s->u.prism.nsegs == 0)
+						 data(s)->segs);
+	if (data(s)->nsegs == 0)
 		return false;
-	spline_orient(s->u.prism.segs, s->u.prism.nsegs);
-	s->u.prism.h1 = h1;
-	s->u.prism.h2 = h2;
-	s->u.prism.conic = o->u.prism.conic_sweep;
-	s->u.prism.open = o->u.prism.open;
-	spline_bounds(s->u.prism.segs, s->u.prism.nsegs, &s->u.prism.lo, &s->u.prism.hi);
+	spline_orient(data(s)->segs, data(s)->nsegs);
+	data(s)->h1 = h1;
+	data(s)->h2 = h2;
+	data(s)->conic = o->u.prism.conic_sweep;
+	data(s)->open = o->u.prism.open;
+	spline_bounds(data(s)->segs, data(s)->nsegs, &data(s)->lo, &data(s)->hi);
 	return true;
 }
 
@@ -57,7 +145,7 @@ static void offer(const struct geom_ray *r, struct prism_best *b, cs_real t,
 static bool outline_point(const struct shape *s, struct vec3 p,
 			  struct vec2 *q)
 {
-	if (!s->u.prism.conic) {
+	if (!data(s)->conic) {
 		*q = (struct vec2){ p.x, p.z };
 		return true;
 	}
@@ -70,16 +158,16 @@ static bool outline_point(const struct shape *s, struct vec3 p,
 static void cap_hits(const struct shape *s, const struct geom_ray *r,
 		     struct prism_best *b)
 {
-	if (s->u.prism.open || r->dir.y == 0)
+	if (data(s)->open || r->dir.y == 0)
 		return;
-	cs_real h[2] = { s->u.prism.h1, s->u.prism.h2 };
+	cs_real h[2] = { data(s)->h1, data(s)->h2 };
 	for (int i = 0; i < 2; i++) {
 		cs_real t = (h[i] - r->org.y) / r->dir.y;
 		struct vec3 p = v3(r->org.x + t * r->dir.x, h[i],
 				   r->org.z + t * r->dir.z);
 		struct vec2 q;
 		if (outline_point(s, p, &q) &&
-		    spline_encloses(s->u.prism.segs, s->u.prism.nsegs, q))
+		    spline_encloses(data(s)->segs, data(s)->nsegs, q))
 			offer(r, b, t, 0, i, p);
 	}
 }
@@ -92,8 +180,8 @@ static void linear_side_hits(const struct shape *s, const struct geom_ray *r,
 	cs_real dd = d.x * d.x + d.z * d.z;
 	if (!(dd > 0))
 		return;
-	for (size_t k = 0; k < s->u.prism.nsegs; k++) {
-		const struct spline_seg *g = &s->u.prism.segs[k];
+	for (size_t k = 0; k < data(s)->nsegs; k++) {
+		const struct spline_seg *g = &data(s)->segs[k];
 		cs_real c[4] = {
 			d.z * (g->d.x - o.x) - d.x * (g->d.y - o.z),
 			d.z * g->c.x - d.x * g->c.y,
@@ -106,7 +194,7 @@ static void linear_side_hits(const struct shape *s, const struct geom_ray *r,
 			struct vec2 q = spline_at(g, roots[i]);
 			cs_real t = ((q.x - o.x) * d.x + (q.y - o.z) * d.z) / dd;
 			cs_real y = o.y + t * d.y;
-			if (y >= s->u.prism.h1 && y <= s->u.prism.h2)
+			if (y >= data(s)->h1 && y <= data(s)->h2)
 				offer(r, b, t, roots[i], 2 + (int)k, v3(q.x, y, q.y));
 		}
 	}
@@ -119,8 +207,8 @@ static void conic_side_hits(const struct shape *s, const struct geom_ray *r,
 {
 	struct vec3 o = r->org, d = r->dir;
 	struct vec3 m = v3_cross(o, d);
-	for (size_t k = 0; k < s->u.prism.nsegs; k++) {
-		const struct spline_seg *g = &s->u.prism.segs[k];
+	for (size_t k = 0; k < data(s)->nsegs; k++) {
+		const struct spline_seg *g = &data(s)->segs[k];
 		cs_real c[4] = {
 			m.x * g->d.x + m.y + m.z * g->d.y,
 			m.x * g->c.x + m.z * g->c.y,
@@ -136,8 +224,8 @@ static void conic_side_hits(const struct shape *s, const struct geom_ray *r,
 			cs_real t = fabs(ex) >= fabs(ez) ?
 				(q.x * o.y - o.x) / ex : (q.y * o.y - o.z) / ez;
 			cs_real y = o.y + t * d.y;
-			if (!isfinite(t) || !(y > 0) || y < s->u.prism.h1 ||
-			    y > s->u.prism.h2)
+			if (!isfinite(t) || !(y > 0) || y < data(s)->h1 ||
+			    y > data(s)->h2)
 				continue;
 			offer(r, b, t, roots[i], 2 + (int)k,
 			      v3(y * q.x, y, y * q.y));
@@ -150,7 +238,7 @@ static struct vec3 side_normal(const struct shape *s, const struct spline_seg *g
 {
 	struct vec2 t = spline_tangent(g, u);
 	struct vec3 n;
-	if (s->u.prism.conic) {
+	if (data(s)->conic) {
 		struct vec2 q = spline_at(g, u);
 		n = v3(t.y, t.x * q.y - t.y * q.x, -t.x);
 	} else {
@@ -159,12 +247,12 @@ static struct vec3 side_normal(const struct shape *s, const struct spline_seg *g
 	return v3_scale(n, g->orient);
 }
 
-bool prism_intersect(const struct shape *s, const struct geom_ray *r,
-		     struct geom_hit *h)
+static bool prism_intersect(const struct shape *s, const struct geom_ray *r,
+			    struct geom_hit *h)
 {
 	struct prism_best b = { INFINITY, 0, -1, v3(0, 0, 0) };
 	cap_hits(s, r, &b);
-	if (s->u.prism.conic)
+	if (data(s)->conic)
 		conic_side_hits(s, r, &b);
 	else
 		linear_side_hits(s, r, &b);
@@ -179,7 +267,7 @@ bool prism_intersect(const struct shape *s, const struct geom_ray *r,
 		return true;
 	}
 	h->local = v3(b.s, b.p.y, 0);
-	const struct spline_seg *g = &s->u.prism.segs[b.face - 2];
+	const struct spline_seg *g = &data(s)->segs[b.face - 2];
 	h->n = side_normal(s, g, b.s);
 	if (!(v3_dot(h->n, h->n) > 0))
 		h->n = v3_neg(r->dir);
@@ -188,32 +276,52 @@ bool prism_intersect(const struct shape *s, const struct geom_ray *r,
 
 /* The caps: x and z of the point (local); a side: the outline parameter
  * (local.x) times the piece's chord, and the height (local.y). */
-struct vec2 prism_chart(const struct shape *s, const struct geom_hit *h)
+static struct vec2 prism_chart(const struct shape *s, const struct geom_hit *h)
 {
 	if (h->face < 2)
 		return (struct vec2){ h->local.x, h->local.z };
-	const struct spline_seg *g = &s->u.prism.segs[h->face - 2];
+	const struct spline_seg *g = &data(s)->segs[h->face - 2];
 	struct vec2 chord = spline_tangent(g, 0.5);
 	return (struct vec2){ h->local.x * hypot(chord.x, chord.y), h->local.y };
 }
 
-bool prism_inside(const struct shape *s, struct vec3 p)
+static bool prism_inside(const struct shape *s, struct vec3 p)
 {
-	if (!(p.y > s->u.prism.h1 && p.y < s->u.prism.h2))
+	if (!(p.y > data(s)->h1 && p.y < data(s)->h2))
 		return false;
 	struct vec2 q;
 	return outline_point(s, p, &q) &&
-	       spline_encloses(s->u.prism.segs, s->u.prism.nsegs, q);
+	       spline_encloses(data(s)->segs, data(s)->nsegs, q);
 }
 
-struct aabb prism_bounds(const struct shape *s)
+static struct aabb prism_bounds(const struct shape *s)
 {
-	cs_real h1 = s->u.prism.h1, h2 = s->u.prism.h2;
-	struct vec2 lo = s->u.prism.lo, hi = s->u.prism.hi;
-	if (!s->u.prism.conic)
+	cs_real h1 = data(s)->h1, h2 = data(s)->h2;
+	struct vec2 lo = data(s)->lo, hi = data(s)->hi;
+	if (!data(s)->conic)
 		return (struct aabb){ v3(lo.x, h1, lo.y), v3(hi.x, h2, hi.y) };
 	return (struct aabb){
 		v3(fmin(lo.x * h1, lo.x * h2), h1, fmin(lo.y * h1, lo.y * h2)),
 		v3(fmax(hi.x * h1, hi.x * h2), h2, fmax(hi.y * h1, hi.y * h2)),
 	};
 }
+
+static const struct shape_ops prism_shape = {
+	.init = prism_init,
+	.intersect = prism_intersect,
+	.chart = prism_chart,
+	.inside = prism_inside,
+	.bounds = prism_bounds,
+};
+
+const struct sc_kind prism_kind = {
+	.name = "prism",
+	.kind = OBJ_PRISM,
+	.open = prism_open,
+	.sturm = true,
+	.extent = prism_extent,
+	.reach = prism_reach,
+	.dump = prism_dump,
+	.export_pov = prism_export,
+	.shape = &prism_shape,
+};

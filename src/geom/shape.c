@@ -1,7 +1,7 @@
 /*
  * shape.c: what every shape shares: building one from a scene object, and
- * the world-space intersection, inside test and bounds that dispatch to the
- * primitive files.  Rays go to shape space with the inverse transform and
+ * the world-space intersection, inside test and bounds that go to the
+ * kind's operations (struct shape_ops).  Rays go to shape space with the inverse transform and
  * are not renormalised (t is shared); normals come back with the inverse
  * transpose, and inverse shapes flip them.
  */
@@ -20,11 +20,11 @@ static cs_real linear_det(const struct mat34 *m)
 	       a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
 }
 
-void shape_init_common(struct shape *s, enum shape_kind kind,
+void shape_init_common(struct shape *s, const struct shape_ops *ops,
 		       const struct sc_object *obj)
 {
 	memset(s, 0, sizeof *s);
-	s->kind = kind;
+	s->ops = ops;
 	s->obj = obj;
 	s->inverse = obj->inverse;
 	s->no_shadow = obj->no_shadow;
@@ -33,6 +33,14 @@ void shape_init_common(struct shape *s, enum shape_kind kind,
 	/* a similarity scales lengths by the cube root of its determinant;
 	 * for other transforms it is the mean, which is all a chart needs */
 	s->uv_scale = s->has_xf ? cbrt(fabs(linear_det(&s->xf.fwd))) : 1;
+}
+
+void shape_init_csg(struct shape *s, enum csg_op op,
+		    const struct sc_object *obj)
+{
+	shape_init_common(s, NULL, obj);
+	s->csg = true;
+	s->u.csg.op = op;
 }
 
 void shape_set_frame(struct shape *s, const struct xform *frame)
@@ -44,49 +52,17 @@ void shape_set_frame(struct shape *s, const struct xform *frame)
 bool shape_init_primitive(struct shape *s, const struct sc_object *obj,
 			  struct arena *arena)
 {
-	switch (obj->kind) {
-	case OBJ_SPHERE: return sphere_init(s, obj);
-	case OBJ_BOX: return box_init(s, obj);
-	case OBJ_PLANE: return plane_init(s, obj);
-	case OBJ_CYLINDER: return cylinder_init(s, obj);
-	case OBJ_CONE: return cone_init(s, obj);
-	case OBJ_DISC: return disc_init(s, obj);
-	case OBJ_TORUS: return torus_init(s, obj);
-	case OBJ_TRIANGLE: return triangle_init(s, obj);
-	case OBJ_POLYGON: return polygon_init(s, obj, arena);
-	case OBJ_PRISM: return prism_init(s, obj, arena);
-	case OBJ_LATHE: return lathe_init(s, obj, arena);
-	case OBJ_SOR: return sor_init(s, obj, arena);
-	default: return false;
-	}
-}
-
-static bool primitive_intersect(const struct shape *s,
-				const struct geom_ray *r, struct geom_hit *h)
-{
-	switch (s->kind) {
-	case SHAPE_SPHERE: return sphere_intersect(s, r, h);
-	case SHAPE_BOX: return box_intersect(s, r, h);
-	case SHAPE_PLANE: return plane_intersect(s, r, h);
-	case SHAPE_CYLINDER:
-	case SHAPE_CONE: return cone_intersect(s, r, h);
-	case SHAPE_DISC: return disc_intersect(s, r, h);
-	case SHAPE_TORUS: return torus_intersect(s, r, h);
-	case SHAPE_TRIANGLE: return triangle_intersect(s, r, h);
-	case SHAPE_POLYGON: return polygon_intersect(s, r, h);
-	case SHAPE_MESH: return mesh_intersect(s, r, h);
-	case SHAPE_PRISM: return prism_intersect(s, r, h);
-	case SHAPE_LATHE: return lathe_intersect(s, r, h);
-	case SHAPE_SOR: return sor_intersect(s, r, h);
-	case SHAPE_CSG: break;
-	}
-	return false;
+	const struct sc_kind *k = sc_kind_of(obj->kind);
+	if (!k)
+		return false;
+	shape_init_common(s, k->shape, obj);
+	return k->shape->init(s, obj, arena);
 }
 
 bool shape_intersect_local(const struct shape *s, const struct geom_ray *ray,
 			   struct geom_hit *h)
 {
-	if (s->kind == SHAPE_CSG)
+	if (s->csg)
 		return csg_intersect(s, ray, h);
 	struct geom_ray r = *ray;
 	if (s->has_xf) {
@@ -95,17 +71,15 @@ bool shape_intersect_local(const struct shape *s, const struct geom_ray *ray,
 	}
 	h->ns = v3(0, 0, 0);
 	h->uv = (struct vec2){ 0, 0 };
-	return primitive_intersect(s, &r, h);
+	return s->ops->intersect(s, &r, h);
 }
 
 void shape_hit_finish(const struct shape *s, struct geom_hit *h)
 {
-	if (s->kind == SHAPE_CSG)
+	if (s->csg)
 		return;
-	if (s->kind == SHAPE_SPHERE)
-		sphere_finish(s, h);
-	else if (s->kind == SHAPE_BOX)
-		box_finish(s, h);
+	if (s->ops->finish)
+		s->ops->finish(s, h);
 	if (s->has_xf) {
 		h->p = xf_point(&s->xf.fwd, h->p);
 		h->n = xf_normal(&s->xf, h->n);
@@ -121,34 +95,10 @@ void shape_hit_finish(const struct shape *s, struct geom_hit *h)
 	h->leaf = s;
 }
 
-/* The chart in shape-space lengths; the kinds that make it while they
- * intersect have left it in h->uv. */
-static struct vec2 primitive_chart(const struct shape *s,
-				   const struct geom_hit *h)
-{
-	switch (s->kind) {
-	case SHAPE_SPHERE: return sphere_chart(s, h);
-	case SHAPE_BOX: return box_chart(s, h);
-	case SHAPE_PLANE: return plane_chart(s, h);
-	case SHAPE_CYLINDER:
-	case SHAPE_CONE: return cone_chart(s, h);
-	case SHAPE_DISC: return disc_chart(s, h);
-	case SHAPE_TORUS: return torus_chart(s, h);
-	case SHAPE_POLYGON: return polygon_chart(s, h);
-	case SHAPE_PRISM: return prism_chart(s, h);
-	case SHAPE_LATHE: return lathe_chart(s, h);
-	case SHAPE_SOR: return sor_chart(s, h);
-	case SHAPE_TRIANGLE:
-	case SHAPE_MESH:
-	case SHAPE_CSG: break;
-	}
-	return h->uv;
-}
-
 void shape_hit_chart(struct geom_hit *h)
 {
 	const struct shape *s = h->leaf;
-	struct vec2 uv = primitive_chart(s, h);
+	struct vec2 uv = s->ops->chart ? s->ops->chart(s, h) : h->uv;
 	h->uv = (struct vec2){ uv.x * s->uv_scale, uv.y * s->uv_scale };
 }
 
@@ -162,105 +112,90 @@ bool shape_intersect(const struct shape *s, const struct geom_ray *ray,
 	return true;
 }
 
-/* Inside of the primitive itself in shape space; surfaces that enclose
- * nothing (triangles, polygons, meshes without inside_vector) have none. */
-static bool primitive_inside(const struct shape *s, struct vec3 p)
-{
-	switch (s->kind) {
-	case SHAPE_SPHERE: return sphere_inside(s, p);
-	case SHAPE_BOX: return box_inside(s, p);
-	case SHAPE_PLANE: return plane_inside(s, p);
-	case SHAPE_CYLINDER:
-	case SHAPE_CONE: return cone_inside(s, p);
-	case SHAPE_DISC: return disc_inside(s, p);
-	case SHAPE_TORUS: return torus_inside(s, p);
-	case SHAPE_MESH: return mesh_inside(s, p);
-	case SHAPE_PRISM: return prism_inside(s, p);
-	case SHAPE_LATHE: return lathe_inside(s, p);
-	case SHAPE_SOR: return sor_inside(s, p);
-	case SHAPE_TRIANGLE:
-	case SHAPE_POLYGON:
-	case SHAPE_CSG: break;
-	}
-	return false;
-}
-
-static bool has_inside(const struct shape *s)
-{
-	return s->kind != SHAPE_TRIANGLE && s->kind != SHAPE_POLYGON &&
-	       !(s->kind == SHAPE_MESH && !s->u.mesh.solid);
-}
-
 bool shape_inside(const struct shape *s, struct vec3 p)
 {
-	if (s->kind == SHAPE_CSG)
+	if (s->csg)
 		return csg_inside(s, p);
 	/* as POV-Ray: a surface with no inside stays so when inverted */
-	if (!has_inside(s))
+	if (!s->ops->inside)
 		return false;
 	if (s->has_xf)
 		p = xf_point(&s->xf.inv, p);
-	return primitive_inside(s, p) != s->inverse;
-}
-
-static struct aabb primitive_bounds(const struct shape *s)
-{
-	switch (s->kind) {
-	case SHAPE_SPHERE: return sphere_bounds(s);
-	case SHAPE_BOX: return box_bounds(s);
-	case SHAPE_CYLINDER:
-	case SHAPE_CONE: return cone_bounds(s);
-	case SHAPE_DISC: return disc_bounds(s);
-	case SHAPE_TORUS: return torus_bounds(s);
-	case SHAPE_TRIANGLE: return triangle_bounds(s);
-	case SHAPE_POLYGON: return polygon_bounds(s);
-	case SHAPE_PRISM: return prism_bounds(s);
-	case SHAPE_LATHE: return lathe_bounds(s);
-	case SHAPE_SOR: return sor_bounds(s);
-	case SHAPE_MESH: {
-		struct aabb b = aabb_empty();
-		struct vec3 v[3];
-		for (size_t f = 0; f < s->u.mesh.mesh->nfaces; f++) {
-			mesh_face_corners(s->u.mesh.mesh, &s->obj->xf,
-					  s->obj->has_xf, f, v);
-			for (int k = 0; k < 3; k++)
-				b = aabb_add_point(b, v[k]);
-		}
-		return b;
-	}
-	case SHAPE_PLANE:
-	case SHAPE_CSG: break;
-	}
-	return aabb_empty();
-}
-
-/* The exact box of a transformed sphere (an ellipsoid). */
-static struct aabb ellipsoid_bounds(const struct shape *s)
-{
-	struct vec3 c = xf_point(&s->xf.fwd, s->u.sphere.centre);
-	cs_real e[3];
-	for (int i = 0; i < 3; i++) {
-		const cs_real *row = s->xf.fwd.m[i];
-		e[i] = s->u.sphere.radius *
-		       sqrt(row[0] * row[0] + row[1] * row[1] + row[2] * row[2]);
-	}
-	struct vec3 ext = v3(e[0], e[1], e[2]);
-	return (struct aabb){ v3_sub(c, ext), v3_add(c, ext) };
+	return s->ops->inside(s, p) != s->inverse;
 }
 
 bool shape_bounds(const struct shape *s, struct aabb *out)
 {
-	if (s->kind == SHAPE_CSG)
+	if (s->csg)
 		return csg_bounds(s, out);
-	if (s->inverse || s->kind == SHAPE_PLANE)
+	if (s->inverse || !s->ops->bounds)
 		return false;
-	if (s->kind == SHAPE_SPHERE && s->has_xf)
-		*out = ellipsoid_bounds(s);
+	if (s->has_xf && s->ops->world_bounds)
+		*out = s->ops->world_bounds(s);
 	else if (s->has_xf)
-		*out = xf_aabb(&s->xf.fwd, primitive_bounds(s));
+		*out = xf_aabb(&s->xf.fwd, s->ops->bounds(s));
 	else
-		*out = primitive_bounds(s);
+		*out = s->ops->bounds(s);
 	return true;
+}
+
+/* A box whose centre is further from the origin than this many times its
+ * half size is far (geom_box_far): in world-space floats what it holds
+ * would be rounded to more than 2^-21 of its size. */
+#define FAR_FOR_SIZE 8
+
+static cs_real largest_abs(struct vec3 a)
+{
+	return fmax(fabs(a.x), fmax(fabs(a.y), fabs(a.z)));
+}
+
+bool geom_box_far(struct aabb b)
+{
+	struct vec3 c = v3_scale(v3_add(b.lo, b.hi), 0.5);
+	return largest_abs(c) > FAR_FOR_SIZE * 0.5 * largest_abs(v3_sub(b.hi, b.lo));
+}
+
+struct aabb geom_circle_box(struct vec3 c, struct vec3 n, cs_real r)
+{
+	struct vec3 e = v3(r * sqrt(fmax(0, 1 - n.x * n.x)),
+			   r * sqrt(fmax(0, 1 - n.y * n.y)),
+			   r * sqrt(fmax(0, 1 - n.z * n.z)));
+	return (struct aabb){ v3_sub(c, e), v3_add(c, e) };
+}
+
+struct aabb geom_capped_box(struct vec3 a, struct vec3 b, cs_real ra,
+			    cs_real rb)
+{
+	struct vec3 n = v3_normalize(v3_sub(b, a));
+	return aabb_union(geom_circle_box(a, n, ra), geom_circle_box(b, n, rb));
+}
+
+struct aabb geom_points_box(const struct vec3 *p, size_t n)
+{
+	struct aabb b = aabb_empty();
+	for (size_t i = 0; i < n; i++)
+		b = aabb_add_point(b, p[i]);
+	return b;
+}
+
+struct xform geom_axis_frame(struct vec3 base, struct vec3 axis)
+{
+	struct vec3 e1, e2;
+	geom_basis(axis, &e1, &e2);
+	struct xform f = xf_identity();
+	struct vec3 cols[3] = { e1, e2, axis };
+	for (int j = 0; j < 3; j++) {
+		f.fwd.m[0][j] = cols[j].x, f.fwd.m[1][j] = cols[j].y;
+		f.fwd.m[2][j] = cols[j].z;
+		/* a rotation: the inverse is the transpose */
+		f.inv.m[j][0] = cols[j].x, f.inv.m[j][1] = cols[j].y;
+		f.inv.m[j][2] = cols[j].z;
+	}
+	f.fwd.m[0][3] = base.x, f.fwd.m[1][3] = base.y, f.fwd.m[2][3] = base.z;
+	for (int i = 0; i < 3; i++)
+		f.inv.m[i][3] = -(f.inv.m[i][0] * base.x + f.inv.m[i][1] * base.y +
+				  f.inv.m[i][2] * base.z);
+	return f;
 }
 
 void geom_basis(struct vec3 n, struct vec3 *e1, struct vec3 *e2)

@@ -18,6 +18,102 @@
 
 #include "geom/geom.h"
 
+/* One piece: r^2 = ((a u + b) u + c) u + d with u = y - y0, y0..y1. */
+struct sor_seg {
+	cs_real a, b, c, d, y0, y1, rmax;
+};
+
+struct sor_data {
+	struct sor_seg *segs;
+	size_t nsegs;
+	cs_real ymin, ymax, rmax, base_r2, cap_r2;
+	bool open;
+};
+_Static_assert(sizeof(struct sor_data) <= SHAPE_DATA_BYTES, "room");
+
+static struct sor_data *data(const struct shape *s)
+{
+	return shape_data(s);
+}
+
+/* ------------------------------------------------------------ scene */
+
+/* its block is read by the evaluator (ev_mesh.c) */
+
+static void sor_open(struct sc_object *o)
+{
+	o->u.lathe.open = true;
+}
+
+/* r^2 on one sor piece: the cubic POV-Ray fits (Compute_Sor) through
+ * (y1, r1^2) and (y2, r2^2) with slopes 2 r dr/dy, dr/dy taken from the
+ * neighbouring points. */
+static cs_real piece_r2_max(const struct vec2 *p)
+{
+	cs_real y1 = p[1].y, y2 = p[2].y, h = y2 - y1;
+	cs_real f1 = p[1].x * p[1].x, f2 = p[2].x * p[2].x;
+	cs_real k1 = 2 * p[1].x * (p[2].x - p[0].x) / (y2 - p[0].y) * h;
+	cs_real k2 = 2 * p[2].x * (p[3].x - p[1].x) / (p[3].y - y1) * h;
+	/* f(u) = a u^3 + b u^2 + k1 u + f1 for u = (y - y1) / h in [0, 1] */
+	cs_real a = 2 * f1 - 2 * f2 + k1 + k2, b = 3 * f2 - 3 * f1 - 2 * k1 - k2;
+	cs_real m = fmax(f1, f2);
+	cs_real qa = 3 * a, qb = 2 * b, qc = k1;	/* f'(u) */
+	cs_real discr = qb * qb - 4 * qa * qc;
+	cs_real u[2] = { -1, -1 };
+	if (qa != 0 && discr >= 0) {
+		u[0] = (-qb - sqrt(discr)) / (2 * qa);
+		u[1] = (-qb + sqrt(discr)) / (2 * qa);
+	} else if (qa == 0 && qb != 0) {
+		u[0] = -qc / qb;
+	}
+	for (int i = 0; i < 2; i++)
+		if (u[i] > 0 && u[i] < 1)
+			m = fmax(m, ((a * u[i] + b) * u[i] + k1) * u[i] + f1);
+	return m;
+}
+
+/* The exact radius; the surface runs from the second point to the last
+ * but one. */
+static bool sor_extent(const struct sc_object *o, struct aabb *out)
+{
+	const struct vec2 *p = o->u.lathe.points;
+	size_t n = o->u.lathe.npoints;
+	cs_real r2 = 0;
+	for (size_t i = 0; i + 3 < n; i++)
+		r2 = fmax(r2, piece_r2_max(&p[i]));
+	cs_real r = sqrt(r2);
+	*out = (struct aabb){ v3(-r, p[1].y, -r), v3(r, p[n - 2].y, r) };
+	return true;
+}
+
+static struct aabb sor_reach(const struct sc_object *o)
+{
+	return spline_profile_reach(o->u.lathe.points, o->u.lathe.npoints);
+}
+
+static void sor_dump(struct sc_writer *w, const struct sc_object *o)
+{
+	sc_write(w, "%s%s", spline_keyword(o->u.lathe.spline),
+		 o->u.lathe.open ? " open" : "");
+	w->end_line(w);
+	spline_write_points(w, "point ", o->u.lathe.points, o->u.lathe.npoints,
+			    "");
+}
+
+static void sor_export(struct sc_writer *w, const struct sc_object *o)
+{
+	sc_write(w, "sor { %zu,", o->u.lathe.npoints);
+	w->end_line(w);
+	w->nest(w, 1);
+	spline_write_points(w, "", o->u.lathe.points, o->u.lathe.npoints, ",");
+	if (o->u.lathe.open) {
+		w->text(w, "open");
+		w->end_line(w);
+	}
+}
+
+/* ---------------------------------------------------------- geometry */
+
 /* The Hermite cubic through (0, v0) and (h, v1) with slopes m0, m1, in
  * powers of u = y - y0. */
 static void hermite(struct sor_seg *g, cs_real h, cs_real v0, cs_real v1,
@@ -53,38 +149,38 @@ static cs_real slope(struct vec2 prev, struct vec2 at, struct vec2 next)
 	return dy != 0 ? 2 * at.x * (next.x - prev.x) / dy : 0;
 }
 
-bool sor_init(struct shape *s, const struct sc_object *o, struct arena *arena)
+static bool sor_init(struct shape *s, const struct sc_object *o,
+		     struct arena *arena)
 {
-	shape_init_common(s, SHAPE_SOR, o);
 	const struct vec2 *p = o->u.lathe.points;
 	size_t n = o->u.lathe.npoints;
 	if (n < 4)
 		return false;
-	s->u.sor.segs = ARENA_ARRAY(arena, struct sor_seg, n - 3);
+	data(s)->segs = ARENA_ARRAY(arena, struct sor_seg, n - 3);
 	size_t k = 0;
-	s->u.sor.rmax = 0;
+	data(s)->rmax = 0;
 	for (size_t i = 0; i + 3 < n; i++) {
 		cs_real h = p[i + 2].y - p[i + 1].y;
 		if (!(h > 0))
 			continue;	/* POV-Ray rejects such points */
-		struct sor_seg *g = &s->u.sor.segs[k++];
+		struct sor_seg *g = &data(s)->segs[k++];
 		g->y0 = p[i + 1].y;
 		g->y1 = p[i + 2].y;
 		hermite(g, h, p[i + 1].x * p[i + 1].x, p[i + 2].x * p[i + 2].x,
 			slope(p[i], p[i + 1], p[i + 2]),
 			slope(p[i + 1], p[i + 2], p[i + 3]));
 		g->rmax = seg_rmax(g);
-		s->u.sor.rmax = fmax(s->u.sor.rmax, g->rmax);
+		data(s)->rmax = fmax(data(s)->rmax, g->rmax);
 	}
-	s->u.sor.nsegs = k;
+	data(s)->nsegs = k;
 	if (k == 0)
 		return false;
-	s->u.sor.ymin = s->u.sor.segs[0].y0;
-	s->u.sor.ymax = s->u.sor.segs[k - 1].y1;
-	s->u.sor.base_r2 = fmax(0.0, seg_r2(&s->u.sor.segs[0], 0));
-	const struct sor_seg *last = &s->u.sor.segs[k - 1];
-	s->u.sor.cap_r2 = fmax(0.0, seg_r2(last, last->y1 - last->y0));
-	s->u.sor.open = o->u.lathe.open;
+	data(s)->ymin = data(s)->segs[0].y0;
+	data(s)->ymax = data(s)->segs[k - 1].y1;
+	data(s)->base_r2 = fmax(0.0, seg_r2(&data(s)->segs[0], 0));
+	const struct sor_seg *last = &data(s)->segs[k - 1];
+	data(s)->cap_r2 = fmax(0.0, seg_r2(last, last->y1 - last->y0));
+	data(s)->open = o->u.lathe.open;
 	return true;
 }
 
@@ -120,10 +216,10 @@ static bool piece_range(const struct geom_ray *r, const struct radial *rd,
 	}
 	cs_real c = rd->C - rmax * rmax;
 	if (rd->A > 0) {
-		cs_real disc = rd->B * rd->B - rd->A * c;
-		if (disc < 0)
+		cs_real discr = rd->B * rd->B - rd->A * c;
+		if (discr < 0)
 			return false;
-		cs_real q = -(rd->B + copysign(sqrt(disc), rd->B));
+		cs_real q = -(rd->B + copysign(sqrt(discr), rd->B));
 		cs_real ta = q / rd->A, tb = q != 0 ? c / q : 0;
 		*lo = fmax(*lo, fmin(ta, tb));
 		*hi = fmin(*hi, fmax(ta, tb));
@@ -168,32 +264,32 @@ static void cap_hit(const struct geom_ray *r, const struct radial *rd,
 		offer(r, b, t, face);
 }
 
-bool sor_intersect(const struct shape *s, const struct geom_ray *r,
-		   struct geom_hit *h)
+static bool sor_intersect(const struct shape *s, const struct geom_ray *r,
+			  struct geom_hit *h)
 {
 	struct vec3 o = r->org, d = r->dir;
 	struct radial rd = { d.x * d.x + d.z * d.z, o.x * d.x + o.z * d.z,
 			     o.x * o.x + o.z * o.z };
 	struct sor_best b = { INFINITY, -1 };
-	if (!s->u.sor.open) {
-		cap_hit(r, &rd, s->u.sor.ymin, s->u.sor.base_r2, 0, &b);
-		cap_hit(r, &rd, s->u.sor.ymax, s->u.sor.cap_r2, 1, &b);
+	if (!data(s)->open) {
+		cap_hit(r, &rd, data(s)->ymin, data(s)->base_r2, 0, &b);
+		cap_hit(r, &rd, data(s)->ymax, data(s)->cap_r2, 1, &b);
 	}
-	for (size_t k = 0; k < s->u.sor.nsegs; k++)
-		piece_hits(r, &rd, &s->u.sor.segs[k], 2 + (int)k, &b);
+	for (size_t k = 0; k < data(s)->nsegs; k++)
+		piece_hits(r, &rd, &data(s)->segs[k], 2 + (int)k, &b);
 	if (b.face < 0)
 		return false;
 	struct vec3 p = v3_madd(o, d, b.t);
 	h->t = b.t;
 	h->face = (uint32_t)b.face;
 	if (b.face < 2) {
-		p.y = b.face == 0 ? s->u.sor.ymin : s->u.sor.ymax;
+		p.y = b.face == 0 ? data(s)->ymin : data(s)->ymax;
 		h->p = p;
 		h->n = v3(0, b.face == 0 ? -1 : 1, 0);
 		h->local = p;
 		return true;
 	}
-	const struct sor_seg *g = &s->u.sor.segs[b.face - 2];
+	const struct sor_seg *g = &data(s)->segs[b.face - 2];
 	p.y = fmax(g->y0, fmin(g->y1, p.y));
 	cs_real u = p.y - g->y0, rho = sqrt(p.x * p.x + p.z * p.z);
 	cs_real radius = sqrt(fmax(0.0, seg_r2(g, u)));
@@ -210,37 +306,57 @@ bool sor_intersect(const struct shape *s, const struct geom_ray *r,
 
 /* Caps: their plane's x and z; pieces: the angle times the radius there,
  * and the height (from the shape-space point kept in h->local). */
-struct vec2 sor_chart(const struct shape *s, const struct geom_hit *h)
+static struct vec2 sor_chart(const struct shape *s, const struct geom_hit *h)
 {
 	struct vec3 p = h->local;
 	if (h->face < 2)
 		return (struct vec2){ p.x, p.z };
-	const struct sor_seg *g = &s->u.sor.segs[h->face - 2];
+	const struct sor_seg *g = &data(s)->segs[h->face - 2];
 	cs_real radius = sqrt(fmax(0.0, seg_r2(g, p.y - g->y0)));
 	return (struct vec2){ atan2(p.z, p.x) * radius, p.y };
 }
 
-bool sor_inside(const struct shape *s, struct vec3 p)
+static bool sor_inside(const struct shape *s, struct vec3 p)
 {
-	if (!(p.y > s->u.sor.ymin && p.y < s->u.sor.ymax))
+	if (!(p.y > data(s)->ymin && p.y < data(s)->ymax))
 		return false;
-	size_t lo = 0, hi = s->u.sor.nsegs - 1;
+	size_t lo = 0, hi = data(s)->nsegs - 1;
 	while (lo < hi) {
 		size_t mid = (lo + hi + 1) / 2;
-		if (s->u.sor.segs[mid].y0 <= p.y)
+		if (data(s)->segs[mid].y0 <= p.y)
 			lo = mid;
 		else
 			hi = mid - 1;
 	}
-	const struct sor_seg *g = &s->u.sor.segs[lo];
+	const struct sor_seg *g = &data(s)->segs[lo];
 	if (p.y > g->y1)
 		return false;	/* in a gap left by rejected points */
 	return p.x * p.x + p.z * p.z < seg_r2(g, p.y - g->y0);
 }
 
-struct aabb sor_bounds(const struct shape *s)
+static struct aabb sor_bounds(const struct shape *s)
 {
-	cs_real r = s->u.sor.rmax;
-	return (struct aabb){ v3(-r, s->u.sor.ymin, -r),
-			      v3(r, s->u.sor.ymax, r) };
+	cs_real r = data(s)->rmax;
+	return (struct aabb){ v3(-r, data(s)->ymin, -r),
+			      v3(r, data(s)->ymax, r) };
 }
+
+static const struct shape_ops sor_shape = {
+	.init = sor_init,
+	.intersect = sor_intersect,
+	.chart = sor_chart,
+	.inside = sor_inside,
+	.bounds = sor_bounds,
+};
+
+const struct sc_kind sor_kind = {
+	.name = "sor",
+	.kind = OBJ_SOR,
+	.open = sor_open,
+	.sturm = true,
+	.extent = sor_extent,
+	.reach = sor_reach,
+	.dump = sor_dump,
+	.export_pov = sor_export,
+	.shape = &sor_shape,
+};

@@ -11,12 +11,67 @@
 
 #include "geom/geom.h"
 
-bool sphere_init(struct shape *s, const struct sc_object *o)
+struct sphere_data {
+	struct vec3 centre;
+	cs_real radius;
+};
+_Static_assert(sizeof(struct sphere_data) <= SHAPE_DATA_BYTES, "room");
+
+static struct sphere_data *data(const struct shape *s)
 {
-	shape_init_common(s, SHAPE_SPHERE, o);
-	s->u.sphere.centre = o->u.sphere.centre;
-	s->u.sphere.radius = fabs(o->u.sphere.radius);
-	return s->u.sphere.radius > 0;
+	return shape_data(s);
+}
+
+/* ---------------------------------------------------------- language */
+
+static void sphere_read(struct sc_reader *r, struct sc_object *o)
+{
+	o->u.sphere.centre = r->vector(r, "centre expected");
+	o->u.sphere.radius = r->real(r, "radius expected after the centre");
+}
+
+static bool sphere_extent(const struct sc_object *o, struct aabb *out)
+{
+	cs_real r = fabs(o->u.sphere.radius);
+	struct vec3 e = v3(r, r, r);
+	*out = (struct aabb){ v3_sub(o->u.sphere.centre, e),
+			      v3_add(o->u.sphere.centre, e) };
+	return true;
+}
+
+static struct aabb sphere_reach(const struct sc_object *o)
+{
+	return aabb_around(o->u.sphere.centre, o->u.sphere.radius);
+}
+
+static void sphere_dump(struct sc_writer *w, const struct sc_object *o)
+{
+	w->text(w, "centre ");
+	w->vec3(w, o->u.sphere.centre);
+	w->text(w, " radius ");
+	w->num(w, o->u.sphere.radius);
+	w->end_line(w);
+}
+
+static void sphere_export(struct sc_writer *w, const struct sc_object *o)
+{
+	w->text(w, "sphere { ");
+	w->vec3(w, o->u.sphere.centre);
+	w->text(w, ", ");
+	w->num(w, o->u.sphere.radius);
+	w->end_line(w);
+	w->nest(w, 1);
+}
+
+/* ---------------------------------------------------------- geometry */
+
+static bool sphere_init(struct shape *s, const struct sc_object *o,
+			struct arena *arena)
+{
+	(void)arena;
+	data(s)->centre = o->u.sphere.centre;
+	data(s)->radius = fabs(o->u.sphere.radius);
+	return data(s)->radius > 0;
 }
 
 /* The two roots t0 <= t1 of |org + t dir - c| = r; false: the ray misses. */
@@ -28,10 +83,10 @@ static bool sphere_roots(struct vec3 f, struct vec3 d, cs_real r, cs_real *t0,
 		return false;
 	cs_real b = -v3_dot(f, d);
 	struct vec3 l = v3_madd(f, d, b / a);	/* f's part across the ray */
-	cs_real disc = a * (r * r - v3_dot(l, l));
-	if (disc < 0)
+	cs_real discr = a * (r * r - v3_dot(l, l));
+	if (discr < 0)
 		return false;
-	cs_real q = b + copysign(sqrt(disc), b);
+	cs_real q = b + copysign(sqrt(discr), b);
 	cs_real c = v3_dot(f, f) - r * r;
 	cs_real ta = q / a, tb = q != 0 ? c / q : 0;
 	*t0 = fmin(ta, tb);
@@ -39,11 +94,11 @@ static bool sphere_roots(struct vec3 f, struct vec3 d, cs_real r, cs_real *t0,
 	return true;
 }
 
-bool sphere_intersect(const struct shape *s, const struct geom_ray *r,
-		      struct geom_hit *h)
+static bool sphere_intersect(const struct shape *s, const struct geom_ray *r,
+			     struct geom_hit *h)
 {
-	struct vec3 c = s->u.sphere.centre;
-	cs_real radius = s->u.sphere.radius, t0, t1, t;
+	struct vec3 c = data(s)->centre;
+	cs_real radius = data(s)->radius, t0, t1, t;
 	struct vec3 f = v3_sub(r->org, c);
 	if (!sphere_roots(f, r->dir, radius, &t0, &t1))
 		return false;
@@ -60,33 +115,68 @@ bool sphere_intersect(const struct shape *s, const struct geom_ray *r,
 }
 
 /* The normal's root and the point, only for the hit that is kept. */
-void sphere_finish(const struct shape *s, struct geom_hit *h)
+static void sphere_finish(const struct shape *s, struct geom_hit *h)
 {
 	struct vec3 n = v3_normalize(h->local);
 	h->n = n;
-	h->p = v3_madd(s->u.sphere.centre, n, s->u.sphere.radius);
+	h->p = v3_madd(data(s)->centre, n, data(s)->radius);
 	h->local = n;
 }
 
 /* Longitude and colatitude, times the radius. */
-struct vec2 sphere_chart(const struct shape *s, const struct geom_hit *h)
+static struct vec2 sphere_chart(const struct shape *s, const struct geom_hit *h)
 {
 	struct vec3 n = h->local;
-	cs_real radius = s->u.sphere.radius;
+	cs_real radius = data(s)->radius;
 	return (struct vec2){ atan2(n.z, n.x) * radius,
 			      acos(fmax(-1.0, fmin(1.0, n.y))) * radius };
 }
 
-bool sphere_inside(const struct shape *s, struct vec3 p)
+static bool sphere_inside(const struct shape *s, struct vec3 p)
 {
-	struct vec3 f = v3_sub(p, s->u.sphere.centre);
-	return v3_dot(f, f) < s->u.sphere.radius * s->u.sphere.radius;
+	struct vec3 f = v3_sub(p, data(s)->centre);
+	return v3_dot(f, f) < data(s)->radius * data(s)->radius;
 }
 
-struct aabb sphere_bounds(const struct shape *s)
+static struct aabb sphere_bounds(const struct shape *s)
 {
-	cs_real r = s->u.sphere.radius;
+	cs_real r = data(s)->radius;
 	struct vec3 e = v3(r, r, r);
-	return (struct aabb){ v3_sub(s->u.sphere.centre, e),
-			      v3_add(s->u.sphere.centre, e) };
+	return (struct aabb){ v3_sub(data(s)->centre, e),
+			      v3_add(data(s)->centre, e) };
 }
+
+/* The exact box of a transformed sphere (an ellipsoid). */
+static struct aabb sphere_world_bounds(const struct shape *s)
+{
+	struct vec3 c = xf_point(&s->xf.fwd, data(s)->centre);
+	cs_real e[3];
+	for (int i = 0; i < 3; i++) {
+		const cs_real *row = s->xf.fwd.m[i];
+		e[i] = data(s)->radius *
+		       sqrt(row[0] * row[0] + row[1] * row[1] + row[2] * row[2]);
+	}
+	struct vec3 ext = v3(e[0], e[1], e[2]);
+	return (struct aabb){ v3_sub(c, ext), v3_add(c, ext) };
+}
+
+static const struct shape_ops sphere_shape = {
+	.init = sphere_init,
+	.intersect = sphere_intersect,
+	.finish = sphere_finish,
+	.chart = sphere_chart,
+	.inside = sphere_inside,
+	.bounds = sphere_bounds,
+	.world_bounds = sphere_world_bounds,
+};
+
+const struct sc_kind sphere_kind = {
+	.name = "sphere",
+	.kind = OBJ_SPHERE,
+	.read = sphere_read,
+	.extent = sphere_extent,
+	.reach = sphere_reach,
+	.dump = sphere_dump,
+	.export_pov = sphere_export,
+	.shape = &sphere_shape,
+};

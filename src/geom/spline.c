@@ -1,12 +1,12 @@
 /*
- * spline.c: the outlines of prisms and lathes as cubic polynomial pieces,
- * with POV-Ray's four spline kinds (its prism.cpp and lathe.cpp):
+ * spline.c: the outlines of swept and revolved kinds as cubic polynomial
+ * pieces, with POV-Ray's four spline kinds (as its sources make them):
  *   linear:    a piece per pair of points;
  *   quadratic: a piece from P[i+1] to P[i+2] leaving P[i+1] along
  *              (P[i+2] - P[i]) / 2 (P[i] is a control point);
  *   cubic:     Catmull-Rom from P[i+1] to P[i+2] (P[i], P[i+3] control);
  *   bezier:    each group of four points is one Bezier piece.
- * A prism outline consists of sub-outlines that end where a point repeats
+ * A closed outline consists of sub-outlines that end where a point repeats
  * the sub-outline's first point (for quadratic and cubic the first point
  * after the leading control point).  The even-odd inside test counts the
  * pieces crossed by a ray from the point towards +x.
@@ -99,8 +99,8 @@ static struct spline_seg seg_at(enum sc_spline_kind kind, const struct vec2 *p)
 	return linear_seg(p[0], p[1]);
 }
 
-size_t spline_lathe_segments(enum sc_spline_kind kind, const struct vec2 *p,
-			     size_t npoints, struct spline_seg *segs)
+size_t spline_profile_segments(enum sc_spline_kind kind, const struct vec2 *p,
+			       size_t npoints, struct spline_seg *segs)
 {
 	size_t n = 0;
 	if (kind == SPLINE_BEZIER) {
@@ -128,11 +128,11 @@ static bool near_point(struct vec2 a, struct vec2 b, cs_real tol)
 	return fabs(a.x - b.x) <= tol && fabs(a.y - b.y) <= tol;
 }
 
-size_t spline_prism_segments(enum sc_spline_kind kind, const struct vec2 *p,
-			     size_t npoints, struct spline_seg *segs)
+size_t spline_outline_segments(enum sc_spline_kind kind, const struct vec2 *p,
+			       size_t npoints, struct spline_seg *segs)
 {
 	if (kind == SPLINE_BEZIER)
-		return spline_lathe_segments(kind, p, npoints, segs);
+		return spline_profile_segments(kind, p, npoints, segs);
 	int before, after;
 	spline_reach(kind, &before, &after);
 	cs_real tol = SAME_POINT * fmax(1.0, outline_size(p, npoints));
@@ -248,4 +248,38 @@ void spline_bounds(const struct spline_seg *segs, size_t n, struct vec2 *lo,
 		lo->x = fmin(lo->x, segs[i].lo.x), lo->y = fmin(lo->y, segs[i].lo.y);
 		hi->x = fmax(hi->x, segs[i].hi.x), hi->y = fmax(hi->y, segs[i].hi.y);
 	}
+}
+
+const char *spline_keyword(enum sc_spline_kind kind)
+{
+	switch (kind) {
+	case SPLINE_LINEAR:	return "linear_spline";
+	case SPLINE_QUADRATIC:	return "quadratic_spline";
+	case SPLINE_CUBIC:	return "cubic_spline";
+	case SPLINE_BEZIER:	return "bezier_spline";
+	}
+	return "linear_spline";
+}
+
+void spline_write_points(struct sc_writer *w, const char *prefix,
+			 const struct vec2 *p, size_t n, const char *sep)
+{
+	for (size_t i = 0; i < n; i++) {
+		w->text(w, prefix);
+		w->vec2(w, p[i]);
+		w->text(w, i + 1 < n ? sep : "");
+		w->end_line(w);
+	}
+}
+
+struct aabb spline_profile_reach(const struct vec2 *p, size_t n)
+{
+	double r = 0, lo = INFINITY, hi = -INFINITY;
+	for (size_t i = 0; i < n; i++) {
+		r = fmax(r, fabs(p[i].x));
+		lo = fmin(lo, p[i].y);
+		hi = fmax(hi, p[i].y);
+	}
+	double m = 0.25 * (r + hi - lo);
+	return (struct aabb){ v3(-r - m, lo - m, -r - m), v3(r + m, hi + m, r + m) };
 }

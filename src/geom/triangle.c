@@ -1,12 +1,8 @@
 /*
- * triangle.c: POV-Ray's triangle and smooth_triangle, and the watertight
- * ray-triangle test every triangle in cscene goes through (Woop, Benthin and
- * Wald, Watertight Ray/Triangle Intersection, JCGT 2013): the ray is sheared
- * so that it runs along +z, and the 2D edge functions of the corners decide
- * the hit.  Two triangles sharing an edge compute that edge's function from
- * the same numbers with opposite sign, so no ray slips between them.  Done
- * in double; the rare exact zero is redone in long double, as the paper
- * redoes float in double.
+ * triangle.c: POV-Ray's triangle and smooth_triangle, in world space, a
+ * surface of one face: it joins the world BVH as a triangle, or stays an
+ * analytic item (facet.c's watertight test, in double) when it is far from
+ * the origin for its size.
  */
 #include "cscene.h"
 
@@ -14,116 +10,184 @@
 
 #include "geom/geom.h"
 
-static int max_axis(struct vec3 d)
+/* world-space corners and normals (shape space is world) */
+struct triangle_data {
+	struct vec3 v[3], n[3];
+	bool smooth;
+};
+_Static_assert(sizeof(struct triangle_data) <= SHAPE_DATA_BYTES, "room");
+
+static struct triangle_data *data(const struct shape *s)
 {
-	cs_real x = fabs(d.x), y = fabs(d.y), z = fabs(d.z);
-	return x > y ? (x > z ? 0 : 2) : (y > z ? 1 : 2);
+	return shape_data(s);
 }
 
-bool triangle_hit_watertight(struct vec3 org, struct vec3 dir, struct vec3 a,
-			     struct vec3 b, struct vec3 c, cs_real tmin,
-			     cs_real tmax, cs_real *t, cs_real *u, cs_real *v)
+/* ---------------------------------------------------------- language */
+
+static void triangle_read(struct sc_reader *r, struct sc_object *o)
 {
-	int kz = max_axis(dir), kx = (kz + 1) % 3, ky = (kx + 1) % 3;
-	cs_real dz = v3_get(dir, kz);
-	if (dz == 0)
-		return false;
-	if (dz < 0) {
-		int k = kx;
-		kx = ky, ky = k;
+	static const char *const msgs[3] = {
+		"first corner expected", "second corner expected after the first",
+		"third corner expected after the second",
+	};
+	for (int i = 0; i < 3; i++)
+		o->u.triangle.v[i] = r->vector(r, msgs[i]);
+}
+
+static void smooth_triangle_read(struct sc_reader *r, struct sc_object *o)
+{
+	static const char *const msgs[6] = {
+		"first corner expected", "normal expected after the first corner",
+		"second corner expected", "normal expected after the second corner",
+		"third corner expected", "normal expected after the third corner",
+	};
+	for (int i = 0; i < 3; i++) {
+		o->u.triangle.v[i] = r->vector(r, msgs[2 * i]);
+		struct vec3 n = r->vector(r, msgs[2 * i + 1]);
+		o->u.triangle.n[i] = r->unit(r, n, "normal");
 	}
-	cs_real sx = v3_get(dir, kx) / dz, sy = v3_get(dir, ky) / dz;
-	cs_real sz = 1 / dz;
-	struct vec3 A = v3_sub(a, org), B = v3_sub(b, org), C = v3_sub(c, org);
-	cs_real az = v3_get(A, kz), bz = v3_get(B, kz), cz = v3_get(C, kz);
-	cs_real ax = v3_get(A, kx) - sx * az, ay = v3_get(A, ky) - sy * az;
-	cs_real bx = v3_get(B, kx) - sx * bz, by = v3_get(B, ky) - sy * bz;
-	cs_real cx = v3_get(C, kx) - sx * cz, cy = v3_get(C, ky) - sy * cz;
-	cs_real U = cx * by - cy * bx, V = ax * cy - ay * cx;
-	cs_real W = bx * ay - by * ax;
-	if (U == 0 || V == 0 || W == 0) {
-		U = (cs_real)((long double)cx * by - (long double)cy * bx);
-		V = (cs_real)((long double)ax * cy - (long double)ay * cx);
-		W = (cs_real)((long double)bx * ay - (long double)by * ax);
-	}
-	if ((U < 0 || V < 0 || W < 0) && (U > 0 || V > 0 || W > 0))
-		return false;
-	cs_real det = U + V + W;
-	if (det == 0)
-		return false;
-	cs_real T = sz * (U * az + V * bz + W * cz);
-	cs_real tt = T / det;
-	if (!(tt > tmin && tt < tmax))
-		return false;
-	*t = tt;
-	*u = V / det;
-	*v = W / det;
+	o->u.triangle.smooth = true;
+}
+
+static bool triangle_extent(const struct sc_object *o, struct aabb *out)
+{
+	*out = geom_points_box(o->u.triangle.v, 3);
 	return true;
 }
 
-bool triangle_init(struct shape *s, const struct sc_object *o)
+static void triangle_dump(struct sc_writer *w, const struct sc_object *o)
 {
-	shape_init_common(s, SHAPE_TRIANGLE, o);
+	for (int i = 0; i < 3; i++) {
+		w->text(w, "vertex ");
+		w->vec3(w, o->u.triangle.v[i]);
+		if (o->u.triangle.smooth) {
+			w->text(w, " normal ");
+			w->vec3(w, o->u.triangle.n[i]);
+		}
+		w->end_line(w);
+	}
+}
+
+static void triangle_export(struct sc_writer *w, const struct sc_object *o)
+{
+	w->text(w, o->u.triangle.smooth ? "smooth_triangle { " : "triangle { ");
+	for (int i = 0; i < 3; i++) {
+		w->vec3(w, o->u.triangle.v[i]);
+		if (o->u.triangle.smooth) {
+			w->text(w, ", ");
+			w->vec3(w, o->u.triangle.n[i]);
+		}
+		if (i < 2)
+			w->text(w, ", ");
+	}
+	w->end_line(w);
+	w->nest(w, 1);
+}
+
+/* A triangle small for its distance from the origin stays an analytic
+ * item (in double) instead of joining the world BVH as float corners. */
+static bool triangle_own_item(const struct sc_object *o)
+{
+	struct aabb b = aabb_empty();
+	for (int k = 0; k < 3; k++)
+		b = aabb_add_point(b, o->has_xf ?
+			xf_point(&o->xf.fwd, o->u.triangle.v[k]) :
+			o->u.triangle.v[k]);
+	return b.lo.x <= b.hi.x && geom_box_far(b);
+}
+
+/* ---------------------------------------------------------- geometry */
+
+static bool triangle_init(struct shape *s, const struct sc_object *o,
+			  struct arena *arena)
+{
+	(void)arena;
 	/* world-space corners: the same numbers as a mesh would hold */
 	for (int k = 0; k < 3; k++) {
 		struct vec3 v = o->u.triangle.v[k], n = o->u.triangle.n[k];
-		s->u.triangle.v[k] = s->has_xf ? xf_point(&s->xf.fwd, v) : v;
-		s->u.triangle.n[k] = s->has_xf ? xf_normal(&s->xf, n) : n;
+		data(s)->v[k] = s->has_xf ? xf_point(&s->xf.fwd, v) : v;
+		data(s)->n[k] = s->has_xf ? xf_normal(&s->xf, n) : n;
 	}
-	s->u.triangle.smooth = o->u.triangle.smooth;
+	data(s)->smooth = o->u.triangle.smooth;
 	s->has_xf = false;
 	s->xf = xf_identity();
 	s->uv_scale = 1;
-	const struct vec3 *v = s->u.triangle.v;
+	const struct vec3 *v = data(s)->v;
 	struct vec3 n = v3_cross(v3_sub(v[1], v[0]), v3_sub(v[2], v[0]));
 	return v3_dot(n, n) > 0;
 }
 
-/* Point, normals and chart of a hit at barycentrics (u, v) of corners
- * v[0..2]; ns from the corner normals when given.  World space. */
-void triangle_fill_hit(const struct vec3 v[3], const struct vec3 *normals,
-		       cs_real u, cs_real w, struct geom_hit *h)
+static bool triangle_intersect(const struct shape *s, const struct geom_ray *r,
+			       struct geom_hit *h)
 {
-	struct vec3 e1 = v3_sub(v[1], v[0]), e2 = v3_sub(v[2], v[0]);
-	struct vec3 ng = v3_normalize(v3_cross(e1, e2));
-	h->p = v3_add(v3_add(v3_scale(v[0], 1 - u - w), v3_scale(v[1], u)),
-		      v3_scale(v[2], w));
-	h->ns = v3(0, 0, 0);
-	if (normals) {
-		struct vec3 ns = v3_add(v3_add(v3_scale(normals[0], 1 - u - w),
-					       v3_scale(normals[1], u)),
-					v3_scale(normals[2], w));
-		ns = v3_normalize(ns);
-		/* the given normals say which side is out */
-		if (v3_dot(ns, ng) < 0)
-			ng = v3_neg(ng);
-		h->ns = ns;
-	}
-	h->n = ng;
-	struct vec3 a1 = v3_normalize(e1), a2 = v3_cross(ng, a1);
-	struct vec3 q = v3_sub(h->p, v[0]);
-	h->uv = (struct vec2){ v3_dot(q, a1), v3_dot(q, a2) };
-}
-
-bool triangle_intersect(const struct shape *s, const struct geom_ray *r,
-			struct geom_hit *h)
-{
-	const struct vec3 *v = s->u.triangle.v;
+	const struct vec3 *v = data(s)->v;
 	cs_real t, u, w;
-	if (!triangle_hit_watertight(r->org, r->dir, v[0], v[1], v[2], r->tmin,
+	if (!geom_facet_watertight(r->org, r->dir, v[0], v[1], v[2], r->tmin,
 				     r->tmax, &t, &u, &w))
 		return false;
 	h->t = t;
 	h->face = 0;
-	triangle_fill_hit(v, s->u.triangle.smooth ? s->u.triangle.n : NULL, u,
+	geom_facet_fill_hit(v, data(s)->smooth ? data(s)->n : NULL, u,
 			  w, h);
 	return true;
 }
 
-struct aabb triangle_bounds(const struct shape *s)
+static struct aabb triangle_bounds(const struct shape *s)
 {
 	struct aabb b = aabb_empty();
 	for (int k = 0; k < 3; k++)
-		b = aabb_add_point(b, s->u.triangle.v[k]);
+		b = aabb_add_point(b, data(s)->v[k]);
 	return b;
 }
+
+static size_t triangle_nfaces(const struct shape *s)
+{
+	(void)s;
+	return 1;
+}
+
+static void triangle_face(const struct shape *s, size_t f, struct vec3 v[3])
+{
+	(void)f;
+	for (int k = 0; k < 3; k++)
+		v[k] = data(s)->v[k];
+}
+
+static void triangle_face_hit(const struct shape *s, size_t f,
+			      const struct vec3 v[3], cs_real u, cs_real w,
+			      struct geom_hit *h)
+{
+	(void)f;
+	geom_facet_fill_hit(v, data(s)->smooth ? data(s)->n : NULL, u, w, h);
+}
+
+static const struct shape_ops triangle_shape = {
+	.init = triangle_init,
+	.intersect = triangle_intersect,
+	.bounds = triangle_bounds,
+	.nfaces = triangle_nfaces,
+	.face = triangle_face,
+	.face_hit = triangle_face_hit,
+};
+
+const struct sc_kind triangle_kind = {
+	.name = "triangle",
+	.kind = OBJ_TRIANGLE,
+	.read = triangle_read,
+	.extent = triangle_extent,
+	.dump = triangle_dump,
+	.export_pov = triangle_export,
+	.own_item = triangle_own_item,
+	.shape = &triangle_shape,
+};
+
+const struct sc_kind smooth_triangle_kind = {
+	.name = "smooth_triangle",
+	.kind = OBJ_TRIANGLE,
+	.read = smooth_triangle_read,
+	.extent = triangle_extent,
+	.dump = triangle_dump,
+	.export_pov = triangle_export,
+	.own_item = triangle_own_item,
+	.shape = &triangle_shape,
+};

@@ -11,6 +11,7 @@
  */
 #include "cscene.h"
 
+#include <assert.h>
 #include <math.h>
 #include <string.h>
 
@@ -376,7 +377,7 @@ static void close_mesh(struct mesh_build *b)
 	heap_done(b);
 }
 
-void ev_mesh_params(struct cursor *c, struct ev_object *o)
+static void ev_mesh_params(struct cursor *c, struct ev_object *o)
 {
 	struct mesh_stream *ms = (struct mesh_stream *)c->l->stream;
 	struct sc_mesh *m = &o->o.u.mesh;
@@ -808,7 +809,7 @@ static void mesh2_normals(struct ev *E, struct cursor *c, struct mesh2_parts *p,
 	fill_flat_normals(&b);
 }
 
-void ev_mesh2_params(struct cursor *c, struct ev_object *o)
+static void ev_mesh2_params(struct cursor *c, struct ev_object *o)
 {
 	struct mesh2_parts p;
 	memset(&p, 0, sizeof p);
@@ -858,7 +859,7 @@ static int point_count(struct cursor *c, int min, const char *msg)
 
 /* polygon { N, P1, ..., PN }: sub-polygons close by repeating their first
  * point; an open last one is closed, as POV-Ray does (with a warning). */
-void ev_polygon_params(struct cursor *c, struct ev_object *o)
+static void ev_polygon_params(struct cursor *c, struct ev_object *o)
 {
 	int n = point_count(c, 3, "at least three points are needed");
 	struct vec3 *pts = ARENA_ARRAY(c->E->perm, struct vec3, (size_t)n + 1);
@@ -958,7 +959,7 @@ static bool prism_closed(enum sc_spline_kind k, const struct vec2 *p, int n,
 }
 
 /* prism { [spline] [sweep] H1, H2, N, P1, ..., PN [open] } */
-void ev_prism_params(struct cursor *c, struct ev_object *o)
+static void ev_prism_params(struct cursor *c, struct ev_object *o)
 {
 	enum sc_spline_kind k = SPLINE_LINEAR;
 	bool conic = false;
@@ -1007,7 +1008,7 @@ static void check_lathe_point(struct cursor *c, enum sc_spline_kind k,
 }
 
 /* lathe { [spline] N, P1, ..., PN }: (radius, height) points. */
-void ev_lathe_params(struct cursor *c, struct ev_object *o)
+static void ev_lathe_params(struct cursor *c, struct ev_object *o)
 {
 	enum sc_spline_kind k = SPLINE_LINEAR;
 	while (cur_peek(c) && spline_keyword(cur_peek(c), &k))
@@ -1026,7 +1027,7 @@ void ev_lathe_params(struct cursor *c, struct ev_object *o)
 
 /* sor { N, P1, ..., PN [open] }: a cubic spline of (radius, height)
  * points with heights increasing from the second to the last but one. */
-void ev_sor_params(struct cursor *c, struct ev_object *o)
+static void ev_sor_params(struct cursor *c, struct ev_object *o)
 {
 	int n = point_count(c, 4, "at least four points are needed");
 	struct vec2 *p = uv_points(c, n);
@@ -1038,4 +1039,17 @@ void ev_sor_params(struct cursor *c, struct ev_object *o)
 	o->o.u.lathe.spline = SPLINE_CUBIC;
 	o->o.u.lathe.points = p;
 	o->o.u.lathe.npoints = (size_t)n;
+}
+
+void ev_list_kind_params(struct cursor *c, struct ev_object *o, enum kw k)
+{
+	switch (k) {
+	case KW_POLYGON: ev_polygon_params(c, o); break;
+	case KW_MESH: ev_mesh_params(c, o); break;
+	case KW_MESH2: ev_mesh2_params(c, o); break;
+	case KW_PRISM: ev_prism_params(c, o); break;
+	case KW_LATHE: ev_lathe_params(c, o); break;
+	case KW_SOR: ev_sor_params(c, o); break;
+	default: assert(!"a kind that reads lists"); break;
+	}
 }

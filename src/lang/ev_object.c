@@ -1,10 +1,11 @@
 /*
  * ev_object.c: objects as POV-Ray spells them: the parameters at the head
- * of each primitive's block (sphere { CENTRE, RADIUS ... }), CSG children,
+ * of each primitive's block (NAME { CENTRE, RADIUS ... }), CSG children,
  * object { Ident ... }, and the modifiers every object accepts
  * (Parse_Object_Mods): transforms, texture, pigment, finish, normal,
- * interior, material, photons, and the flags.  Meshes, polygons and the
- * spline objects are in ev_mesh.c; baking into the scene in ev_bake.c.
+ * interior, material, photons, and the flags.  A primitive's own
+ * parameters are read by its kind (scene/kind.h, geom/), or by ev_mesh.c
+ * for the kinds that read lists; baking into the scene in ev_bake.c.
  */
 #include "cscene.h"
 
@@ -12,41 +13,34 @@
 #include <string.h>
 
 #include "lang/ev.h"
+#include "scene/kind.h"
+
+/* The row of the primitive spelt by keyword k (geom/kinds.c); NULL for
+ * CSG, object and every other keyword. */
+static const struct sc_kind *primitive_of(enum kw k)
+{
+	return sc_kind_named(kw_name(k));
+}
 
 bool ev_is_object_keyword(enum kw k)
 {
 	switch (k) {
-	case KW_SPHERE: case KW_BOX: case KW_PLANE: case KW_CYLINDER:
-	case KW_CONE: case KW_DISC: case KW_TORUS: case KW_TRIANGLE:
-	case KW_SMOOTH_TRIANGLE: case KW_POLYGON: case KW_MESH: case KW_MESH2:
-	case KW_PRISM: case KW_LATHE: case KW_SOR: case KW_UNION: case KW_MERGE:
-	case KW_INTERSECTION: case KW_DIFFERENCE: case KW_OBJECT:
+	case KW_UNION: case KW_MERGE: case KW_INTERSECTION:
+	case KW_DIFFERENCE: case KW_OBJECT:
 		return true;
 	default:
-		return false;
+		return primitive_of(k) != NULL;
 	}
 }
 
 static enum sc_object_kind kind_of(enum kw k)
 {
 	switch (k) {
-	case KW_SPHERE: return OBJ_SPHERE;
-	case KW_BOX: return OBJ_BOX;
-	case KW_PLANE: return OBJ_PLANE;
-	case KW_CYLINDER: return OBJ_CYLINDER;
-	case KW_CONE: return OBJ_CONE;
-	case KW_DISC: return OBJ_DISC;
-	case KW_TORUS: return OBJ_TORUS;
-	case KW_POLYGON: return OBJ_POLYGON;
-	case KW_MESH: case KW_MESH2: return OBJ_MESH;
-	case KW_PRISM: return OBJ_PRISM;
-	case KW_LATHE: return OBJ_LATHE;
-	case KW_SOR: return OBJ_SOR;
 	case KW_UNION: return OBJ_UNION;
 	case KW_MERGE: return OBJ_MERGE;
 	case KW_INTERSECTION: return OBJ_INTERSECTION;
 	case KW_DIFFERENCE: return OBJ_DIFFERENCE;
-	default: return OBJ_TRIANGLE;
+	default: return primitive_of(k)->kind;
 	}
 }
 
@@ -233,20 +227,15 @@ static bool kind_keyword(struct cursor *c, const struct item *it,
 	if (it->kind != IT_KEYWORD)
 		return false;
 	struct sc_object *s = &o->o;
+	const struct sc_kind *k = sc_kind_of(s->kind);
 	if (it->kw == KW_OPEN) {
-		switch (s->kind) {
-		case OBJ_CYLINDER: s->u.cylinder.open = true; return true;
-		case OBJ_CONE: s->u.cone.open = true; return true;
-		case OBJ_PRISM: s->u.prism.open = true; return true;
-		case OBJ_SOR: s->u.lathe.open = true; return true;
-		default: return false;
-		}
+		if (!k || !k->open)
+			return false;
+		k->open(s);
+		return true;
 	}
-	bool hint = (it->kw == KW_STURM && (s->kind == OBJ_TORUS ||
-					     s->kind == OBJ_LATHE ||
-					     s->kind == OBJ_SOR ||
-					     s->kind == OBJ_PRISM)) ||
-		    (it->kw == KW_HIERARCHY && s->kind == OBJ_MESH) ||
+	bool hint = (it->kw == KW_STURM && k && k->sturm) ||
+		    (it->kw == KW_HIERARCHY && k && k->hierarchy) ||
 		    (it->kw == KW_SPLIT_UNION && s->kind == OBJ_UNION);
 	if (hint)
 		cur_opt_bool(c);
@@ -255,8 +244,36 @@ static bool kind_keyword(struct cursor *c, const struct item *it,
 
 /* ------------------------------------------------------------ primitives */
 
-static struct vec3 unit(struct cursor *c, struct vec3 n, const char *what)
+/* A cursor seen by a kind's read hook (scene/kind.h). */
+struct reader {
+	struct sc_reader r;
+	struct cursor *c;
+};
+
+static struct cursor *cursor_of(struct sc_reader *r)
 {
+	return ((struct reader *)r)->c;
+}
+
+static struct vec3 read_vector(struct sc_reader *r, const char *missing)
+{
+	return cur_vector(cursor_of(r), missing);
+}
+
+static cs_real read_real(struct sc_reader *r, const char *missing)
+{
+	return cur_float(cursor_of(r), missing);
+}
+
+static cs_real read_opt_real(struct sc_reader *r, cs_real dflt)
+{
+	return cur_opt_float(cursor_of(r), dflt);
+}
+
+static struct vec3 read_unit(struct sc_reader *r, struct vec3 n,
+			     const char *what)
+{
+	struct cursor *c = cursor_of(r);
 	double len = v3_length(n);
 	if (!(len > 0))
 		ev_error_item(c->E, &c->l->v[c->i - 1], "%s: the %s is zero",
@@ -264,102 +281,10 @@ static struct vec3 unit(struct cursor *c, struct vec3 n, const char *what)
 	return v3_scale(n, 1 / len);
 }
 
-static void sphere_params(struct cursor *c, struct sc_object *s)
+static void warn_last(struct sc_reader *r, const char *msg)
 {
-	s->u.sphere.centre = cur_vector(c, "centre expected");
-	s->u.sphere.radius = cur_float(c, "radius expected after the centre");
-}
-
-static void box_params(struct cursor *c, struct sc_object *s)
-{
-	s->u.box.corner1 = cur_vector(c, "first corner expected");
-	s->u.box.corner2 = cur_vector(c, "second corner expected after the "
-				      "first");
-}
-
-/* plane { NORMAL, D }: POV-Ray normalises the normal; the plane is
- * dot(p, normal) = D. */
-static void plane_params(struct cursor *c, struct sc_object *s)
-{
-	struct vec3 n = cur_vector(c, "normal expected");
-	s->u.plane.normal = unit(c, n, "normal");
-	s->u.plane.distance = cur_float(c, "distance expected after the normal");
-}
-
-static void cylinder_params(struct cursor *c, struct sc_object *s)
-{
-	s->u.cylinder.base = cur_vector(c, "base point expected");
-	s->u.cylinder.cap = cur_vector(c, "cap point expected after the base "
-				       "point");
-	s->u.cylinder.radius = cur_float(c, "radius expected after the cap "
-					 "point");
-}
-
-static void cone_params(struct cursor *c, struct sc_object *s)
-{
-	s->u.cone.base = cur_vector(c, "base point expected");
-	s->u.cone.base_radius = cur_float(c, "base radius expected after the "
-					  "base point");
-	s->u.cone.cap = cur_vector(c, "cap point expected after the base "
-				   "radius");
-	s->u.cone.cap_radius = cur_float(c, "cap radius expected after the "
-					 "cap point");
-}
-
-static void disc_params(struct cursor *c, struct sc_object *s)
-{
-	s->u.disc.centre = cur_vector(c, "centre expected");
-	struct vec3 n = cur_vector(c, "normal expected after the centre");
-	s->u.disc.normal = unit(c, n, "normal");
-	s->u.disc.radius = cur_float(c, "radius expected after the normal");
-	s->u.disc.hole_radius = cur_opt_float(c, 0);
-}
-
-/* A negative radius inverts the torus, as POV-Ray does (with a warning). */
-static double torus_radius(struct cursor *c, struct sc_object *s,
-			   const char *msg)
-{
-	const struct item *it = cur_peek(c);
-	double r = cur_float(c, msg);
-	if (r < 0) {
-		ev_warning(c->E, it->span, "torus: a negative radius inverts "
-			   "the object; use 'inverse' instead");
-		s->inverse = !s->inverse;
-		r = -r;
-	}
-	return r;
-}
-
-static void torus_params(struct cursor *c, struct sc_object *s)
-{
-	s->u.torus.major = torus_radius(c, s, "major radius expected");
-	s->u.torus.minor = torus_radius(c, s, "minor radius expected after "
-					"the major radius");
-}
-
-static void triangle_params(struct cursor *c, struct sc_object *s)
-{
-	static const char *const msgs[3] = {
-		"first corner expected", "second corner expected after the first",
-		"third corner expected after the second",
-	};
-	for (int i = 0; i < 3; i++)
-		s->u.triangle.v[i] = cur_vector(c, msgs[i]);
-}
-
-static void smooth_triangle_params(struct cursor *c, struct sc_object *s)
-{
-	static const char *const msgs[6] = {
-		"first corner expected", "normal expected after the first corner",
-		"second corner expected", "normal expected after the second corner",
-		"third corner expected", "normal expected after the third corner",
-	};
-	for (int i = 0; i < 3; i++) {
-		s->u.triangle.v[i] = cur_vector(c, msgs[2 * i]);
-		struct vec3 n = cur_vector(c, msgs[2 * i + 1]);
-		s->u.triangle.n[i] = unit(c, n, "normal");
-	}
-	s->u.triangle.smooth = true;
+	struct cursor *c = cursor_of(r);
+	ev_warning(c->E, c->l->v[c->i - 1].span, "%s", msg);
 }
 
 /* ------------------------------------------------------------ CSG, object */
@@ -447,27 +372,20 @@ static struct ev_object *object_head(struct cursor *c)
 	return o;
 }
 
+/* The parameters at the head of a primitive's block: its kind's read
+ * hook, or ev_mesh.c for the kinds that read lists. */
 static void primitive_params(struct cursor *c, struct ev_object *o, enum kw k)
 {
-	struct sc_object *s = &o->o;
-	switch (k) {
-	case KW_SPHERE: sphere_params(c, s); break;
-	case KW_BOX: box_params(c, s); break;
-	case KW_PLANE: plane_params(c, s); break;
-	case KW_CYLINDER: cylinder_params(c, s); break;
-	case KW_CONE: cone_params(c, s); break;
-	case KW_DISC: disc_params(c, s); break;
-	case KW_TORUS: torus_params(c, s); break;
-	case KW_TRIANGLE: triangle_params(c, s); break;
-	case KW_SMOOTH_TRIANGLE: smooth_triangle_params(c, s); break;
-	case KW_POLYGON: ev_polygon_params(c, o); break;
-	case KW_MESH: ev_mesh_params(c, o); break;
-	case KW_MESH2: ev_mesh2_params(c, o); break;
-	case KW_PRISM: ev_prism_params(c, o); break;
-	case KW_LATHE: ev_lathe_params(c, o); break;
-	case KW_SOR: ev_sor_params(c, o); break;
-	default: break;
+	const struct sc_kind *kind = primitive_of(k);
+	if (!kind->read) {
+		ev_list_kind_params(c, o, k);
+		return;
 	}
+	struct reader r = {
+		{ read_vector, read_real, read_opt_real, read_unit, warn_last },
+		c,
+	};
+	kind->read(&r.r, &o->o);
 }
 
 const struct ev_object *ev_object(struct ev *E, const struct item *blk)

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "scene/dump.h"
+#include "scene/kind.h"
 
 struct out {
 	FILE *f;
@@ -295,121 +296,81 @@ static void dump_interior(struct out *o, const struct sc_interior *in)
 
 /* ---------------------------------------------------------------- objects */
 
-static const char *object_name(enum sc_object_kind k)
+static const char *csg_name(enum sc_object_kind k)
 {
-	static const char *const names[] = {
-		"sphere", "box", "plane", "cylinder", "cone", "disc", "torus",
-		"triangle", "polygon", "mesh", "prism", "lathe", "sor", "union",
-		"merge", "intersection", "difference",
-	};
-	return (size_t)k < sizeof names / sizeof names[0] ? names[k] : "?";
-}
-
-static const char *spline_name(enum sc_spline_kind k)
-{
-	static const char *const names[] = { "linear_spline",
-		"quadratic_spline", "cubic_spline", "bezier_spline" };
-	return names[k];
-}
-
-static void dump_points2(struct out *o, const struct vec2 *p, size_t n)
-{
-	for (size_t i = 0; i < n; i++)
-		line(o, "point %s", v2s(p[i]));
-}
-
-static void dump_mesh(struct out *o, const struct sc_mesh *m)
-{
-	line(o, "vertices %zu normals %zu faces %zu textures %zu", m->nvertices,
-	     m->nnormals, m->nfaces, m->ntextures);
-	if (m->has_inside_vector)
-		line(o, "inside_vector %s", v3s(m->inside_vector));
-	for (size_t i = 0; i < m->nvertices; i++)
-		line(o, "v %s", v3s(m->vertices[i]));
-	for (size_t i = 0; i < m->nnormals; i++)
-		line(o, "n %s", v3s(m->normals[i]));
-	for (size_t i = 0; i < m->nfaces; i++) {
-		char nb[64] = "", tb[32] = "";
-		if (m->face_normals)
-			snprintf(nb, sizeof nb, " normals %u %u %u",
-				 m->face_normals[i][0], m->face_normals[i][1],
-				 m->face_normals[i][2]);
-		if (m->face_texture)
-			snprintf(tb, sizeof tb, " texture %d",
-				 (int)m->face_texture[i]);
-		line(o, "f %u %u %u%s%s", m->faces[i][0], m->faces[i][1],
-		     m->faces[i][2], nb, tb);
+	switch (k) {
+	case OBJ_MERGE: return "merge";
+	case OBJ_INTERSECTION: return "intersection";
+	case OBJ_DIFFERENCE: return "difference";
+	default: return "union";
 	}
-	for (size_t i = 0; i < m->ntextures; i++) {
-		line(o, "face texture %zu", i);
-		o->indent++;
-		dump_texture(o, m->textures[i]);
-		o->indent--;
-	}
+}
+
+/* The writer a kind's dump hook writes through (scene/kind.h). */
+struct dump_writer {
+	struct sc_writer w;
+	struct out *o;
+	bool at_line_start;
+};
+
+static struct dump_writer *dump_writer_of(struct sc_writer *w)
+{
+	return (struct dump_writer *)w;
+}
+
+static void dw_text(struct sc_writer *w, const char *s)
+{
+	struct dump_writer *d = dump_writer_of(w);
+	if (d->at_line_start)
+		fprintf(d->o->f, "%*s", 2 * d->o->indent, "");
+	d->at_line_start = false;
+	fputs(s, d->o->f);
+}
+
+static void dw_num(struct sc_writer *w, cs_real x)
+{
+	dw_text(w, f1(x));
+}
+
+static void dw_vec3(struct sc_writer *w, struct vec3 v)
+{
+	dw_text(w, v3s(v));
+}
+
+static void dw_vec2(struct sc_writer *w, struct vec2 v)
+{
+	dw_text(w, v2s(v));
+}
+
+static void dw_end_line(struct sc_writer *w)
+{
+	struct dump_writer *d = dump_writer_of(w);
+	if (d->at_line_start)
+		dw_text(w, "");
+	fputc('\n', d->o->f);
+	d->at_line_start = true;
+}
+
+static void dw_nest(struct sc_writer *w, int change)
+{
+	dump_writer_of(w)->o->indent += change;
+}
+
+static void dw_texture(struct sc_writer *w, const struct sc_texture *t,
+		       const struct xform *xf)
+{
+	(void)xf;
+	dump_texture(dump_writer_of(w)->o, t);
 }
 
 static void dump_shape(struct out *o, const struct sc_object *s)
 {
-	switch (s->kind) {
-	case OBJ_SPHERE:
-		line(o, "centre %s radius %s", v3s(s->u.sphere.centre),
-		     f1(s->u.sphere.radius));
-		break;
-	case OBJ_BOX:
-		line(o, "corners %s %s", v3s(s->u.box.corner1), v3s(s->u.box.corner2));
-		break;
-	case OBJ_PLANE:
-		line(o, "normal %s distance %s", v3s(s->u.plane.normal),
-		     f1(s->u.plane.distance));
-		break;
-	case OBJ_CYLINDER:
-		line(o, "base %s cap %s radius %s%s", v3s(s->u.cylinder.base),
-		     v3s(s->u.cylinder.cap), f1(s->u.cylinder.radius),
-		     s->u.cylinder.open ? " open" : "");
-		break;
-	case OBJ_CONE:
-		line(o, "base %s radius %s cap %s radius %s%s", v3s(s->u.cone.base),
-		     f1(s->u.cone.base_radius), v3s(s->u.cone.cap),
-		     f1(s->u.cone.cap_radius), s->u.cone.open ? " open" : "");
-		break;
-	case OBJ_DISC:
-		line(o, "centre %s normal %s radius %s hole %s",
-		     v3s(s->u.disc.centre), v3s(s->u.disc.normal),
-		     f1(s->u.disc.radius), f1(s->u.disc.hole_radius));
-		break;
-	case OBJ_TORUS:
-		line(o, "major %s minor %s", f1(s->u.torus.major), f1(s->u.torus.minor));
-		break;
-	case OBJ_TRIANGLE:
-		for (int i = 0; i < 3; i++)
-			if (s->u.triangle.smooth)
-				line(o, "vertex %s normal %s", v3s(s->u.triangle.v[i]),
-				     v3s(s->u.triangle.n[i]));
-			else
-				line(o, "vertex %s", v3s(s->u.triangle.v[i]));
-		break;
-	case OBJ_POLYGON:
-		for (size_t i = 0; i < s->u.polygon.npoints; i++)
-			line(o, "point %s", v3s(s->u.polygon.points[i]));
-		break;
-	case OBJ_MESH:
-		dump_mesh(o, &s->u.mesh);
-		break;
-	case OBJ_PRISM:
-		line(o, "%s %s heights %s %s%s", spline_name(s->u.prism.spline),
-		     s->u.prism.conic_sweep ? "conic_sweep" : "linear_sweep",
-		     f1(s->u.prism.h1), f1(s->u.prism.h2), s->u.prism.open ? " open" : "");
-		dump_points2(o, s->u.prism.points, s->u.prism.npoints);
-		break;
-	case OBJ_LATHE:
-	case OBJ_SOR:
-		line(o, "%s%s", spline_name(s->u.lathe.spline),
-		     s->u.lathe.open ? " open" : "");
-		dump_points2(o, s->u.lathe.points, s->u.lathe.npoints);
-		break;
-	default:
-		break;
-	}
+	struct dump_writer d = {
+		{ dw_text, dw_num, dw_vec3, dw_vec2, dw_end_line, dw_nest,
+		  dw_texture },
+		o, true,
+	};
+	sc_kind_of(s->kind)->dump(&d.w, s);
 }
 
 static void dump_flags(struct out *o, const struct sc_object *s)
@@ -435,9 +396,11 @@ static void dump_flags(struct out *o, const struct sc_object *s)
 
 static void dump_object(struct out *o, const struct sc_object *s)
 {
-	line(o, "object %s", object_name(s->kind));
+	const struct sc_kind *k = sc_kind_of(s->kind);
+	line(o, "object %s", k ? k->name : csg_name(s->kind));
 	o->indent++;
-	dump_shape(o, s);
+	if (k)
+		dump_shape(o, s);
 	if (s->has_xf)
 		xform_line(o, "xf", &s->xf);
 	dump_flags(o, s);

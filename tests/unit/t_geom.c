@@ -21,6 +21,7 @@
 
 #include <cmocka.h>
 
+#include "accel/mesh_bvh.h"
 #include "base/alloc.h"
 #include "base/xform.h"
 #include "geom/geom.h"
@@ -53,7 +54,7 @@ static struct shape *make(const struct sc_object *o)
 {
 	struct shape *s = ARENA_NEW(&arena, struct shape);
 	if (o->kind == OBJ_MESH)
-		assert_true(mesh_init_own(s, o, &arena));
+		assert_true(mesh_bvh_init(s, o, &arena));
 	else
 		assert_true(shape_init_primitive(s, o, &arena));
 	return s;
@@ -65,8 +66,7 @@ static struct shape *make_csg(enum csg_op op, struct shape **children,
 	struct sc_object *o = new_obj(OBJ_UNION);
 	o->inverse = inverse;
 	struct shape *s = ARENA_NEW(&arena, struct shape);
-	shape_init_common(s, SHAPE_CSG, o);
-	s->u.csg.op = op;
+	shape_init_csg(s, op, o);
 	s->u.csg.children = ARENA_ARRAY(&arena, struct shape *, n);
 	memcpy(s->u.csg.children, children, n * sizeof *children);
 	s->u.csg.nchildren = n;
@@ -943,7 +943,7 @@ static int revolved_chart(const struct shape *s, struct vec3 centre,
 		if (!hit(s, org, v3_sub(to, org), &h))
 			continue;
 		struct vec3 p = h.p;
-		bool cap = s->kind == SHAPE_SOR && h.face < 2;
+		bool cap = s->obj->kind == OBJ_SOR && h.face < 2;
 		double rho = sqrt(p.x * p.x + p.z * p.z);
 		struct vec2 want = cap ? (struct vec2){ p.x, p.z } :
 			(struct vec2){ atan2(p.z, p.x) * rho, p.y };
@@ -1176,7 +1176,7 @@ static void t_mesh_solid_orientation(void **state)
 	}
 	/* the mesh's corners are floats: t agrees to float precision */
 	compare_first_hits_tol(m, b, 1.5, 2000, 1e-6);
-	mesh_fini(m);
+	mesh_bvh_fini(m);
 }
 
 int main(void)
