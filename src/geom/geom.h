@@ -105,6 +105,10 @@ struct shape_ops {
 						 size_t f);
 };
 
+/* Points of a block's list closer than this on every axis are the same
+ * (POV-Ray's EPSILON): what closes an outline. */
+#define GEOM_SAME_POINT 1e-10
+
 /* Room for any kind's own data (its file defines the struct and checks
  * that it fits). */
 #define SHAPE_DATA_BYTES 160
@@ -226,6 +230,13 @@ const char *spline_keyword(enum sc_spline_kind kind);
  * all but the last before sep. */
 void spline_write_points(struct sc_writer *w, const char *prefix,
 			 const struct vec2 *p, size_t n, const char *sep);
+/* Reading a block's spline: one spline keyword if the next item is one
+ * (then *kind is set); POV-Ray's point count checks (errors "BLOCK: ..."
+ * at mark at); n 2-D points with room for one more, in the scene arena. */
+bool spline_read_kind(struct sc_reader *r, enum sc_spline_kind *kind);
+void spline_check_count(struct sc_reader *r, const char *block, size_t at,
+			enum sc_spline_kind kind, int n, const int min[3]);
+struct vec2 *spline_read_points(struct sc_reader *r, int n);
 /* A conservative box of a (radius, height) profile revolved about y: its
  * splines may bulge past their points, hence a margin of a quarter of
  * its radius and height. */

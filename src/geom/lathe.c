@@ -1,7 +1,7 @@
 /*
  * lathe.c: POV-Ray's lathe: an outline of <r, y> points (any spline kind,
  * spline.c) revolved about the y axis.  Analytic:
- *   a linear piece is a cone frustum (or an annulus when flat), solved as
+ *   a linear piece is a frustum (or an annulus when flat), solved as
  *   a quadratic in the ray parameter t directly, which stays well
  *   conditioned for every ray direction;
  *   a curved piece gives POV-Ray's polynomial in the curve parameter s,
@@ -33,15 +33,47 @@ static struct lathe_data *data(const struct shape *s)
 
 /* ------------------------------------------------------------ scene */
 
-/* its block is read by the evaluator (ev_mesh.c) */
+static void check_point(struct sc_reader *r, enum sc_spline_kind k,
+			const struct vec2 *p, int i, int n, size_t at)
+{
+	bool bad;
+	switch (k) {
+	case SPLINE_LINEAR: bad = p[i].x < 0; break;
+	case SPLINE_QUADRATIC: bad = i > 0 && p[i].x < 0; break;
+	case SPLINE_CUBIC: bad = i > 0 && i < n - 1 && p[i].x < 0; break;
+	default: bad = (i % 4 == 0 || i % 4 == 3) && p[i].x < 0; break;
+	}
+	if (bad)
+		r->error_at(r, at + (size_t)i,
+			    "lathe: point %d has a negative radius", i + 1);
+}
+
+/* lathe { [spline] N, P1, ..., PN }: (radius, height) points. */
+static void lathe_read(struct sc_reader *r, struct sc_object *o)
+{
+	enum sc_spline_kind k = SPLINE_LINEAR;
+	while (spline_read_kind(r, &k))
+		;
+	size_t at = r->mark(r);
+	int n = r->count(r, 1, "a positive number of points is needed");
+	static const int min[3] = { 2, 3, 4 };
+	spline_check_count(r, "lathe", at, k, n, min);
+	size_t first = r->mark(r);
+	struct vec2 *p = spline_read_points(r, n);
+	for (int i = 0; i < n; i++)
+		check_point(r, k, p, i, n, first);
+	o->u.profile.spline = k;
+	o->u.profile.points = p;
+	o->u.profile.npoints = (size_t)n;
+}
 
 /* bounded by the control points, which hold the curve for Bezier pieces
  * and nearly so for the others */
 static bool lathe_extent(const struct sc_object *o, struct aabb *out)
 {
 	cs_real r = 0, lo = INFINITY, hi = -INFINITY;
-	for (size_t i = 0; i < o->u.lathe.npoints; i++) {
-		struct vec2 p = o->u.lathe.points[i];
+	for (size_t i = 0; i < o->u.profile.npoints; i++) {
+		struct vec2 p = o->u.profile.points[i];
 		r = fmax(r, fabs(p.x));
 		lo = fmin(lo, p.y);
 		hi = fmax(hi, p.y);
@@ -52,26 +84,26 @@ static bool lathe_extent(const struct sc_object *o, struct aabb *out)
 
 static struct aabb lathe_reach(const struct sc_object *o)
 {
-	return spline_profile_reach(o->u.lathe.points, o->u.lathe.npoints);
+	return spline_profile_reach(o->u.profile.points, o->u.profile.npoints);
 }
 
 static void lathe_dump(struct sc_writer *w, const struct sc_object *o)
 {
-	sc_write(w, "%s%s", spline_keyword(o->u.lathe.spline),
-		 o->u.lathe.open ? " open" : "");
+	sc_write(w, "%s%s", spline_keyword(o->u.profile.spline),
+		 o->u.profile.open ? " open" : "");
 	w->end_line(w);
-	spline_write_points(w, "point ", o->u.lathe.points, o->u.lathe.npoints,
+	spline_write_points(w, "point ", o->u.profile.points, o->u.profile.npoints,
 			    "");
 }
 
 /* POV-Ray's lathe has no open (its ends are open). */
 static void lathe_export(struct sc_writer *w, const struct sc_object *o)
 {
-	sc_write(w, "lathe { %s %zu,", spline_keyword(o->u.lathe.spline),
-		 o->u.lathe.npoints);
+	sc_write(w, "lathe { %s %zu,", spline_keyword(o->u.profile.spline),
+		 o->u.profile.npoints);
 	w->end_line(w);
 	w->nest(w, 1);
-	spline_write_points(w, "", o->u.lathe.points, o->u.lathe.npoints, ",");
+	spline_write_points(w, "", o->u.profile.points, o->u.profile.npoints, ",");
 }
 
 /* ---------------------------------------------------------- geometry */
@@ -79,12 +111,12 @@ static void lathe_export(struct sc_writer *w, const struct sc_object *o)
 static bool lathe_init(struct shape *s, const struct sc_object *o,
 		       struct arena *arena)
 {
-	size_t n = o->u.lathe.npoints;
+	size_t n = o->u.profile.npoints;
 	if (n < 2)
 		return false;
 	data(s)->segs = ARENA_ARRAY(arena, struct spline_seg, n);
-	data(s)->nsegs = spline_profile_segments(o->u.lathe.spline,
-						 o->u.lathe.points, n,
+	data(s)->nsegs = spline_profile_segments(o->u.profile.spline,
+						 o->u.profile.points, n,
 						 data(s)->segs);
 	if (data(s)->nsegs == 0)
 		return false;
@@ -317,6 +349,7 @@ static const struct shape_ops lathe_shape = {
 const struct sc_kind lathe_kind = {
 	.name = "lathe",
 	.kind = OBJ_LATHE,
+	.read = lathe_read,
 	.sturm = true,
 	.extent = lathe_extent,
 	.reach = lathe_reach,

@@ -168,6 +168,11 @@ static struct aabb corner_box(const struct sc_object *o)
 	return b;
 }
 
+static bool mesh_smooth_faces(const struct sc_object *o)
+{
+	return o->u.mesh.normals != NULL;
+}
+
 static bool mesh_own_item(const struct sc_object *o)
 {
 	if (o->u.mesh.has_inside_vector)
@@ -271,6 +276,7 @@ const struct sc_kind mesh_kind = {
 	.dump = mesh_dump,
 	.export_pov = mesh_export,
 	.own_item = mesh_own_item,
+	.smooth_faces = mesh_smooth_faces,
 	.shape = &mesh_faces_shape,
 };
 
@@ -282,5 +288,6 @@ const struct sc_kind mesh2_kind = {
 	.dump = mesh_dump,
 	.export_pov = mesh_export,
 	.own_item = mesh_own_item,
+	.smooth_faces = mesh_smooth_faces,
 	.shape = &mesh_faces_shape,
 };

@@ -26,7 +26,39 @@ static struct polygon_data *data(const struct shape *s)
 
 /* ------------------------------------------------------------ scene */
 
-/* its block is read by the evaluator (ev_mesh.c) */
+static bool close_points(struct vec3 a, struct vec3 b)
+{
+	return fabs(a.x - b.x) < GEOM_SAME_POINT &&
+	       fabs(a.y - b.y) < GEOM_SAME_POINT &&
+	       fabs(a.z - b.z) < GEOM_SAME_POINT;
+}
+
+/* polygon { N, P1, ..., PN }: sub-polygons close by repeating their first
+ * point; an open last one is closed, as POV-Ray does (with a warning). */
+static void polygon_read(struct sc_reader *r, struct sc_object *o)
+{
+	int n = r->count(r, 3, "at least three points are needed");
+	struct vec3 *pts = r->alloc(r, sizeof *pts * ((size_t)n + 1));
+	for (int i = 0; i < n; i++)
+		pts[i] = r->vector(r, "point expected");
+	bool closed = false;
+	struct vec3 first = pts[0];
+	for (int i = 1; i < n; i++) {
+		closed = false;
+		if (close_points(first, pts[i])) {
+			pts[i] = first;
+			if (++i < n)
+				first = pts[i];
+			closed = true;
+		}
+	}
+	if (!closed) {
+		r->warn_block(r, "polygon: not closed; closing it");
+		pts[n++] = first;
+	}
+	o->u.polygon.points = pts;
+	o->u.polygon.npoints = (size_t)n;
+}
 
 static bool polygon_extent(const struct sc_object *o, struct aabb *out)
 {
@@ -205,6 +237,7 @@ static const struct shape_ops polygon_shape = {
 const struct sc_kind polygon_kind = {
 	.name = "polygon",
 	.kind = OBJ_POLYGON,
+	.read = polygon_read,
 	.extent = polygon_extent,
 	.dump = polygon_dump,
 	.export_pov = polygon_export,

@@ -1,7 +1,7 @@
 /*
  * prism.c: POV-Ray's prism: an outline of <x, z> points (any spline kind,
  * spline.c) swept along y between heights h1 and h2, capped unless open.
- * linear_sweep keeps the outline's size; conic_sweep scales it by y, a cone
+ * linear_sweep keeps the outline's size; conic_sweep scales it by y, a taper
  * from the origin.  Analytic for every spline kind: the side of a piece is
  * where the ray's line meets the piece's curve, a polynomial in the curve
  * parameter of the piece's degree (Kajiya 1983, as POV-Ray does it), and
@@ -30,7 +30,77 @@ static struct prism_data *data(const struct shape *s)
 
 /* ------------------------------------------------------------ scene */
 
-/* its block is read by the evaluator (ev_mesh.c) */
+static bool close_uv(struct vec2 a, struct vec2 b)
+{
+	return fabs(a.x - b.x) < GEOM_SAME_POINT &&
+	       fabs(a.y - b.y) < GEOM_SAME_POINT;
+}
+
+/* POV-Ray's closedness test for prism splines (Parse_Prism). */
+static bool outline_closed(enum sc_spline_kind k, const struct vec2 *p,
+			   int n, struct vec2 *first_out)
+{
+	if (k == SPLINE_BEZIER) {
+		int start = 0;
+		for (int i = 4; i < n; i += 4) {
+			if (close_uv(p[i], p[i - 1]))
+				continue;
+			if (!close_uv(p[i - 1], p[start]))
+				return false;
+			start = i;
+		}
+		return close_uv(p[n - 1], p[start]);
+	}
+	int step = k == SPLINE_LINEAR ? 1 : k == SPLINE_QUADRATIC ? 2 : 3;
+	int i = k == SPLINE_LINEAR ? 1 : 2;
+	struct vec2 first = p[i - 1];
+	bool closed = false;
+	for (; i < n; i++) {
+		closed = false;
+		if (close_uv(first, p[i])) {
+			i += step;
+			if (i < n)
+				first = p[i];
+			closed = true;
+		}
+	}
+	*first_out = first;
+	return closed;
+}
+
+/* prism { [spline] [sweep] H1, H2, N, P1, ..., PN [open] } */
+static void prism_read(struct sc_reader *r, struct sc_object *o)
+{
+	enum sc_spline_kind k = SPLINE_LINEAR;
+	bool conic = false;
+	for (;;) {
+		if (r->word(r, "linear_sweep"))
+			conic = false;
+		else if (r->word(r, "conic_sweep"))
+			conic = true;
+		else if (!spline_read_kind(r, &k))
+			break;
+	}
+	double h1 = r->real(r, "first height expected");
+	double h2 = r->real(r, "second height expected after the first");
+	size_t at = r->mark(r);
+	int n = r->count(r, 1, "a positive number of points is needed");
+	static const int min[3] = { 3, 5, 6 };
+	spline_check_count(r, "prism", at, k, n, min);
+	struct vec2 *p = spline_read_points(r, n), first;
+	if (!outline_closed(k, p, n, &first)) {
+		if (k != SPLINE_LINEAR)
+			r->error_at(r, at, "prism: the spline is not closed");
+		r->warn_block(r, "prism: not closed; closing it");
+		p[n++] = first;
+	}
+	o->u.prism.spline = k;
+	o->u.prism.conic_sweep = conic;
+	o->u.prism.h1 = fmin(h1, h2);
+	o->u.prism.h2 = fmax(h1, h2);
+	o->u.prism.points = p;
+	o->u.prism.npoints = (size_t)n;
+}
 
 static void prism_open(struct sc_object *o)
 {
@@ -317,6 +387,7 @@ static const struct shape_ops prism_shape = {
 const struct sc_kind prism_kind = {
 	.name = "prism",
 	.kind = OBJ_PRISM,
+	.read = prism_read,
 	.open = prism_open,
 	.sturm = true,
 	.extent = prism_extent,

@@ -38,11 +38,26 @@ static struct sor_data *data(const struct shape *s)
 
 /* ------------------------------------------------------------ scene */
 
-/* its block is read by the evaluator (ev_mesh.c) */
+/* sor { N, P1, ..., PN [open] }: a cubic spline of (radius, height)
+ * points with heights increasing from the second to the last but one. */
+static void sor_read(struct sc_reader *r, struct sc_object *o)
+{
+	int n = r->count(r, 4, "at least four points are needed");
+	size_t first = r->mark(r);
+	struct vec2 *p = spline_read_points(r, n);
+	for (int i = 0; i < n; i++)
+		if (p[i].x < 0 || (i > 1 && i < n - 1 && p[i].y <= p[i - 1].y))
+			r->error_at(r, first + (size_t)i, "sor: point %d has a "
+				    "negative radius or does not rise above "
+				    "the one before", i + 1);
+	o->u.profile.spline = SPLINE_CUBIC;
+	o->u.profile.points = p;
+	o->u.profile.npoints = (size_t)n;
+}
 
 static void sor_open(struct sc_object *o)
 {
-	o->u.lathe.open = true;
+	o->u.profile.open = true;
 }
 
 /* r^2 on one sor piece: the cubic POV-Ray fits (Compute_Sor) through
@@ -76,8 +91,8 @@ static cs_real piece_r2_max(const struct vec2 *p)
  * but one. */
 static bool sor_extent(const struct sc_object *o, struct aabb *out)
 {
-	const struct vec2 *p = o->u.lathe.points;
-	size_t n = o->u.lathe.npoints;
+	const struct vec2 *p = o->u.profile.points;
+	size_t n = o->u.profile.npoints;
 	cs_real r2 = 0;
 	for (size_t i = 0; i + 3 < n; i++)
 		r2 = fmax(r2, piece_r2_max(&p[i]));
@@ -88,25 +103,25 @@ static bool sor_extent(const struct sc_object *o, struct aabb *out)
 
 static struct aabb sor_reach(const struct sc_object *o)
 {
-	return spline_profile_reach(o->u.lathe.points, o->u.lathe.npoints);
+	return spline_profile_reach(o->u.profile.points, o->u.profile.npoints);
 }
 
 static void sor_dump(struct sc_writer *w, const struct sc_object *o)
 {
-	sc_write(w, "%s%s", spline_keyword(o->u.lathe.spline),
-		 o->u.lathe.open ? " open" : "");
+	sc_write(w, "%s%s", spline_keyword(o->u.profile.spline),
+		 o->u.profile.open ? " open" : "");
 	w->end_line(w);
-	spline_write_points(w, "point ", o->u.lathe.points, o->u.lathe.npoints,
+	spline_write_points(w, "point ", o->u.profile.points, o->u.profile.npoints,
 			    "");
 }
 
 static void sor_export(struct sc_writer *w, const struct sc_object *o)
 {
-	sc_write(w, "sor { %zu,", o->u.lathe.npoints);
+	sc_write(w, "sor { %zu,", o->u.profile.npoints);
 	w->end_line(w);
 	w->nest(w, 1);
-	spline_write_points(w, "", o->u.lathe.points, o->u.lathe.npoints, ",");
-	if (o->u.lathe.open) {
+	spline_write_points(w, "", o->u.profile.points, o->u.profile.npoints, ",");
+	if (o->u.profile.open) {
 		w->text(w, "open");
 		w->end_line(w);
 	}
@@ -152,8 +167,8 @@ static cs_real slope(struct vec2 prev, struct vec2 at, struct vec2 next)
 static bool sor_init(struct shape *s, const struct sc_object *o,
 		     struct arena *arena)
 {
-	const struct vec2 *p = o->u.lathe.points;
-	size_t n = o->u.lathe.npoints;
+	const struct vec2 *p = o->u.profile.points;
+	size_t n = o->u.profile.npoints;
 	if (n < 4)
 		return false;
 	data(s)->segs = ARENA_ARRAY(arena, struct sor_seg, n - 3);
@@ -180,7 +195,7 @@ static bool sor_init(struct shape *s, const struct sc_object *o,
 	data(s)->base_r2 = fmax(0.0, seg_r2(&data(s)->segs[0], 0));
 	const struct sor_seg *last = &data(s)->segs[k - 1];
 	data(s)->cap_r2 = fmax(0.0, seg_r2(last, last->y1 - last->y0));
-	data(s)->open = o->u.lathe.open;
+	data(s)->open = o->u.profile.open;
 	return true;
 }
 
@@ -352,6 +367,7 @@ static const struct shape_ops sor_shape = {
 const struct sc_kind sor_kind = {
 	.name = "sor",
 	.kind = OBJ_SOR,
+	.read = sor_read,
 	.open = sor_open,
 	.sturm = true,
 	.extent = sor_extent,

@@ -63,6 +63,17 @@ static void sphere_export(struct sc_writer *w, const struct sc_object *o)
 	w->nest(w, 1);
 }
 
+/* The chart's first coordinate is longitude times radius: shorter than
+ * the surface by the sine of the colatitude. */
+static cs_real sphere_chart_stretch(const struct sc_object *o, struct vec3 p)
+{
+	if (o->has_xf)
+		p = xf_point(&o->xf.inv, p);
+	struct vec3 n = v3_sub(p, o->u.sphere.centre);
+	double len = v3_length(n);
+	return len > 0 ? sqrt(n.x * n.x + n.z * n.z) / len : 1;
+}
+
 /* ---------------------------------------------------------- geometry */
 
 static bool sphere_init(struct shape *s, const struct sc_object *o,
@@ -178,5 +189,6 @@ const struct sc_kind sphere_kind = {
 	.reach = sphere_reach,
 	.dump = sphere_dump,
 	.export_pov = sphere_export,
+	.chart_stretch = sphere_chart_stretch,
 	.shape = &sphere_shape,
 };

@@ -283,3 +283,38 @@ struct aabb spline_profile_reach(const struct vec2 *p, size_t n)
 	double m = 0.25 * (r + hi - lo);
 	return (struct aabb){ v3(-r - m, lo - m, -r - m), v3(r + m, hi + m, r + m) };
 }
+
+bool spline_read_kind(struct sc_reader *r, enum sc_spline_kind *kind)
+{
+	static const enum sc_spline_kind kinds[] = {
+		SPLINE_LINEAR, SPLINE_QUADRATIC, SPLINE_CUBIC, SPLINE_BEZIER,
+	};
+	for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
+		if (r->word(r, spline_keyword(kinds[i]))) {
+			*kind = kinds[i];
+			return true;
+		}
+	return false;
+}
+
+void spline_check_count(struct sc_reader *r, const char *block, size_t at,
+			enum sc_spline_kind kind, int n, const int min[3])
+{
+	static const char *const names[3] = { "linear", "quadratic", "cubic" };
+	if (kind == SPLINE_BEZIER) {
+		if (n % 4)
+			r->error_at(r, at, "%s: a Bezier spline needs four "
+				    "points per segment", block);
+	} else if (n < min[kind]) {
+		r->error_at(r, at, "%s: a %s spline needs at least %d points",
+			    block, names[kind], min[kind]);
+	}
+}
+
+struct vec2 *spline_read_points(struct sc_reader *r, int n)
+{
+	struct vec2 *p = r->alloc(r, sizeof *p * ((size_t)n + 1));
+	for (int i = 0; i < n; i++)
+		p[i] = r->uv(r, "2-D point expected");
+	return p;
+}

@@ -102,7 +102,7 @@ static bool triangle_init(struct shape *s, const struct sc_object *o,
 			  struct arena *arena)
 {
 	(void)arena;
-	/* world-space corners: the same numbers as a mesh would hold */
+	/* world-space corners: the same numbers as any surface of faces */
 	for (int k = 0; k < 3; k++) {
 		struct vec3 v = o->u.triangle.v[k], n = o->u.triangle.n[k];
 		data(s)->v[k] = s->has_xf ? xf_point(&s->xf.fwd, v) : v;

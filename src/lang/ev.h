@@ -301,9 +301,9 @@ bool ev_object_modifier(struct cursor *c, const struct item *it,
 			struct ev_object *o);
 /* A box holding o (ev_bounds.c); false (and +-1e10) when unbounded. */
 bool ev_object_bounds(const struct ev_object *o, struct aabb *out);
-/* The parameters of the kinds whose blocks hold lists and which the
- * evaluator reads itself (sc_kind.read NULL: ev_mesh.c), spelt k. */
-void ev_list_kind_params(struct cursor *c, struct ev_object *o, enum kw k);
+/* The parameters of the kinds whose blocks stream their entries, which
+ * the evaluator reads itself (sc_kind.read NULL: ev_mesh.c), spelt k. */
+void ev_mesh_kind_params(struct cursor *c, struct ev_object *o, enum kw k);
 /* A new stream (in keep) that builds a mesh's triangles as they come. */
 struct ev_stream *ev_mesh_stream(struct ev *E, struct arena *keep);
 /* A mesh2 body runs between begin and end; its sections (vertex_vectors,

@@ -5,11 +5,13 @@
  * (Parse_Object_Mods): transforms, texture, pigment, finish, normal,
  * interior, material, photons, and the flags.  A primitive's own
  * parameters are read by its kind (scene/kind.h, geom/), or by ev_mesh.c
- * for the kinds that read lists; baking into the scene in ev_bake.c.
+ * for the kinds whose blocks stream; baking into the scene in ev_bake.c.
  */
 #include "cscene.h"
 
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "lang/ev.h"
@@ -220,7 +222,7 @@ bool ev_object_modifier(struct cursor *c, const struct item *it,
 
 /* 'open', and the hints that only steer POV-Ray's speed and mean nothing
  * to cscene where the kind takes them: sturm (a root solver), hierarchy
- * (a mesh's bounding tree), split_union (how a union is bounded). */
+ * (a bounding tree of faces), split_union (how a union is bounded). */
 static bool kind_keyword(struct cursor *c, const struct item *it,
 			 struct ev_object *o)
 {
@@ -285,6 +287,61 @@ static void warn_last(struct sc_reader *r, const char *msg)
 {
 	struct cursor *c = cursor_of(r);
 	ev_warning(c->E, c->l->v[c->i - 1].span, "%s", msg);
+}
+
+static struct vec2 read_uv(struct sc_reader *r, const char *missing)
+{
+	return cur_uv(cursor_of(r), missing);
+}
+
+static int read_count(struct sc_reader *r, int min, const char *too_few)
+{
+	struct cursor *c = cursor_of(r);
+	const struct item *it = cur_peek(c);
+	int n = cur_int(c, "the number of points expected");
+	if (n < min)
+		ev_error_item(c->E, it, "%s: %s", c->what, too_few);
+	/* the points are all items by now: no count may allocate beyond them */
+	if ((size_t)n > c->l->n - c->i)
+		cur_missing(c, "fewer points than announced");
+	return n;
+}
+
+static bool read_word(struct sc_reader *r, const char *word)
+{
+	struct cursor *c = cursor_of(r);
+	const struct item *it = cur_peek(c);
+	if (!it || it->kind != IT_KEYWORD || strcmp(kw_name(it->kw), word) != 0)
+		return false;
+	c->i++;
+	return true;
+}
+
+static size_t read_mark(struct sc_reader *r)
+{
+	return cursor_of(r)->i;
+}
+
+static void error_at(struct sc_reader *r, size_t mark, const char *fmt, ...)
+{
+	struct cursor *c = cursor_of(r);
+	char msg[256];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	va_end(ap);
+	ev_error_item(c->E, &c->l->v[mark], "%s", msg);
+}
+
+static void warn_block(struct sc_reader *r, const char *msg)
+{
+	struct cursor *c = cursor_of(r);
+	ev_warning(c->E, c->blk->span, "%s", msg);
+}
+
+static void *read_alloc(struct sc_reader *r, size_t n)
+{
+	return arena_alloc(cursor_of(r)->E->perm, n);
 }
 
 /* ------------------------------------------------------------ CSG, object */
@@ -373,16 +430,18 @@ static struct ev_object *object_head(struct cursor *c)
 }
 
 /* The parameters at the head of a primitive's block: its kind's read
- * hook, or ev_mesh.c for the kinds that read lists. */
+ * hook, or ev_mesh.c for the kinds whose blocks stream. */
 static void primitive_params(struct cursor *c, struct ev_object *o, enum kw k)
 {
 	const struct sc_kind *kind = primitive_of(k);
 	if (!kind->read) {
-		ev_list_kind_params(c, o, k);
+		ev_mesh_kind_params(c, o, k);
 		return;
 	}
 	struct reader r = {
-		{ read_vector, read_real, read_opt_real, read_unit, warn_last },
+		{ read_vector, read_real, read_opt_real, read_unit, warn_last,
+		  read_uv, read_count, read_word, read_mark, error_at,
+		  warn_block, read_alloc },
 		c,
 	};
 	kind->read(&r.r, &o->o);

@@ -15,6 +15,7 @@
 #include "base/alloc.h"
 #include "render/lightpass.h"
 #include "render/pattern.h"
+#include "scene/kind.h"
 #include "spectral/optics.h"
 
 /* Hits of casters skipped by one shadow ray before it gives up. */
@@ -170,7 +171,8 @@ uint64_t lp_chart_key(const struct hit *h, struct vec3 dir)
 static uint64_t caster_surface(const struct hit *h, int id)
 {
 	const struct sc_object *o = h->obj;
-	if (o->kind == OBJ_MESH && o->u.mesh.normals)
+	const struct sc_kind *k = sc_kind_of(o->kind);
+	if (k && k->smooth_faces && k->smooth_faces(o))
 		return (uint64_t)id << 1;
 	return (uint64_t)id << 1 ^ mix64(chart_key(h)) << 1 ^ 1;
 }
@@ -461,19 +463,17 @@ static void trace_cell(struct tracer *t, int face, int32_t x, int32_t y,
 
 /* ------------------------------------------------------------ footprint */
 
-/* The sphere's colatitude's sine below which its chart counts as
- * singular (the poles): a chart area there is at most this small. */
+/* The stretch (sc_kind.chart_stretch) below which a chart counts as
+ * singular (a sphere's poles): a chart area there is at most this small. */
 #define MIN_STRETCH 1e-3
 
 double lp_chart_stretch(const struct hit *h)
 {
 	const struct sc_object *o = h->obj;
-	if (!o || o->kind != OBJ_SPHERE)
+	const struct sc_kind *k = o ? sc_kind_of(o->kind) : NULL;
+	if (!k || !k->chart_stretch)
 		return 1;
-	struct vec3 p = o->has_xf ? xf_point(&o->xf.inv, h->p) : h->p;
-	struct vec3 n = v3_sub(p, o->u.sphere.centre);
-	double len = v3_length(n);
-	double s = len > 0 ? sqrt(n.x * n.x + n.z * n.z) / len : 1;
+	double s = k->chart_stretch(o, h->p);
 	return s > MIN_STRETCH ? s : MIN_STRETCH;
 }
 

@@ -42,6 +42,23 @@ struct sc_reader {
 			    const char *what);
 	/* a warning at the parameter just read */
 	void (*warn_last)(struct sc_reader *r, const char *msg);
+	/* a 2-D vector (a float fills both components) */
+	struct vec2 (*uv)(struct sc_reader *r, const char *missing);
+	/* POV-Ray's count of the points that follow: an integer of at least
+	 * min (else the error "BLOCK: too_few" there) and no more than the
+	 * items left */
+	int (*count)(struct sc_reader *r, int min, const char *too_few);
+	/* whether the next item is the keyword word; then it is read */
+	bool (*word)(struct sc_reader *r, const char *word);
+	/* the place of the next item, for error_at */
+	size_t (*mark)(struct sc_reader *r);
+	/* an error at the item at mark; does not return */
+	void (*error_at)(struct sc_reader *r, size_t mark, const char *fmt, ...)
+		__attribute__((format(printf, 3, 4)));
+	/* a warning at the whole block */
+	void (*warn_block)(struct sc_reader *r, const char *msg);
+	/* n bytes in the scene arena, for the object's arrays */
+	void *(*alloc)(struct sc_reader *r, size_t n);
 };
 
 /* Where a kind's dump and export hooks write (implemented by scene/dump.c
@@ -69,8 +86,8 @@ struct sc_kind {
 	const char *name;	/* the keyword that opens its block */
 	enum sc_object_kind kind;
 	/* The parameters at the head of the block (NAME { CENTRE,
-	 * RADIUS ... }); NULL: read by the evaluator itself (the list
-	 * kinds of ev_mesh.c, which need its arrays and streams). */
+	 * RADIUS ... }); NULL: read by the evaluator itself (ev_mesh.c,
+	 * whose blocks stream their entries as they are evaluated). */
 	void (*read)(struct sc_reader *r, struct sc_object *o);
 	/* 'open': sets it; NULL: the kind has none */
 	void (*open)(struct sc_object *o);
@@ -88,6 +105,14 @@ struct sc_kind {
 	/* The POV-Ray block's opening and geometry ("NAME { 2, 0.5"),
 	 * leaving the block open one level deeper. */
 	void (*export_pov)(struct sc_writer *w, const struct sc_object *o);
+	/* The length scale of the chart's first coordinate against the
+	 * surface's at world point p (a longitude shrinks towards the
+	 * poles), for chart areas; NULL: 1. */
+	cs_real (*chart_stretch)(const struct sc_object *o, struct vec3 p);
+	/* Whether the object's faces continue one smooth surface (faces
+	 * with normals), which the light pass follows as one wavefront;
+	 * NULL: every face is a surface of its own. */
+	bool (*smooth_faces)(const struct sc_object *o);
 	/* For surfaces of faces (shape ops nfaces, face), which join the
 	 * world's BVH as triangles: whether this one is an item of its own
 	 * instead (one small for its distance from the origin, which float

@@ -190,9 +190,9 @@ struct sc_object {
 		struct { enum sc_spline_kind spline; bool conic_sweep, open;
 			 cs_real h1, h2; struct vec2 *points; size_t npoints;
 		       } prism;
-		/* lathe and sor: (radius, height) points about y */
+		/* a profile of (radius, height) points revolved about y */
 		struct { enum sc_spline_kind spline; struct vec2 *points;
-			 size_t npoints; bool open; } lathe;
+			 size_t npoints; bool open; } profile;
 		struct { struct sc_object **children; size_t nchildren; } csg;
 	} u;
 	/* Object space -> WORLD, for every object including CSG children:

@@ -774,14 +774,14 @@ static void add_swept_shapes(struct sc_scene *s)
 	add_object(s, o);
 	static const double profile[] = { 0.1, 0, 0.4, 0.2, 0.3, 0.5, 0.35, 0.8, 0.1, 1 };
 	o = leaf(s, OBJ_LATHE, v3(-1, 1.5, 0));
-	o->u.lathe.spline = SPLINE_CUBIC;
-	o->u.lathe.points = vec2s(&s->arena, profile, 5);
-	o->u.lathe.npoints = 5;
+	o->u.profile.spline = SPLINE_CUBIC;
+	o->u.profile.points = vec2s(&s->arena, profile, 5);
+	o->u.profile.npoints = 5;
 	add_object(s, o);
 	o = leaf(s, OBJ_SOR, v3(0, 1.5, 0));
-	o->u.lathe.points = vec2s(&s->arena, profile, 5);
-	o->u.lathe.npoints = 5;
-	o->u.lathe.open = true;
+	o->u.profile.points = vec2s(&s->arena, profile, 5);
+	o->u.profile.npoints = 5;
+	o->u.profile.open = true;
 	add_object(s, o);
 }
 

@@ -25,6 +25,7 @@
 #include "base/alloc.h"
 #include "base/xform.h"
 #include "geom/geom.h"
+#include "scene/kind.h"
 #include "scene/scene.h"
 
 #define TEST_SEED 88172645463325252ull
@@ -112,9 +113,9 @@ static struct sc_object *outline_obj(enum sc_object_kind kind,
 		o->u.prism.points = p;
 		o->u.prism.npoints = n;
 	} else {
-		o->u.lathe.spline = spline;
-		o->u.lathe.points = p;
-		o->u.lathe.npoints = n;
+		o->u.profile.spline = spline;
+		o->u.profile.points = p;
+		o->u.profile.npoints = n;
 	}
 	return o;
 }
@@ -1179,10 +1180,40 @@ static void t_mesh_solid_orientation(void **state)
 	mesh_bvh_fini(m);
 }
 
+/* The table of kinds: every primitive kind of the scene model has a row
+ * reached both ways, with what every stage asks of it. */
+static void t_kind_table(void **state)
+{
+	(void)state;
+	for (int k = OBJ_SPHERE; k < OBJ_UNION; k++) {
+		const struct sc_kind *row = sc_kind_of((enum sc_object_kind)k);
+		assert_non_null(row);
+		assert_int_equal(row->kind, k);
+		assert_ptr_equal(sc_kind_named(row->name), row);
+		assert_non_null(row->dump);
+		assert_non_null(row->export_pov);
+		assert_non_null(row->shape);
+		assert_non_null(row->shape->init);
+		/* traced analytically, or as faces in a BVH */
+		assert_true(row->shape->intersect || row->shape->nfaces);
+		assert_true(!row->shape->nfaces ||
+			    (row->shape->face && row->shape->face_hit &&
+			     row->own_item));
+	}
+	for (int k = OBJ_UNION; k <= OBJ_DIFFERENCE; k++)
+		assert_null(sc_kind_of((enum sc_object_kind)k));
+	/* a kind spelt two ways: both rows, the first one's kind */
+	assert_int_equal(sc_kind_named("smooth_triangle")->kind, OBJ_TRIANGLE);
+	assert_int_equal(sc_kind_named("mesh2")->kind, OBJ_MESH);
+	assert_null(sc_kind_named("union"));
+	assert_null(sc_kind_named("finish"));
+}
+
 int main(void)
 {
 	arena_init(&arena);
 	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(t_kind_table),
 		cmocka_unit_test(t_poly_known_roots),
 		cmocka_unit_test(t_poly_degenerate),
 		cmocka_unit_test(t_poly_close_pairs_and_near_misses),
