@@ -1,16 +1,14 @@
 /*
- * ev_mesh.c: the objects made of point lists: mesh (triangle and
- * smooth_triangle blocks), mesh2 (vertex_vectors, normal_vectors,
- * texture_list, face_indices, normal_indices, inside_vector), polygon,
- * prism, lathe and sor, with POV-Ray 3.7's counts and checks (closing a
- * polygon or linear prism that is left open, spline point counts, sor
- * heights).  Both mesh forms become one indexed sc_mesh; a mesh's
- * triangles are added while its body runs, and a mesh2 section's entries
- * are read while the section's body runs, so that a long one is never a
- * list of items.
+ * ev_mesh.c: the mesh blocks: mesh (triangle and smooth_triangle blocks)
+ * and mesh2 (vertex_vectors, normal_vectors, texture_list, face_indices,
+ * normal_indices, inside_vector), with POV-Ray 3.7's counts and checks.
+ * Both forms become one indexed sc_mesh; a mesh's triangles are added
+ * while its body runs, and a mesh2 section's entries are read while the
+ * section's body runs, so that a long one is never a list of items.
  */
 #include "cscene.h"
 
+#include <assert.h>
 #include <math.h>
 #include <string.h>
 
@@ -376,7 +374,7 @@ static void close_mesh(struct mesh_build *b)
 	heap_done(b);
 }
 
-void ev_mesh_params(struct cursor *c, struct ev_object *o)
+static void ev_mesh_params(struct cursor *c, struct ev_object *o)
 {
 	struct mesh_stream *ms = (struct mesh_stream *)c->l->stream;
 	struct sc_mesh *m = &o->o.u.mesh;
@@ -808,7 +806,7 @@ static void mesh2_normals(struct ev *E, struct cursor *c, struct mesh2_parts *p,
 	fill_flat_normals(&b);
 }
 
-void ev_mesh2_params(struct cursor *c, struct ev_object *o)
+static void ev_mesh2_params(struct cursor *c, struct ev_object *o)
 {
 	struct mesh2_parts p;
 	memset(&p, 0, sizeof p);
@@ -836,206 +834,11 @@ void ev_mesh2_params(struct cursor *c, struct ev_object *o)
 	mesh2_normals(c->E, c, &p, m);
 }
 
-/* --------------------------------------------------------------- polygon */
-
-static bool same_point(struct vec3 a, struct vec3 b)
+void ev_mesh_kind_params(struct cursor *c, struct ev_object *o, enum kw k)
 {
-	return fabs(a.x - b.x) < CLOSE_EPSILON && fabs(a.y - b.y) < CLOSE_EPSILON &&
-	       fabs(a.z - b.z) < CLOSE_EPSILON;
-}
-
-static int point_count(struct cursor *c, int min, const char *msg)
-{
-	const struct item *it = cur_peek(c);
-	int n = cur_int(c, "the number of points expected");
-	if (n < min)
-		ev_error_item(c->E, it, "%s: %s", c->what, msg);
-	/* the points are all items by now: no count may allocate beyond them */
-	if ((size_t)n > c->l->n - c->i)
-		cur_missing(c, "fewer points than announced");
-	return n;
-}
-
-/* polygon { N, P1, ..., PN }: sub-polygons close by repeating their first
- * point; an open last one is closed, as POV-Ray does (with a warning). */
-void ev_polygon_params(struct cursor *c, struct ev_object *o)
-{
-	int n = point_count(c, 3, "at least three points are needed");
-	struct vec3 *pts = ARENA_ARRAY(c->E->perm, struct vec3, (size_t)n + 1);
-	for (int i = 0; i < n; i++)
-		pts[i] = cur_vector(c, "point expected");
-	bool closed = false;
-	struct vec3 first = pts[0];
-	for (int i = 1; i < n; i++) {
-		closed = false;
-		if (same_point(first, pts[i])) {
-			pts[i] = first;
-			if (++i < n)
-				first = pts[i];
-			closed = true;
-		}
-	}
-	if (!closed) {
-		ev_warning(c->E, c->blk->span, "polygon: not closed; closing it");
-		pts[n++] = first;
-	}
-	o->o.u.polygon.points = pts;
-	o->o.u.polygon.npoints = (size_t)n;
-}
-
-/* ------------------------------------------------- prism, lathe, sor */
-
-static bool spline_keyword(const struct item *it, enum sc_spline_kind *k)
-{
-	if (it->kind != IT_KEYWORD)
-		return false;
-	switch (it->kw) {
-	case KW_LINEAR_SPLINE: *k = SPLINE_LINEAR; return true;
-	case KW_QUADRATIC_SPLINE: *k = SPLINE_QUADRATIC; return true;
-	case KW_CUBIC_SPLINE: *k = SPLINE_CUBIC; return true;
-	case KW_BEZIER_SPLINE: *k = SPLINE_BEZIER; return true;
-	default: return false;
-	}
-}
-
-static struct vec2 *uv_points(struct cursor *c, int n)
-{
-	struct vec2 *p = ARENA_ARRAY(c->E->perm, struct vec2, (size_t)n + 1);
-	for (int i = 0; i < n; i++)
-		p[i] = cur_uv(c, "2-D point expected");
-	return p;
-}
-
-static void check_spline_count(struct cursor *c, const struct item *at,
-			       enum sc_spline_kind k, int n, const int min[3])
-{
-	static const char *const names[3] = { "linear", "quadratic", "cubic" };
-	if (k == SPLINE_BEZIER) {
-		if (n % 4)
-			ev_error_item(c->E, at, "%s: a Bezier spline needs four "
-				      "points per segment", c->what);
-	} else if (n < min[k]) {
-		ev_error_item(c->E, at, "%s: a %s spline needs at least %d "
-			      "points", c->what, names[k], min[k]);
-	}
-}
-
-static bool same_uv(struct vec2 a, struct vec2 b)
-{
-	return fabs(a.x - b.x) < CLOSE_EPSILON && fabs(a.y - b.y) < CLOSE_EPSILON;
-}
-
-/* POV-Ray's closedness test for prism splines (Parse_Prism). */
-static bool prism_closed(enum sc_spline_kind k, const struct vec2 *p, int n,
-			 struct vec2 *first_out)
-{
-	if (k == SPLINE_BEZIER) {
-		int start = 0;
-		for (int i = 4; i < n; i += 4) {
-			if (same_uv(p[i], p[i - 1]))
-				continue;
-			if (!same_uv(p[i - 1], p[start]))
-				return false;
-			start = i;
-		}
-		return same_uv(p[n - 1], p[start]);
-	}
-	int step = k == SPLINE_LINEAR ? 1 : k == SPLINE_QUADRATIC ? 2 : 3;
-	int i = k == SPLINE_LINEAR ? 1 : 2;
-	struct vec2 first = p[i - 1];
-	bool closed = false;
-	for (; i < n; i++) {
-		closed = false;
-		if (same_uv(first, p[i])) {
-			i += step;
-			if (i < n)
-				first = p[i];
-			closed = true;
-		}
-	}
-	*first_out = first;
-	return closed;
-}
-
-/* prism { [spline] [sweep] H1, H2, N, P1, ..., PN [open] } */
-void ev_prism_params(struct cursor *c, struct ev_object *o)
-{
-	enum sc_spline_kind k = SPLINE_LINEAR;
-	bool conic = false;
-	for (const struct item *it; (it = cur_peek(c));) {
-		if (it->kind == IT_KEYWORD && (it->kw == KW_LINEAR_SWEEP ||
-					       it->kw == KW_CONIC_SWEEP))
-			conic = it->kw == KW_CONIC_SWEEP;
-		else if (!spline_keyword(it, &k))
-			break;
-		c->i++;
-	}
-	double h1 = cur_float(c, "first height expected");
-	double h2 = cur_float(c, "second height expected after the first");
-	const struct item *at = cur_peek(c);
-	int n = point_count(c, 1, "a positive number of points is needed");
-	static const int min[3] = { 3, 5, 6 };
-	check_spline_count(c, at, k, n, min);
-	struct vec2 *p = uv_points(c, n), first;
-	if (!prism_closed(k, p, n, &first)) {
-		if (k != SPLINE_LINEAR)
-			ev_error_item(c->E, at, "prism: the spline is not closed");
-		ev_warning(c->E, c->blk->span, "prism: not closed; closing it");
-		p[n++] = first;
-	}
-	o->o.u.prism.spline = k;
-	o->o.u.prism.conic_sweep = conic;
-	o->o.u.prism.h1 = fmin(h1, h2);
-	o->o.u.prism.h2 = fmax(h1, h2);
-	o->o.u.prism.points = p;
-	o->o.u.prism.npoints = (size_t)n;
-}
-
-static void check_lathe_point(struct cursor *c, enum sc_spline_kind k,
-			      const struct vec2 *p, int i, int n)
-{
-	bool bad;
-	switch (k) {
-	case SPLINE_LINEAR: bad = p[i].x < 0; break;
-	case SPLINE_QUADRATIC: bad = i > 0 && p[i].x < 0; break;
-	case SPLINE_CUBIC: bad = i > 0 && i < n - 1 && p[i].x < 0; break;
-	default: bad = (i % 4 == 0 || i % 4 == 3) && p[i].x < 0; break;
-	}
-	if (bad)
-		ev_error_item(c->E, &c->l->v[c->i - (size_t)(n - i)],
-			      "lathe: point %d has a negative radius", i + 1);
-}
-
-/* lathe { [spline] N, P1, ..., PN }: (radius, height) points. */
-void ev_lathe_params(struct cursor *c, struct ev_object *o)
-{
-	enum sc_spline_kind k = SPLINE_LINEAR;
-	while (cur_peek(c) && spline_keyword(cur_peek(c), &k))
-		c->i++;
-	const struct item *at = cur_peek(c);
-	int n = point_count(c, 1, "a positive number of points is needed");
-	static const int min[3] = { 2, 3, 4 };
-	check_spline_count(c, at, k, n, min);
-	struct vec2 *p = uv_points(c, n);
-	for (int i = 0; i < n; i++)
-		check_lathe_point(c, k, p, i, n);
-	o->o.u.lathe.spline = k;
-	o->o.u.lathe.points = p;
-	o->o.u.lathe.npoints = (size_t)n;
-}
-
-/* sor { N, P1, ..., PN [open] }: a cubic spline of (radius, height)
- * points with heights increasing from the second to the last but one. */
-void ev_sor_params(struct cursor *c, struct ev_object *o)
-{
-	int n = point_count(c, 4, "at least four points are needed");
-	struct vec2 *p = uv_points(c, n);
-	for (int i = 0; i < n; i++)
-		if (p[i].x < 0 || (i > 1 && i < n - 1 && p[i].y <= p[i - 1].y))
-			ev_error_item(c->E, &c->l->v[c->i - (size_t)(n - i)],
-				      "sor: point %d has a negative radius or "
-				      "does not rise above the one before", i + 1);
-	o->o.u.lathe.spline = SPLINE_CUBIC;
-	o->o.u.lathe.points = p;
-	o->o.u.lathe.npoints = (size_t)n;
+	assert(k == KW_MESH || k == KW_MESH2);
+	if (k == KW_MESH)
+		ev_mesh_params(c, o);
+	else
+		ev_mesh2_params(c, o);
 }

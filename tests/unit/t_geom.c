@@ -21,9 +21,11 @@
 
 #include <cmocka.h>
 
+#include "accel/mesh_bvh.h"
 #include "base/alloc.h"
 #include "base/xform.h"
 #include "geom/geom.h"
+#include "scene/kind.h"
 #include "scene/scene.h"
 
 #define TEST_SEED 88172645463325252ull
@@ -53,7 +55,7 @@ static struct shape *make(const struct sc_object *o)
 {
 	struct shape *s = ARENA_NEW(&arena, struct shape);
 	if (o->kind == OBJ_MESH)
-		assert_true(mesh_init_own(s, o, &arena));
+		assert_true(mesh_bvh_init(s, o, &arena));
 	else
 		assert_true(shape_init_primitive(s, o, &arena));
 	return s;
@@ -65,8 +67,7 @@ static struct shape *make_csg(enum csg_op op, struct shape **children,
 	struct sc_object *o = new_obj(OBJ_UNION);
 	o->inverse = inverse;
 	struct shape *s = ARENA_NEW(&arena, struct shape);
-	shape_init_common(s, SHAPE_CSG, o);
-	s->u.csg.op = op;
+	shape_init_csg(s, op, o);
 	s->u.csg.children = ARENA_ARRAY(&arena, struct shape *, n);
 	memcpy(s->u.csg.children, children, n * sizeof *children);
 	s->u.csg.nchildren = n;
@@ -112,9 +113,9 @@ static struct sc_object *outline_obj(enum sc_object_kind kind,
 		o->u.prism.points = p;
 		o->u.prism.npoints = n;
 	} else {
-		o->u.lathe.spline = spline;
-		o->u.lathe.points = p;
-		o->u.lathe.npoints = n;
+		o->u.profile.spline = spline;
+		o->u.profile.points = p;
+		o->u.profile.npoints = n;
 	}
 	return o;
 }
@@ -943,7 +944,7 @@ static int revolved_chart(const struct shape *s, struct vec3 centre,
 		if (!hit(s, org, v3_sub(to, org), &h))
 			continue;
 		struct vec3 p = h.p;
-		bool cap = s->kind == SHAPE_SOR && h.face < 2;
+		bool cap = s->obj->kind == OBJ_SOR && h.face < 2;
 		double rho = sqrt(p.x * p.x + p.z * p.z);
 		struct vec2 want = cap ? (struct vec2){ p.x, p.z } :
 			(struct vec2){ atan2(p.z, p.x) * rho, p.y };
@@ -1176,13 +1177,43 @@ static void t_mesh_solid_orientation(void **state)
 	}
 	/* the mesh's corners are floats: t agrees to float precision */
 	compare_first_hits_tol(m, b, 1.5, 2000, 1e-6);
-	mesh_fini(m);
+	mesh_bvh_fini(m);
+}
+
+/* The table of kinds: every primitive kind of the scene model has a row
+ * reached both ways, with what every stage asks of it. */
+static void t_kind_table(void **state)
+{
+	(void)state;
+	for (int k = OBJ_SPHERE; k < OBJ_UNION; k++) {
+		const struct sc_kind *row = sc_kind_of((enum sc_object_kind)k);
+		assert_non_null(row);
+		assert_int_equal(row->kind, k);
+		assert_ptr_equal(sc_kind_named(row->name), row);
+		assert_non_null(row->dump);
+		assert_non_null(row->export_pov);
+		assert_non_null(row->shape);
+		assert_non_null(row->shape->init);
+		/* traced analytically, or as faces in a BVH */
+		assert_true(row->shape->intersect || row->shape->nfaces);
+		assert_true(!row->shape->nfaces ||
+			    (row->shape->face && row->shape->face_hit &&
+			     row->own_item));
+	}
+	for (int k = OBJ_UNION; k <= OBJ_DIFFERENCE; k++)
+		assert_null(sc_kind_of((enum sc_object_kind)k));
+	/* a kind spelt two ways: both rows, the first one's kind */
+	assert_int_equal(sc_kind_named("smooth_triangle")->kind, OBJ_TRIANGLE);
+	assert_int_equal(sc_kind_named("mesh2")->kind, OBJ_MESH);
+	assert_null(sc_kind_named("union"));
+	assert_null(sc_kind_named("finish"));
 }
 
 int main(void)
 {
 	arena_init(&arena);
 	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(t_kind_table),
 		cmocka_unit_test(t_poly_known_roots),
 		cmocka_unit_test(t_poly_degenerate),
 		cmocka_unit_test(t_poly_close_pairs_and_near_misses),
