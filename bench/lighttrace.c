@@ -84,7 +84,7 @@ struct rng {
 static double rng_next(struct rng *r)
 {
 	r->state += 0x9e3779b97f4a7c15ULL;
-	return (double)(sampler_mix(r->state) >> 11) * 0x1p-53;
+	return (double)(hash_fmix64(r->state) >> 11) * 0x1p-53;
 }
 
 /* ------------------------------------------------------------ casters */

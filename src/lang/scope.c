@@ -1,66 +1,55 @@
 /*
- * scope.c: the symbol tables, open-addressing hash maps of names (FNV-1a)
- * stacked for macro calls and includes.  Undefined names keep their slot so
- * that probing stays simple; a table never shrinks.
+ * scope.c: the symbol tables, arrays of symbols found by name through a
+ * base/table index (FNV-1a of the name), stacked for macro calls and
+ * includes.  Undefined names keep their symbol, so a table never shrinks.
  */
 #include "cscene.h"
 
 #include <string.h>
 
 #include "base/alloc.h"
+#include "base/hash.h"
+#include "base/table.h"
 #include "lang/scope.h"
 
-#define TABLE_MIN_CAP 16
-
-static uint32_t hash_name(const char *s)
+static void symtab_init(struct scope_table *t)
 {
-	uint32_t h = 2166136261u;
-	for (; *s; s++)
-		h = (h ^ (unsigned char)*s) * 16777619u;
-	return h;
+	table_init(&t->index);
+	t->syms = NULL;
+	t->nsyms = t->cap = 0;
 }
 
-static void table_init(struct scope_table *t)
+static void symtab_fini(struct scope_table *t)
 {
-	t->slots = NULL;
-	t->cap = t->used = 0;
+	table_fini(&t->index);
+	cs_free(t->syms);
+	symtab_init(t);
 }
 
-static void table_fini(struct scope_table *t)
+struct name_key {
+	const struct scope_table *t;
+	const char *name;
+};
+
+static bool name_is(const void *key, uint32_t value)
 {
-	cs_free(t->slots);
-	table_init(t);
+	const struct name_key *k = key;
+	return strcmp(k->t->syms[value].name, k->name) == 0;
 }
 
-/* The slot holding name, or the empty slot where it would go. */
-static struct sym *probe(struct scope_table *t, const char *name, uint32_t h)
+/* The symbol called name in t, defined or not, or NULL. */
+static struct sym *lookup(struct scope_table *t, const char *name, uint32_t h)
 {
-	size_t mask = t->cap - 1;
-	for (size_t i = h & mask;; i = (i + 1) & mask) {
-		struct sym *s = &t->slots[i];
-		if (!s->name || (s->hash == h && strcmp(s->name, name) == 0))
-			return s;
-	}
+	struct name_key k = { t, name };
+	uint32_t i = table_find(&t->index, h, name_is, &k);
+	return i == TABLE_NONE ? NULL : &t->syms[i];
 }
 
-static void table_grow(struct scope_table *t)
+static struct sym *symtab_find(struct scope_table *t, const char *name,
+				  uint32_t h)
 {
-	struct scope_table old = *t;
-	t->cap = old.cap ? old.cap * 2 : TABLE_MIN_CAP;
-	t->slots = cs_calloc(t->cap, sizeof *t->slots);
-	for (size_t i = 0; i < old.cap; i++)
-		if (old.slots[i].name)
-			*probe(t, old.slots[i].name, old.slots[i].hash) = old.slots[i];
-	cs_free(old.slots);
-}
-
-static struct sym *table_find(struct scope_table *t, const char *name,
-			      uint32_t h)
-{
-	if (!t->cap)
-		return NULL;
-	struct sym *s = probe(t, name, h);
-	return s->name && s->kind != SYM_UNDEF ? s : NULL;
+	struct sym *s = lookup(t, name, h);
+	return s && s->kind != SYM_UNDEF ? s : NULL;
 }
 
 void scope_init(struct scope *s)
@@ -73,7 +62,7 @@ void scope_init(struct scope *s)
 void scope_fini(struct scope *s)
 {
 	for (size_t i = 0; i < s->cap; i++)
-		table_fini(&s->tables[i]);
+		symtab_fini(&s->tables[i]);
 	cs_free(s->tables);
 	s->tables = NULL;
 	s->ntables = s->cap = 0;
@@ -90,7 +79,7 @@ void scope_push(struct scope *s)
 		size_t old = s->cap;
 		CS_GROW(s->tables, s->cap, s->ntables + 1);
 		for (size_t i = old; i < s->cap; i++)
-			table_init(&s->tables[i]);
+			symtab_init(&s->tables[i]);
 	}
 	s->ntables++;
 }
@@ -98,18 +87,19 @@ void scope_push(struct scope *s)
 void scope_pop(struct scope *s)
 {
 	struct scope_table *t = &s->tables[--s->ntables];
-	if (t->cap > TABLE_KEEP_CAP)
-		table_fini(t);
-	else if (t->used)
-		memset(t->slots, 0, t->cap * sizeof *t->slots);
-	t->used = 0;
+	if (t->index.cap > TABLE_KEEP_CAP) {
+		symtab_fini(t);
+	} else {
+		table_clear(&t->index);
+		t->nsyms = 0;
+	}
 }
 
 struct sym *scope_find(struct scope *s, const char *name)
 {
-	uint32_t h = hash_name(name);
+	uint32_t h = hash_fnv1a(name);
 	for (size_t t = s->ntables; t-- > 0;) {
-		struct sym *sym = table_find(&s->tables[t], name, h);
+		struct sym *sym = symtab_find(&s->tables[t], name, h);
 		if (sym)
 			return sym;
 	}
@@ -118,30 +108,31 @@ struct sym *scope_find(struct scope *s, const char *name)
 
 struct sym *scope_find_top(struct scope *s, const char *name)
 {
-	return table_find(&s->tables[s->ntables - 1], name, hash_name(name));
+	return symtab_find(&s->tables[s->ntables - 1], name, hash_fnv1a(name));
 }
 
 struct sym *scope_slot(struct scope *s, size_t t, const char *name)
 {
 	struct scope_table *tab = &s->tables[t];
-	uint32_t h = hash_name(name);
-	if ((tab->used + 1) * 4 > tab->cap * 3)
-		table_grow(tab);
-	struct sym *sym = probe(tab, name, h);
-	if (!sym->name) {
-		sym->name = name;
-		sym->hash = h;
-		sym->kind = SYM_UNDEF;
-		tab->used++;
-	}
+	uint32_t h = hash_fnv1a(name);
+	struct sym *sym = lookup(tab, name, h);
+	if (sym)
+		return sym;
+	CS_GROW(tab->syms, tab->cap, tab->nsyms + 1);
+	sym = &tab->syms[tab->nsyms];
+	memset(sym, 0, sizeof *sym);
+	sym->name = name;
+	sym->kind = SYM_UNDEF;
+	struct name_key k = { tab, name };
+	table_insert(&tab->index, h, name_is, &k, (uint32_t)tab->nsyms++);
 	return sym;
 }
 
 struct sym *scope_declare_slot(struct scope *s, const char *name)
 {
-	uint32_t h = hash_name(name);
+	uint32_t h = hash_fnv1a(name);
 	for (size_t t = s->ntables; t-- > 1;)
-		if (table_find(&s->tables[t], name, h))
+		if (symtab_find(&s->tables[t], name, h))
 			return scope_slot(s, t, name);
 	return scope_slot(s, 0, name);
 }

@@ -11,6 +11,7 @@
 
 #include "cscene.h"
 
+#include "base/table.h"
 #include "lang/value.h"
 
 struct ast;
@@ -19,8 +20,7 @@ struct ast;
 enum sym_kind { SYM_UNDEF, SYM_VALUE, SYM_MACRO };
 
 struct sym {
-	const char *name;	/* NULL: empty slot; must outlive the table */
-	uint32_t hash;
+	const char *name;	/* must outlive the table */
 	enum sym_kind kind;
 	struct value val;
 	const struct ast *macro;	/* SYM_MACRO: the #macro node */
@@ -31,8 +31,9 @@ struct sym {
 };
 
 struct scope_table {
-	struct sym *slots;	/* open addressing, cap a power of two */
-	size_t cap, used;	/* used counts undefined names too */
+	struct table index;	/* name -> its position in syms */
+	struct sym *syms;
+	size_t nsyms, cap;	/* nsyms counts undefined names too */
 };
 
 struct scope {

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "base/alloc.h"
+#include "base/hash.h"
 #include "render/imap.h"
 
 #define TILE_TEXELS (IMAP_TILE * IMAP_TILE)
@@ -44,20 +45,9 @@ static uint64_t tile_key(int32_t tx, int32_t ty)
 	return (uint64_t)(uint32_t)tx << 32 | (uint32_t)ty;
 }
 
-/* splitmix64's finaliser: keys of neighbouring tiles spread apart. */
-static size_t hash_key(uint64_t k)
-{
-	k ^= k >> 30;
-	k *= 0xbf58476d1ce4e5b9u;
-	k ^= k >> 27;
-	k *= 0x94d049bb133111ebu;
-	k ^= k >> 31;
-	return (size_t)k;
-}
-
 static size_t find_slot(const struct slot *slots, size_t nslots, uint64_t key)
 {
-	size_t i = hash_key(key) & (nslots - 1);
+	size_t i = (size_t)hash_mix64(key) & (nslots - 1);
 	while (slots[i].tile != NO_TILE && slots[i].key != key)
 		i = (i + 1) & (nslots - 1);
 	return i;

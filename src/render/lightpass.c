@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "base/alloc.h"
+#include "base/hash.h"
 #include "render/lightpass.h"
 #include "render/pattern.h"
 #include "spectral/optics.h"
@@ -138,19 +139,9 @@ static void start_power(const struct lp_light *L, const struct cell_ray *c,
 
 /* ----------------------------------------------------------- signatures */
 
-static uint64_t mix64(uint64_t k)
-{
-	k ^= k >> 30;
-	k *= 0xbf58476d1ce4e5b9u;
-	k ^= k >> 27;
-	k *= 0x94d049bb133111ebu;
-	k ^= k >> 31;
-	return k;
-}
-
 static uint64_t sig_step(uint64_t sig, uint64_t surface, int event)
 {
-	return mix64(sig ^ mix64(surface * 8 + (uint64_t)event));
+	return hash_mix64(sig ^ hash_mix64(surface * 8 + (uint64_t)event));
 }
 
 static uint64_t chart_key(const struct hit *h)
@@ -172,7 +163,7 @@ static uint64_t caster_surface(const struct hit *h, int id)
 	const struct sc_object *o = h->obj;
 	if (o->kind == OBJ_MESH && o->u.mesh.normals)
 		return (uint64_t)id << 1;
-	return (uint64_t)id << 1 ^ mix64(chart_key(h)) << 1 ^ 1;
+	return (uint64_t)id << 1 ^ hash_mix64(chart_key(h)) << 1 ^ 1;
 }
 
 /* ------------------------------------------------------------ materials */

@@ -15,6 +15,7 @@
 
 #include <math.h>
 
+#include "base/hash.h"
 #include "render/noise.h"
 
 /* Gains that give the raw lattice sum POV-Ray's statistics: noise_value
@@ -33,14 +34,7 @@ static uint32_t hash_corner(int64_t x, int64_t y, int64_t z)
 {
 	uint32_t h = (uint32_t)x * 0x8da6b343u ^ (uint32_t)y * 0xd8163841u ^
 		     (uint32_t)z * 0xcb1ab31fu;
-	/* lowbias32 finaliser (C. Wellons): every input bit reaches every
-	 * output bit */
-	h ^= h >> 16;
-	h *= 0x7feb352du;
-	h ^= h >> 15;
-	h *= 0x846ca68bu;
-	h ^= h >> 16;
-	return h;
+	return hash_lowbias32(h);
 }
 
 /* One byte of the hash as a number in [-1, 1]. */

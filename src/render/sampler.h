@@ -12,30 +12,20 @@
 
 #include "cscene.h"
 
+#include "base/hash.h"
+
 struct sampler {
 	uint64_t key;
 	uint64_t counter;
 };
 
-/* The 64-bit finaliser of MurmurHash3 (fmix64): a bijection with full
- * avalanche, enough to decorrelate neighbouring counters. */
-static inline uint64_t sampler_mix(uint64_t x)
-{
-	x ^= x >> 33;
-	x *= 0xff51afd7ed558ccdULL;
-	x ^= x >> 33;
-	x *= 0xc4ceb9fe1a85ec53ULL;
-	x ^= x >> 33;
-	return x;
-}
-
-/* Hash of three words, order-sensitive. */
+/* Hash of three words, order-sensitive (MurmurHash3's fmix64, which
+ * decorrelates neighbouring counters). */
 static inline uint64_t sampler_hash3(uint64_t a, uint64_t b, uint64_t c)
 {
-	/* the golden-ratio increment of splitmix64 keeps zero inputs apart */
-	uint64_t h = sampler_mix(a + 0x9e3779b97f4a7c15ULL);
-	h = sampler_mix(h ^ (b + 0x9e3779b97f4a7c15ULL));
-	return sampler_mix(h ^ (c + 0x9e3779b97f4a7c15ULL));
+	uint64_t h = hash_fmix64(a + HASH_GOLDEN64);
+	h = hash_fmix64(h ^ (b + HASH_GOLDEN64));
+	return hash_fmix64(h ^ (c + HASH_GOLDEN64));
 }
 
 static inline struct sampler sampler_start(uint64_t seed, uint64_t where,
@@ -47,7 +37,7 @@ static inline struct sampler sampler_start(uint64_t seed, uint64_t where,
 /* A uniform double in [0, 1) with 53 random bits. */
 static inline double sampler_next(struct sampler *s)
 {
-	uint64_t x = sampler_mix(s->key ^ sampler_mix(++s->counter));
+	uint64_t x = hash_fmix64(s->key ^ hash_fmix64(++s->counter));
 	return (double)(x >> 11) * 0x1.0p-53;
 }
 
