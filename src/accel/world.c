@@ -33,11 +33,11 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "accel/bvh.h"
 #include "accel/world.h"
 #include "base/alloc.h"
+#include "base/clock.h"
 #include "geom/geom.h"
 
 /* world_hit_origin: offset = max(OFFSET_RELATIVE * scale, OFFSET_FLOOR)
@@ -321,17 +321,10 @@ static void build_bvh(struct world *w)
 	w->tri_items = NULL;
 }
 
-static double seconds_now(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 struct world *world_build(const struct sc_scene *scene,
 			  struct world_stats *stats)
 {
-	double start = seconds_now();
+	double start = clock_now();
 	struct world *w = cs_calloc(1, sizeof *w);
 	w->scene = scene;
 	arena_init(&w->arena);
@@ -352,7 +345,7 @@ struct world *world_build(const struct sc_scene *scene,
 			stats->bvh_nodes += b->nnodes;
 			stats->bvh_bytes += bvh_bytes(b);
 		}
-		stats->build_seconds = seconds_now() - start;
+		stats->build_seconds = clock_now() - start;
 	}
 	return w;
 }

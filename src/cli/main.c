@@ -12,10 +12,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <time.h>
 
 #include "accel/world.h"
 #include "base/alloc.h"
+#include "base/clock.h"
 #include "base/diag.h"
 #include "cli/export_pov.h"
 #include "cli/options.h"
@@ -27,13 +27,6 @@
 #include "scene/scene.h"
 
 enum { EXIT_SCENE = 1, EXIT_USAGE = 2 };
-
-static double now_seconds(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
 
 /* SCENE's base name with its extension replaced by .png, in the current
  * directory (as POV-Ray names its output).  Returns a malloc'd string. */
@@ -162,9 +155,9 @@ static int run(const struct cli_options *o)
 	}
 	struct sc_scene scene;
 	sc_scene_init(&scene);
-	double t0 = now_seconds();
+	double t0 = clock_now();
 	bool ok = eval_scene_file(path, &o->eval, &scene);
-	double eval_seconds = now_seconds() - t0;
+	double eval_seconds = clock_now() - t0;
 	cs_free(path);
 	int status = 0;
 	if (!ok || diag_worst() >= DIAG_ERROR)

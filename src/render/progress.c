@@ -6,20 +6,12 @@
 
 #include <stdio.h>
 #include <string.h>
-#include <time.h>
-
+#include "base/clock.h"
 #include "render/progress.h"
 
 #define BAR_WIDTH 30
 /* Redraw at most this often (seconds) unless the percentage changed */
 #define REDRAW_SECONDS 0.25
-
-double progress_now(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
 
 void progress_start(struct progress *p, FILE *out, const char *label,
 		    uint64_t total)
@@ -28,7 +20,7 @@ void progress_start(struct progress *p, FILE *out, const char *label,
 	p->out = out;
 	p->label = label;
 	p->total = total > 0 ? total : 1;
-	p->start_seconds = progress_now();
+	p->start_seconds = clock_now();
 	p->last_percent = -1;
 }
 
@@ -68,7 +60,7 @@ void progress_update(struct progress *p, uint64_t done)
 {
 	if (!p->out)
 		return;
-	double now = progress_now();
+	double now = clock_now();
 	int percent = (int)((double)done * 100 / (double)p->total);
 	if (percent != p->last_percent || now - p->last_draw_seconds >= REDRAW_SECONDS)
 		draw(p, done, now);
@@ -78,7 +70,7 @@ void progress_finish(struct progress *p, uint64_t done)
 {
 	if (!p->out)
 		return;
-	draw(p, done, progress_now());
+	draw(p, done, clock_now());
 	fputc('\n', p->out);
 	fflush(p->out);
 }

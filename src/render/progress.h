@@ -27,7 +27,4 @@ void progress_update(struct progress *p, uint64_t done);
 /* Draws the final state and ends the line. */
 void progress_finish(struct progress *p, uint64_t done);
 
-/* Seconds on the monotonic clock. */
-double progress_now(void);
-
 #endif

@@ -23,6 +23,7 @@
 #include <time.h>
 
 #include "base/alloc.h"
+#include "base/clock.h"
 #include "render/camera.h"
 #include "render/progress.h"
 #include "render/render.h"
@@ -431,9 +432,9 @@ bool render_scene(const struct sc_scene *scene, const struct world *w,
 	struct caustic_maps *maps = NULL;
 	int nthreads = o->threads > 0 ? o->threads : 1;
 	if (scene_may_need_light_pass(scene) && !atomic_load(&stop_requested)) {
-		double t0 = progress_now();
+		double t0 = clock_now();
 		maps = caustics_build(scene, w, nthreads, &stats->caustics);
-		stats->light_seconds = progress_now() - t0;
+		stats->light_seconds = clock_now() - t0;
 		stats->light_pass = true;
 	}
 	struct trace_scene ts;
@@ -447,9 +448,9 @@ bool render_scene(const struct sc_scene *scene, const struct world *w,
 	stats->pixels = (uint64_t)film->width * (uint64_t)film->height;
 	/* the CLI turns progress on for a terminal unless told to be quiet */
 	bool show = o->progress;
-	double t0 = progress_now();
+	double t0 = clock_now();
 	bool complete = eye_pass(&job, nthreads, show, stats);
-	stats->eye_seconds = progress_now() - t0;
+	stats->eye_seconds = clock_now() - t0;
 	trace_scene_fini(&ts);
 	caustics_free(maps);
 	atomic_store(&stop_requested, false);
