@@ -1,7 +1,6 @@
 /*
  * render: runs the light pass when the scene has caustic casters, then the
- * eye pass over tiles of the film on a pool of pthreads that take tiles
- * from one atomic counter.  Each pixel's value depends only on the seed and
+ * eye pass over tiles of the film, a tile per job of base/parallel.  Each pixel's value depends only on the seed and
  * its own film position (sampler.h), so the image is the same bytes for any
  * thread count.
  *
@@ -16,7 +15,6 @@
 
 #include <inttypes.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
@@ -24,6 +22,7 @@
 
 #include "base/alloc.h"
 #include "base/clock.h"
+#include "base/parallel.h"
 #include "render/camera.h"
 #include "render/progress.h"
 #include "render/render.h"
@@ -59,14 +58,12 @@ struct job {
 	bool aa_jitter;
 	cs_real gamma;		/* the scene's assumed_gamma */
 	int tiles_x, ntiles;
-	atomic_int next_tile;
 	atomic_uint_least64_t done_pixels;
 };
 
 struct worker {
 	struct job *job;
 	struct tracer tracer;
-	pthread_t thread;
 	uint64_t supersampled;
 	struct col3 *aa_buf;	/* (aa_grid+1)^2 sub-pixel samples */
 	bool *aa_have;
@@ -289,19 +286,18 @@ static void render_tile(struct worker *w, int tile)
 	atomic_fetch_add(&job->done_pixels, (uint64_t)(x1 - x0) * (uint64_t)(y1 - y0));
 }
 
-static void *worker_main(void *arg)
+/* What parallel_for's jobs (tiles) and its watch share. */
+struct eye {
+	struct job *job;
+	struct worker *workers;
+	struct progress bar;
+	bool show;
+};
+
+static void tile_job(void *ctx, size_t tile, int worker)
 {
-	struct worker *w = arg;
-	struct job *job = w->job;
-	for (;;) {
-		if (atomic_load(&stop_requested))
-			break;
-		int tile = atomic_fetch_add(&job->next_tile, 1);
-		if (tile >= job->ntiles)
-			break;
-		render_tile(w, tile);
-	}
-	return NULL;
+	struct eye *e = ctx;
+	render_tile(&e->workers[worker], (int)tile);
 }
 
 /* ------------------------------------------------------------ the pass */
@@ -330,7 +326,6 @@ static void job_init(struct job *job, const struct sc_scene *scene,
 	job->gamma = scene->global.assumed_gamma > 0 ? scene->global.assumed_gamma : 1;
 	job->tiles_x = (film->width + TILE_SIZE - 1) / TILE_SIZE;
 	job->ntiles = job->tiles_x * ((film->height + TILE_SIZE - 1) / TILE_SIZE);
-	atomic_init(&job->next_tile, 0);
 	atomic_init(&job->done_pixels, 0);
 }
 
@@ -366,57 +361,43 @@ static void add_counts(struct render_stats *s, const struct worker *w)
 	s->pixels_supersampled += w->supersampled;
 }
 
-/* Draws progress until every worker has finished its last tile. */
-static void watch(struct job *job, struct worker *workers, int n, bool show)
+/* Draws progress, on the calling thread, until every worker has finished
+ * its last tile. */
+static void watch(void *ctx)
 {
-	struct progress bar;
-	uint64_t total = (uint64_t)job->width * (uint64_t)job->height;
-	progress_start(&bar, show ? stderr : NULL, "render", total);
-	if (show) {
-		while (atomic_load(&job->done_pixels) < total &&
-		       !atomic_load(&stop_requested)) {
-			struct timespec pause = { 0, PROGRESS_POLL_NS };
-			nanosleep(&pause, NULL);
-			progress_update(&bar, atomic_load(&job->done_pixels));
-		}
+	struct eye *e = ctx;
+	uint64_t total = (uint64_t)e->job->width * (uint64_t)e->job->height;
+	if (!e->show)
+		return;
+	while (atomic_load(&e->job->done_pixels) < total &&
+	       !atomic_load(&stop_requested)) {
+		struct timespec pause = { 0, PROGRESS_POLL_NS };
+		nanosleep(&pause, NULL);
+		progress_update(&e->bar, atomic_load(&e->job->done_pixels));
 	}
-	for (int i = 0; i < n; i++)
-		pthread_join(workers[i].thread, NULL);
-	progress_finish(&bar, atomic_load(&job->done_pixels));
 }
 
-/* Runs the eye pass; false when stopped early. */
+/* Runs the eye pass, a tile per job; false when stopped early. */
 static bool eye_pass(struct job *job, int nthreads, bool show,
 		     struct render_stats *stats)
 {
-	struct worker *workers = cs_calloc((size_t)nthreads, sizeof *workers);
-	pthread_attr_t attr;
-	pthread_attr_init(&attr);
-	pthread_attr_setstacksize(&attr, WORKER_STACK_BYTES);
-	int started = 0;
+	struct eye e = { .job = job, .show = show };
+	e.workers = cs_calloc((size_t)nthreads, sizeof *e.workers);
+	for (int i = 0; i < nthreads; i++)
+		worker_init(&e.workers[i], job);
+	uint64_t total = (uint64_t)job->width * (uint64_t)job->height;
+	progress_start(&e.bar, show ? stderr : NULL, "render", total);
+	struct parallel par = { .threads = nthreads,
+				.stack_bytes = WORKER_STACK_BYTES,
+				.stop = render_stop_requested, .watch = watch };
+	stats->threads = parallel_for(&par, (size_t)job->ntiles, tile_job, &e);
+	progress_finish(&e.bar, atomic_load(&job->done_pixels));
 	for (int i = 0; i < nthreads; i++) {
-		worker_init(&workers[i], job);
-		if (pthread_create(&workers[i].thread, &attr, worker_main, &workers[i]) != 0) {
-			worker_fini(&workers[i]);
-			break;
-		}
-		started++;
+		add_counts(stats, &e.workers[i]);
+		worker_fini(&e.workers[i]);
 	}
-	pthread_attr_destroy(&attr);
-	/* no thread at all (resource limits): render on this one */
-	if (started == 0) {
-		worker_init(&workers[0], job);
-		worker_main(&workers[0]);
-	}
-	watch(job, workers, started, show);
-	for (int i = 0; i < (started ? started : 1); i++) {
-		add_counts(stats, &workers[i]);
-		worker_fini(&workers[i]);
-	}
-	cs_free(workers);
-	stats->threads = started ? started : 1;
-	return atomic_load(&job->done_pixels) ==
-	       (uint64_t)job->width * (uint64_t)job->height;
+	cs_free(e.workers);
+	return atomic_load(&job->done_pixels) == total;
 }
 
 static bool scene_may_need_light_pass(const struct sc_scene *scene)
