@@ -11,6 +11,10 @@
 
 #define CSCENE_VERSION "0.1.0"
 
+/* pi to more digits than a double holds (glibc's M_PI, which strict C11
+ * does not promise), so CS_PI is the double nearest pi, as M_PI is. */
+#define CS_PI 3.14159265358979323846
+
 /* The renderer's scalar.  Double keeps scenes from 1e-4 to 1e5 units robust. */
 typedef double cs_real;
 

@@ -94,7 +94,7 @@ static struct xform rotate_axis(int axis, cs_real degrees)
 	struct xform x = xf_identity();
 	if (degrees == 0)
 		return x;
-	cs_real r = degrees * (M_PI / 180);
+	cs_real r = degrees * (CS_PI / 180);
 	cs_real c = cos(r), s = sin(r);
 	int i = (axis + 1) % 3, j = (axis + 2) % 3;
 	x.fwd.m[i][i] = c, x.fwd.m[i][j] = -s;
@@ -114,7 +114,7 @@ struct xform xf_rotate(struct vec3 degrees)
 struct xform xf_axis_rotate(struct vec3 axis, cs_real degrees)
 {
 	struct vec3 a = v3_normalize(axis);
-	cs_real r = degrees * (M_PI / 180);
+	cs_real r = degrees * (CS_PI / 180);
 	cs_real c = cos(r), s = sin(r), k = 1 - c;
 	struct xform x = xf_identity();
 	/* Rodrigues' formula; same sense as rotate for a = x, y, z. */

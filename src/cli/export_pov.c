@@ -44,6 +44,7 @@
 #include "base/vec.h"
 #include "base/xform.h"
 #include "cli/export_pov.h"
+#include "render/caustics.h"
 #include "scene/query.h"
 #include "spectral/optics.h"
 
@@ -66,9 +67,6 @@
 
 /* POV-Ray's default photon jitter (global_settings photons). */
 #define POV_PHOTON_JITTER 0.4
-/* The light pass's rays per light when the scene sets no density
- * (DEFAULT_RAYS_PER_LIGHT in render/caustics.c). */
-#define DEFAULT_RAYS_PER_LIGHT 3.0e5
 /* A derived spacing never asks POV-Ray for more photons than this: beyond
  * it POV-Ray's photon map outgrows memory and time long before cscene's
  * light pass (which caps its own rays at 8e6). */
@@ -77,9 +75,6 @@
 /* A pattern transform this close to the identity moved with its object:
  * what differs is rounding. */
 #define NEAR_IDENTITY 1e-12
-
-#define PI 3.14159265358979323846
-#define TWO_PI (2 * PI)
 
 struct pov {
 	FILE *f;
@@ -293,7 +288,7 @@ static void add_target_pairs(const struct pov *p, const struct sc_object *o,
 	cs_real r = 0.5 * v3_length(v3_sub(b.hi, b.lo));
 	for (size_t i = 0; i < p->scene->nlights; i++) {
 		pp->distance += v3_length(v3_sub(centre, p->scene->lights[i].location));
-		pp->area += PI * r * r;
+		pp->area += CS_PI * r * r;
 		pp->n++;
 	}
 }
@@ -515,7 +510,7 @@ static void write_cosine_function(struct pov *p, const struct sc_pattern *pat,
 	put(p, "\n");
 	for (size_t i = 0; i < pat->nwaves; i++) {
 		const struct sc_cosine_wave *w = &pat->waves[i];
-		cs_real k = w->wavelength != 0 ? TWO_PI / w->wavelength : 0;
+		cs_real k = w->wavelength != 0 ? 2 * CS_PI / w->wavelength : 0;
 		indent(p);
 		put(p, "+ (");
 		put_num(p, gain * w->amplitude);

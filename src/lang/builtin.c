@@ -88,8 +88,8 @@ static struct value finite_result(struct ev *E, const struct ast *call, double r
 
 /* --------------------------------------------------------- float functions */
 
-static double deg_to_rad(double d) { return d * (M_PI / 180); }
-static double rad_to_deg(double r) { return r * (180 / M_PI); }
+static double deg_to_rad(double d) { return d * (CS_PI / 180); }
+static double rad_to_deg(double r) { return r * (180 / CS_PI); }
 /* trunc(-0.5) is -0, which str() would print as "-0"; POV-Ray prints 0. */
 static double trunc_int(double f) { return trunc(f) + 0.0; }
 
@@ -612,7 +612,7 @@ bool builtin_constant(struct ev *E, const char *name, struct value *out)
 		{ "clock_delta", 0 }, { "clock_on", 0 }, { "false", 0 },
 		{ "final_clock", 1 }, { "final_frame", 1 }, { "frame_number", 0 },
 		{ "initial_clock", 0 }, { "initial_frame", 1 }, { "no", 0 },
-		{ "off", 0 }, { "on", 1 }, { "pi", M_PI }, { "true", 1 },
+		{ "off", 0 }, { "on", 1 }, { "pi", CS_PI }, { "true", 1 },
 		{ "yes", 1 },
 	};
 	for (size_t i = 0; i < sizeof floats / sizeof floats[0]; i++)

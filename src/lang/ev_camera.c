@@ -56,7 +56,7 @@ static void apply_angle(struct cursor *c, struct ev_camera *ec,
 			      "than 180 degrees");
 	if (ec->angle > 0) {
 		double len = v3_length(cam->right) /
-			     tan(ec->angle * M_PI / 360) / 2;
+			     tan(ec->angle * CS_PI / 360) / 2;
 		cam->direction = v3_scale(v3_normalize(cam->direction), len);
 	}
 }

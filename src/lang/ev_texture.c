@@ -229,7 +229,7 @@ static void cosine_waves(struct ev *E, const struct item *blk,
 		if (!(cw->wavelength > 0))
 			ev_error_item(E, it, "cosine_waves: a wavelength must be "
 				      "positive");
-		cw->phase_radians = cur_opt_float(&c, 0) * (M_PI / 180);
+		cw->phase_radians = cur_opt_float(&c, 0) * (CS_PI / 180);
 	}
 	if (!n)
 		cur_missing(&c, "at least one 'wave <direction>, amplitude, "

@@ -30,16 +30,12 @@
 #include "spectral/optics.h"
 #include "spectral/spectrum.h"
 
-#define PI 3.14159265358979323846
 /* Item buffer pixels per cube face side, and along a beam's longer side;
  * a density too low for one ray per pixel coarsens them, down to MIN_RES
  * (the density then rules, not the buffer). */
 #define CUBE_RES 64
 #define BEAM_RES 128
 #define MIN_RES 16
-/* Rays per light when the scene sets no density: enough for smooth maps
- * on a typical scene (1e5..1e6 useful rays), a few seconds of tracing. */
-#define DEFAULT_RAYS_PER_LIGHT 3.0e5
 /* Texel side per median ray spacing on the chart: splats of the median
  * footprint (sigma 0.7 spacing) then span about 1.4 texels. */
 #define TEXEL_PER_SPACING 0.5
@@ -302,7 +298,7 @@ static double raw_cells_per_pixel(const struct itembuf *ib, double density)
 	if (ib->beam)
 		return ib->width / ib->res_u * sqrt(density);
 	/* a face's mean cell solid angle is (2 pi / 3) / N^2 */
-	return sqrt(density * 2 * PI / 3) / ib->res_u;
+	return sqrt(density * 2 * CS_PI / 3) / ib->res_u;
 }
 
 /* The ray grid: cells per item buffer pixel from the density, at least

@@ -89,6 +89,11 @@
 #include "accel/world.h"
 #include "scene/scene.h"
 
+/* Rays per light when the scene sets no density: enough for smooth maps
+ * on a typical scene (1e5..1e6 useful rays), a few seconds of tracing.
+ * The POV-Ray export derives its photon count from it. */
+#define DEFAULT_RAYS_PER_LIGHT 3.0e5
+
 /* Powers are means of the three RGB channels, in the units above. */
 struct caustics_stats {
 	uint64_t rays_shot, rays_to_casters, splats;

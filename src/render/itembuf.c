@@ -173,7 +173,7 @@ static void mark_small_bound(struct itembuf *ib, struct vec3 light,
 	double r = bd->radius / dist;	/* tangent of the cone, about */
 	mark_dir(ib, w, 1);
 	for (int k = 0; k < 8; k++) {
-		double phi = k * (3.14159265358979323846 / 4);
+		double phi = k * (CS_PI / 4);
 		struct vec3 dir = v3_add(w, v3_add(v3_scale(u, r * cos(phi)),
 						   v3_scale(v, r * sin(phi))));
 		mark_dir(ib, dir, 1);
@@ -237,7 +237,7 @@ struct itembuf *itembuf_cube(const struct itembuf_probe *probe,
 	mark_bounds_cube(ib, light, bounds, nbounds);
 	dilate_cube(ib);
 	finish_marks(ib);
-	ib->total_measure = 4 * 3.14159265358979323846;
+	ib->total_measure = 4 * CS_PI;
 	ib->marked_measure = cube_marked_solid_angle(ib);
 	ib->caster_distance = ib->probe_hits ? dist_sum / ib->probe_hits : 0;
 	return ib;

@@ -11,7 +11,7 @@
 
 #include "render/light.h"
 
-#define DEG_TO_RAD (M_PI / 180.0)
+#define DEG_TO_RAD (CS_PI / 180.0)
 
 /* POV-Ray's EPSILON for "no fade distance" */
 #define FADE_DISTANCE_EPSILON 1e-10

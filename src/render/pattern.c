@@ -20,8 +20,6 @@
 #include "render/noise.h"
 #include "render/pattern.h"
 
-#define PI		3.14159265358979323846
-#define TWO_PI		(2 * PI)
 /* POV-Ray's EPSILON: nudges cell boundaries (checker, brick) so that
  * integer coordinates fall into the upper cell */
 #define POV_EPSILON	1e-10
@@ -103,7 +101,7 @@ static const struct sc_map_entry map_wood[] = {
 
 static cs_real cycloidal(cs_real x)
 {
-	return sin(TWO_PI * x);
+	return sin(2 * CS_PI * x);
 }
 
 /* 0 -> 1 -> 0 over each unit (POV-Ray's Triangle_Wave). */
@@ -219,7 +217,7 @@ static cs_real radial(struct vec3 p)
 {
 	if (fabs(p.x) < 0.001 && fabs(p.z) < 0.001)
 		return 0.25;
-	return 0.25 + (atan2(p.x, p.z) + PI) / TWO_PI;
+	return 0.25 + (atan2(p.x, p.z) + CS_PI) / (2 * CS_PI);
 }
 
 static cs_real leopard(struct vec3 p)
@@ -318,7 +316,7 @@ static cs_real ripples(const struct sc_pattern *pat, struct vec3 p)
 
 static cs_real wave_number(const struct sc_cosine_wave *w)
 {
-	return w->wavelength != 0 ? TWO_PI / w->wavelength : 0;
+	return w->wavelength != 0 ? 2 * CS_PI / w->wavelength : 0;
 }
 
 cs_real pattern_cosine_height(const struct sc_pattern *pat, struct vec3 p)

@@ -62,7 +62,7 @@ cs_real shade_specular(const struct sc_finish *f, struct vec3 d, struct vec3 n,
 cs_real shade_metallic_fresnel(cs_real cos_angle)
 {
 	cs_real c = fmax(-1.0, fmin(1.0, cos_angle));
-	cs_real x = fabs(acos(c)) / M_PI_2;
+	cs_real x = fabs(acos(c)) / (CS_PI / 2);
 	/* x - 1.12 is never 0 for x in [0, 2] */
 	cs_real f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
 	return fmin(1.0, fmax(0.0, f));

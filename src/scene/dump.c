@@ -168,7 +168,7 @@ static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 		const struct sc_cosine_wave *w = &p->waves[i];
 		line(o, "wave %s amplitude %s wavelength %s phase %s",
 		     v3s(w->direction), f1(w->amplitude), f1(w->wavelength),
-		     f1(w->phase_radians * 180 / M_PI));
+		     f1(w->phase_radians * 180 / CS_PI));
 	}
 }
 
