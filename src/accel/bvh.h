@@ -130,9 +130,18 @@ void bvh_tri_corners(const struct bvh_tri *t, struct vec3 v[3]);
 /* Item number item as stored (its id is BVH_EMPTY for an unused lane). */
 void bvh_item(const struct bvh *b, uint32_t item, struct bvh_tri *out);
 
-/* The exact watertight test of one stored triangle (what traversal uses;
- * exposed for brute-force checks). */
+/* The exact watertight test of one stored triangle (Woop, Benthin and
+ * Wald 2013, in double): the scalar reference.  Traversal uses it for the
+ * lanes the SIMD tests leave undecided; exposed for brute-force checks. */
 bool bvh_tri_intersect(const struct bvh_ray *r, const struct bvh_tri *t,
 		       struct bvh_hit *h);
+/* The triangle lanes of leaf block `block` that r hits in (tmin, tmax),
+ * each lane tested on its own by the block test traversal uses now (AVX2
+ * or SSE2, see bvh_use_avx2), the hits in hits[lane]; *edge gets the
+ * lanes that test left to bvh_tri_intersect.  For checking the SIMD
+ * tests against the scalar one lane by lane. */
+unsigned bvh_block_hits(const struct bvh *b, uint32_t block,
+			const struct bvh_ray *r, struct bvh_hit hits[BVH_BLOCK],
+			unsigned *edge);
 
 #endif

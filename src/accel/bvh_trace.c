@@ -839,6 +839,63 @@ static bool has_avx2(void)
 }
 #endif
 
+/* ------------------------------------------------- one block alone */
+
+static unsigned block_test_sse(const struct bvh_block *blk,
+			       const struct bvh_ray *r, unsigned lanes,
+			       struct block_result *out, unsigned *edge)
+{
+	return block_hits_sse(blk, r, lanes, out, edge);
+}
+
+#if HAVE_AVX2_PATH
+__attribute__((target("avx2"))) static unsigned
+block_test_avx2(const struct bvh_block *blk, const struct bvh_ray *r,
+		unsigned lanes, struct block_result *out, unsigned *edge)
+{
+	return block_hits_avx2(blk, r, lanes, out, edge);
+}
+#endif
+
+unsigned bvh_block_hits(const struct bvh *b, uint32_t block,
+			const struct bvh_ray *r, struct bvh_hit hits[BVH_BLOCK],
+			unsigned *edge)
+{
+	const struct bvh_block *blk = &b->blocks[block];
+	unsigned lanes = 0, hit = 0;
+	for (int k = 0; k < BVH_BLOCK; k++)
+		if (blk->id[k] != BVH_EMPTY && !(blk->id[k] & BVH_ITEM_OTHER))
+			lanes |= 1u << k;
+	*edge = 0;
+	if (!lanes)
+		return 0;
+	block_test_fn *test = block_test_sse;
+#if HAVE_AVX2_PATH
+	if (has_avx2())
+		test = block_test_avx2;
+#endif
+	struct block_result res;
+	hit = test(blk, r, lanes, &res, edge);
+	for (unsigned m = hit; m; m &= m - 1) {
+		int k = __builtin_ctz(m);
+		hits[k] = (struct bvh_hit){ res.t[k], res.V[k] / res.det[k],
+					    res.W[k] / res.det[k], blk->id[k],
+					    block * BVH_BLOCK + (uint32_t)k };
+	}
+	for (unsigned m = *edge; m; m &= m - 1) {
+		int k = __builtin_ctz(m);
+		struct bvh_tri t;
+		bvh_item(b, block * BVH_BLOCK + (uint32_t)k, &t);
+		if (bvh_tri_intersect(r, &t, &hits[k])) {
+			hits[k].item = block * BVH_BLOCK + (uint32_t)k;
+			hit |= 1u << k;
+		}
+	}
+	return hit;
+}
+
+/* ------------------------------------------------------- entry points */
+
 bool bvh_intersect(const struct bvh *b, struct bvh_ray *r, struct bvh_hit *h,
 		   bvh_other_fn other, void *ctx)
 {

@@ -7,7 +7,8 @@
  * Boxes never cull a hit, even for rays from far away aimed at corners,
  * and each ray's box constants keep the bounds that guarantee it.
  * Both instances of the traversal (SSE2 and, where the processor has it,
- * AVX2) are checked.
+ * AVX2) are checked, and their triangle block tests lane by lane against
+ * the scalar watertight test, to the bit.
  */
 #include "cscene.h"
 
@@ -332,6 +333,135 @@ static void t_empty_and_single(void **state)
 	bvh_free(b);
 }
 
+/* ----------------------------------------- SIMD block tests vs scalar */
+
+struct lane_counts {
+	long hits, simd_hits, edge_lanes;
+};
+
+/* Every block, by the SIMD test in use, against bvh_tri_intersect lane by
+ * lane: the same lanes hit, with the same t, u, v to the bit. */
+static void check_blocks(const struct bvh *b, const struct bvh_ray *r,
+			 struct lane_counts *n)
+{
+	for (uint32_t blk = 0; blk < b->nblocks; blk++) {
+		struct bvh_hit hits[BVH_BLOCK];
+		unsigned edge;
+		unsigned mask = bvh_block_hits(b, blk, r, hits, &edge);
+		n->edge_lanes += __builtin_popcount(edge);
+		for (uint32_t k = 0; k < BVH_BLOCK; k++) {
+			struct bvh_tri t;
+			struct bvh_hit h;
+			bvh_item(b, blk * BVH_BLOCK + k, &t);
+			bool want = t.id != BVH_EMPTY && bvh_tri_intersect(r, &t, &h);
+			assert_int_equal((mask >> k) & 1, want);
+			if (!want)
+				continue;
+			n->hits++;
+			n->simd_hits += !((edge >> k) & 1);
+			assert_memory_equal(&hits[k].t, &h.t, sizeof h.t);
+			assert_memory_equal(&hits[k].u, &h.u, sizeof h.u);
+			assert_memory_equal(&hits[k].v, &h.v, sizeof h.v);
+			assert_int_equal(hits[k].id, t.id);
+			assert_int_equal(hits[k].item, blk * BVH_BLOCK + k);
+		}
+	}
+}
+
+static void check_both_paths(const struct bvh *b, struct vec3 org,
+			     struct vec3 dir, struct lane_counts *n)
+{
+	struct bvh_ray r;
+	bvh_ray_init(&r, org, dir, 0, INFINITY);
+	check_blocks(b, &r, n);
+	bvh_use_avx2(false);
+	check_blocks(b, &r, n);
+	bvh_use_avx2(true);
+}
+
+static struct vec3 corner(const float *c)
+{
+	return v3(c[0], c[1], c[2]);
+}
+
+/* A ray at a point of triangle t: a corner (mode 0), a point of an edge
+ * (1), inside (2), or grazing it: along its plane, tilted out of it by
+ * 1e-9, 1e-5 or not at all (3). */
+static void aim_at(const struct bvh_tri *t, int mode, struct vec3 *org,
+		   struct vec3 *dir)
+{
+	struct vec3 a = corner(t->v0), b = corner(t->v1), c = corner(t->v2);
+	double w0 = mode == 0 ? 1 : rnd(), w1 = mode == 0 ? 0 : rnd() * (1 - w0);
+	if (mode == 1)
+		w1 = 1 - w0;
+	struct vec3 p = v3_add(v3_add(v3_scale(a, w0), v3_scale(b, w1)),
+			       v3_scale(c, 1 - w0 - w1));
+	*dir = rnd_unit();
+	if (mode == 3) {
+		struct vec3 nrm = v3_cross(v3_sub(b, a), v3_sub(c, a));
+		double nn = v3_dot(nrm, nrm);
+		if (nn > 0) {
+			struct vec3 in = v3_sub(*dir, v3_scale(nrm, v3_dot(*dir, nrm) / nn));
+			double tilt[] = { 0, 1e-9, 1e-5 };
+			*dir = v3_add(in, v3_scale(nrm, tilt[(int)(rnd() * 3)] / sqrt(nn)));
+		}
+	}
+	*org = v3_sub(p, v3_scale(*dir, rnd_in(0.5, 20)));
+}
+
+static void compare_blocks(const struct bvh_tri *t, size_t n, double size,
+			   int rays, struct lane_counts *cnt)
+{
+	struct bvh *b = bvh_build(t, n, NULL, NULL, 0);
+	for (int i = 0; i < rays; i++) {
+		struct vec3 org, dir;
+		if (i % 5 == 4) {
+			org = rnd_point(2 * size);
+			dir = v3_sub(rnd_point(size), org);
+		} else {
+			aim_at(&t[(size_t)(rnd() * (double)n)], i % 5 % 4, &org, &dir);
+		}
+		check_both_paths(b, org, dir, cnt);
+	}
+	bvh_free(b);
+}
+
+/* The SIMD triangle tests (SSE2 and AVX2) against the scalar one, lane by
+ * lane: random triangles, and a mesh on an integer grid whose shared
+ * edges and corners give exact zeros of the edge functions; random rays,
+ * rays at corners, edges and insides, and rays grazing the planes. */
+static void t_block_tests_match_scalar(void **state)
+{
+	(void)state;
+	size_t n = 400;
+	struct bvh_tri *t = cs_malloc(sizeof *t * 2 * n);
+	struct lane_counts cnt = { 0 };
+	for (size_t i = 0; i < n; i++) {
+		struct vec3 c = rnd_point(10);
+		make_tri(&t[i], v3_add(c, rnd_point(1)), v3_add(c, rnd_point(1)),
+			 v3_add(c, rnd_point(1)), (uint32_t)i);
+	}
+	compare_blocks(t, n, 10, 3000, &cnt);
+	/* a 20 x 10 grid of squares, two triangles each, in z = 3 */
+	size_t m = 0;
+	for (int y = 0; y < 10; y++)
+		for (int x = 0; x < 20; x++) {
+			struct vec3 p00 = v3(x, y, 3), p10 = v3(x + 1, y, 3);
+			struct vec3 p01 = v3(x, y + 1, 3), p11 = v3(x + 1, y + 1, 3);
+			make_tri(&t[m], p00, p10, p11, (uint32_t)m);
+			m++;
+			make_tri(&t[m], p00, p11, p01, (uint32_t)m);
+			m++;
+		}
+	compare_blocks(t, m, 10, 3000, &cnt);
+	assert_true(cnt.hits > 1000);
+	assert_true(cnt.edge_lanes > 100);
+#if defined(__SSE2__)
+	assert_true(cnt.simd_hits > 1000);
+#endif
+	cs_free(t);
+}
+
 /* No box culls a hit: rays from far away through the corners and edges
  * of tiny triangles far from the origin, where float rounding of the ray
  * is larger than the triangles. */
@@ -459,6 +589,7 @@ int main(void)
 		cmocka_unit_test(t_degenerate_soups),
 		cmocka_unit_test(t_empty_and_single),
 		cmocka_unit_test(t_conservative_boxes),
+		cmocka_unit_test(t_block_tests_match_scalar),
 		cmocka_unit_test(t_ray_setup),
 		cmocka_unit_test(t_no_shadow_items),
 	};
