@@ -14,11 +14,17 @@ BUILD   ?= build
 # Lua's warning list, trimmed
 WARN     = -std=c11 -Wall -Wextra -Wshadow -Wundef -Wwrite-strings \
            -Wmissing-prototypes -Wstrict-prototypes -Wdouble-promotion
-EXR_CFLAGS := -I/usr/include/OpenEXR
+PKG_CONFIG ?= pkg-config
+# libpng and OpenEXR as their .pc files describe them.  OpenEXR.pc lists
+# the C++ libraries too; cscene calls only the C API, OpenEXRCore, so
+# only that library (and any -L) is kept of its --libs.
+PKG_CFLAGS := $(shell $(PKG_CONFIG) --cflags OpenEXR libpng)
+EXR_LIBS   := $(filter -L% -lOpenEXRCore%,$(shell $(PKG_CONFIG) --libs OpenEXR))
+PNG_LIBS   := $(shell $(PKG_CONFIG) --libs libpng)
 CPPFLAGS += -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE \
             -DCSCENE_DATADIR='"$(DATADIR)"' -DCSCENE_SRCDIR='"$(CURDIR)"' \
             -Isrc -I$(BUILD)
-LDLIBS   = -lpng -lOpenEXRCore -lpthread -lm
+LDLIBS   = $(PNG_LIBS) $(EXR_LIBS) -lpthread -lm
 -include config.mk
 
 # Every src/STAGE/*.c is part of the library but main.c, so adding a file
@@ -60,15 +66,15 @@ $(GEN_SRC:.c=.o): %.o: %.c
 
 $(BUILD)/obj/%.o: src/%.c | $(BUILD)/scene.tab.h $(BUILD)/scene.lex.h
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(EXR_CFLAGS) $(WARN) $(CFLAGS) -MMD -c $< -o $@
+	$(CC) $(CPPFLAGS) $(PKG_CFLAGS) $(WARN) $(CFLAGS) -MMD -c $< -o $@
 
 $(BUILD)/tests/%: tests/unit/%.c $(BUILD)/libcscene.a
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(EXR_CFLAGS) -Itests/unit $(WARN) -Wno-missing-prototypes $(CFLAGS) -o $@ $< $(BUILD)/libcscene.a -lcmocka $(LDLIBS)
+	$(CC) $(CPPFLAGS) $(PKG_CFLAGS) -Itests/unit $(WARN) -Wno-missing-prototypes $(CFLAGS) -o $@ $< $(BUILD)/libcscene.a -lcmocka $(LDLIBS)
 
 $(BUILD)/tools/%: tests/tools/%.c $(BUILD)/libcscene.a
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(EXR_CFLAGS) $(WARN) $(CFLAGS) -o $@ $< $(BUILD)/libcscene.a $(LDLIBS)
+	$(CC) $(CPPFLAGS) $(PKG_CFLAGS) $(WARN) $(CFLAGS) -o $@ $< $(BUILD)/libcscene.a $(LDLIBS)
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
 
@@ -96,7 +102,7 @@ BENCH_SRC = $(wildcard bench/*.c)
 BENCH_BIN = $(BENCH_SRC:bench/%.c=$(BUILD)/bench/%)
 $(BUILD)/bench/%: bench/%.c $(BUILD)/libcscene.a
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(EXR_CFLAGS) $(WARN) -Wno-missing-prototypes $(CFLAGS) -o $@ $< $(BUILD)/libcscene.a $(BENCH_LIBS_$*) $(LDLIBS)
+	$(CC) $(CPPFLAGS) $(PKG_CFLAGS) $(WARN) -Wno-missing-prototypes $(CFLAGS) -o $@ $< $(BUILD)/libcscene.a $(BENCH_LIBS_$*) $(LDLIBS)
 BENCH_LIBS_bvh_bench = -lembree3
 bench: $(BENCH_BIN) $(BUILD)/cscene
 	bench/run --build $(BUILD)
