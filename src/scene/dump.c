@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "base/strbuf.h"
 #include "scene/dump.h"
 
 struct out {
@@ -134,9 +135,9 @@ static const char *wave_name(int w)
 static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 {
 	struct sc_pattern d = sc_pattern_default(p->kind);
-	char buf[512] = "";
-	size_t n = 0;
-#define ADD(...) (n += (size_t)snprintf(buf + n, sizeof buf - n, __VA_ARGS__))
+	struct strbuf buf;
+	strbuf_init(&buf);
+#define ADD(...) strbuf_printf(&buf, __VA_ARGS__)
 	if (p->kind == PAT_GRADIENT)
 		ADD(" direction %s", v3s(p->gradient));
 	if (p->kind == PAT_BRICK)
@@ -158,8 +159,9 @@ static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 	if (p->lambda != d.lambda)
 		ADD(" lambda %s", f1(p->lambda));
 #undef ADD
-	if (n)
-		line(o, "modifiers%s", buf);
+	if (buf.len)
+		line(o, "modifiers%s", strbuf_str(&buf));
+	strbuf_fini(&buf);
 	if (!xf_is_identity(&p->xf))
 		xform_line(o, "xf", &p->xf);
 	for (size_t i = 0; i < p->nmap; i++)
@@ -207,9 +209,9 @@ static void dump_normal(struct out *o, const struct sc_normal *n)
 static void dump_finish(struct out *o, const struct sc_finish *f)
 {
 	struct sc_finish d = sc_finish_default();
-	char buf[768] = "";
-	size_t n = 0;
-#define ADD(...) (n += (size_t)snprintf(buf + n, sizeof buf - n, __VA_ARGS__))
+	struct strbuf buf;
+	strbuf_init(&buf);
+#define ADD(...) strbuf_printf(&buf, __VA_ARGS__)
 	if (!same_colour(f->ambient, d.ambient))
 		ADD(" ambient %s", cs(f->ambient));
 	if (!same_colour(f->emission, d.emission))
@@ -235,7 +237,8 @@ static void dump_finish(struct out *o, const struct sc_finish *f)
 	if (f->conserve_energy)
 		ADD(" conserve_energy");
 #undef ADD
-	line(o, "finish%s", n ? buf : " default");
+	line(o, "finish%s", buf.len ? strbuf_str(&buf) : " default");
+	strbuf_fini(&buf);
 }
 
 static void dump_texture(struct out *o, const struct sc_texture *t)
@@ -270,9 +273,9 @@ static void dump_glass(struct out *o, const struct sc_glass *g)
 static void dump_interior(struct out *o, const struct sc_interior *in)
 {
 	struct sc_interior d = sc_interior_default();
-	char buf[512] = "";
-	size_t n = 0;
-#define ADD(...) (n += (size_t)snprintf(buf + n, sizeof buf - n, __VA_ARGS__))
+	struct strbuf buf;
+	strbuf_init(&buf);
+#define ADD(...) strbuf_printf(&buf, __VA_ARGS__)
 	if (in->ior != d.ior)
 		ADD(" ior %s", f1(in->ior));
 	if (in->dispersion != d.dispersion)
@@ -287,7 +290,8 @@ static void dump_interior(struct out *o, const struct sc_interior *in)
 	if (in->caustics != 0)
 		ADD(" caustics %s", f1(in->caustics));
 #undef ADD
-	line(o, "interior%s", n ? buf : " default");
+	line(o, "interior%s", buf.len ? strbuf_str(&buf) : " default");
+	strbuf_fini(&buf);
 	o->indent++;
 	dump_glass(o, &in->glass);
 	o->indent--;
