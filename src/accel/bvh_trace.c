@@ -183,9 +183,12 @@ bool bvh_tri_intersect(const struct bvh_ray *r, const struct bvh_tri *t,
 		return false;
 	if (U == 0 || V == 0 || W == 0) {
 		/* on an edge in double: decide it in long double (Woop) */
-		U = (cs_real)((long double)cx * by - (long double)cy * bx);
-		V = (cs_real)((long double)ax * cy - (long double)ay * cx);
-		W = (cs_real)((long double)bx * ay - (long double)by * ax);
+		U = (cs_real)((long double)cx * (long double)by -
+			      (long double)cy * (long double)bx);
+		V = (cs_real)((long double)ax * (long double)cy -
+			      (long double)ay * (long double)cx);
+		W = (cs_real)((long double)bx * (long double)ay -
+			      (long double)by * (long double)ax);
 		if ((U < 0 || V < 0 || W < 0) && (U > 0 || V > 0 || W > 0))
 			return false;
 	}

@@ -90,8 +90,8 @@ struct aabb {
 
 static inline struct aabb aabb_empty(void)
 {
-	return (struct aabb){ v3(INFINITY, INFINITY, INFINITY),
-			      v3(-INFINITY, -INFINITY, -INFINITY) };
+	const cs_real inf = (cs_real)INFINITY;
+	return (struct aabb){ v3(inf, inf, inf), v3(-inf, -inf, -inf) };
 }
 static inline struct aabb aabb_union(struct aabb a, struct aabb b)
 {

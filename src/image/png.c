@@ -82,7 +82,7 @@ static void pack_row(const struct film *f, int y, int png_bits,
 	const float *p = f->rgba + (size_t)y * (size_t)f->width * 4;
 	double max = png_bits == 16 ? 65535.0 : 255.0;
 	for (size_t i = 0; i < (size_t)f->width * 4; i++) {
-		double v = clamp01(p[i]);
+		double v = clamp01((double)p[i]);
 		if (i % 4 != 3)
 			v = image_srgb_encode(v);
 		unsigned q = (unsigned)floor(v * max + 0.5);

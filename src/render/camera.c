@@ -37,6 +37,6 @@ void camera_ray(const struct camera *c, cs_real fx, cs_real fy, struct ray *r)
 		r->dir = v3_normalize(v3_add(c->direction, offset));
 	}
 	r->tmin = 0;
-	r->tmax = INFINITY;
+	r->tmax = (cs_real)INFINITY;
 	r->lambda_nm = 0;
 }

@@ -490,7 +490,7 @@ static struct col3 reflect(struct tracer *t, const struct ray *r,
 {
 	struct vec3 dir = reflect_dir(s, n);
 	struct ray q = { world_hit_origin(s->hit, dir), dir, 0,
-			 INFINITY, r->lambda_nm };
+			 (cs_real)INFINITY, r->lambda_nm };
 	t->count.reflected++;
 	return trace_ray(t, &q, m, weight, level + 1, RAY_REFLECTED);
 }
@@ -503,7 +503,7 @@ static struct col3 pass_through(struct tracer *t, const struct ray *r,
 				int level, enum ray_kind kind)
 {
 	struct ray q = { world_hit_origin(s->hit, r->dir), r->dir,
-			 0, INFINITY, r->lambda_nm };
+			 0, (cs_real)INFINITY, r->lambda_nm };
 	t->count.transmitted++;
 	return trace_ray(t, &q, m, weight, level, kind);
 }
@@ -540,7 +540,7 @@ static struct col3 refract(struct tracer *t, const struct ray *r,
 		return reflect(t, r, s, s->n, m, weight, level);
 	}
 	struct ray q = { world_hit_origin(s->hit, dir), dir, 0,
-			 INFINITY, r->lambda_nm };
+			 (cs_real)INFINITY, r->lambda_nm };
 	t->count.refracted++;
 	return trace_ray(t, &q, &c->after, weight, level + 1, RAY_REFRACTED);
 }
@@ -699,7 +699,7 @@ static struct col3 trace_ray(struct tracer *t, const struct ray *r,
 	t->depth++;
 	struct hit h;
 	struct col3 c;
-	cs_real dist = INFINITY;
+	cs_real dist = (cs_real)INFINITY;
 	if (find_hit(t, r, kind, &h)) {
 		c = shade(t, r, &h, m, weight, level, kind);
 		dist = h.t;

@@ -190,7 +190,7 @@ static void check_against(const struct bvh *b, struct balls *bs,
 {
 	struct bvh_ray r1;
 	struct bvh_hit h1 = { 0 };
-	bvh_ray_init(&r1, org, d, 0, INFINITY);
+	bvh_ray_init(&r1, org, d, 0, HUGE_VAL);
 	bool g1 = bvh_intersect(b, &r1, &h1, ball_callback, bs);
 	assert_int_equal(g1, g2);
 	if (!g1)
@@ -199,7 +199,7 @@ static void check_against(const struct bvh *b, struct balls *bs,
 	if (h1.id != h2->id)	/* two items at one t: both genuine */
 		assert_near(h1.t, h2->t, 1e-12 * fabs(h2->t));
 	struct bvh_ray r3;
-	bvh_ray_init(&r3, org, d, 0, INFINITY);
+	bvh_ray_init(&r3, org, d, 0, HUGE_VAL);
 	assert_true(bvh_occluded(b, &r3, ball_callback, bs));
 }
 
@@ -216,7 +216,7 @@ static void compare_with_brute_force(const struct bvh *b, struct balls *bs,
 			d = v3(i % 8 ? 0 : 1, 0, i % 8 ? 1 : 0);
 		struct bvh_ray r2;
 		struct bvh_hit h2 = { 0 };
-		bvh_ray_init(&r2, org, d, 0, INFINITY);
+		bvh_ray_init(&r2, org, d, 0, HUGE_VAL);
 		bool g2 = brute_force(b, bs, &r2, &h2);
 		hits += g2;
 		check_against(b, bs, org, d, g2, &h2);
@@ -294,7 +294,7 @@ static void t_degenerate_soups(void **state)
 	assert_true(b->depth < 64);
 	struct bvh_ray r;
 	struct bvh_hit h;
-	bvh_ray_init(&r, v3(0, 0, 0), v3(1, 2, 3), 0, INFINITY);
+	bvh_ray_init(&r, v3(0, 0, 0), v3(1, 2, 3), 0, HUGE_VAL);
 	assert_false(bvh_intersect(b, &r, &h, NULL, NULL));
 	bvh_free(b);
 	/* one point with many small ones around it: a deep, lopsided tree */
@@ -314,14 +314,14 @@ static void t_empty_and_single(void **state)
 	struct bvh *b = bvh_build(NULL, 0, NULL, NULL, 0);
 	struct bvh_ray r;
 	struct bvh_hit h;
-	bvh_ray_init(&r, v3(0, 0, 0), v3(1, 0, 0), 0, INFINITY);
+	bvh_ray_init(&r, v3(0, 0, 0), v3(1, 0, 0), 0, HUGE_VAL);
 	assert_false(bvh_intersect(b, &r, &h, NULL, NULL));
 	assert_false(bvh_occluded(b, &r, NULL, NULL));
 	bvh_free(b);
 	struct bvh_tri t;
 	make_tri(&t, v3(1, -1, -1), v3(1, 1, -1), v3(1, 0, 1), 7);
 	b = bvh_build(&t, 1, NULL, NULL, 0);
-	bvh_ray_init(&r, v3(0, 0, 0), v3(2, 0, 0), 0, INFINITY);
+	bvh_ray_init(&r, v3(0, 0, 0), v3(2, 0, 0), 0, HUGE_VAL);
 	assert_true(bvh_intersect(b, &r, &h, NULL, NULL));
 	assert_near(h.t, 0.5, 1e-15);
 	assert_int_equal(h.id, 7);
@@ -372,7 +372,7 @@ static void check_both_paths(const struct bvh *b, struct vec3 org,
 			     struct vec3 dir, struct lane_counts *n)
 {
 	struct bvh_ray r;
-	bvh_ray_init(&r, org, dir, 0, INFINITY);
+	bvh_ray_init(&r, org, dir, 0, HUGE_VAL);
 	check_blocks(b, &r, n);
 	bvh_use_avx2(false);
 	check_blocks(b, &r, n);
@@ -381,7 +381,7 @@ static void check_both_paths(const struct bvh *b, struct vec3 org,
 
 static struct vec3 corner(const float *c)
 {
-	return v3(c[0], c[1], c[2]);
+	return v3((double)c[0], (double)c[1], (double)c[2]);
 }
 
 /* A ray at a point of triangle t: a corner (mode 0), a point of an edge
@@ -487,16 +487,15 @@ static void t_conservative_boxes(void **state)
 		double w0 = rnd(), w1 = i % 3 == 0 ? 0 : rnd() * (1 - w0);
 		if (i % 7 == 0)
 			w0 = 1, w1 = 0;	/* a corner */
-		struct vec3 a = v3(tr->v0[0], tr->v0[1], tr->v0[2]);
-		struct vec3 bb = v3(tr->v1[0], tr->v1[1], tr->v1[2]);
-		struct vec3 c = v3(tr->v2[0], tr->v2[1], tr->v2[2]);
+		struct vec3 a = corner(tr->v0), bb = corner(tr->v1);
+		struct vec3 c = corner(tr->v2);
 		struct vec3 p = v3_add(v3_add(v3_scale(a, w0), v3_scale(bb, w1)),
 				       v3_scale(c, 1 - w0 - w1));
 		struct vec3 org = v3_add(p, v3_scale(rnd_point(1), 1e6));
 		struct bvh_ray r1, r2;
 		struct bvh_hit h1, h2;
-		bvh_ray_init(&r1, org, v3_sub(p, org), 0, INFINITY);
-		bvh_ray_init(&r2, org, v3_sub(p, org), 0, INFINITY);
+		bvh_ray_init(&r1, org, v3_sub(p, org), 0, HUGE_VAL);
+		bvh_ray_init(&r2, org, v3_sub(p, org), 0, HUGE_VAL);
 		bool g2 = false;
 		for (size_t k = 0; k < b->nblocks * BVH_BLOCK; k++) {
 			struct bvh_tri t2;
@@ -531,12 +530,12 @@ static void t_ray_setup(void **state)
 		if (i % 5 == 0)
 			dir = v3(i % 10 ? 0 : -0.0, dir.y, dir.z);
 		struct bvh_ray r;
-		bvh_ray_init(&r, org, dir, 0, INFINITY);
+		bvh_ray_init(&r, org, dir, 0, HUGE_VAL);
 		const double o[3] = { org.x, org.y, org.z };
 		const double d[3] = { dir.x, dir.y, dir.z };
 		for (int a = 0; a < 3; a++) {
 			double da = fabs(d[a]) < 1e-30 ? copysign(1e-30, d[a]) : d[a];
-			long double inv = 1.0L / da;
+			long double inv = 1.0L / (long double)da;
 			assert_true(fabsl((long double)r.rcp_far[a]) >= fabsl(inv) * need);
 			assert_true(fabsl((long double)r.rcp_far[a]) <=
 				    fabsl(inv) * (1 + 11 * u));
