@@ -248,7 +248,7 @@ static void wave(struct cursor *c, const struct item *it, void *obj)
 	if (!(cw->wavelength > 0))
 		ev_error_item(E, it, "cosine_waves: a wavelength must be "
 			      "positive");
-	cw->phase_radians = cur_opt_float(c, 0) * (M_PI / 180);
+	cw->phase_radians = cur_opt_float(c, 0) * (CS_PI / 180);
 }
 
 static const struct sch_param cosine_waves_rows[] = {
