@@ -132,9 +132,25 @@ init_axis(struct bvh_ray *r, int a, cs_real o, cs_real d, cs_real *inv)
 	r->far_off[a] = row_offset(a, !neg);
 }
 
+/* A ray the float box tests cannot take (a coordinate beyond float's
+ * range, a NaN, a direction whose reciprocal would round to 0) gives NaN
+ * slab distances, which min/max turn into hits of every slot, the empty
+ * ones (child 0, the root) too: the traversal would loop until it overran
+ * its stack.  bvh_ray_init makes such a ray one that hits nothing. */
+static bool ray_fits(struct vec3 o, struct vec3 d)
+{
+	return fabs(o.x) <= (double)FLT_MAX && fabs(o.y) <= (double)FLT_MAX &&
+	       fabs(o.z) <= (double)FLT_MAX && fabs(d.x) <= 1e30 &&
+	       fabs(d.y) <= 1e30 && fabs(d.z) <= 1e30;
+}
+
 void bvh_ray_init(struct bvh_ray *r, struct vec3 org, struct vec3 dir,
 		  cs_real tmin, cs_real tmax)
 {
+	if (!ray_fits(org, dir)) {
+		org = v3(0, 0, 0), dir = v3(0, 0, 1);
+		tmin = 0, tmax = -1;
+	}
 	r->org = org;
 	r->dir = dir;
 	r->tmin = tmin;

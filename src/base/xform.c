@@ -163,6 +163,16 @@ bool xf_is_identity(const struct xform *a)
 	return memcmp(&a->fwd, &id, sizeof id) == 0;
 }
 
+bool xf_in_range(const struct xform *a)
+{
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 4; j++)
+			if (!(fabs(a->fwd.m[i][j]) <= XF_MAX_ENTRY &&
+			      fabs(a->inv.m[i][j]) <= XF_MAX_ENTRY))
+				return false;
+	return true;
+}
+
 struct vec3 xf_point(const struct mat34 *t, struct vec3 p)
 {
 	const cs_real(*m)[4] = t->m;

@@ -36,6 +36,13 @@ bool xf_from_pov_matrix(const cs_real v[12], struct xform *out);
 struct xform xf_then(struct xform a, struct xform b);
 struct xform xf_inverse(struct xform a);
 bool xf_is_identity(const struct xform *a);
+/* The largest size of a matrix entry, of the transform or its inverse: the
+ * BVH keeps boxes and rays in float, whose range ends at 3.4e38, and
+ * beyond it a finite double becomes an infinity there.  (Messages spell
+ * it "1e38".) */
+#define XF_MAX_ENTRY 1e38
+/* Every entry of fwd and inv finite and within XF_MAX_ENTRY. */
+bool xf_in_range(const struct xform *a);
 
 struct vec3 xf_point(const struct mat34 *m, struct vec3 p);
 struct vec3 xf_dir(const struct mat34 *m, struct vec3 d);

@@ -7,6 +7,7 @@
 #include <errno.h>
 #include <getopt.h>
 #include <limits.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -237,8 +238,8 @@ static bool apply_option(struct cli_options *o, int c, const char *arg)
 	case OPT_CLOCK: {
 		char *end;
 		o->eval.clock = strtod(arg, &end);
-		if (end == arg || *end) {
-			diag_plain(DIAG_ERROR, "--clock expects a number, not '%s'", arg);
+		if (end == arg || *end || !isfinite(o->eval.clock)) {
+			diag_plain(DIAG_ERROR, "--clock expects a finite number, not '%s'", arg);
 			return false;
 		}
 		return true;

@@ -11,6 +11,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <float.h>
 #include <openexr.h>
 #include <stdio.h>
 #include <string.h>
@@ -131,9 +132,28 @@ static exr_result_t define_part(exr_context_t ctx, const struct film *f,
 	return rv;
 }
 
-/* Points the pipeline's channels at the film rows of chunk starting at y. */
-static void point_at_film(exr_encode_pipeline_t *enc, const struct film *f,
-			  int y)
+/* The largest finite value of each channel type. */
+#define HALF_MAX 65504.0f
+
+/* Rows y.. of f (lines of them, fewer at the bottom) into rows, each value
+ * clamped to the channel type's finite range and NaN written as 0: a light
+ * of rgb 1e300 must not put an infinity in the file, which most readers
+ * take for a broken pixel. */
+static void clamp_rows(const struct film *f, int y, int lines, bool half,
+		       float *rows)
+{
+	float hi = half ? HALF_MAX : FLT_MAX;
+	int n = f->height - y < lines ? f->height - y : lines;
+	const float *src = f->rgba + (size_t)y * (size_t)f->width * 4;
+	for (size_t i = 0; i < (size_t)n * (size_t)f->width * 4; i++) {
+		float v = src[i];
+		rows[i] = v != v ? 0 : v > hi ? hi : v < -hi ? -hi : v;
+	}
+}
+
+/* Points the pipeline's channels at rows, the chunk's clamped copy. */
+static void point_at_rows(exr_encode_pipeline_t *enc, const struct film *f,
+			  const float *rows)
 {
 	for (int i = 0; i < enc->channel_count; i++) {
 		exr_coding_channel_info_t *ch = &enc->channels[i];
@@ -142,15 +162,19 @@ static void point_at_film(exr_encode_pipeline_t *enc, const struct film *f,
 		ch->user_bytes_per_element = sizeof(float);
 		ch->user_pixel_stride = PIXEL_STRIDE;
 		ch->user_line_stride = PIXEL_STRIDE * f->width;
-		ch->encode_from_ptr = (const uint8_t *)
-			(f->rgba + (size_t)y * (size_t)f->width * 4 + c);
+		ch->encode_from_ptr = (const uint8_t *)(rows + c);
 	}
 }
 
-static exr_result_t write_chunks(exr_context_t ctx, const struct film *f)
+static exr_result_t write_chunks(exr_context_t ctx, const struct film *f,
+				 bool half)
 {
 	int32_t lines = 1;
 	exr_result_t rv = exr_get_scanlines_per_chunk(ctx, 0, &lines);
+	if (rv != EXR_ERR_SUCCESS || lines < 1)
+		return rv != EXR_ERR_SUCCESS ? rv : EXR_ERR_INVALID_ARGUMENT;
+	float *rows = cs_malloc((size_t)lines * (size_t)f->width * 4 *
+				sizeof *rows);
 	exr_encode_pipeline_t enc = EXR_ENCODE_PIPELINE_INITIALIZER;
 	for (int y = 0; y < f->height && rv == EXR_ERR_SUCCESS; y += lines) {
 		exr_chunk_info_t ci;
@@ -159,13 +183,15 @@ static exr_result_t write_chunks(exr_context_t ctx, const struct film *f)
 			break;
 		rv = y == 0 ? exr_encoding_initialize(ctx, 0, &ci, &enc)
 			    : exr_encoding_update(ctx, 0, &ci, &enc);
-		point_at_film(&enc, f, y);
+		clamp_rows(f, y, lines, half, rows);
+		point_at_rows(&enc, f, rows);
 		if (rv == EXR_ERR_SUCCESS && y == 0)
 			rv = exr_encoding_choose_default_routines(ctx, 0, &enc);
 		if (rv == EXR_ERR_SUCCESS)
 			rv = exr_encoding_run(ctx, 0, &enc);
 	}
 	exr_encoding_destroy(ctx, &enc);
+	cs_free(rows);
 	return rv;
 }
 
@@ -184,7 +210,7 @@ bool image_exr_write(struct afile *af, const struct film *f, bool half,
 	if (rv == EXR_ERR_SUCCESS)
 		rv = exr_write_header(ctx);
 	if (rv == EXR_ERR_SUCCESS)
-		rv = write_chunks(ctx, f);
+		rv = write_chunks(ctx, f, half);
 	/* exr_finish writes the chunk offset table, so its result counts. */
 	exr_result_t fin = exr_finish(&ctx);
 	if (rv == EXR_ERR_SUCCESS)

@@ -587,7 +587,14 @@ struct value builtin_call(struct ev *E, const struct ast *call)
 					 nargs ? (size_t)nargs : 1);
 	for (int i = 0; i < nargs; i++)
 		args[i] = ev_expr(E, arg_node(call, i));
-	return b->fn(E, call, args, nargs);
+	struct value r = b->fn(E, call, args, nargs);
+	/* every function at once: vlength of a huge vector, val("inf")... */
+	int k = r.type == VT_FLOAT ? 1 : r.type == VT_VECTOR ? r.n : 0;
+	for (int i = 0; i < k; i++)
+		if (!isfinite(r.type == VT_FLOAT ? r.u.f : r.u.v[i]))
+			ev_error(E, call->span, E->frame, "%s: the result is "
+				 "not a finite number", call->str);
+	return r;
 }
 
 /* ------------------------------------------------------------- constants */

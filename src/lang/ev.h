@@ -250,6 +250,9 @@ struct rgbft ev_value_colour(const struct value *v);
 bool ev_try_transform(struct cursor *c, const struct item *it,
 		      struct xform *out);
 struct xform ev_transform_block(struct ev *E, const struct item *blk);
+/* An error at `at` when x is out of range (xf_in_range). */
+void ev_check_xform(struct ev *E, const struct item *at, const char *what,
+		    const struct xform *x);
 
 /* -------------------------------------------- textures (ev_texture.c) */
 struct sc_texture *ev_texture(struct ev *E, const struct item *blk,

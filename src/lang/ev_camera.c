@@ -198,6 +198,9 @@ const void *ev_camera(struct ev *E, const struct item *blk)
 	if (ec->cam.kind == CAM_ORTHOGRAPHIC && ((!g.up && !g.right) || g.angle))
 		apply_orthographic(ec);
 	transform_vectors(&ec->cam, &ec->trans);
+	if (!(v3_max_abs(ec->cam.location) <= XF_MAX_ENTRY))
+		ev_error_item(E, blk, "camera: the location is out of range "
+			      "(a coordinate beyond 1e38)");
 	ec->cam.right_given = g.right;
 	return ec;
 }

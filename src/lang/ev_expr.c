@@ -4,7 +4,10 @@
  * padded with zeros, and comparisons and logic work per component.  Two
  * extensions: the relational operators also compare two strings (by
  * strcmp, so #if (Quality = "high") works), and a division by zero is an
- * error rather than POV-Ray's warning.
+ * error rather than POV-Ray's warning.  A sum, difference, product or
+ * quotient that overflows to infinity is an error at its operator, as a
+ * builtin's non-finite result is: an infinity let into the scene reaches
+ * the renderer as NaN rays.
  */
 #include "cscene.h"
 
@@ -108,16 +111,38 @@ static int terms(const struct value *v)
 	return v->type == VT_FLOAT ? 1 : v->n;
 }
 
+static const char *op_name(int op)
+{
+	static char buf[2];
+	switch (op) {
+	case OP_LE: return "<=";
+	case OP_GE: return ">=";
+	case OP_NE: return "!=";
+	}
+	buf[0] = (char)op;
+	return buf;
+}
+
+/* The inputs are finite (literals, builtins and this check see to it), so
+ * a non-finite result is an overflow. */
+static double checked(struct ev *E, const struct ast *n, double r)
+{
+	if (!isfinite(r))
+		ev_error(E, n->span, E->frame, "operator '%s' overflows: the "
+			 "result is not a finite number", op_name(n->op));
+	return r;
+}
+
 static double apply(struct ev *E, const struct ast *n, double a, double b)
 {
 	switch (n->op) {
-	case '+': return a + b;
-	case '-': return a - b;
-	case '*': return a * b;
+	case '+': return checked(E, n, a + b);
+	case '-': return checked(E, n, a - b);
+	case '*': return checked(E, n, a * b);
 	case '/':
 		if (b == 0)
 			ev_error(E, n->span, E->frame, "division by zero");
-		return a / b;
+		return checked(E, n, a / b);
 	case '<': return a < b;
 	case '>': return a > b;
 	case OP_LE: return a <= b;
@@ -146,18 +171,6 @@ static bool is_relational(int op)
 {
 	return op == '<' || op == '>' || op == OP_LE || op == OP_GE ||
 	       op == '=' || op == OP_NE;
-}
-
-static const char *op_name(int op)
-{
-	static char buf[2];
-	switch (op) {
-	case OP_LE: return "<=";
-	case OP_GE: return ">=";
-	case OP_NE: return "!=";
-	}
-	buf[0] = (char)op;
-	return buf;
 }
 
 static struct value binary(struct ev *E, const struct ast *n)

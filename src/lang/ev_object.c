@@ -215,6 +215,7 @@ bool ev_object_modifier(struct cursor *c, const struct item *it,
 	struct xform t;
 	if (ev_try_transform(c, it, &t)) {
 		apply_transform(o, &t);
+		ev_check_xform(c->E, it, c->what, &o->o.xf);
 		return true;
 	}
 	if (it->kind == IT_BLOCK)

@@ -2,6 +2,8 @@
  * ev_xform.c: transformations as items: translate V, rotate V, scale V,
  * matrix <12 floats>, transform IDENT and transform { ... [inverse] }.
  * They compose in the order written (xf_then), as POV-Ray applies them.
+ * Each one, and each composition made here, must stay in range
+ * (xf_in_range): a scale of 1e39 would put float infinities in the BVH.
  */
 #include "cscene.h"
 
@@ -27,8 +29,17 @@ static const struct xform *transform_value(struct cursor *c, const char *msg)
 	return it->val.u.p;
 }
 
-bool ev_try_transform(struct cursor *c, const struct item *it,
-		      struct xform *out)
+void ev_check_xform(struct ev *E, const struct item *at, const char *what,
+		    const struct xform *x)
+{
+	if (!xf_in_range(x))
+		ev_error_item(E, at, "%s: the transform is out of range (it "
+			      "scales or moves by more than 1e38, or scales by "
+			      "less than 1e-38)", what);
+}
+
+static bool try_transform(struct cursor *c, const struct item *it,
+			  struct xform *out)
 {
 	if (it->kind == IT_BLOCK && it->kw == KW_TRANSFORM) {
 		*out = ev_transform_block(c->E, it);
@@ -58,6 +69,15 @@ bool ev_try_transform(struct cursor *c, const struct item *it,
 	}
 }
 
+bool ev_try_transform(struct cursor *c, const struct item *it,
+		      struct xform *out)
+{
+	if (!try_transform(c, it, out))
+		return false;
+	ev_check_xform(c->E, it, c->what, out);
+	return true;
+}
+
 /* transform { translate ... rotate ... IDENT ... [inverse] } */
 struct xform ev_transform_block(struct ev *E, const struct item *blk)
 {
@@ -74,6 +94,7 @@ struct xform ev_transform_block(struct ev *E, const struct item *blk)
 			inverse = true;
 		else
 			cur_unexpected(&c, it);
+		ev_check_xform(E, it, "transform", &xf);
 	}
 	return inverse ? xf_inverse(xf) : xf;
 }
