@@ -3,7 +3,9 @@
  * the target's own directory (rename is atomic only within a file system),
  * is flushed with fsync, and is renamed over the target only when complete,
  * so a failed or interrupted write leaves either the old file or no file,
- * never a truncated one.
+ * never a truncated one.  What the target is decides how it is written
+ * (afile.h): rename over a link or a device would put a regular file in
+ * its place, /dev/null included.
  */
 #include "cscene.h"
 
@@ -17,6 +19,7 @@
 
 #include "base/alloc.h"
 #include "base/afile.h"
+#include "base/diag.h"
 
 /* "dir/.name.XXXXXX" for "dir/name"; a dot file keeps it out of listings. */
 static char *temp_name(const char *path)
@@ -41,15 +44,71 @@ static mode_t default_mode(void)
 	return 0666 & ~mask;
 }
 
+static void set_why(char why[AFILE_WHY_MAX], const char *path,
+		    const char *what)
+{
+	snprintf(why, AFILE_WHY_MAX, "'%s' %s", path, what);
+}
+
+/* The target with a link resolved: realpath's (malloc'd), or a copy. */
+static char *resolve(const char *path, char why[AFILE_WHY_MAX])
+{
+	struct stat st;
+	if (lstat(path, &st) != 0 || !S_ISLNK(st.st_mode))
+		return cs_strdup(path);
+	char *real = realpath(path, NULL);
+	if (!real) {
+		if (errno == ENOENT)
+			set_why(why, path, "is a symbolic link to a file that "
+				"does not exist");
+		else
+			snprintf(why, AFILE_WHY_MAX, "%s", strerror(errno));
+		return NULL;
+	}
+	char *copy = cs_strdup(real);
+	free(real);
+	return copy;
+}
+
+/* A device or FIFO, opened for writing in place.  O_NONBLOCK so that a
+ * FIFO without a reader fails (ENXIO) instead of waiting for ever. */
+static bool open_in_place(struct afile *af, char why[AFILE_WHY_MAX])
+{
+	af->fd = open(af->path, O_WRONLY | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+	int flags = af->fd >= 0 ? fcntl(af->fd, F_GETFL) : -1;
+	if (flags >= 0 && fcntl(af->fd, F_SETFL, flags & ~O_NONBLOCK) == 0)
+		return true;
+	if (errno == ENXIO)
+		set_why(why, af->path, "is a FIFO that no process reads");
+	else
+		snprintf(why, AFILE_WHY_MAX, "%s", strerror(errno));
+	afile_discard(af);
+	return false;
+}
+
 bool afile_open(struct afile *af, const char *path, char why[AFILE_WHY_MAX])
 {
-	af->tmp_path = temp_name(path);
+	*af = (struct afile){ NULL, NULL, -1, 0 };
+	af->path = resolve(path, why);
+	if (!af->path)
+		return false;
+	struct stat st;
+	if (stat(af->path, &st) == 0 && !S_ISREG(st.st_mode)) {
+		if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode))
+			return open_in_place(af, why);
+		set_why(why, af->path, S_ISDIR(st.st_mode) ? "is a directory"
+			: "is not a regular file, a character device or a FIFO");
+		afile_discard(af);
+		return false;
+	}
+	af->tmp_path = temp_name(af->path);
 	af->fd = mkstemp(af->tmp_path);
 	if (af->fd < 0) {
 		/* Nothing was created: the name must not be unlinked. */
 		snprintf(why, AFILE_WHY_MAX, "%s", strerror(errno));
 		cs_free(af->tmp_path);
 		af->tmp_path = NULL;
+		afile_discard(af);
 		return false;
 	}
 	if (fchmod(af->fd, default_mode()) != 0) {
@@ -60,10 +119,37 @@ bool afile_open(struct afile *af, const char *path, char why[AFILE_WHY_MAX])
 	return true;
 }
 
+/* In place: in order, with write(2) (a FIFO cannot seek); a signal that
+ * asked to stop ends it. */
+static bool write_in_place(struct afile *af, const char *p, size_t n,
+			   uint64_t offset)
+{
+	if (offset != af->pos) {
+		errno = ESPIPE;
+		return false;
+	}
+	while (n > 0) {
+		ssize_t done = write(af->fd, p, n);
+		if (done < 0 && errno == EINTR && !diag_stop_requested())
+			continue;
+		if (done <= 0) {
+			if (done == 0)
+				errno = EIO;
+			return false;
+		}
+		p += done;
+		n -= (size_t)done;
+		af->pos += (uint64_t)done;
+	}
+	return true;
+}
+
 bool afile_write_at(struct afile *af, const void *buf, size_t n,
 		    uint64_t offset)
 {
 	const char *p = buf;
+	if (!af->tmp_path)
+		return write_in_place(af, p, n, offset);
 	while (n > 0) {
 		ssize_t done = pwrite(af->fd, p, n, (off_t)offset);
 		if (done < 0 && errno == EINTR)
@@ -96,22 +182,31 @@ static void sync_directory(const char *path)
 	cs_free(dir);
 }
 
-bool afile_commit(struct afile *af, const char *path, char why[AFILE_WHY_MAX])
+bool afile_commit(struct afile *af, char why[AFILE_WHY_MAX])
 {
-	int err = fsync(af->fd) == 0 ? 0 : errno;
-	if (close(af->fd) != 0 && !err)
+	int err = 0;
+	if (af->tmp_path && fsync(af->fd) != 0)
+		err = errno;
+	if (close(af->fd) != 0 && !err && af->tmp_path)
 		err = errno;
 	af->fd = -1;
-	if (!err && rename(af->tmp_path, path) != 0)
+	/* the last moment at which a signal can still keep the image out */
+	if (!err && diag_stop_requested())
+		err = EINTR;
+	if (!err && af->tmp_path && rename(af->tmp_path, af->path) != 0)
 		err = errno;
 	if (err) {
-		snprintf(why, AFILE_WHY_MAX, "%s", strerror(err));
+		snprintf(why, AFILE_WHY_MAX, "%s", err == EINTR ? "interrupted"
+			 : strerror(err));
 		afile_discard(af);
 		return false;
 	}
-	sync_directory(path);
+	if (af->tmp_path)
+		sync_directory(af->path);
 	cs_free(af->tmp_path);
 	af->tmp_path = NULL;
+	cs_free(af->path);
+	af->path = NULL;
 	return true;
 }
 
@@ -124,4 +219,6 @@ void afile_discard(struct afile *af)
 		unlink(af->tmp_path);
 	cs_free(af->tmp_path);
 	af->tmp_path = NULL;
+	cs_free(af->path);
+	af->path = NULL;
 }

@@ -6,6 +6,7 @@
 #include "cscene.h"
 
 #include <stdarg.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -14,6 +15,8 @@
 static FILE *diag_stream;
 static enum diag_level worst = DIAG_NOTE;
 static int error_count;
+/* lock-free, so a signal handler may set it and any thread read it */
+static atomic_bool stop_requested;
 
 static const char *const level_names[] = { "note", "warning", "error",
 					   "fatal" };
@@ -160,4 +163,14 @@ void diag_text(const char *text)
 {
 	fputs(text, out());
 	fflush(out());
+}
+
+void diag_request_stop(void)
+{
+	atomic_store(&stop_requested, true);
+}
+
+bool diag_stop_requested(void)
+{
+	return atomic_load(&stop_requested);
 }

@@ -31,6 +31,13 @@ void diag_plain(enum diag_level level, const char *fmt, ...)
 /* Plain text to the diagnostic stream (#debug output). */
 void diag_text(const char *text);
 
+/* A stop asked for by a signal (SIGINT, SIGTERM, SIGHUP...): the handler
+ * calls diag_request_stop, which is async-signal-safe; long work polls
+ * diag_stop_requested (the evaluator's budget, afile_commit) and ends
+ * with nothing written. */
+void diag_request_stop(void);
+bool diag_stop_requested(void);
+
 /* 1-based line and column of byte offset in src (column counts bytes). */
 void diag_line_col(const struct cs_source *src, uint32_t offset,
 		   unsigned *line, unsigned *col);

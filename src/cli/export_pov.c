@@ -1217,7 +1217,7 @@ static bool write_atomically(const char *path, const char *text, size_t n,
 		afile_discard(&af);
 		return false;
 	}
-	return afile_commit(&af, path, why);
+	return afile_commit(&af, why);
 }
 
 bool export_pov_write(const struct sc_scene *s, const char *path,

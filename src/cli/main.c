@@ -7,12 +7,14 @@
 #include "cscene.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "accel/world.h"
 #include "base/alloc.h"
@@ -50,18 +52,54 @@ static char *default_output_name(const char *scene)
 }
 
 /* An unreadable scene is an I/O error (status 2), told apart here before
- * the evaluator, for which every failure is a scene error. */
-static bool is_readable_file(const char *path)
+ * the evaluator, for which every failure is a scene error.  O_NONBLOCK:
+ * opening a FIFO must not wait for a writer.  false with why set. */
+static bool is_readable_file(const char *path, const char **why)
 {
-	FILE *f = fopen(path, "r");
-	if (!f)
+	int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+	if (fd < 0) {
+		*why = strerror(errno);
 		return false;
+	}
 	struct stat st;
-	bool regular = fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode);
-	fclose(f);
-	if (!regular)
-		errno = EISDIR;
-	return regular;
+	*why = fstat(fd, &st) != 0 ? strerror(errno)
+	     : S_ISDIR(st.st_mode) ? "it is a directory"
+	     : !S_ISREG(st.st_mode) ? "it is not a regular file (a device, "
+				      "a FIFO or a socket)"
+	     : NULL;
+	close(fd);
+	return *why == NULL;
+}
+
+/* Whether a and b name one existing file (links and hard links too). */
+static bool same_file(const char *a, const char *b)
+{
+	struct stat sa, sb;
+	return stat(a, &sa) == 0 && stat(b, &sb) == 0 &&
+	       sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
+/* An output must never replace the scene it is made from ('cscene s.png'
+ * with a scene named s.png, -o or --export-pov naming the scene), nor
+ * one output the other.  Checked before any work. */
+static bool outputs_are_safe(const struct cli_options *o, const char *scene,
+			     const char *image)
+{
+	const char *outs[2] = { image, o->export_pov };
+	for (int i = 0; i < 2; i++) {
+		if (outs[i] && same_file(outs[i], scene)) {
+			diag_plain(DIAG_ERROR, "the output '%s' is the scene file "
+				   "'%s': choose another name", outs[i], scene);
+			return false;
+		}
+	}
+	if (image && o->export_pov && (strcmp(image, o->export_pov) == 0 ||
+				       same_file(image, o->export_pov))) {
+		diag_plain(DIAG_ERROR, "-o and --export-pov name the same file "
+			   "'%s'", image);
+		return false;
+	}
+	return true;
 }
 
 static int dump_ast(const char *path)
@@ -143,6 +181,17 @@ static int render_and_write(const struct cli_options *o, const struct sc_scene *
 	return status;
 }
 
+/* The image run() would write, or NULL when it renders none. */
+static const char *image_name(const struct cli_options *o, char **fallback)
+{
+	*fallback = NULL;
+	if (o->action != ACT_RENDER || (!o->output && o->export_pov))
+		return NULL;
+	if (o->output)
+		return o->output;
+	return *fallback = default_output_name(o->scene);
+}
+
 static int run(const struct cli_options *o)
 {
 	char *path = eval_find_file(&o->eval, o->scene);
@@ -150,8 +199,16 @@ static int run(const struct cli_options *o)
 		diag_plain(DIAG_ERROR, "cannot find scene file '%s'", o->scene);
 		return EXIT_USAGE;
 	}
-	if (!is_readable_file(path)) {
-		diag_plain(DIAG_ERROR, "cannot read '%s': %s", path, strerror(errno));
+	const char *why;
+	if (!is_readable_file(path, &why)) {
+		diag_plain(DIAG_ERROR, "cannot read '%s': %s", path, why);
+		cs_free(path);
+		return EXIT_USAGE;
+	}
+	char *fallback;
+	bool safe = outputs_are_safe(o, path, image_name(o, &fallback));
+	cs_free(fallback);
+	if (!safe) {
 		cs_free(path);
 		return EXIT_USAGE;
 	}
@@ -167,7 +224,9 @@ static int run(const struct cli_options *o)
 	double eval_seconds = now_seconds() - t0;
 	cs_free(path);
 	int status = 0;
-	if (!ok || diag_worst() >= DIAG_ERROR)
+	if (diag_stop_requested())
+		status = EXIT_USAGE;	/* "interrupted", at the place it was */
+	else if (!ok || diag_worst() >= DIAG_ERROR)
 		status = EXIT_SCENE;
 	else if (o->stats)
 		print_scene_stats(&scene, eval_seconds);
@@ -183,21 +242,31 @@ static int run(const struct cli_options *o)
 	return status;
 }
 
-/* Ctrl-C stops the render cleanly: no image is written, the old one stays. */
+/* Ctrl-C, kill, a hang-up, an alarm or SIGUSR1 stop whatever runs (the
+ * evaluation, the render, the write) cleanly: no image is written, the old
+ * one stays, no temporary is left. */
 static void on_interrupt(int sig)
 {
 	(void)sig;
 	render_request_stop();
+	diag_request_stop();
 }
 
 static void catch_interrupts(void)
 {
+	static const int stops[] = { SIGINT, SIGTERM, SIGHUP, SIGALRM,
+				     SIGUSR1, SIGUSR2 };
 	struct sigaction sa;
 	memset(&sa, 0, sizeof sa);
 	sa.sa_handler = on_interrupt;
 	sigemptyset(&sa.sa_mask);
-	sigaction(SIGINT, &sa, NULL);
-	sigaction(SIGTERM, &sa, NULL);
+	for (size_t i = 0; i < sizeof stops / sizeof stops[0]; i++)
+		sigaction(stops[i], &sa, NULL);
+	/* A write past ulimit -f, or to a pipe whose reader went, fails with
+	 * EFBIG or EPIPE and is reported, instead of killing the process with
+	 * its temporary left behind. */
+	signal(SIGXFSZ, SIG_IGN);
+	signal(SIGPIPE, SIG_IGN);
 }
 
 int main(int argc, char **argv)

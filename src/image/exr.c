@@ -51,7 +51,10 @@ static int64_t on_write(exr_const_context_t ctx, void *user, const void *buf,
 	struct exr_io *io = user;
 	if (afile_write_at(io->af, buf, size, offset))
 		return (int64_t)size;
-	error_cb(ctx, EXR_ERR_WRITE_IO, "%s", strerror(errno));
+	error_cb(ctx, EXR_ERR_WRITE_IO, "%s", errno == ESPIPE
+		 ? "OpenEXR is written with seeks, which a device or a FIFO "
+		   "cannot take: write a PNG there"
+		 : strerror(errno));
 	return -1;
 }
 
@@ -203,7 +206,7 @@ bool image_exr_write(struct afile *af, const struct film *f, bool half,
 	init.write_fn = on_write;
 	why[0] = '\0';
 	exr_context_t ctx = NULL;
-	exr_result_t rv = exr_start_write(&ctx, af->tmp_path,
+	exr_result_t rv = exr_start_write(&ctx, af->path,
 					  EXR_WRITE_FILE_DIRECTLY, &init);
 	if (rv == EXR_ERR_SUCCESS)
 		rv = define_part(ctx, f, half);

@@ -83,7 +83,7 @@ static bool write_atomically(const struct film *f, const char *path,
 		afile_discard(&af);
 		return false;
 	}
-	return afile_commit(&af, path, why);
+	return afile_commit(&af, why);
 }
 
 bool image_write(const struct film *f, const char *path,

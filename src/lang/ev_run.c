@@ -8,8 +8,10 @@
  */
 #include "cscene.h"
 
+#include <errno.h>
 #include <math.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "base/diag.h"
 #include "lang/ev.h"
@@ -45,6 +47,10 @@ struct item *ev_list_push(struct ev *E, struct item_list *l)
  * macro calling itself twice cannot multiply a per-loop limit. */
 void ev_tick(struct ev *E, struct cs_span span)
 {
+	/* every loop, macro call and include passes here: a signal stops a
+	 * script that would run on (main turns it into status 2) */
+	if (diag_stop_requested())
+		ev_error(E, span, E->frame, "evaluation interrupted");
 	if (++E->work > E->work_limit)
 		ev_error(E, span, E->frame,
 			 "evaluation stopped after %ld loop iterations, macro "
@@ -692,11 +698,8 @@ static char *find_include(struct ev *E, const char *name, struct cs_span at)
 		char *p = cs_malloc(dir + strlen(name) + 1);
 		memcpy(p, from, dir);
 		strcpy(p + dir, name);
-		FILE *f = fopen(p, "r");
-		if (f) {
-			fclose(f);
+		if (access(p, F_OK) == 0)
 			return p;
-		}
 		cs_free(p);
 	}
 	return eval_find_file(E->opt, name);
@@ -710,9 +713,12 @@ static const struct ast_list *read_include(struct ev *E, const char *name,
 		ev_error(E, at, E->frame, "cannot find include file '%s'", name);
 	const struct cs_source *src =
 		source_from_file(E->perm, path, at.src, at.start);
+	int e = errno;
 	cs_free(path);
 	if (!src)
-		ev_error(E, at, E->frame, "cannot read include file '%s'", name);
+		ev_error(E, at, E->frame, "cannot read include file '%s': %s",
+			 name, e == ENODEV ? "it is not a regular file"
+			 : strerror(e));
 	int nerr = 0;
 	struct ast_list *items = parse_source(&E->parse, src, &nerr);
 	if (nerr)

@@ -10,12 +10,14 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "base/alloc.h"
 #include "base/diag.h"
@@ -73,35 +75,43 @@ static bool read_all(FILE *f, char **text, size_t *len)
 
 /* #include "/dev/zero" would read 2 GiB before failing, and a terminal or
  * a pipe would wait for input: a source is a regular file, as the main
- * scene is (main.c).  Returns 0 for one, else the errno saying why not. */
-static int not_regular(FILE *f)
+ * scene is (main.c), opened without waiting (O_NONBLOCK: a FIFO without
+ * a writer), and one too large to read is refused before it is read.
+ * Returns the stream, or NULL with errno saying why not. */
+static FILE *open_source(const char *path)
 {
+	int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+	if (fd < 0)
+		return NULL;
 	struct stat st;
-	if (fstat(fileno(f), &st) != 0)
-		return errno;
-	if (S_ISREG(st.st_mode))
-		return 0;
-	return S_ISDIR(st.st_mode) ? EISDIR : ENODEV;
+	int e = fstat(fd, &st) != 0 ? errno
+	      : S_ISDIR(st.st_mode) ? EISDIR
+	      : !S_ISREG(st.st_mode) ? ENODEV
+	      : (uint64_t)st.st_size > SOURCE_MAX_BYTES ? EFBIG : 0;
+	int flags = e ? -1 : fcntl(fd, F_GETFL);
+	if (!e && (flags < 0 || fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0))
+		e = errno;
+	FILE *f = e ? NULL : fdopen(fd, "rb");
+	if (!f) {
+		e = e ? e : errno;
+		close(fd);
+		errno = e;
+	}
+	return f;
 }
 
 const struct cs_source *source_from_file(struct arena *arena, const char *path,
 					 const struct cs_source *parent,
 					 uint32_t offset)
 {
-	FILE *f = fopen(path, "rb");
+	FILE *f = open_source(path);
 	if (!f)
 		return NULL;
-	int e = not_regular(f);
-	if (e) {
-		fclose(f);
-		errno = e;
-		return NULL;
-	}
 	errno = 0;
 	char *text;
 	size_t len;
 	bool ok = read_all(f, &text, &len);
-	e = errno;
+	int e = errno;
 	fclose(f);
 	if (!ok) {
 		errno = e;

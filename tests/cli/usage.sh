@@ -10,5 +10,5 @@ run --no-such-option x.csc; expect_status 2; expect_stderr "Try 'cscene --help'"
 run -W 0 x.csc;        expect_status 2; expect_stderr "--width expects a whole number from 1 to 65536, not '0'"
 run -j many x.csc;     expect_status 2; expect_stderr "--threads expects a whole number"
 run -D novalue x.csc;  expect_status 2; expect_stderr "-D expects NAME=VALUE, not 'novalue'"
-run --clock abc x.csc; expect_status 2; expect_stderr "--clock expects a number, not 'abc'"
+run --clock abc x.csc; expect_status 2; expect_stderr "--clock expects a finite number, not 'abc'"
 exit 0
