@@ -8,6 +8,7 @@
 #include <stdarg.h>
 #include <stdatomic.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "base/diag.h"
@@ -112,6 +113,67 @@ static void quote_source(const struct cs_span *span)
 	fputc('\n', out());
 }
 
+/* Length of the terminal control sequence at s (ESC [ ... final, ESC ] ...
+ * BEL or ESC \, ESC and one byte, another C0 control but tab and newline,
+ * DEL, a UTF-8 C1 control), or 0 for printable text.  A scene's #debug,
+ * #warning or #error text, or a name it chose, must not move the cursor,
+ * retitle the window or rewrite the screen. */
+static size_t control_length(const unsigned char *s)
+{
+	if (s[0] == 0x1b && s[1] == '[') {
+		size_t n = 2;
+		while (s[n] >= 0x20 && s[n] <= 0x3f)
+			n++;
+		return s[n] >= 0x40 && s[n] <= 0x7e ? n + 1 : n;
+	}
+	if (s[0] == 0x1b && s[1] == ']') {
+		size_t n = 2;
+		while (s[n] && s[n] != 0x07 && !(s[n] == 0x1b && s[n + 1] == '\\'))
+			n++;
+		return s[n] == 0x07 ? n + 1 : s[n] ? n + 2 : n;
+	}
+	if (s[0] == 0x1b)
+		return s[1] ? 2 : 1;
+	if ((s[0] < 0x20 && s[0] != '\t' && s[0] != '\n') || s[0] == 0x7f)
+		return 1;
+	if (s[0] == 0xc2 && s[1] >= 0x80 && s[1] <= 0x9f)
+		return 2;
+	return 0;
+}
+
+/* text to the stream without its control sequences */
+static void put_clean(const char *text)
+{
+	const unsigned char *s = (const unsigned char *)text;
+	while (*s) {
+		size_t n = control_length(s);
+		if (n)
+			s += n;
+		else
+			fputc(*s++, out());
+	}
+}
+
+/* A message, formatted, then written clean. */
+static void put_message(const char *fmt, va_list ap)
+{
+	char small[512];
+	va_list again;
+	va_copy(again, ap);
+	int n = vsnprintf(small, sizeof small, fmt, ap);
+	if (n >= 0 && (size_t)n < sizeof small) {
+		put_clean(small);
+	} else if (n >= 0) {
+		char *big = malloc((size_t)n + 1);
+		if (big) {
+			vsnprintf(big, (size_t)n + 1, fmt, again);
+			put_clean(big);
+			free(big);
+		}
+	}
+	va_end(again);
+}
+
 static void print_include_chain(const struct cs_source *src)
 {
 	for (; src && src->parent; src = src->parent) {
@@ -128,7 +190,7 @@ void diag_vat(enum diag_level level, struct cs_span span, const char *fmt,
 	record(level);
 	if (!span.src) {
 		fprintf(out(), "cscene: %s: ", level_names[level]);
-		vfprintf(out(), fmt, ap);
+		put_message(fmt, ap);
 		fputc('\n', out());
 		return;
 	}
@@ -136,7 +198,7 @@ void diag_vat(enum diag_level level, struct cs_span span, const char *fmt,
 	diag_line_col(span.src, span.start, &line, &col);
 	fprintf(out(), "cscene: %s:%u:%u: %s: ", span.src->path, line, col,
 		level_names[level]);
-	vfprintf(out(), fmt, ap);
+	put_message(fmt, ap);
 	fputc('\n', out());
 	quote_source(&span);
 	if (level != DIAG_NOTE)
@@ -161,7 +223,7 @@ void diag_plain(enum diag_level level, const char *fmt, ...)
 
 void diag_text(const char *text)
 {
-	fputs(text, out());
+	put_clean(text);
 	fflush(out());
 }
 

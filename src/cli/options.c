@@ -21,7 +21,7 @@ enum { OPT_CHECK = 256, OPT_STATS, OPT_WIDTH, OPT_HEIGHT, OPT_DUMP_AST,
        OPT_DUMP_SCENE, OPT_SAMPLES, OPT_SEED, OPT_PROGRESS, OPT_NO_PROGRESS,
        OPT_PNG16, OPT_EXR_FLOAT, OPT_CLOCK, OPT_NO_AA,
        OPT_LOOP_LIMIT, OPT_EXPORT_POV, OPT_AA_THRESHOLD, OPT_AA_DEPTH,
-       OPT_NO_JITTER, OPT_MEMORY_LIMIT };
+       OPT_NO_JITTER, OPT_MEMORY_LIMIT, OPT_ALLOW_READ };
 
 static const struct option long_options[] = {
 	{ "output", required_argument, NULL, 'o' },
@@ -46,6 +46,7 @@ static const struct option long_options[] = {
 	{ "png16", no_argument, NULL, OPT_PNG16 },
 	{ "exr-float", no_argument, NULL, OPT_EXR_FLOAT },
 	{ "clock", required_argument, NULL, OPT_CLOCK },
+	{ "allow-read", required_argument, NULL, OPT_ALLOW_READ },
 	{ "loop-limit", required_argument, NULL, OPT_LOOP_LIMIT },
 	{ "memory-limit", required_argument, NULL, OPT_MEMORY_LIMIT },
 	{ "dump-ast", no_argument, NULL, OPT_DUMP_AST },
@@ -66,6 +67,7 @@ void cli_print_usage(FILE *f)
 	      "  -D, --define NAME=VAL  declare NAME before the scene runs\n"
 	      "                         (a number if VAL reads as one, else a string)\n"
 	      "  -I, --include DIR      search DIR for FILE and #include files\n"
+	      "      --allow-read DIR   let the scene read files under DIR too\n"
 	      "  -j, --threads N        render threads (default: all cores)\n"
 	      "      --samples N        N jittered samples per pixel instead of\n"
 	      "                         adaptive anti-aliasing\n"
@@ -103,6 +105,12 @@ static void add_include(struct cli_options *o, const char *dir)
 {
 	CS_GROW(o->include_dirs, o->include_cap, o->ninclude_dirs + 1);
 	o->include_dirs[o->ninclude_dirs++] = cs_strdup(dir);
+}
+
+static void add_read_dir(struct cli_options *o, const char *dir)
+{
+	CS_GROW(o->read_dirs, o->read_cap, o->nread_dirs + 1);
+	o->read_dirs[o->nread_dirs++] = cs_strdup(dir);
 }
 
 static bool is_directory(const char *path)
@@ -215,6 +223,7 @@ static bool apply_option(struct cli_options *o, int c, const char *arg)
 	case 'H': return parse_long("--height", arg, 1, 65536, &v) && (o->render.height = (int)v);
 	case 'D': return add_define(o, arg);
 	case 'I': add_include(o, arg); return true;
+	case OPT_ALLOW_READ: add_read_dir(o, arg); return true;
 	case 'j': return parse_long("--threads", arg, 1, 1024, &v) && (o->render.threads = (int)v);
 	case 'q': o->quiet = true; o->render.progress = false; return true;
 	case 'h': o->action = ACT_HELP; return true;
@@ -281,6 +290,8 @@ int cli_parse(int argc, char **argv, struct cli_options *o)
 	add_stdlib_dirs(o);
 	o->eval.include_dirs = o->include_dirs;
 	o->eval.ninclude_dirs = o->ninclude_dirs;
+	o->eval.read_dirs = o->read_dirs;
+	o->eval.nread_dirs = o->nread_dirs;
 	o->eval.defines = o->defines;
 	o->eval.ndefines = o->ndefines;
 	o->eval.image_width = o->render.width;
@@ -293,6 +304,9 @@ void cli_options_fini(struct cli_options *o)
 	for (size_t i = 0; i < o->ninclude_dirs; i++)
 		cs_free((void *)o->include_dirs[i]);
 	cs_free(o->include_dirs);
+	for (size_t i = 0; i < o->nread_dirs; i++)
+		cs_free((void *)o->read_dirs[i]);
+	cs_free(o->read_dirs);
 	for (size_t i = 0; i < o->ndefines; i++)
 		cs_free((void *)o->defines[i].name);
 	cs_free(o->defines);

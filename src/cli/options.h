@@ -27,6 +27,8 @@ struct cli_options {
 	/* storage behind eval's arrays */
 	const char **include_dirs;
 	size_t ninclude_dirs, include_cap;
+	const char **read_dirs;		/* --allow-read DIR */
+	size_t nread_dirs, read_cap;
 	struct eval_define *defines;
 	size_t ndefines, define_cap;
 };

@@ -432,9 +432,11 @@ static struct value fn_file_exists(struct ev *E, const struct ast *call,
 				   const struct value *args, int nargs)
 {
 	(void)nargs;
+	/* a file the scene may not read does not exist for it */
 	char *path = eval_find_file(E->opt, arg_string(E, call, args, 0));
+	bool found = path && ev_may_read(E, path);
 	cs_free(path);
-	return value_float(path != NULL);
+	return value_float(found);
 }
 
 static struct value fn_extent(struct ev *E, const struct ast *call,

@@ -92,6 +92,8 @@ struct ev_glass {
 struct ev {
 	struct sc_scene *scene;
 	const struct eval_options *opt;
+	char **read_roots;	/* realpaths a scene may read under (ev_access.c) */
+	size_t nread_roots, read_roots_cap;
 	struct arena *perm;	/* the scene arena: values that outlive items */
 	struct arena parse;	/* ASTs of every file read, kept for macros */
 	struct arena scratch;	/* evaluated items and temporaries */
@@ -243,6 +245,13 @@ _Noreturn void cur_missing(struct cursor *c, const char *msg);
 /* "unexpected 'hollow' in finish" (or "unknown identifier" style). */
 _Noreturn void cur_unexpected(struct cursor *c, const struct item *it);
 struct rgbft ev_value_colour(const struct value *v);
+
+/* ---------------------------------------------- reading (ev_access.c) */
+/* The directories a scene may read under, from the scene's path and opt. */
+void ev_access_init(struct ev *E, const char *scene);
+void ev_access_fini(struct ev *E);
+/* Whether path (resolved with realpath) lies under one of them. */
+bool ev_may_read(const struct ev *E, const char *path);
 
 /* ----------------------------------------- transforms (ev_xform.c) */
 /* When the item at c is a transform (translate rotate scale matrix

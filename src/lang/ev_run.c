@@ -711,6 +711,12 @@ static const struct ast_list *read_include(struct ev *E, const char *name,
 	char *path = find_include(E, name, at);
 	if (!path)
 		ev_error(E, at, E->frame, "cannot find include file '%s'", name);
+	if (!ev_may_read(E, path)) {
+		cs_free(path);
+		ev_error(E, at, E->frame, "cannot read include file '%s': it is "
+			 "outside the scene's directory, the current one and the "
+			 "include path (see --allow-read)", name);
+	}
 	const struct cs_source *src =
 		source_from_file(E->perm, path, at.src, at.start);
 	int e = errno;

@@ -287,6 +287,7 @@ static void ev_init(struct ev *E, const struct eval_options *opt,
 
 static void ev_fini(struct ev *E)
 {
+	ev_access_fini(E);
 	scope_fini(&E->scope);
 	arena_fini(&E->parse);
 	ev_drop_scratch(E);
@@ -295,6 +296,7 @@ static void ev_fini(struct ev *E)
 
 static void run_main(struct ev *E, const char *path)
 {
+	ev_access_init(E, path);
 	for (size_t i = 0; i < E->opt->ndefines; i++)
 		declare_define(E, &E->opt->defines[i]);
 	const struct cs_source *src = source_from_file(E->perm, path, NULL, 0);

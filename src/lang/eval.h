@@ -20,6 +20,9 @@ struct eval_define {
 struct eval_options {
 	const char *const *include_dirs;	/* searched in order */
 	size_t ninclude_dirs;
+	/* --allow-read: read from these too (ev_access.c says what else) */
+	const char *const *read_dirs;
+	size_t nread_dirs;
 	const struct eval_define *defines;
 	size_t ndefines;
 	/* The whole evaluation's work: loop iterations, macro calls and

@@ -1,0 +1,75 @@
+/*
+ * ev_access.c: which files a scene may read, after POV-Ray's I/O
+ * restrictions (povray.conf's read paths): the scene's own directory, the
+ * current directory, the include path (-I, CSCENE_PATH, the stdlib) and
+ * the directories given with --allow-read, each with everything below it.
+ * Paths are compared after realpath, so neither "../../x" nor a symbolic
+ * link leads out.  #include and file_exists() obey it; the scene file
+ * itself, named on the command line, is always read.
+ */
+#include "cscene.h"
+
+#include <limits.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/alloc.h"
+#include "lang/ev.h"
+
+/* dir's realpath into the list; a directory that does not exist adds
+ * nothing (it holds nothing to read). */
+static void add_root(struct ev *E, const char *dir)
+{
+	char *real = realpath(dir, NULL);
+	if (!real)
+		return;
+	CS_GROW(E->read_roots, E->read_roots_cap, E->nread_roots + 1);
+	E->read_roots[E->nread_roots++] = cs_strdup(real);
+	free(real);
+}
+
+void ev_access_init(struct ev *E, const char *scene)
+{
+	char *real = realpath(scene, NULL);
+	char *slash = real ? strrchr(real, '/') : NULL;
+	if (slash) {
+		slash[slash == real] = '\0';	/* "/x.csc" keeps its "/" */
+		add_root(E, real);
+	}
+	free(real);
+	add_root(E, ".");
+	for (size_t i = 0; i < E->opt->ninclude_dirs; i++)
+		add_root(E, E->opt->include_dirs[i]);
+	for (size_t i = 0; i < E->opt->nread_dirs; i++)
+		add_root(E, E->opt->read_dirs[i]);
+}
+
+void ev_access_fini(struct ev *E)
+{
+	for (size_t i = 0; i < E->nread_roots; i++)
+		cs_free(E->read_roots[i]);
+	cs_free(E->read_roots);
+	E->read_roots = NULL;
+	E->nread_roots = E->read_roots_cap = 0;
+}
+
+static bool is_under(const char *path, const char *root)
+{
+	size_t n = strlen(root);
+	return strncmp(path, root, n) == 0 &&
+	       (path[n] == '/' || path[n] == '\0' || (n == 1 && *root == '/'));
+}
+
+bool ev_may_read(const struct ev *E, const char *path)
+{
+	char *real = realpath(path, NULL);
+	/* a file that does not resolve cannot be read either: let the read
+	 * say why */
+	if (!real)
+		return true;
+	bool ok = false;
+	for (size_t i = 0; i < E->nread_roots && !ok; i++)
+		ok = is_under(real, E->read_roots[i]);
+	free(real);
+	return ok;
+}
