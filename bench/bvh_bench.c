@@ -26,6 +26,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include <embree3/rtcore.h>
@@ -403,7 +404,17 @@ static void report_trace(const char *what, double sec_a, double sec_b,
 
 int main(int argc, char **argv)
 {
-	int grid = argc > 1 ? atoi(argv[1]) : 708;
+	/* atoi("--help") was a grid of 0: a mesh of no triangles, and the
+	 * ray loops never ended */
+	char *end = NULL;
+	long g = argc > 1 ? strtol(argv[1], &end, 10) : 708;
+	if (argc > 2 || (end && (end == argv[1] || *end)) || g < 2 || g > 20000) {
+		fprintf(stderr, "usage: bvh_bench [grid]  (grid 2 to 20000; "
+			"grid^2 * 2 triangles; default 708)\n");
+		return argc == 2 && (strcmp(argv[1], "--help") == 0 ||
+				     strcmp(argv[1], "-h") == 0) ? 0 : 2;
+	}
+	int grid = (int)g;
 	struct terrain tr = make_terrain(grid);
 	printf("bvh_bench: %zu triangles, %d rays per kind, one thread, "
 	       "embree %s, cscene AVX2 path %s\n", tr.ntris, NRAYS,

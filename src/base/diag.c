@@ -174,13 +174,37 @@ static void put_message(const char *fmt, va_list ap)
 	va_end(again);
 }
 
+/* Whether the include of at was noted already, nearer the error: a file
+ * that includes itself (POV-Ray allows it, with a guard) would otherwise
+ * give one note for each of up to 200 levels. */
+static bool noted_before(const struct cs_source *first,
+			 const struct cs_source *at)
+{
+	for (const struct cs_source *s = first; s != at; s = s->parent)
+		if (s->parent_offset == at->parent_offset &&
+		    strcmp(s->parent->path, at->parent->path) == 0)
+			return true;
+	return false;
+}
+
+/* One note for each include that led to src, a repeated one only once;
+ * the scene's own include, the outermost, is always noted. */
 static void print_include_chain(const struct cs_source *src)
 {
-	for (; src && src->parent; src = src->parent) {
+	size_t skipped = 0;
+	for (const struct cs_source *s = src; s && s->parent; s = s->parent) {
+		if (s->parent->parent && noted_before(src, s)) {
+			skipped++;
+			continue;
+		}
+		if (skipped)
+			fprintf(out(), "cscene: note: and %zu more includes of "
+				"the files above\n", skipped);
+		skipped = 0;
 		unsigned line, col;
-		diag_line_col(src->parent, src->parent_offset, &line, &col);
+		diag_line_col(s->parent, s->parent_offset, &line, &col);
 		fprintf(out(), "cscene: %s:%u:%u: note: included from here\n",
-			src->parent->path, line, col);
+			s->parent->path, line, col);
 	}
 }
 

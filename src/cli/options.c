@@ -160,9 +160,15 @@ static bool add_define(struct cli_options *o, const char *arg)
 		diag_plain(DIAG_ERROR, "-D expects NAME=VALUE, not '%s'", arg);
 		return false;
 	}
-	CS_GROW(o->defines, o->define_cap, o->ndefines + 1);
 	char *name = cs_strdup(arg);
 	name[eq - arg] = '\0';
+	if (!eval_is_declarable(name)) {
+		diag_plain(DIAG_ERROR, "-D %s: not a name a scene can declare",
+			   name);
+		cs_free(name);
+		return false;
+	}
+	CS_GROW(o->defines, o->define_cap, o->ndefines + 1);
 	o->defines[o->ndefines++] = (struct eval_define){ name, name + (eq - arg) + 1 };
 	return true;
 }

@@ -284,13 +284,14 @@ static char *formatted(struct ev *E, double f, int w, int p)
 	return s;
 }
 
-static int precision_arg(struct ev *E, const struct ast *call,
-			 const struct value *args, int i)
+/* str's and vstr's width (what is "width") or precision, -40 to 40. */
+static int format_arg(struct ev *E, const struct ast *call,
+		      const struct value *args, int i, const char *what)
 {
 	int p = arg_int(E, call, args, i);
 	if (p > 40 || p < -40)
 		ev_error(E, arg_node(call, i)->span, E->frame,
-			 "%s: precision %d is out of range", call->str, p);
+			 "%s: %s %d is out of range", call->str, what, p);
 	return p;
 }
 
@@ -299,8 +300,8 @@ static struct value fn_str(struct ev *E, const struct ast *call,
 {
 	(void)nargs;
 	return value_string(formatted(E, arg_float(E, call, args, 0),
-				      precision_arg(E, call, args, 1),
-				      precision_arg(E, call, args, 2)));
+				      format_arg(E, call, args, 1, "width"),
+				      format_arg(E, call, args, 2, "precision")));
 }
 
 /* vstr(N, V, SEP, W, P): N components of V (promoted), each like str. */
@@ -316,7 +317,8 @@ static struct value fn_vstr(struct ev *E, const struct ast *call,
 	if (v->type != VT_FLOAT && v->type != VT_VECTOR)
 		ev_type_error(E, arg_node(call, 1), "vstr", "vector", v);
 	const char *sep = arg_string(E, call, args, 2);
-	int w = precision_arg(E, call, args, 3), p = precision_arg(E, call, args, 4);
+	int w = format_arg(E, call, args, 3, "width");
+	int p = format_arg(E, call, args, 4, "precision");
 	/* unlike arithmetic, vstr pads a float with zeros (POV-Ray 3.7) */
 	double c[5] = { 0, 0, 0, 0, 0 };
 	if (v->type == VT_FLOAT)

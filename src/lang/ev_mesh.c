@@ -469,7 +469,8 @@ static void index_triple(struct cursor *c, uint32_t out[3])
 	double f[3] = { v.x, v.y, v.z };
 	for (int i = 0; i < 3; i++) {
 		if (!(f[i] >= 0 && f[i] < 4294967295.0))
-			ev_error_item(c->E, it, "%s: index %g is negative",
+			ev_error_item(c->E, it, f[i] < 0 ? "%s: index %g is "
+				      "negative" : "%s: index %g is too large",
 				      c->what, f[i]);
 		out[i] = (uint32_t)f[i];
 	}

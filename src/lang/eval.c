@@ -240,11 +240,16 @@ static bool is_identifier(const char *s)
 	return true;
 }
 
+bool eval_is_declarable(const char *name)
+{
+	return is_identifier(name) && kw_lookup(name, strlen(name), NULL) < 0 &&
+	       !builtin_is_reserved(name);
+}
+
 /* -D NAME=VALUE: a number when all of VALUE reads as one, else a string. */
 static void declare_define(struct ev *E, const struct eval_define *d)
 {
-	if (!is_identifier(d->name) || kw_lookup(d->name, strlen(d->name), NULL) >= 0 ||
-	    builtin_is_reserved(d->name)) {
+	if (!eval_is_declarable(d->name)) {
 		diag_plain(DIAG_ERROR, "-D %s: not a name a scene can declare",
 			   d->name);
 		ev_fail(E);

@@ -47,6 +47,9 @@ struct eval_options {
  * path (cs_free it) or NULL. */
 char *eval_find_file(const struct eval_options *opt, const char *name);
 
+/* Whether a scene can #declare name (-D checks it as a usage error). */
+bool eval_is_declarable(const char *name);
+
 /* Parses and evaluates the scene file at path into scene (initialised by
  * the caller with sc_scene_init).  Returns true when no error was
  * reported.  #debug output goes to the diagnostic stream. */

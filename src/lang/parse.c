@@ -117,7 +117,10 @@ const struct cs_source *source_from_file(struct arena *arena, const char *path,
 		errno = e;
 		return NULL;
 	}
-	struct cs_source *src = make_source(arena, path, text, len);
+	/* a UTF-8 byte-order mark, as editors on Windows write, is no text:
+	 * dropped, so that columns count from the first visible byte */
+	size_t bom = len >= 3 && memcmp(text, "\xef\xbb\xbf", 3) == 0 ? 3 : 0;
+	struct cs_source *src = make_source(arena, path, text + bom, len - bom);
 	cs_free(text);
 	src->parent = parent;
 	src->parent_offset = offset;
