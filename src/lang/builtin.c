@@ -284,13 +284,14 @@ static char *formatted(struct ev *E, double f, int w, int p)
 	return s;
 }
 
-static int precision_arg(struct ev *E, const struct ast *call,
-			 const struct value *args, int i)
+/* str's and vstr's width (what is "width") or precision, -40 to 40. */
+static int format_arg(struct ev *E, const struct ast *call,
+		      const struct value *args, int i, const char *what)
 {
 	int p = arg_int(E, call, args, i);
 	if (p > 40 || p < -40)
 		ev_error(E, arg_node(call, i)->span, E->frame,
-			 "%s: precision %d is out of range", call->str, p);
+			 "%s: %s %d is out of range", call->str, what, p);
 	return p;
 }
 
@@ -299,8 +300,8 @@ static struct value fn_str(struct ev *E, const struct ast *call,
 {
 	(void)nargs;
 	return value_string(formatted(E, arg_float(E, call, args, 0),
-				      precision_arg(E, call, args, 1),
-				      precision_arg(E, call, args, 2)));
+				      format_arg(E, call, args, 1, "width"),
+				      format_arg(E, call, args, 2, "precision")));
 }
 
 /* vstr(N, V, SEP, W, P): N components of V (promoted), each like str. */
@@ -316,7 +317,8 @@ static struct value fn_vstr(struct ev *E, const struct ast *call,
 	if (v->type != VT_FLOAT && v->type != VT_VECTOR)
 		ev_type_error(E, arg_node(call, 1), "vstr", "vector", v);
 	const char *sep = arg_string(E, call, args, 2);
-	int w = precision_arg(E, call, args, 3), p = precision_arg(E, call, args, 4);
+	int w = format_arg(E, call, args, 3, "width");
+	int p = format_arg(E, call, args, 4, "precision");
 	/* unlike arithmetic, vstr pads a float with zeros (POV-Ray 3.7) */
 	double c[5] = { 0, 0, 0, 0, 0 };
 	if (v->type == VT_FLOAT)
@@ -432,9 +434,11 @@ static struct value fn_file_exists(struct ev *E, const struct ast *call,
 				   const struct value *args, int nargs)
 {
 	(void)nargs;
+	/* a file the scene may not read does not exist for it */
 	char *path = eval_find_file(E->opt, arg_string(E, call, args, 0));
+	bool found = path && ev_may_read(E, path);
 	cs_free(path);
-	return value_float(path != NULL);
+	return value_float(found);
 }
 
 static struct value fn_extent(struct ev *E, const struct ast *call,
@@ -587,7 +591,14 @@ struct value builtin_call(struct ev *E, const struct ast *call)
 					 nargs ? (size_t)nargs : 1);
 	for (int i = 0; i < nargs; i++)
 		args[i] = ev_expr(E, arg_node(call, i));
-	return b->fn(E, call, args, nargs);
+	struct value r = b->fn(E, call, args, nargs);
+	/* every function at once: vlength of a huge vector, val("inf")... */
+	int k = r.type == VT_FLOAT ? 1 : r.type == VT_VECTOR ? r.n : 0;
+	for (int i = 0; i < k; i++)
+		if (!isfinite(r.type == VT_FLOAT ? r.u.f : r.u.v[i]))
+			ev_error(E, call->span, E->frame, "%s: the result is "
+				 "not a finite number", call->str);
+	return r;
 }
 
 /* ------------------------------------------------------------- constants */

@@ -99,6 +99,8 @@ struct ev_open {
 struct ev {
 	struct sc_scene *scene;
 	const struct eval_options *opt;
+	char **read_roots;	/* realpaths a scene may read under (ev_access.c) */
+	size_t nread_roots, read_roots_cap;
 	struct arena *perm;	/* the scene arena: values that outlive items */
 	struct arena parse;	/* ASTs of every file read, kept for macros */
 	struct arena scratch;	/* evaluated items and temporaries */
@@ -253,12 +255,22 @@ _Noreturn void cur_missing(struct cursor *c, const char *msg);
 _Noreturn void cur_unexpected(struct cursor *c, const struct item *it);
 struct rgbft ev_value_colour(const struct value *v);
 
+/* ---------------------------------------------- reading (ev_access.c) */
+/* The directories a scene may read under, from the scene's path and opt. */
+void ev_access_init(struct ev *E, const char *scene);
+void ev_access_fini(struct ev *E);
+/* Whether path (resolved with realpath) lies under one of them. */
+bool ev_may_read(const struct ev *E, const char *path);
+
 /* ----------------------------------------- transforms (ev_xform.c) */
 /* When the item at c is a transform (translate rotate scale matrix
  * transform), reads it into *out and returns true. */
 bool ev_try_transform(struct cursor *c, const struct item *it,
 		      struct xform *out);
 struct xform ev_transform_block(struct ev *E, const struct item *blk);
+/* An error at `at` when x is out of range (xf_in_range). */
+void ev_check_xform(struct ev *E, const struct item *at, const char *what,
+		    const struct xform *x);
 
 /* -------------------------------------------- textures (ev_texture.c) */
 struct sc_texture *ev_texture(struct ev *E, const struct item *blk,

@@ -101,12 +101,11 @@ const char *ev_describe(struct ev *E, const struct item *it)
 
 /* --------------------------------------------------------------- file path */
 
+/* Whether path exists: opening it would wait on a FIFO, and a file that
+ * cannot be read is found, so that reading it says why. */
 static bool is_file(const char *path)
 {
-	FILE *f = fopen(path, "r");
-	if (f)
-		fclose(f);
-	return f != NULL;
+	return access(path, F_OK) == 0;
 }
 
 char *eval_find_file(const struct eval_options *opt, const char *name)
@@ -241,11 +240,16 @@ static bool is_identifier(const char *s)
 	return true;
 }
 
+bool eval_is_declarable(const char *name)
+{
+	return is_identifier(name) && kw_lookup(name, strlen(name), NULL) < 0 &&
+	       !builtin_is_reserved(name);
+}
+
 /* -D NAME=VALUE: a number when all of VALUE reads as one, else a string. */
 static void declare_define(struct ev *E, const struct eval_define *d)
 {
-	if (!is_identifier(d->name) || kw_lookup(d->name, strlen(d->name), NULL) >= 0 ||
-	    builtin_is_reserved(d->name)) {
+	if (!eval_is_declarable(d->name)) {
 		diag_plain(DIAG_ERROR, "-D %s: not a name a scene can declare",
 			   d->name);
 		ev_fail(E);
@@ -288,6 +292,7 @@ static void ev_init(struct ev *E, const struct eval_options *opt,
 
 static void ev_fini(struct ev *E)
 {
+	ev_access_fini(E);
 	scope_fini(&E->scope);
 	arena_fini(&E->parse);
 	ev_drop_scratch(E);
@@ -296,6 +301,7 @@ static void ev_fini(struct ev *E)
 
 static void run_main(struct ev *E, const char *path)
 {
+	ev_access_init(E, path);
 	for (size_t i = 0; i < E->opt->ndefines; i++)
 		declare_define(E, &E->opt->defines[i]);
 	const struct cs_source *src = source_from_file(E->perm, path, NULL, 0);

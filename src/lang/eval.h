@@ -20,6 +20,9 @@ struct eval_define {
 struct eval_options {
 	const char *const *include_dirs;	/* searched in order */
 	size_t ninclude_dirs;
+	/* --allow-read: read from these too (ev_access.c says what else) */
+	const char *const *read_dirs;
+	size_t nread_dirs;
 	const struct eval_define *defines;
 	size_t ndefines;
 	/* The whole evaluation's work: loop iterations, macro calls and
@@ -43,6 +46,9 @@ struct eval_options {
  * current directory, else in include_dirs in order.  Returns a malloc'd
  * path (cs_free it) or NULL. */
 char *eval_find_file(const struct eval_options *opt, const char *name);
+
+/* Whether a scene can #declare name (-D checks it as a usage error). */
+bool eval_is_declarable(const char *name);
 
 /* Parses and evaluates the scene file at path into scene (initialised by
  * the caller with sc_scene_init).  Returns true when no error was
