@@ -21,6 +21,8 @@
  * CSG, object and every other keyword. */
 static const struct sc_kind *primitive_of(enum kw k)
 {
+	if (k >= KW__COUNT)	/* "no keyword", as the schema passes it */
+		return NULL;
 	return sc_kind_named(kw_name(k));
 }
 
