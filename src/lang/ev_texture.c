@@ -768,29 +768,50 @@ struct sc_texture *ev_texture(struct ev *E, const struct item *blk,
 
 /* ----------------------------------------------------------------- default */
 
+/* A #default item changes a copy of the default texture, which replaces
+ * it: textures made so far keep the old one. */
+static void default_texture(struct cursor *c, const struct item *it,
+			    void *obj)
+{
+	(void)obj;
+	c->E->default_texture = ev_texture(c->E, it, NULL);
+}
+
+static void default_part(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)obj;
+	struct ev *E = c->E;
+	struct sc_texture *t = arena_memdup(E->perm, E->default_texture,
+					    sizeof *t);
+	sch_apply(&sch_texture, c, it, t);
+	E->default_texture = t;
+}
+
+static const struct sch_param default_rows[] = {
+	{ KW_TEXTURE, SCH_BLOCK, SCH_NO_FIELD, .after = default_texture,
+	  .pov = "The #default Directive" },
+	{ KW_PIGMENT, SCH_BLOCK, SCH_NO_FIELD, .after = default_part,
+	  .pov = "The #default Directive" },
+	{ KW_FINISH, SCH_BLOCK, SCH_NO_FIELD, .after = default_part,
+	  .pov = "The #default Directive" },
+	{ KW_NORMAL, SCH_BLOCK, SCH_NO_FIELD, .after = default_part,
+	  .pov = "The #default Directive" },
+};
+const struct sch_block sch_default = {
+	.name = "#default", .kw = KW__COUNT, .parent = KW__COUNT,
+	.pov = "Reference:Language Directives", SCH_ROWS(default_rows),
+};
+
 /* #default { texture {...} pigment {...} finish {...} normal {...} } */
 void ev_default(struct ev *E, const struct item *blk)
 {
 	struct cursor c;
 	cur_init(&c, E, blk, "#default");
 	for (const struct item *it; (it = cur_next(&c));) {
-		if (it->kind == IT_BLOCK && it->kw == KW_TEXTURE) {
-			E->default_texture = ev_texture(E, it, NULL);
-			continue;
-		}
-		struct sc_texture *t = arena_memdup(E->perm, E->default_texture,
-						    sizeof *t);
-		if (it->kind == IT_BLOCK && it->kw == KW_PIGMENT)
-			t->pigment = ev_pigment(E, it, t->pigment);
-		else if (it->kind == IT_BLOCK && it->kw == KW_FINISH)
-			t->finish = ev_finish(E, it, t->finish);
-		else if (it->kind == IT_BLOCK && it->kw == KW_NORMAL)
-			t->normal = ev_normal(E, it, t->normal);
-		else if (it->kind == IT_BLOCK && it->kw == KW_CAMERA)
+		if (it->kind == IT_BLOCK && it->kw == KW_CAMERA)
 			ev_unsupported(E, it->span, it->frame,
 				       "a camera in #default");
-		else
+		else if (!sch_apply(&sch_default, &c, it, NULL))
 			cur_unexpected(&c, it);
-		E->default_texture = t;
 	}
 }

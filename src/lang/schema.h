@@ -90,7 +90,7 @@ struct sch_block {
 extern const struct sch_block sch_finish, sch_reflection;
 extern const struct sch_block sch_pattern, sch_patterns;
 extern const struct sch_block sch_pigment, sch_normal, sch_texture;
-extern const struct sch_block sch_cosine_waves;
+extern const struct sch_block sch_cosine_waves, sch_default;
 extern const struct sch_block sch_interior, sch_glass, sch_material;
 extern const struct sch_block sch_light, sch_light_photons;
 extern const struct sch_block sch_camera;
