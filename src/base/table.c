@@ -38,19 +38,6 @@ void table_clear(struct table *t)
 	t->count = 0;
 }
 
-/* The slot holding the key, or the empty one where it belongs. */
-static struct table_slot *probe(const struct table *t, uint64_t hash,
-				table_eq_fn *eq, const void *key)
-{
-	size_t mask = t->cap - 1;
-	for (size_t i = (size_t)hash & mask;; i = (i + 1) & mask) {
-		struct table_slot *s = &t->slots[i];
-		if (s->value == TABLE_NONE ||
-		    (s->hash == hash && (!eq || eq(key, s->value))))
-			return s;
-	}
-}
-
 /* Stored entries are distinct keys, so each goes to the first empty slot
  * of its probe sequence. */
 static void grow(struct table *t)
@@ -71,21 +58,13 @@ static void grow(struct table *t)
 	cs_free(old.slots);
 }
 
-uint32_t table_find(const struct table *t, uint64_t hash, table_eq_fn *eq,
-		    const void *key)
-{
-	if (!t->cap)
-		return TABLE_NONE;
-	return probe(t, hash, eq, key)->value;
-}
-
 uint32_t table_insert(struct table *t, uint64_t hash, table_eq_fn *eq,
 		      const void *key, uint32_t value)
 {
 	assert(value != TABLE_NONE);
 	if (2 * (t->count + 1) > t->cap)
 		grow(t);
-	struct table_slot *s = probe(t, hash, eq, key);
+	struct table_slot *s = table_probe(t, hash, eq, key);
 	if (s->value != TABLE_NONE)
 		return s->value;
 	s->hash = hash;

@@ -36,10 +36,29 @@ void table_fini(struct table *t);
 /* Drops every entry and keeps the slots for reuse. */
 void table_clear(struct table *t);
 
+/* The slot holding the key, or the empty one where it belongs (cap > 0).
+ * Inline, like table_find, so that a constant eq is inlined too: the
+ * evaluator looks names up in its inner loop. */
+static inline struct table_slot *table_probe(const struct table *t,
+					     uint64_t hash, table_eq_fn *eq,
+					     const void *key)
+{
+	size_t mask = t->cap - 1;
+	for (size_t i = (size_t)hash & mask;; i = (i + 1) & mask) {
+		struct table_slot *s = &t->slots[i];
+		if (s->value == TABLE_NONE ||
+		    (s->hash == hash && (!eq || eq(key, s->value))))
+			return s;
+	}
+}
+
 /* The value stored for the key with this hash for which eq holds, or
  * TABLE_NONE. */
-uint32_t table_find(const struct table *t, uint64_t hash, table_eq_fn *eq,
-		    const void *key);
+static inline uint32_t table_find(const struct table *t, uint64_t hash,
+				  table_eq_fn *eq, const void *key)
+{
+	return t->cap ? table_probe(t, hash, eq, key)->value : TABLE_NONE;
+}
 /* As table_find; a key not found is added with value, and TABLE_NONE
  * returned. */
 uint32_t table_insert(struct table *t, uint64_t hash, table_eq_fn *eq,
