@@ -3,8 +3,8 @@
  * the next job from one atomic counter, so which thread runs which job is
  * left to chance; results stay deterministic as long as a job writes only
  * its own results (and its worker's scratch) and the caller combines them
- * in job order afterwards, never in the order jobs finish.  The light
- * pass, the eye pass and any later parallel stage go through it.
+ * in job order afterwards, never in the order jobs finish.  Meant for
+ * every parallel stage: the eye pass's tiles go through it.
  */
 #ifndef CSCENE_PARALLEL_H
 #define CSCENE_PARALLEL_H
