@@ -1,7 +1,9 @@
 /*
- * t_base_hash.c: base/hash's functions are the published ones (reference
- * values computed from their definitions elsewhere), and the 64-bit
- * finalisers are bijections: their published inverses undo them.
+ * t_base_hash.c: base/hash's functions give the published values where
+ * there are some (splitmix64's first output from seed 0, FNV-1a's test
+ * vector) and pinned ones elsewhere, since maps, noise and every random
+ * number of the eye pass follow from them; the 64-bit finalisers are
+ * bijections: their inverses undo them.
  */
 #include "cscene.h"
 
