@@ -173,6 +173,13 @@ static bool mesh_smooth_faces(const struct sc_object *o)
 	return o->u.mesh.normals != NULL;
 }
 
+static size_t mesh_face_textures(const struct sc_object *o,
+				 struct sc_texture *const **out)
+{
+	*out = o->u.mesh.textures;
+	return o->u.mesh.ntextures;
+}
+
 static bool mesh_own_item(const struct sc_object *o)
 {
 	if (o->u.mesh.has_inside_vector)
@@ -277,6 +284,7 @@ const struct sc_kind mesh_kind = {
 	.export_pov = mesh_export,
 	.own_item = mesh_own_item,
 	.smooth_faces = mesh_smooth_faces,
+	.face_textures = mesh_face_textures,
 	.shape = &mesh_faces_shape,
 };
 
@@ -289,5 +297,6 @@ const struct sc_kind mesh2_kind = {
 	.export_pov = mesh_export,
 	.own_item = mesh_own_item,
 	.smooth_faces = mesh_smooth_faces,
+	.face_textures = mesh_face_textures,
 	.shape = &mesh_faces_shape,
 };

@@ -25,6 +25,7 @@
 #include "render/pattern.h"
 #include "render/shade.h"
 #include "render/trace.h"
+#include "scene/kind.h"
 #include "spectral/optics.h"
 #include "spectral/spectrum.h"
 
@@ -770,10 +771,14 @@ static void scan_object(const struct sc_object *o, struct scan *sc)
 		sc->dispersive = true;
 	if (!o->no_shadow && texture_may_pass(o->texture))
 		sc->transparent = true;
-	if (o->kind == OBJ_MESH && !o->no_shadow)
-		for (size_t i = 0; i < o->u.mesh.ntextures; i++)
-			if (texture_may_pass(o->u.mesh.textures[i]))
+	const struct sc_kind *k = sc_kind_of(o->kind);
+	if (k && k->face_textures && !o->no_shadow) {
+		struct sc_texture *const *faces;
+		size_t n = k->face_textures(o, &faces);
+		for (size_t i = 0; i < n; i++)
+			if (texture_may_pass(faces[i]))
 				sc->transparent = true;
+	}
 	if (o->kind >= OBJ_UNION)
 		for (size_t i = 0; i < o->u.csg.nchildren; i++)
 			scan_object(o->u.csg.children[i], sc);

@@ -113,6 +113,10 @@ struct sc_kind {
 	 * with normals), which the light pass follows as one wavefront;
 	 * NULL: every face is a surface of its own. */
 	bool (*smooth_faces)(const struct sc_object *o);
+	/* The textures its faces may have besides the object's, in *out;
+	 * returns how many.  NULL: none. */
+	size_t (*face_textures)(const struct sc_object *o,
+				struct sc_texture *const **out);
 	/* For surfaces of faces (shape ops nfaces, face), which join the
 	 * world's BVH as triangles: whether this one is an item of its own
 	 * instead (one small for its distance from the origin, which float
