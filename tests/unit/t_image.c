@@ -9,6 +9,7 @@
 #include "cscene.h"
 
 #include <dirent.h>
+#include <float.h>
 #include <math.h>
 #include <setjmp.h>
 #include <signal.h>
@@ -327,6 +328,9 @@ static void t_exr_float_round_trip(void **state)
 	assert_true(image_read(path, &g));
 	assert_int_equal(g.width, 33);
 	assert_int_equal(g.height, 19);
+	/* an infinity is written as the largest float (issue 18) */
+	assert_true(g.rgba[6] == FLT_MAX);
+	f.rgba[6] = FLT_MAX;
 	assert_memory_equal(f.rgba, g.rgba,
 			    sizeof(float) * 4 * (size_t)f.width * f.height);
 	film_fini(&f);
