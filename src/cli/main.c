@@ -66,6 +66,8 @@ static bool is_readable_file(const char *path, const char **why)
 	     : S_ISDIR(st.st_mode) ? "it is a directory"
 	     : !S_ISREG(st.st_mode) ? "it is not a regular file (a device, "
 				      "a FIFO or a socket)"
+	     : (uint64_t)st.st_size > SOURCE_MAX_BYTES
+		     ? "it is larger than a scene may be (2 GiB)"
 	     : NULL;
 	close(fd);
 	return *why == NULL;

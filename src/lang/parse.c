@@ -28,8 +28,6 @@
 #include "scene.tab.h"
 #include "scene.lex.h"
 
-/* A source must fit the 32-bit offsets of struct cs_span and flex's int. */
-#define SOURCE_MAX_BYTES ((size_t)INT_MAX - 2)
 
 /* ============================================================= sources */
 

@@ -8,10 +8,16 @@
 
 #include "cscene.h"
 
+#include <limits.h>
+
 #include "base/alloc.h"
 #include "lang/ast.h"
 
 #define PARSE_MAX_ERRORS 20
+
+/* A source must fit the 32-bit offsets of struct cs_span and flex's int;
+ * a larger file is refused before it is read (EFBIG). */
+#define SOURCE_MAX_BYTES ((size_t)INT_MAX - 2)
 
 /* Reads path into a new source in arena; NULL (errno set) if unreadable.
  * parent/offset record the #include that asked for it (NULL, 0 for none). */

@@ -1,5 +1,5 @@
 # Issue 18, exit statuses and messages: -D of a keyword is a usage error
-# (2); a scene that is no regular file says so, an unreadable scene or
+# (2); a scene that is no regular file, or larger than 2 GiB, says so, an unreadable scene or
 # include says "Permission denied" (not "cannot find"); bvh_bench --help
 # prints its usage instead of spinning on a grid of 0.
 . "$(dirname "$0")/lib.sh"
@@ -12,6 +12,18 @@ run --check -D 1x=1 s.csc; expect_status 2
 run --check /dev/null; expect_status 2
 expect_stderr "cannot read '/dev/null': it is not a regular file"
 run --check . ; expect_status 2
+
+# a scene over the 2 GiB a source may have: refused before it is read,
+# as an I/O error (a sparse file: no disk is used)
+truncate -s 3G huge.csc || exit 77
+start=$(date +%s)
+run --check huge.csc; expect_status 2
+expect_stderr "cannot read 'huge.csc': it is larger than a scene may be (2 GiB)"
+echo '#include "huge.csc"' >huge_inc.csc
+run --check huge_inc.csc; expect_status 1
+expect_stderr "cannot read include file 'huge.csc': File too large"
+[ $(($(date +%s) - start)) -le 3 ] || die "the 3 GB scene was read"
+rm -f huge.csc
 
 # unreadable files: as root, read them as nobody, in a directory nobody
 # may enter ($TEST_TMP's parents are private)
