@@ -168,6 +168,17 @@ static bool add_define(struct cli_options *o, const char *arg)
 		cs_free(name);
 		return false;
 	}
+	/* "nan", "inf" or 1e999 read as numbers, and no such number may
+	 * enter a scene */
+	char *end;
+	const char *value = eq + 1;
+	double f = strtod(value, &end);
+	if (*value && !*end && !isfinite(f)) {
+		diag_plain(DIAG_ERROR, "-D %s: '%s' is not a finite number",
+			   name, value);
+		cs_free(name);
+		return false;
+	}
 	CS_GROW(o->defines, o->define_cap, o->ndefines + 1);
 	o->defines[o->ndefines++] = (struct eval_define){ name, name + (eq - arg) + 1 };
 	return true;
@@ -292,6 +303,11 @@ int cli_parse(int argc, char **argv, struct cli_options *o)
 		return 2;
 	}
 	o->scene = argv[optind];
+	if (!*o->scene) {
+		diag_plain(DIAG_ERROR, "the scene file name is empty");
+		fputs("Try 'cscene --help' for more information.\n", stderr);
+		return 2;
+	}
 	add_env_path(o);
 	add_stdlib_dirs(o);
 	o->eval.include_dirs = o->include_dirs;

@@ -1,5 +1,5 @@
-# Issue 18, exit statuses and messages: -D of a keyword is a usage error
-# (2); a scene that is no regular file, or larger than 2 GiB, says so, an unreadable scene or
+# Issue 18, exit statuses and messages: -D of a keyword, or of a number
+# that is not finite, is a usage error (2), as is an empty scene name; a scene that is no regular file, or larger than 2 GiB, says so, an unreadable scene or
 # include says "Permission denied" (not "cannot find"); bvh_bench --help
 # prints its usage instead of spinning on a grid of 0.
 . "$(dirname "$0")/lib.sh"
@@ -8,6 +8,12 @@ echo 'sphere { 0, 1 }' >s.csc
 run --check -D sphere=1 s.csc; expect_status 2
 expect_stderr "-D sphere: not a name a scene can declare"
 run --check -D 1x=1 s.csc; expect_status 2
+for v in nan inf -inf 1e999; do
+	run --check -D "A=$v" s.csc; expect_status 2
+	expect_stderr "-D A: '$v' is not a finite number"
+done
+run --check -D A=1.5 s.csc; expect_status 0
+run --check ""; expect_status 2; expect_stderr "the scene file name is empty"
 
 run --check /dev/null; expect_status 2
 expect_stderr "cannot read '/dev/null': it is not a regular file"
