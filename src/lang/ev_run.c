@@ -698,7 +698,7 @@ static char *find_include(struct ev *E, const char *name, struct cs_span at)
 		char *p = cs_malloc(dir + strlen(name) + 1);
 		memcpy(p, from, dir);
 		strcpy(p + dir, name);
-		if (access(p, F_OK) == 0)
+		if (access(p, F_OK) == 0 || errno == ELOOP)
 			return p;
 		cs_free(p);
 	}

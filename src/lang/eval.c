@@ -102,10 +102,11 @@ const char *ev_describe(struct ev *E, const struct item *it)
 /* --------------------------------------------------------------- file path */
 
 /* Whether path exists: opening it would wait on a FIFO, and a file that
- * cannot be read is found, so that reading it says why. */
+ * cannot be read (unreadable, a loop of symbolic links) is found, so that
+ * reading it says why. */
 static bool is_file(const char *path)
 {
-	return access(path, F_OK) == 0;
+	return access(path, F_OK) == 0 || errno == ELOOP;
 }
 
 char *eval_find_file(const struct eval_options *opt, const char *name)

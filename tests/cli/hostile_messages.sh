@@ -31,6 +31,14 @@ expect_stderr "cannot read include file 'huge.csc': File too large"
 [ $(($(date +%s) - start)) -le 3 ] || die "the 3 GB scene was read"
 rm -f huge.csc
 
+# a loop of symbolic links is no missing file
+ln -s loop2.csc loop1.csc; ln -s loop1.csc loop2.csc
+run --check loop1.csc; expect_status 2
+expect_stderr "cannot read 'loop1.csc': Too many levels of symbolic links"
+echo '#include "loop1.csc"' >loop_inc.csc
+run --check loop_inc.csc; expect_status 1
+expect_stderr "cannot read include file 'loop1.csc': Too many levels of symbolic links"
+
 # unreadable files: as root, read them as nobody, in a directory nobody
 # may enter ($TEST_TMP's parents are private)
 pub=$(mktemp -d) || exit 1
