@@ -69,7 +69,11 @@ static void apply_look_at(struct cursor *c, struct ev_camera *ec,
 	double rlen = v3_length(cam->right);
 	double handed = v3_dot(v3_cross(cam->up, cam->direction), cam->right);
 	struct vec3 d = v3_sub(ec->look_at, cam->location);
-	if (v3_dot(d, d) < CAMERA_EPSILON)
+	/* relative to the coordinates: a camera 6e-6 across is as good as
+	 * the same view made with scale 1e-6 (and 1e-100 keeps d's square
+	 * from underflowing in v3_normalize) */
+	double size = fmax(v3_max_abs(cam->location), v3_max_abs(ec->look_at));
+	if (!(v3_max_abs(d) > 1e-12 * size) || v3_max_abs(d) < 1e-100)
 		ev_error_item(c->E, at, "camera: location and look_at must be "
 			      "different points");
 	d = v3_normalize(d);
