@@ -11,6 +11,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -33,6 +34,17 @@ static char *temp_name(const char *path)
 	memcpy(tmp + dir_len + 1, path + dir_len, len - dir_len);
 	memcpy(tmp + len + 1, ".XXXXXX", sizeof ".XXXXXX");
 	return tmp;
+}
+
+/* The temporary being written, for afile_remove_pending.  The program
+ * writes one file at a time. */
+static const char *volatile pending;
+
+void afile_remove_pending(void)
+{
+	const char *p = pending;
+	if (p)
+		unlink(p);
 }
 
 /* mkstemp makes the file 0600; an image should get the usual 0666 & ~umask.
@@ -111,6 +123,7 @@ bool afile_open(struct afile *af, const char *path, char why[AFILE_WHY_MAX])
 		afile_discard(af);
 		return false;
 	}
+	pending = af->tmp_path;
 	if (fchmod(af->fd, default_mode()) != 0) {
 		snprintf(why, AFILE_WHY_MAX, "%s", strerror(errno));
 		afile_discard(af);
@@ -167,19 +180,23 @@ bool afile_write_at(struct afile *af, const void *buf, size_t n,
 }
 
 /* The rename itself is made durable by syncing the directory; a failure
- * there cannot be undone any more, so it is not reported. */
+ * there cannot be undone any more, so it is not reported.  No allocation:
+ * an out-of-memory exit after the rename would report a written image as
+ * failed. */
 static void sync_directory(const char *path)
 {
+	char dir[PATH_MAX];
 	const char *slash = strrchr(path, '/');
-	char *dir = cs_strdup(slash ? path : ".");
-	if (slash)
-		dir[slash - path + 1] = '\0';
+	size_t n = slash ? (size_t)(slash - path) + 1 : 0;
+	if (n >= sizeof dir)
+		return;
+	memcpy(dir, path, n);
+	strcpy(dir + n, n ? "" : ".");
 	int fd = open(dir, O_RDONLY | O_DIRECTORY);
 	if (fd >= 0) {
 		fsync(fd);
 		close(fd);
 	}
-	cs_free(dir);
 }
 
 bool afile_commit(struct afile *af, char why[AFILE_WHY_MAX])
@@ -203,6 +220,7 @@ bool afile_commit(struct afile *af, char why[AFILE_WHY_MAX])
 	}
 	if (af->tmp_path)
 		sync_directory(af->path);
+	pending = NULL;
 	cs_free(af->tmp_path);
 	af->tmp_path = NULL;
 	cs_free(af->path);
@@ -217,6 +235,8 @@ void afile_discard(struct afile *af)
 	af->fd = -1;
 	if (af->tmp_path)
 		unlink(af->tmp_path);
+	if (pending == af->tmp_path)
+		pending = NULL;
 	cs_free(af->tmp_path);
 	af->tmp_path = NULL;
 	cs_free(af->path);

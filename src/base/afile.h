@@ -35,5 +35,8 @@ bool afile_write_at(struct afile *af, const void *buf, size_t n,
 bool afile_commit(struct afile *af, char why[AFILE_WHY_MAX]);
 /* Closes and removes the temporary. */
 void afile_discard(struct afile *af);
+/* Removes the temporary of the write in progress, if any: for a fatal
+ * exit (out of memory) that cannot unwind to afile_discard. */
+void afile_remove_pending(void);
 
 #endif

@@ -8,10 +8,28 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include "base/alloc.h"
 
 static long fail_countdown = -1;	/* -1: never inject a failure */
+static void (*oom_hook)(void);
+
+void cs_set_oom_hook(void (*hook)(void))
+{
+	oom_hook = hook;
+}
+
+/* An I/O-like failure of the run (status 2), not an abort: the hook
+ * removes a temporary output, and _exit skips the other threads' state. */
+static _Noreturn void out_of_memory(void)
+{
+	fputs("cscene: fatal: out of memory (a smaller image or area light, "
+	      "or a lower --memory-limit, needs less)\n", stderr);
+	if (oom_hook)
+		oom_hook();
+	_exit(2);
+}
 
 static void read_fail_setting(void)
 {
@@ -36,10 +54,8 @@ void *cs_realloc(void *p, size_t size)
 		q = realloc(p, size);
 	if (fail_countdown > 0)
 		fail_countdown--;
-	if (!q) {
-		fputs("cscene: fatal: out of memory\n", stderr);
-		abort();
-	}
+	if (!q)
+		out_of_memory();
 	return q;
 }
 
@@ -50,10 +66,8 @@ void *cs_malloc(size_t size)
 
 void *cs_calloc(size_t n, size_t size)
 {
-	if (size && n > SIZE_MAX / size) {
-		fputs("cscene: fatal: out of memory\n", stderr);
-		abort();
-	}
+	if (size && n > SIZE_MAX / size)
+		out_of_memory();
 	void *p = cs_malloc(n * size);
 	memset(p, 0, n * size);
 	return p;

@@ -10,6 +10,9 @@
 
 #include "cscene.h"
 
+/* Out of memory, the cs_ allocators print a message and exit with status
+ * 2; hook, if set, runs first (main removes a temporary output with it). */
+void cs_set_oom_hook(void (*hook)(void));
 /* realloc semantics: size 0 frees and returns NULL. */
 void *cs_realloc(void *p, size_t size);
 void *cs_malloc(size_t size);

@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "accel/world.h"
+#include "base/afile.h"
 #include "base/alloc.h"
 #include "base/diag.h"
 #include "cli/export_pov.h"
@@ -274,6 +275,7 @@ static void catch_interrupts(void)
 int main(int argc, char **argv)
 {
 	catch_interrupts();
+	cs_set_oom_hook(afile_remove_pending);
 	struct cli_options o;
 	int status = cli_parse(argc, argv, &o);
 	if (status == 0)
