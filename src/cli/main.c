@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "accel/world.h"
+#include "base/afile.h"
 #include "base/alloc.h"
 #include "base/clock.h"
 #include "base/diag.h"
@@ -59,6 +60,8 @@ static bool is_readable_file(const char *path, const char **why)
 	     : S_ISDIR(st.st_mode) ? "it is a directory"
 	     : !S_ISREG(st.st_mode) ? "it is not a regular file (a device, "
 				      "a FIFO or a socket)"
+	     : (uint64_t)st.st_size > SOURCE_MAX_BYTES
+		     ? "it is larger than a scene may be (2 GiB)"
 	     : NULL;
 	close(fd);
 	return *why == NULL;
@@ -265,6 +268,7 @@ static void catch_interrupts(void)
 int main(int argc, char **argv)
 {
 	catch_interrupts();
+	cs_set_oom_hook(afile_remove_pending);
 	struct cli_options o;
 	int status = cli_parse(argc, argv, &o);
 	if (status == 0)
