@@ -3,27 +3,23 @@
 # fails on any backward include, and on a folder the order leaves out.
 order=$(sed -n 's/^order: *//p' src/README)
 [ -n "$order" ] || { echo "src/README has no 'order:' line"; exit 1; }
-rank() {
-	local i=0 s
-	for s in $order; do
-		[ "$s" = "$1" ] && { echo $i; return; }
-		i=$((i + 1))
-	done
-	echo -1
-}
+declare -A rank
+i=0
+for s in $order; do rank[$s]=$i; i=$((i + 1)); done
 bad=0
 for dir in src/*/; do
 	stage=$(basename "$dir")
-	own=$(rank "$stage")
-	if [ "$own" -lt 0 ]; then
+	if [ -z "${rank[$stage]:-}" ]; then
 		echo "src/$stage is not in the order of src/README"
 		bad=1
 		continue
 	fi
+	own=${rank[$stage]}
 	while IFS=: read -r file line text; do
-		target=$(echo "$text" | sed 's|.*#include "\([a-z_]*\)/.*|\1|')
-		[ -d "src/$target" ] || continue
-		if [ "$(rank "$target")" -gt "$own" ]; then
+		target=${text#*\#include \"}
+		target=${target%%/*}
+		[ -n "$target" ] && [ -n "${rank[$target]:-}" ] || continue
+		if [ "${rank[$target]}" -gt "$own" ]; then
 			echo "$file:$line: $stage includes the later stage $target: $text"
 			bad=1
 		fi
