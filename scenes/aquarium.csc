@@ -85,7 +85,7 @@ box {
     rotate y * 180 * rand(R)
     translate <-W + 0.2 + (2 * W - 0.4) * rand(R), Pane + 0.13, -D + 0.15 + (2 * D - 0.3) * rand(R)>
     pigment { rgb <0.25 + 0.3 * rand(R), 0.25, 0.22> }
-    finish { ambient 0 diffuse 0.8 specular 0.3 }
+    finish { ambient 0 diffuse 0.8 }
   }
 #end
 

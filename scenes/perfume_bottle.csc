@@ -97,6 +97,6 @@ plane {
   pigment { marble turbulence 0.6
             color_map { [0 rgb <0.85, 0.83, 0.8>] [0.85 rgb <0.8, 0.78, 0.76>] [1 rgb <0.68, 0.66, 0.64>] }
             scale 0.8 rotate y * 30 }
-  finish { ambient 0 diffuse 0.8 specular 0.2 roughness 0.02 }
+  finish { ambient 0 diffuse 0.8 }
 }
 background { rgb <0.16, 0.12, 0.13> }
