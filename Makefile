@@ -130,3 +130,11 @@ fuzz:
 	clang $(CPPFLAGS) -g -O1 -fsanitize=fuzzer $(FUZZ_SAN) -o build-fuzz/fuzz_eval \
 	    tests/fuzz/fuzz_eval.c build-fuzz/libcscene.a $(LDLIBS)
 .PHONY: fuzz
+
+# The example scenes of scenes/ as gallery/index.html and gallery/contact.png,
+# each beside POV-Ray's render of its export (scenes/gallery): QUALITY=draft
+# by default, QUALITY=high for the real thing.
+QUALITY ?= draft
+gallery: $(BUILD)/cscene
+	CSCENE=$(BUILD)/cscene scenes/gallery -q $(QUALITY) gallery
+.PHONY: gallery
