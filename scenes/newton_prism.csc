@@ -14,7 +14,7 @@
 #include "shapes.inc"
 
 #declare N = 1.7847;                    // n_d of N-SF11
-#declare Side = 0.8;
+#declare Side = 1.0;
 #declare Beam_Height = 0.4;
 #declare Screen_Distance = 5;           // from the prism to the screen
 
@@ -44,9 +44,9 @@ global_settings {
 #declare Hole = Entry - 2.5 * Dir_In;    // the hole in the shutter
 
 camera {
-  location <-2.4, 3.0, -4.0>
-  look_at <0.1, 0.45, 1.9>
-  angle 38
+  location <-3.0, 2.5, -4.0>
+  look_at <0.7, 0.55, 1.2>
+  angle 58
 }
 
 // the sun, in the direction the beam comes from
@@ -57,13 +57,13 @@ light_source {
 }
 
 // the room's dim lamp, casting no caustics
-light_source { <-2, 4, -1>, rgb 0.3 photons { refraction off reflection off } }
+light_source { <-2, 4, -1>, rgb 0.4 photons { refraction off reflection off } }
 
 // the window shutter: the wall between the sun and the room, with a
 // round hole, turned to face the sun
 difference {
   box { <-8, 0, -0.02>, <8, 5, 0.02> }
-  cylinder { <0, Beam_Height, -1>, <0, Beam_Height, 1>, 0.05 }
+  cylinder { <0, Beam_Height, -1>, <0, Beam_Height, 1>, 0.07 }
   pigment { rgb <0.2, 0.14, 0.1> }
   finish { ambient 0 diffuse 0.7 }
   rotate y * degrees(atan2(Dir_In.x, Dir_In.z))
@@ -71,9 +71,10 @@ difference {
 }
 
 object {
-  Dispersing_Prism(60, Side, 0.9)
+  Dispersing_Prism(60, Side, 0.65)
   pigment { rgbf 1 }
-  finish { ambient 0 diffuse 0 reflection { 0, 1 fresnel on } conserve_energy }
+  finish { ambient 0 diffuse 0 phong 0.6 phong_size 300    // the lamp's glint
+           reflection { 0, 1 fresnel on } conserve_energy }
   interior { glass "N-SF11" }
   photons { target refraction on reflection on }
   rotate y * Turn
