@@ -41,7 +41,7 @@ camera {
 
 // the only light: its cone ends inside the ball's outline
 light_source {
-  Lamp, rgb 4
+  Lamp, rgb 6
   spotlight point_at Centre radius 0.8 * Cover falloff 0.97 * Cover
 }
 
@@ -67,5 +67,5 @@ plane {
   pigment { rgb <0.7, 0.66, 0.6> }
   finish { ambient 0 diffuse 0.9 }
 }
-plane { z, 3 pigment { rgb 0.6 } finish { ambient 0 diffuse 0.8 } }
+plane { z, 2.2 pigment { rgb 0.6 } finish { ambient 0 diffuse 0.8 } }
 background { rgb 0 }

@@ -45,8 +45,8 @@ global_settings {
 
 camera {
   location <-3.0, 2.5, -4.0>
-  look_at <0.7, 0.55, 1.2>
-  angle 58
+  look_at <0.6, 0.5, 1.6>
+  angle 50
 }
 
 // the sun, in the direction the beam comes from
@@ -57,7 +57,7 @@ light_source {
 }
 
 // the room's dim lamp, casting no caustics
-light_source { <-2, 4, -1>, rgb 0.4 photons { refraction off reflection off } }
+light_source { <-2, 4, -1>, rgb 0.3 photons { refraction off reflection off } }
 
 // the window shutter: the wall between the sun and the room, with a
 // round hole, turned to face the sun
@@ -88,11 +88,6 @@ box {
   finish { ambient 0 diffuse 0.9 }
 }
 
-// the table top and the room's dark walls
-plane {
-  y, 0
-  pigment { wood color_map { [0 rgb <0.5, 0.33, 0.18>] [1 rgb <0.6, 0.42, 0.24>] }
-            turbulence 0.1 scale 0.4 }
-  finish { ambient 0 diffuse 0.7 }
-}
+// the table, under a white cloth, and the room's dark walls
+plane { y, 0 pigment { rgb <0.75, 0.73, 0.68> } finish { ambient 0 diffuse 0.8 } }
 background { rgb 0.02 }

@@ -34,19 +34,19 @@ camera {
 
 // the sunbeam from the window, slanting down, just covering the crystal
 light_source {
-  At + <-6, 1.2, -1>, rgb 10
-  cylinder point_at At radius 0.26 falloff 0.3 tightness 0
+  At + <-6, 1.2, -1>, rgb 24
+  cylinder point_at At radius 0.17 falloff 0.2 tightness 0
 }
 
 // the room's daylight, dim, casting no caustics
-light_source { <-1, 4, -3>, rgb 0.3 shadowless photons { refraction off reflection off } }
+light_source { <-1, 4, -3>, rgb <0.3, 0.28, 0.25> shadowless photons { refraction off reflection off } }
 
 // the crystal, its table turned towards the beam, on a thread
 union {
   object {
     Tolkowsky_Brilliant()
     scale Size
-    rotate <20, 0, 75>
+    rotate <0, -40, 55>
     pigment { rgbf 1 }
     finish { ambient 0 diffuse 0 reflection { 0, 1 fresnel on } conserve_energy }
     interior { glass "N-SF11" }
@@ -57,7 +57,7 @@ union {
 }
 
 // the room: a floor, a back wall and a right-hand wall, white
-#declare Wall = texture { pigment { rgb 0.85 } finish { ambient 0 diffuse 0.85 } }
+#declare Wall = texture { pigment { rgb <0.85, 0.8, 0.7> } finish { ambient 0 diffuse 0.85 } }
 plane { y, 0 pigment { rgb <0.6, 0.5, 0.4> } finish { ambient 0 diffuse 0.8 } }
 plane { z, 2 texture { Wall } }
 plane { x, 2.5 texture { Wall } }

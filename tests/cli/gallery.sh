@@ -36,7 +36,7 @@ glass_chess     focus    0.05 0.2  0.8  0.95 2.8
 marbles         focus    0.15 0.4  0.7  0.95 3.5
 marbles         focus    0.6  0.85 0.65 0.9  1.8
 napkin_ring     focus    0.35 0.65 0.55 0.85 2
-newton_prism    spectrum 0.1  0.5  0.1  0.4
+newton_prism    spectrum 0.05 0.45 0.3  0.5
 perfume_bottle  focus    0.2  0.6  0.7  1    4
 sun_catcher     colours  0    1    0    1    4
 water_glass     focus    0.45 0.65 0.8  1    2
