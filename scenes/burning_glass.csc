@@ -77,9 +77,9 @@ union {
 box {
   <-1.5, -0.01, -1.6>, <1.5, 0, 2.6>
   pigment {
-    brick rgb 0.92, rgb 0.3
-    brick_size <0.13, 0.07, 1>
-    mortar 0.04
+    brick rgb 0.92, rgb 0.35
+    brick_size <0.22, 0.09, 1>
+    mortar 0.055
     translate z * 0.3     // off the mortar between layers
     rotate x * 90
   }
