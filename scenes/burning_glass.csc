@@ -2,9 +2,11 @@
 // sun.  The lens gathers the sunlight that falls on it, a disc 1 across,
 // into a spot a few hundredths across on the paper, surrounded by the
 // lens's shadow: the spot is many times brighter than the sunlit page.
-// The lens is the intersection of two spheres (a biconvex lens); its
-// focal length is about R / (2 (n - 1)) for surfaces of radius R, so it
-// is held that high above the page.
+// Its blue rim is the lens's chromatic aberration: N-BK7 bends blue more
+// than red, so blue comes to its focus first.  The lens is the
+// intersection of two spheres (a biconvex lens); its focal length is about
+// R / (2 (n - 1)) for surfaces of radius R, so it is held that high above
+// the page.
 //
 //   cscene -D quality=draft -W 320 -H 240 --no-aa burning_glass.csc
 
@@ -46,7 +48,8 @@ light_source { <5, 10, -10>, rgb 0.2 photons { refraction off reflection off } }
 
 // the magnifier: the lens, a brass rim and a wooden handle, tilted a
 // little towards the camera, held at the focal length from the page along
-// the sun's rays (which come 8 degrees off the vertical)
+// the sun's rays (which come 8 degrees off the vertical), a little less,
+// as a thick lens focuses a little short of the thin lens's formula
 union {
   intersection {
     sphere { <0, Sag - R, 0>, R }

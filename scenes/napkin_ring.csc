@@ -15,7 +15,7 @@ global_settings {
   max_trace_level Quality_Trace_Level
   spectral_samples Quality_Spectral_Samples
   caustics {
-    density 5e8 * Quality_Caustic_Scale   // per steradian, as seen from location
+    density 5e8 * Quality_Caustic_Scale   // per steradian, seen from the sun's location
     max_depth Quality_Caustic_Depth
     min_power Quality_Min_Power
   }
