@@ -26,6 +26,7 @@
 #include "render/lightpass.h"
 #include "render/render.h"
 #include "render/splat.h"
+#include "render/viewgrid.h"
 #include "scene/query.h"
 #include "spectral/optics.h"
 #include "spectral/spectrum.h"
@@ -480,6 +481,13 @@ struct chart {
 	uint64_t key;
 	struct imap *level[MAP_LEVELS];	/* NULL where no splat went */
 	double texel;		/* of level 0 */
+	/* the view texel maps of the rays binned as points (viewgrid.h),
+	 * one per view level that received some, texel 2^level */
+	struct view_map {
+		int level;
+		struct imap *map;
+	} *views;
+	size_t nviews;
 };
 
 struct caustic_maps {
@@ -763,6 +771,31 @@ static void build_chart(struct chart *ch, const struct lp_splat **splats,
 	cs_free(level);
 }
 
+/* The view maps of chart ch from its n bins (in deposit order): one map
+ * per view level, each texel the sum of its bins in that order. */
+static void build_views(struct chart *ch, const struct vg_bin **bins,
+			size_t n)
+{
+	for (size_t i = 0; i < n; i++) {
+		const struct vg_bin *b = bins[i];
+		struct imap *m = NULL;
+		for (size_t v = 0; v < ch->nviews && !m; v++)
+			if (ch->views[v].level == b->level)
+				m = ch->views[v].map;
+		if (!m) {
+			ch->views = cs_realloc(ch->views, (ch->nviews + 1) *
+					       sizeof *ch->views);
+			m = imap_new(ldexp(1, b->level));
+			ch->views[ch->nviews++] = (struct view_map){ b->level, m };
+		}
+		imap_reserve(m, b->x, b->y, b->x, b->y);
+		int run;
+		float *t = imap_row(m, b->x, b->y, &run);
+		for (int c = 0; c < 3; c++)
+			t[c] += b->power[c];
+	}
+}
+
 /* Open-addressing map from chart key to its index, for grouping. */
 struct key_index {
 	uint64_t *keys;
@@ -815,46 +848,70 @@ static int cmp_chart(const void *a, const void *b)
 	return (ka > kb) - (ka < kb);
 }
 
-/* Groups the splats of all jobs by chart (job order kept within each) and
- * builds each chart's map. */
+/* Groups the splats and bins of all jobs by chart (job order kept within
+ * each) and builds each chart's maps. */
 static void build_maps(struct caustic_maps *m, const struct lp_result *res,
 		       size_t njobs, const struct sc_caustics *cs, int threads)
 {
 	struct key_index ki = { 0 };
-	size_t total = 0;
-	for (size_t j = 0; j < njobs; j++)
+	size_t total = 0, nbins = 0;
+	for (size_t j = 0; j < njobs; j++) {
 		for (size_t i = 0; i < res[j].nsplats; i++, total++)
 			key_index_get(&ki, res[j].splats[i].chart);
+		for (size_t i = 0; i < res[j].nbins; i++, nbins++)
+			key_index_get(&ki, res[j].bins[i].chart);
+	}
 	size_t nc = ki.n;
-	size_t *start = cs_calloc(nc + 1, sizeof *start);
+	size_t *start = cs_calloc(2 * (nc + 1), sizeof *start);
+	size_t *bin_start = start + nc + 1;
 	uint64_t *keys = cs_malloc((nc ? nc : 1) * sizeof *keys);
-	for (size_t j = 0; j < njobs; j++)
+	for (size_t j = 0; j < njobs; j++) {
 		for (size_t i = 0; i < res[j].nsplats; i++) {
 			uint32_t c = key_index_get(&ki, res[j].splats[i].chart);
 			start[c + 1]++;
 			keys[c] = res[j].splats[i].chart;
 		}
-	for (size_t c = 0; c < nc; c++)
+		for (size_t i = 0; i < res[j].nbins; i++) {
+			uint32_t c = key_index_get(&ki, res[j].bins[i].chart);
+			bin_start[c + 1]++;
+			keys[c] = res[j].bins[i].chart;
+		}
+	}
+	for (size_t c = 0; c < nc; c++) {
 		start[c + 1] += start[c];
+		bin_start[c + 1] += bin_start[c];
+	}
 	const struct lp_splat **order = cs_malloc((total ? total : 1) *
 						  sizeof *order);
-	size_t *fill = cs_malloc((nc + 1) * sizeof *fill);
-	memcpy(fill, start, (nc + 1) * sizeof *fill);
-	for (size_t j = 0; j < njobs; j++)
+	const struct vg_bin **bin_order = cs_malloc((nbins ? nbins : 1) *
+						    sizeof *bin_order);
+	size_t *fill = cs_malloc(2 * (nc + 1) * sizeof *fill);
+	size_t *bin_fill = fill + nc + 1;
+	memcpy(fill, start, 2 * (nc + 1) * sizeof *fill);
+	for (size_t j = 0; j < njobs; j++) {
 		for (size_t i = 0; i < res[j].nsplats; i++) {
 			uint32_t c = key_index_get(&ki, res[j].splats[i].chart);
 			order[fill[c]++] = &res[j].splats[i];
 		}
+		for (size_t i = 0; i < res[j].nbins; i++) {
+			uint32_t c = key_index_get(&ki, res[j].bins[i].chart);
+			bin_order[bin_fill[c]++] = &res[j].bins[i];
+		}
+	}
 	m->charts = cs_malloc((nc ? nc : 1) * sizeof *m->charts);
 	m->ncharts = nc;
 	for (size_t c = 0; c < nc; c++) {
 		memset(&m->charts[c], 0, sizeof m->charts[c]);
 		m->charts[c].key = keys[c];
-		build_chart(&m->charts[c], order + start[c],
-			    start[c + 1] - start[c], cs, threads);
+		if (start[c + 1] > start[c])
+			build_chart(&m->charts[c], order + start[c],
+				    start[c + 1] - start[c], cs, threads);
+		build_views(&m->charts[c], bin_order + bin_start[c],
+			    bin_start[c + 1] - bin_start[c]);
 	}
 	qsort(m->charts, nc, sizeof *m->charts, cmp_chart);
 	cs_free(fill);
+	cs_free(bin_order);
 	cs_free(order);
 	cs_free(keys);
 	cs_free(start);
@@ -874,6 +931,7 @@ struct pass {
 	size_t npoints;
 	struct job *jobs;
 	size_t njobs, cap_jobs;
+	const struct vg_view *view;	/* NULL: no view maps */
 };
 
 /* Light l's item buffer for the casters of group (-1: all). */
@@ -1134,6 +1192,7 @@ static void trace_all(struct pass *P, int threads, struct lp_result *res,
 		.max_depth = cs->max_depth > 0 ? cs->max_depth : 10,
 		.min_power = cs->min_power >= 0 ? cs->min_power : 1e-4,
 		.negative_shadows = cs->shadow_rays_negative,
+		.view = P->view,
 	};
 	int nw = threads < 1 ? 1 : threads > MAX_THREADS ? MAX_THREADS : threads;
 	struct lp_scratch *scratch[MAX_THREADS];
@@ -1146,7 +1205,10 @@ static void trace_all(struct pass *P, int threads, struct lp_result *res,
 	for (size_t j = 0; j < P->njobs; j++) {
 		st->rays_shot += res[j].rays_shot;
 		st->rays_to_casters += res[j].rays_to_casters;
-		st->splats += res[j].nsplats;
+		st->splats += res[j].nsplats + res[j].points;
+		st->points += res[j].points;
+		st->bins += res[j].nbins;
+		st->power_carried += ref * mean3(res[j].point_power);
 		st->power_sent += ref * mean3(res[j].power_sent);
 		st->power_shadow += ref * mean3(res[j].power_shadow);
 		for (size_t i = 0; i < res[j].nsplats; i++) {
@@ -1177,6 +1239,13 @@ static void map_stats(const struct caustic_maps *m, struct caustics_stats *st)
 			st->map_bytes += imap_bytes(ch->level[L]);
 			st->dense_map_bytes += imap_dense_bytes(ch->level[L]);
 		}
+		for (size_t v = 0; v < ch->nviews; v++) {
+			double tot[3];
+			imap_total_power(ch->views[v].map, tot);
+			st->power_deposited += m->power_scale * mean3(tot);
+			st->map_bytes += imap_bytes(ch->views[v].map);
+			st->dense_map_bytes += imap_dense_bytes(ch->views[v].map);
+		}
 	}
 	double c = fabs(st->power_carried);
 	st->energy_error = c > 0 ? fabs(st->power_deposited - st->power_carried) / c
@@ -1203,6 +1272,15 @@ struct caustic_maps *caustics_build(const struct sc_scene *scene,
 				    const struct world *w, int threads,
 				    struct caustics_stats *st)
 {
+	return caustics_build_viewed(scene, w, NULL, threads, st);
+}
+
+struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
+					   const struct world *w,
+					   const struct vg_view *view,
+					   int threads,
+					   struct caustics_stats *st)
+{
 	memset(st, 0, sizeof *st);
 	double t0 = now_seconds(), c0 = cpu_seconds();
 	st->nlights = scene->nlights;
@@ -1212,7 +1290,7 @@ struct caustic_maps *caustics_build(const struct sc_scene *scene,
 	struct casters c = { 0 };
 	find_casters(scene, &c);
 	st->ncasters = c.n;
-	struct pass P = { .scene = scene, .w = w, .casters = &c };
+	struct pass P = { .scene = scene, .w = w, .casters = &c, .view = view };
 	if (c.n)
 		setup_lights(&P, st);
 	if (!P.nlights) {
@@ -1263,9 +1341,13 @@ void caustics_free(struct caustic_maps *m)
 {
 	if (!m)
 		return;
-	for (size_t c = 0; c < m->ncharts; c++)
+	for (size_t c = 0; c < m->ncharts; c++) {
 		for (int L = 0; L < MAP_LEVELS; L++)
 			imap_free(m->charts[c].level[L]);
+		for (size_t v = 0; v < m->charts[c].nviews; v++)
+			imap_free(m->charts[c].views[v].map);
+		cs_free(m->charts[c].views);
+	}
 	cs_free(m->charts);
 	free_casters(&m->casters);
 	cs_free(m->covering);
@@ -1299,6 +1381,12 @@ static void add_chart(const struct caustic_maps *m, uint64_t key,
 			continue;
 		cs_real e[3];
 		imap_irradiance(ch->level[L], h->uv.x, h->uv.y, e);
+		for (int k = 0; k < 3; k++)
+			rgb[k] += e[k];
+	}
+	for (size_t v = 0; v < ch->nviews; v++) {
+		cs_real e[3];
+		imap_irradiance(ch->views[v].map, h->uv.x, h->uv.y, e);
 		for (int k = 0; k < 3; k++)
 			rgb[k] += e[k];
 	}
@@ -1374,9 +1462,11 @@ void caustics_print_stats(FILE *f, const struct caustics_stats *s)
 		(unsigned long long)s->rays_to_casters, 100 * useful,
 		100 * s->sphere_fraction_sampled,
 		s->capped ? " (density cut to the ray budget)" : "");
-	fprintf(f, "  splats %llu in %zu maps, map memory %.2f MiB sparse, "
+	fprintf(f, "  splats %llu (%llu within a view texel, as %llu bins) in "
+		"%zu maps, map memory %.2f MiB sparse, "
 		"%.2f MiB dense (each level over its tiles' bounds)\n",
-		(unsigned long long)s->splats, s->nmaps,
+		(unsigned long long)s->splats, (unsigned long long)s->points,
+		(unsigned long long)s->bins, s->nmaps,
 		(double)s->map_bytes / 1048576.0,
 		(double)s->dense_map_bytes / 1048576.0);
 	fprintf(f, "  power sent %.6g, at receivers %.6g, in maps %.6g "

@@ -92,6 +92,8 @@
 /* Powers are means of the three RGB channels, in the units above. */
 struct caustics_stats {
 	uint64_t rays_shot, rays_to_casters, splats;
+	uint64_t points, bins;	/* splats within one view texel, and the
+				 * view texel bins they went to */
 	double sphere_fraction_sampled;	/* of all directions, per light mean */
 	size_t map_bytes;
 	size_t dense_map_bytes;	/* the pyramid's levels dense over their
@@ -119,6 +121,14 @@ struct caustic_maps;
 struct caustic_maps *caustics_build(const struct sc_scene *scene,
 				    const struct world *w, int threads,
 				    struct caustics_stats *stats);
+/* The same, for an image through view (render/viewgrid.h): the maps are
+ * no finer than its pixels (NULL: as fine as the rays make them). */
+struct vg_view;
+struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
+					   const struct world *w,
+					   const struct vg_view *view,
+					   int threads,
+					   struct caustics_stats *stats);
 void caustics_free(struct caustic_maps *m);
 
 /* Irradiance in linear RGB arriving by specular paths at the diffuse

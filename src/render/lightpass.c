@@ -15,6 +15,7 @@
 #include "base/alloc.h"
 #include "render/lightpass.h"
 #include "render/pattern.h"
+#include "render/splat.h"
 #include "spectral/optics.h"
 
 /* Hits of casters skipped by one shadow ray before it gives up. */
@@ -60,6 +61,7 @@ struct lp_scratch {
 	} *first_hits;
 	size_t cap_first_hits;
 	struct branch stack[MAX_BRANCHES];
+	struct vg_bins bins;	/* the block's point deposits */
 };
 
 /* The cell a ray starts from: its geometry and its share of the light. */
@@ -677,9 +679,48 @@ static bool add_spectral_spread(const struct lp_hitpos *c,
 	return true;
 }
 
-static void splat_own_recs(const struct lp_scratch *s, const struct region *g,
+/* How far the ray's kernel reaches from its centre, in chart units: the
+ * tent's to its farthest neighbour, a gaussian's to its cutoff. */
+static double kernel_reach(const double cov[3], const double fan[4][2])
+{
+	if (!fan)
+		return SPLAT_CUTOFF * sqrt(fmax(0, cov[0] + cov[2]));
+	double reach = 0;
+	for (int k = 0; k < 4; k++)
+		reach = fmax(reach, hypot(fan[k][0], fan[k][1]));
+	return reach;
+}
+
+/* A ray whose kernel lies within half a view texel of its centre goes to
+ * the block's bins as a point (viewgrid.h); false: it is a splat.  A ray
+ * the wavefront has not focused (its footprint at least 1 / VG_FOCUS of
+ * the unperturbed one a0) lights no brighter than the direct light does,
+ * so finer bins cost the eye pass nothing and keep a shadow's edge as
+ * sharp as half a view texel. */
+static bool add_point(struct lp_scratch *s, const struct vg_view *view,
+		      struct lp_result *out, const struct rec *r,
+		      const struct lp_hitpos *centre, const double cov[3],
+		      const double fan[4][2], double area)
+{
+	int level = vg_level(view, r->pos.p);
+	if (VG_FOCUS * area >= r->a0 && level > VG_LEVEL_MIN)
+		level--;
+	if (!(kernel_reach(cov, fan) <= 0.5 * ldexp(1, level)) ||
+	    !vg_bins_add(&s->bins, r->chart, level, centre->u, centre->v,
+			 r->power))
+		return false;
+	out->points++;
+	for (int k = 0; k < 3; k++) {
+		out->power_carried[k] += r->power[k];
+		out->power_shadow[k] += r->shadow ? r->power[k] : 0;
+		out->point_power[k] += (double)(float)r->power[k];
+	}
+	return true;
+}
+
+static void splat_own_recs(struct lp_scratch *s, const struct region *g,
 			   const struct lp_block *b, int nwaves,
-			   struct lp_result *out)
+			   const struct vg_view *view, struct lp_result *out)
 {
 	int32_t ncells = g->w * g->h;
 	for (size_t i = 0; i < s->nrecs; i++) {
@@ -700,7 +741,7 @@ static void splat_own_recs(const struct lp_scratch *s, const struct region *g,
 		for (int k = 0; k < 4; k++)
 			nb[k] = nr[k] ? &nr[k]->pos : NULL;
 		double cov[3], fan[4][2];
-		lp_footprint(&r->pos, nb, r->a0, cov);
+		double area = lp_footprint(&r->pos, nb, r->a0, cov);
 		lp_fan(&r->pos, nb, r->a0, fan);
 		bool banded = add_spectral_spread(&r->pos,
 			wave + 1 < nwaves ? find_rec(s, r->sig, r->cell + ncells) : NULL,
@@ -708,7 +749,9 @@ static void splat_own_recs(const struct lp_scratch *s, const struct region *g,
 		struct lp_hitpos centre = r->pos;
 		if (banded)
 			footprint_centre(&centre, nb);
-		add_splat(out, r, &centre, cov, banded ? NULL : fan);
+		if (!view || !add_point(s, view, out, r, &centre, cov,
+					banded ? NULL : fan, area))
+			add_splat(out, r, &centre, cov, banded ? NULL : fan);
 	}
 }
 
@@ -754,7 +797,15 @@ void lp_trace_block(const struct lp_scene *S, const struct lp_light *L,
 				trace_cell(&t, b->face, x, y, own, out);
 			}
 	index_cells(s, (size_t)ncells * (size_t)L->nwaves);
-	splat_own_recs(s, &g, b, L->nwaves, out);
+	vg_bins_reset(&s->bins);
+	splat_own_recs(s, &g, b, L->nwaves, S->view, out);
+	if (s->bins.n) {	/* kept at their size: the block's result */
+		size_t n = out->nbins + s->bins.n;
+		out->bins = cs_realloc(out->bins, n * sizeof *out->bins);
+		memcpy(out->bins + out->nbins, s->bins.bins,
+		       s->bins.n * sizeof *out->bins);
+		out->nbins = n;
+	}
 }
 
 size_t lp_blocks(const struct lp_light *L, struct lp_block **out)
@@ -792,11 +843,13 @@ void lp_scratch_free(struct lp_scratch *s)
 	cs_free(s->recs);
 	cs_free(s->first);
 	cs_free(s->first_hits);
+	vg_bins_fini(&s->bins);
 	cs_free(s);
 }
 
 void lp_result_fini(struct lp_result *r)
 {
 	cs_free(r->splats);
+	cs_free(r->bins);
 	memset(r, 0, sizeof *r);
 }

@@ -26,6 +26,7 @@
 #include "base/vec.h"
 #include "render/itembuf.h"
 #include "render/light.h"
+#include "render/viewgrid.h"
 #include "scene/scene.h"
 
 #define LP_BLOCK 32
@@ -46,6 +47,9 @@ struct lp_scene {
 	int max_depth;
 	double min_power;	/* of a ray's starting power */
 	bool negative_shadows;	/* paper 3.3 */
+	/* the camera's view (viewgrid.h): splats that fit in one view
+	 * texel are binned as points; NULL: every ray is a splat */
+	const struct vg_view *view;
 };
 
 /* One light's ray grids and spectral split. */
@@ -106,6 +110,12 @@ struct lp_splat {
 struct lp_result {
 	struct lp_splat *splats;
 	size_t nsplats, cap;
+	/* the rays that fit in one view texel, as view texel bins */
+	struct vg_bin *bins;
+	size_t nbins;
+	uint64_t points;	/* rays binned */
+	double point_power[3];	/* theirs, each rounded to float as a
+				 * splat's is */
 	uint64_t rays_shot, rays_to_casters;
 	double power_sent[3];	/* leaving toward the casters */
 	double power_carried[3];	/* arriving at receivers (splats) */

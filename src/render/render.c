@@ -27,6 +27,7 @@
 #include "render/progress.h"
 #include "render/render.h"
 #include "render/trace.h"
+#include "render/viewgrid.h"
 
 #define TILE_SIZE 16
 #define MAX_AA_DEPTH 8
@@ -432,7 +433,10 @@ bool render_scene(const struct sc_scene *scene, const struct world *w,
 	int nthreads = o->threads > 0 ? o->threads : 1;
 	if (scene_may_need_light_pass(scene) && !atomic_load(&stop_requested)) {
 		double t0 = progress_now();
-		maps = caustics_build(scene, w, nthreads, &stats->caustics);
+		struct vg_view view;
+		vg_view_init(&view, &scene->camera, film->width, film->height);
+		maps = caustics_build_viewed(scene, w, &view, nthreads,
+					     &stats->caustics);
 		stats->light_seconds = progress_now() - t0;
 		stats->light_pass = true;
 	}

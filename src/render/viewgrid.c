@@ -1,0 +1,133 @@
+/*
+ * viewgrid.c: the view texel level from the camera, and per-block bins of
+ * point deposits (linear probing on a hash of chart, level and texel).
+ */
+#include "cscene.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "base/alloc.h"
+#include "render/viewgrid.h"
+
+/* Texel coordinates beyond this are refused: they must fit int32. */
+#define COORD_LIMIT 1.0e9
+
+void vg_view_init(struct vg_view *v, const struct sc_camera *cam, int width,
+		  int height)
+{
+	double w = width > 0 ? width : 1, h = height > 0 ? height : 1;
+	double d = v3_length(cam->direction);
+	double side = fmin(v3_length(cam->right) / w, v3_length(cam->up) / h);
+	v->ortho = cam->kind == CAM_ORTHOGRAPHIC;
+	v->location = cam->location;
+	v->axis = d > 0 ? v3_scale(cam->direction, 1 / d) : v3(0, 0, 1);
+	/* a perspective pixel spans side / d per unit of depth on the axis,
+	 * and no less off it (the image plane is flat) */
+	v->pixel = v->ortho ? side : d > 0 ? side / d : 0;
+}
+
+int vg_level(const struct vg_view *v, struct vec3 p)
+{
+	double pixel = v->pixel;
+	if (!v->ortho) {
+		/* behind the camera nothing is seen: the distance still
+		 * gives a sensible grain */
+		double depth = fabs(v3_dot(v3_sub(p, v->location), v->axis));
+		pixel *= fmax(depth, 1e-300);
+	}
+	pixel *= VG_PIXEL_FRACTION;
+	if (!(pixel > 0) || !isfinite(pixel))
+		return pixel > 0 ? VG_LEVEL_MAX : VG_LEVEL_MIN;
+	int k = ilogb(pixel);	/* 2^k <= pixel < 2^(k + 1) */
+	return k < VG_LEVEL_MIN ? VG_LEVEL_MIN : k > VG_LEVEL_MAX ? VG_LEVEL_MAX : k;
+}
+
+static size_t bin_hash(uint64_t chart, int32_t x, int32_t y, int32_t level)
+{
+	uint64_t k = chart ^ ((uint64_t)(uint32_t)x << 32 | (uint32_t)y) * 0x9e3779b97f4a7c15u;
+	k ^= (uint64_t)(uint32_t)level * 0xc2b2ae3d27d4eb4fu;
+	k ^= k >> 30;
+	k *= 0xbf58476d1ce4e5b9u;
+	k ^= k >> 27;
+	k *= 0x94d049bb133111ebu;
+	k ^= k >> 31;
+	return (size_t)k;
+}
+
+static size_t find_slot(const struct vg_bins *b, uint64_t chart, int32_t x,
+			int32_t y, int32_t level)
+{
+	size_t i = bin_hash(chart, x, y, level) & (b->nslots - 1);
+	for (;;) {
+		uint32_t s = b->slots[i];
+		if (!s)
+			return i;
+		const struct vg_bin *e = &b->bins[s - 1];
+		if (e->chart == chart && e->x == x && e->y == y && e->level == level)
+			return i;
+		i = (i + 1) & (b->nslots - 1);
+	}
+}
+
+static void grow_slots(struct vg_bins *b)
+{
+	size_t n = b->nslots ? 2 * b->nslots : 256;
+	cs_free(b->slots);
+	b->slots = cs_calloc(n, sizeof *b->slots);
+	b->nslots = n;
+	for (size_t j = 0; j < b->n; j++) {
+		const struct vg_bin *e = &b->bins[j];
+		b->slots[find_slot(b, e->chart, e->x, e->y, e->level)] =
+			(uint32_t)j + 1;
+	}
+}
+
+static void add_one(struct vg_bins *b, uint64_t chart, int32_t x, int32_t y,
+		    int32_t level, double w, const double power[3])
+{
+	if (w <= 0)
+		return;
+	if (2 * (b->n + 1) > b->nslots)
+		grow_slots(b);
+	size_t i = find_slot(b, chart, x, y, level);
+	if (!b->slots[i]) {
+		CS_GROW(b->bins, b->cap, b->n + 1);
+		b->bins[b->n] = (struct vg_bin){ chart, x, y, level, { 0, 0, 0 } };
+		b->slots[i] = (uint32_t)++b->n;
+	}
+	float *p = b->bins[b->slots[i] - 1].power;
+	for (int c = 0; c < 3; c++)
+		p[c] += (float)(w * power[c]);
+}
+
+bool vg_bins_add(struct vg_bins *b, uint64_t chart, int level, double u,
+		 double v, const double power[3])
+{
+	double inv = ldexp(1, -level);
+	double fx = u * inv - 0.5, fy = v * inv - 0.5;
+	if (!(fabs(fx) < COORD_LIMIT && fabs(fy) < COORD_LIMIT))
+		return false;
+	double x0 = floor(fx), y0 = floor(fy);
+	double wx = fx - x0, wy = fy - y0;
+	int32_t x = (int32_t)x0, y = (int32_t)y0;
+	add_one(b, chart, x, y, level, (1 - wx) * (1 - wy), power);
+	add_one(b, chart, x + 1, y, level, wx * (1 - wy), power);
+	add_one(b, chart, x, y + 1, level, (1 - wx) * wy, power);
+	add_one(b, chart, x + 1, y + 1, level, wx * wy, power);
+	return true;
+}
+
+void vg_bins_reset(struct vg_bins *b)
+{
+	b->n = 0;
+	if (b->slots)
+		memset(b->slots, 0, b->nslots * sizeof *b->slots);
+}
+
+void vg_bins_fini(struct vg_bins *b)
+{
+	cs_free(b->bins);
+	cs_free(b->slots);
+	memset(b, 0, sizeof *b);
+}

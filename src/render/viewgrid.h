@@ -1,0 +1,81 @@
+/*
+ * viewgrid: the finest illumination-map detail the image can show, and the
+ * light pass's accumulation of splats below it.  The camera's pixel
+ * footprint at a receiver point bounds what the eye pass resolves there;
+ * a map finer than that is read back by point samples of a peak that the
+ * pixels cannot integrate (a lens's focus: rays from a quarter of the
+ * aperture land within a texel of the finest level, and the eye pass's
+ * few samples per pixel weigh that texel by where they happen to fall).
+ * So a splat whose whole kernel fits in one view texel (a power-of-two
+ * side, no more than the pixel footprint) is not rasterised as a kernel:
+ * its power goes bilinearly to the four view texels around its centre,
+ * summed per block into bins, which the maps add up as one texel each.
+ * Power is kept exactly; the map there is as fine as the pixels and no
+ * finer, and a stack of a thousand sub-texel splats costs four bins.
+ *
+ * A view texel side is 2^k world units, k = vg_level at the point: the
+ * largest power of two not above VG_PIXEL_FRACTION times the smaller
+ * side of the pixel footprint seen straight from the camera (rays seen
+ * through glass or a mirror magnify it differently: their caustic comes
+ * out at the direct view's resolution).
+ */
+#ifndef CSCENE_VIEWGRID_H
+#define CSCENE_VIEWGRID_H
+
+#include "cscene.h"
+
+#include "base/vec.h"
+#include "scene/scene.h"
+
+/* View texel per pixel footprint, at most (the texel is this down to half
+ * of it). */
+#define VG_PIXEL_FRACTION 1.0
+/* Rays focused less than this (footprint over unperturbed footprint) go
+ * to the level below, half the side (lightpass.c). */
+#define VG_FOCUS 2.0
+/* Levels outside [VG_LEVEL_MIN, VG_LEVEL_MAX] are clamped to them. */
+#define VG_LEVEL_MIN (-60)
+#define VG_LEVEL_MAX 60
+
+/* What the light pass knows of the camera. */
+struct vg_view {
+	bool ortho;
+	struct vec3 location, axis;	/* axis: unit viewing direction */
+	/* pixel side: per unit of depth (perspective) or in world units */
+	double pixel;
+};
+
+/* The view of camera cam on a width x height film. */
+void vg_view_init(struct vg_view *v, const struct sc_camera *cam, int width,
+		  int height);
+
+/* The view texel level at world point p (its side is ldexp(1, level)). */
+int vg_level(const struct vg_view *v, struct vec3 p);
+
+/* One view texel's power from one block of rays. */
+struct vg_bin {
+	uint64_t chart;
+	int32_t x, y, level;
+	float power[3];
+};
+
+/* A block's bins, found through an open-addressing table (reset for each
+ * block; bins keep the order of their first deposit). */
+struct vg_bins {
+	struct vg_bin *bins;
+	size_t n, cap;
+	uint32_t *slots;	/* index + 1, 0 empty */
+	size_t nslots;
+};
+
+void vg_bins_reset(struct vg_bins *b);
+void vg_bins_fini(struct vg_bins *b);
+
+/* Adds power at chart point (u, v) of chart, split bilinearly between the
+ * four texel centres of level around it (texel (x, y) has its centre at
+ * ((x + 0.5), (y + 0.5)) times the side).  False, adding nothing, where
+ * the point lies beyond the range of texel coordinates. */
+bool vg_bins_add(struct vg_bins *b, uint64_t chart, int level, double u,
+		 double v, const double power[3]);
+
+#endif

@@ -1,0 +1,24 @@
+// A ball lens: a glass sphere (n = 1.5, radius 1) under a parallel beam
+// from straight above, its centre at the paraxial focal distance
+// n R / (2 (n - 1)) = 1.5 over a white floor (the wall of issue 19).  The
+// camera looks straight down through the sphere (no_image) with an
+// orthographic view 3 wide, so each pixel is (3 / width)^2 of floor and
+// its value is the irradiance relative to the direct light's.  Geometric
+// optics with Fresnel gives the power within radius r of the focus
+// (caustics_lens.sh).  Spacing sets POV-Ray's photons { spacing }.
+#version 3.7;
+#ifndef (Spacing) #declare Spacing = 0.004; #end
+#ifndef (Max_Rays) #declare Max_Rays = 4e6; #end
+global_settings { assumed_gamma 1 photons { spacing Spacing }
+  caustics { max_depth 2 max_rays Max_Rays } }
+camera { orthographic location <0, 10, 0> look_at <0, 0, 0>
+  sky z right -3 * x up 3 * z }
+light_source { <0, 10, 0> color rgb 1 parallel point_at <0, 0, 0>
+  photons { reflection off } }
+plane { y, 0 pigment { rgb 1 } finish { ambient 0 diffuse 1 } }
+sphere { <0, 1.5, 0>, 1
+  pigment { rgbf 1 } finish { ambient 0 diffuse 0 }
+  interior { ior 1.5 }
+  photons { target refraction on reflection off }
+  no_image
+}
