@@ -673,11 +673,15 @@ static float select_kth(float *v, size_t n, size_t k)
 }
 
 /* Texel side from the chart's median footprint (paper: resolution follows
- * the wavefront); fixed kernels get two texels per sigma. */
-static void choose_texel(struct chart_work *cw, const struct sc_caustics *cs)
+ * the wavefront), over its splats and the npoint rays binned as points
+ * (point_areas), so that binning leaves the splats' levels as they were;
+ * fixed kernels get two texels per sigma. */
+static void choose_texel(struct chart_work *cw, const struct sc_caustics *cs,
+			 const float *point_areas, size_t npoint)
 {
 	/* footprint areas, up to the constant factor of lightpass.h */
-	float *areas = cs_malloc(cw->n * sizeof *areas);
+	float *areas = cs_malloc((cw->n + npoint) * sizeof *areas);
+	memcpy(areas + cw->n, point_areas, npoint * sizeof *areas);
 	double ulo = INFINITY, uhi = -INFINITY;
 	for (size_t i = 0; i < cw->n; i++) {
 		const float *c = cw->splats[i]->cov;
@@ -688,7 +692,8 @@ static void choose_texel(struct chart_work *cw, const struct sc_caustics *cs)
 		uhi = fmax(uhi, fmax(cw->splats[i]->u, cw->splats[i]->v));
 	}
 	const double k2 = LP_SIGMA_PER_SPACING * LP_SIGMA_PER_SPACING;
-	double median = (double)select_kth(areas, cw->n, cw->n / 2) / k2;
+	size_t n = cw->n + npoint;
+	double median = (double)select_kth(areas, n, n / 2) / k2;
 	cs_free(areas);
 	double spacing = median > 0 ? sqrt(median) : (uhi - ulo) / 4096;
 	if (!(spacing > 0))
@@ -740,10 +745,11 @@ static struct imap *build_level(struct chart_work *cw, int threads)
 
 /* Builds chart ch's levels from its n splats (in deposit order). */
 static void build_chart(struct chart *ch, const struct lp_splat **splats,
-			size_t n, const struct sc_caustics *cs, int threads)
+			size_t n, const float *point_areas, size_t npoint,
+			const struct sc_caustics *cs, int threads)
 {
 	struct chart_work cw = { .splats = splats, .n = n };
-	choose_texel(&cw, cs);
+	choose_texel(&cw, cs, point_areas, npoint);
 	ch->texel = cw.texel;
 	uint8_t *level = cs_malloc(n ? n : 1);
 	size_t count[MAP_LEVELS] = { 0 };
@@ -774,7 +780,7 @@ static void build_chart(struct chart *ch, const struct lp_splat **splats,
 /* The view maps of chart ch from its n bins (in deposit order): one map
  * per view level, each texel the sum of its bins in that order. */
 static void build_views(struct chart *ch, const struct vg_bin **bins,
-			size_t n)
+			size_t n, const struct vg_view *view)
 {
 	for (size_t i = 0; i < n; i++) {
 		const struct vg_bin *b = bins[i];
@@ -785,7 +791,7 @@ static void build_views(struct chart *ch, const struct vg_bin **bins,
 		if (!m) {
 			ch->views = cs_realloc(ch->views, (ch->nviews + 1) *
 					       sizeof *ch->views);
-			m = imap_new(ldexp(1, b->level));
+			m = imap_new(vg_texel(view, b->level));
 			ch->views[ch->nviews++] = (struct view_map){ b->level, m };
 		}
 		imap_reserve(m, b->x, b->y, b->x, b->y);
@@ -851,7 +857,8 @@ static int cmp_chart(const void *a, const void *b)
 /* Groups the splats and bins of all jobs by chart (job order kept within
  * each) and builds each chart's maps. */
 static void build_maps(struct caustic_maps *m, const struct lp_result *res,
-		       size_t njobs, const struct sc_caustics *cs, int threads)
+		       size_t njobs, const struct sc_caustics *cs,
+		       const struct vg_view *view, int threads)
 {
 	struct key_index ki = { 0 };
 	size_t total = 0, nbins = 0;
@@ -888,6 +895,28 @@ static void build_maps(struct caustic_maps *m, const struct lp_result *res,
 	size_t *fill = cs_malloc(2 * (nc + 1) * sizeof *fill);
 	size_t *bin_fill = fill + nc + 1;
 	memcpy(fill, start, 2 * (nc + 1) * sizeof *fill);
+	/* the binned rays' footprint areas per chart, for the median */
+	size_t *area_start = cs_calloc(nc + 1, sizeof *area_start), nareas = 0;
+	for (size_t j = 0; j < njobs; j++)
+		for (size_t r = 0; r < res[j].nruns; r++) {
+			uint32_t c = key_index_get(&ki, res[j].area_runs[r].chart);
+			area_start[c + 1] += res[j].area_runs[r].n;
+			nareas += res[j].area_runs[r].n;
+		}
+	for (size_t c = 0; c < nc; c++)
+		area_start[c + 1] += area_start[c];
+	float *areas = cs_malloc((nareas ? nareas : 1) * sizeof *areas);
+	size_t *area_fill = cs_malloc((nc + 1) * sizeof *area_fill);
+	memcpy(area_fill, area_start, (nc + 1) * sizeof *area_fill);
+	for (size_t j = 0; j < njobs; j++)
+		for (size_t r = 0, a = 0; r < res[j].nruns; r++) {
+			uint32_t c = key_index_get(&ki, res[j].area_runs[r].chart);
+			memcpy(areas + area_fill[c], res[j].point_areas + a,
+			       res[j].area_runs[r].n * sizeof *areas);
+			area_fill[c] += res[j].area_runs[r].n;
+			a += res[j].area_runs[r].n;
+		}
+	cs_free(area_fill);
 	for (size_t j = 0; j < njobs; j++) {
 		for (size_t i = 0; i < res[j].nsplats; i++) {
 			uint32_t c = key_index_get(&ki, res[j].splats[i].chart);
@@ -905,11 +934,15 @@ static void build_maps(struct caustic_maps *m, const struct lp_result *res,
 		m->charts[c].key = keys[c];
 		if (start[c + 1] > start[c])
 			build_chart(&m->charts[c], order + start[c],
-				    start[c + 1] - start[c], cs, threads);
-		build_views(&m->charts[c], bin_order + bin_start[c],
-			    bin_start[c + 1] - bin_start[c]);
+				    start[c + 1] - start[c], areas + area_start[c],
+				    area_start[c + 1] - area_start[c], cs, threads);
+		if (bin_start[c + 1] > bin_start[c])
+			build_views(&m->charts[c], bin_order + bin_start[c],
+				    bin_start[c + 1] - bin_start[c], view);
 	}
 	qsort(m->charts, nc, sizeof *m->charts, cmp_chart);
+	cs_free(areas);
+	cs_free(area_start);
 	cs_free(fill);
 	cs_free(bin_order);
 	cs_free(order);
@@ -981,6 +1014,17 @@ static bool casters_centre(const struct casters *c, struct vec3 *centre)
 						 c->bounds[i].radius));
 	*centre = v3_scale(v3_add(b.lo, b.hi), 0.5);
 	return sc_bounds_finite(b);
+}
+
+/* The view texels' unit (viewgrid.h): the pixel footprint at the centre
+ * of the casters' bounded boxes (1 where they have none). */
+static double view_unit(const struct casters *c, const struct vg_view *view)
+{
+	struct vec3 centre;
+	if (!casters_centre(c, &centre))
+		return 1;
+	double u = vg_pixel_at(view, centre) * VG_PIXEL_FRACTION;
+	return u > 0 && isfinite(u) ? u : 1;
 }
 
 /* Light l as the point lights the pass shoots (appended to P->points):
@@ -1290,7 +1334,13 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 	struct casters c = { 0 };
 	find_casters(scene, &c);
 	st->ncasters = c.n;
-	struct pass P = { .scene = scene, .w = w, .casters = &c, .view = view };
+	struct vg_view scaled;
+	if (view) {	/* texels in the casters' unit: scale-covariant maps */
+		scaled = *view;
+		scaled.unit = view_unit(&c, view);
+	}
+	struct pass P = { .scene = scene, .w = w, .casters = &c,
+			  .view = view ? &scaled : NULL };
 	if (c.n)
 		setup_lights(&P, st);
 	if (!P.nlights) {
@@ -1321,7 +1371,7 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 	for (size_t i = 0; i < P.nlights; i++)
 		if (P.lights[i].refract)
 			m->covering[m->ncovering++] = P.lights[i].source;
-	build_maps(m, res, P.njobs, &scene->global.caustics, threads);
+	build_maps(m, res, P.njobs, &scene->global.caustics, P.view, threads);
 	for (size_t j = 0; j < P.njobs; j++)
 		lp_result_fini(&res[j]);
 	cs_free(res);

@@ -691,25 +691,42 @@ static double kernel_reach(const double cov[3], const double fan[4][2])
 	return reach;
 }
 
-/* A ray whose kernel lies within half a view texel of its centre goes to
- * the block's bins as a point (viewgrid.h); false: it is a splat.  A ray
- * the wavefront has not focused (its footprint at least 1 / VG_FOCUS of
- * the unperturbed one a0) lights no brighter than the direct light does,
- * so finer bins cost the eye pass nothing and keep a shadow's edge as
- * sharp as half a view texel. */
-static bool add_point(struct lp_scratch *s, const struct vg_view *view,
-		      struct lp_result *out, const struct rec *r,
-		      const struct lp_hitpos *centre, const double cov[3],
-		      const double fan[4][2], double area)
+/* The view texel level of ray r of footprint area: a ray the wavefront
+ * has not focused (its footprint at least 1 / VG_FOCUS of the unperturbed
+ * one a0) lights no brighter than the direct light does, so finer texels
+ * cost the eye pass nothing and keep a shadow's edge sharper. */
+static int view_level(const struct vg_view *view, const struct rec *r,
+		      double area)
 {
 	int level = vg_level(view, r->pos.p);
-	if (VG_FOCUS * area >= r->a0 && level > VG_LEVEL_MIN)
-		level--;
-	if (!(kernel_reach(cov, fan) <= 0.5 * ldexp(1, level)) ||
-	    !vg_bins_add(&s->bins, r->chart, level, centre->u, centre->v,
+	if (VG_FOCUS * area >= r->a0)
+		level = level - VG_UNFOCUSED_FINER > VG_LEVEL_MIN ?
+			level - VG_UNFOCUSED_FINER : VG_LEVEL_MIN;
+	return level;
+}
+
+/* A ray whose kernel lies within half its view texel (side, of level) of
+ * its centre goes to the block's bins as a point (viewgrid.h); false: it
+ * is a splat. */
+static bool add_point(struct lp_scratch *s, struct lp_result *out,
+		      const struct rec *r, const struct lp_hitpos *centre,
+		      const double cov[3], const double fan[4][2], int level,
+		      double side)
+{
+	if (!(kernel_reach(cov, fan) <= 0.5 * side) ||
+	    !vg_bins_add(&s->bins, r->chart, level, side, centre->u, centre->v,
 			 r->power))
 		return false;
 	out->points++;
+	float c[3] = { (float)cov[0], (float)cov[1], (float)cov[2] };
+	double det = (double)c[0] * (double)c[2] - (double)c[1] * (double)c[1];
+	CS_GROW(out->point_areas, out->cap_point_areas, out->npoint_areas + 1);
+	out->point_areas[out->npoint_areas++] = (float)sqrt(fmax(0, det));
+	if (!out->nruns || out->area_runs[out->nruns - 1].chart != r->chart) {
+		CS_GROW(out->area_runs, out->cap_runs, out->nruns + 1);
+		out->area_runs[out->nruns++] = (struct lp_area_run){ r->chart, 0 };
+	}
+	out->area_runs[out->nruns - 1].n++;
 	for (int k = 0; k < 3; k++) {
 		out->power_carried[k] += r->power[k];
 		out->power_shadow[k] += r->shadow ? r->power[k] : 0;
@@ -749,8 +766,10 @@ static void splat_own_recs(struct lp_scratch *s, const struct region *g,
 		struct lp_hitpos centre = r->pos;
 		if (banded)
 			footprint_centre(&centre, nb);
-		if (!view || !add_point(s, view, out, r, &centre, cov,
-					banded ? NULL : fan, area))
+		int level = view ? view_level(view, r, area) : 0;
+		double side = view ? vg_texel(view, level) : 0;
+		if (!view || !add_point(s, out, r, &centre, cov,
+					banded ? NULL : fan, level, side))
 			add_splat(out, r, &centre, cov, banded ? NULL : fan);
 	}
 }
@@ -851,5 +870,7 @@ void lp_result_fini(struct lp_result *r)
 {
 	cs_free(r->splats);
 	cs_free(r->bins);
+	cs_free(r->point_areas);
+	cs_free(r->area_runs);
 	memset(r, 0, sizeof *r);
 }

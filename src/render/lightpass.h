@@ -114,6 +114,15 @@ struct lp_result {
 	struct vg_bin *bins;
 	size_t nbins;
 	uint64_t points;	/* rays binned */
+	/* their footprint areas as a splat's would count in the chart's
+	 * median (caustics.c), in runs of one chart each */
+	float *point_areas;
+	size_t npoint_areas, cap_point_areas;
+	struct lp_area_run {
+		uint64_t chart;
+		size_t n;
+	} *area_runs;
+	size_t nruns, cap_runs;
 	double point_power[3];	/* theirs, each rounded to float as a
 				 * splat's is */
 	uint64_t rays_shot, rays_to_casters;

@@ -18,28 +18,40 @@ void vg_view_init(struct vg_view *v, const struct sc_camera *cam, int width,
 {
 	double w = width > 0 ? width : 1, h = height > 0 ? height : 1;
 	double d = v3_length(cam->direction);
-	double side = fmin(v3_length(cam->right) / w, v3_length(cam->up) / h);
+	/* the geometric mean of the pixel's sides: an oblique view stretches
+	 * its footprint on the receiver along one of them, and a film whose
+	 * right and up do not fit its aspect has unequal ones */
+	double side = sqrt(v3_length(cam->right) / w * (v3_length(cam->up) / h));
 	v->ortho = cam->kind == CAM_ORTHOGRAPHIC;
 	v->location = cam->location;
 	v->axis = d > 0 ? v3_scale(cam->direction, 1 / d) : v3(0, 0, 1);
 	/* a perspective pixel spans side / d per unit of depth on the axis,
 	 * and no less off it (the image plane is flat) */
 	v->pixel = v->ortho ? side : d > 0 ? side / d : 0;
+	v->unit = 1;
+}
+
+double vg_texel(const struct vg_view *v, int level)
+{
+	return ldexp(v->unit, level);
+}
+
+double vg_pixel_at(const struct vg_view *v, struct vec3 p)
+{
+	if (v->ortho)
+		return v->pixel;
+	/* behind the camera nothing is seen: the distance still gives a
+	 * sensible grain */
+	double depth = fabs(v3_dot(v3_sub(p, v->location), v->axis));
+	return v->pixel * fmax(depth, 1e-300);
 }
 
 int vg_level(const struct vg_view *v, struct vec3 p)
 {
-	double pixel = v->pixel;
-	if (!v->ortho) {
-		/* behind the camera nothing is seen: the distance still
-		 * gives a sensible grain */
-		double depth = fabs(v3_dot(v3_sub(p, v->location), v->axis));
-		pixel *= fmax(depth, 1e-300);
-	}
-	pixel *= VG_PIXEL_FRACTION;
+	double pixel = vg_pixel_at(v, p) * VG_PIXEL_FRACTION / v->unit;
 	if (!(pixel > 0) || !isfinite(pixel))
 		return pixel > 0 ? VG_LEVEL_MAX : VG_LEVEL_MIN;
-	int k = ilogb(pixel);	/* 2^k <= pixel < 2^(k + 1) */
+	int k = ilogb(pixel);	/* unit 2^k <= pixel < unit 2^(k + 1) */
 	return k < VG_LEVEL_MIN ? VG_LEVEL_MIN : k > VG_LEVEL_MAX ? VG_LEVEL_MAX : k;
 }
 
@@ -101,10 +113,10 @@ static void add_one(struct vg_bins *b, uint64_t chart, int32_t x, int32_t y,
 		p[c] += (float)(w * power[c]);
 }
 
-bool vg_bins_add(struct vg_bins *b, uint64_t chart, int level, double u,
-		 double v, const double power[3])
+bool vg_bins_add(struct vg_bins *b, uint64_t chart, int level, double side,
+		 double u, double v, const double power[3])
 {
-	double inv = ldexp(1, -level);
+	double inv = 1 / side;
 	double fx = u * inv - 0.5, fy = v * inv - 0.5;
 	if (!(fabs(fx) < COORD_LIMIT && fabs(fy) < COORD_LIMIT))
 		return false;

@@ -13,9 +13,10 @@
  * Power is kept exactly; the map there is as fine as the pixels and no
  * finer, and a stack of a thousand sub-texel splats costs four bins.
  *
- * A view texel side is 2^k world units, k = vg_level at the point: the
- * largest power of two not above VG_PIXEL_FRACTION times the smaller
- * side of the pixel footprint seen straight from the camera (rays seen
+ * A view texel side is unit * 2^k, k = vg_level at the point: the
+ * largest such length not above VG_PIXEL_FRACTION times the geometric
+ * mean side of the pixel footprint seen straight from the camera, across
+ * the view ray (rays seen
  * through glass or a mirror magnify it differently: their caustic comes
  * out at the direct view's resolution).
  */
@@ -30,9 +31,12 @@
 /* View texel per pixel footprint, at most (the texel is this down to half
  * of it). */
 #define VG_PIXEL_FRACTION 1.0
-/* Rays focused less than this (footprint over unperturbed footprint) go
- * to the level below, half the side (lightpass.c). */
+/* Rays focused less than VG_FOCUS times (unperturbed footprint over
+ * footprint) go VG_UNFOCUSED_FINER levels finer (lightpass.c): they light
+ * no brighter than the direct light, so the eye pass samples them well at
+ * any grain, and a shadow's edge keeps half a pixel's sharpness. */
 #define VG_FOCUS 2.0
+#define VG_UNFOCUSED_FINER 1
 /* Levels outside [VG_LEVEL_MIN, VG_LEVEL_MAX] are clamped to them. */
 #define VG_LEVEL_MIN (-60)
 #define VG_LEVEL_MAX 60
@@ -43,14 +47,22 @@ struct vg_view {
 	struct vec3 location, axis;	/* axis: unit viewing direction */
 	/* pixel side: per unit of depth (perspective) or in world units */
 	double pixel;
+	/* the length whose powers of two are the view texels: the pixel
+	 * footprint at the casters (caustics.c), which the scene scales
+	 * with, so that a scene scaled by any factor gets the same maps,
+	 * scaled, and a texel there is exactly VG_PIXEL_FRACTION pixels */
+	double unit;
 };
 
-/* The view of camera cam on a width x height film. */
+/* The view of camera cam on a width x height film (unit 1). */
 void vg_view_init(struct vg_view *v, const struct sc_camera *cam, int width,
 		  int height);
 
-/* The view texel level at world point p (its side is ldexp(1, level)). */
+/* The pixel footprint across the view ray at world point p. */
+double vg_pixel_at(const struct vg_view *v, struct vec3 p);
+/* The view texel level at world point p, and a level's texel side. */
 int vg_level(const struct vg_view *v, struct vec3 p);
+double vg_texel(const struct vg_view *v, int level);
 
 /* One view texel's power from one block of rays. */
 struct vg_bin {
@@ -72,10 +84,10 @@ void vg_bins_reset(struct vg_bins *b);
 void vg_bins_fini(struct vg_bins *b);
 
 /* Adds power at chart point (u, v) of chart, split bilinearly between the
- * four texel centres of level around it (texel (x, y) has its centre at
- * ((x + 0.5), (y + 0.5)) times the side).  False, adding nothing, where
+ * four texel centres of level (texel side `side`) around it (texel (x, y)
+ * has its centre at ((x + 0.5), (y + 0.5)) times the side).  False, adding nothing, where
  * the point lies beyond the range of texel coordinates. */
-bool vg_bins_add(struct vg_bins *b, uint64_t chart, int level, double u,
-		 double v, const double power[3]);
+bool vg_bins_add(struct vg_bins *b, uint64_t chart, int level, double side,
+		 double u, double v, const double power[3]);
 
 #endif

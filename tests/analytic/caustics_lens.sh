@@ -1,14 +1,17 @@
 # Issue 19: a ball lens at its paraxial focus (caustics_lens.csc) must
 # converge.  Geometric optics with Fresnel gives the power within r =
 # 0.25, 0.5, 1, 1.4 of the focus (times the direct irradiance; at 1.4 the
-# lit ring outside the shadow adds pi (1.4^2 - 1)); the rendered power,
-# with the issue's 300 x 300 adaptive AA, must not grow away from them as
-# the photon spacing S shrinks (each radius's error at S/2 at most 0.15
-# percentage points above the error at S) and must be within 0.5 % from
-# S = 0.002 on.  Before the maps were bounded by the pixels (viewgrid.h)
-# the focus's texels outran the eye pass's samples: +0.4 +0.4 +1.9 % at r
-# = 0.25 for S = 0.008, 0.004, 0.002, +11 % at 0.001.  The denser points
-# (0.001, 0.0005) are bench/run's lens sweep.
+# lit ring outside the shadow adds pi (1.4^2 - 1)); encircled --edge 1,1
+# adds what the pixels' averaging of the shadow's unit step at r = 1 puts
+# inside the circles (+0.40 % at r = 1 here).  The rendered power, with
+# the issue's 300 x 300 adaptive AA, must not grow away from them as the
+# photon spacing S shrinks (each radius's |error| at S/2 at most 0.1
+# percentage points above that at S) and must be within 0.5 % from S =
+# 0.002 on; it is within 0.14 % at every point (0.08 % from 0.002 on).
+# Before the maps were bounded by the pixels (viewgrid.h) the focus's
+# texels outran the eye pass's samples: -0.73, -0.18, +1.93 % at r = 0.25
+# for S = 0.008, 0.004, 0.002 (+11 % at 0.001).  The denser points
+# (0.001, 0.0005) are bench/run's lens sweep (timeerr/converge).
 . "$(dirname "$0")/common.bash"
 encircled=$(dirname "$IMGDIFF")/encircled
 want=1.7834,2.2239,2.4980,5.5772
@@ -16,7 +19,7 @@ prev=
 for s in 0.008 0.004 0.002; do
 	render "lens$s.exr" "$here/caustics_lens.csc" -W 300 -H 300 -j 2 \
 		-D Spacing=$s
-	"$encircled" --span 3 --want $want --tol 1 "$TEST_TMP/lens$s.exr" \
+	"$encircled" --span 3 --want $want --edge 1,1 --tol 1 "$TEST_TMP/lens$s.exr" \
 		0.25 0.5 1 1.4 >"$TEST_TMP/lens$s.txt" || {
 		echo "encircled failed on S = $s"; cat "$TEST_TMP/lens$s.txt"; exit 1; }
 	errs=$(awk '{ e = $8; sub(/^\+/, "", e); printf "%s ", e }' "$TEST_TMP/lens$s.txt")
@@ -29,7 +32,7 @@ for s in 0.008 0.004 0.002; do
 				printf "S = %s, radius %d: |error| %s %% > 0.5 %%\n", s, i, a; bad = 1 }
 			if (prev != "") {
 				b = p[i] < 0 ? -p[i] : p[i]
-				if (a > b + 0.15) {
+				if (a > b + 0.1) {
 					printf "S = %s, radius %d: error rose from %s to %s %%\n", s, i, p[i], e[i]; bad = 1 }
 			}
 		}
