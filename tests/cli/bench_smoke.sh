@@ -38,6 +38,9 @@ for h in '## References' '## Against POV-Ray' '## Scaling exponents'; do
 	grep -qF "$h" "$out/summary.md" || die "summary.md lacks '$h'"
 done
 grep -q '^| triangles |' "$out/summary.md" || die "summary.md has no triangle exponent"
+awk -F'\t' 'NR > 1 && $1 == "cscene" && $4 > 0 && $10 >= 0 { ok = 1 } END { exit !ok }' \
+	"$out/converge.tsv" || die "converge.tsv has no good cscene row"
+grep -qF '## Convergence on the ball lens' "$out/summary.md" || die "summary.md lacks the convergence sweep"
 self=$("$build/bench/timeerr/errmetric" "$out/refs/lens.exr" "$out/refs/lens.exr" "$out/refs/lens.off.exr") ||
 	die "errmetric failed"
 # shellcheck disable=SC2086
