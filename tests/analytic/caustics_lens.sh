@@ -15,8 +15,12 @@
 . "$(dirname "$0")/common.bash"
 encircled=$(dirname "$IMGDIFF")/encircled
 want=1.7834,2.2239,2.4980,5.5772
+spacings="0.008 0.004 0.002"
+# the sanitizer build checks the binning's memory, not the convergence:
+# one spacing (a minute and a half for all three on a loaded machine)
+case $CSCENE in *build-asan/*) spacings=0.008 ;; esac
 prev=
-for s in 0.008 0.004 0.002; do
+for s in $spacings; do
 	render "lens$s.exr" "$here/caustics_lens.csc" -W 300 -H 300 -j 2 \
 		-D Spacing=$s
 	"$encircled" --span 3 --want $want --edge 1,1 --tol 1 "$TEST_TMP/lens$s.exr" \
