@@ -3,8 +3,12 @@
  * caustics, builds each light's item buffer and ray grid (density from
  * the scene's caustics {} or POV-Ray photons {} settings), runs the
  * wavefront blocks of all lights on the threads, and rasterises the
- * splats into one sparse illumination map per receiving chart.  Tracing
- * and footprints are lightpass.c's, kernels splat.c's, maps imap.c's.
+ * splats into one sparse illumination map per receiving chart.  Given the
+ * camera (caustics_build_viewed), rays whose kernel fits in a pixel-sized
+ * view texel arrive as per-block bins instead and go to the chart's view
+ * maps (viewgrid.h), so no map is finer than the image can show.
+ * Tracing and footprints are lightpass.c's, kernels splat.c's, maps
+ * imap.c's.
  *
  * Results do not depend on the thread count: blocks are independent, and
  * each map texel sums its splats in one fixed order (light, block, ray).

@@ -10,8 +10,10 @@
  * belong to the same wavefront; from those the footprint of the ray on the
  * receiver is estimated, and the ray becomes one splat: power, chart
  * position, the fan of offsets to its neighbours' hits and the footprint
- * covariance.  Rasterising splats into maps is the
- * caller's (caustics.c).
+ * covariance; or, where the scene's view is given and the kernel fits in
+ * half a view texel, a point added to the block's view texel bins
+ * (viewgrid.h).  Rasterising splats into maps is the caller's
+ * (caustics.c).
  *
  * Work is cut into blocks of LP_BLOCK x LP_BLOCK cells; a block traces a
  * one-cell apron around itself for its neighbours, so blocks are
