@@ -16,6 +16,7 @@
 #include "base/hash.h"
 #include "render/lightpass.h"
 #include "render/pattern.h"
+#include "render/splat.h"
 #include "scene/kind.h"
 #include "spectral/optics.h"
 
@@ -62,6 +63,7 @@ struct lp_scratch {
 	} *first_hits;
 	size_t cap_first_hits;
 	struct branch stack[MAX_BRANCHES];
+	struct vg_bins bins;	/* the block's point deposits */
 };
 
 /* The cell a ray starts from: its geometry and its share of the light. */
@@ -668,9 +670,65 @@ static bool add_spectral_spread(const struct lp_hitpos *c,
 	return true;
 }
 
-static void splat_own_recs(const struct lp_scratch *s, const struct region *g,
+/* How far the ray's kernel reaches from its centre, in chart units: the
+ * tent's to its farthest neighbour, a gaussian's to its cutoff. */
+static double kernel_reach(const double cov[3], const double fan[4][2])
+{
+	if (!fan)
+		return SPLAT_CUTOFF * sqrt(fmax(0, cov[0] + cov[2]));
+	double reach = 0;
+	for (int k = 0; k < 4; k++)
+		reach = fmax(reach, hypot(fan[k][0], fan[k][1]));
+	return reach;
+}
+
+/* The view texel level of ray r of footprint area: a ray the wavefront
+ * has not focused (its footprint at least 1 / VG_FOCUS of the unperturbed
+ * one a0) lights no brighter than the direct light does, so finer texels
+ * cost the eye pass nothing and keep a shadow's edge sharper. */
+static int view_level(const struct vg_view *view, const struct rec *r,
+		      double area)
+{
+	int level = vg_level(view, r->pos.p);
+	if (VG_FOCUS * area >= r->a0)
+		level = level - VG_UNFOCUSED_FINER > VG_LEVEL_MIN ?
+			level - VG_UNFOCUSED_FINER : VG_LEVEL_MIN;
+	return level;
+}
+
+/* A ray whose kernel lies within half its view texel (side, of level) of
+ * its centre goes to the block's bins as a point (viewgrid.h); false: it
+ * is a splat. */
+static bool add_point(struct lp_scratch *s, struct lp_result *out,
+		      const struct rec *r, const struct lp_hitpos *centre,
+		      const double cov[3], const double fan[4][2], int level,
+		      double side)
+{
+	if (!(kernel_reach(cov, fan) <= 0.5 * side) ||
+	    !vg_bins_add(&s->bins, r->chart, level, side, centre->u, centre->v,
+			 r->power))
+		return false;
+	out->points++;
+	float c[3] = { (float)cov[0], (float)cov[1], (float)cov[2] };
+	double det = (double)c[0] * (double)c[2] - (double)c[1] * (double)c[1];
+	CS_GROW(out->point_areas, out->cap_point_areas, out->npoint_areas + 1);
+	out->point_areas[out->npoint_areas++] = (float)sqrt(fmax(0, det));
+	if (!out->nruns || out->area_runs[out->nruns - 1].chart != r->chart) {
+		CS_GROW(out->area_runs, out->cap_runs, out->nruns + 1);
+		out->area_runs[out->nruns++] = (struct lp_area_run){ r->chart, 0 };
+	}
+	out->area_runs[out->nruns - 1].n++;
+	for (int k = 0; k < 3; k++) {
+		out->power_carried[k] += r->power[k];
+		out->power_shadow[k] += r->shadow ? r->power[k] : 0;
+		out->point_power[k] += (double)(float)r->power[k];
+	}
+	return true;
+}
+
+static void splat_own_recs(struct lp_scratch *s, const struct region *g,
 			   const struct lp_block *b, int nwaves,
-			   struct lp_result *out)
+			   const struct vg_view *view, struct lp_result *out)
 {
 	int32_t ncells = g->w * g->h;
 	for (size_t i = 0; i < s->nrecs; i++) {
@@ -691,7 +749,7 @@ static void splat_own_recs(const struct lp_scratch *s, const struct region *g,
 		for (int k = 0; k < 4; k++)
 			nb[k] = nr[k] ? &nr[k]->pos : NULL;
 		double cov[3], fan[4][2];
-		lp_footprint(&r->pos, nb, r->a0, cov);
+		double area = lp_footprint(&r->pos, nb, r->a0, cov);
 		lp_fan(&r->pos, nb, r->a0, fan);
 		bool banded = add_spectral_spread(&r->pos,
 			wave + 1 < nwaves ? find_rec(s, r->sig, r->cell + ncells) : NULL,
@@ -699,7 +757,11 @@ static void splat_own_recs(const struct lp_scratch *s, const struct region *g,
 		struct lp_hitpos centre = r->pos;
 		if (banded)
 			footprint_centre(&centre, nb);
-		add_splat(out, r, &centre, cov, banded ? NULL : fan);
+		int level = view ? view_level(view, r, area) : 0;
+		double side = view ? vg_texel(view, level) : 0;
+		if (!view || !add_point(s, out, r, &centre, cov,
+					banded ? NULL : fan, level, side))
+			add_splat(out, r, &centre, cov, banded ? NULL : fan);
 	}
 }
 
@@ -745,7 +807,15 @@ void lp_trace_block(const struct lp_scene *S, const struct lp_light *L,
 				trace_cell(&t, b->face, x, y, own, out);
 			}
 	index_cells(s, (size_t)ncells * (size_t)L->nwaves);
-	splat_own_recs(s, &g, b, L->nwaves, out);
+	vg_bins_reset(&s->bins);
+	splat_own_recs(s, &g, b, L->nwaves, S->view, out);
+	if (s->bins.n) {	/* kept at their size: the block's result */
+		size_t n = out->nbins + s->bins.n;
+		out->bins = cs_realloc(out->bins, n * sizeof *out->bins);
+		memcpy(out->bins + out->nbins, s->bins.bins,
+		       s->bins.n * sizeof *out->bins);
+		out->nbins = n;
+	}
 }
 
 size_t lp_blocks(const struct lp_light *L, struct lp_block **out)
@@ -783,11 +853,15 @@ void lp_scratch_free(struct lp_scratch *s)
 	cs_free(s->recs);
 	cs_free(s->first);
 	cs_free(s->first_hits);
+	vg_bins_fini(&s->bins);
 	cs_free(s);
 }
 
 void lp_result_fini(struct lp_result *r)
 {
 	cs_free(r->splats);
+	cs_free(r->bins);
+	cs_free(r->point_areas);
+	cs_free(r->area_runs);
 	memset(r, 0, sizeof *r);
 }

@@ -10,8 +10,10 @@
  * belong to the same wavefront; from those the footprint of the ray on the
  * receiver is estimated, and the ray becomes one splat: power, chart
  * position, the fan of offsets to its neighbours' hits and the footprint
- * covariance.  Rasterising splats into maps is the
- * caller's (caustics.c).
+ * covariance; or, where the scene's view is given and the kernel fits in
+ * half a view texel, a point added to the block's view texel bins
+ * (viewgrid.h).  Rasterising splats into maps is the caller's
+ * (caustics.c).
  *
  * Work is cut into blocks of LP_BLOCK x LP_BLOCK cells; a block traces a
  * one-cell apron around itself for its neighbours, so blocks are
@@ -26,6 +28,7 @@
 #include "base/vec.h"
 #include "render/itembuf.h"
 #include "render/light.h"
+#include "render/viewgrid.h"
 #include "scene/scene.h"
 
 #define LP_BLOCK 32
@@ -46,6 +49,9 @@ struct lp_scene {
 	int max_depth;
 	double min_power;	/* of a ray's starting power */
 	bool negative_shadows;	/* paper 3.3 */
+	/* the camera's view (viewgrid.h): splats that fit in one view
+	 * texel are binned as points; NULL: every ray is a splat */
+	const struct vg_view *view;
 };
 
 /* One light's ray grids and spectral split. */
@@ -106,6 +112,21 @@ struct lp_splat {
 struct lp_result {
 	struct lp_splat *splats;
 	size_t nsplats, cap;
+	/* the rays that fit in one view texel, as view texel bins */
+	struct vg_bin *bins;
+	size_t nbins;
+	uint64_t points;	/* rays binned */
+	/* their footprint areas as a splat's would count in the chart's
+	 * median (caustics.c), in runs of one chart each */
+	float *point_areas;
+	size_t npoint_areas, cap_point_areas;
+	struct lp_area_run {
+		uint64_t chart;
+		size_t n;
+	} *area_runs;
+	size_t nruns, cap_runs;
+	double point_power[3];	/* theirs, each rounded to float as a
+				 * splat's is */
 	uint64_t rays_shot, rays_to_casters;
 	double power_sent[3];	/* leaving toward the casters */
 	double power_carried[3];	/* arriving at receivers (splats) */
