@@ -62,11 +62,15 @@ static void set_why(char why[AFILE_WHY_MAX], const char *path,
 	snprintf(why, AFILE_WHY_MAX, "'%s' %s", path, what);
 }
 
-/* The target with a link resolved: realpath's (malloc'd), or a copy. */
+/* The target with a link resolved: realpath's (malloc'd), or a copy.  A
+ * link to what is no regular file stays as given: /dev/stdout leads to
+ * /proc/self/fd/1, which may be a pipe that realpath cannot name. */
 static char *resolve(const char *path, char why[AFILE_WHY_MAX])
 {
 	struct stat st;
 	if (lstat(path, &st) != 0 || !S_ISLNK(st.st_mode))
+		return cs_strdup(path);
+	if (stat(path, &st) == 0 && !S_ISREG(st.st_mode))
 		return cs_strdup(path);
 	char *real = realpath(path, NULL);
 	if (!real) {

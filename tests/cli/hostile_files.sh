@@ -56,6 +56,14 @@ is_png got.png || die "the FIFO's reader got no PNG"
 expect_status 2; expect_stderr "'fifo.png' is a FIFO that no process reads"
 [ -p fifo.png ] || die "fifo.png is no longer a FIFO"
 
+# /dev/stdout, a link to /proc/self/fd/1: a pipe is written in place
+# (realpath cannot name it), a regular file through the link
+"$CSCENE" --export-pov /dev/stdout s.csc | grep -q '^#version 3.7;' ||
+	die "--export-pov /dev/stdout into a pipe wrote no scene"
+"$CSCENE" --export-pov /dev/stdout s.csc >redirected.pov || die "--export-pov /dev/stdout >file: status $?"
+grep -q '^#version 3.7;' redirected.pov || die "--export-pov /dev/stdout >file wrote no scene"
+[ -L /dev/stdout ] || die "/dev/stdout is no longer a link"
+
 # a FIFO as the scene or as an include: refused, not waited on
 mkfifo f.csc f.inc
 "${T[@]}" --check f.csc 2>"$TEST_TMP/stderr"; status=$?
