@@ -62,9 +62,9 @@ static size_t count_crossings(const struct bvh *b, struct vec3 p,
 	struct bvh_ray r;
 	struct bvh_hit h;
 	size_t n = 0;
-	cs_real last = -INFINITY, tmin = 0;
+	cs_real last = -HUGE_VAL, tmin = 0;
 	for (;;) {
-		bvh_ray_init(&r, p, dir, tmin, INFINITY);
+		bvh_ray_init(&r, p, dir, tmin, HUGE_VAL);
 		if (!bvh_intersect(b, &r, &h, NULL, NULL))
 			return n;
 		tmin = h.t;

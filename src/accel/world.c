@@ -544,7 +544,7 @@ static cs_real bounds_volume(const struct shape *s)
 {
 	struct aabb b;
 	if (!shape_bounds(s, &b))
-		return INFINITY;
+		return HUGE_VAL;
 	struct vec3 e = v3_sub(b.hi, b.lo);
 	return e.x * e.y * e.z;
 }

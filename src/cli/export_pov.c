@@ -612,7 +612,7 @@ static cs_real mean_scale(const struct xform *x)
 static void write_cosine_normal(struct pov *p, const struct sc_normal *n)
 {
 	const struct sc_pattern *pat = &n->pattern;
-	cs_real total = cosine_total_amplitude(pat), shortest = INFINITY;
+	cs_real total = cosine_total_amplitude(pat), shortest = HUGE_VAL;
 	for (size_t i = 0; i < pat->nwaves; i++)
 		if (pat->waves[i].wavelength != 0)
 			shortest = fmin(shortest, fabs(pat->waves[i].wavelength));

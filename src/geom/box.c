@@ -74,7 +74,7 @@ struct slab_hits {
 static bool box_slabs(struct vec3 lo, struct vec3 hi, const struct geom_ray *r,
 		      struct slab_hits *sh)
 {
-	sh->t0 = -INFINITY, sh->t1 = INFINITY;
+	sh->t0 = -HUGE_VAL, sh->t1 = HUGE_VAL;
 	sh->f0 = sh->f1 = -1;
 	for (int a = 0; a < 3; a++) {
 		cs_real o = v3_get(r->org, a), d = v3_get(r->dir, a);

@@ -238,7 +238,7 @@ static void cap_hit(const struct geom_ray *r, struct best *b, cs_real z,
 static bool cone_intersect(const struct shape *s, const struct geom_ray *r,
 			   struct geom_hit *h)
 {
-	struct best b = { INFINITY, -1 };
+	struct best b = { HUGE_VAL, -1 };
 	side_hits(s, r, &b);
 	if (!data(s)->open) {
 		cap_hit(r, &b, 0, data(s)->r0, 1);

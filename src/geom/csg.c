@@ -136,8 +136,8 @@ bool csg_bounds(const struct shape *s, struct aabb *out)
 		return true;
 	case CSG_INTERSECTION:
 		/* the overlap of the bounded children holds it */
-		all = (struct aabb){ v3(-INFINITY, -INFINITY, -INFINITY),
-				     v3(INFINITY, INFINITY, INFINITY) };
+		all = (struct aabb){ v3(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL),
+				     v3(HUGE_VAL, HUGE_VAL, HUGE_VAL) };
 		for (size_t i = 0; i < s->u.csg.nchildren; i++) {
 			if (!shape_bounds(s->u.csg.children[i], &b))
 				continue;

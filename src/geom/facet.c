@@ -43,9 +43,12 @@ bool geom_facet_watertight(struct vec3 org, struct vec3 dir, struct vec3 a,
 	cs_real U = cx * by - cy * bx, V = ax * cy - ay * cx;
 	cs_real W = bx * ay - by * ax;
 	if (U == 0 || V == 0 || W == 0) {
-		U = (cs_real)((long double)cx * by - (long double)cy * bx);
-		V = (cs_real)((long double)ax * cy - (long double)ay * cx);
-		W = (cs_real)((long double)bx * ay - (long double)by * ax);
+		U = (cs_real)((long double)cx * (long double)by -
+			      (long double)cy * (long double)bx);
+		V = (cs_real)((long double)ax * (long double)cy -
+			      (long double)ay * (long double)cx);
+		W = (cs_real)((long double)bx * (long double)ay -
+			      (long double)by * (long double)ax);
 	}
 	if ((U < 0 || V < 0 || W < 0) && (U > 0 || V > 0 || W > 0))
 		return false;

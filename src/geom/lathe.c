@@ -71,7 +71,7 @@ static void lathe_read(struct sc_reader *r, struct sc_object *o)
  * and nearly so for the others */
 static bool lathe_extent(const struct sc_object *o, struct aabb *out)
 {
-	cs_real r = 0, lo = INFINITY, hi = -INFINITY;
+	cs_real r = 0, lo = HUGE_VAL, hi = -HUGE_VAL;
 	for (size_t i = 0; i < o->u.profile.npoints; i++) {
 		struct vec2 p = o->u.profile.points[i];
 		r = fmax(r, fabs(p.x));
@@ -290,7 +290,7 @@ static bool lathe_intersect(const struct shape *s, const struct geom_ray *r,
 	struct vec3 o = r->org, d = r->dir;
 	struct radial rd = { d.x * d.x + d.z * d.z, o.x * d.x + o.z * d.z,
 			     o.x * o.x + o.z * o.z };
-	struct lathe_best b = { INFINITY, 0, -1 };
+	struct lathe_best b = { HUGE_VAL, 0, -1 };
 	for (size_t k = 0; k < data(s)->nsegs; k++) {
 		const struct spline_seg *g = &data(s)->segs[k];
 		if (g->a.x == 0 && g->a.y == 0 && g->b.x == 0 && g->b.y == 0)

@@ -157,7 +157,7 @@ static bool polygon_init(struct shape *s, const struct sc_object *o,
 		}
 	}
 	add_edge(s, p[n - 1], p[start]);	/* close the last, if open */
-	struct vec2 lo = { INFINITY, INFINITY }, hi = { -INFINITY, -INFINITY };
+	struct vec2 lo = { HUGE_VAL, HUGE_VAL }, hi = { -HUGE_VAL, -HUGE_VAL };
 	for (size_t i = 0; i < 2 * data(s)->nedges; i++) {
 		struct vec2 q = data(s)->pts[i];
 		lo.x = fmin(lo.x, q.x), lo.y = fmin(lo.y, q.y);

@@ -320,7 +320,7 @@ static struct vec3 side_normal(const struct shape *s, const struct spline_seg *g
 static bool prism_intersect(const struct shape *s, const struct geom_ray *r,
 			    struct geom_hit *h)
 {
-	struct prism_best b = { INFINITY, 0, -1, v3(0, 0, 0) };
+	struct prism_best b = { HUGE_VAL, 0, -1, v3(0, 0, 0) };
 	cap_hits(s, r, &b);
 	if (data(s)->conic)
 		conic_side_hits(s, r, &b);

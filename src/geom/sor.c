@@ -221,7 +221,7 @@ static bool piece_range(const struct geom_ray *r, const struct radial *rd,
 			cs_real rmax, cs_real y0, cs_real y1, cs_real *lo,
 			cs_real *hi)
 {
-	*lo = -INFINITY, *hi = INFINITY;
+	*lo = -HUGE_VAL, *hi = HUGE_VAL;
 	cs_real dy = r->dir.y, oy = r->org.y;
 	if (dy != 0) {
 		cs_real a = (y0 - oy) / dy, b = (y1 - oy) / dy;
@@ -285,7 +285,7 @@ static bool sor_intersect(const struct shape *s, const struct geom_ray *r,
 	struct vec3 o = r->org, d = r->dir;
 	struct radial rd = { d.x * d.x + d.z * d.z, o.x * d.x + o.z * d.z,
 			     o.x * o.x + o.z * o.z };
-	struct sor_best b = { INFINITY, -1 };
+	struct sor_best b = { HUGE_VAL, -1 };
 	if (!data(s)->open) {
 		cap_hit(r, &rd, data(s)->ymin, data(s)->base_r2, 0, &b);
 		cap_hit(r, &rd, data(s)->ymax, data(s)->cap_r2, 1, &b);

@@ -242,8 +242,8 @@ void spline_orient(struct spline_seg *segs, size_t n)
 void spline_bounds(const struct spline_seg *segs, size_t n, struct vec2 *lo,
 		   struct vec2 *hi)
 {
-	*lo = (struct vec2){ INFINITY, INFINITY };
-	*hi = (struct vec2){ -INFINITY, -INFINITY };
+	*lo = (struct vec2){ HUGE_VAL, HUGE_VAL };
+	*hi = (struct vec2){ -HUGE_VAL, -HUGE_VAL };
 	for (size_t i = 0; i < n; i++) {
 		lo->x = fmin(lo->x, segs[i].lo.x), lo->y = fmin(lo->y, segs[i].lo.y);
 		hi->x = fmax(hi->x, segs[i].hi.x), hi->y = fmax(hi->y, segs[i].hi.y);
@@ -274,7 +274,7 @@ void spline_write_points(struct sc_writer *w, const char *prefix,
 
 struct aabb spline_profile_reach(const struct vec2 *p, size_t n)
 {
-	double r = 0, lo = INFINITY, hi = -INFINITY;
+	double r = 0, lo = HUGE_VAL, hi = -HUGE_VAL;
 	for (size_t i = 0; i < n; i++) {
 		r = fmax(r, fabs(p[i].x));
 		lo = fmin(lo, p[i].y);

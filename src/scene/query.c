@@ -71,8 +71,8 @@ bool sc_is_specular(const struct sc_object *o)
 
 static struct aabb unbounded(void)
 {
-	return (struct aabb){ v3(-INFINITY, -INFINITY, -INFINITY),
-			      v3(INFINITY, INFINITY, INFINITY) };
+	return (struct aabb){ v3(-HUGE_VAL, -HUGE_VAL, -HUGE_VAL),
+			      v3(HUGE_VAL, HUGE_VAL, HUGE_VAL) };
 }
 
 static struct aabb csg_box(const struct sc_object *o)
