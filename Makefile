@@ -89,6 +89,12 @@ test: test-programs
 # the sanitizers (after, not beside it: both use the two cores).
 check: test
 	$(MAKE) --no-print-directory test-asan
+	$(MAKE) --no-print-directory check-clang
+
+# The program built by clang with the house warnings as errors: the second
+# compiler catches what gcc lets through (-Wdouble-promotion above all).
+check-clang:
+	$(MAKE) --no-print-directory BUILD=build-clang CC=clang CFLAGS="-O2 -g -Werror" build-clang/cscene
 
 # The same suite under AddressSanitizer and UndefinedBehaviorSanitizer.
 SAN = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
@@ -127,9 +133,9 @@ uninstall:
 	rm -rf $(DESTDIR)$(DATADIR)
 
 clean:
-	rm -rf build build-asan cscene
+	rm -rf build build-asan build-clang cscene
 
-.PHONY: all test check test-asan check-heavy test-programs bench lint-man install uninstall clean
+.PHONY: all test check test-asan check-clang check-heavy test-programs bench lint-man install uninstall clean
 
 # The libFuzzer harness of tests/fuzz (clang; tests/fuzz/README runs it).
 FUZZ_SAN = -fsanitize=address,undefined -fno-sanitize-recover=all
