@@ -11,10 +11,12 @@
 
 #include <math.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "lang/ev.h"
+#include "lang/schema.h"
 #include "scene/kind.h"
 
 /* The row of the primitive spelt by keyword k (geom/kinds.c); NULL for
@@ -103,109 +105,146 @@ static struct sc_texture *own_texture(struct ev *E, struct ev_object *o)
 	return t;
 }
 
-static void photons_block(struct ev *E, const struct item *blk,
-			  struct ev_object *o)
+/* photons { target [SPACING_MULT] refraction B reflection B collect B
+ * pass_through B }: refraction and reflection, when given, override what
+ * a parent says (ev_bake.c). */
+static void photons_target(struct cursor *c, const struct item *it, void *obj)
 {
-	struct cursor c;
-	cur_init(&c, E, blk, "photons");
-	struct sc_photons *p = &o->o.photons;
-	for (const struct item *it; (it = cur_next(&c));) {
-		switch (it->kind == IT_KEYWORD ? it->kw : KW__COUNT) {
-		case KW_TARGET:
-			p->spacing_mult = cur_opt_float(&c, 1);
-			p->target = p->spacing_mult > 0;
-			break;
-		case KW_REFRACTION:
-			p->refraction = cur_opt_bool(&c);
-			o->refr_set = true;
-			break;
-		case KW_REFLECTION:
-			p->reflection = cur_opt_bool(&c);
-			o->refl_set = true;
-			break;
-		case KW_COLLECT:
-			p->collect = cur_opt_bool(&c);
-			break;
-		case KW_PASS_THROUGH:
-			p->pass_through = cur_opt_bool(&c);
-			break;
-		default:
-			cur_unexpected(&c, it);
-		}
-	}
+	(void)it;
+	struct sc_photons *p = &((struct ev_object *)obj)->o.photons;
+	p->spacing_mult = cur_opt_float(c, 1);
+	p->target = p->spacing_mult > 0;
 }
 
-static void material_modifier(struct ev *E, struct cursor *c,
-			      const struct item *it, struct ev_object *o)
+static void refraction_set(struct cursor *c, const struct item *it, void *obj)
 {
+	(void)c, (void)it;
+	((struct ev_object *)obj)->refr_set = true;
+}
+
+static void reflection_set(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)c, (void)it;
+	((struct ev_object *)obj)->refl_set = true;
+}
+
+#define OBJ(field) offsetof(struct ev_object, o.field)
+
+static const struct sch_param object_photons_rows[] = {
+	{ KW_TARGET, SCH_CUSTOM, SCH_NO_FIELD, .after = photons_target,
+	  .dflt = "off (1 when given)", .pov = "Photons" },
+	{ KW_REFRACTION, SCH_BOOL, OBJ(photons.refraction),
+	  .after = refraction_set, .dflt = "off", .pov = "Photons" },
+	{ KW_REFLECTION, SCH_BOOL, OBJ(photons.reflection),
+	  .after = reflection_set, .dflt = "off", .pov = "Photons" },
+	{ KW_COLLECT, SCH_BOOL, OBJ(photons.collect), .dflt = "on",
+	  .pov = "Photons" },
+	{ KW_PASS_THROUGH, SCH_BOOL, OBJ(photons.pass_through), .dflt = "off",
+	  .pov = "Photons" },
+};
+const struct sch_block sch_object_photons = {
+	.name = "object.photons", .kw = KW_PHOTONS, .parent = KW__COUNT,
+	.pov = "Reference:Object Modifiers", SCH_ROWS(object_photons_rows),
+};
+
+static void photons_block(struct cursor *oc, const struct item *blk,
+			  void *obj)
+{
+	struct cursor c;
+	cur_init(&c, oc->E, blk, "photons");
+	for (const struct item *it; (it = cur_next(&c));)
+		if (!sch_apply(&sch_object_photons, &c, it, obj))
+			cur_unexpected(&c, it);
+}
+
+static void texture(struct cursor *c, const struct item *it, void *obj)
+{
+	set_texture(c, it, obj, ev_texture(c->E, it, NULL));
+}
+
+static void pigment(struct cursor *c, const struct item *it, void *obj)
+{
+	struct sc_texture *t = own_texture(c->E, obj);
+	t->pigment = ev_pigment(c->E, it, t->pigment);
+}
+
+static void finish(struct cursor *c, const struct item *it, void *obj)
+{
+	struct sc_texture *t = own_texture(c->E, obj);
+	t->finish = ev_finish(c->E, it, t->finish);
+}
+
+static void normal(struct cursor *c, const struct item *it, void *obj)
+{
+	struct sc_texture *t = own_texture(c->E, obj);
+	t->normal = ev_normal(c->E, it, t->normal);
+}
+
+static void interior(struct cursor *c, const struct item *it, void *obj)
+{
+	struct ev_object *o = obj;
+	o->interior = ev_interior(c->E, it, o->interior);
+}
+
+static void material(struct cursor *c, const struct item *it, void *obj)
+{
+	struct ev_object *o = obj;
 	struct ev_material base = { NULL, o->interior };
-	struct ev_material *m = ev_material(E, it, &base);
+	struct ev_material *m = ev_material(c->E, it, &base);
 	if (m->texture)
 		set_texture(c, it, o, m->texture);
 	o->interior = m->interior;
 }
 
-static bool block_modifier(struct cursor *c, const struct item *it,
-			   struct ev_object *o)
+static void hollow_set(struct cursor *c, const struct item *it, void *obj)
 {
-	struct ev *E = c->E;
-	switch (it->kw) {
-	case KW_TEXTURE:
-		set_texture(c, it, o, ev_texture(E, it, NULL));
-		return true;
-	case KW_PIGMENT: {
-		struct sc_texture *t = own_texture(E, o);
-		t->pigment = ev_pigment(E, it, t->pigment);
-		return true;
-	}
-	case KW_FINISH: {
-		struct sc_texture *t = own_texture(E, o);
-		t->finish = ev_finish(E, it, t->finish);
-		return true;
-	}
-	case KW_NORMAL: {
-		struct sc_texture *t = own_texture(E, o);
-		t->normal = ev_normal(E, it, t->normal);
-		return true;
-	}
-	case KW_INTERIOR:
-		o->interior = ev_interior(E, it, o->interior);
-		return true;
-	case KW_MATERIAL:
-		material_modifier(E, c, it, o);
-		return true;
-	case KW_PHOTONS:
-		photons_block(E, it, o);
-		return true;
-	case KW_BOUNDED_BY:
-		/* a bounding hint: cscene builds its own bounds */
-		return true;
-	case KW_CLIPPED_BY:
-		ev_unsupported(E, it->span, it->frame, "'clipped_by'");
-	default:
-		return false;
-	}
+	(void)c, (void)it;
+	((struct ev_object *)obj)->hollow_set = true;
 }
 
-static bool flag_modifier(struct cursor *c, const struct item *it,
-			  struct ev_object *o)
+/* each inverse turns the object inside out again */
+static void inverse(struct cursor *c, const struct item *it, void *obj)
 {
-	struct sc_object *s = &o->o;
-	switch (it->kw) {
-	case KW_NO_SHADOW: s->no_shadow = true; return true;
-	case KW_NO_IMAGE: s->no_image = cur_opt_bool(c); return true;
-	case KW_NO_REFLECTION: s->no_reflection = cur_opt_bool(c); return true;
-	case KW_DOUBLE_ILLUMINATE:
-		s->double_illuminate = cur_opt_bool(c);
-		return true;
-	case KW_HOLLOW:
-		s->hollow = cur_opt_bool(c);
-		o->hollow_set = true;
-		return true;
-	case KW_INVERSE: s->inverse = !s->inverse; return true;
-	default: return false;
-	}
+	(void)c, (void)it;
+	struct sc_object *s = &((struct ev_object *)obj)->o;
+	s->inverse = !s->inverse;
 }
+
+/* bounded_by is a bounding hint: cscene builds its own bounds, so its
+ * row reads nothing. */
+static const struct sch_param object_rows[] = {
+	{ KW_TEXTURE, SCH_BLOCK, SCH_NO_FIELD, .after = texture,
+	  .pov = "Texture" },
+	{ KW_PIGMENT, SCH_BLOCK, SCH_NO_FIELD, .after = pigment,
+	  .pov = "Texture" },
+	{ KW_FINISH, SCH_BLOCK, SCH_NO_FIELD, .after = finish,
+	  .pov = "Texture" },
+	{ KW_NORMAL, SCH_BLOCK, SCH_NO_FIELD, .after = normal,
+	  .pov = "Texture" },
+	{ KW_INTERIOR, SCH_BLOCK, SCH_NO_FIELD, .after = interior,
+	  .pov = "Interior" },
+	{ KW_MATERIAL, SCH_BLOCK, SCH_NO_FIELD, .after = material,
+	  .pov = "Material" },
+	{ KW_PHOTONS, SCH_BLOCK, SCH_NO_FIELD, .after = photons_block,
+	  .pov = "Photons" },
+	{ KW_BOUNDED_BY, SCH_BLOCK, SCH_NO_FIELD, .pov = "Bounded_By" },
+	{ KW_HOLLOW, SCH_BOOL, OBJ(hollow), .after = hollow_set,
+	  .dflt = "off", .pov = "Hollow" },
+	{ KW_NO_SHADOW, SCH_FLAG, OBJ(no_shadow), .pov = "No_Shadow" },
+	{ KW_NO_IMAGE, SCH_BOOL, OBJ(no_image), .dflt = "off",
+	  .pov = "No_Image" },
+	{ KW_NO_REFLECTION, SCH_BOOL, OBJ(no_reflection), .dflt = "off",
+	  .pov = "No_Reflection" },
+	{ KW_DOUBLE_ILLUMINATE, SCH_BOOL, OBJ(double_illuminate),
+	  .dflt = "off", .pov = "Double_Illuminate" },
+	{ KW_INVERSE, SCH_CUSTOM, SCH_NO_FIELD, .after = inverse,
+	  .pov = "Inverse" },
+};
+const struct sch_block sch_object = {
+	.name = "object", .kw = KW__COUNT, .parent = KW__COUNT,
+	.pov = "Reference:Object Modifiers",
+	SCH_ROWS(object_rows), .transforms = true, .objects = true,
+};
 
 bool ev_object_modifier(struct cursor *c, const struct item *it,
 			struct ev_object *o)
@@ -216,11 +255,9 @@ bool ev_object_modifier(struct cursor *c, const struct item *it,
 		ev_check_xform(c->E, it, c->what, &o->o.xf);
 		return true;
 	}
-	if (it->kind == IT_BLOCK)
-		return block_modifier(c, it, o);
-	if (it->kind == IT_KEYWORD)
-		return flag_modifier(c, it, o);
-	return false;
+	if (it->kind == IT_BLOCK && it->kw == KW_CLIPPED_BY)
+		ev_unsupported(c->E, it->span, it->frame, "'clipped_by'");
+	return sch_apply(&sch_object, c, it, o);
 }
 
 /* 'open', and the hints that only steer POV-Ray's speed and mean nothing

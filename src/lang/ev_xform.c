@@ -1,21 +1,50 @@
 /*
  * ev_xform.c: transformations as items: translate V, rotate V, scale V,
- * matrix <12 floats>, transform IDENT and transform { ... [inverse] }.
- * They compose in the order written (xf_then), as POV-Ray applies them.
- * Each one, and each composition made here, must stay in range
- * (xf_in_range): a scale of 1e39 would put float infinities in the BVH.
+ * matrix <12 floats>, transform IDENT and transform { ... [inverse] },
+ * read by the rows of sch_transforms, which every block that takes
+ * transforms shares.  They compose in the order written (xf_then), as
+ * POV-Ray applies them.  Each one, and each composition made here, must
+ * stay in range (xf_in_range): a scale of 1e39 would put float infinities
+ * in the BVH.
  */
 #include "cscene.h"
 
-#include "lang/ev.h"
+#include <stddef.h>
 
-static struct xform scale_of(struct cursor *c, const struct item *at)
-{
-	struct vec3 s = cur_vector(c, "scale: a float or vector expected");
+#include "lang/ev.h"
+#include "lang/schema.h"
+
+/* What a transform row reads into: the vector after the keyword, then
+ * the transform its after hook makes of it. */
+struct reading {
+	struct vec3 v;
 	struct xform x;
-	if (!xf_scale(s, &x))
-		ev_error_item(c->E, at, "%s: scale by zero", c->what);
-	return x;
+};
+
+static struct reading *reading_of(void *obj)
+{
+	return obj;
+}
+
+static void translate(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)c, (void)it;
+	struct reading *r = reading_of(obj);
+	r->x = xf_translate(r->v);
+}
+
+static void rotate(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)c, (void)it;
+	struct reading *r = reading_of(obj);
+	r->x = xf_rotate(r->v);
+}
+
+static void scale(struct cursor *c, const struct item *it, void *obj)
+{
+	struct reading *r = reading_of(obj);
+	if (!xf_scale(r->v, &r->x))
+		ev_error_item(c->E, it, "%s: scale by zero", c->what);
 }
 
 static const struct xform *transform_value(struct cursor *c, const char *msg)
@@ -29,6 +58,45 @@ static const struct xform *transform_value(struct cursor *c, const char *msg)
 	return it->val.u.p;
 }
 
+static void matrix(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)it;
+	reading_of(obj)->x = *transform_value(c, "matrix: <12 floats> expected");
+}
+
+static void transform_ident(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)it;
+	reading_of(obj)->x = *transform_value(c, "transform: a transform "
+					      "identifier or { } expected");
+}
+
+static void transform_block(struct cursor *c, const struct item *blk,
+			    void *obj)
+{
+	reading_of(obj)->x = ev_transform_block(c->E, blk);
+}
+
+#define VEC offsetof(struct reading, v)
+
+static const struct sch_param transform_rows[] = {
+	{ KW_TRANSLATE, SCH_VECTOR, VEC, .after = translate,
+	  .pov = "Translate" },
+	{ KW_ROTATE, SCH_VECTOR, VEC, .after = rotate, .pov = "Rotate" },
+	{ KW_SCALE, SCH_VECTOR, VEC, .after = scale, .pov = "Scale",
+	  .expect = "a float or vector expected" },
+	{ KW_MATRIX, SCH_CUSTOM, SCH_NO_FIELD, .after = matrix,
+	  .pov = "Matrix Keyword" },
+	{ KW_TRANSFORM, SCH_CUSTOM, SCH_NO_FIELD, .after = transform_ident,
+	  .pov = "Transform" },
+	{ KW_TRANSFORM, SCH_BLOCK, SCH_NO_FIELD, .after = transform_block,
+	  .pov = "Transform" },
+};
+const struct sch_block sch_transforms = {
+	.name = "transforms", .kw = KW_TRANSFORM, .parent = KW__COUNT,
+	.pov = "Reference:Transformations", SCH_ROWS(transform_rows),
+};
+
 void ev_check_xform(struct ev *E, const struct item *at, const char *what,
 		    const struct xform *x)
 {
@@ -38,42 +106,13 @@ void ev_check_xform(struct ev *E, const struct item *at, const char *what,
 			      "less than 1e-38)", what);
 }
 
-static bool try_transform(struct cursor *c, const struct item *it,
-			  struct xform *out)
-{
-	if (it->kind == IT_BLOCK && it->kw == KW_TRANSFORM) {
-		*out = ev_transform_block(c->E, it);
-		return true;
-	}
-	if (it->kind != IT_KEYWORD)
-		return false;
-	switch (it->kw) {
-	case KW_TRANSLATE:
-		*out = xf_translate(cur_vector(c, "translate: vector expected"));
-		return true;
-	case KW_ROTATE:
-		*out = xf_rotate(cur_vector(c, "rotate: vector expected"));
-		return true;
-	case KW_SCALE:
-		*out = scale_of(c, it);
-		return true;
-	case KW_MATRIX:
-		*out = *transform_value(c, "matrix: <12 floats> expected");
-		return true;
-	case KW_TRANSFORM:
-		*out = *transform_value(c, "transform: a transform identifier "
-					   "or { } expected");
-		return true;
-	default:
-		return false;
-	}
-}
-
 bool ev_try_transform(struct cursor *c, const struct item *it,
 		      struct xform *out)
 {
-	if (!try_transform(c, it, out))
+	struct reading r;
+	if (!sch_apply(&sch_transforms, c, it, &r))
 		return false;
+	*out = r.x;
 	ev_check_xform(c->E, it, c->what, out);
 	return true;
 }

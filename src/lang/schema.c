@@ -13,65 +13,6 @@
 #include "lang/ev.h"
 #include "lang/schema.h"
 
-/* ------------------------------------------ rows read by hand-written code */
-
-/* Object modifiers, per-object photons and transforms are still read by
- * switch statements in ev_object.c and ev_xform.c; until those read
- * these rows, the rows give names to messages and to the manual check
- * only, and must be kept in step with that code by hand. */
-static const struct sch_param object_rows[] = {
-	{ KW_TEXTURE, SCH_BLOCK, SCH_NO_FIELD, .pov = "Texture" },
-	{ KW_PIGMENT, SCH_BLOCK, SCH_NO_FIELD, .pov = "Texture" },
-	{ KW_FINISH, SCH_BLOCK, SCH_NO_FIELD, .pov = "Texture" },
-	{ KW_NORMAL, SCH_BLOCK, SCH_NO_FIELD, .pov = "Texture" },
-	{ KW_INTERIOR, SCH_BLOCK, SCH_NO_FIELD, .pov = "Interior" },
-	{ KW_MATERIAL, SCH_BLOCK, SCH_NO_FIELD, .pov = "Material" },
-	{ KW_PHOTONS, SCH_BLOCK, SCH_NO_FIELD, .pov = "Photons" },
-	{ KW_BOUNDED_BY, SCH_BLOCK, SCH_NO_FIELD, .pov = "Bounded_By" },
-	{ KW_HOLLOW, SCH_BOOL, SCH_NO_FIELD, .dflt = "off", .pov = "Hollow" },
-	{ KW_NO_SHADOW, SCH_FLAG, SCH_NO_FIELD, .pov = "No_Shadow" },
-	{ KW_NO_IMAGE, SCH_BOOL, SCH_NO_FIELD, .dflt = "off", .pov = "No_Image" },
-	{ KW_NO_REFLECTION, SCH_BOOL, SCH_NO_FIELD, .dflt = "off",
-	  .pov = "No_Reflection" },
-	{ KW_DOUBLE_ILLUMINATE, SCH_BOOL, SCH_NO_FIELD, .dflt = "off",
-	  .pov = "Double_Illuminate" },
-	{ KW_INVERSE, SCH_FLAG, SCH_NO_FIELD, .pov = "Inverse" },
-};
-const struct sch_block sch_object = {
-	.name = "object", .kw = KW__COUNT, .parent = KW__COUNT,
-	.pov = "Reference:Object Modifiers",
-	SCH_ROWS(object_rows), .transforms = true, .objects = true,
-	.names_only = true,
-};
-
-static const struct sch_param object_photons_rows[] = {
-	{ KW_TARGET, SCH_CUSTOM, SCH_NO_FIELD, .dflt = "off (1 when given)",
-	  .pov = "Photons" },
-	{ KW_REFRACTION, SCH_BOOL, SCH_NO_FIELD, .dflt = "off", .pov = "Photons" },
-	{ KW_REFLECTION, SCH_BOOL, SCH_NO_FIELD, .dflt = "off", .pov = "Photons" },
-	{ KW_COLLECT, SCH_BOOL, SCH_NO_FIELD, .dflt = "on", .pov = "Photons" },
-	{ KW_PASS_THROUGH, SCH_BOOL, SCH_NO_FIELD, .dflt = "off", .pov = "Photons" },
-};
-const struct sch_block sch_object_photons = {
-	.name = "object.photons", .kw = KW_PHOTONS, .parent = KW__COUNT,
-	.pov = "Reference:Object Modifiers",
-	SCH_ROWS(object_photons_rows), .names_only = true,
-};
-
-static const struct sch_param transform_rows[] = {
-	{ KW_TRANSLATE, SCH_VECTOR, SCH_NO_FIELD, .pov = "Translate" },
-	{ KW_ROTATE, SCH_VECTOR, SCH_NO_FIELD, .pov = "Rotate" },
-	{ KW_SCALE, SCH_VECTOR, SCH_NO_FIELD, .pov = "Scale" },
-	{ KW_MATRIX, SCH_CUSTOM, SCH_NO_FIELD, .pov = "Matrix Keyword" },
-	{ KW_TRANSFORM, SCH_CUSTOM, SCH_NO_FIELD, .pov = "Transform" },
-	{ KW_TRANSFORM, SCH_BLOCK, SCH_NO_FIELD, .pov = "Transform" },
-};
-const struct sch_block sch_transforms = {
-	.name = "transforms", .kw = KW_TRANSFORM, .parent = KW__COUNT,
-	.pov = "Reference:Transformations",
-	SCH_ROWS(transform_rows), .names_only = true,
-};
-
 /* ------------------------------------------------------------ the blocks */
 
 /* Every block: the blocks an item is most often misplaced from first,

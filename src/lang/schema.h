@@ -79,8 +79,8 @@ struct sch_block {
 	bool transforms;	/* takes translate, rotate, ... (sch_transforms) */
 	bool objects;		/* opened by every object keyword instead */
 	/* not read through sch_apply but by code that says what each row
-	 * does (ev_object.c, ev_xform.c, set_pattern): its rows name the
-	 * parameters for messages and the manual */
+	 * does (set_pattern): its rows name the parameters for messages and
+	 * the manual */
 	bool names_only;
 };
 
