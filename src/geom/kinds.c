@@ -37,6 +37,11 @@ const struct sc_kind *sc_kind_of(enum sc_object_kind kind)
 	return NULL;
 }
 
+const struct sc_kind *sc_kind_at(size_t i)
+{
+	return i < NKINDS ? kinds[i] : NULL;
+}
+
 const struct sc_kind *sc_kind_named(const char *name)
 {
 	for (size_t i = 0; i < NKINDS; i++)

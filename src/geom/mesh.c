@@ -18,7 +18,24 @@
 
 /* ------------------------------------------------------------ scene */
 
-/* its block is read by the evaluator (ev_mesh.c) */
+/* Its block is read by the evaluator (ev_mesh.c), as its entries
+ * stream; these are its words for the block schema. */
+static const struct sc_kind_word mesh_words[] = {
+	{ "triangle", SC_WORD_BLOCK, "Mesh" },
+	{ "smooth_triangle", SC_WORD_BLOCK, "Mesh" },
+	{ "inside_vector", SC_WORD_VECTOR, "Solid Mesh" },
+};
+
+static const struct sc_kind_word mesh2_words[] = {
+	{ "vertex_vectors", SC_WORD_BLOCK, "Mesh2" },
+	{ "normal_vectors", SC_WORD_BLOCK, "Mesh2" },
+	{ "texture_list", SC_WORD_BLOCK, "Mesh2" },
+	{ "face_indices", SC_WORD_BLOCK, "Mesh2" },
+	{ "normal_indices", SC_WORD_BLOCK, "Mesh2" },
+	{ "inside_vector", SC_WORD_VECTOR, "Mesh2" },
+};
+
+#define WORDS(a) .words = (a), .nwords = sizeof (a) / sizeof (a)[0]
 
 static bool mesh_extent(const struct sc_object *o, struct aabb *out)
 {
@@ -180,6 +197,12 @@ static size_t mesh_face_textures(const struct sc_object *o,
 	return o->u.mesh.ntextures;
 }
 
+static void mesh_set_face_textures(struct sc_object *o,
+				   struct sc_texture **t)
+{
+	o->u.mesh.textures = t;
+}
+
 static bool mesh_own_item(const struct sc_object *o)
 {
 	if (o->u.mesh.has_inside_vector)
@@ -285,7 +308,9 @@ const struct sc_kind mesh_kind = {
 	.own_item = mesh_own_item,
 	.smooth_faces = mesh_smooth_faces,
 	.face_textures = mesh_face_textures,
+	.set_face_textures = mesh_set_face_textures,
 	.shape = &mesh_faces_shape,
+	WORDS(mesh_words),
 };
 
 const struct sc_kind mesh2_kind = {
@@ -298,5 +323,7 @@ const struct sc_kind mesh2_kind = {
 	.own_item = mesh_own_item,
 	.smooth_faces = mesh_smooth_faces,
 	.face_textures = mesh_face_textures,
+	.set_face_textures = mesh_set_face_textures,
 	.shape = &mesh_faces_shape,
+	WORDS(mesh2_words),
 };

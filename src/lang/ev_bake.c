@@ -10,9 +10,11 @@
  */
 #include "cscene.h"
 
+#include <assert.h>
 #include <string.h>
 
 #include "lang/ev.h"
+#include "scene/kind.h"
 
 struct inherit {
 	struct xform world;			/* the parent's, to world */
@@ -78,16 +80,21 @@ static struct inherit child_inherit(const struct sc_object *s,
 	return c;
 }
 
-static void bake_mesh_textures(struct ev *E, struct sc_mesh *m,
+/* Textures of the faces (a mesh's) move with the object as its own
+ * texture does. */
+static void bake_face_textures(struct ev *E, struct sc_object *s,
 			       const struct xform *world)
 {
-	if (!m->ntextures)
+	const struct sc_kind *k = sc_kind_of(s->kind);
+	struct sc_texture *const *old;
+	size_t n = k && k->face_textures ? k->face_textures(s, &old) : 0;
+	if (!n)
 		return;
-	struct sc_texture **t = ARENA_ARRAY(E->perm, struct sc_texture *,
-					    m->ntextures);
-	for (size_t i = 0; i < m->ntextures; i++)
-		t[i] = (struct sc_texture *)bake_texture(E, m->textures[i], world);
-	m->textures = t;
+	assert(k->set_face_textures);
+	struct sc_texture **t = ARENA_ARRAY(E->perm, struct sc_texture *, n);
+	for (size_t i = 0; i < n; i++)
+		t[i] = (struct sc_texture *)bake_texture(E, old[i], world);
+	k->set_face_textures(s, t);
 }
 
 static struct sc_object *bake(struct ev *E, const struct ev_object *o,
@@ -132,10 +139,8 @@ static struct sc_object *bake(struct ev *E, const struct ev_object *o,
 		bake_children(E, s, o, &c);
 		break;
 	}
-	case OBJ_MESH:
-		bake_mesh_textures(E, &s->u.mesh, &world);
-		/* fall through */
 	default:
+		bake_face_textures(E, s, &world);
 		s->xf = world;
 		s->has_xf = !xf_is_identity(&world);
 	}

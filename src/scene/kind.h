@@ -82,6 +82,24 @@ struct sc_writer {
 void sc_write(struct sc_writer *w, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
 
+/* A keyword of a kind's block besides its leading parameters and the
+ * modifiers every object takes, as the block schema lists it (the
+ * sections of a mesh2).  'open', sturm and hierarchy are not listed here:
+ * the schema makes their rows from the fields of struct sc_kind that
+ * read them. */
+enum sc_word_type {
+	SC_WORD_FLAG,		/* nothing follows */
+	SC_WORD_BOOL,		/* an optional on/off */
+	SC_WORD_VECTOR,		/* a vector */
+	SC_WORD_BLOCK,		/* KEYWORD { ... } */
+};
+
+struct sc_kind_word {
+	const char *name;
+	enum sc_word_type type;
+	const char *pov;	/* the section of the kind's POV-Ray page */
+};
+
 struct sc_kind {
 	const char *name;	/* the keyword that opens its block */
 	enum sc_object_kind kind;
@@ -124,10 +142,21 @@ struct sc_kind {
 	 * hits); NULL for the others. */
 	bool (*own_item)(const struct sc_object *o);
 	const struct shape_ops *shape;	/* the geometry (geom/geom.h) */
+	/* The keywords its block takes besides the leading parameters,
+	 * 'open', the hints and every object's modifiers, for the block
+	 * schema: a mesh's triangles, a mesh2's sections (which ev_mesh.c
+	 * reads, as the kinds' read is NULL). */
+	const struct sc_kind_word *words;
+	size_t nwords;
+	/* The faces' own textures (face_textures) replaced by t, an array
+	 * as long; NULL when face_textures is. */
+	void (*set_face_textures)(struct sc_object *o, struct sc_texture **t);
 };
 
 /* The row of a primitive kind; NULL for CSG. */
 const struct sc_kind *sc_kind_of(enum sc_object_kind kind);
+/* The i-th row; NULL past the last. */
+const struct sc_kind *sc_kind_at(size_t i);
 /* The row whose block keyword is name (a kind spelt two ways has a row
  * for each); NULL: no primitive is spelt so. */
 const struct sc_kind *sc_kind_named(const char *name);
