@@ -210,8 +210,12 @@ static void inverse(struct cursor *c, const struct item *it, void *obj)
 	s->inverse = !s->inverse;
 }
 
-/* bounded_by is a bounding hint: cscene builds its own bounds, so its
- * row reads nothing. */
+/* a bounding hint: cscene builds its own bounds */
+static void bounded_by(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)c, (void)it, (void)obj;
+}
+
 static const struct sch_param object_rows[] = {
 	{ KW_TEXTURE, SCH_BLOCK, SCH_NO_FIELD, .after = texture,
 	  .pov = "Texture" },
@@ -227,7 +231,8 @@ static const struct sch_param object_rows[] = {
 	  .pov = "Material" },
 	{ KW_PHOTONS, SCH_BLOCK, SCH_NO_FIELD, .after = photons_block,
 	  .pov = "Photons" },
-	{ KW_BOUNDED_BY, SCH_BLOCK, SCH_NO_FIELD, .pov = "Bounded_By" },
+	{ KW_BOUNDED_BY, SCH_BLOCK, SCH_NO_FIELD, .after = bounded_by,
+	  .pov = "Bounded_By" },
 	{ KW_HOLLOW, SCH_BOOL, OBJ(hollow), .after = hollow_set,
 	  .dflt = "off", .pov = "Hollow" },
 	{ KW_NO_SHADOW, SCH_FLAG, OBJ(no_shadow), .pov = "No_Shadow" },
@@ -283,6 +288,18 @@ static bool kind_keyword(struct cursor *c, const struct item *it,
 		cur_opt_bool(c);
 	return hint;
 }
+
+/* split_union is read by kind_keyword, and a primitive's 'open' and hints
+ * too, whose rows the schema makes from the kinds' (schema.c). */
+static const struct sch_param union_rows[] = {
+	{ KW_SPLIT_UNION, SCH_BOOL, SCH_NO_FIELD, .dflt = "on",
+	  .pov = "Split_Union" },
+};
+const struct sch_block sch_union = {
+	.name = "union", .kw = KW_UNION, .parent = KW__COUNT,
+	.pov = "Reference:Union", SCH_ROWS(union_rows), .also = &sch_object,
+	.names_only = true,
+};
 
 /* ------------------------------------------------------------ primitives */
 

@@ -12,6 +12,7 @@
 
 #include "lang/ev.h"
 #include "lang/schema.h"
+#include "scene/kind.h"
 
 /* ------------------------------------------------------------ the blocks */
 
@@ -24,8 +25,109 @@ static const struct sch_block *const blocks[] = {
 	&sch_reflection, &sch_glass, &sch_cosine_waves, &sch_object_photons,
 	&sch_light_photons, &sch_global_photons, &sch_caustics,
 	&sch_transforms, &sch_pattern, &sch_patterns, &sch_default,
+	&sch_union,
 };
 #define NBLOCKS (sizeof blocks / sizeof blocks[0])
+
+/* ------------------------------------------------------ the kinds' blocks */
+
+/* A primitive's block takes the object modifiers (also) and the rows made
+ * from its kind's row (scene/kind.h): 'open' and the hints from the
+ * fields that read them, so the two cannot differ, and the kind's words.
+ * They are made once, when first asked for (the evaluator and the
+ * printing run on one thread), since the kinds' table is another stage's
+ * data (geom/kinds.c). */
+#define KINDS_MAX 64
+#define KIND_ROWS_MAX 12
+
+struct kind_block {
+	struct sch_block b;
+	struct sch_param rows[KIND_ROWS_MAX];
+	char pov[48];		/* "Reference:Mesh2" */
+};
+
+static struct kind_block kind_blocks[KINDS_MAX];
+static size_t nkind_blocks;
+
+static enum kw keyword(const char *name)
+{
+	int k = kw_lookup(name, strlen(name), NULL);
+	assert(k >= 0);
+	return (enum kw)k;
+}
+
+static void add_row(struct kind_block *kb, enum kw kw, enum sch_type type,
+		    const char *dflt, const char *pov)
+{
+	assert(kb->b.nparams < KIND_ROWS_MAX);
+	kb->rows[kb->b.nparams++] = (struct sch_param){
+		kw, type, SCH_NO_FIELD, .dflt = dflt, .pov = pov,
+	};
+}
+
+static enum sch_type word_type(enum sc_word_type t)
+{
+	switch (t) {
+	case SC_WORD_FLAG: return SCH_FLAG;
+	case SC_WORD_BOOL: return SCH_BOOL;
+	case SC_WORD_VECTOR: return SCH_VECTOR;
+	case SC_WORD_BLOCK: return SCH_BLOCK;
+	}
+	assert(!"a word type");
+	return SCH_CUSTOM;
+}
+
+static void make_kind_block(struct kind_block *kb, const struct sc_kind *k)
+{
+	snprintf(kb->pov, sizeof kb->pov, "Reference:%c%s",
+		 k->name[0] - 'a' + 'A', k->name + 1);
+	kb->b = (struct sch_block){
+		.name = k->name, .kw = keyword(k->name), .parent = KW__COUNT,
+		.pov = kb->pov, .params = kb->rows, .also = &sch_object,
+		.names_only = true,
+	};
+	if (k->open)
+		add_row(kb, KW_OPEN, SCH_FLAG, NULL, "open");
+	if (k->sturm)
+		add_row(kb, KW_STURM, SCH_BOOL, "off", "sturm");
+	if (k->hierarchy)
+		add_row(kb, KW_HIERARCHY, SCH_BOOL, "on", "hierarchy");
+	for (size_t i = 0; i < k->nwords; i++)
+		add_row(kb, keyword(k->words[i].name),
+			word_type(k->words[i].type), NULL, k->words[i].pov);
+}
+
+static void make_kind_blocks(void)
+{
+	if (nkind_blocks)
+		return;
+	const struct sc_kind *k;
+	for (size_t i = 0; (k = sc_kind_at(i)); i++) {
+		assert(i < KINDS_MAX);
+		make_kind_block(&kind_blocks[nkind_blocks++], k);
+	}
+}
+
+/* The static blocks, then the kinds' */
+static const struct sch_block *block_at(size_t i)
+{
+	make_kind_blocks();
+	if (i < NBLOCKS)
+		return blocks[i];
+	return i - NBLOCKS < nkind_blocks ? &kind_blocks[i - NBLOCKS].b : NULL;
+}
+
+/* The block of the primitive or CSG spelt k, or NULL. */
+static const struct sch_block *object_block(enum kw k)
+{
+	if (k == KW_UNION)
+		return &sch_union;
+	make_kind_blocks();
+	for (size_t i = 0; i < nkind_blocks; i++)
+		if (kind_blocks[i].b.kw == k)
+			return &kind_blocks[i].b;
+	return NULL;
+}
 
 /* ------------------------------------------------------------- reading */
 
@@ -125,6 +227,9 @@ static bool opens(const struct sch_block *b, enum kw k)
 const struct sch_block *sch_block_for(enum kw k, enum kw parent)
 {
 	const struct sch_block *any = NULL, *first = NULL;
+	const struct sch_block *ob = k < KW__COUNT ? object_block(k) : NULL;
+	if (ob)
+		return ob;
 	for (size_t i = 0; i < NBLOCKS; i++) {
 		const struct sch_block *b = blocks[i];
 		if (!opens(b, k))
@@ -153,8 +258,8 @@ const char *sch_owner(const struct item *it, enum kw k)
 {
 	if (it->kind != IT_KEYWORD && it->kind != IT_BLOCK)
 		return NULL;
-	for (size_t i = 0; i < NBLOCKS; i++) {
-		const struct sch_block *b = blocks[i];
+	const struct sch_block *b;
+	for (size_t i = 0; (b = block_at(i)); i++) {
 		if ((b->kw == KW__COUNT && !b->objects) || opens(b, k) ||
 		    !takes(b, it))
 			continue;
@@ -212,13 +317,13 @@ static const char *type_name(enum sch_type t)
 
 const struct sch_block *sch_block_at(size_t i)
 {
-	return i < NBLOCKS ? blocks[i] : NULL;
+	return block_at(i);
 }
 
 void sch_print(FILE *out)
 {
-	for (size_t i = 0; i < NBLOCKS; i++) {
-		const struct sch_block *b = blocks[i];
+	const struct sch_block *b;
+	for (size_t i = 0; (b = block_at(i)); i++) {
 		for (size_t j = 0; j < b->nparams; j++) {
 			const struct sch_param *p = &b->params[j];
 			fprintf(out, "%s\t%s\t%s\t%s\t", b->name, kw_name(p->kw),

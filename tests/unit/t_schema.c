@@ -106,7 +106,10 @@ static void t_blocks_found_by_parent(void **state)
 	assert_ptr_equal(sch_block_for(KW_REFLECTION, KW_FINISH),
 			 &sch_reflection);
 	assert_null(sch_block_for(KW_REFLECTION, KW_LIGHT_SOURCE));
-	assert_ptr_equal(sch_block_for(KW_BOX, KW__COUNT), &sch_object);
+	/* a primitive's block takes the modifiers of every object */
+	assert_ptr_equal(sch_block_for(KW_BOX, KW__COUNT)->also, &sch_object);
+	assert_ptr_equal(sch_block_for(KW_UNION, KW__COUNT), &sch_union);
+	assert_ptr_equal(sch_block_for(KW_OBJECT, KW__COUNT), &sch_object);
 	assert_null(sch_block_for(KW__COUNT, KW_FINISH));
 }
 
