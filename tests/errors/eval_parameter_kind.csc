@@ -1,0 +1,1 @@
+cylinder { 0, y, 0.5 opne }
