@@ -12,6 +12,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "base/hash.h"
+#include "base/table.h"
 #include "lang/ev.h"
 
 #define CLOSE_EPSILON 1e-10	/* POV-Ray's EPSILON for "same point" */
@@ -42,8 +44,7 @@ struct mesh_build {
 	struct sc_mesh *m;
 	size_t vcap, ncap, fcap, tcap;
 	bool any_smooth, any_texture;
-	uint32_t *slots;	/* vertex index + 1 by hash; 0: empty */
-	size_t nslots;		/* a power of two, over twice nvertices */
+	struct table vertex_index;	/* a corner's index in m->vertices */
 	struct mesh_build *next_open;	/* E->open_meshes */
 };
 
@@ -54,34 +55,23 @@ static void *heap_grow(struct mesh_build *b, void *arr, size_t cap,
 	return cs_realloc(arr, new_cap * elem);
 }
 
-static size_t vertex_hash(struct vec3 v)
+static uint64_t vertex_hash(struct vec3 v)
 {
-	uint64_t h = 1469598103934665603u, bits[3];
+	uint64_t bits[3];
 	memcpy(bits, &v, sizeof bits);
-	for (int i = 0; i < 3; i++)
-		h = (h ^ bits[i]) * 1099511628211u ^ (bits[i] >> 29);
-	return (size_t)(h ^ h >> 32);
+	return hash_mix64(bits[0] ^ hash_mix64(bits[1] ^ hash_mix64(bits[2])));
 }
 
-/* The slot holding v, or the empty one where it belongs. */
-static uint32_t *vertex_slot(struct mesh_build *b, struct vec3 v)
-{
-	size_t mask = b->nslots - 1, k = vertex_hash(v) & mask;
-	while (b->slots[k] &&
-	       memcmp(&b->m->vertices[b->slots[k] - 1], &v, sizeof v))
-		k = (k + 1) & mask;
-	return &b->slots[k];
-}
+/* A corner looked up in the vertex table: the vertices so far, and it. */
+struct vertex_key {
+	const struct vec3 *vertices;
+	struct vec3 v;
+};
 
-static void rehash_vertices(struct mesh_build *b)
+static bool same_vertex(const void *key, uint32_t value)
 {
-	size_t n = b->nslots ? b->nslots * 2 : 64;
-	cs_free(b->slots);
-	b->slots = heap_grow(b, NULL, b->nslots, n, sizeof *b->slots);
-	memset(b->slots, 0, n * sizeof *b->slots);
-	b->nslots = n;
-	for (size_t i = 0; i < b->m->nvertices; i++)
-		*vertex_slot(b, b->m->vertices[i]) = (uint32_t)i + 1;
+	const struct vertex_key *k = key;
+	return memcmp(&k->vertices[value], &k->v, sizeof k->v) == 0;
 }
 
 /* Corners shared by several triangles are stored once, as POV-Ray does
@@ -89,11 +79,15 @@ static void rehash_vertices(struct mesh_build *b)
 static uint32_t add_vertex(struct mesh_build *b, struct vec3 v)
 {
 	struct sc_mesh *m = b->m;
-	if (2 * (m->nvertices + 1) > b->nslots)
-		rehash_vertices(b);
-	uint32_t *slot = vertex_slot(b, v);
-	if (*slot)
-		return *slot - 1;
+	struct vertex_key key = { m->vertices, v };
+	size_t cap = b->vertex_index.cap;
+	assert(m->nvertices < TABLE_NONE);
+	uint32_t i = table_insert(&b->vertex_index, vertex_hash(v), same_vertex,
+				  &key, (uint32_t)m->nvertices);
+	b->E->mesh_heap += (b->vertex_index.cap - cap) *
+			   sizeof *b->vertex_index.slots;
+	if (i != TABLE_NONE)
+		return i;
 	if (m->nvertices == b->vcap) {
 		size_t c = b->vcap ? b->vcap * 2 : 16;
 		m->vertices = heap_grow(b, m->vertices, b->vcap, c,
@@ -101,7 +95,6 @@ static uint32_t add_vertex(struct mesh_build *b, struct vec3 v)
 		b->vcap = c;
 	}
 	m->vertices[m->nvertices++] = v;
-	*slot = (uint32_t)m->nvertices;
 	return (uint32_t)(m->nvertices - 1);
 }
 
@@ -173,7 +166,8 @@ static size_t heap_bytes(const struct mesh_build *b)
 	size_t face = sizeof *m->faces +
 		      (m->face_normals ? sizeof *m->face_normals : 0) +
 		      (m->face_texture ? sizeof *m->face_texture : 0);
-	return b->vcap * sizeof *m->vertices + b->nslots * sizeof *b->slots +
+	return b->vcap * sizeof *m->vertices +
+	       b->vertex_index.cap * sizeof *b->vertex_index.slots +
 	       b->fcap * face;
 }
 
@@ -183,17 +177,16 @@ static void heap_free(struct mesh_build *b)
 {
 	struct sc_mesh *m = b->m;
 	b->E->mesh_heap -= heap_bytes(b);
-	cs_free(b->slots);
+	table_fini(&b->vertex_index);
 	cs_free(m->vertices);
 	cs_free(m->faces);
 	cs_free(m->face_normals);
 	cs_free(m->face_texture);
-	b->slots = NULL;
 	m->vertices = NULL;
 	m->faces = NULL;
 	m->face_normals = NULL;
 	m->face_texture = NULL;
-	b->nslots = b->vcap = b->fcap = 0;
+	b->vcap = b->fcap = 0;
 }
 
 static void *to_arena(struct mesh_build *b, const void *arr, size_t n,
@@ -351,6 +344,7 @@ struct ev_stream *ev_mesh_stream(struct ev *E, struct arena *keep)
 	ms->s.keep = keep;
 	ms->b.E = E;
 	ms->b.m = &ms->m;
+	table_init(&ms->b.vertex_index);
 	ms->b.next_open = E->open_meshes;
 	E->open_meshes = &ms->b;
 	return &ms->s;
