@@ -6,9 +6,9 @@
  *      #while, #for, #switch, macro calls, #include, messages) and emits a
  *      flat stream of evaluated items: values, bare keywords, and blocks
  *      whose own items are already evaluated the same way.  A macro called
- *      among items splices its items into the stream.  A mesh block's
- *      triangles, and a mesh2 section's entries, are used up as they
- *      come instead (struct ev_stream).
+ *      among items splices its items into the stream.  The items of a
+ *      streamed block (the triangles of a long list of faces) are used
+ *      up as they come instead (struct ev_stream, ev_mesh.c).
  *   2. Interpreters (ev_object.c, ev_texture.c, ev_camera.c, ...) read an
  *      evaluated block's items with a cursor and build the scene model.
  *
@@ -56,7 +56,7 @@ struct item_list {
 };
 
 /* A block whose items are consumed as they are produced, so that a long
- * one (a mesh of 10^7 triangles) is never a list of items: take() uses
+ * one (10^7 triangles) is never a list of items: take() uses
  * an item up and returns true, or returns false to keep it in the
  * block's list.  Until a kept item may point into scratch (closed), the
  * scratch memory of the items taken is dropped as they go; so the list,
@@ -105,9 +105,8 @@ struct ev {
 	struct arena parse;	/* ASTs of every file read, kept for macros */
 	struct arena scratch;	/* evaluated items and temporaries */
 	struct ev_retired *retired;	/* more scratch, dropped with it */
-	struct mesh_build *open_meshes;	/* meshes being built (ev_mesh.c) */
-	size_t mesh_heap;	/* bytes of their arrays */
-	struct mesh2_open *mesh2_open;	/* mesh2 bodies running (ev_mesh.c) */
+	struct ev_streamed *streamed;	/* streamed blocks open (ev_mesh.c) */
+	size_t stream_heap;	/* bytes of their arrays on the heap */
 	int collecting;		/* > 0: items go to a list, not to the scene */
 	struct scope scope;
 	const struct frame *frame;	/* innermost macro call */
@@ -155,8 +154,8 @@ struct item *ev_list_push(struct ev *E, struct item_list *l);
  * appended to out, or handed to the scene when out is NULL (top level).
  * Returns true when a #break stopped it. */
 bool ev_run(struct ev *E, const struct ast_list *list, struct item_list *out);
-/* Evaluates a block node's items into a new list (scratch); a mesh's
- * through its stream (ev_mesh_stream). */
+/* Evaluates a block node's items into a new list (scratch); a streamed
+ * block's through its stream (ev_stream_new). */
 struct item *ev_block_item(struct ev *E, const struct ast *blk);
 /* The frame of a macro call emitting into out: in scratch, or in the
  * stream's keep arena (reusing an equal one), or at local when out is
@@ -324,23 +323,22 @@ bool ev_object_modifier(struct cursor *c, const struct item *it,
 bool ev_object_bounds(const struct ev_object *o, struct aabb *out);
 /* The parameters of the kinds whose blocks stream their entries, which
  * the evaluator reads itself (sc_kind.read NULL: ev_mesh.c), spelt k. */
-void ev_mesh_kind_params(struct cursor *c, struct ev_object *o, enum kw k);
-/* A new stream (in keep) that builds a mesh's triangles as they come. */
-struct ev_stream *ev_mesh_stream(struct ev *E, struct arena *keep);
-/* A mesh2 body runs between begin and end; its sections (vertex_vectors,
- * normal_vectors, face_indices, normal_indices) stream when
- * ev_mesh2_streams, in a stream made by ev_mesh2_stream (in keep) for the
- * section's item blk; every block made is shown to ev_mesh2_block_done
- * (a texture_list's count is what face_indices' texture indices need). */
-void ev_mesh2_begin(struct ev *E);
-void ev_mesh2_end(struct ev *E);
-bool ev_mesh2_streams(const struct ev *E, enum kw k);
-struct ev_stream *ev_mesh2_stream(struct ev *E, const struct item *blk,
-				  struct arena *keep);
-void ev_mesh2_block_done(struct ev *E, const struct item *blk);
-/* Frees the arrays of the meshes not done (with scratch, which holds
- * their streams). */
-void ev_mesh_drop_open(struct ev *E);
+void ev_stream_kind_params(struct cursor *c, struct ev_object *o, enum kw k);
+/* Streamed blocks (ev_mesh.c): whether a block of keyword k opened here
+ * streams its items; then ev_stream_new makes its stream (in keep) for
+ * the block's item blk.  Every other block's body runs between
+ * ev_stream_enter and ev_stream_leave (a body whose sections stream),
+ * and every block made is shown to ev_stream_block_done (a count that
+ * later sections' checks need). */
+bool ev_streams(const struct ev *E, enum kw k);
+struct ev_stream *ev_stream_new(struct ev *E, const struct item *blk,
+				struct arena *keep);
+void ev_stream_enter(struct ev *E, enum kw k);
+void ev_stream_leave(struct ev *E, enum kw k);
+void ev_stream_block_done(struct ev *E, const struct item *blk);
+/* Frees the arrays of the streamed blocks not done (with scratch, which
+ * holds their streams). */
+void ev_stream_drop_open(struct ev *E);
 const struct ev_object *ev_object(struct ev *E, const struct item *blk);
 /* The finished scene object (world transforms, textures pushed down). */
 struct sc_object *ev_object_bake(struct ev *E, const struct ev_object *o);

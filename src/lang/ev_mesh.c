@@ -1,5 +1,5 @@
 /*
- * ev_mesh.c: the mesh blocks: mesh (triangle and smooth_triangle blocks)
+ * ev_mesh.c: the mesh blocks: mesh (triangle blocks, flat and smooth)
  * and mesh2 (vertex_vectors, normal_vectors, texture_list, face_indices,
  * normal_indices, inside_vector), with POV-Ray 3.7's counts and checks.
  * Both forms become one indexed sc_mesh; a mesh's triangles are added
@@ -32,26 +32,40 @@
 		(n)++;                                                        \
 	} while (0)
 
+/* The streamed blocks open (E->streamed): meshes being built, and the
+ * mesh2 bodies running, whose sections stream. */
+struct ev_streamed {
+	struct mesh_build *open_meshes;
+	struct mesh2_open *mesh2_open;
+};
+
+static struct ev_streamed *streamed(struct ev *E)
+{
+	if (!E->streamed)
+		E->streamed = ARENA_NEW(E->perm, struct ev_streamed);
+	return E->streamed;
+}
+
 /* ------------------------------------------------------------------ mesh */
 
 /* A mesh's vertices, faces and their hash grow on the heap, where
  * realloc moves a big array without copying it, and go to the scene arena
  * at their final size when the mesh is done (heap_done): growing them in
  * the arena would leave every smaller copy behind, three times the mesh.
- * The bytes count in the evaluation's memory budget (E->mesh_heap). */
+ * The bytes count in the evaluation's memory budget (E->stream_heap). */
 struct mesh_build {
 	struct ev *E;
 	struct sc_mesh *m;
 	size_t vcap, ncap, fcap, tcap;
 	bool any_smooth, any_texture;
 	struct table vertex_index;	/* a corner's index in m->vertices */
-	struct mesh_build *next_open;	/* E->open_meshes */
+	struct mesh_build *next_open;	/* open_meshes */
 };
 
 static void *heap_grow(struct mesh_build *b, void *arr, size_t cap,
 		       size_t new_cap, size_t elem)
 {
-	b->E->mesh_heap += (new_cap - cap) * elem;
+	b->E->stream_heap += (new_cap - cap) * elem;
 	return cs_realloc(arr, new_cap * elem);
 }
 
@@ -84,7 +98,7 @@ static uint32_t add_vertex(struct mesh_build *b, struct vec3 v)
 	assert(m->nvertices < TABLE_NONE);
 	uint32_t i = table_insert(&b->vertex_index, vertex_hash(v), same_vertex,
 				  &key, (uint32_t)m->nvertices);
-	b->E->mesh_heap += (b->vertex_index.cap - cap) *
+	b->E->stream_heap += (b->vertex_index.cap - cap) *
 			   sizeof *b->vertex_index.slots;
 	if (i != TABLE_NONE)
 		return i;
@@ -176,7 +190,7 @@ static size_t heap_bytes(const struct mesh_build *b)
 static void heap_free(struct mesh_build *b)
 {
 	struct sc_mesh *m = b->m;
-	b->E->mesh_heap -= heap_bytes(b);
+	b->E->stream_heap -= heap_bytes(b);
 	table_fini(&b->vertex_index);
 	cs_free(m->vertices);
 	cs_free(m->faces);
@@ -279,7 +293,7 @@ static void mesh_triangle(struct mesh_build *b, const struct item *blk)
 		struct vec3 nv = cur_vector(&c, "normal expected after the corner");
 		if (!(v3_length(nv) > 0))
 			ev_error_item(b->E, &c.l->v[c.i - 1],
-				      "smooth_triangle: the normal is zero");
+				      "%s: the normal is zero", c.what);
 		n[i] = add_normal(b, v3_normalize(nv));
 	}
 	add_face(b, v, smooth ? n : NULL, triangle_texture(b, &c));
@@ -337,30 +351,34 @@ static bool mesh_take(struct ev *E, struct ev_stream *s, const struct item *it)
 	return false;
 }
 
-struct ev_stream *ev_mesh_stream(struct ev *E, struct arena *keep)
+static struct ev_stream *mesh_stream(struct ev *E, struct arena *keep)
 {
 	struct mesh_stream *ms = ARENA_NEW(keep, struct mesh_stream);
+	struct ev_streamed *st = streamed(E);
 	ms->s.take = mesh_take;
 	ms->s.keep = keep;
 	ms->b.E = E;
 	ms->b.m = &ms->m;
 	table_init(&ms->b.vertex_index);
-	ms->b.next_open = E->open_meshes;
-	E->open_meshes = &ms->b;
+	ms->b.next_open = st->open_meshes;
+	st->open_meshes = &ms->b;
 	return &ms->s;
 }
 
-void ev_mesh_drop_open(struct ev *E)
+void ev_stream_drop_open(struct ev *E)
 {
-	E->mesh2_open = NULL;
-	for (struct mesh_build *b = E->open_meshes; b; b = b->next_open)
+	struct ev_streamed *st = E->streamed;
+	if (!st)
+		return;
+	st->mesh2_open = NULL;
+	for (struct mesh_build *b = st->open_meshes; b; b = b->next_open)
 		heap_free(b);
-	E->open_meshes = NULL;
+	st->open_meshes = NULL;
 }
 
 static void close_mesh(struct mesh_build *b)
 {
-	struct mesh_build **p = &b->E->open_meshes;
+	struct mesh_build **p = &b->E->streamed->open_meshes;
 	while (*p != b)
 		p = &(*p)->next_open;
 	*p = b->next_open;
@@ -569,41 +587,49 @@ static bool is_section(enum kw k)
 	       k == KW_FACE_INDICES || k == KW_NORMAL_INDICES;
 }
 
-void ev_mesh2_begin(struct ev *E)
+/* A mesh2 body runs between enter and leave. */
+void ev_stream_enter(struct ev *E, enum kw k)
 {
+	if (k != KW_MESH2)
+		return;
+	struct ev_streamed *st = streamed(E);
 	struct mesh2_open *o = ARENA_NEW(&E->scratch, struct mesh2_open);
 	o->depth = E->collecting + 1;	/* run_nested's */
-	o->prev = E->mesh2_open;
-	E->mesh2_open = o;
+	o->prev = st->mesh2_open;
+	st->mesh2_open = o;
 }
 
-void ev_mesh2_end(struct ev *E)
+void ev_stream_leave(struct ev *E, enum kw k)
 {
-	E->mesh2_open = E->mesh2_open->prev;
+	if (k == KW_MESH2)
+		E->streamed->mesh2_open = E->streamed->mesh2_open->prev;
 }
 
-static bool in_mesh2_body(const struct ev *E)
+/* The mesh2 body whose section this is, or NULL. */
+static struct mesh2_open *mesh2_body(const struct ev *E)
 {
-	return E->mesh2_open && E->collecting == E->mesh2_open->depth;
+	struct mesh2_open *o = E->streamed ? E->streamed->mesh2_open : NULL;
+	return o && E->collecting == o->depth ? o : NULL;
 }
 
-bool ev_mesh2_streams(const struct ev *E, enum kw k)
+/* A mesh's body, and the sections of a mesh2's. */
+bool ev_streams(const struct ev *E, enum kw k)
 {
-	return in_mesh2_body(E) && is_section(k);
+	return k == KW_MESH || (is_section(k) && mesh2_body(E));
 }
 
 /* A texture_list's count, when it reads cleanly (if not, reading it
  * later fails before face_indices). */
-void ev_mesh2_block_done(struct ev *E, const struct item *blk)
+void ev_stream_block_done(struct ev *E, const struct item *blk)
 {
-	if (!in_mesh2_body(E) || blk->kind != IT_BLOCK ||
-	    blk->kw != KW_TEXTURE_LIST)
+	struct mesh2_open *o = mesh2_body(E);
+	if (!o || blk->kind != IT_BLOCK || blk->kw != KW_TEXTURE_LIST)
 		return;
 	const struct item_list *l = blk->list;
 	bool ok = l->n && l->v[0].kind == IT_VALUE &&
 		  l->v[0].val.type == VT_FLOAT && l->v[0].val.u.f >= 0 &&
 		  l->v[0].val.u.f < 2147483648.0;
-	E->mesh2_open->ntextures = ok ? (size_t)(int)l->v[0].val.u.f : 0;
+	o->ntextures = ok ? (size_t)(int)l->v[0].val.u.f : 0;
 }
 
 static struct mesh2_section *section_new(struct arena *a, const struct item *blk)
@@ -614,14 +640,21 @@ static struct mesh2_section *section_new(struct arena *a, const struct item *blk
 	return st;
 }
 
-struct ev_stream *ev_mesh2_stream(struct ev *E, const struct item *blk,
-				  struct arena *keep)
+static struct ev_stream *section_stream(struct ev *E, const struct item *blk,
+					struct arena *keep)
 {
 	struct mesh2_section *st = section_new(keep, blk);
-	st->ntextures = E->mesh2_open->ntextures;
+	st->ntextures = mesh2_body(E)->ntextures;
 	st->s.take = section_take;
 	st->s.keep = keep;
 	return &st->s;
+}
+
+struct ev_stream *ev_stream_new(struct ev *E, const struct item *blk,
+				struct arena *keep)
+{
+	return blk->kw == KW_MESH ? mesh_stream(E, keep)
+				  : section_stream(E, blk, keep);
 }
 
 struct mesh2_parts {
@@ -829,7 +862,7 @@ static void ev_mesh2_params(struct cursor *c, struct ev_object *o)
 	mesh2_normals(c->E, c, &p, m);
 }
 
-void ev_mesh_kind_params(struct cursor *c, struct ev_object *o, enum kw k)
+void ev_stream_kind_params(struct cursor *c, struct ev_object *o, enum kw k)
 {
 	assert(k == KW_MESH || k == KW_MESH2);
 	if (k == KW_MESH)

@@ -492,7 +492,7 @@ static void primitive_params(struct cursor *c, struct ev_object *o, enum kw k)
 {
 	const struct sc_kind *kind = primitive_of(k);
 	if (!kind->read) {
-		ev_mesh_kind_params(c, o, k);
+		ev_stream_kind_params(c, o, k);
 		return;
 	}
 	struct reader r = {

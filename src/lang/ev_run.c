@@ -71,7 +71,7 @@ static size_t scratch_bytes(const struct ev *E)
 void ev_check_memory(struct ev *E, struct cs_span span, size_t more)
 {
 	size_t used = E->perm->used_bytes + E->parse.used_bytes +
-		      scratch_bytes(E) + E->mesh_heap + E->reserved;
+		      scratch_bytes(E) + E->stream_heap + E->reserved;
 	if (more > E->memory_limit || used > E->memory_limit - more)
 		ev_error(E, span, E->frame,
 			 "evaluation needs more than %zu MiB of memory (the "
@@ -125,7 +125,7 @@ void ev_safe_point(struct ev *E)
 
 void ev_drop_scratch(struct ev *E)
 {
-	ev_mesh_drop_open(E);
+	ev_stream_drop_open(E);
 	arena_reset(&E->scratch);
 	while (E->retired) {
 		struct ev_retired *r = E->retired;
@@ -227,8 +227,7 @@ static struct item_list *run_nested(struct ev *E, const struct ast_list *list,
 	return l;
 }
 
-/* A mesh's items, or a mesh2 section's entries, taken by its stream as
- * they come.  Scratch so far is put aside (it holds the lists this block
+/* A streamed block's items, taken by its stream as they come.  Scratch so far is put aside (it holds the lists this block
  * belongs to, and the block's item it), and the block's own list lives
  * there. */
 static struct item_list *run_streamed(struct ev *E, const struct ast *blk,
@@ -240,8 +239,7 @@ static struct item_list *run_streamed(struct ev *E, const struct ast *blk,
 	E->retired = r;
 	arena_init(&E->scratch);
 	struct item_list *l = ARENA_NEW(&r->arena, struct item_list);
-	l->stream = blk->kw == KW_MESH ? ev_mesh_stream(E, &r->arena)
-				       : ev_mesh2_stream(E, it, &r->arena);
+	l->stream = ev_stream_new(E, it, &r->arena);
 	E->collecting++;
 	if (blk->list && ev_run(E, blk->list, l))
 		ev_error(E, blk->span, E->frame,
@@ -261,17 +259,17 @@ struct item *ev_block_item(struct ev *E, const struct ast *blk)
 	*it = make_item(E, blk->kind == AST_BRACKET ? IT_BRACKET : IT_BLOCK,
 			blk);
 	bool block = blk->kind == AST_BLOCK;
-	if (block && (blk->kw == KW_MESH || ev_mesh2_streams(E, blk->kw))) {
+	if (block && ev_streams(E, blk->kw)) {
 		it->list = run_streamed(E, blk, it);
-	} else if (block && blk->kw == KW_MESH2) {
-		ev_mesh2_begin(E);
+	} else if (block) {
+		ev_stream_enter(E, blk->kw);
 		it->list = run_nested(E, blk->list, blk->span);
-		ev_mesh2_end(E);
+		ev_stream_leave(E, blk->kw);
 	} else {
 		it->list = run_nested(E, blk->list, blk->span);
 	}
 	E->open = open.parent;
-	ev_mesh2_block_done(E, it);
+	ev_stream_block_done(E, it);
 	return it;
 }
 
