@@ -80,8 +80,8 @@ static struct inherit child_inherit(const struct sc_object *s,
 	return c;
 }
 
-/* Textures of the faces (a mesh's) move with the object as its own
- * texture does. */
+/* The faces' own textures (the kind's face_textures) move with the
+ * object as its own texture does. */
 static void bake_face_textures(struct ev *E, struct sc_object *s,
 			       const struct xform *world)
 {

@@ -173,7 +173,8 @@ static bool same_frame(const struct frame *a, const struct frame *b)
 	       a->call.end == b->call.end;
 }
 
-/* A macro called once per triangle from one place has one frame. */
+/* A macro called once per item of a streamed block from one place has
+ * one frame. */
 struct frame *ev_frame(struct ev *E, struct item_list *out,
 		       struct frame *local, struct frame f)
 {

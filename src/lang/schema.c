@@ -43,7 +43,7 @@ static const struct sch_block *const blocks[] = {
 struct kind_block {
 	struct sch_block b;
 	struct sch_param rows[KIND_ROWS_MAX];
-	char pov[48];		/* "Reference:Mesh2" */
+	char pov[48];		/* "Reference:" and the name capitalised */
 };
 
 static struct kind_block kind_blocks[KINDS_MAX];

@@ -83,10 +83,9 @@ void sc_write(struct sc_writer *w, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
 
 /* A keyword of a kind's block besides its leading parameters and the
- * modifiers every object takes, as the block schema lists it (the
- * sections of a mesh2).  'open', sturm and hierarchy are not listed here:
- * the schema makes their rows from the fields of struct sc_kind that
- * read them. */
+ * modifiers every object takes, as the block schema lists it (a section
+ * of faces).  'open', sturm and hierarchy are not listed so: the schema
+ * makes their rows from the fields of struct sc_kind that read them. */
 enum sc_word_type {
 	SC_WORD_FLAG,		/* nothing follows */
 	SC_WORD_BOOL,		/* an optional on/off */
@@ -142,10 +141,8 @@ struct sc_kind {
 	 * hits); NULL for the others. */
 	bool (*own_item)(const struct sc_object *o);
 	const struct shape_ops *shape;	/* the geometry (geom/geom.h) */
-	/* The keywords its block takes besides the leading parameters,
-	 * 'open', the hints and every object's modifiers, for the block
-	 * schema: a mesh's triangles, a mesh2's sections (which ev_mesh.c
-	 * reads, as the kinds' read is NULL). */
+	/* Its other keywords (struct sc_kind_word), for the block schema;
+	 * read where its block is (ev_mesh.c for a NULL read). */
 	const struct sc_kind_word *words;
 	size_t nwords;
 	/* The faces' own textures (face_textures) replaced by t, an array
