@@ -93,8 +93,18 @@ static const struct sch_param transform_rows[] = {
 	  .pov = "Transform" },
 };
 const struct sch_block sch_transforms = {
-	.name = "transforms", .kw = KW_TRANSFORM, .parent = KW__COUNT,
+	.name = "transforms", .kw = KW__COUNT, .parent = KW__COUNT,
 	.pov = "Reference:Transformations", SCH_ROWS(transform_rows),
+};
+
+/* transform { ... }: the transforms, transform identifiers and inverse */
+static const struct sch_param transform_block_rows[] = {
+	{ KW_INVERSE, SCH_FLAG, 0, .pov = "Transform" },
+};
+const struct sch_block sch_transform = {
+	.name = "transform", .kw = KW_TRANSFORM, .parent = KW__COUNT,
+	.pov = "Reference:Transformations", SCH_ROWS(transform_block_rows),
+	.transforms = true,
 };
 
 void ev_check_xform(struct ev *E, const struct item *at, const char *what,
@@ -123,15 +133,13 @@ struct xform ev_transform_block(struct ev *E, const struct item *blk)
 	struct cursor c;
 	cur_init(&c, E, blk, "transform");
 	struct xform xf = xf_identity(), t;
-	bool inverse = false;
+	bool inverse = false;	/* transform_block_rows' field */
 	for (const struct item *it; (it = cur_next(&c));) {
 		if (ev_try_transform(&c, it, &t))
 			xf = xf_then(xf, t);
 		else if (it->kind == IT_VALUE && it->val.type == VT_TRANSFORM)
 			xf = xf_then(xf, *(const struct xform *)it->val.u.p);
-		else if (it->kind == IT_KEYWORD && it->kw == KW_INVERSE)
-			inverse = true;
-		else
+		else if (!sch_apply(&sch_transform, &c, it, &inverse))
 			cur_unexpected(&c, it);
 		ev_check_xform(E, it, "transform", &xf);
 	}
