@@ -2,10 +2,12 @@
  * ev_object.c: objects as POV-Ray spells them: the parameters at the head
  * of each primitive's block (NAME { CENTRE, RADIUS ... }), CSG children,
  * object { Ident ... }, and the modifiers every object accepts
- * (Parse_Object_Mods): transforms, texture, pigment, finish, normal,
- * interior, material, photons, and the flags.  A primitive's own
- * parameters are read by its kind (scene/kind.h, geom/), or by ev_mesh.c
- * for the kinds whose blocks stream; baking into the scene in ev_bake.c.
+ * (Parse_Object_Mods), read by their rows (sch_object): transforms,
+ * texture, pigment, finish, normal, interior, material, photons, and the
+ * flags.  A primitive's own parameters are read by its kind (scene/kind.h,
+ * geom/), or by ev_mesh.c for the kinds whose blocks stream; its 'open'
+ * and hints here (kind_keyword), by the fields of its kind's row that the
+ * schema makes their rows from; baking into the scene in ev_bake.c.
  */
 #include "cscene.h"
 

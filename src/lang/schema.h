@@ -11,6 +11,10 @@
  * suggestions from them and prints them for --list-parameters, which the
  * man page check compares with cscene.5.
  *
+ * A primitive's block takes the object modifiers and rows that schema.c
+ * makes from its kind's row (scene/kind.h: 'open', the hints, the kind's
+ * words), so a kind's keywords are in the schema without a table here.
+ *
  * A new parameter is one row in its block's table (finish_rows for a
  * finish), plus a hook when a field and a type cannot say it, and an .It
  * in the list of cscene.5 marked for the block; tests/cli/man_params.sh
