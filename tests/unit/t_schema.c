@@ -135,6 +135,26 @@ static void t_suggestions_are_near(void **state)
 	assert_null(sch_suggest(&sch_camera, "Cam"));
 }
 
+/* A primitive's block has the rows its kind's row makes (open, the
+ * hints, its words) and takes the object modifiers; a keyword of one
+ * kind's block is named as such in another's. */
+static void t_kind_blocks(void **state)
+{
+	(void)state;
+	const struct sch_block *cyl = sch_block_for(KW_CYLINDER, KW__COUNT);
+	assert_string_equal(cyl->name, "cylinder");
+	assert_string_equal(sch_suggest(cyl, "opne"), "open");
+	assert_string_equal(sch_suggest(cyl, "no_shadw"), "no_shadow");
+	assert_string_equal(sch_suggest(cyl, "translat"), "translate");
+	assert_int_equal(sch_block_for(KW_SPHERE, KW__COUNT)->nparams, 0);
+	const struct sch_block *m2 = sch_block_for(KW_MESH2, KW__COUNT);
+	assert_string_equal(sch_suggest(m2, "face_indises"), "face_indices");
+	assert_null(sch_suggest(sch_block_for(KW_MESH, KW__COUNT),
+				"face_indises"));
+	struct item open = { .kind = IT_KEYWORD, .kw = KW_OPEN };
+	assert_string_equal(sch_owner(&open, KW_SPHERE), "cylinder");
+}
+
 /* A swap of neighbours is one edit; one edit is a slip in a short word,
  * two in a long one, and more is another word. */
 static void t_slip_distance(void **state)
@@ -162,6 +182,7 @@ int main(void)
 		cmocka_unit_test(t_blocks_found_by_parent),
 		cmocka_unit_test(t_slip_distance),
 		cmocka_unit_test(t_suggestions_are_near),
+		cmocka_unit_test(t_kind_blocks),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
