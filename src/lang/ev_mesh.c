@@ -1,5 +1,5 @@
 /*
- * ev_mesh.c: the mesh blocks: mesh (triangle and smooth_triangle blocks)
+ * ev_mesh.c: the mesh blocks: mesh (triangle blocks, flat and smooth)
  * and mesh2 (vertex_vectors, normal_vectors, texture_list, face_indices,
  * normal_indices, inside_vector), with POV-Ray 3.7's counts and checks.
  * Both forms become one indexed sc_mesh; a mesh's triangles are added
@@ -12,6 +12,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "base/hash.h"
+#include "base/table.h"
 #include "lang/ev.h"
 
 #define CLOSE_EPSILON 1e-10	/* POV-Ray's EPSILON for "same point" */
@@ -30,58 +32,60 @@
 		(n)++;                                                        \
 	} while (0)
 
+/* The streamed blocks open (E->streamed): meshes being built, and the
+ * mesh2 bodies running, whose sections stream. */
+struct ev_streamed {
+	struct mesh_build *open_meshes;
+	struct mesh2_open *mesh2_open;
+};
+
+static struct ev_streamed *streamed(struct ev *E)
+{
+	if (!E->streamed)
+		E->streamed = ARENA_NEW(E->perm, struct ev_streamed);
+	return E->streamed;
+}
+
 /* ------------------------------------------------------------------ mesh */
 
 /* A mesh's vertices, faces and their hash grow on the heap, where
  * realloc moves a big array without copying it, and go to the scene arena
  * at their final size when the mesh is done (heap_done): growing them in
  * the arena would leave every smaller copy behind, three times the mesh.
- * The bytes count in the evaluation's memory budget (E->mesh_heap). */
+ * The bytes count in the evaluation's memory budget (E->stream_heap). */
 struct mesh_build {
 	struct ev *E;
 	struct sc_mesh *m;
 	size_t vcap, ncap, fcap, tcap;
 	bool any_smooth, any_texture;
-	uint32_t *slots;	/* vertex index + 1 by hash; 0: empty */
-	size_t nslots;		/* a power of two, over twice nvertices */
-	struct mesh_build *next_open;	/* E->open_meshes */
+	struct table vertex_index;	/* a corner's index in m->vertices */
+	struct mesh_build *next_open;	/* open_meshes */
 };
 
 static void *heap_grow(struct mesh_build *b, void *arr, size_t cap,
 		       size_t new_cap, size_t elem)
 {
-	b->E->mesh_heap += (new_cap - cap) * elem;
+	b->E->stream_heap += (new_cap - cap) * elem;
 	return cs_realloc(arr, new_cap * elem);
 }
 
-static size_t vertex_hash(struct vec3 v)
+static uint64_t vertex_hash(struct vec3 v)
 {
-	uint64_t h = 1469598103934665603u, bits[3];
+	uint64_t bits[3];
 	memcpy(bits, &v, sizeof bits);
-	for (int i = 0; i < 3; i++)
-		h = (h ^ bits[i]) * 1099511628211u ^ (bits[i] >> 29);
-	return (size_t)(h ^ h >> 32);
+	return hash_mix64(bits[0] ^ hash_mix64(bits[1] ^ hash_mix64(bits[2])));
 }
 
-/* The slot holding v, or the empty one where it belongs. */
-static uint32_t *vertex_slot(struct mesh_build *b, struct vec3 v)
-{
-	size_t mask = b->nslots - 1, k = vertex_hash(v) & mask;
-	while (b->slots[k] &&
-	       memcmp(&b->m->vertices[b->slots[k] - 1], &v, sizeof v))
-		k = (k + 1) & mask;
-	return &b->slots[k];
-}
+/* A corner looked up in the vertex table: the vertices so far, and it. */
+struct vertex_key {
+	const struct vec3 *vertices;
+	struct vec3 v;
+};
 
-static void rehash_vertices(struct mesh_build *b)
+static bool same_vertex(const void *key, uint32_t value)
 {
-	size_t n = b->nslots ? b->nslots * 2 : 64;
-	cs_free(b->slots);
-	b->slots = heap_grow(b, NULL, b->nslots, n, sizeof *b->slots);
-	memset(b->slots, 0, n * sizeof *b->slots);
-	b->nslots = n;
-	for (size_t i = 0; i < b->m->nvertices; i++)
-		*vertex_slot(b, b->m->vertices[i]) = (uint32_t)i + 1;
+	const struct vertex_key *k = key;
+	return memcmp(&k->vertices[value], &k->v, sizeof k->v) == 0;
 }
 
 /* Corners shared by several triangles are stored once, as POV-Ray does
@@ -89,11 +93,15 @@ static void rehash_vertices(struct mesh_build *b)
 static uint32_t add_vertex(struct mesh_build *b, struct vec3 v)
 {
 	struct sc_mesh *m = b->m;
-	if (2 * (m->nvertices + 1) > b->nslots)
-		rehash_vertices(b);
-	uint32_t *slot = vertex_slot(b, v);
-	if (*slot)
-		return *slot - 1;
+	struct vertex_key key = { m->vertices, v };
+	size_t cap = b->vertex_index.cap;
+	assert(m->nvertices < TABLE_NONE);
+	uint32_t i = table_insert(&b->vertex_index, vertex_hash(v), same_vertex,
+				  &key, (uint32_t)m->nvertices);
+	b->E->stream_heap += (b->vertex_index.cap - cap) *
+			   sizeof *b->vertex_index.slots;
+	if (i != TABLE_NONE)
+		return i;
 	if (m->nvertices == b->vcap) {
 		size_t c = b->vcap ? b->vcap * 2 : 16;
 		m->vertices = heap_grow(b, m->vertices, b->vcap, c,
@@ -101,7 +109,6 @@ static uint32_t add_vertex(struct mesh_build *b, struct vec3 v)
 		b->vcap = c;
 	}
 	m->vertices[m->nvertices++] = v;
-	*slot = (uint32_t)m->nvertices;
 	return (uint32_t)(m->nvertices - 1);
 }
 
@@ -173,7 +180,8 @@ static size_t heap_bytes(const struct mesh_build *b)
 	size_t face = sizeof *m->faces +
 		      (m->face_normals ? sizeof *m->face_normals : 0) +
 		      (m->face_texture ? sizeof *m->face_texture : 0);
-	return b->vcap * sizeof *m->vertices + b->nslots * sizeof *b->slots +
+	return b->vcap * sizeof *m->vertices +
+	       b->vertex_index.cap * sizeof *b->vertex_index.slots +
 	       b->fcap * face;
 }
 
@@ -182,18 +190,17 @@ static size_t heap_bytes(const struct mesh_build *b)
 static void heap_free(struct mesh_build *b)
 {
 	struct sc_mesh *m = b->m;
-	b->E->mesh_heap -= heap_bytes(b);
-	cs_free(b->slots);
+	b->E->stream_heap -= heap_bytes(b);
+	table_fini(&b->vertex_index);
 	cs_free(m->vertices);
 	cs_free(m->faces);
 	cs_free(m->face_normals);
 	cs_free(m->face_texture);
-	b->slots = NULL;
 	m->vertices = NULL;
 	m->faces = NULL;
 	m->face_normals = NULL;
 	m->face_texture = NULL;
-	b->nslots = b->vcap = b->fcap = 0;
+	b->vcap = b->fcap = 0;
 }
 
 static void *to_arena(struct mesh_build *b, const void *arr, size_t n,
@@ -286,7 +293,7 @@ static void mesh_triangle(struct mesh_build *b, const struct item *blk)
 		struct vec3 nv = cur_vector(&c, "normal expected after the corner");
 		if (!(v3_length(nv) > 0))
 			ev_error_item(b->E, &c.l->v[c.i - 1],
-				      "smooth_triangle: the normal is zero");
+				      "%s: the normal is zero", c.what);
 		n[i] = add_normal(b, v3_normalize(nv));
 	}
 	add_face(b, v, smooth ? n : NULL, triangle_texture(b, &c));
@@ -344,29 +351,34 @@ static bool mesh_take(struct ev *E, struct ev_stream *s, const struct item *it)
 	return false;
 }
 
-struct ev_stream *ev_mesh_stream(struct ev *E, struct arena *keep)
+static struct ev_stream *mesh_stream(struct ev *E, struct arena *keep)
 {
 	struct mesh_stream *ms = ARENA_NEW(keep, struct mesh_stream);
+	struct ev_streamed *st = streamed(E);
 	ms->s.take = mesh_take;
 	ms->s.keep = keep;
 	ms->b.E = E;
 	ms->b.m = &ms->m;
-	ms->b.next_open = E->open_meshes;
-	E->open_meshes = &ms->b;
+	table_init(&ms->b.vertex_index);
+	ms->b.next_open = st->open_meshes;
+	st->open_meshes = &ms->b;
 	return &ms->s;
 }
 
-void ev_mesh_drop_open(struct ev *E)
+void ev_stream_drop_open(struct ev *E)
 {
-	E->mesh2_open = NULL;
-	for (struct mesh_build *b = E->open_meshes; b; b = b->next_open)
+	struct ev_streamed *st = E->streamed;
+	if (!st)
+		return;
+	st->mesh2_open = NULL;
+	for (struct mesh_build *b = st->open_meshes; b; b = b->next_open)
 		heap_free(b);
-	E->open_meshes = NULL;
+	st->open_meshes = NULL;
 }
 
 static void close_mesh(struct mesh_build *b)
 {
-	struct mesh_build **p = &b->E->open_meshes;
+	struct mesh_build **p = &b->E->streamed->open_meshes;
 	while (*p != b)
 		p = &(*p)->next_open;
 	*p = b->next_open;
@@ -575,41 +587,49 @@ static bool is_section(enum kw k)
 	       k == KW_FACE_INDICES || k == KW_NORMAL_INDICES;
 }
 
-void ev_mesh2_begin(struct ev *E)
+/* A mesh2 body runs between enter and leave. */
+void ev_stream_enter(struct ev *E, enum kw k)
 {
+	if (k != KW_MESH2)
+		return;
+	struct ev_streamed *st = streamed(E);
 	struct mesh2_open *o = ARENA_NEW(&E->scratch, struct mesh2_open);
 	o->depth = E->collecting + 1;	/* run_nested's */
-	o->prev = E->mesh2_open;
-	E->mesh2_open = o;
+	o->prev = st->mesh2_open;
+	st->mesh2_open = o;
 }
 
-void ev_mesh2_end(struct ev *E)
+void ev_stream_leave(struct ev *E, enum kw k)
 {
-	E->mesh2_open = E->mesh2_open->prev;
+	if (k == KW_MESH2)
+		E->streamed->mesh2_open = E->streamed->mesh2_open->prev;
 }
 
-static bool in_mesh2_body(const struct ev *E)
+/* The mesh2 body whose section this is, or NULL. */
+static struct mesh2_open *mesh2_body(const struct ev *E)
 {
-	return E->mesh2_open && E->collecting == E->mesh2_open->depth;
+	struct mesh2_open *o = E->streamed ? E->streamed->mesh2_open : NULL;
+	return o && E->collecting == o->depth ? o : NULL;
 }
 
-bool ev_mesh2_streams(const struct ev *E, enum kw k)
+/* A mesh's body, and the sections of a mesh2's. */
+bool ev_streams(const struct ev *E, enum kw k)
 {
-	return in_mesh2_body(E) && is_section(k);
+	return k == KW_MESH || (is_section(k) && mesh2_body(E));
 }
 
 /* A texture_list's count, when it reads cleanly (if not, reading it
  * later fails before face_indices). */
-void ev_mesh2_block_done(struct ev *E, const struct item *blk)
+void ev_stream_block_done(struct ev *E, const struct item *blk)
 {
-	if (!in_mesh2_body(E) || blk->kind != IT_BLOCK ||
-	    blk->kw != KW_TEXTURE_LIST)
+	struct mesh2_open *o = mesh2_body(E);
+	if (!o || blk->kind != IT_BLOCK || blk->kw != KW_TEXTURE_LIST)
 		return;
 	const struct item_list *l = blk->list;
 	bool ok = l->n && l->v[0].kind == IT_VALUE &&
 		  l->v[0].val.type == VT_FLOAT && l->v[0].val.u.f >= 0 &&
 		  l->v[0].val.u.f < 2147483648.0;
-	E->mesh2_open->ntextures = ok ? (size_t)(int)l->v[0].val.u.f : 0;
+	o->ntextures = ok ? (size_t)(int)l->v[0].val.u.f : 0;
 }
 
 static struct mesh2_section *section_new(struct arena *a, const struct item *blk)
@@ -620,14 +640,21 @@ static struct mesh2_section *section_new(struct arena *a, const struct item *blk
 	return st;
 }
 
-struct ev_stream *ev_mesh2_stream(struct ev *E, const struct item *blk,
-				  struct arena *keep)
+static struct ev_stream *section_stream(struct ev *E, const struct item *blk,
+					struct arena *keep)
 {
 	struct mesh2_section *st = section_new(keep, blk);
-	st->ntextures = E->mesh2_open->ntextures;
+	st->ntextures = mesh2_body(E)->ntextures;
 	st->s.take = section_take;
 	st->s.keep = keep;
 	return &st->s;
+}
+
+struct ev_stream *ev_stream_new(struct ev *E, const struct item *blk,
+				struct arena *keep)
+{
+	return blk->kw == KW_MESH ? mesh_stream(E, keep)
+				  : section_stream(E, blk, keep);
 }
 
 struct mesh2_parts {
@@ -835,7 +862,7 @@ static void ev_mesh2_params(struct cursor *c, struct ev_object *o)
 	mesh2_normals(c->E, c, &p, m);
 }
 
-void ev_mesh_kind_params(struct cursor *c, struct ev_object *o, enum kw k)
+void ev_stream_kind_params(struct cursor *c, struct ev_object *o, enum kw k)
 {
 	assert(k == KW_MESH || k == KW_MESH2);
 	if (k == KW_MESH)

@@ -11,6 +11,10 @@
  * suggestions from them and prints them for --list-parameters, which the
  * man page check compares with cscene.5.
  *
+ * A primitive's block takes the object modifiers and rows that schema.c
+ * makes from its kind's row (scene/kind.h: 'open', the hints, the kind's
+ * words), so a kind's keywords are in the schema without a table here.
+ *
  * A new parameter is one row in its block's table (finish_rows for a
  * finish), plus a hook when a field and a type cannot say it, and an .It
  * in the list of cscene.5 marked for the block; tests/cli/man_params.sh
@@ -79,8 +83,8 @@ struct sch_block {
 	bool transforms;	/* takes translate, rotate, ... (sch_transforms) */
 	bool objects;		/* opened by every object keyword instead */
 	/* not read through sch_apply but by code that says what each row
-	 * does (ev_object.c, ev_xform.c, set_pattern): its rows name the
-	 * parameters for messages and the manual */
+	 * does (set_pattern): its rows name the parameters for messages and
+	 * the manual */
 	bool names_only;
 };
 
@@ -95,8 +99,8 @@ extern const struct sch_block sch_interior, sch_glass, sch_material;
 extern const struct sch_block sch_light, sch_light_photons;
 extern const struct sch_block sch_camera;
 extern const struct sch_block sch_global, sch_global_photons, sch_caustics;
-extern const struct sch_block sch_transforms;
-extern const struct sch_block sch_object, sch_object_photons;
+extern const struct sch_block sch_transforms, sch_transform;
+extern const struct sch_block sch_object, sch_object_photons, sch_union;
 
 /* The row of b (not of b->also) for the item it: a keyword, or a block
  * for SCH_BLOCK rows; NULL when b has none. */

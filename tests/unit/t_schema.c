@@ -106,7 +106,10 @@ static void t_blocks_found_by_parent(void **state)
 	assert_ptr_equal(sch_block_for(KW_REFLECTION, KW_FINISH),
 			 &sch_reflection);
 	assert_null(sch_block_for(KW_REFLECTION, KW_LIGHT_SOURCE));
-	assert_ptr_equal(sch_block_for(KW_BOX, KW__COUNT), &sch_object);
+	/* a primitive's block takes the modifiers of every object */
+	assert_ptr_equal(sch_block_for(KW_BOX, KW__COUNT)->also, &sch_object);
+	assert_ptr_equal(sch_block_for(KW_UNION, KW__COUNT), &sch_union);
+	assert_ptr_equal(sch_block_for(KW_OBJECT, KW__COUNT), &sch_object);
 	assert_null(sch_block_for(KW__COUNT, KW_FINISH));
 }
 
@@ -130,6 +133,26 @@ static void t_suggestions_are_near(void **state)
 	assert_null(sch_suggest(&sch_finish, "Shiny"));
 	assert_null(sch_suggest(&sch_finish, "amb"));
 	assert_null(sch_suggest(&sch_camera, "Cam"));
+}
+
+/* A primitive's block has the rows its kind's row makes (open, the
+ * hints, its words) and takes the object modifiers; a keyword of one
+ * kind's block is named as such in another's. */
+static void t_kind_blocks(void **state)
+{
+	(void)state;
+	const struct sch_block *cyl = sch_block_for(KW_CYLINDER, KW__COUNT);
+	assert_string_equal(cyl->name, "cylinder");
+	assert_string_equal(sch_suggest(cyl, "opne"), "open");
+	assert_string_equal(sch_suggest(cyl, "no_shadw"), "no_shadow");
+	assert_string_equal(sch_suggest(cyl, "translat"), "translate");
+	assert_int_equal(sch_block_for(KW_SPHERE, KW__COUNT)->nparams, 0);
+	const struct sch_block *m2 = sch_block_for(KW_MESH2, KW__COUNT);
+	assert_string_equal(sch_suggest(m2, "face_indises"), "face_indices");
+	assert_null(sch_suggest(sch_block_for(KW_MESH, KW__COUNT),
+				"face_indises"));
+	struct item open = { .kind = IT_KEYWORD, .kw = KW_OPEN };
+	assert_string_equal(sch_owner(&open, KW_SPHERE), "cylinder");
 }
 
 /* A swap of neighbours is one edit; one edit is a slip in a short word,
@@ -159,6 +182,7 @@ int main(void)
 		cmocka_unit_test(t_blocks_found_by_parent),
 		cmocka_unit_test(t_slip_distance),
 		cmocka_unit_test(t_suggestions_are_near),
+		cmocka_unit_test(t_kind_blocks),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
