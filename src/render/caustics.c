@@ -154,7 +154,7 @@ static void add_bound(struct casters *c, struct aabb b, int group)
 	c->bound_group[c->nbounds] = group;
 	struct itembuf_bound *bd = &c->bounds[c->nbounds++];
 	if (!sc_bounds_finite(b)) {
-		*bd = (struct itembuf_bound){ v3(0, 0, 0), INFINITY };
+		*bd = (struct itembuf_bound){ v3(0, 0, 0), HUGE_VAL };
 		return;
 	}
 	bd->centre = v3_scale(v3_add(b.lo, b.hi), 0.5);
@@ -213,7 +213,7 @@ static bool probe_sees_caster(void *ctx, struct vec3 org, struct vec3 dir,
 			      double *dist)
 {
 	const struct probe_ctx *p = ctx;
-	struct ray r = { org, dir, 0, INFINITY, 0 };
+	struct ray r = { org, dir, 0, HUGE_VAL, 0 };
 	struct hit h;
 	if (!world_intersect(p->w, &r, &h) || caster_lookup(p->c, h.obj) < 0 ||
 	    (p->group >= 0 && caster_group(p->c, h.obj) != p->group))
@@ -247,7 +247,7 @@ static struct itembuf *beam_buffer(const struct sc_scene *scene,
 	struct vec3 dir = v3_normalize(v3_sub(l->point_at, l->location)), u, v;
 	frame_of(dir, &u, &v);
 	struct aabb clip = bounded_scene_box(scene);
-	double lo[2] = { INFINITY, INFINITY }, hi[2] = { -INFINITY, -INFINITY };
+	double lo[2] = { HUGE_VAL, HUGE_VAL }, hi[2] = { -HUGE_VAL, -HUGE_VAL };
 	for (size_t i = 0; i < nbounds; i++) {
 		struct aabb b = aabb_around(bounds[i].centre, bounds[i].radius);
 		if (!isfinite(bounds[i].radius))
@@ -640,7 +640,8 @@ static void deposit_row(void *ctx, size_t row, int worker)
 		make_kernel(cw, sp, &k);
 		splat_weigh(&k, y_lo, y_lo + BAND, sw);
 		double norm = cw->bounds[i].norm > 0 ? cw->bounds[i].norm : sw->sum;
-		const double p[3] = { sp->power[0], sp->power[1], sp->power[2] };
+		const double p[3] = { (double)sp->power[0], (double)sp->power[1],
+				      (double)sp->power[2] };
 		splat_deposit(sw, norm, p, cw->map);
 	}
 }
@@ -682,7 +683,7 @@ static void choose_texel(struct chart_work *cw, const struct sc_caustics *cs,
 	/* footprint areas, up to the constant factor of lightpass.h */
 	float *areas = cs_malloc((cw->n + npoint) * sizeof *areas);
 	memcpy(areas + cw->n, point_areas, npoint * sizeof *areas);
-	double ulo = INFINITY, uhi = -INFINITY;
+	double ulo = HUGE_VAL, uhi = -HUGE_VAL;
 	for (size_t i = 0; i < cw->n; i++) {
 		const float *c = cw->splats[i]->cov;
 		double det = (double)c[0] * (double)c[2] -
@@ -713,7 +714,8 @@ static void choose_texel(struct chart_work *cw, const struct sc_caustics *cs,
  * axis stays within SIGMA_MAX_TEXELS. */
 static int splat_level(const struct lp_splat *sp, double texel0)
 {
-	double a = sp->cov[0], b = sp->cov[1], c = sp->cov[2];
+	double a = (double)sp->cov[0], b = (double)sp->cov[1],
+	       c = (double)sp->cov[2];
 	double det = a * c - b * b, d = 0.5 * (a - c);
 	double s_long = sqrt(fmax(0, 0.5 * (a + c) + sqrt(d * d + b * b)));
 	double s_mean = det > 0 ? sqrt(sqrt(det)) : 0;

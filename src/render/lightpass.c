@@ -107,7 +107,7 @@ static struct cell_ray make_cell_ray(const struct lp_light *L, int face,
 {
 	struct cell_ray c = { .beam = L->ib->beam };
 	c.ray.tmin = 0;
-	c.ray.tmax = INFINITY;
+	c.ray.tmax = HUGE_VAL;
 	c.ray.lambda_nm = lambda;
 	if (c.beam) {
 		const struct itembuf *ib = L->ib;
@@ -282,7 +282,7 @@ static void push_branch(struct tracer *t, const struct branch *parent,
 	b.ray.org = world_hit_origin(h, dir);
 	b.ray.dir = dir;
 	b.ray.tmin = 0;
-	b.ray.tmax = INFINITY;
+	b.ray.tmax = HUGE_VAL;
 	t->s->stack[t->nstack++] = b;
 }
 
@@ -395,7 +395,7 @@ static void shadow_ray(struct tracer *t, const struct hit *first)
 	for (int i = 0; i < MAX_SHADOW_SKIPS; i++) {
 		ray.org = world_hit_origin(&h, ray.dir);
 		ray.tmin = 0;
-		ray.tmax = INFINITY;
+		ray.tmax = HUGE_VAL;
 		if (!world_intersect(t->S->w, &ray, &h))
 			return;
 		if (t->S->caster_id(t->S->ctx, h.obj) >= 0)

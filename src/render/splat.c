@@ -109,7 +109,7 @@ static double cross2(const double a[2], const double b[2])
 static bool widen_fan(double f[4][2], double *unwidened)
 {
 	const double w = SPLAT_TENT_MIN_WIDTH;
-	double across[2] = { INFINITY, INFINITY };	/* of the u, v half-axes */
+	double across[2] = { HUGE_VAL, HUGE_VAL };	/* of the u, v half-axes */
 	for (int q = 0; q < 4; q++) {
 		const double *a = f[tent_quadrant[q][0]], *b = f[tent_quadrant[q][1]];
 		double det = fabs(cross2(a, b));
@@ -165,7 +165,7 @@ bool splat_tent_init(struct splat_kernel *k, double cx, double cy,
 	k->tent = true;
 	k->cx = cx;
 	k->cy = cy;
-	double lo[2] = { 0, 0 }, hi[2] = { 0, 0 }, turn = 0, narrow = INFINITY;
+	double lo[2] = { 0, 0 }, hi[2] = { 0, 0 }, turn = 0, narrow = HUGE_VAL;
 	for (int q = 0; q < 4; q++) {
 		const double *a = f[tent_quadrant[q][0]], *b = f[tent_quadrant[q][1]];
 		double det = cross2(a, b);
@@ -252,16 +252,16 @@ static double tent_texel(const struct splat_kernel *k, double dx, double dy)
 static void tent_row_span(const struct splat_kernel *k, double dy,
 			  double *lo, double *hi)
 {
-	*lo = INFINITY;
-	*hi = -INFINITY;
+	*lo = HUGE_VAL;
+	*hi = -HUGE_VAL;
 	for (int q = 0; q < 4; q++) {
 		const double *m = k->qinv[q];
-		double a = -INFINITY, b = INFINITY;
+		double a = -HUGE_VAL, b = HUGE_VAL;
 		for (int r = 0; r < 4; r += 2) {
 			double slope = m[r], at0 = m[r + 1] * dy;	/* s or t */
 			if (slope == 0) {
 				if (at0 < 0 || at0 > 1)
-					a = INFINITY;
+					a = HUGE_VAL;
 				continue;
 			}
 			double e0 = -at0 / slope, e1 = (1 - at0) / slope;
