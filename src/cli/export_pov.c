@@ -1024,6 +1024,46 @@ static void write_light(struct pov *p, const struct sc_light *l)
 
 /* ---------------------------------------------------------- entry points */
 
+static void write_sky(struct pov *p, const struct sc_sky *sky)
+{
+	const struct xform id = xf_identity();
+	open_block(p, "sky_sphere");
+	for (size_t i = 0; i < sky->npigments; i++)
+		write_pigment(p, sky->pigments[i], &id);
+	line_colour(p, "emission", sky->emission);
+	write_relative_xf(p, &sky->xf, &id);
+	close_block(p);
+}
+
+static void write_fog(struct pov *p, const struct sc_fog *f)
+{
+	open_block(p, "fog");
+	line(p, "fog_type %d", (int)f->kind);
+	line_num(p, "distance", f->distance);
+	line_colour(p, "color", f->colour);
+	if (f->kind == FOG_GROUND) {
+		line_num(p, "fog_offset", f->offset);
+		line_num(p, "fog_alt", f->alt);
+		line_vec(p, "up", f->up);
+	}
+	if (v3_max_abs(f->turbulence) > 0) {
+		line_vec(p, "turbulence", f->turbulence);
+		line_num(p, "turb_depth", f->turb_depth);
+		line(p, "octaves %d", f->octaves);
+		line_num(p, "omega", f->omega);
+		line_num(p, "lambda", f->lambda);
+	}
+	close_block(p);
+}
+
+static void write_atmosphere(struct pov *p)
+{
+	if (p->scene->sky)
+		write_sky(p, p->scene->sky);
+	for (size_t i = 0; i < p->scene->nfogs; i++)
+		write_fog(p, &p->scene->fogs[i]);
+}
+
 bool export_pov_print(FILE *f, const struct sc_scene *s,
 		      const struct render_options *ro)
 {
@@ -1038,6 +1078,7 @@ bool export_pov_print(FILE *f, const struct sc_scene *s,
 	    "#version 3.7;\n\n", p.width, p.height);
 	write_global(&p);
 	write_background(&p);
+	write_atmosphere(&p);
 	write_camera(&p);
 	put(&p, "\n");
 	for (size_t i = 0; i < s->nlights; i++)

@@ -364,5 +364,8 @@ void ev_add_light(struct ev *E, const struct ev_light *l,
 		  const struct xform *world);
 void ev_global_settings(struct ev *E, const struct item *blk);
 void ev_background(struct ev *E, const struct item *blk);
+/* sky_sphere { } and fog { } (ev_sky.c) */
+void ev_sky_sphere(struct ev *E, const struct item *blk);
+void ev_fog(struct ev *E, const struct item *blk);
 
 #endif

@@ -161,6 +161,12 @@ static void top_level_block(struct ev *E, const struct item *it)
 	case KW_GLOBAL_SETTINGS:
 		ev_global_settings(E, it);
 		return;
+	case KW_SKY_SPHERE:
+		ev_sky_sphere(E, it);
+		return;
+	case KW_FOG:
+		ev_fog(E, it);
+		return;
 	case KW_GLASS:
 		ev_glass_block(E, it);
 		return;

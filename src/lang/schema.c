@@ -83,6 +83,7 @@ static const struct sch_block *const blocks[] = {
 	&sch_reflection, &sch_glass, &sch_cosine_waves, &sch_object_photons,
 	&sch_light_photons, &sch_global_photons, &sch_caustics,
 	&sch_transforms, &sch_pattern, &sch_patterns, &sch_default,
+	&sch_sky_sphere, &sch_fog,
 };
 #define NBLOCKS (sizeof blocks / sizeof blocks[0])
 

@@ -94,6 +94,7 @@ extern const struct sch_block sch_cosine_waves, sch_default;
 extern const struct sch_block sch_interior, sch_glass, sch_material;
 extern const struct sch_block sch_light, sch_light_photons;
 extern const struct sch_block sch_camera;
+extern const struct sch_block sch_sky_sphere, sch_fog;
 extern const struct sch_block sch_global, sch_global_photons, sch_caustics;
 extern const struct sch_block sch_transforms;
 extern const struct sch_block sch_object, sch_object_photons;

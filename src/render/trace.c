@@ -22,8 +22,10 @@
 #include <string.h>
 
 #include "base/alloc.h"
+#include "render/fog.h"
 #include "render/pattern.h"
 #include "render/shade.h"
+#include "render/sky.h"
 #include "render/trace.h"
 #include "spectral/optics.h"
 #include "spectral/spectrum.h"
@@ -686,6 +688,20 @@ static bool find_hit(const struct tracer *t, const struct ray *r,
 	return false;
 }
 
+/* What the atmosphere's fogs make of c, seen along r for dist (INFINITY:
+ * the sky) when the ray is in no medium (POV-Ray's hollow rays). */
+static struct col3 through_fog(const struct sc_scene *s, const struct ray *r,
+			       struct col3 c, cs_real dist)
+{
+	cs_real len = v3_length(r->dir);
+	cs_real depth = isfinite(dist) ? dist * len : FOG_SKY_DEPTH;
+	struct fog_effect e = fog_along(s, r->org, v3_scale(r->dir, 1 / len),
+					depth);
+	struct col3 sum = in_mode(r, e.sum[0], e.sum[1], e.sum[2]);
+	struct col3 att = in_mode(r, e.att[0], e.att[1], e.att[2]);
+	return col3_add(sum, col3_mul(att, c));
+}
+
 /* POV-Ray's TraceRay: black past max_trace_level or below adc_bailout,
  * the background where nothing is hit; the segment fades inside the
  * innermost medium. */
@@ -704,8 +720,11 @@ static struct col3 trace_ray(struct tracer *t, const struct ray *r,
 		c = shade(t, r, &h, m, weight, level, kind);
 		dist = h.t;
 	} else {
-		c = rgbft_in_mode(r, ts->scene->background);
+		c = rgbft_in_mode(r, sky_colour(ts->scene,
+						v3_normalize(r->dir)));
 	}
+	if (m->n == 0 && ts->scene->nfogs > 0)
+		c = through_fog(ts->scene, r, c, dist);
 	if (m->n > 0 && shade_has_fade(m->in[m->n - 1])) {
 		const struct sc_interior *in = m->in[m->n - 1];
 		c = col3_mul(c, shade_fade(in, rgbft_in_mode(r, in->fade_colour),

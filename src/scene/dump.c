@@ -500,10 +500,42 @@ static void dump_global(struct out *o, const struct sc_scene *s)
 		     k->photon_count);
 }
 
+/* The sky and the fogs, only when the scene has them (dumps of scenes
+ * without stay as they were). */
+static void dump_atmosphere(struct out *o, const struct sc_scene *s)
+{
+	if (s->sky) {
+		line(o, "sky_sphere pigments %zu emission %s",
+		     s->sky->npigments, cs(s->sky->emission));
+		o->indent++;
+		xform_line(o, "transform", &s->sky->xf);
+		for (size_t i = 0; i < s->sky->npigments; i++)
+			dump_pigment(o, s->sky->pigments[i]);
+		o->indent--;
+	}
+	for (size_t i = 0; i < s->nfogs; i++) {
+		const struct sc_fog *f = &s->fogs[i];
+		line(o, "fog %s distance %s colour %s",
+		     f->kind == FOG_GROUND ? "ground" : "constant",
+		     f1(f->distance), cs(f->colour));
+		o->indent++;
+		if (f->kind == FOG_GROUND)
+			line(o, "offset %s alt %s up %s", f1(f->offset),
+			     f1(f->alt), v3s(f->up));
+		if (v3_max_abs(f->turbulence) > 0)
+			line(o, "turbulence %s depth %s octaves %d omega %s "
+			     "lambda %s", v3s(f->turbulence),
+			     f1(f->turb_depth), f->octaves, f1(f->omega),
+			     f1(f->lambda));
+		o->indent--;
+	}
+}
+
 void sc_scene_dump(FILE *f, const struct sc_scene *s)
 {
 	struct out o = { f, 0 };
 	dump_global(&o, s);
+	dump_atmosphere(&o, s);
 	dump_camera(&o, s);
 	line(&o, "lights %zu", s->nlights);
 	for (size_t i = 0; i < s->nlights; i++)

@@ -274,11 +274,38 @@ struct sc_global {
 	bool photons_given;	/* POV-Ray photons {} seen in global_settings */
 };
 
+/* sky_sphere { PIGMENT... [emission COLOUR] TRANSFORMS }: what rays that
+ * leave the scene see, in their direction (render/sky.c). */
+struct sc_sky {
+	const struct sc_pigment **pigments;	/* in the block's order */
+	size_t npigments;
+	struct rgbft emission;	/* default 1 */
+	struct xform xf;	/* the block's transforms */
+};
+
+/* fog { ... } (render/fog.c); POV-Ray's fog_type 1 and 2. */
+enum sc_fog_kind { FOG_CONSTANT = 1, FOG_GROUND = 2 };
+
+struct sc_fog {
+	enum sc_fog_kind kind;	/* default constant */
+	cs_real distance;	/* where 1/e of the light is left; default 0 */
+	struct rgbft colour;	/* filter and transmit as POV-Ray reads them */
+	struct vec3 turbulence;	/* zero: none */
+	cs_real turb_depth;	/* default 0.5 */
+	int octaves;		/* default 6 */
+	cs_real omega, lambda;	/* defaults 0.5, 2 */
+	cs_real offset, alt;	/* ground fog: defaults 0, 1 */
+	struct vec3 up;		/* ground fog's up, unit; default y */
+};
+
 struct sc_scene {
 	struct arena arena;	/* owns everything below */
 	struct sc_camera camera;
 	bool camera_given;
 	struct rgbft background;	/* default black */
+	const struct sc_sky *sky;	/* NULL: none */
+	struct sc_fog *fogs;	/* in scene order; all apply */
+	size_t nfogs;
 	struct sc_global global;
 	struct sc_light *lights;
 	size_t nlights;
