@@ -83,6 +83,27 @@ static struct value matrix_literal(struct ev *E, const struct ast *n)
 	return value_ptr(VT_TRANSFORM, xf);
 }
 
+/* Whether k floats are the coefficients of a POV-Ray polynomial of order
+ * 2 to 6 ((n+1)(n+2)(n+3)/6 of them; 12 is a matrix's count, no order's). */
+static bool is_poly_count(uint32_t k)
+{
+	return k == 10 || k == 20 || k == 35 || k == 56 || k == 84;
+}
+
+/* poly { N, <c, c, ...> }: the coefficients become a one-dimensional
+ * array of floats, which the kind's read hook takes (geom/poly_surface.c). */
+static struct value coefficient_list(struct ev *E, const struct ast *n)
+{
+	struct value_array *a = ARENA_NEW(&E->scratch, struct value_array);
+	a->ndims = 1;
+	a->n = a->dims[0] = n->list->n;
+	a->elems = ARENA_ARRAY(&E->scratch, struct value, a->n);
+	for (size_t i = 0; i < a->n; i++)
+		a->elems[i] = value_float(ev_float(E, n->list->v[i],
+						   "coefficient"));
+	return (struct value){ .type = VT_ARRAY, .u.arr = a };
+}
+
 /* <a, b, ...>: every component a float. */
 static struct value vector_literal(struct ev *E, const struct ast *n)
 {
@@ -90,6 +111,8 @@ static struct value vector_literal(struct ev *E, const struct ast *n)
 	uint32_t k = n->list->n;
 	if (k == 12)
 		return matrix_literal(E, n);
+	if (is_poly_count(k))
+		return coefficient_list(E, n);
 	if (k < 2 || k > 5)
 		ev_error(E, n->span, E->frame,
 			 "a vector has 2 to 5 components (or 12 for a matrix), "

@@ -347,6 +347,26 @@ static void *read_alloc(struct sc_reader *r, size_t n)
 	return arena_alloc(cursor_of(r)->E->perm, n);
 }
 
+static void read_floats(struct sc_reader *r, cs_real *out, size_t n,
+			const char *missing)
+{
+	struct cursor *c = cursor_of(r);
+	const struct item *it = cur_peek(c);
+	if (!it)
+		cur_missing(c, missing);
+	const struct value_array *a = it->kind == IT_VALUE &&
+		it->val.type == VT_ARRAY ? it->val.u.arr : NULL;
+	if (a && a->ndims == 1 && a->n != n)
+		ev_error_item(c->E, it, "%s: %s, found %zu", c->what, missing,
+			      a->n);
+	if (!a || a->ndims != 1)
+		ev_error_item(c->E, it, "%s: %s, found %s", c->what, missing,
+			      ev_describe(c->E, it));
+	for (size_t i = 0; i < n; i++)
+		out[i] = a->elems[i].u.f;
+	c->i++;
+}
+
 /* ------------------------------------------------------------ CSG, object */
 
 static bool add_child(struct ev *E, struct ev_object *o, const struct item *it,
@@ -444,7 +464,7 @@ static void primitive_params(struct cursor *c, struct ev_object *o, enum kw k)
 	struct reader r = {
 		{ read_vector, read_real, read_opt_real, read_unit, warn_last,
 		  read_uv, read_count, read_word, read_mark, error_at,
-		  warn_block, read_alloc },
+		  warn_block, read_alloc, read_floats },
 		c,
 	};
 	kind->read(&r.r, &o->o);

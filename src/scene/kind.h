@@ -59,6 +59,10 @@ struct sc_reader {
 	void (*warn_block)(struct sc_reader *r, const char *msg);
 	/* n bytes in the scene arena, for the object's arrays */
 	void *(*alloc)(struct sc_reader *r, size_t n);
+	/* a list of n floats <c0, c1, ...> (a polynomial's coefficients)
+	 * into out; missing: the message when the next item is none */
+	void (*floats)(struct sc_reader *r, cs_real *out, size_t n,
+		       const char *missing);
 };
 
 /* Where a kind's dump and export hooks write (implemented by scene/dump.c

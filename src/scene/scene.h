@@ -142,7 +142,7 @@ struct sc_photons {
 enum sc_object_kind {
 	OBJ_SPHERE, OBJ_BOX, OBJ_PLANE, OBJ_CYLINDER, OBJ_CONE, OBJ_DISC,
 	OBJ_TORUS, OBJ_TRIANGLE, OBJ_POLYGON, OBJ_MESH, OBJ_PRISM, OBJ_LATHE,
-	OBJ_SOR,
+	OBJ_SOR, OBJ_POLY,
 	OBJ_UNION, OBJ_MERGE, OBJ_INTERSECTION, OBJ_DIFFERENCE,
 };
 
@@ -193,6 +193,10 @@ struct sc_object {
 		/* a profile of (radius, height) points revolved about y */
 		struct { enum sc_spline_kind spline; struct vec2 *points;
 			 size_t npoints; bool open; } profile;
+		/* poly, cubic, quartic, quadric: f(x, y, z) = 0 of order 2..6,
+		 * its (order+1)(order+2)(order+3)/6 coefficients in POV-Ray's
+		 * order (geom/polynomial.c) */
+		struct { int order; cs_real *coef; } poly;
 		struct { struct sc_object **children; size_t nchildren; } csg;
 	} u;
 	/* Object space -> WORLD, for every object including CSG children:
