@@ -380,12 +380,23 @@ static void write_camera(struct pov *p)
 {
 	const struct sc_camera *c = &p->scene->camera;
 	open_block(p, "camera");
-	line(p, "%s", c->kind == CAM_ORTHOGRAPHIC ? "orthographic" : "perspective");
+	line(p, "%s", sc_camera_keyword(c->kind));
 	line_vec(p, "location", c->location);
 	line_vec(p, "direction", c->direction);
 	line_vec(p, "right", c->right);
 	line_vec(p, "up", c->up);
 	line_vec(p, "sky", c->sky);
+	/* the curved projections' angles leave the vectors as they are */
+	if (c->kind == CAM_SPHERICAL) {
+		indent(p);
+		put(p, "angle ");
+		put_num(p, c->h_angle);
+		put(p, ", ");
+		put_num(p, c->v_angle);
+		put(p, "\n");
+	} else if (c->kind != CAM_PERSPECTIVE && c->kind != CAM_ORTHOGRAPHIC) {
+		line_num(p, "angle", c->angle);
+	}
 	close_block(p);
 }
 

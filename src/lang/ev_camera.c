@@ -121,11 +121,21 @@ static void right_given(struct cursor *c, const struct item *it, void *obj)
 	((struct camera_read *)obj)->g.right = true;
 }
 
-/* angle [F]: the float is optional for an orthographic camera */
+/* angle [F]: the float is optional for an orthographic camera; a
+ * spherical camera takes angle H [, V] (V default H / 2) */
 static void angle(struct cursor *c, const struct item *it, void *obj)
 {
 	struct camera_read *r = obj;
-	r->ec.angle = r->ec.cam.kind == CAM_ORTHOGRAPHIC
+	struct sc_camera *cam = &r->ec.cam;
+	if (cam->kind == CAM_SPHERICAL) {
+		cam->h_angle = cur_float(c, "angle: a float expected");
+		cam->v_angle = cur_opt_float(c, cam->h_angle / 2);
+		if (cam->h_angle < 0 || cam->v_angle < 0)
+			ev_error_item(c->E, it, "camera: negative viewing "
+				      "angle");
+		return;
+	}
+	r->ec.angle = cam->kind == CAM_ORTHOGRAPHIC
 			      ? cur_opt_float(c, 0)
 			      : cur_float(c, "angle: a float expected");
 	if (r->ec.angle < 0)
@@ -145,6 +155,18 @@ static const struct sch_param camera_rows[] = {
 	  .dflt = "on", .pov = "Perspective projection" },
 	{ KW_ORTHOGRAPHIC, SCH_CUSTOM, SCH_NO_FIELD, .before = type_not_first,
 	  .pov = "Orthographic projection" },
+	{ KW_FISHEYE, SCH_CUSTOM, SCH_NO_FIELD, .before = type_not_first,
+	  .pov = "Fisheye projection" },
+	{ KW_ULTRA_WIDE_ANGLE, SCH_CUSTOM, SCH_NO_FIELD,
+	  .before = type_not_first, .pov = "Ultra wide angle projection" },
+	{ KW_OMNIMAX, SCH_CUSTOM, SCH_NO_FIELD, .before = type_not_first,
+	  .pov = "Omnimax projection" },
+	{ KW_PANORAMIC, SCH_CUSTOM, SCH_NO_FIELD, .before = type_not_first,
+	  .pov = "Panoramic projection" },
+	{ KW_CYLINDER, SCH_CUSTOM, SCH_NO_FIELD, .before = type_not_first,
+	  .pov = "Cylindrical projection" },
+	{ KW_SPHERICAL, SCH_CUSTOM, SCH_NO_FIELD, .before = type_not_first,
+	  .pov = "Spherical projection" },
 	{ KW_LOCATION, SCH_VECTOR, CAM(cam.location), .dflt = "<0, 0, 0>",
 	  .pov = "Location and Look_At" },
 	{ KW_LOOK_AT, SCH_VECTOR, CAM(look_at), .after = look_at_given,
@@ -165,16 +187,39 @@ const struct sch_block sch_camera = {
 	.pov = "Reference:Camera", SCH_ROWS(camera_rows), .transforms = true,
 };
 
+/* The projection a keyword names; false: it names none. */
+static bool projection_of(enum kw k, enum sc_camera_kind *out)
+{
+	switch (k) {
+	case KW_PERSPECTIVE: *out = CAM_PERSPECTIVE; return true;
+	case KW_ORTHOGRAPHIC: *out = CAM_ORTHOGRAPHIC; return true;
+	case KW_FISHEYE: *out = CAM_FISHEYE; return true;
+	case KW_ULTRA_WIDE_ANGLE: *out = CAM_ULTRA_WIDE_ANGLE; return true;
+	case KW_OMNIMAX: *out = CAM_OMNIMAX; return true;
+	case KW_PANORAMIC: *out = CAM_PANORAMIC; return true;
+	case KW_CYLINDER: *out = CAM_CYLINDER_1; return true;
+	case KW_SPHERICAL: *out = CAM_SPHERICAL; return true;
+	default: return false;
+	}
+}
+
+/* The projection, first in the block: a keyword, cylinder's with its
+ * type 1 to 4 after it. */
 static void camera_type(struct cursor *c, struct sc_camera *cam)
 {
 	for (const struct item *it; (it = cur_peek(c)) && it->kind == IT_KEYWORD;) {
-		if (it->kw == KW_PERSPECTIVE)
-			cam->kind = CAM_PERSPECTIVE;
-		else if (it->kw == KW_ORTHOGRAPHIC)
-			cam->kind = CAM_ORTHOGRAPHIC;
-		else
+		if (!projection_of(it->kw, &cam->kind))
 			return;
 		c->i++;
+		if (cam->kind == CAM_CYLINDER_1) {
+			const struct item *at = cur_peek(c);
+			int n = cur_int(c, "the cylinder camera's type (1 to 4) "
+					"expected");
+			if (n < 1 || n > 4)
+				ev_error_item(c->E, at, "camera: the cylinder "
+					      "type must be 1 to 4, found %d", n);
+			cam->kind = (enum sc_camera_kind)(CAM_CYLINDER_1 + n - 1);
+		}
 	}
 }
 
@@ -223,8 +268,12 @@ const void *ev_camera(struct ev *E, const struct item *blk)
 	camera_items(&c, &r);
 	*ec = r.ec;
 	struct camera_given g = r.g;
-	if (g.angle)
+	bool flat = ec->cam.kind == CAM_PERSPECTIVE ||
+		    ec->cam.kind == CAM_ORTHOGRAPHIC;
+	if (g.angle && flat)
 		apply_angle(&c, ec, g.angle);
+	else if (g.angle)
+		ec->cam.angle = ec->angle;
 	if (g.look_at)
 		apply_look_at(&c, ec, g.look_at);
 	if (ec->cam.kind == CAM_ORTHOGRAPHIC && ((!g.up && !g.right) || g.angle))

@@ -103,10 +103,11 @@ static struct col3 sample_at(struct worker *w, cs_real fx, cs_real fy,
 {
 	struct job *job = w->job;
 	struct ray r;
-	camera_ray(&job->cam, fx, fy, &r);
+	if (!camera_ray(&job->cam, fx, fy, &r))
+		return (struct col3){ 0, 0, 0 };
 	struct trace_media m = job->camera_media;
 	/* orthographic rays start all over the film plane */
-	if (job->cam.kind == CAM_ORTHOGRAPHIC && job->ts->any_interior)
+	if (camera_moves_origin(&job->cam) && job->ts->any_interior)
 		trace_media_at(job->ts, r.org, &m);
 	return trace_camera_ray(&w->tracer, &r, &m, &smp);
 }

@@ -424,8 +424,7 @@ static void dump_object(struct out *o, const struct sc_object *s)
 static void dump_camera(struct out *o, const struct sc_scene *s)
 {
 	const struct sc_camera *c = &s->camera;
-	line(o, "camera %s%s",
-	     c->kind == CAM_ORTHOGRAPHIC ? "orthographic" : "perspective",
+	line(o, "camera %s%s", sc_camera_keyword(c->kind),
 	     s->camera_given ? "" : " (default)");
 	o->indent++;
 	line(o, "location %s", v3s(c->location));
@@ -433,6 +432,10 @@ static void dump_camera(struct out *o, const struct sc_scene *s)
 	line(o, "right %s%s", v3s(c->right), c->right_given ? " (given)" : "");
 	line(o, "up %s", v3s(c->up));
 	line(o, "sky %s", v3s(c->sky));
+	if (c->kind == CAM_SPHERICAL)
+		line(o, "angle %s, %s", f1(c->h_angle), f1(c->v_angle));
+	else if (c->kind != CAM_PERSPECTIVE && c->kind != CAM_ORTHOGRAPHIC)
+		line(o, "angle %s", f1(c->angle));
 	o->indent--;
 }
 

@@ -54,6 +54,24 @@ void sc_scene_fini(struct sc_scene *s)
 	memset(s, 0, sizeof *s);
 }
 
+const char *sc_camera_keyword(enum sc_camera_kind k)
+{
+	switch (k) {
+	case CAM_PERSPECTIVE: return "perspective";
+	case CAM_ORTHOGRAPHIC: return "orthographic";
+	case CAM_FISHEYE: return "fisheye";
+	case CAM_ULTRA_WIDE_ANGLE: return "ultra_wide_angle";
+	case CAM_OMNIMAX: return "omnimax";
+	case CAM_PANORAMIC: return "panoramic";
+	case CAM_CYLINDER_1: return "cylinder 1";
+	case CAM_CYLINDER_2: return "cylinder 2";
+	case CAM_CYLINDER_3: return "cylinder 3";
+	case CAM_CYLINDER_4: return "cylinder 4";
+	case CAM_SPHERICAL: return "spherical";
+	}
+	return "perspective";
+}
+
 struct sc_camera sc_camera_default(void)
 {
 	struct sc_camera c;
@@ -64,6 +82,9 @@ struct sc_camera sc_camera_default(void)
 	c.right = v3(1.33, 0, 0);
 	c.up = v3(0, 1, 0);
 	c.sky = v3(0, 1, 0);
+	c.angle = 90;
+	c.h_angle = 360;
+	c.v_angle = 180;
 	return c;
 }
 

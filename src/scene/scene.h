@@ -215,7 +215,11 @@ struct sc_object {
 
 /* ------------------------------------------------------------------ camera */
 
-enum sc_camera_kind { CAM_PERSPECTIVE, CAM_ORTHOGRAPHIC };
+/* POV-Ray's projections (render/camera.c); CAM_CYLINDER_1..4 in order. */
+enum sc_camera_kind { CAM_PERSPECTIVE, CAM_ORTHOGRAPHIC, CAM_FISHEYE,
+		      CAM_ULTRA_WIDE_ANGLE, CAM_OMNIMAX, CAM_PANORAMIC,
+		      CAM_CYLINDER_1, CAM_CYLINDER_2, CAM_CYLINDER_3,
+		      CAM_CYLINDER_4, CAM_SPHERICAL };
 
 /* Final vectors after POV-Ray's rules (look_at, angle, sky, transforms).
  * A primary ray for image coordinates (sx, sy) in [-0.5, 0.5] (sy up) is
@@ -226,6 +230,9 @@ struct sc_camera {
 	/* Whether the scene gave right (else POV-Ray's default <1.33,0,0>).
 	 * Neither POV-Ray 3.7 nor cscene fits right to the image aspect. */
 	bool right_given;
+	/* the projections other than perspective and orthographic: their
+	 * angle in degrees (default 90); spherical's two (360, 180) */
+	cs_real angle, h_angle, v_angle;
 	struct cs_span span;
 };
 
@@ -319,6 +326,9 @@ struct sc_scene {
 	cs_real version;		/* from #version; default 3.7 */
 	size_t nmacros_called, ntokens;	/* for --stats */
 };
+
+/* The words that open a camera of kind k in POV-Ray ("cylinder 3"). */
+const char *sc_camera_keyword(enum sc_camera_kind k);
 
 /* Defaults, as POV-Ray 3.7 sets them. */
 void sc_scene_init(struct sc_scene *s);

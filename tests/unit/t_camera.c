@@ -2,6 +2,9 @@
  * t_camera: primary rays against hand-computed directions in POV-Ray's
  * frame, the field of view an angle implies, pixel (0, 0) at the top left,
  * and orthographic rays that keep their direction and move their origin.
+ * The curved projections: a fisheye's edge at half its angle and nothing
+ * outside its circle, a panoramic camera's half turn across the film, a
+ * spherical camera's angles, a cylinder 3 camera's moving origin.
  */
 #include "cscene.h"
 
@@ -143,6 +146,66 @@ static void t_zero_direction_is_safe(void **state)
 	assert_near(v3_length(r.dir), 1, 1e-12);
 }
 
+static struct camera curved(enum sc_camera_kind kind, double angle)
+{
+	struct sc_camera sc = pov_default();
+	sc.kind = kind;
+	sc.right = v3(1, 0, 0);
+	sc.angle = angle;
+	sc.h_angle = 360;
+	sc.v_angle = 180;
+	struct camera c;
+	camera_init(&c, &sc, 100, 100);
+	return c;
+}
+
+static void t_fisheye(void **state)
+{
+	(void)state;
+	struct camera c = curved(CAM_FISHEYE, 180);
+	struct ray r;
+	assert_true(camera_ray(&c, 50, 50, &r));
+	assert_vec_near(r.dir, v3(0, 0, 1), 1e-12);
+	/* the right edge's middle: 90 degrees off the axis, to the right */
+	assert_true(camera_ray(&c, 100, 50, &r));
+	assert_vec_near(r.dir, v3(1, 0, 0), 1e-12);
+	/* a corner is outside the circle: no ray */
+	assert_false(camera_ray(&c, 1, 1, &r));
+}
+
+static void t_panoramic_and_spherical(void **state)
+{
+	(void)state;
+	struct camera p = curved(CAM_PANORAMIC, 90);
+	struct ray r;
+	/* the film's left edge looks along -right, its middle ahead */
+	assert_true(camera_ray(&p, 0, 50, &r));
+	assert_vec_near(r.dir, v3(-1, 0, 0), 1e-12);
+	assert_true(camera_ray(&p, 50, 50, &r));
+	assert_vec_near(r.dir, v3(0, 0, 1), 1e-12);
+	struct camera s = curved(CAM_SPHERICAL, 90);
+	/* a quarter of the film right of the centre: 90 degrees right;
+	 * a quarter up: 45 degrees up */
+	assert_true(camera_ray(&s, 75, 50, &r));
+	assert_vec_near(r.dir, v3(1, 0, 0), 1e-12);
+	assert_true(camera_ray(&s, 50, 25, &r));
+	assert_vec_near(r.dir, v3_normalize(v3(0, 1, 1)), 1e-12);
+}
+
+static void t_cylinder_3(void **state)
+{
+	(void)state;
+	struct camera c = curved(CAM_CYLINDER_3, 90);
+	struct ray r;
+	/* the top row starts half of up above the location, looking level */
+	assert_true(camera_ray(&c, 50, 0, &r));
+	assert_vec_near(r.org, v3(0, 0.5, 0), 1e-12);
+	assert_vec_near(r.dir, v3(0, 0, 1), 1e-12);
+	assert_true(camera_moves_origin(&c));
+	assert_true(camera_ray(&c, 100, 50, &r));
+	assert_vec_near(r.dir, v3_normalize(v3(1, 0, 1)), 1e-12);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -152,6 +215,9 @@ int main(void)
 		cmocka_unit_test(t_rows_go_down),
 		cmocka_unit_test(t_orthographic),
 		cmocka_unit_test(t_zero_direction_is_safe),
+		cmocka_unit_test(t_fisheye),
+		cmocka_unit_test(t_panoramic_and_spherical),
+		cmocka_unit_test(t_cylinder_3),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
