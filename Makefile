@@ -18,13 +18,15 @@ PKG_CONFIG ?= pkg-config
 # libpng and OpenEXR as their .pc files describe them.  OpenEXR.pc lists
 # the C++ libraries too; cscene calls only the C API, OpenEXRCore, so
 # only that library (and any -L) is kept of its --libs.
-PKG_CFLAGS := $(shell $(PKG_CONFIG) --cflags OpenEXR libpng)
+PKG_CFLAGS := $(shell $(PKG_CONFIG) --cflags OpenEXR libpng freetype2)
 EXR_LIBS   := $(filter -L% -lOpenEXRCore%,$(shell $(PKG_CONFIG) --libs OpenEXR))
 PNG_LIBS   := $(shell $(PKG_CONFIG) --libs libpng)
+# FreeType reads the fonts of text objects (image/font.c)
+FT_LIBS    := $(shell $(PKG_CONFIG) --libs freetype2)
 CPPFLAGS += -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE \
             -DCSCENE_DATADIR='"$(DATADIR)"' -DCSCENE_SRCDIR='"$(CURDIR)"' \
             -Isrc -I$(BUILD)
-LDLIBS   = $(PNG_LIBS) $(EXR_LIBS) -lpthread -lm
+LDLIBS   = $(PNG_LIBS) $(EXR_LIBS) $(FT_LIBS) -lpthread -lm
 -include config.mk
 
 # Every src/STAGE/*.c is part of the library but main.c, so adding a file

@@ -367,6 +367,35 @@ static void read_floats(struct sc_reader *r, cs_real *out, size_t n,
 	c->i++;
 }
 
+static const char *read_string(struct sc_reader *r, const char *missing)
+{
+	return cur_string(cursor_of(r), missing);
+}
+
+static const char *read_file(struct sc_reader *r, const char *name,
+			     const char *what)
+{
+	struct cursor *c = cursor_of(r);
+	const struct item *it = &c->l->v[c->i - 1];
+	char *path = eval_find_file(c->E->opt, name);
+	if (!path)
+		ev_error_item(c->E, it, "%s: cannot find %s '%s'", c->what,
+			      what, name);
+	/* a bare name was found in a folder the user chose (Debian's
+	 * POV-Ray fonts are links from the include folder to the system's
+	 * font folder); a path must lead where the scene may read */
+	if (strchr(name, '/') && !ev_may_read(c->E, path)) {
+		cs_free(path);
+		ev_error_item(c->E, it, "%s: cannot read %s '%s': it is outside "
+			      "the scene's directory, the current one and the "
+			      "include path (see --allow-read)", c->what, what,
+			      name);
+	}
+	const char *kept = arena_strdup(c->E->perm, path);
+	cs_free(path);
+	return kept;
+}
+
 /* ------------------------------------------------------------ CSG, object */
 
 static bool add_child(struct ev *E, struct ev_object *o, const struct item *it,
@@ -464,7 +493,8 @@ static void primitive_params(struct cursor *c, struct ev_object *o, enum kw k)
 	struct reader r = {
 		{ read_vector, read_real, read_opt_real, read_unit, warn_last,
 		  read_uv, read_count, read_word, read_mark, error_at,
-		  warn_block, read_alloc, read_floats },
+		  warn_block, read_alloc, read_floats, read_string,
+		  read_file },
 		c,
 	};
 	kind->read(&r.r, &o->o);

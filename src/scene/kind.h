@@ -63,6 +63,13 @@ struct sc_reader {
 	 * into out; missing: the message when the next item is none */
 	void (*floats)(struct sc_reader *r, cs_real *out, size_t n,
 		       const char *missing);
+	/* a string; missing: the message when the next item is none */
+	const char *(*string)(struct sc_reader *r, const char *missing);
+	/* the path of the file the string just read names, found as
+	 * #include files are and readable under the scene's access rules
+	 * (an error there otherwise; what: "font file") */
+	const char *(*file)(struct sc_reader *r, const char *name,
+			    const char *what);
 };
 
 /* Where a kind's dump and export hooks write (implemented by scene/dump.c
