@@ -173,8 +173,31 @@ static void add_leaf(struct world *w, struct shape *s)
 	w->nleaves++;
 }
 
+static struct shape *build_unclipped(struct world *w,
+				     const struct sc_object *o, bool no_shadow);
+
+/* o's shape, inside a clip node when o is clipped_by something. */
 static struct shape *build_shape(struct world *w, const struct sc_object *o,
 				 bool no_shadow)
+{
+	struct shape *s = build_unclipped(w, o, no_shadow);
+	if (!s || !o->clip)
+		return s;
+	struct shape *clip = build_shape(w, o->clip, no_shadow);
+	if (!clip)
+		return NULL;
+	struct shape *node = new_shape(w);
+	shape_init_csg(node, CSG_CLIP, o);
+	node->no_shadow = s->no_shadow;
+	node->u.csg.children = ARENA_ARRAY(&w->arena, struct shape *, 2);
+	node->u.csg.children[0] = s;
+	node->u.csg.children[1] = clip;
+	node->u.csg.nchildren = 2;
+	return node;
+}
+
+static struct shape *build_unclipped(struct world *w,
+				     const struct sc_object *o, bool no_shadow)
 {
 	if (is_csg(o->kind))
 		return build_csg(w, o, no_shadow);
@@ -270,7 +293,7 @@ static void flatten_surface(struct world *w, const struct sc_object *o,
 static void flatten(struct world *w, const struct sc_object *o, bool no_shadow)
 {
 	no_shadow = no_shadow || o->no_shadow;
-	if (o->kind == OBJ_UNION && !o->inverse) {
+	if (o->kind == OBJ_UNION && !o->inverse && !o->clip) {
 		for (size_t i = 0; i < o->u.csg.nchildren; i++)
 			flatten(w, o->u.csg.children[i], no_shadow);
 		return;

@@ -87,6 +87,9 @@ struct pov {
 	/* the interior of the difference whose subtracted children are being
 	 * written: they do not write it (see the head comment) */
 	const struct sc_interior *held;
+	/* writing clipped_by's objects, which POV-Ray takes bare: no
+	 * texture, interior, photons or flags */
+	bool in_clip;
 };
 
 /* ---------------------------------------------------------------- output */
@@ -948,16 +951,27 @@ static void write_object(struct pov *p, const struct sc_object *o,
 	/* a CSG's texture and interior are on its leaves already, where they
 	 * win; they are written on the CSG too so the scene reads back whole,
 	 * but for interiors about differences (see the head comment) */
-	if (o->texture)
+	if (o->texture && !p->in_clip)
 		write_texture(p, o->texture, &o->xf);
-	if (writes_interior(p, o))
+	if (writes_interior(p, o) && !p->in_clip)
 		write_interior(p, o->interior);
 	if (o->has_xf)
 		line_matrix(p, &o->xf);
+	/* after the matrix: the clip is in world space already */
+	if (o->clip) {
+		bool was = p->in_clip;
+		open_block(p, "clipped_by");
+		p->in_clip = true;
+		write_object(p, o->clip, false, NULL);
+		p->in_clip = was;
+		close_block(p);
+	}
 	if (shift)
 		line_vec(p, "translate", *shift);
-	write_photons(p, o, target);
-	write_flags(p, o);
+	if (!p->in_clip) {
+		write_photons(p, o, target);
+		write_flags(p, o);
+	}
 	close_block(p);
 }
 

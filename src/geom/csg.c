@@ -14,7 +14,8 @@
  * flipped (its outside is the compound's inside), and so is everything for
  * an inverse compound.  An inverse union is POV-Ray's intersection of
  * inverted children, which has no internal surfaces: it is classified as a
- * merge.
+ * merge.  A clip (clipped_by) keeps the hits on its first child that are
+ * inside its second, and is inside where both are.
  */
 #include "cscene.h"
 
@@ -62,6 +63,8 @@ static bool keeps(const struct shape *s, enum csg_op op, size_t i,
 			return !inside_any_but(s, 1, i, p);
 		return shape_inside(s->u.csg.children[0], p) &&
 		       !inside_any_but(s, 1, i, p);
+	case CSG_CLIP:
+		return i == 0 && shape_inside(s->u.csg.children[1], p);
 	}
 	return false;
 }
@@ -72,7 +75,9 @@ bool csg_intersect(const struct shape *s, const struct geom_ray *r,
 	enum csg_op op = effective_op(s);
 	struct geom_ray cr = *r;
 	bool found = false;
-	for (size_t i = 0; i < s->u.csg.nchildren; i++) {
+	/* a clip's own surface is never kept: only the object is walked */
+	size_t walked = op == CSG_CLIP ? 1 : s->u.csg.nchildren;
+	for (size_t i = 0; i < walked; i++) {
 		const struct shape *c = s->u.csg.children[i];
 		struct geom_hit ch;
 		cr.tmin = r->tmin;
@@ -108,6 +113,7 @@ bool csg_inside(const struct shape *s, struct vec3 p)
 		in = inside_any_but(s, 0, n, p);
 		break;
 	case CSG_INTERSECTION:
+	case CSG_CLIP:
 		in = inside_all_but(s, n, p);
 		break;
 	case CSG_DIFFERENCE:
@@ -135,6 +141,7 @@ bool csg_bounds(const struct shape *s, struct aabb *out)
 		*out = all;
 		return true;
 	case CSG_INTERSECTION:
+	case CSG_CLIP:
 		/* the overlap of the bounded children holds it */
 		all = (struct aabb){ v3(-INFINITY, -INFINITY, -INFINITY),
 				     v3(INFINITY, INFINITY, INFINITY) };

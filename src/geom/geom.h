@@ -37,7 +37,10 @@
 #include "scene/kind.h"
 #include "scene/scene.h"
 
-enum csg_op { CSG_UNION, CSG_MERGE, CSG_INTERSECTION, CSG_DIFFERENCE };
+/* CSG_CLIP: POV-Ray's clipped_by, two children: the object, and what
+ * clips it (whose surface is never kept). */
+enum csg_op { CSG_UNION, CSG_MERGE, CSG_INTERSECTION, CSG_DIFFERENCE,
+	      CSG_CLIP };
 
 /* A ray in shape space; t is shared with the world ray. */
 struct geom_ray {

@@ -314,7 +314,14 @@ struct ev_object {
 	const struct ev_light **lights;		/* light_source in a CSG */
 	size_t nlights;
 	bool hollow_set, refl_set, refr_set;
+	/* clipped_by's objects (an intersection), or NULL; clip_undo takes
+	 * back the transforms the object had when it was clipped, which do
+	 * not move the clip (ev_clip.c) */
+	const struct ev_object *clip;
+	struct xform clip_undo;
 };
+/* clipped_by { ... } on o (ev_clip.c) */
+void ev_clipped_by(struct ev *E, const struct item *blk, struct ev_object *o);
 
 bool ev_is_object_keyword(enum kw k);
 /* Object modifiers; false when it is not one. */

@@ -139,6 +139,11 @@ static struct sc_object *bake(struct ev *E, const struct ev_object *o,
 		s->xf = world;
 		s->has_xf = !xf_is_identity(&world);
 	}
+	if (o->clip) {
+		struct inherit c = *in;
+		c.world = xf_then(o->clip_undo, world);
+		s->clip = bake(E, o->clip, &c, NULL);
+	}
 	return s;
 }
 

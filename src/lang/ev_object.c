@@ -181,7 +181,10 @@ static bool block_modifier(struct cursor *c, const struct item *it,
 		/* a bounding hint: cscene builds its own bounds */
 		return true;
 	case KW_CLIPPED_BY:
-		ev_unsupported(E, it->span, it->frame, "'clipped_by'");
+		if (it->kind != IT_BLOCK)
+			return false;
+		ev_clipped_by(E, it, o);
+		return true;
 	default:
 		return false;
 	}

@@ -28,6 +28,7 @@ static const struct sch_param object_rows[] = {
 	{ KW_MATERIAL, SCH_BLOCK, SCH_NO_FIELD, .pov = "Material" },
 	{ KW_PHOTONS, SCH_BLOCK, SCH_NO_FIELD, .pov = "Photons" },
 	{ KW_BOUNDED_BY, SCH_BLOCK, SCH_NO_FIELD, .pov = "Bounded_By" },
+	{ KW_CLIPPED_BY, SCH_BLOCK, SCH_NO_FIELD, .pov = "Clipped_By" },
 	{ KW_HOLLOW, SCH_BOOL, SCH_NO_FIELD, .dflt = "off", .pov = "Hollow" },
 	{ KW_NO_SHADOW, SCH_FLAG, SCH_NO_FIELD, .pov = "No_Shadow" },
 	{ KW_NO_IMAGE, SCH_BOOL, SCH_NO_FIELD, .dflt = "off", .pov = "No_Image" },

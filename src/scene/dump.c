@@ -416,6 +416,12 @@ static void dump_object(struct out *o, const struct sc_object *s)
 		for (size_t i = 0; i < s->u.csg.nchildren; i++)
 			dump_object(o, s->u.csg.children[i]);
 	}
+	if (s->clip) {
+		line(o, "clipped_by");
+		o->indent++;
+		dump_object(o, s->clip);
+		o->indent--;
+	}
 	o->indent--;
 }
 

@@ -211,6 +211,9 @@ struct sc_object {
 	bool inverse;			/* inside and outside swapped */
 	bool no_shadow, no_image, no_reflection, hollow;
 	bool double_illuminate;
+	/* clipped_by: of the surface only what is inside this (world
+	 * transforms like the object's) stays; NULL: none */
+	struct sc_object *clip;
 };
 
 /* ------------------------------------------------------------------ camera */

@@ -4,6 +4,9 @@
  * normals and inside; a quartic written as the torus polynomial against
  * the torus kind on random rays; the same surface as poly { 3 } and as a
  * cubic, and POV-Ray's coefficient order (a paraboloid x^2 + z^2 - y).
+ * Also clipped_by's clip node (csg.c): a quadric sphere cut by a plane
+ * keeps only its hits below the plane, adds none of the plane's, and is
+ * inside where both are.
  */
 #include "cscene.h"
 
@@ -174,6 +177,33 @@ static void t_zero_polynomial(void **state)
 	assert_false(shape_init_primitive(s, poly_obj(2, c, 10), &arena));
 }
 
+static void t_clip(void **state)
+{
+	(void)state;
+	struct shape *ball = make(poly_obj(2, sphere2, 10));
+	struct sc_object *pl = ARENA_NEW(&arena, struct sc_object);
+	pl->kind = OBJ_PLANE;
+	pl->xf = xf_identity();
+	pl->u.plane.normal = v3(0, 1, 0);
+	pl->u.plane.distance = 1;
+	struct shape *cut = make(pl);
+	struct shape *s = ARENA_NEW(&arena, struct shape);
+	shape_init_csg(s, CSG_CLIP, pl);
+	s->u.csg.children = ARENA_ARRAY(&arena, struct shape *, 2);
+	s->u.csg.children[0] = ball;
+	s->u.csg.children[1] = cut;
+	s->u.csg.nchildren = 2;
+	struct geom_hit h[4];
+	/* down the axis: the cap above y = 1 is gone and the plane adds
+	 * no surface, so the one hit is the bottom of the ball */
+	assert_int_equal(all_hits(s, v3(0, 5, 0), v3(0, -1, 0), h, 4), 1);
+	assert_near(h[0].t, 7, 1e-12);
+	/* across below the cut: both walls */
+	assert_int_equal(all_hits(s, v3(-5, 0, 0), v3(1, 0, 0), h, 4), 2);
+	assert_true(shape_inside(s, v3(0, 0.5, 0)));
+	assert_false(shape_inside(s, v3(0, 1.5, 0)));
+}
+
 int main(void)
 {
 	arena_init(&arena);
@@ -182,6 +212,7 @@ int main(void)
 		cmocka_unit_test(t_quartic_is_torus),
 		cmocka_unit_test(t_coefficient_order),
 		cmocka_unit_test(t_zero_polynomial),
+		cmocka_unit_test(t_clip),
 	};
 	int rc = cmocka_run_group_tests(tests, NULL, NULL);
 	arena_fini(&arena);
