@@ -17,7 +17,8 @@
 	X(sphere) X(box) X(plane) X(cylinder) X(cone) X(disc) X(torus) \
 	X(triangle) X(smooth_triangle) X(polygon) X(mesh) X(mesh2) \
 	X(prism) X(lathe) X(sor) \
-	X(poly) X(cubic) X(quartic) X(quadric) X(text)
+	X(poly) X(cubic) X(quartic) X(quadric) X(text) \
+	X(superellipsoid)
 
 /* each defined in its own file, and named only here */
 #define DECLARE(name) extern const struct sc_kind name##_kind;

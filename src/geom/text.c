@@ -25,6 +25,14 @@ static void text_read(struct sc_reader *r, struct sc_object *o)
 	if (!r->word(r, "ttf"))
 		r->error_at(r, at, "text: 'ttf' and a font file expected");
 	const char *name = r->string(r, "the font file's name expected");
+	/* POV-Ray adds .ttf to a name without an extension */
+	const char *base = strrchr(name, '/');
+	if (!strchr(base ? base : name, '.')) {
+		char *ttf = r->alloc(r, strlen(name) + 5);
+		strcpy(ttf, name);
+		strcat(ttf, ".ttf");
+		name = ttf;
+	}
 	const char *path = r->file(r, name, "font file");
 	const char *text = r->string(r, "the string expected after the font");
 	cs_real thickness = r->real(r, "the thickness expected");

@@ -142,7 +142,7 @@ struct sc_photons {
 enum sc_object_kind {
 	OBJ_SPHERE, OBJ_BOX, OBJ_PLANE, OBJ_CYLINDER, OBJ_CONE, OBJ_DISC,
 	OBJ_TORUS, OBJ_TRIANGLE, OBJ_POLYGON, OBJ_MESH, OBJ_PRISM, OBJ_LATHE,
-	OBJ_SOR, OBJ_POLY,
+	OBJ_SOR, OBJ_POLY, OBJ_SUPERELLIPSOID,
 	OBJ_UNION, OBJ_MERGE, OBJ_INTERSECTION, OBJ_DIFFERENCE,
 };
 
@@ -197,6 +197,8 @@ struct sc_object {
 		 * its (order+1)(order+2)(order+3)/6 coefficients in POV-Ray's
 		 * order (geom/polynomial.c) */
 		struct { int order; cs_real *coef; } poly;
+		/* (|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n) = 1 */
+		struct { cs_real e, n; } superellipsoid;
 		struct { struct sc_object **children; size_t nchildren; } csg;
 	} u;
 	/* Object space -> WORLD, for every object including CSG children:
