@@ -87,6 +87,9 @@ struct pov {
 	/* the interior of the difference whose subtracted children are being
 	 * written: they do not write it (see the head comment) */
 	const struct sc_interior *held;
+	/* writing clipped_by's objects, which POV-Ray takes bare: no
+	 * texture, interior, photons or flags */
+	bool in_clip;
 };
 
 /* ---------------------------------------------------------------- output */
@@ -380,12 +383,23 @@ static void write_camera(struct pov *p)
 {
 	const struct sc_camera *c = &p->scene->camera;
 	open_block(p, "camera");
-	line(p, "%s", c->kind == CAM_ORTHOGRAPHIC ? "orthographic" : "perspective");
+	line(p, "%s", sc_camera_keyword(c->kind));
 	line_vec(p, "location", c->location);
 	line_vec(p, "direction", c->direction);
 	line_vec(p, "right", c->right);
 	line_vec(p, "up", c->up);
 	line_vec(p, "sky", c->sky);
+	/* the curved projections' angles leave the vectors as they are */
+	if (c->kind == CAM_SPHERICAL) {
+		indent(p);
+		put(p, "angle ");
+		put_num(p, c->h_angle);
+		put(p, ", ");
+		put_num(p, c->v_angle);
+		put(p, "\n");
+	} else if (c->kind != CAM_PERSPECTIVE && c->kind != CAM_ORTHOGRAPHIC) {
+		line_num(p, "angle", c->angle);
+	}
 	close_block(p);
 }
 
@@ -937,16 +951,27 @@ static void write_object(struct pov *p, const struct sc_object *o,
 	/* a CSG's texture and interior are on its leaves already, where they
 	 * win; they are written on the CSG too so the scene reads back whole,
 	 * but for interiors about differences (see the head comment) */
-	if (o->texture)
+	if (o->texture && !p->in_clip)
 		write_texture(p, o->texture, &o->xf);
-	if (writes_interior(p, o))
+	if (writes_interior(p, o) && !p->in_clip)
 		write_interior(p, o->interior);
 	if (o->has_xf)
 		line_matrix(p, &o->xf);
+	/* after the matrix: the clip is in world space already */
+	if (o->clip) {
+		bool was = p->in_clip;
+		open_block(p, "clipped_by");
+		p->in_clip = true;
+		write_object(p, o->clip, false, NULL);
+		p->in_clip = was;
+		close_block(p);
+	}
 	if (shift)
 		line_vec(p, "translate", *shift);
-	write_photons(p, o, target);
-	write_flags(p, o);
+	if (!p->in_clip) {
+		write_photons(p, o, target);
+		write_flags(p, o);
+	}
 	close_block(p);
 }
 
@@ -1024,6 +1049,46 @@ static void write_light(struct pov *p, const struct sc_light *l)
 
 /* ---------------------------------------------------------- entry points */
 
+static void write_sky(struct pov *p, const struct sc_sky *sky)
+{
+	const struct xform id = xf_identity();
+	open_block(p, "sky_sphere");
+	for (size_t i = 0; i < sky->npigments; i++)
+		write_pigment(p, sky->pigments[i], &id);
+	line_colour(p, "emission", sky->emission);
+	write_relative_xf(p, &sky->xf, &id);
+	close_block(p);
+}
+
+static void write_fog(struct pov *p, const struct sc_fog *f)
+{
+	open_block(p, "fog");
+	line(p, "fog_type %d", (int)f->kind);
+	line_num(p, "distance", f->distance);
+	line_colour(p, "color", f->colour);
+	if (f->kind == FOG_GROUND) {
+		line_num(p, "fog_offset", f->offset);
+		line_num(p, "fog_alt", f->alt);
+		line_vec(p, "up", f->up);
+	}
+	if (v3_max_abs(f->turbulence) > 0) {
+		line_vec(p, "turbulence", f->turbulence);
+		line_num(p, "turb_depth", f->turb_depth);
+		line(p, "octaves %d", f->octaves);
+		line_num(p, "omega", f->omega);
+		line_num(p, "lambda", f->lambda);
+	}
+	close_block(p);
+}
+
+static void write_atmosphere(struct pov *p)
+{
+	if (p->scene->sky)
+		write_sky(p, p->scene->sky);
+	for (size_t i = 0; i < p->scene->nfogs; i++)
+		write_fog(p, &p->scene->fogs[i]);
+}
+
 bool export_pov_print(FILE *f, const struct sc_scene *s,
 		      const struct render_options *ro)
 {
@@ -1038,6 +1103,7 @@ bool export_pov_print(FILE *f, const struct sc_scene *s,
 	    "#version 3.7;\n\n", p.width, p.height);
 	write_global(&p);
 	write_background(&p);
+	write_atmosphere(&p);
 	write_camera(&p);
 	put(&p, "\n");
 	for (size_t i = 0; i < s->nlights; i++)

@@ -218,6 +218,11 @@ static void bounded_by(struct cursor *c, const struct item *it, void *obj)
 	(void)c, (void)it, (void)obj;
 }
 
+static void clipped_by(struct cursor *c, const struct item *it, void *obj)
+{
+	ev_clipped_by(c->E, it, obj);
+}
+
 static const struct sch_param object_rows[] = {
 	{ KW_TEXTURE, SCH_BLOCK, SCH_NO_FIELD, .after = texture,
 	  .pov = "Texture" },
@@ -235,6 +240,8 @@ static const struct sch_param object_rows[] = {
 	  .pov = "Photons" },
 	{ KW_BOUNDED_BY, SCH_BLOCK, SCH_NO_FIELD, .after = bounded_by,
 	  .pov = "Bounded_By" },
+	{ KW_CLIPPED_BY, SCH_BLOCK, SCH_NO_FIELD, .after = clipped_by,
+	  .pov = "Clipped_By" },
 	{ KW_HOLLOW, SCH_BOOL, OBJ(hollow), .after = hollow_set,
 	  .dflt = "off", .pov = "Hollow" },
 	{ KW_NO_SHADOW, SCH_FLAG, OBJ(no_shadow), .pov = "No_Shadow" },
@@ -262,8 +269,6 @@ bool ev_object_modifier(struct cursor *c, const struct item *it,
 		ev_check_xform(c->E, it, c->what, &o->o.xf);
 		return true;
 	}
-	if (it->kind == IT_BLOCK && it->kw == KW_CLIPPED_BY)
-		ev_unsupported(c->E, it->span, it->frame, "'clipped_by'");
 	return sch_apply(&sch_object, c, it, o);
 }
 
@@ -403,6 +408,55 @@ static void *read_alloc(struct sc_reader *r, size_t n)
 	return arena_alloc(cursor_of(r)->E->perm, n);
 }
 
+static void read_floats(struct sc_reader *r, cs_real *out, size_t n,
+			const char *missing)
+{
+	struct cursor *c = cursor_of(r);
+	const struct item *it = cur_peek(c);
+	if (!it)
+		cur_missing(c, missing);
+	const struct value_array *a = it->kind == IT_VALUE &&
+		it->val.type == VT_ARRAY ? it->val.u.arr : NULL;
+	if (a && a->ndims == 1 && a->n != n)
+		ev_error_item(c->E, it, "%s: %s, found %zu", c->what, missing,
+			      a->n);
+	if (!a || a->ndims != 1)
+		ev_error_item(c->E, it, "%s: %s, found %s", c->what, missing,
+			      ev_describe(c->E, it));
+	for (size_t i = 0; i < n; i++)
+		out[i] = a->elems[i].u.f;
+	c->i++;
+}
+
+static const char *read_string(struct sc_reader *r, const char *missing)
+{
+	return cur_string(cursor_of(r), missing);
+}
+
+static const char *read_file(struct sc_reader *r, const char *name,
+			     const char *what)
+{
+	struct cursor *c = cursor_of(r);
+	const struct item *it = &c->l->v[c->i - 1];
+	char *path = eval_find_file(c->E->opt, name);
+	if (!path)
+		ev_error_item(c->E, it, "%s: cannot find %s '%s'", c->what,
+			      what, name);
+	/* a bare name was found in a folder the user chose (Debian's
+	 * POV-Ray fonts are links from the include folder to the system's
+	 * font folder); a path must lead where the scene may read */
+	if (strchr(name, '/') && !ev_may_read(c->E, path)) {
+		cs_free(path);
+		ev_error_item(c->E, it, "%s: cannot read %s '%s': it is outside "
+			      "the scene's directory, the current one and the "
+			      "include path (see --allow-read)", c->what, what,
+			      name);
+	}
+	const char *kept = arena_strdup(c->E->perm, path);
+	cs_free(path);
+	return kept;
+}
+
 /* ------------------------------------------------------------ CSG, object */
 
 static bool add_child(struct ev *E, struct ev_object *o, const struct item *it,
@@ -500,7 +554,8 @@ static void primitive_params(struct cursor *c, struct ev_object *o, enum kw k)
 	struct reader r = {
 		{ read_vector, read_real, read_opt_real, read_unit, warn_last,
 		  read_uv, read_count, read_word, read_mark, error_at,
-		  warn_block, read_alloc },
+		  warn_block, read_alloc, read_floats, read_string,
+		  read_file },
 		c,
 	};
 	kind->read(&r.r, &o->o);

@@ -416,6 +416,12 @@ static void dump_object(struct out *o, const struct sc_object *s)
 		for (size_t i = 0; i < s->u.csg.nchildren; i++)
 			dump_object(o, s->u.csg.children[i]);
 	}
+	if (s->clip) {
+		line(o, "clipped_by");
+		o->indent++;
+		dump_object(o, s->clip);
+		o->indent--;
+	}
 	o->indent--;
 }
 
@@ -424,8 +430,7 @@ static void dump_object(struct out *o, const struct sc_object *s)
 static void dump_camera(struct out *o, const struct sc_scene *s)
 {
 	const struct sc_camera *c = &s->camera;
-	line(o, "camera %s%s",
-	     c->kind == CAM_ORTHOGRAPHIC ? "orthographic" : "perspective",
+	line(o, "camera %s%s", sc_camera_keyword(c->kind),
 	     s->camera_given ? "" : " (default)");
 	o->indent++;
 	line(o, "location %s", v3s(c->location));
@@ -433,6 +438,10 @@ static void dump_camera(struct out *o, const struct sc_scene *s)
 	line(o, "right %s%s", v3s(c->right), c->right_given ? " (given)" : "");
 	line(o, "up %s", v3s(c->up));
 	line(o, "sky %s", v3s(c->sky));
+	if (c->kind == CAM_SPHERICAL)
+		line(o, "angle %s, %s", f1(c->h_angle), f1(c->v_angle));
+	else if (c->kind != CAM_PERSPECTIVE && c->kind != CAM_ORTHOGRAPHIC)
+		line(o, "angle %s", f1(c->angle));
 	o->indent--;
 }
 
@@ -500,10 +509,42 @@ static void dump_global(struct out *o, const struct sc_scene *s)
 		     k->photon_count);
 }
 
+/* The sky and the fogs, only when the scene has them (dumps of scenes
+ * without stay as they were). */
+static void dump_atmosphere(struct out *o, const struct sc_scene *s)
+{
+	if (s->sky) {
+		line(o, "sky_sphere pigments %zu emission %s",
+		     s->sky->npigments, cs(s->sky->emission));
+		o->indent++;
+		xform_line(o, "transform", &s->sky->xf);
+		for (size_t i = 0; i < s->sky->npigments; i++)
+			dump_pigment(o, s->sky->pigments[i]);
+		o->indent--;
+	}
+	for (size_t i = 0; i < s->nfogs; i++) {
+		const struct sc_fog *f = &s->fogs[i];
+		line(o, "fog %s distance %s colour %s",
+		     f->kind == FOG_GROUND ? "ground" : "constant",
+		     f1(f->distance), cs(f->colour));
+		o->indent++;
+		if (f->kind == FOG_GROUND)
+			line(o, "offset %s alt %s up %s", f1(f->offset),
+			     f1(f->alt), v3s(f->up));
+		if (v3_max_abs(f->turbulence) > 0)
+			line(o, "turbulence %s depth %s octaves %d omega %s "
+			     "lambda %s", v3s(f->turbulence),
+			     f1(f->turb_depth), f->octaves, f1(f->omega),
+			     f1(f->lambda));
+		o->indent--;
+	}
+}
+
 void sc_scene_dump(FILE *f, const struct sc_scene *s)
 {
 	struct out o = { f, 0 };
 	dump_global(&o, s);
+	dump_atmosphere(&o, s);
 	dump_camera(&o, s);
 	line(&o, "lights %zu", s->nlights);
 	for (size_t i = 0; i < s->nlights; i++)

@@ -142,7 +142,7 @@ struct sc_photons {
 enum sc_object_kind {
 	OBJ_SPHERE, OBJ_BOX, OBJ_PLANE, OBJ_CYLINDER, OBJ_CONE, OBJ_DISC,
 	OBJ_TORUS, OBJ_TRIANGLE, OBJ_POLYGON, OBJ_MESH, OBJ_PRISM, OBJ_LATHE,
-	OBJ_SOR,
+	OBJ_SOR, OBJ_POLY, OBJ_SUPERELLIPSOID,
 	OBJ_UNION, OBJ_MERGE, OBJ_INTERSECTION, OBJ_DIFFERENCE,
 };
 
@@ -193,6 +193,12 @@ struct sc_object {
 		/* a profile of (radius, height) points revolved about y */
 		struct { enum sc_spline_kind spline; struct vec2 *points;
 			 size_t npoints; bool open; } profile;
+		/* poly, cubic, quartic, quadric: f(x, y, z) = 0 of order 2..6,
+		 * its (order+1)(order+2)(order+3)/6 coefficients in POV-Ray's
+		 * order (geom/polynomial.c) */
+		struct { int order; cs_real *coef; } poly;
+		/* (|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n) = 1 */
+		struct { cs_real e, n; } superellipsoid;
 		struct { struct sc_object **children; size_t nchildren; } csg;
 	} u;
 	/* Object space -> WORLD, for every object including CSG children:
@@ -207,11 +213,18 @@ struct sc_object {
 	bool inverse;			/* inside and outside swapped */
 	bool no_shadow, no_image, no_reflection, hollow;
 	bool double_illuminate;
+	/* clipped_by: of the surface only what is inside this (world
+	 * transforms like the object's) stays; NULL: none */
+	struct sc_object *clip;
 };
 
 /* ------------------------------------------------------------------ camera */
 
-enum sc_camera_kind { CAM_PERSPECTIVE, CAM_ORTHOGRAPHIC };
+/* POV-Ray's projections (render/camera.c); CAM_CYLINDER_1..4 in order. */
+enum sc_camera_kind { CAM_PERSPECTIVE, CAM_ORTHOGRAPHIC, CAM_FISHEYE,
+		      CAM_ULTRA_WIDE_ANGLE, CAM_OMNIMAX, CAM_PANORAMIC,
+		      CAM_CYLINDER_1, CAM_CYLINDER_2, CAM_CYLINDER_3,
+		      CAM_CYLINDER_4, CAM_SPHERICAL };
 
 /* Final vectors after POV-Ray's rules (look_at, angle, sky, transforms).
  * A primary ray for image coordinates (sx, sy) in [-0.5, 0.5] (sy up) is
@@ -222,6 +235,9 @@ struct sc_camera {
 	/* Whether the scene gave right (else POV-Ray's default <1.33,0,0>).
 	 * Neither POV-Ray 3.7 nor cscene fits right to the image aspect. */
 	bool right_given;
+	/* the projections other than perspective and orthographic: their
+	 * angle in degrees (default 90); spherical's two (360, 180) */
+	cs_real angle, h_angle, v_angle;
 	struct cs_span span;
 };
 
@@ -274,11 +290,38 @@ struct sc_global {
 	bool photons_given;	/* POV-Ray photons {} seen in global_settings */
 };
 
+/* sky_sphere { PIGMENT... [emission COLOUR] TRANSFORMS }: what rays that
+ * leave the scene see, in their direction (render/sky.c). */
+struct sc_sky {
+	const struct sc_pigment **pigments;	/* in the block's order */
+	size_t npigments;
+	struct rgbft emission;	/* default 1 */
+	struct xform xf;	/* the block's transforms */
+};
+
+/* fog { ... } (render/fog.c); POV-Ray's fog_type 1 and 2. */
+enum sc_fog_kind { FOG_CONSTANT = 1, FOG_GROUND = 2 };
+
+struct sc_fog {
+	enum sc_fog_kind kind;	/* default constant */
+	cs_real distance;	/* where 1/e of the light is left; default 0 */
+	struct rgbft colour;	/* filter and transmit as POV-Ray reads them */
+	struct vec3 turbulence;	/* zero: none */
+	cs_real turb_depth;	/* default 0.5 */
+	int octaves;		/* default 6 */
+	cs_real omega, lambda;	/* defaults 0.5, 2 */
+	cs_real offset, alt;	/* ground fog: defaults 0, 1 */
+	struct vec3 up;		/* ground fog's up, unit; default y */
+};
+
 struct sc_scene {
 	struct arena arena;	/* owns everything below */
 	struct sc_camera camera;
 	bool camera_given;
 	struct rgbft background;	/* default black */
+	const struct sc_sky *sky;	/* NULL: none */
+	struct sc_fog *fogs;	/* in scene order; all apply */
+	size_t nfogs;
 	struct sc_global global;
 	struct sc_light *lights;
 	size_t nlights;
@@ -288,6 +331,9 @@ struct sc_scene {
 	cs_real version;		/* from #version; default 3.7 */
 	size_t nmacros_called, ntokens;	/* for --stats */
 };
+
+/* The words that open a camera of kind k in POV-Ray ("cylinder 3"). */
+const char *sc_camera_keyword(enum sc_camera_kind k);
 
 /* Defaults, as POV-Ray 3.7 sets them. */
 void sc_scene_init(struct sc_scene *s);
