@@ -19,6 +19,7 @@
 #include <time.h>
 
 #include "base/alloc.h"
+#include "render/casters.h"
 #include "render/caustics.h"
 #include "render/imap.h"
 #include "render/itembuf.h"
@@ -27,7 +28,6 @@
 #include "render/render.h"
 #include "render/splat.h"
 #include "scene/query.h"
-#include "spectral/optics.h"
 #include "spectral/spectrum.h"
 
 /* Item buffer pixels per cube face side, and along a beam's longer side;
@@ -50,30 +50,7 @@
 /* Threads the pass will use at most. */
 #define MAX_THREADS 256
 
-/* ------------------------------------------------------------- casters */
-
-struct caster_slot {
-	const struct sc_object *obj;
-	int id;
-	int group;		/* index of its spacing multiplier */
-};
-
-/* Casters with different photons { target M } multipliers are shot as
- * separate wavefronts, each at its own density (1 / M^2 of the light's):
- * groups, one per distinct multiplier. */
-#define MAX_GROUPS 16
-
-struct casters {
-	struct caster_slot *slots;
-	size_t nslots, n;
-	bool dispersive;	/* some caster's index varies with lambda */
-	struct itembuf_bound *bounds;
-	int *bound_group;
-	size_t nbounds, cap_bounds, cap_bound_group;
-	double mult[MAX_GROUPS];
-	int ngroups;
-};
-
+/* Hash of a chart key. */
 static size_t ptr_hash(const void *p)
 {
 	uint64_t k = (uint64_t)(uintptr_t)p;
@@ -81,119 +58,6 @@ static size_t ptr_hash(const void *p)
 	k *= 0xff51afd7ed558ccdu;
 	k ^= k >> 33;
 	return (size_t)k;
-}
-
-static size_t caster_slot(const struct casters *c, const struct sc_object *o)
-{
-	size_t i = ptr_hash(o) & (c->nslots - 1);
-	while (c->slots[i].obj && c->slots[i].obj != o)
-		i = (i + 1) & (c->nslots - 1);
-	return i;
-}
-
-static int caster_lookup(const void *ctx, const struct sc_object *o)
-{
-	const struct casters *c = ctx;
-	if (!c->nslots || !o)
-		return -1;
-	size_t i = caster_slot(c, o);
-	return c->slots[i].obj ? c->slots[i].id : -1;
-}
-
-static int caster_group(const void *ctx, const struct sc_object *o)
-{
-	const struct casters *c = ctx;
-	if (!c->nslots || !o)
-		return -1;
-	size_t i = caster_slot(c, o);
-	return c->slots[i].obj ? c->slots[i].group : -1;
-}
-
-/* The group of multiplier m (the last one takes any beyond MAX_GROUPS). */
-static int group_of(struct casters *c, double m)
-{
-	for (int g = 0; g < c->ngroups; g++)
-		if (c->mult[g] == m)
-			return g;
-	if (c->ngroups == MAX_GROUPS)
-		return MAX_GROUPS - 1;
-	c->mult[c->ngroups] = m;
-	return c->ngroups++;
-}
-
-static void add_caster(struct casters *c, const struct sc_object *o,
-		       int group)
-{
-	if (2 * (c->n + 1) > c->nslots) {
-		struct casters g = { .nslots = c->nslots ? 2 * c->nslots : 64 };
-		g.slots = cs_calloc(g.nslots, sizeof *g.slots);
-		for (size_t i = 0; i < c->nslots; i++)
-			if (c->slots[i].obj)
-				g.slots[caster_slot(&g, c->slots[i].obj)] = c->slots[i];
-		cs_free(c->slots);
-		c->slots = g.slots;
-		c->nslots = g.nslots;
-	}
-	size_t i = caster_slot(c, o);
-	if (c->slots[i].obj)
-		return;
-	c->slots[i] = (struct caster_slot){ o, (int)c->n++, group };
-	if (o->interior && optics_is_dispersive(o->interior))
-		c->dispersive = true;
-}
-
-static void add_bound(struct casters *c, struct aabb b, int group)
-{
-	CS_GROW(c->bounds, c->cap_bounds, c->nbounds + 1);
-	CS_GROW(c->bound_group, c->cap_bound_group, c->nbounds + 1);
-	c->bound_group[c->nbounds] = group;
-	struct itembuf_bound *bd = &c->bounds[c->nbounds++];
-	if (!sc_bounds_finite(b)) {
-		*bd = (struct itembuf_bound){ v3(0, 0, 0), INFINITY };
-		return;
-	}
-	bd->centre = v3_scale(v3_add(b.lo, b.hi), 0.5);
-	bd->radius = 0.5 * v3_length(v3_sub(b.hi, b.lo));
-}
-
-/* inherited: a CSG above o is a target, with multiplier mult. */
-static void collect_casters(struct casters *c, const struct sc_object *o,
-			    bool targets_only, bool inherited, double mult)
-{
-	bool target = inherited || o->photons.target;
-	if (o->photons.target && o->photons.spacing_mult > 0)
-		mult = o->photons.spacing_mult;
-	if (sc_is_csg(o)) {
-		for (size_t i = 0; i < o->u.csg.nchildren; i++)
-			collect_casters(c, o->u.csg.children[i], targets_only,
-					target, mult);
-		return;
-	}
-	if (targets_only ? target : sc_is_specular(o)) {
-		int g = group_of(c, mult);
-		add_caster(c, o, g);
-		add_bound(c, sc_object_bounds(o), g);
-	}
-}
-
-static void find_casters(const struct sc_scene *scene, struct casters *c)
-{
-	bool targets = false;
-	for (size_t i = 0; i < scene->nobjects; i++)
-		targets |= sc_any_photon_target(scene->objects[i]);
-	for (size_t i = 0; i < scene->nobjects; i++)
-		collect_casters(c, scene->objects[i], targets, false, 1);
-}
-
-static struct aabb bounded_scene_box(const struct sc_scene *scene)
-{
-	struct aabb b = aabb_empty();
-	for (size_t i = 0; i < scene->nobjects; i++) {
-		struct aabb o = sc_object_bounds(scene->objects[i]);
-		if (sc_bounds_finite(o))
-			b = aabb_union(b, o);
-	}
-	return b;
 }
 
 /* ---------------------------------------------------------- the lights */
@@ -210,8 +74,8 @@ static bool probe_sees_caster(void *ctx, struct vec3 org, struct vec3 dir,
 	const struct probe_ctx *p = ctx;
 	struct ray r = { org, dir, 0, INFINITY, 0 };
 	struct hit h;
-	if (!world_intersect(p->w, &r, &h) || caster_lookup(p->c, h.obj) < 0 ||
-	    (p->group >= 0 && caster_group(p->c, h.obj) != p->group))
+	if (!world_intersect(p->w, &r, &h) || casters_id(p->c, h.obj) < 0 ||
+	    (p->group >= 0 && casters_group(p->c, h.obj) != p->group))
 		return false;
 	*dist = h.t;
 	return true;
@@ -241,7 +105,7 @@ static struct itembuf *beam_buffer(const struct sc_scene *scene,
 {
 	struct vec3 dir = v3_normalize(v3_sub(l->point_at, l->location)), u, v;
 	frame_of(dir, &u, &v);
-	struct aabb clip = bounded_scene_box(scene);
+	struct aabb clip = casters_scene_box(scene);
 	double lo[2] = { INFINITY, INFINITY }, hi[2] = { -INFINITY, -INFINITY };
 	for (size_t i = 0; i < nbounds; i++) {
 		struct aabb b = aabb_around(bounds[i].centre, bounds[i].radius);
@@ -1125,8 +989,8 @@ static void trace_all(struct pass *P, int threads, struct lp_result *res,
 {
 	const struct sc_caustics *cs = &P->scene->global.caustics;
 	struct lp_scene S = {
-		.w = P->w, .caster_id = caster_lookup,
-		.caster_group = caster_group, .ctx = P->casters,
+		.w = P->w, .caster_id = casters_id,
+		.caster_group = casters_group, .ctx = P->casters,
 		.max_depth = cs->max_depth > 0 ? cs->max_depth : 10,
 		.min_power = cs->min_power >= 0 ? cs->min_power : 1e-4,
 		.negative_shadows = cs->shadow_rays_negative,
@@ -1179,13 +1043,6 @@ static void map_stats(const struct caustic_maps *m, struct caustics_stats *st)
 				 : 0;
 }
 
-static void free_casters(struct casters *c)
-{
-	cs_free(c->slots);
-	cs_free(c->bounds);
-	cs_free(c->bound_group);
-}
-
 static void free_pass(struct pass *P)
 {
 	for (size_t i = 0; i < P->nlights; i++)
@@ -1206,14 +1063,14 @@ struct caustic_maps *caustics_build(const struct sc_scene *scene,
 	if (!scene->global.caustics.enabled || !scene->nlights)
 		return NULL;
 	struct casters c = { 0 };
-	find_casters(scene, &c);
+	casters_find(scene, &c);
 	st->ncasters = c.n;
 	struct pass P = { .scene = scene, .w = w, .casters = &c };
 	if (c.n)
 		setup_lights(&P, st);
 	if (!P.nlights) {
 		free_pass(&P);
-		free_casters(&c);
+		casters_fini(&c);
 		st->seconds = now_seconds() - t0;
 		return NULL;
 	}
@@ -1228,7 +1085,7 @@ struct caustic_maps *caustics_build(const struct sc_scene *scene,
 			lp_result_fini(&res[j]);
 		cs_free(res);
 		free_pass(&P);
-		free_casters(&c);
+		casters_fini(&c);
 		return NULL;
 	}
 	double t1 = now_seconds(), c1 = cpu_seconds();
@@ -1263,7 +1120,7 @@ void caustics_free(struct caustic_maps *m)
 		for (int L = 0; L < MAP_LEVELS; L++)
 			imap_free(m->charts[c].level[L]);
 	cs_free(m->charts);
-	free_casters(&m->casters);
+	casters_fini(&m->casters);
 	cs_free(m->covering);
 	cs_free(m);
 }
@@ -1333,7 +1190,7 @@ void caustics_irradiance_facing(const struct caustic_maps *m,
 bool caustics_is_caster(const struct caustic_maps *m,
 			const struct sc_object *obj)
 {
-	return m && caster_lookup(&m->casters, obj) >= 0;
+	return m && casters_id(&m->casters, obj) >= 0;
 }
 
 bool caustics_covers(const struct caustic_maps *m, const struct sc_light *l,
