@@ -12,13 +12,12 @@
 #include "cscene.h"
 
 #include <math.h>
-#include <pthread.h>
-#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "base/alloc.h"
+#include "base/clock.h"
+#include "base/parallel.h"
 #include "render/casters.h"
 #include "render/caustics.h"
 #include "render/imap.h"
@@ -237,75 +236,23 @@ static void light_media(const struct world *w, struct lp_light *L)
 
 /* ------------------------------------------------------------ threads */
 
-struct par {
-	void (*fn)(void *ctx, size_t job, int worker);
-	void *ctx;
-	size_t njobs;
-	bool stoppable;		/* drop the remaining jobs after a Ctrl-C */
-	atomic_size_t next;
-	int worker_seq;
-	pthread_mutex_t lock;
-};
-
-static void *par_worker(void *arg)
+/* Runs fn(ctx, j, worker) for j in [0, njobs) on at most threads workers
+ * (base/parallel.h), as many as there are jobs and MAX_THREADS allow, so
+ * that worker < threads for the callers' per-worker arrays.  A stoppable
+ * loop ends early once a stop is requested, leaving the jobs not run as
+ * they were. */
+static void run_jobs(int threads, size_t njobs, bool stoppable,
+		     parallel_fn *fn, void *ctx)
 {
-	struct par *p = arg;
-	pthread_mutex_lock(&p->lock);
-	int me = p->worker_seq++;
-	pthread_mutex_unlock(&p->lock);
-	for (;;) {
-		size_t j = atomic_fetch_add(&p->next, 1);
-		if (j >= p->njobs || (p->stoppable && render_stop_requested()))
-			return NULL;
-		p->fn(p->ctx, j, me);
-	}
-}
-
-/* Runs fn(ctx, j, worker) for j in [0, njobs) on threads workers
- * (worker in [0, threads)); the order of jobs is free, so fn must write
- * only job j's own results.  A stoppable loop ends early once a stop is
- * requested, leaving the jobs not run as they were. */
-static void parallel_for(int threads, size_t njobs, bool stoppable,
-			 void (*fn)(void *, size_t, int), void *ctx)
-{
-	struct par p = { .fn = fn, .ctx = ctx, .njobs = njobs,
-			 .stoppable = stoppable };
-	atomic_init(&p.next, 0);
-	pthread_mutex_init(&p.lock, NULL);
 	if (threads < 1)
 		threads = 1;
 	if (threads > MAX_THREADS)
 		threads = MAX_THREADS;
 	if ((size_t)threads > njobs)
 		threads = njobs ? (int)njobs : 1;
-	pthread_t tid[MAX_THREADS];
-	int started = 0;
-	for (int i = 1; i < threads; i++)
-		if (pthread_create(&tid[started], NULL, par_worker, &p) == 0)
-			started++;
-	par_worker(&p);
-	for (int i = 0; i < started; i++)
-		pthread_join(tid[i], NULL);
-	pthread_mutex_destroy(&p.lock);
-}
-
-static double clock_seconds(clockid_t clock)
-{
-	struct timespec ts;
-	clock_gettime(clock, &ts);
-	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static double now_seconds(void)
-{
-	return clock_seconds(CLOCK_MONOTONIC);
-}
-
-/* CPU time of all the process's threads: the light pass's own cost on a
- * busy machine, where wall time says little. */
-static double cpu_seconds(void)
-{
-	return clock_seconds(CLOCK_PROCESS_CPUTIME_ID);
+	struct parallel p = { .threads = threads,
+			      .stop = stoppable ? render_stop_requested : NULL };
+	parallel_for(&p, njobs, fn, ctx);
 }
 
 /* -------------------------------------------------------------- tracing */
@@ -577,10 +524,10 @@ static struct imap *build_level(struct chart_work *cw, int threads)
 	cw->map = imap_new(cw->texel);
 	cw->bounds = cs_malloc((cw->n ? cw->n : 1) * sizeof *cw->bounds);
 	cw->weights = cs_calloc((size_t)threads, sizeof *cw->weights);
-	parallel_for(threads, (cw->n + SPLAT_CHUNK - 1) / SPLAT_CHUNK, false,
+	run_jobs(threads, (cw->n + SPLAT_CHUNK - 1) / SPLAT_CHUNK, false,
 		     bound_chunk, cw);
 	bin_rows(cw);
-	parallel_for(threads, cw->nrows, false, deposit_row, cw);
+	run_jobs(threads, cw->nrows, false, deposit_row, cw);
 	for (int i = 0; i < threads; i++)
 		splat_weights_fini(&cw->weights[i]);
 	cs_free(cw->weights);
@@ -1000,7 +947,7 @@ static void trace_all(struct pass *P, int threads, struct lp_result *res,
 	for (int i = 0; i < nw; i++)
 		scratch[i] = lp_scratch_new();
 	struct trace_ctx t = { &S, P->lights, P->jobs, res, scratch };
-	parallel_for(nw, P->njobs, true, trace_job, &t);
+	run_jobs(nw, P->njobs, true, trace_job, &t);
 	for (int i = 0; i < nw; i++)
 		lp_scratch_free(scratch[i]);
 	for (size_t j = 0; j < P->njobs; j++) {
@@ -1057,7 +1004,7 @@ struct caustic_maps *caustics_build(const struct sc_scene *scene,
 				    struct caustics_stats *st)
 {
 	memset(st, 0, sizeof *st);
-	double t0 = now_seconds(), c0 = cpu_seconds();
+	double t0 = clock_now(), c0 = clock_cpu_now();
 	st->nlights = scene->nlights;
 	st->skipped = true;
 	if (!scene->global.caustics.enabled || !scene->nlights)
@@ -1071,7 +1018,7 @@ struct caustic_maps *caustics_build(const struct sc_scene *scene,
 	if (!P.nlights) {
 		free_pass(&P);
 		casters_fini(&c);
-		st->seconds = now_seconds() - t0;
+		st->seconds = clock_now() - t0;
 		return NULL;
 	}
 	st->skipped = false;
@@ -1088,7 +1035,7 @@ struct caustic_maps *caustics_build(const struct sc_scene *scene,
 		casters_fini(&c);
 		return NULL;
 	}
-	double t1 = now_seconds(), c1 = cpu_seconds();
+	double t1 = clock_now(), c1 = clock_cpu_now();
 	struct caustic_maps *m = cs_calloc(1, sizeof *m);
 	m->power_scale = ref;
 	m->negative = scene->global.caustics.shadow_rays_negative;
@@ -1103,7 +1050,7 @@ struct caustic_maps *caustics_build(const struct sc_scene *scene,
 	free_pass(&P);
 	m->casters = c;
 	map_stats(m, st);
-	double t2 = now_seconds(), c2 = cpu_seconds();
+	double t2 = clock_now(), c2 = clock_cpu_now();
 	st->trace_seconds = t1 - t0;
 	st->splat_seconds = t2 - t1;
 	st->seconds = t2 - t0;
