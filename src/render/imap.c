@@ -1,36 +1,31 @@
 /*
  * imap.c: sparse tiled illumination maps.  Tiles live in one growable
- * array, found through an open-addressing hash of their tile coordinates
- * (linear probing, load kept under one half).  Pointers into tiles stay
- * valid once reservation is over, which is when writers start.
+ * array, found through base/table from their tile coordinates (hash_mix64
+ * of the packed pair, a bijection: the hash is the key).  Pointers into
+ * tiles stay valid once reservation is over, which is when writers start.
  */
 #include "cscene.h"
 
+#include <assert.h>
 #include <math.h>
 #include <string.h>
 
 #include "base/alloc.h"
 #include "base/hash.h"
+#include "base/table.h"
 #include "render/imap.h"
 
 #define TILE_TEXELS (IMAP_TILE * IMAP_TILE)
-#define NO_TILE UINT32_MAX
 
 struct tile {
 	float rgb[TILE_TEXELS * 3];
-};
-
-struct slot {
-	uint64_t key;
-	uint32_t tile;		/* index into tiles, NO_TILE when empty */
 };
 
 struct imap {
 	double texel, inv_texel;
 	struct tile *tiles;
 	size_t ntiles, cap_tiles;
-	struct slot *slots;
-	size_t nslots;		/* a power of two */
+	struct table index;	/* tile_hash -> index into tiles */
 	int32_t tx_lo, ty_lo, tx_hi, ty_hi;	/* bounds of the tiles */
 };
 
@@ -40,36 +35,9 @@ static int32_t tile_of(int32_t x)
 	return x >= 0 ? x / IMAP_TILE : -((-x - 1) / IMAP_TILE) - 1;
 }
 
-static uint64_t tile_key(int32_t tx, int32_t ty)
+static uint64_t tile_hash(int32_t tx, int32_t ty)
 {
-	return (uint64_t)(uint32_t)tx << 32 | (uint32_t)ty;
-}
-
-static size_t find_slot(const struct slot *slots, size_t nslots, uint64_t key)
-{
-	size_t i = (size_t)hash_mix64(key) & (nslots - 1);
-	while (slots[i].tile != NO_TILE && slots[i].key != key)
-		i = (i + 1) & (nslots - 1);
-	return i;
-}
-
-static void set_empty(struct slot *slots, size_t n)
-{
-	for (size_t i = 0; i < n; i++)
-		slots[i].tile = NO_TILE;
-}
-
-static void grow_slots(struct imap *m)
-{
-	size_t n = m->nslots * 2;
-	struct slot *s = cs_malloc(n * sizeof *s);
-	set_empty(s, n);
-	for (size_t i = 0; i < m->nslots; i++)
-		if (m->slots[i].tile != NO_TILE)
-			s[find_slot(s, n, m->slots[i].key)] = m->slots[i];
-	cs_free(m->slots);
-	m->slots = s;
-	m->nslots = n;
+	return hash_mix64((uint64_t)(uint32_t)tx << 32 | (uint32_t)ty);
 }
 
 struct imap *imap_new(double texel_size)
@@ -77,9 +45,7 @@ struct imap *imap_new(double texel_size)
 	struct imap *m = cs_calloc(1, sizeof *m);
 	m->texel = texel_size;
 	m->inv_texel = 1 / texel_size;
-	m->nslots = 64;
-	m->slots = cs_malloc(m->nslots * sizeof *m->slots);
-	set_empty(m->slots, m->nslots);
+	table_init(&m->index);
 	m->tx_lo = m->ty_lo = INT32_MAX;
 	m->tx_hi = m->ty_hi = INT32_MIN;
 	return m;
@@ -90,7 +56,7 @@ void imap_free(struct imap *m)
 	if (!m)
 		return;
 	cs_free(m->tiles);
-	cs_free(m->slots);
+	table_fini(&m->index);
 	cs_free(m);
 }
 
@@ -101,20 +67,16 @@ double imap_texel_size(const struct imap *m)
 
 static void add_tile(struct imap *m, int32_t tx, int32_t ty)
 {
-	uint64_t key = tile_key(tx, ty);
-	size_t i = find_slot(m->slots, m->nslots, key);
-	if (m->slots[i].tile != NO_TILE)
+	if (table_insert(&m->index, tile_hash(tx, ty), NULL, NULL,
+			 (uint32_t)m->ntiles) != TABLE_NONE)
 		return;
 	CS_GROW(m->tiles, m->cap_tiles, m->ntiles + 1);
 	memset(&m->tiles[m->ntiles], 0, sizeof m->tiles[0]);
-	m->slots[i].key = key;
-	m->slots[i].tile = (uint32_t)m->ntiles++;
+	m->ntiles++;
 	if (tx < m->tx_lo) m->tx_lo = tx;
 	if (tx > m->tx_hi) m->tx_hi = tx;
 	if (ty < m->ty_lo) m->ty_lo = ty;
 	if (ty > m->ty_hi) m->ty_hi = ty;
-	if (2 * m->ntiles > m->nslots)
-		grow_slots(m);
 }
 
 void imap_reserve(struct imap *m, int32_t x0, int32_t y0, int32_t x1,
@@ -127,25 +89,35 @@ void imap_reserve(struct imap *m, int32_t x0, int32_t y0, int32_t x1,
 
 static struct tile *tile_at(const struct imap *m, int32_t tx, int32_t ty)
 {
-	size_t i = find_slot(m->slots, m->nslots, tile_key(tx, ty));
-	return m->slots[i].tile == NO_TILE ? NULL : &m->tiles[m->slots[i].tile];
+	uint32_t i = table_find(&m->index, tile_hash(tx, ty), NULL, NULL);
+	if (i == TABLE_NONE)
+		return NULL;
+	assert(i < m->ntiles && tx >= m->tx_lo && tx <= m->tx_hi &&
+	       ty >= m->ty_lo && ty <= m->ty_hi);
+	return &m->tiles[i];
+}
+
+/* Texel (x, y)'s offset into the RGB floats of its tile (tx, ty). */
+static int texel_offset(int32_t x, int32_t y, int32_t tx, int32_t ty)
+{
+	int lx = x - tx * IMAP_TILE, ly = y - ty * IMAP_TILE;
+	assert(lx >= 0 && lx < IMAP_TILE && ly >= 0 && ly < IMAP_TILE);
+	return (ly * IMAP_TILE + lx) * 3;
 }
 
 float *imap_row(struct imap *m, int32_t x, int32_t y, int *run)
 {
 	int32_t tx = tile_of(x), ty = tile_of(y);
 	struct tile *t = tile_at(m, tx, ty);
-	int lx = x - tx * IMAP_TILE, ly = y - ty * IMAP_TILE;
-	*run = t ? IMAP_TILE - lx : 1;
-	return t ? &t->rgb[(ly * IMAP_TILE + lx) * 3] : NULL;
+	*run = t ? IMAP_TILE - (x - tx * IMAP_TILE) : 1;
+	return t ? &t->rgb[texel_offset(x, y, tx, ty)] : NULL;
 }
 
 const float *imap_texel(const struct imap *m, int32_t x, int32_t y)
 {
 	int32_t tx = tile_of(x), ty = tile_of(y);
 	const struct tile *t = tile_at(m, tx, ty);
-	int lx = x - tx * IMAP_TILE, ly = y - ty * IMAP_TILE;
-	return t ? &t->rgb[(ly * IMAP_TILE + lx) * 3] : NULL;
+	return t ? &t->rgb[texel_offset(x, y, tx, ty)] : NULL;
 }
 
 /* Texel coordinates beyond this are treated as empty: they cannot have
@@ -200,7 +172,7 @@ void imap_bounds(const struct imap *m, double lo[2], double hi[2])
 size_t imap_bytes(const struct imap *m)
 {
 	return sizeof *m + m->ntiles * sizeof(struct tile) +
-	       m->nslots * sizeof(struct slot);
+	       m->index.cap * sizeof *m->index.slots;
 }
 
 size_t imap_dense_bytes(const struct imap *m)
