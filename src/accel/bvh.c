@@ -20,6 +20,7 @@
  */
 #include "cscene.h"
 
+#include <assert.h>
 #include <float.h>
 #include <math.h>
 #include <string.h>
@@ -423,6 +424,28 @@ static uint32_t choose_split(struct build_item *items, struct build_task *t,
 	return half;
 }
 
+/* Whether no coordinate of box in lies outside box out: every node's box
+ * holds its children's and its leaf items' (a NaN, which the bounds
+ * ignore, is not outside). */
+static bool fbox_holds(const struct fbox *out, const float *lo,
+		       const float *hi)
+{
+	for (int a = 0; a < 3; a++)
+		if (lo[a] < out->lo[a] || hi[a] > out->hi[a])
+			return false;
+	return true;
+}
+
+static bool leaf_holds_items(const struct fbox *box,
+			     const struct build_item *items, uint32_t begin,
+			     uint32_t end)
+{
+	for (uint32_t i = begin; i < end; i++)
+		if (!fbox_holds(box, items[i].lo, items[i].hi))
+			return false;
+	return true;
+}
+
 static void set_box(struct bin_node *nd, const struct fbox *b)
 {
 	for (int a = 0; a < 3; a++)
@@ -448,6 +471,7 @@ static size_t build_binary(struct bin_node *nodes, struct build_item *items,
 		struct fbox side[2][2];
 		uint32_t mid = choose_split(items, &t, side);
 		if (mid == t.end || mid == t.begin) {
+			assert(leaf_holds_items(&t.box, items, t.begin, t.end));
 			nd->first = t.begin;
 			nd->count = t.end - t.begin;
 			continue;
@@ -460,6 +484,8 @@ static size_t build_binary(struct bin_node *nodes, struct build_item *items,
 					.end = t.end, .depth = t.depth + 1 };
 		l.box = side[0][0], l.cent = side[0][1];
 		r.box = side[1][0], r.cent = side[1][1];
+		assert(fbox_holds(&t.box, l.box.lo, l.box.hi) &&
+		       fbox_holds(&t.box, r.box.lo, r.box.hi));
 		stack[sp++] = r;
 		stack[sp++] = l;
 		next += 2;
