@@ -464,6 +464,11 @@ static void deposit_row(const double *w, int32_t xa, int32_t xb,
 void splat_deposit(const struct splat_weights *s, double norm,
 		   const double power[3], struct imap *m)
 {
+	/* the power written is the share of power that s's weights hold of
+	 * norm: finite, and never more than all of it (s may hold some rows
+	 * of the kernel only; its sum then differs from theirs by rounding) */
+	assert(norm > 0 && s->sum >= 0 && s->sum <= norm * (1 + 1e-9));
+	assert(isfinite(power[0]) && isfinite(power[1]) && isfinite(power[2]));
 	double scaled[3] = { power[0] / norm, power[1] / norm, power[2] / norm };
 	const double *w = s->w;
 	for (int32_t r = 0; r < s->nrows; r++) {
