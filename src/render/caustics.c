@@ -250,8 +250,8 @@ static void run_jobs(int threads, size_t njobs, bool stoppable,
 		threads = MAX_THREADS;
 	if ((size_t)threads > njobs)
 		threads = njobs ? (int)njobs : 1;
-	struct parallel p = { .threads = threads,
-			      .stop = stoppable ? render_stop_requested : NULL };
+	struct parallel p = { .threads = threads };
+	p.stop = stoppable ? render_stop_requested : NULL;
 	parallel_for(&p, njobs, fn, ctx);
 }
 
