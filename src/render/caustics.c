@@ -525,7 +525,7 @@ static struct imap *build_level(struct chart_work *cw, int threads)
 	cw->bounds = cs_malloc((cw->n ? cw->n : 1) * sizeof *cw->bounds);
 	cw->weights = cs_calloc((size_t)threads, sizeof *cw->weights);
 	run_jobs(threads, (cw->n + SPLAT_CHUNK - 1) / SPLAT_CHUNK, false,
-		     bound_chunk, cw);
+		 bound_chunk, cw);
 	bin_rows(cw);
 	run_jobs(threads, cw->nrows, false, deposit_row, cw);
 	for (int i = 0; i < threads; i++)
