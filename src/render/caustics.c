@@ -21,7 +21,9 @@
 
 #include "base/alloc.h"
 #include "base/clock.h"
+#include "base/hash.h"
 #include "base/parallel.h"
+#include "base/table.h"
 #include "render/casters.h"
 #include "render/caustics.h"
 #include "render/imap.h"
@@ -53,16 +55,6 @@
 #define SPLAT_CHUNK 4096
 /* Threads the pass will use at most. */
 #define MAX_THREADS 256
-
-/* Hash of a chart key. */
-static size_t ptr_hash(const void *p)
-{
-	uint64_t k = (uint64_t)(uintptr_t)p;
-	k ^= k >> 33;
-	k *= 0xff51afd7ed558ccdu;
-	k ^= k >> 33;
-	return (size_t)k;
-}
 
 /* ---------------------------------------------------------- the lights */
 
@@ -613,49 +605,13 @@ static void build_views(struct chart *ch, const struct vg_bin **bins,
 	}
 }
 
-/* Open-addressing map from chart key to its index, for grouping. */
-struct key_index {
-	uint64_t *keys;
-	uint32_t *index;	/* UINT32_MAX: empty */
-	size_t nslots, n;
-};
-
-static size_t key_slot(const struct key_index *ki, uint64_t key)
+/* The index of chart key in ki, numbered in the order first seen: for
+ * grouping.  hash_mix64 is a bijection, so the hash is the key. */
+static uint32_t key_index_get(struct table *ki, uint64_t key)
 {
-	size_t i = ptr_hash((const void *)(uintptr_t)key) & (ki->nslots - 1);
-	while (ki->index[i] != UINT32_MAX && ki->keys[i] != key)
-		i = (i + 1) & (ki->nslots - 1);
-	return i;
-}
-
-static void key_index_grow(struct key_index *ki)
-{
-	struct key_index g = { .nslots = ki->nslots ? 2 * ki->nslots : 64,
-			       .n = ki->n };
-	g.keys = cs_malloc(g.nslots * sizeof *g.keys);
-	g.index = cs_malloc(g.nslots * sizeof *g.index);
-	memset(g.index, 0xff, g.nslots * sizeof *g.index);
-	for (size_t i = 0; i < ki->nslots; i++)
-		if (ki->index[i] != UINT32_MAX) {
-			size_t s = key_slot(&g, ki->keys[i]);
-			g.keys[s] = ki->keys[i];
-			g.index[s] = ki->index[i];
-		}
-	cs_free(ki->keys);
-	cs_free(ki->index);
-	*ki = g;
-}
-
-static uint32_t key_index_get(struct key_index *ki, uint64_t key)
-{
-	if (2 * (ki->n + 1) > ki->nslots)
-		key_index_grow(ki);
-	size_t s = key_slot(ki, key);
-	if (ki->index[s] == UINT32_MAX) {
-		ki->keys[s] = key;
-		ki->index[s] = (uint32_t)ki->n++;
-	}
-	return ki->index[s];
+	uint32_t i = table_insert(ki, hash_mix64(key), NULL, NULL,
+				  (uint32_t)ki->count);
+	return i == TABLE_NONE ? (uint32_t)ki->count - 1 : i;
 }
 
 static int cmp_chart(const void *a, const void *b)
@@ -671,7 +627,8 @@ static void build_maps(struct caustic_maps *m, const struct lp_result *res,
 		       size_t njobs, const struct sc_caustics *cs,
 		       const struct vg_view *view, int threads)
 {
-	struct key_index ki = { 0 };
+	struct table ki;
+	table_init(&ki);
 	size_t total = 0, nbins = 0;
 	for (size_t j = 0; j < njobs; j++) {
 		for (size_t i = 0; i < res[j].nsplats; i++, total++)
@@ -679,7 +636,7 @@ static void build_maps(struct caustic_maps *m, const struct lp_result *res,
 		for (size_t i = 0; i < res[j].nbins; i++, nbins++)
 			key_index_get(&ki, res[j].bins[i].chart);
 	}
-	size_t nc = ki.n;
+	size_t nc = ki.count;
 	size_t *start = cs_calloc(2 * (nc + 1), sizeof *start);
 	size_t *bin_start = start + nc + 1;
 	uint64_t *keys = cs_malloc((nc ? nc : 1) * sizeof *keys);
@@ -759,8 +716,7 @@ static void build_maps(struct caustic_maps *m, const struct lp_result *res,
 	cs_free(order);
 	cs_free(keys);
 	cs_free(start);
-	cs_free(ki.keys);
-	cs_free(ki.index);
+	table_fini(&ki);
 }
 
 /* ----------------------------------------------------------- the pass */
