@@ -22,6 +22,7 @@
 #include "base/diag.h"
 #include "cli/export_pov.h"
 #include "cli/options.h"
+#include "cli/stats.h"
 #include "image/film.h"
 #include "lang/eval.h"
 #include "lang/parse.h"
@@ -167,7 +168,7 @@ static int render_and_write(const struct cli_options *o, const struct sc_scene *
 		status = EXIT_USAGE;
 	if (o->stats) {
 		print_world_stats(&ws);
-		render_print_stats(stderr, &rs);
+		stats_print(stderr, &rs);
 		fprintf(stderr, "peak memory: %.1f MiB\n",
 			(double)cs_peak_rss_bytes() / (1024.0 * 1024.0));
 	}

@@ -84,8 +84,6 @@
 
 #include "cscene.h"
 
-#include <stdio.h>
-
 #include "accel/world.h"
 #include "scene/scene.h"
 
@@ -161,7 +159,5 @@ bool caustics_is_caster(const struct caustic_maps *m,
 bool caustics_covers(const struct caustic_maps *m, const struct sc_light *l,
 		     const struct sc_object *obj);
 bool caustics_negative_shadows(const struct caustic_maps *m);
-
-void caustics_print_stats(FILE *f, const struct caustics_stats *s);
 
 #endif

@@ -13,7 +13,6 @@
  */
 #include "cscene.h"
 
-#include <inttypes.h>
 #include <math.h>
 #include <stdatomic.h>
 #include <stdlib.h>
@@ -440,46 +439,4 @@ bool render_scene(const struct sc_scene *scene, const struct world *w,
 	caustics_free(maps);
 	atomic_store(&stop_requested, false);
 	return complete;
-}
-
-/* ------------------------------------------------------------ stats */
-
-static double per_second(uint64_t n, double seconds)
-{
-	return seconds > 0 ? (double)n / seconds : 0;
-}
-
-void render_print_stats(FILE *f, const struct render_stats *s)
-{
-	uint64_t rays = s->camera_rays + s->shadow_rays + s->reflected_rays +
-			s->refracted_rays + s->transmitted_rays;
-	if (s->light_pass) {
-		caustics_print_stats(f, &s->caustics);
-		fprintf(f, "light pass time: %.3f s\n", s->light_seconds);
-	} else {
-		fprintf(f, "light pass: off (caustics off, or no light)\n");
-	}
-	fprintf(f, "eye pass: %.3f s on %d thread%s, %" PRIu64 " pixels, ",
-		s->eye_seconds, s->threads, s->threads == 1 ? "" : "s", s->pixels);
-	if (s->adaptive_aa)
-		fprintf(f, "adaptive AA (%" PRIu64 " pixels supersampled)\n",
-			s->pixels_supersampled);
-	else
-		fprintf(f, "%d sample%s per pixel\n", s->samples,
-			s->samples == 1 ? "" : "s");
-	fprintf(f, "rays: %" PRIu64 " camera, %" PRIu64 " shadow, %" PRIu64
-		" reflected, %" PRIu64 " refracted, %" PRIu64 " transmitted; "
-		"%" PRIu64 " in all, %.2f Mrays/s\n",
-		s->camera_rays, s->shadow_rays, s->reflected_rays,
-		s->refracted_rays, s->transmitted_rays, rays,
-		per_second(rays, s->eye_seconds) * 1e-6);
-	if (s->spectral)
-		fprintf(f, "spectral: on, %d wavelengths per dispersive split, "
-			"%" PRIu64 " single-wavelength rays\n",
-			s->spectral_samples, s->spectral_rays);
-	else
-		fprintf(f, "spectral: off (no dispersive interior), RGB rays\n");
-	if (s->nonfinite_samples)
-		fprintf(f, "warning: %" PRIu64 " samples were NaN or Inf (black)\n",
-			s->nonfinite_samples);
 }

@@ -8,8 +8,6 @@
 
 #include "cscene.h"
 
-#include <stdio.h>
-
 #include "accel/world.h"
 #include "image/film.h"
 #include "render/caustics.h"
@@ -52,8 +50,6 @@ void render_options_default(struct render_options *o);
 bool render_scene(const struct sc_scene *scene, const struct world *w,
 		  const struct render_options *o, struct film *film,
 		  struct render_stats *stats);
-
-void render_print_stats(FILE *f, const struct render_stats *s);
 
 /* Asks a running (or the next) render_scene to stop after its current
  * tiles and return false.  Async-signal-safe: a SIGINT handler may call
