@@ -62,11 +62,11 @@ $(BUILD)/scene.lex.c $(BUILD)/scene.lex.h &: grammar/scene.l $(BUILD)/scene.tab.
 
 # Generated code is not held to the house warnings.
 $(GEN_SRC:.c=.o): %.o: %.c
-	$(CC) $(CPPFLAGS) -std=c11 $(CFLAGS) -MMD -c $< -o $@
+	$(CC) $(CPPFLAGS) -std=c11 $(CFLAGS) -MMD -MP -c $< -o $@
 
 $(BUILD)/obj/%.o: src/%.c | $(BUILD)/scene.tab.h $(BUILD)/scene.lex.h
 	@mkdir -p $(dir $@)
-	$(CC) $(CPPFLAGS) $(PKG_CFLAGS) $(WARN) $(CFLAGS) -MMD -c $< -o $@
+	$(CC) $(CPPFLAGS) $(PKG_CFLAGS) $(WARN) $(CFLAGS) -MMD -MP -c $< -o $@
 
 $(BUILD)/tests/%: tests/unit/%.c $(BUILD)/libcscene.a
 	@mkdir -p $(dir $@)

@@ -5,7 +5,7 @@
  * refraction at the particle's own wavelength when some interior
  * disperses), and where they end on a diffuse receiver they are connected
  * to the camera by a visibility ray and splatted into the pixel they
- * project to.  Nothing of the light pass (itembuf, lightpass, splats,
+ * project to.  Nothing of the light pass (itembuf, wavefront, splats,
  * maps) is used: only the scene, the world, the camera, optics, spectrum,
  * patterns and the eye pass's light attenuation.
  *

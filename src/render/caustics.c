@@ -7,7 +7,7 @@
  * camera (caustics_build_viewed), rays whose kernel fits in a pixel-sized
  * view texel arrive as per-block bins instead and go to the chart's view
  * maps (viewgrid.h), so no map is finer than the image can show.
- * Tracing and footprints are lightpass.c's, kernels splat.c's, maps
+ * Tracing and footprints are wavefront.c's, kernels splat.c's, maps
  * imap.c's.
  *
  * Results do not depend on the thread count: blocks are independent, and
@@ -29,7 +29,7 @@
 #include "render/imap.h"
 #include "render/itembuf.h"
 #include "render/light.h"
-#include "render/lightpass.h"
+#include "render/wavefront.h"
 #include "render/render.h"
 #include "render/splat.h"
 #include "render/viewgrid.h"
@@ -339,7 +339,7 @@ static bool make_kernel(const struct chart_work *cw, const struct lp_splat *sp,
 		return true;
 	}
 	/* a gaussian is centred on the ray's footprint, the cell between
-	 * the midpoints to its neighbours (lightpass.c's footprint_centre;
+	 * the midpoints to its neighbours (wavefront.c's footprint_centre;
 	 * a zero fan: already there) */
 	for (int i = 0; i < 4; i++) {
 		cu += 0.25 * fan[i][0];
@@ -482,7 +482,7 @@ static float select_kth(float *v, size_t n, size_t k)
 static void choose_texel(struct chart_work *cw, const struct sc_caustics *cs,
 			 const float *point_areas, size_t npoint)
 {
-	/* footprint areas, up to the constant factor of lightpass.h */
+	/* footprint areas, up to the constant factor of wavefront.h */
 	float *areas = cs_malloc((cw->n + npoint) * sizeof *areas);
 	memcpy(areas + cw->n, point_areas, npoint * sizeof *areas);
 	double ulo = INFINITY, uhi = -INFINITY;

@@ -38,7 +38,7 @@
  * wavefront landing on a mesh breaks at the triangle edges (the rays
  * there take edge footprints, which keep their power but not the
  * wavefront's shape).  A sphere's chart (longitude and colatitude times
- * the radius) is not area-true: lightpass.c measures distances and areas
+ * the radius) is not area-true: wavefront.c measures distances and areas
  * in its metric and caustics_irradiance converts per chart area to per
  * world area (lp_chart_stretch); where the colatitude's sine is below
  * 1e-3 (the poles) the chart is taken as singular.

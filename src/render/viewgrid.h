@@ -32,7 +32,7 @@
  * of it). */
 #define VG_PIXEL_FRACTION 1.0
 /* Rays focused less than VG_FOCUS times (unperturbed footprint over
- * footprint) go VG_UNFOCUSED_FINER levels finer (lightpass.c): they light
+ * footprint) go VG_UNFOCUSED_FINER levels finer (wavefront.c): they light
  * no brighter than the direct light, so the eye pass samples them well at
  * any grain, and a shadow's edge keeps half a pixel's sharpness. */
 #define VG_FOCUS 2.0

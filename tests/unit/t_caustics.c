@@ -18,7 +18,7 @@
 #include "accel/world.h"
 #include "render/caustics.h"
 #include "render/itembuf.h"
-#include "render/lightpass.h"
+#include "render/wavefront.h"
 #include "scene/scene.h"
 #include "spectral/optics.h"
 #include "spectral/spectrum.h"

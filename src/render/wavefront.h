@@ -1,5 +1,5 @@
 /*
- * lightpass: wavefront tracing from one light (paper 3.1, 3.2).  Rays
+ * wavefront: tracing the wavefront of one light (paper 3.1, 3.2).  Rays
  * leave on a regular grid, ray_cells_per_pixel^2 cells in each marked
  * item buffer pixel, so every ray knows its four grid neighbours.  Each
  * ray's tree is followed through the casters (Fresnel split: reflected and
@@ -19,8 +19,8 @@
  * one-cell apron around itself for its neighbours, so blocks are
  * independent and their results depend on nothing but the block.
  */
-#ifndef CSCENE_LIGHTPASS_H
-#define CSCENE_LIGHTPASS_H
+#ifndef CSCENE_WAVEFRONT_H
+#define CSCENE_WAVEFRONT_H
 
 #include "cscene.h"
 

@@ -1,5 +1,5 @@
 /*
- * lightpass.c: tracing one block of a light's ray grid and turning the
+ * wavefront.c: tracing one block of a light's ray grid and turning the
  * hits into splats.  A ray's power is fixed where it first meets a
  * surface: there the flux it represents equals the eye pass's direct
  * irradiance (caustics.h states the convention); from there it is carried
@@ -14,7 +14,7 @@
 
 #include "base/alloc.h"
 #include "base/hash.h"
-#include "render/lightpass.h"
+#include "render/wavefront.h"
 #include "render/pattern.h"
 #include "render/splat.h"
 #include "scene/kind.h"
