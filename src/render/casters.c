@@ -127,3 +127,16 @@ struct aabb casters_scene_box(const struct sc_scene *scene)
 	}
 	return b;
 }
+
+/* Centre of the casters' bounded boxes, toward which an orient area
+ * light turns (the eye pass turns it toward each point it lights). */
+bool casters_centre(const struct casters *c, struct vec3 *centre)
+{
+	struct aabb b = aabb_empty();
+	for (size_t i = 0; i < c->nbounds; i++)
+		if (isfinite(c->bounds[i].radius))
+			b = aabb_union(b, aabb_around(c->bounds[i].centre,
+						 c->bounds[i].radius));
+	*centre = v3_scale(v3_add(b.lo, b.hi), 0.5);
+	return sc_bounds_finite(b);
+}

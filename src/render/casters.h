@@ -48,6 +48,9 @@ int casters_id(const void *ctx, const struct sc_object *o);
 /* The spacing group of caster o, or -1. */
 int casters_group(const void *ctx, const struct sc_object *o);
 
+/* Centre of the casters' bounded boxes; false when they have none. */
+bool casters_centre(const struct casters *c, struct vec3 *centre);
+
 /* The box around the scene's bounded objects, to which an unbounded
  * caster is cut. */
 struct aabb casters_scene_box(const struct sc_scene *scene);

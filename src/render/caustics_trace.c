@@ -1,0 +1,84 @@
+/*
+ * caustics_trace.c: the light pass's jobs traced on the threads, one
+ * block of a light's grid each (wavefront.c), and what the blocks found
+ * summed into the stats in job order.
+ */
+#include "cscene.h"
+
+#include "base/parallel.h"
+#include "render/casters.h"
+#include "render/caustics_pass.h"
+#include "render/render.h"
+#include "render/wavefront.h"
+
+/* Runs fn(ctx, j, worker) for j in [0, njobs) on at most threads workers
+ * (base/parallel.h), as many as there are jobs and MAX_THREADS allow, so
+ * that worker < threads for the callers' per-worker arrays.  A stoppable
+ * loop ends early once a stop is requested, leaving the jobs not run as
+ * they were. */
+void caustics_run_jobs(int threads, size_t njobs, bool stoppable,
+		       parallel_fn *fn, void *ctx)
+{
+	if (threads < 1)
+		threads = 1;
+	if (threads > MAX_THREADS)
+		threads = MAX_THREADS;
+	if ((size_t)threads > njobs)
+		threads = njobs ? (int)njobs : 1;
+	struct parallel p = { .threads = threads };
+	p.stop = stoppable ? render_stop_requested : NULL;
+	parallel_for(&p, njobs, fn, ctx);
+}
+
+struct trace_ctx {
+	const struct lp_scene *S;
+	const struct lp_light *lights;
+	const struct job *jobs;
+	struct lp_result *results;
+	struct lp_scratch **scratch;
+};
+
+static void trace_job(void *ctx, size_t j, int worker)
+{
+	struct trace_ctx *t = ctx;
+	lp_trace_block(t->S, &t->lights[t->jobs[j].light], &t->jobs[j].block,
+		       t->scratch[worker], &t->results[j]);
+}
+
+void caustics_trace_all(struct pass *P, int threads, struct lp_result *res,
+			double ref, struct caustics_stats *st)
+{
+	const struct sc_caustics *cs = &P->scene->global.caustics;
+	struct lp_scene S = {
+		.w = P->w, .caster_id = casters_id,
+		.caster_group = casters_group, .ctx = P->casters,
+		.max_depth = cs->max_depth > 0 ? cs->max_depth : 10,
+		.min_power = cs->min_power >= 0 ? cs->min_power : 1e-4,
+		.negative_shadows = cs->shadow_rays_negative,
+		.view = P->view,
+	};
+	int nw = threads < 1 ? 1 : threads > MAX_THREADS ? MAX_THREADS : threads;
+	struct lp_scratch *scratch[MAX_THREADS];
+	for (int i = 0; i < nw; i++)
+		scratch[i] = lp_scratch_new();
+	struct trace_ctx t = { &S, P->lights, P->jobs, res, scratch };
+	caustics_run_jobs(nw, P->njobs, true, trace_job, &t);
+	for (int i = 0; i < nw; i++)
+		lp_scratch_free(scratch[i]);
+	for (size_t j = 0; j < P->njobs; j++) {
+		st->rays_shot += res[j].rays_shot;
+		st->rays_to_casters += res[j].rays_to_casters;
+		st->splats += res[j].nsplats + res[j].points;
+		st->points += res[j].points;
+		st->bins += res[j].nbins;
+		st->power_carried += ref * mean3(res[j].point_power);
+		st->power_sent += ref * mean3(res[j].power_sent);
+		st->power_shadow += ref * mean3(res[j].power_shadow);
+		for (size_t i = 0; i < res[j].nsplats; i++) {
+			const float *p = res[j].splats[i].power;
+			st->power_carried += ref * ((double)p[0] + (double)p[1] +
+						    (double)p[2]) / 3;
+		}
+	}
+	st->waves = P->nlights ? P->lights[0].nwaves : 0;
+}
