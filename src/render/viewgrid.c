@@ -1,6 +1,6 @@
 /*
  * viewgrid.c: the view texel level from the camera, and per-block bins of
- * point deposits (linear probing on a hash of chart, level and texel).
+ * point deposits (base/table on a hash of chart, level and texel).
  */
 #include "cscene.h"
 
@@ -8,6 +8,8 @@
 #include <string.h>
 
 #include "base/alloc.h"
+#include "base/hash.h"
+#include "base/table.h"
 #include "render/viewgrid.h"
 
 /* Texel coordinates beyond this are refused: they must fit int32. */
@@ -55,44 +57,25 @@ int vg_level(const struct vg_view *v, struct vec3 p)
 	return k < VG_LEVEL_MIN ? VG_LEVEL_MIN : k > VG_LEVEL_MAX ? VG_LEVEL_MAX : k;
 }
 
-static size_t bin_hash(uint64_t chart, int32_t x, int32_t y, int32_t level)
+static uint64_t bin_hash(const struct vg_bin *k)
 {
-	uint64_t k = chart ^ ((uint64_t)(uint32_t)x << 32 | (uint32_t)y) * 0x9e3779b97f4a7c15u;
-	k ^= (uint64_t)(uint32_t)level * 0xc2b2ae3d27d4eb4fu;
-	k ^= k >> 30;
-	k *= 0xbf58476d1ce4e5b9u;
-	k ^= k >> 27;
-	k *= 0x94d049bb133111ebu;
-	k ^= k >> 31;
-	return (size_t)k;
+	return hash_mix64(k->chart ^ ((uint64_t)(uint32_t)k->x << 32 |
+				      (uint32_t)k->y) * HASH_GOLDEN64 ^
+			  (uint64_t)(uint32_t)k->level * 0xc2b2ae3d27d4eb4fu);
 }
 
-static size_t find_slot(const struct vg_bins *b, uint64_t chart, int32_t x,
-			int32_t y, int32_t level)
-{
-	size_t i = bin_hash(chart, x, y, level) & (b->nslots - 1);
-	for (;;) {
-		uint32_t s = b->slots[i];
-		if (!s)
-			return i;
-		const struct vg_bin *e = &b->bins[s - 1];
-		if (e->chart == chart && e->x == x && e->y == y && e->level == level)
-			return i;
-		i = (i + 1) & (b->nslots - 1);
-	}
-}
+/* A bin sought: its chart, texel and level, and the bins to look in. */
+struct bin_key {
+	const struct vg_bins *b;
+	struct vg_bin k;
+};
 
-static void grow_slots(struct vg_bins *b)
+static bool bin_is(const void *key, uint32_t value)
 {
-	size_t n = b->nslots ? 2 * b->nslots : 256;
-	cs_free(b->slots);
-	b->slots = cs_calloc(n, sizeof *b->slots);
-	b->nslots = n;
-	for (size_t j = 0; j < b->n; j++) {
-		const struct vg_bin *e = &b->bins[j];
-		b->slots[find_slot(b, e->chart, e->x, e->y, e->level)] =
-			(uint32_t)j + 1;
-	}
+	const struct bin_key *q = key;
+	const struct vg_bin *e = &q->b->bins[value];
+	return e->chart == q->k.chart && e->x == q->k.x && e->y == q->k.y &&
+	       e->level == q->k.level;
 }
 
 static void add_one(struct vg_bins *b, uint64_t chart, int32_t x, int32_t y,
@@ -100,15 +83,15 @@ static void add_one(struct vg_bins *b, uint64_t chart, int32_t x, int32_t y,
 {
 	if (w <= 0)
 		return;
-	if (2 * (b->n + 1) > b->nslots)
-		grow_slots(b);
-	size_t i = find_slot(b, chart, x, y, level);
-	if (!b->slots[i]) {
+	struct bin_key key = { b, { chart, x, y, level, { 0, 0, 0 } } };
+	uint32_t i = table_insert(&b->index, bin_hash(&key.k), bin_is, &key,
+				  (uint32_t)b->n);
+	if (i == TABLE_NONE) {
 		CS_GROW(b->bins, b->cap, b->n + 1);
-		b->bins[b->n] = (struct vg_bin){ chart, x, y, level, { 0, 0, 0 } };
-		b->slots[i] = (uint32_t)++b->n;
+		b->bins[b->n] = key.k;
+		i = (uint32_t)b->n++;
 	}
-	float *p = b->bins[b->slots[i] - 1].power;
+	float *p = b->bins[i].power;
 	for (int c = 0; c < 3; c++)
 		p[c] += (float)(w * power[c]);
 }
@@ -133,13 +116,12 @@ bool vg_bins_add(struct vg_bins *b, uint64_t chart, int level, double side,
 void vg_bins_reset(struct vg_bins *b)
 {
 	b->n = 0;
-	if (b->slots)
-		memset(b->slots, 0, b->nslots * sizeof *b->slots);
+	table_clear(&b->index);
 }
 
 void vg_bins_fini(struct vg_bins *b)
 {
 	cs_free(b->bins);
-	cs_free(b->slots);
+	table_fini(&b->index);
 	memset(b, 0, sizeof *b);
 }

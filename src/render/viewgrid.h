@@ -25,6 +25,7 @@
 
 #include "cscene.h"
 
+#include "base/table.h"
 #include "base/vec.h"
 #include "scene/scene.h"
 
@@ -71,13 +72,12 @@ struct vg_bin {
 	float power[3];
 };
 
-/* A block's bins, found through an open-addressing table (reset for each
- * block; bins keep the order of their first deposit). */
+/* A block's bins, found through base/table (reset for each block; bins
+ * keep the order of their first deposit).  Zeroed is empty. */
 struct vg_bins {
 	struct vg_bin *bins;
 	size_t n, cap;
-	uint32_t *slots;	/* index + 1, 0 empty */
-	size_t nslots;
+	struct table index;	/* bin -> its index in bins */
 };
 
 void vg_bins_reset(struct vg_bins *b);
