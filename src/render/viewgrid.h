@@ -49,7 +49,7 @@ struct vg_view {
 	/* pixel side: per unit of depth (perspective) or in world units */
 	double pixel;
 	/* the length whose powers of two are the view texels: the pixel
-	 * footprint at the casters (caustics.c), which the scene scales
+	 * footprint at the casters (caustics_lights.c), which the scene scales
 	 * with, so that a scene scaled by any factor gets the same maps,
 	 * scaled, and a texel there is exactly VG_PIXEL_FRACTION pixels */
 	double unit;

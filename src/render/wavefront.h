@@ -13,7 +13,7 @@
  * covariance; or, where the scene's view is given and the kernel fits in
  * half a view texel, a point added to the block's view texel bins
  * (viewgrid.h).  Rasterising splats into maps is the caller's
- * (caustics.c).
+ * (caustics_maps.c).
  *
  * Work is cut into blocks of LP_BLOCK x LP_BLOCK cells; a block traces a
  * one-cell apron around itself for its neighbours, so blocks are
@@ -43,7 +43,7 @@ struct lp_scene {
 	const struct world *w;
 	/* A stable index of caster o (scene order), or -1: not a caster. */
 	int (*caster_id)(const void *ctx, const struct sc_object *o);
-	/* The spacing group of caster o (caustics.c). */
+	/* The spacing group of caster o (casters.c). */
 	int (*caster_group)(const void *ctx, const struct sc_object *o);
 	const void *ctx;
 	int max_depth;
@@ -117,7 +117,7 @@ struct lp_result {
 	size_t nbins;
 	uint64_t points;	/* rays binned */
 	/* their footprint areas as a splat's would count in the chart's
-	 * median (caustics.c), in runs of one chart each */
+	 * median (caustics_maps.c), in runs of one chart each */
 	float *point_areas;
 	size_t npoint_areas, cap_point_areas;
 	struct lp_area_run {
