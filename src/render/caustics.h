@@ -38,7 +38,7 @@
  * wavefront landing on a mesh breaks at the triangle edges (the rays
  * there take edge footprints, which keep their power but not the
  * wavefront's shape).  A sphere's chart (longitude and colatitude times
- * the radius) is not area-true: lightpass.c measures distances and areas
+ * the radius) is not area-true: wavefront.c measures distances and areas
  * in its metric and caustics_irradiance converts per chart area to per
  * world area (lp_chart_stretch); where the colatitude's sine is below
  * 1e-3 (the poles) the chart is taken as singular.
@@ -83,8 +83,6 @@
 #define CSCENE_CAUSTICS_H
 
 #include "cscene.h"
-
-#include <stdio.h>
 
 #include "accel/world.h"
 #include "scene/scene.h"
@@ -161,7 +159,5 @@ bool caustics_is_caster(const struct caustic_maps *m,
 bool caustics_covers(const struct caustic_maps *m, const struct sc_light *l,
 		     const struct sc_object *obj);
 bool caustics_negative_shadows(const struct caustic_maps *m);
-
-void caustics_print_stats(FILE *f, const struct caustics_stats *s);
 
 #endif

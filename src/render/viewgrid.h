@@ -25,6 +25,7 @@
 
 #include "cscene.h"
 
+#include "base/table.h"
 #include "base/vec.h"
 #include "scene/scene.h"
 
@@ -32,7 +33,7 @@
  * of it). */
 #define VG_PIXEL_FRACTION 1.0
 /* Rays focused less than VG_FOCUS times (unperturbed footprint over
- * footprint) go VG_UNFOCUSED_FINER levels finer (lightpass.c): they light
+ * footprint) go VG_UNFOCUSED_FINER levels finer (wavefront.c): they light
  * no brighter than the direct light, so the eye pass samples them well at
  * any grain, and a shadow's edge keeps half a pixel's sharpness. */
 #define VG_FOCUS 2.0
@@ -48,7 +49,7 @@ struct vg_view {
 	/* pixel side: per unit of depth (perspective) or in world units */
 	double pixel;
 	/* the length whose powers of two are the view texels: the pixel
-	 * footprint at the casters (caustics.c), which the scene scales
+	 * footprint at the casters (caustics_lights.c), which the scene scales
 	 * with, so that a scene scaled by any factor gets the same maps,
 	 * scaled, and a texel there is exactly VG_PIXEL_FRACTION pixels */
 	double unit;
@@ -71,13 +72,12 @@ struct vg_bin {
 	float power[3];
 };
 
-/* A block's bins, found through an open-addressing table (reset for each
- * block; bins keep the order of their first deposit). */
+/* A block's bins, found through base/table (reset for each block; bins
+ * keep the order of their first deposit).  Zeroed is empty. */
 struct vg_bins {
 	struct vg_bin *bins;
 	size_t n, cap;
-	uint32_t *slots;	/* index + 1, 0 empty */
-	size_t nslots;
+	struct table index;	/* bin -> its index in bins */
 };
 
 void vg_bins_reset(struct vg_bins *b);
