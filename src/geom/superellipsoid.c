@@ -111,7 +111,7 @@ static struct vec3 se_gradient(const struct se_data *d, struct vec3 p)
 static bool box_span(const struct geom_ray *r, cs_real *t0, cs_real *t1)
 {
 	const cs_real lim = 1 + 1e-9;
-	cs_real lo = -INFINITY, hi = INFINITY;
+	cs_real lo = -HUGE_VAL, hi = HUGE_VAL;
 	const cs_real o[3] = { r->org.x, r->org.y, r->org.z };
 	const cs_real d[3] = { r->dir.x, r->dir.y, r->dir.z };
 	for (int i = 0; i < 3; i++) {

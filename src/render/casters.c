@@ -71,7 +71,7 @@ static void add_bound(struct casters *c, struct aabb b, int group)
 	c->bound_group[c->nbounds] = group;
 	struct itembuf_bound *bd = &c->bounds[c->nbounds++];
 	if (!sc_bounds_finite(b)) {
-		*bd = (struct itembuf_bound){ v3(0, 0, 0), INFINITY };
+		*bd = (struct itembuf_bound){ v3(0, 0, 0), HUGE_VAL };
 		return;
 	}
 	bd->centre = v3_scale(v3_add(b.lo, b.hi), 0.5);

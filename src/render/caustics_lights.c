@@ -38,7 +38,7 @@ static bool probe_sees_caster(void *ctx, struct vec3 org, struct vec3 dir,
 			      double *dist)
 {
 	const struct probe_ctx *p = ctx;
-	struct ray r = { org, dir, 0, INFINITY, 0 };
+	struct ray r = { org, dir, 0, HUGE_VAL, 0 };
 	struct hit h;
 	if (!world_intersect(p->w, &r, &h) || casters_id(p->c, h.obj) < 0 ||
 	    (p->group >= 0 && casters_group(p->c, h.obj) != p->group))
@@ -72,7 +72,7 @@ static struct itembuf *beam_buffer(const struct sc_scene *scene,
 	struct vec3 dir = v3_normalize(v3_sub(l->point_at, l->location)), u, v;
 	frame_of(dir, &u, &v);
 	struct aabb clip = casters_scene_box(scene);
-	double lo[2] = { INFINITY, INFINITY }, hi[2] = { -INFINITY, -INFINITY };
+	double lo[2] = { HUGE_VAL, HUGE_VAL }, hi[2] = { -HUGE_VAL, -HUGE_VAL };
 	for (size_t i = 0; i < nbounds; i++) {
 		struct aabb b = aabb_around(bounds[i].centre, bounds[i].radius);
 		if (!isfinite(bounds[i].radius))

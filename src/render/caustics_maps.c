@@ -173,7 +173,8 @@ static void deposit_row(void *ctx, size_t row, int worker)
 		make_kernel(cw, sp, &k);
 		splat_weigh(&k, y_lo, y_lo + BAND, sw);
 		double norm = cw->bounds[i].norm > 0 ? cw->bounds[i].norm : sw->sum;
-		const double p[3] = { sp->power[0], sp->power[1], sp->power[2] };
+		const double p[3] = { (double)sp->power[0], (double)sp->power[1],
+				      (double)sp->power[2] };
 		splat_deposit(sw, norm, p, cw->map);
 	}
 }
@@ -215,7 +216,7 @@ static void choose_texel(struct chart_work *cw, const struct sc_caustics *cs,
 	/* footprint areas, up to the constant factor of wavefront.h */
 	float *areas = cs_malloc((cw->n + npoint) * sizeof *areas);
 	memcpy(areas + cw->n, point_areas, npoint * sizeof *areas);
-	double ulo = INFINITY, uhi = -INFINITY;
+	double ulo = HUGE_VAL, uhi = -HUGE_VAL;
 	for (size_t i = 0; i < cw->n; i++) {
 		const float *c = cw->splats[i]->cov;
 		double det = (double)c[0] * (double)c[2] -
@@ -246,7 +247,8 @@ static void choose_texel(struct chart_work *cw, const struct sc_caustics *cs,
  * axis stays within SIGMA_MAX_TEXELS. */
 static int splat_level(const struct lp_splat *sp, double texel0)
 {
-	double a = sp->cov[0], b = sp->cov[1], c = sp->cov[2];
+	double a = (double)sp->cov[0], b = (double)sp->cov[1],
+	       c = (double)sp->cov[2];
 	double det = a * c - b * b, d = 0.5 * (a - c);
 	double s_long = sqrt(fmax(0, 0.5 * (a + c) + sqrt(d * d + b * b)));
 	double s_mean = det > 0 ? sqrt(sqrt(det)) : 0;
