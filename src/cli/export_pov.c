@@ -417,8 +417,24 @@ static const char *pattern_word(enum sc_pattern_kind k)
 	case PAT_BUMPS:		return "bumps";
 	case PAT_DENTS:		return "dents";
 	case PAT_WRINKLES:	return "wrinkles";
+	case PAT_CRACKLE:	return "crackle";
 	default:		return NULL;	/* written with arguments */
 	}
+}
+
+/* agate_turb and crackle's parameters, which only their patterns take */
+static void write_pattern_parameters(struct pov *p,
+				     const struct sc_pattern *pat)
+{
+	if (pat->kind == PAT_AGATE)
+		line_num(p, "agate_turb", pat->agate_turb);
+	if (pat->kind != PAT_CRACKLE)
+		return;
+	line_vec(p, "form", pat->crackle_form);
+	line_num(p, "metric", pat->crackle_metric);
+	line_num(p, "offset", pat->crackle_offset);
+	if (pat->crackle_solid)
+		line(p, "solid");
 }
 
 static void write_brick_size(struct pov *p, const struct sc_pattern *pat)
@@ -557,6 +573,7 @@ static void write_pigment_pattern(struct pov *p, const struct sc_pattern *pat)
 		write_cosine_function(p, pat, 0.5, total > 0 ? 0.5 / total : 0);
 	} else {
 		line(p, "%s", pattern_word(pat->kind));
+		write_pattern_parameters(p, pat);
 	}
 }
 
@@ -647,6 +664,7 @@ static void write_normal_pattern(struct pov *p, const struct sc_normal *n)
 	put_num(p, amount);
 	put(p, "\n");
 	write_brick_size(p, pat);
+	write_pattern_parameters(p, pat);
 	if (!is_list_pattern(pat->kind))
 		write_waves(p, pat);
 	write_turbulence(p, pat);
@@ -705,10 +723,14 @@ static void write_finish(struct pov *p, const struct sc_finish *f)
 }
 
 /* A texture inside an object: its own transform (texture space -> world)
- * as a matrix relative to the object, its patterns' relative to it. */
+ * as a matrix relative to the object, its patterns' relative to it.  The
+ * layers of a layered texture follow one another from the bottom up, as
+ * POV-Ray reads them. */
 static void write_texture(struct pov *p, const struct sc_texture *t,
 			  const struct xform *obj_xf)
 {
+	if (t->below)
+		write_texture(p, t->below, obj_xf);
 	open_block(p, "texture");
 	if (t->pigment)
 		write_pigment(p, t->pigment, &t->xf);

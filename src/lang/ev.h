@@ -124,6 +124,7 @@ struct ev {
 	struct ev_glass *glasses;
 	bool glass_inc_tried;
 	bool crand_warned;	/* crand is ignored; said once */
+	bool layers_warned;	/* layers shaded with the top's finish; once */
 	struct cs_span break_span;	/* the last #break run */
 	unsigned *rand_streams;
 	size_t nstreams, streams_cap;
@@ -285,6 +286,17 @@ struct sc_normal *ev_normal(struct ev *E, const struct item *blk,
 struct sc_texture *ev_texture_transformed(struct ev *E,
 					  const struct sc_texture *t,
 					  const struct xform *xf);
+/* top laid over bottom (POV-Ray's texture { } texture { }, bottom the one
+ * written first): a copy of top's layers with bottom under the last, unless
+ * a layer of top is opaque everywhere. */
+struct sc_texture *ev_texture_layered(struct ev *E,
+				      const struct sc_texture *top,
+				      struct sc_texture *bottom);
+/* Warns (once, at) when a lower layer of t is lit differently from the top
+ * (its own finish or normal), which the renderer does not do; called for
+ * the textures objects of the scene wear. */
+void ev_texture_check_layers(struct ev *E, struct cs_span at,
+			     const struct sc_texture *t);
 bool ev_texture_is_opaque(const struct sc_texture *t);
 void ev_default(struct ev *E, const struct item *blk);
 

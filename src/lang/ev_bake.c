@@ -118,6 +118,7 @@ static struct sc_object *bake(struct ev *E, const struct ev_object *o,
 	if (o->texture) {
 		struct xform tw = xf_then(o->tex_after, in->world);
 		tex = bake_texture(E, o->texture, &tw);
+		ev_texture_check_layers(E, o->o.span, o->texture);
 	}
 	struct sc_interior *interior = o->interior ? o->interior : in->interior;
 	inherit_flags(s, o, in);

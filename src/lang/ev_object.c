@@ -75,13 +75,14 @@ static void apply_transform(struct ev_object *o, const struct xform *t)
 	o->tex_after = xf_then(o->tex_after, *t);
 }
 
-static void set_texture(struct cursor *c, const struct item *it,
-			struct ev_object *o, struct sc_texture *t)
+static struct sc_texture *own_texture(struct ev *E, struct ev_object *o);
+
+static void set_texture(struct cursor *c, struct ev_object *o,
+			struct sc_texture *t)
 {
-	if (o->texture && !ev_texture_is_opaque(t))
-		ev_unsupported(c->E, it->span, it->frame,
-			       "layering a texture that is not opaque over "
-			       "another");
+	/* a second texture is a layer over the first (POV-Ray) */
+	if (o->texture)
+		t = ev_texture_layered(c->E, t, own_texture(c->E, o));
 	o->texture = t;
 	o->tex_after = xf_identity();
 }
@@ -141,7 +142,7 @@ static void material_modifier(struct ev *E, struct cursor *c,
 	struct ev_material base = { NULL, o->interior };
 	struct ev_material *m = ev_material(E, it, &base);
 	if (m->texture)
-		set_texture(c, it, o, m->texture);
+		set_texture(c, o, m->texture);
 	o->interior = m->interior;
 }
 
@@ -151,7 +152,7 @@ static bool block_modifier(struct cursor *c, const struct item *it,
 	struct ev *E = c->E;
 	switch (it->kw) {
 	case KW_TEXTURE:
-		set_texture(c, it, o, ev_texture(E, it, NULL));
+		set_texture(c, o, ev_texture(E, it, NULL));
 		return true;
 	case KW_PIGMENT: {
 		struct sc_texture *t = own_texture(E, o);

@@ -8,6 +8,7 @@
  */
 #include "cscene.h"
 
+#include <assert.h>
 #include <errno.h>
 #include <math.h>
 #include <string.h>
@@ -346,12 +347,8 @@ _Noreturn void ev_use_unsupported(struct ev *E, struct cs_span span,
 {
 	const struct ast *blk = v->u.p;
 	char what[96];
-	if (blk->kw == KW_TEXTURE)
-		snprintf(what, sizeof what, "a layered texture (texture { } "
-			 "after texture { }, declared as '%s')", name);
-	else
-		snprintf(what, sizeof what, "'%s' (the %s declared as '%s')",
-			 kw_name(blk->kw), kw_name(blk->kw), name);
+	snprintf(what, sizeof what, "'%s' (the %s declared as '%s')",
+		 kw_name(blk->kw), kw_name(blk->kw), name);
 	ev_unsupported(E, span, E->frame, what);
 }
 
@@ -669,22 +666,26 @@ static bool is_texture_block(const struct ast *n)
 }
 
 /* #declare T = texture { } texture { } ...: POV-Ray's layered texture,
- * which cscene lacks.  The name holds it as unsupported, so that
- * textures.inc and woods.inc run; the textures after the first are used
- * up here.  Returns the number of nodes taken after the #declare. */
+ * each texture a layer over the ones before it.  Returns the number of
+ * nodes taken after the #declare. */
 static uint32_t declare_layers(struct ev *E, const struct ast_list *list,
 			       uint32_t i)
 {
 	const struct ast *n = list->v[i];
+	struct value v = ev_expr(E, n->a);
 	uint32_t j = i + 1;
-	while (j < list->n && is_texture_block(list->v[j]))
-		j++;
+	for (; j < list->n && is_texture_block(list->v[j]); j++) {
+		struct value top = ev_expr(E, list->v[j]);
+		assert(v.type == VT_TEXTURE && top.type == VT_TEXTURE);
+		v = value_ptr(VT_TEXTURE, ev_texture_layered(
+			E, top.u.p, (struct sc_texture *)v.u.p));
+	}
 	struct sym *s = n->op ? scope_slot(&E->scope, E->scope.ntables - 1,
 					   n->str)
 			      : scope_declare_slot(&E->scope, n->str);
 	check_declarable(E, n, s);
 	s->kind = SYM_VALUE;
-	s->val = value_ptr(VT_UNSUPPORTED, list->v[i + 1]);
+	s->val = ev_persist(E, n->span, v);
 	s->deprecated = n->b;
 	s->warned = false;
 	return j - i - 1;

@@ -162,6 +162,7 @@ static const struct sch_param pattern_kind_rows[] = {
 	PATTERN(KW_BUMPS, PAT_BUMPS, "Bumps"),
 	PATTERN(KW_DENTS, PAT_DENTS, "Dents"),
 	PATTERN(KW_WRINKLES, PAT_WRINKLES, "Wrinkles"),
+	PATTERN(KW_CRACKLE, PAT_CRACKLE, "Crackle"),
 };
 const struct sch_block sch_patterns = {
 	.name = "pattern", .kw = KW__COUNT, .parent = KW__COUNT,
@@ -311,6 +312,20 @@ static void need_brick(struct cursor *c, const struct item *it, void *obj)
 			      c->what, kw_name(it->kw));
 }
 
+static void need_agate(struct cursor *c, const struct item *it, void *obj)
+{
+	if (((struct sc_pattern *)obj)->kind != PAT_AGATE)
+		ev_error_item(c->E, it, "%s: '%s' needs the agate pattern",
+			      c->what, kw_name(it->kw));
+}
+
+static void need_crackle(struct cursor *c, const struct item *it, void *obj)
+{
+	if (((struct sc_pattern *)obj)->kind != PAT_CRACKLE)
+		ev_error_item(c->E, it, "%s: '%s' needs the crackle pattern",
+			      c->what, kw_name(it->kw));
+}
+
 #define PAT(field) offsetof(struct sc_pattern, field)
 #define WAVE(k, type) { k, SCH_CHOICE, PAT(wave_type), .value = type, \
 	.pov = "Wave Types" }
@@ -335,6 +350,17 @@ static const struct sch_param pattern_rows[] = {
 	  .dflt = "<8, 3, 4.5>", .pov = "Brick", .expect = "a vector expected" },
 	{ KW_MORTAR, SCH_FLOAT, PAT(mortar), .before = need_brick,
 	  .dflt = "0.5", .pov = "Brick" },
+	{ KW_AGATE_TURB, SCH_FLOAT, PAT(agate_turb), .before = need_agate,
+	  .dflt = "1", .pov = "Agate" },
+	{ KW_FORM, SCH_VECTOR, PAT(crackle_form), .before = need_crackle,
+	  .dflt = "<-1, 1, 0>", .pov = "Crackle Patterns",
+	  .expect = "a vector expected" },
+	{ KW_METRIC, SCH_FLOAT, PAT(crackle_metric), .before = need_crackle,
+	  .dflt = "2", .pov = "Crackle Patterns" },
+	{ KW_OFFSET, SCH_FLOAT, PAT(crackle_offset), .before = need_crackle,
+	  .dflt = "0", .pov = "Crackle Patterns" },
+	{ KW_SOLID, SCH_FLAG, PAT(crackle_solid), .before = need_crackle,
+	  .dflt = "off", .pov = "Crackle Patterns" },
 };
 const struct sch_block sch_pattern = {
 	.name = "pattern_modifier", .kw = KW__COUNT, .parent = KW__COUNT,
@@ -675,7 +701,54 @@ struct sc_texture *ev_texture_transformed(struct ev *E,
 		n->pattern.xf = xf_then(n->pattern.xf, *xf);
 		c->normal = n;
 	}
+	/* POV-Ray transforms every layer of a layered texture */
+	if (t->below)
+		c->below = ev_texture_transformed(E, t->below, xf);
 	return c;
+}
+
+/* Whether a lower layer is shaded differently from the top one, which
+ * the renderer's compositing (shade_layers) does not do. */
+static bool layer_differs(const struct sc_texture *top,
+			  const struct sc_texture *l)
+{
+	if (l->finish != top->finish &&
+	    memcmp(l->finish, top->finish, sizeof *l->finish) != 0)
+		return true;
+	if (!l->normal != !top->normal)
+		return true;
+	return l->normal && l->normal != top->normal &&
+	       memcmp(l->normal, top->normal, sizeof *l->normal) != 0;
+}
+
+struct sc_texture *ev_texture_layered(struct ev *E,
+				      const struct sc_texture *top,
+				      struct sc_texture *bottom)
+{
+	struct sc_texture *head = arena_memdup(E->perm, top, sizeof *head);
+	struct sc_texture *l = head;
+	while (l->below) {
+		l->below = arena_memdup(E->perm, l->below, sizeof *l);
+		l = l->below;
+	}
+	/* nothing shows through an opaque layer: POV-Ray stops there too */
+	if (ev_texture_is_opaque(l))
+		return head;
+	l->below = bottom;
+	return head;
+}
+
+void ev_texture_check_layers(struct ev *E, struct cs_span at,
+			     const struct sc_texture *t)
+{
+	for (const struct sc_texture *b = t->below; b && !E->layers_warned;
+	     b = b->below)
+		if (layer_differs(t, b)) {
+			ev_warning(E, at, "layered texture: cscene shades every "
+				   "layer with the top layer's finish and "
+				   "normal (said once)");
+			E->layers_warned = true;
+		}
 }
 
 static bool opaque(struct rgbft c)

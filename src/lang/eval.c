@@ -164,11 +164,6 @@ static void top_level_block(struct ev *E, const struct item *it)
 	case KW_GLASS:
 		ev_glass_block(E, it);
 		return;
-	case KW_TEXTURE:
-		/* #declare T = texture {...} texture {...} leaves the second
-		 * one here */
-		ev_unsupported(E, it->span, it->frame, "a layered texture "
-			       "(texture { } after texture { })");
 	default:
 		if (!ev_is_object_keyword(it->kw))
 			top_level_error(E, it);

@@ -19,6 +19,7 @@
 
 #include "render/noise.h"
 #include "render/pattern.h"
+#include "render/pattern_kinds.h"
 
 /* POV-Ray's EPSILON: nudges cell boundaries (checker, brick) so that
  * integer coordinates fall into the upper cell */
@@ -246,10 +247,10 @@ static cs_real wood(const struct sc_pattern *pat, struct vec3 p)
 	return sqrt(x * x + y * y);
 }
 
-/* Bands along z bent by turbulence (agate_turb is POV-Ray's default 1). */
+/* Bands along z bent by turbulence weighted by agate_turb. */
 static cs_real agate(const struct sc_pattern *pat, struct vec3 p)
 {
-	cs_real turb = turbulence_at(pat, p);
+	cs_real turb = pat->agate_turb * turbulence_at(pat, p);
 	cs_real v = 0.5 * (cycloidal(1.3 * turb + 1.1 * p.z) + 1);
 	return v < 0 ? 0 : pow(fmin(v, 1), 0.77);
 }
@@ -380,6 +381,7 @@ static cs_real raw_value(const struct sc_pattern *pat, struct vec3 p)
 	case PAT_DENTS:		return pow(noise_value(p), 3);
 	case PAT_WRINKLES:	return wrinkles(p);
 	case PAT_COSINE_WAVES:	return cosine_value(pat, p);
+	case PAT_CRACKLE:	return pattern_crackle(pat, p);
 	}
 	return 0;
 }

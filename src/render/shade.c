@@ -7,6 +7,7 @@
 
 #include <math.h>
 
+#include "render/pattern.h"
 #include "render/shade.h"
 
 /* POV-Ray: fade_power from this value on means exponential (Beer-Lambert) */
@@ -149,4 +150,21 @@ struct col3 shade_fade(const struct sc_interior *in, struct col3 fade_colour,
 	return col3(fade_channel(fade_colour.r, ratio, p),
 		    fade_channel(fade_colour.g, ratio, p),
 		    fade_channel(fade_colour.b, ratio, p));
+}
+
+void shade_layers(const struct sc_texture *tex, struct vec3 p,
+		  cs_real bailout, struct col3 *lit, struct col3 *pass)
+{
+	struct col3 sum = col3_splat(0), fil = col3_splat(1);
+	for (const struct sc_texture *l = tex;
+	     l && fmin(1.0, fabs(col3_grey(fil))) > bailout; l = l->below) {
+		struct rgbft c = pattern_pigment(l->pigment, p);
+		cs_real opacity = 1 - fmin(1.0, c.f + c.t);
+		struct col3 rgb = col3(c.r, c.g, c.b);
+		sum = col3_add(sum, col3_scale(col3_mul(rgb, fil), opacity));
+		fil = col3_mul(fil, col3_add(col3_scale(rgb, c.f),
+					     col3_splat(c.t)));
+	}
+	*lit = sum;
+	*pass = fil;
 }

@@ -62,4 +62,15 @@ bool shade_has_fade(const struct sc_interior *in);
 struct col3 shade_fade(const struct sc_interior *in, struct col3 fade_colour,
 		       cs_real d);
 
+/* A layered texture (tex->below not NULL) at world point p, composited
+ * as POV-Ray 3.7 renders one, walking the layers from the top: each is
+ * seen through the filter colours of the layers above it (the product of
+ * their filter*rgb + transmit), with its opacity 1 - min(1, filter +
+ * transmit); the walk stops where what passes falls to bailout.  *lit is
+ * the sum of what each layer shows (the colour lit, opacity included),
+ * *pass what passes all of them.  Every layer is lit with the top layer's
+ * finish and normal (the evaluator warns when they differ). */
+void shade_layers(const struct sc_texture *tex, struct vec3 p,
+		  cs_real bailout, struct col3 *lit, struct col3 *pass);
+
 #endif

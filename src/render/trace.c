@@ -64,6 +64,7 @@ struct surface {
 	struct col3 pigment;
 	cs_real filter, transmit;
 	cs_real opacity;	/* 1 - filter - transmit: POV-Ray 3.7's att */
+	struct col3 pass;	/* what passes: filter*pigment + transmit */
 };
 
 /* Crossing the surface of an interior: from which medium into which, and
@@ -135,6 +136,15 @@ static void surface_init(const struct tracer *t, const struct ray *r,
 	s->filter = pig.f;
 	s->transmit = pig.t;
 	s->opacity = 1 - pig.f - pig.t;
+	s->pass = col3_add(col3_scale(s->pigment, s->filter),
+			   col3_splat(s->transmit));
+	if (tex && tex->below) {
+		struct col3 lit, pass;
+		shade_layers(tex, h->p, t->ts->bailout, &lit, &pass);
+		s->pigment = in_mode(r, lit.r, lit.g, lit.b);
+		s->pass = in_mode(r, pass.r, pass.g, pass.b);
+		s->opacity = 1;
+	}
 }
 
 /* ------------------------------------------------------------ shadows */
@@ -151,6 +161,11 @@ static struct col3 surface_filter(const struct tracer *t, const struct ray *q,
 	const struct sc_texture *tex = texture_of(h);
 	if (!tex || !tex->pigment)
 		return black;
+	if (tex->below) {
+		struct col3 lit, pass;
+		shade_layers(tex, h->p, t->ts->bailout, &lit, &pass);
+		return in_mode(q, pass.r, pass.g, pass.b);
+	}
 	struct rgbft c = pattern_pigment(tex->pigment, h->p);
 	if (fabs(c.f) + fabs(c.t) < t->ts->bailout)
 		return black;
@@ -621,8 +636,7 @@ static struct col3 reflectivity(const struct ray *r, const struct surface *s,
  * was reflected under conserve_energy. */
 static struct col3 filter_colour(const struct surface *s, struct col3 reflec)
 {
-	struct col3 fil = col3_add(col3_scale(s->pigment, s->filter),
-				   col3_splat(s->transmit));
+	struct col3 fil = s->pass;
 	if (s->fin->conserve_energy)
 		fil = col3_mul(fil, col3(fmin(1.0, 1 - reflec.r),
 					 fmin(1.0, 1 - reflec.g),

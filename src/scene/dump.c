@@ -121,7 +121,7 @@ static const char *pattern_name(enum sc_pattern_kind k)
 		"solid", "checker", "hexagon", "brick", "gradient", "radial",
 		"onion", "leopard", "marble", "wood", "agate", "bozo", "granite",
 		"spotted", "waves", "ripples", "bumps", "dents", "wrinkles",
-		"cosine_waves",
+		"cosine_waves", "crackle",
 	};
 	return (size_t)k < sizeof names / sizeof names[0] ? names[k] : "?";
 }
@@ -143,6 +143,12 @@ static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 		ADD(" direction %s", v3s(p->gradient));
 	if (p->kind == PAT_BRICK)
 		ADD(" brick_size %s mortar %s", v3s(p->brick_size), f1(p->mortar));
+	if (p->kind == PAT_AGATE && p->agate_turb != d.agate_turb)
+		ADD(" agate_turb %s", f1(p->agate_turb));
+	if (p->kind == PAT_CRACKLE)
+		ADD(" form %s metric %s offset %s%s", v3s(p->crackle_form),
+		    f1(p->crackle_metric), f1(p->crackle_offset),
+		    p->crackle_solid ? " solid" : "");
 	if (p->frequency != d.frequency)
 		ADD(" frequency %s", f1(p->frequency));
 	if (p->phase != d.phase)
@@ -252,6 +258,12 @@ static void dump_texture(struct out *o, const struct sc_texture *t)
 	dump_finish(o, t->finish);
 	if (t->normal)
 		dump_normal(o, t->normal);
+	if (t->below) {
+		line(o, "below");
+		o->indent++;
+		dump_texture(o, t->below);
+		o->indent--;
+	}
 	o->indent--;
 }
 

@@ -47,6 +47,7 @@ enum sc_pattern_kind {
 	PAT_WOOD, PAT_AGATE, PAT_BOZO, PAT_GRANITE, PAT_SPOTTED,
 	PAT_WAVES, PAT_RIPPLES, PAT_BUMPS, PAT_DENTS, PAT_WRINKLES,
 	PAT_COSINE_WAVES,	/* cscene: a sum of plane cosine waves (pool water) */
+	PAT_CRACKLE,		/* cells about random points (pattern_crackle.c) */
 };
 
 struct sc_map_entry {		/* colour_map / normal_map entry */
@@ -75,6 +76,13 @@ struct sc_pattern {
 	struct vec3 turbulence;	/* zero: none */
 	int octaves;		/* default 6 */
 	cs_real omega, lambda;	/* defaults 0.5, 2 */
+	/* crackle: value form.x F1 + form.y F2 + form.z F3 + offset, Fi the
+	 * i-th nearest distance under metric; solid: one value per cell */
+	cs_real agate_turb;		/* agate's turbulence weight, default 1 */
+	struct vec3 crackle_form;	/* default <-1, 1, 0> */
+	cs_real crackle_metric;		/* default 2 */
+	cs_real crackle_offset;		/* default 0 */
+	bool crackle_solid;
 	struct sc_cosine_wave *waves;	/* PAT_COSINE_WAVES */
 	size_t nwaves;
 	/* pattern space -> world: everything that transformed the pattern,
@@ -113,6 +121,10 @@ struct sc_texture {
 	struct sc_pigment *pigment;
 	struct sc_finish *finish;
 	struct sc_normal *normal;	/* NULL: flat */
+	/* POV-Ray's layered texture: the layer under this one (written
+	 * before it), seen through this one's filter and transmit; NULL: the
+	 * bottom layer.  Never below a layer that is opaque everywhere. */
+	struct sc_texture *below;
 	/* transforms applied to the texture as a whole (already composed
 	 * into its pigment's and normal's pattern xf; kept for export) */
 	struct xform xf;

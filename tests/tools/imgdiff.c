@@ -18,25 +18,29 @@
 /* Keeps the relative error finite where the reference is black. */
 #define MRSE_EPS 1e-2
 
-enum metric { M_MRSE, M_MSE, M_PSNR, M_MAXABS };
-static const char *const metric_names[] = { "mrse", "mse", "psnr", "maxabs" };
+enum metric { M_MRSE, M_MSE, M_PSNR, M_MAXABS, M_MAE };
+static const char *const metric_names[] = { "mrse", "mse", "psnr", "maxabs",
+					    "mae" };
 
 enum { EXIT_WITHIN = 0, EXIT_OUTSIDE = 1, EXIT_TROUBLE = 2 };
 
 struct diff {
 	double mrse, mse, psnr, maxabs;
+	double mae;	/* the largest of the channels' mean |a-b| */
 };
 
 static void usage(FILE *out)
 {
 	fprintf(out,
-"usage: imgdiff [--metric mrse|mse|psnr|maxabs] [--tol X] [--diff OUT.exr] A B\n"
+"usage: imgdiff [--metric mrse|mse|psnr|maxabs|mae] [--tol X] [--diff OUT.exr] A B\n"
 "       imgdiff --check-finite A\n"
 "Compares image A with the reference B over the R, G and B samples:\n"
 "  mrse    mean of (a-b)^2 / (b^2 + %g)   (the default metric)\n"
 "  mse     mean of (a-b)^2\n"
 "  psnr    10 log10(1 / mse), peak 1; passes when at least X\n"
 "  maxabs  largest |a-b|\n"
+"  mae     mean |a-b| of the channel where it is largest (the renders\n"
+"          compared with POV-Ray's)\n"
 "Without --tol the images must be equal.  --diff writes |a-b| as a float EXR.\n"
 "Exit status: 0 within tolerance, 1 not (or a NaN/Inf with --check-finite),\n"
 "2 on error (unreadable file, different sizes, bad usage).\n", MRSE_EPS);
@@ -44,7 +48,8 @@ static void usage(FILE *out)
 
 static struct diff compare(const struct film *a, const struct film *b)
 {
-	struct diff d = { 0, 0, 0, 0 };
+	struct diff d = { 0, 0, 0, 0, 0 };
+	double abs_sum[3] = { 0, 0, 0 };
 	bool nan_seen = false;
 	size_t n = (size_t)a->width * (size_t)a->height;
 	for (size_t i = 0; i < n; i++) {
@@ -53,6 +58,7 @@ static struct diff compare(const struct film *a, const struct film *b)
 			double e = va - vb;
 			d.mrse += e * e / (vb * vb + MRSE_EPS);
 			d.mse += e * e;
+			abs_sum[c] += fabs(e);
 			if (isnan(e))
 				nan_seen = true;
 			else if (fabs(e) > d.maxabs)
@@ -61,6 +67,10 @@ static struct diff compare(const struct film *a, const struct film *b)
 	}
 	d.mrse /= 3.0 * (double)n;
 	d.mse /= 3.0 * (double)n;
+	for (int c = 0; c < 3; c++)
+		d.mae = fmax(d.mae, abs_sum[c] / (double)n);
+	if (nan_seen)
+		d.mae = nan("");
 	if (nan_seen)		/* the sums carry it; the maximum must too */
 		d.maxabs = nan("");
 	d.psnr = d.mse == 0 ? HUGE_VAL : 10 * log10(1 / d.mse);
@@ -75,6 +85,7 @@ static bool is_within(const struct diff *d, enum metric m, double tol)
 	case M_MSE: return d->mse <= tol;
 	case M_PSNR: return d->psnr >= tol;
 	case M_MAXABS: return d->maxabs <= tol;
+	case M_MAE: return d->mae <= tol;
 	}
 	return false;
 }
@@ -133,8 +144,8 @@ static int diff_images(const char *pa, const char *pb, enum metric m,
 			b.height);
 	} else {
 		struct diff d = compare(&a, &b);
-		printf("mrse %.6g mse %.6g psnr %.6g maxabs %.6g\n",
-		       d.mrse, d.mse, d.psnr, d.maxabs);
+		printf("mrse %.6g mse %.6g psnr %.6g maxabs %.6g mae %.6g\n",
+		       d.mrse, d.mse, d.psnr, d.maxabs, d.mae);
 		status = is_within(&d, m, tol) ? EXIT_WITHIN : EXIT_OUTSIDE;
 		if (diff_path && !write_diff(&a, &b, diff_path))
 			status = EXIT_TROUBLE;
@@ -146,7 +157,7 @@ static int diff_images(const char *pa, const char *pb, enum metric m,
 
 static bool parse_metric(const char *s, enum metric *m)
 {
-	for (int i = 0; i < 4; i++)
+	for (int i = 0; i < 5; i++)
 		if (strcmp(s, metric_names[i]) == 0) {
 			*m = (enum metric)i;
 			return true;

@@ -1,0 +1,18 @@
+/*
+ * pattern_kinds: the patterns that live in files of their own
+ * (pattern_NAME.c), each the raw value of its kind at a pattern-space point
+ * that turbulence has already warped, before the wave modifiers, as
+ * pattern.c's raw_value wants it.
+ */
+#ifndef CSCENE_PATTERN_KINDS_H
+#define CSCENE_PATTERN_KINDS_H
+
+#include "cscene.h"
+
+#include "base/vec.h"
+#include "scene/scene.h"
+
+/* crackle: see pattern_crackle.c */
+cs_real pattern_crackle(const struct sc_pattern *pat, struct vec3 p);
+
+#endif

@@ -1,3 +1,0 @@
-#declare T = texture { pigment { rgb 1 } }
-  texture { pigment { rgbt <1, 0, 0, 0.5> } }
-sphere { 0, 1 texture { T } }

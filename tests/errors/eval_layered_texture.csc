@@ -1,4 +1,0 @@
-sphere { 0, 1
-	texture { pigment { rgb 1 } }
-	texture { pigment { rgbt <1, 0, 0, 0.5> } }
-}
