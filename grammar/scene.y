@@ -88,6 +88,7 @@ void yyerror(YYLTYPE *loc, void *scanner, struct cs_parser *P,
 %nterm <struct ast_list *> init_list indices else_part clauses params
 %nterm <struct ast_list *> param_list case_list
 %nterm <struct ast *> deprecation
+%nterm <const char *> word
 %nterm <struct ast *> item block bracket directive value cond name_ref
 %nterm <struct ast *> expr arith postfix primary colour arg init init_elem
 %nterm <struct ast *> clause
@@ -180,17 +181,22 @@ directive:
 	| DEBUG arith %prec ITEM			{ $$ = ast_message(P, @$, MSG_DEBUG, $2); }
 	| WARNING arith %prec ITEM		{ $$ = ast_message(P, @$, MSG_WARNING, $2); }
 	| ERROR arith %prec ITEM			{ $$ = ast_message(P, @$, MSG_ERROR, $2); }
-	// parsed, to be reported as unsupported when run
-	| FOPEN IDENT arith word		{ $$ = ast_keyword(P, @$, KW_DIR_FOPEN); }
-	| FCLOSE IDENT				{ $$ = ast_keyword(P, @$, KW_DIR_FCLOSE); }
-	| READ '(' items ')'			{ $$ = ast_keyword(P, @$, KW_DIR_READ); }
-	| WRITE '(' items ')'			{ $$ = ast_keyword(P, @$, KW_DIR_WRITE); }
+	// file directives (ev_file.c): the handle's name, the file and its
+	// mode, or the items of #read and #write, the handle first
+	| FOPEN IDENT arith word
+		{ $$ = ast_file(P, @$, KW_DIR_FOPEN, $2, $3, ast_string(P, @4, $4), NULL); }
+	| FCLOSE IDENT
+		{ $$ = ast_file(P, @$, KW_DIR_FCLOSE, $2, NULL, NULL, NULL); }
+	| READ '(' items ')'
+		{ $$ = ast_file(P, @$, KW_DIR_READ, NULL, NULL, NULL, $3); }
+	| WRITE '(' items ')'
+		{ $$ = ast_file(P, @$, KW_DIR_WRITE, NULL, NULL, NULL, $3); }
 	;
 
 // #fopen's mode: read, write or append
 word:
-	  IDENT
-	| KEYWORD
+	  IDENT					{ $$ = $1; }
+	| KEYWORD				{ $$ = kw_name($1); }
 	;
 
 // #declare deprecated [once] "message" Name = ...

@@ -307,6 +307,18 @@ struct ast *ast_keyword(struct cs_parser *P, struct cs_span span, enum kw kw)
 	return n;
 }
 
+struct ast *ast_file(struct cs_parser *P, struct cs_span span, enum kw kw,
+		     const char *handle, struct ast *file, struct ast *mode,
+		     struct ast_list *items)
+{
+	struct ast *n = ast_keyword(P, span, kw);
+	n->str = handle;
+	n->a = file;
+	n->b = mode;
+	n->list = items;
+	return n;
+}
+
 struct ast *ast_unknown_block(struct cs_parser *P, struct cs_span name_span,
 			      const char *name)
 {

@@ -101,6 +101,9 @@ struct ev {
 	const struct eval_options *opt;
 	char **read_roots;	/* realpaths a scene may read under (ev_access.c) */
 	size_t nread_roots, read_roots_cap;
+	size_t nwrite_roots;	/* the first of them, where it may write */
+	struct ev_file *files;	/* open #fopen files (ev_file.c) */
+	size_t nfiles, files_cap;
 	struct arena *perm;	/* the scene arena: values that outlive items */
 	struct arena parse;	/* ASTs of every file read, kept for macros */
 	struct arena scratch;	/* evaluated items and temporaries */
@@ -262,6 +265,20 @@ void ev_access_init(struct ev *E, const char *scene);
 void ev_access_fini(struct ev *E);
 /* Whether path (resolved with realpath) lies under one of them. */
 bool ev_may_read(const struct ev *E, const char *path);
+/* Whether the scene may write path: under its own directory or the
+ * current one (the file need not exist; its directory must). */
+bool ev_may_write(const struct ev *E, const char *path);
+
+/* ev_file.c: #fopen, #read, #write, #fclose. */
+struct ev_file {
+	char *handle;		/* the identifier that names it */
+	FILE *fp;
+	bool writing;
+};
+bool ev_is_file_directive(enum kw k);
+void ev_file_directive(struct ev *E, const struct ast *n);
+/* Closes the files a scene left open. */
+void ev_files_close(struct ev *E);
 
 /* ----------------------------------------- transforms (ev_xform.c) */
 /* When the item at c is a transform (translate rotate scale matrix

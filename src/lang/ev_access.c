@@ -4,7 +4,8 @@
  * current directory, the include path (-I, CSCENE_PATH, the stdlib) and
  * the directories given with --allow-read, each with everything below it.
  * Paths are compared after realpath, so neither "../../x" nor a symbolic
- * link leads out.  #include and file_exists() obey it; the scene file
+ * link leads out.  #include, file_exists() and #fopen obey it (#fopen
+ * writes only under the first two); the scene file
  * itself, named on the command line, is always read.
  */
 #include "cscene.h"
@@ -38,6 +39,7 @@ void ev_access_init(struct ev *E, const char *scene)
 	}
 	free(real);
 	add_root(E, ".");
+	E->nwrite_roots = E->nread_roots;
 	for (size_t i = 0; i < E->opt->ninclude_dirs; i++)
 		add_root(E, E->opt->include_dirs[i]);
 	for (size_t i = 0; i < E->opt->nread_dirs; i++)
@@ -69,6 +71,24 @@ bool ev_may_read(const struct ev *E, const char *path)
 		return true;
 	bool ok = false;
 	for (size_t i = 0; i < E->nread_roots && !ok; i++)
+		ok = is_under(real, E->read_roots[i]);
+	free(real);
+	return ok;
+}
+
+bool ev_may_write(const struct ev *E, const char *path)
+{
+	/* the directory the file is in, resolved: the file may be new */
+	char *dir = cs_strdup(path);
+	char *slash = strrchr(dir, '/');
+	if (slash)
+		slash[slash == dir] = '\0';
+	char *real = realpath(slash ? dir : ".", NULL);
+	cs_free(dir);
+	if (!real)
+		return false;
+	bool ok = false;
+	for (size_t i = 0; i < E->nwrite_roots && !ok; i++)
 		ok = is_under(real, E->read_roots[i]);
 	free(real);
 	return ok;

@@ -638,6 +638,10 @@ static bool run_node(struct ev *E, const struct ast *n, struct item_list *out)
 		emit(E, out, ev_block_item(E, n));
 		return false;
 	case AST_KEYWORD:
+		if (ev_is_file_directive(n->kw)) {
+			ev_file_directive(E, n);
+			return false;
+		}
 		check_supported(E, n);
 		it = make_item(E, IT_KEYWORD, n);
 		emit(E, out, &it);

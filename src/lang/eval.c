@@ -287,6 +287,7 @@ static void ev_init(struct ev *E, const struct eval_options *opt,
 
 static void ev_fini(struct ev *E)
 {
+	ev_files_close(E);
 	ev_access_fini(E);
 	scope_fini(&E->scope);
 	arena_fini(&E->parse);

@@ -135,6 +135,12 @@ struct ast *ast_init(struct cs_parser *P, struct cs_span span,
 struct ast *ast_block(struct cs_parser *P, struct cs_span span, enum kw kw,
 		      struct ast_list *items);
 struct ast *ast_keyword(struct cs_parser *P, struct cs_span span, enum kw kw);
+/* A file directive: an AST_KEYWORD of kw KW_DIR_*, with the handle's name
+ * in str, the file in a and the mode (an AST_STRING) in b for #fopen, the
+ * items in list for #read and #write. */
+struct ast *ast_file(struct cs_parser *P, struct cs_span span, enum kw kw,
+		     const char *handle, struct ast *file, struct ast *mode,
+		     struct ast_list *items);
 /* block -> IDENT '{' items '}': a misspelt keyword such as 'sphre'.
  * Reports it (parse_unknown_keyword) and returns an AST_ERROR. */
 struct ast *ast_unknown_block(struct cs_parser *P, struct cs_span name_span,

@@ -1,0 +1,2 @@
+#fopen F "tests/eval/file_io.data" read
+#write (F, "x")
