@@ -405,7 +405,31 @@ static void quick_colour(struct cursor *c, const struct item *it, void *obj)
 	cur_colour(c, "quick_color: colour expected");
 }
 
+/* pigment { White filter 0.9 }: a component after the colour changes it,
+ * as POV-Ray's colour expression reads one after an identifier. */
+static void colour_component(struct cursor *c, const struct item *it,
+			     void *obj)
+{
+	struct sc_pigment *p = obj;
+	if (p->pattern.kind != PAT_SOLID)
+		ev_error_item(c->E, it, "pigment: '%s' changes a colour, and "
+			      "this pigment has a pattern", kw_name(it->kw));
+	double f = cur_float(c, "a float expected");
+	switch (it->kw) {
+	case KW_RED: p->colour.r = (cs_real)f; break;
+	case KW_GREEN: p->colour.g = (cs_real)f; break;
+	case KW_BLUE: p->colour.b = (cs_real)f; break;
+	case KW_FILTER: p->colour.f = (cs_real)f; break;
+	default: p->colour.t = (cs_real)f; break;
+	}
+}
+
+#define COMPONENT(k) { k, SCH_CUSTOM, SCH_NO_FIELD, \
+	.after = colour_component, .pov = "Color Expressions" }
+
 static const struct sch_param pigment_rows[] = {
+	COMPONENT(KW_RED), COMPONENT(KW_GREEN), COMPONENT(KW_BLUE),
+	COMPONENT(KW_FILTER), COMPONENT(KW_TRANSMIT),
 	{ KW_COLOR_MAP, SCH_BLOCK, SCH_NO_FIELD, .after = pigment_colour_map,
 	  .pov = "Color Maps" },
 	{ KW_COLOUR_MAP, SCH_BLOCK, SCH_NO_FIELD, .after = pigment_colour_map,
