@@ -418,16 +418,24 @@ static const char *pattern_word(enum sc_pattern_kind k)
 	case PAT_DENTS:		return "dents";
 	case PAT_WRINKLES:	return "wrinkles";
 	case PAT_CRACKLE:	return "crackle";
+	case PAT_PLANAR:	return "planar";
+	case PAT_SPHERICAL:	return "spherical";
+	case PAT_QUILTED:	return "quilted";
 	default:		return NULL;	/* written with arguments */
 	}
 }
 
-/* agate_turb and crackle's parameters, which only their patterns take */
+/* agate_turb, quilted's and crackle's parameters, which only their
+ * patterns take */
 static void write_pattern_parameters(struct pov *p,
 				     const struct sc_pattern *pat)
 {
 	if (pat->kind == PAT_AGATE)
 		line_num(p, "agate_turb", pat->agate_turb);
+	if (pat->kind == PAT_QUILTED) {
+		line_num(p, "control0", pat->control0);
+		line_num(p, "control1", pat->control1);
+	}
 	if (pat->kind != PAT_CRACKLE)
 		return;
 	line_vec(p, "form", pat->crackle_form);
@@ -566,6 +574,8 @@ static void write_pigment_pattern(struct pov *p, const struct sc_pattern *pat)
 		write_list_colours(p, pat);
 	} else if (pat->kind == PAT_GRADIENT) {
 		line_vec(p, "gradient", pat->gradient);
+	} else if (pat->kind == PAT_SPIRAL1) {
+		line(p, "spiral1 %d", pat->arms);
 	} else if (pat->kind == PAT_COSINE_WAVES) {
 		/* cscene's pigment value 0.5 (1 + h / sum |a|), exactly */
 		cs_real total = cosine_total_amplitude(pat);

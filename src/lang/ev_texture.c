@@ -163,6 +163,10 @@ static const struct sch_param pattern_kind_rows[] = {
 	PATTERN(KW_DENTS, PAT_DENTS, "Dents"),
 	PATTERN(KW_WRINKLES, PAT_WRINKLES, "Wrinkles"),
 	PATTERN(KW_CRACKLE, PAT_CRACKLE, "Crackle"),
+	PATTERN(KW_PLANAR, PAT_PLANAR, "Planar"),
+	PATTERN(KW_SPHERICAL, PAT_SPHERICAL, "Spherical"),
+	PATTERN(KW_QUILTED, PAT_QUILTED, "Quilted"),
+	PATTERN(KW_SPIRAL1, PAT_SPIRAL1, "Spiral1"),
 };
 const struct sch_block sch_patterns = {
 	.name = "pattern", .kw = KW__COUNT, .parent = KW__COUNT,
@@ -213,6 +217,11 @@ static void set_pattern(struct cursor *c, struct sc_pattern *pat,
 	if (k == PAT_GRADIENT) {
 		struct vec3 g = cur_vector(c, "gradient: direction expected");
 		pat->gradient = v3_normalize(g);
+	}
+	if (k == PAT_SPIRAL1) {
+		/* POV-Ray's default wave for the spirals */
+		pat->wave_type = WAVE_TRIANGLE;
+		pat->arms = (int)cur_float(c, "the number of arms expected");
 	}
 	if (is_list_pattern(k) && pigment)
 		list_colours(c, pat);
@@ -319,6 +328,13 @@ static void need_agate(struct cursor *c, const struct item *it, void *obj)
 			      c->what, kw_name(it->kw));
 }
 
+static void need_quilted(struct cursor *c, const struct item *it, void *obj)
+{
+	if (((struct sc_pattern *)obj)->kind != PAT_QUILTED)
+		ev_error_item(c->E, it, "%s: '%s' needs the quilted pattern",
+			      c->what, kw_name(it->kw));
+}
+
 static void need_crackle(struct cursor *c, const struct item *it, void *obj)
 {
 	if (((struct sc_pattern *)obj)->kind != PAT_CRACKLE)
@@ -352,6 +368,10 @@ static const struct sch_param pattern_rows[] = {
 	  .dflt = "0.5", .pov = "Brick" },
 	{ KW_AGATE_TURB, SCH_FLOAT, PAT(agate_turb), .before = need_agate,
 	  .dflt = "1", .pov = "Agate" },
+	{ KW_CONTROL0, SCH_FLOAT, PAT(control0), .before = need_quilted,
+	  .dflt = "1", .pov = "Quilted" },
+	{ KW_CONTROL1, SCH_FLOAT, PAT(control1), .before = need_quilted,
+	  .dflt = "1", .pov = "Quilted" },
 	{ KW_FORM, SCH_VECTOR, PAT(crackle_form), .before = need_crackle,
 	  .dflt = "<-1, 1, 0>", .pov = "Crackle Patterns",
 	  .expect = "a vector expected" },

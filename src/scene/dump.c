@@ -121,7 +121,8 @@ static const char *pattern_name(enum sc_pattern_kind k)
 		"solid", "checker", "hexagon", "brick", "gradient", "radial",
 		"onion", "leopard", "marble", "wood", "agate", "bozo", "granite",
 		"spotted", "waves", "ripples", "bumps", "dents", "wrinkles",
-		"cosine_waves", "crackle",
+		"cosine_waves", "crackle", "planar", "spherical", "quilted",
+		"spiral1",
 	};
 	return (size_t)k < sizeof names / sizeof names[0] ? names[k] : "?";
 }
@@ -145,6 +146,10 @@ static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 		ADD(" brick_size %s mortar %s", v3s(p->brick_size), f1(p->mortar));
 	if (p->kind == PAT_AGATE && p->agate_turb != d.agate_turb)
 		ADD(" agate_turb %s", f1(p->agate_turb));
+	if (p->kind == PAT_QUILTED)
+		ADD(" control0 %s control1 %s", f1(p->control0), f1(p->control1));
+	if (p->kind == PAT_SPIRAL1)
+		ADD(" arms %d", p->arms);
 	if (p->kind == PAT_CRACKLE)
 		ADD(" form %s metric %s offset %s%s", v3s(p->crackle_form),
 		    f1(p->crackle_metric), f1(p->crackle_offset),

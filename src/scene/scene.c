@@ -127,6 +127,7 @@ struct sc_pattern sc_pattern_default(enum sc_pattern_kind kind)
 	p.brick_size = v3(8, 3, 4.5);
 	p.mortar = 0.5;
 	p.agate_turb = 1;
+	p.control0 = p.control1 = 1;
 	p.crackle_form = v3(-1, 1, 0);
 	p.crackle_metric = 2;
 	p.xf = xf_identity();

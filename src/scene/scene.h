@@ -48,6 +48,8 @@ enum sc_pattern_kind {
 	PAT_WAVES, PAT_RIPPLES, PAT_BUMPS, PAT_DENTS, PAT_WRINKLES,
 	PAT_COSINE_WAVES,	/* cscene: a sum of plane cosine waves (pool water) */
 	PAT_CRACKLE,		/* cells about random points (pattern_crackle.c) */
+	PAT_PLANAR, PAT_SPHERICAL, PAT_QUILTED,	/* pattern_geometric.c */
+	PAT_SPIRAL1,
 };
 
 struct sc_map_entry {		/* colour_map / normal_map entry */
@@ -79,6 +81,8 @@ struct sc_pattern {
 	/* crackle: value form.x F1 + form.y F2 + form.z F3 + offset, Fi the
 	 * i-th nearest distance under metric; solid: one value per cell */
 	cs_real agate_turb;		/* agate's turbulence weight, default 1 */
+	cs_real control0, control1;	/* quilted's, defaults 1, 1 */
+	int arms;			/* spiral1: number of arms */
 	struct vec3 crackle_form;	/* default <-1, 1, 0> */
 	cs_real crackle_metric;		/* default 2 */
 	cs_real crackle_offset;		/* default 0 */
