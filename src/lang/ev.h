@@ -128,6 +128,7 @@ struct ev {
 	bool glass_inc_tried;
 	bool crand_warned;	/* crand is ignored; said once */
 	bool layers_warned;	/* layers shaded with the top's finish; once */
+	bool noise_warned;	/* noise_generator has no effect; said once */
 	struct cs_span break_span;	/* the last #break run */
 	unsigned *rand_streams;
 	size_t nstreams, streams_cap;
@@ -312,6 +313,9 @@ struct sc_texture *ev_texture_layered(struct ev *E,
 /* Warns (once, at) when a lower layer of t is lit differently from the top
  * (its own finish or normal), which the renderer does not do; called for
  * the textures objects of the scene wear. */
+/* global_settings' noise_generator N: reads and checks N and says once
+ * that cscene has one noise (obj unused). */
+void ev_noise_generator(struct cursor *c, const struct item *it, void *obj);
 void ev_texture_check_layers(struct ev *E, struct cs_span at,
 			     const struct sc_texture *t);
 bool ev_texture_is_opaque(const struct sc_texture *t);

@@ -342,6 +342,33 @@ static void need_crackle(struct cursor *c, const struct item *it, void *obj)
 			      c->what, kw_name(it->kw));
 }
 
+static void check_noise_generator(struct cursor *c, const struct item *it,
+				  int n)
+{
+	if (n < 1 || n > 3)
+		ev_error_item(c->E, it, "noise_generator: 1, 2 or 3 expected, "
+			      "not %d", n);
+	if (!c->E->noise_warned)
+		ev_warning(c->E, it->span, "noise_generator: cscene has one "
+			   "noise of its own for POV-Ray's generators 1, 2 and "
+			   "3 (said once)");
+	c->E->noise_warned = true;
+}
+
+void ev_noise_generator(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)obj;
+	check_noise_generator(c, it, (int)cur_float(c, "noise_generator: 1, 2 "
+						    "or 3 expected"));
+}
+
+static void noise_generator(struct cursor *c, const struct item *it,
+			    void *obj)
+{
+	check_noise_generator(c, it,
+			      ((struct sc_pattern *)obj)->noise_generator);
+}
+
 #define PAT(field) offsetof(struct sc_pattern, field)
 #define WAVE(k, type) { k, SCH_CHOICE, PAT(wave_type), .value = type, \
 	.pov = "Wave Types" }
@@ -368,6 +395,8 @@ static const struct sch_param pattern_rows[] = {
 	  .dflt = "0.5", .pov = "Brick" },
 	{ KW_AGATE_TURB, SCH_FLOAT, PAT(agate_turb), .before = need_agate,
 	  .dflt = "1", .pov = "Agate" },
+	{ KW_NOISE_GENERATOR, SCH_INT, PAT(noise_generator),
+	  .after = noise_generator, .dflt = "2", .pov = "Noise Generators" },
 	{ KW_CONTROL0, SCH_FLOAT, PAT(control0), .before = need_quilted,
 	  .dflt = "1", .pov = "Quilted" },
 	{ KW_CONTROL1, SCH_FLOAT, PAT(control1), .before = need_quilted,

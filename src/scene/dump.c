@@ -146,6 +146,8 @@ static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 		ADD(" brick_size %s mortar %s", v3s(p->brick_size), f1(p->mortar));
 	if (p->kind == PAT_AGATE && p->agate_turb != d.agate_turb)
 		ADD(" agate_turb %s", f1(p->agate_turb));
+	if (p->noise_generator != d.noise_generator)
+		ADD(" noise_generator %d", p->noise_generator);
 	if (p->kind == PAT_QUILTED)
 		ADD(" control0 %s control1 %s", f1(p->control0), f1(p->control1));
 	if (p->kind == PAT_SPIRAL1)

@@ -128,6 +128,7 @@ struct sc_pattern sc_pattern_default(enum sc_pattern_kind kind)
 	p.mortar = 0.5;
 	p.agate_turb = 1;
 	p.control0 = p.control1 = 1;
+	p.noise_generator = 2;
 	p.crackle_form = v3(-1, 1, 0);
 	p.crackle_metric = 2;
 	p.xf = xf_identity();

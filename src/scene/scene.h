@@ -83,6 +83,9 @@ struct sc_pattern {
 	cs_real agate_turb;		/* agate's turbulence weight, default 1 */
 	cs_real control0, control1;	/* quilted's, defaults 1, 1 */
 	int arms;			/* spiral1: number of arms */
+	/* POV-Ray's noise_generator 1, 2 (the default) or 3; cscene's one
+	 * noise serves all three (render/noise.h) */
+	int noise_generator;
 	struct vec3 crackle_form;	/* default <-1, 1, 0> */
 	cs_real crackle_metric;		/* default 2 */
 	cs_real crackle_offset;		/* default 0 */
