@@ -576,6 +576,8 @@ static void write_pigment_pattern(struct pov *p, const struct sc_pattern *pat)
 		line_vec(p, "gradient", pat->gradient);
 	} else if (pat->kind == PAT_SPIRAL1) {
 		line(p, "spiral1 %d", pat->arms);
+	} else if (pat->kind == PAT_MANDEL) {
+		line(p, "mandel %d", pat->max_iterations);
 	} else if (pat->kind == PAT_COSINE_WAVES) {
 		/* cscene's pigment value 0.5 (1 + h / sum |a|), exactly */
 		cs_real total = cosine_total_amplitude(pat);

@@ -167,6 +167,7 @@ static const struct sch_param pattern_kind_rows[] = {
 	PATTERN(KW_SPHERICAL, PAT_SPHERICAL, "Spherical"),
 	PATTERN(KW_QUILTED, PAT_QUILTED, "Quilted"),
 	PATTERN(KW_SPIRAL1, PAT_SPIRAL1, "Spiral1"),
+	PATTERN(KW_MANDEL, PAT_MANDEL, "Mandel"),
 };
 const struct sch_block sch_patterns = {
 	.name = "pattern", .kw = KW__COUNT, .parent = KW__COUNT,
@@ -217,6 +218,14 @@ static void set_pattern(struct cursor *c, struct sc_pattern *pat,
 	if (k == PAT_GRADIENT) {
 		struct vec3 g = cur_vector(c, "gradient: direction expected");
 		pat->gradient = v3_normalize(g);
+	}
+	if (k == PAT_MANDEL) {
+		double n = cur_float(c, "mandel: the number of iterations "
+				     "expected");
+		if (!(n >= 1 && n <= 1e7))
+			ev_error_item(c->E, &c->l->v[c->i - 1],
+				      "mandel: 1 to 1e7 iterations expected");
+		pat->max_iterations = (int)n;
 	}
 	if (k == PAT_SPIRAL1) {
 		/* POV-Ray's default wave for the spirals */

@@ -21,4 +21,7 @@ cs_real pattern_spherical(struct vec3 p);
 cs_real pattern_quilted(const struct sc_pattern *pat, struct vec3 p);
 cs_real pattern_spiral1(const struct sc_pattern *pat, struct vec3 p);
 
+/* mandel: see pattern_fractal.c */
+cs_real pattern_mandel(const struct sc_pattern *pat, struct vec3 p);
+
 #endif

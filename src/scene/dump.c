@@ -122,7 +122,7 @@ static const char *pattern_name(enum sc_pattern_kind k)
 		"onion", "leopard", "marble", "wood", "agate", "bozo", "granite",
 		"spotted", "waves", "ripples", "bumps", "dents", "wrinkles",
 		"cosine_waves", "crackle", "planar", "spherical", "quilted",
-		"spiral1",
+		"spiral1", "mandel",
 	};
 	return (size_t)k < sizeof names / sizeof names[0] ? names[k] : "?";
 }
@@ -150,6 +150,8 @@ static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 		ADD(" noise_generator %d", p->noise_generator);
 	if (p->kind == PAT_QUILTED)
 		ADD(" control0 %s control1 %s", f1(p->control0), f1(p->control1));
+	if (p->kind == PAT_MANDEL)
+		ADD(" max_iterations %d", p->max_iterations);
 	if (p->kind == PAT_SPIRAL1)
 		ADD(" arms %d", p->arms);
 	if (p->kind == PAT_CRACKLE)

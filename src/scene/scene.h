@@ -50,6 +50,7 @@ enum sc_pattern_kind {
 	PAT_CRACKLE,		/* cells about random points (pattern_crackle.c) */
 	PAT_PLANAR, PAT_SPHERICAL, PAT_QUILTED,	/* pattern_geometric.c */
 	PAT_SPIRAL1,
+	PAT_MANDEL,		/* the Mandelbrot set (pattern_fractal.c) */
 };
 
 struct sc_map_entry {		/* colour_map / normal_map entry */
@@ -83,6 +84,7 @@ struct sc_pattern {
 	cs_real agate_turb;		/* agate's turbulence weight, default 1 */
 	cs_real control0, control1;	/* quilted's, defaults 1, 1 */
 	int arms;			/* spiral1: number of arms */
+	int max_iterations;		/* mandel */
 	/* POV-Ray's noise_generator 1, 2 (the default) or 3; cscene's one
 	 * noise serves all three (render/noise.h) */
 	int noise_generator;
