@@ -129,6 +129,7 @@ struct ev {
 	bool crand_warned;	/* crand is ignored; said once */
 	bool layers_warned;	/* layers shaded with the top's finish; once */
 	bool noise_warned;	/* noise_generator has no effect; said once */
+	int number_of_waves;	/* global_settings'; 0: POV-Ray's 10 */
 	struct cs_span break_span;	/* the last #break run */
 	unsigned *rand_streams;
 	size_t nstreams, streams_cap;
@@ -316,6 +317,9 @@ struct sc_texture *ev_texture_layered(struct ev *E,
 /* global_settings' noise_generator N: reads and checks N and says once
  * that cscene has one noise (obj unused). */
 void ev_noise_generator(struct cursor *c, const struct item *it, void *obj);
+/* global_settings' number_of_waves N, for the waves and ripples patterns
+ * made after it (obj unused). */
+void ev_number_of_waves(struct cursor *c, const struct item *it, void *obj);
 void ev_texture_check_layers(struct ev *E, struct cs_span at,
 			     const struct sc_texture *t);
 bool ev_texture_is_opaque(const struct sc_texture *t);

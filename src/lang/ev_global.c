@@ -169,6 +169,8 @@ static const struct sch_param global_rows[] = {
 	{ KW_MAX_INTERSECTIONS, SCH_CUSTOM, SCH_NO_FIELD,
 	  .after = max_intersections, .dflt = "ignored",
 	  .pov = "Max_Intersections" },
+	{ KW_NUMBER_OF_WAVES, SCH_CUSTOM, SCH_NO_FIELD,
+	  .after = ev_number_of_waves, .dflt = "10", .pov = "Number_Of_Waves" },
 	{ KW_NOISE_GENERATOR, SCH_CUSTOM, SCH_NO_FIELD,
 	  .after = ev_noise_generator, .dflt = "2", .pov = "Noise_generator" },
 	{ KW_CAUSTICS, SCH_BLOCK, SCH_NO_FIELD, .after = caustics_block },

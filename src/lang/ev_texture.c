@@ -219,6 +219,9 @@ static void set_pattern(struct cursor *c, struct sc_pattern *pat,
 		struct vec3 g = cur_vector(c, "gradient: direction expected");
 		pat->gradient = v3_normalize(g);
 	}
+	if (k == PAT_WAVES || k == PAT_RIPPLES)
+		pat->number_of_waves = c->E->number_of_waves ?
+				       c->E->number_of_waves : 10;
 	if (k == PAT_MANDEL) {
 		double n = cur_float(c, "mandel: the number of iterations "
 				     "expected");
@@ -369,6 +372,18 @@ void ev_noise_generator(struct cursor *c, const struct item *it, void *obj)
 	(void)obj;
 	check_noise_generator(c, it, (int)cur_float(c, "noise_generator: 1, 2 "
 						    "or 3 expected"));
+}
+
+void ev_number_of_waves(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)obj;
+	double n = cur_float(c, "number_of_waves: a number expected");
+	if (!(n >= 1 && n <= 1e6))
+		ev_error_item(c->E, it, "number_of_waves: 1 or more expected");
+	if (n > 10)
+		ev_warning(c->E, it->span, "number_of_waves: cscene has POV-Ray's "
+			   "first 10 wave sources and uses those");
+	c->E->number_of_waves = n > 10 ? 10 : (int)n;
 }
 
 static void noise_generator(struct cursor *c, const struct item *it,

@@ -37,7 +37,8 @@
 
 /* ----------------------------------------------------------- constants */
 
-/* POV-Ray's ten wave sources (global_settings number_of_waves default 10),
+/* POV-Ray's ten wave sources (global_settings number_of_waves default 10;
+ * a smaller number takes the first ones, as POV-Ray's sequence does),
  * shared by waves and ripples: the centres are POV-Ray's normalised
  * DNoise(<i,0,0>) and the frequencies its generator's sequence, both
  * computed from POV-Ray 3.7's noise tables (noise.cpp Initialize_Waves). */
@@ -279,6 +280,14 @@ static cs_real wrinkles(struct vec3 p)
 	return value / 2;
 }
 
+/* The wave sources a pattern uses: its number_of_waves, all ten where a
+ * pattern was made without one. */
+static int nsources(const struct sc_pattern *pat)
+{
+	int n = pat->number_of_waves;
+	return n >= 1 && n <= NWAVE_SOURCES ? n : NWAVE_SOURCES;
+}
+
 /* Distance from wave source i, and the unit direction from it in *dir. */
 static cs_real source_distance(int i, struct vec3 p, struct vec3 *dir)
 {
@@ -295,24 +304,24 @@ static cs_real source_distance(int i, struct vec3 p, struct vec3 *dir)
 static cs_real waves(const struct sc_pattern *pat, struct vec3 p)
 {
 	cs_real sum = 0;
-	for (int i = 0; i < NWAVE_SOURCES; i++) {
+	for (int i = 0; i < nsources(pat); i++) {
 		struct vec3 dir;
 		cs_real f = wave_sources[i].frequency;
 		cs_real len = source_distance(i, p, &dir);
 		sum += cycloidal(len * pat->frequency * f + pat->phase) / f;
 	}
-	return 0.2 * (2.5 + sum / NWAVE_SOURCES);
+	return 0.2 * (2.5 + sum / nsources(pat));
 }
 
 static cs_real ripples(const struct sc_pattern *pat, struct vec3 p)
 {
 	cs_real sum = 0;
-	for (int i = 0; i < NWAVE_SOURCES; i++) {
+	for (int i = 0; i < nsources(pat); i++) {
 		struct vec3 dir;
 		cs_real len = source_distance(i, p, &dir);
 		sum += cycloidal(len * pat->frequency + pat->phase);
 	}
-	return 0.5 * (1 + sum / NWAVE_SOURCES);
+	return 0.5 * (1 + sum / nsources(pat));
 }
 
 static cs_real wave_number(const struct sc_cosine_wave *w)
@@ -517,12 +526,12 @@ static struct vec3 source_bump(const struct sc_pattern *pat, cs_real amount,
 			       struct vec3 p, bool own_frequencies)
 {
 	struct vec3 d = v3(0, 0, 0);
-	for (int i = 0; i < NWAVE_SOURCES; i++) {
+	for (int i = 0; i < nsources(pat); i++) {
 		struct vec3 dir;
 		cs_real f = own_frequencies ? wave_sources[i].frequency : 1;
 		cs_real len = source_distance(i, p, &dir);
 		cs_real s = cycloidal(len * pat->frequency * f + pat->phase);
-		d = v3_madd(d, dir, s * amount / (f * NWAVE_SOURCES));
+		d = v3_madd(d, dir, s * amount / (f * nsources(pat)));
 	}
 	return d;
 }

@@ -150,6 +150,8 @@ static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 		ADD(" noise_generator %d", p->noise_generator);
 	if (p->kind == PAT_QUILTED)
 		ADD(" control0 %s control1 %s", f1(p->control0), f1(p->control1));
+	if (p->number_of_waves != d.number_of_waves)
+		ADD(" number_of_waves %d", p->number_of_waves);
 	if (p->kind == PAT_MANDEL)
 		ADD(" max_iterations %d", p->max_iterations);
 	if (p->kind == PAT_SPIRAL1)

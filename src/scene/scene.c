@@ -129,6 +129,7 @@ struct sc_pattern sc_pattern_default(enum sc_pattern_kind kind)
 	p.agate_turb = 1;
 	p.control0 = p.control1 = 1;
 	p.noise_generator = 2;
+	p.number_of_waves = 10;
 	p.crackle_form = v3(-1, 1, 0);
 	p.crackle_metric = 2;
 	p.xf = xf_identity();

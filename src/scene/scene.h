@@ -85,6 +85,9 @@ struct sc_pattern {
 	cs_real control0, control1;	/* quilted's, defaults 1, 1 */
 	int arms;			/* spiral1: number of arms */
 	int max_iterations;		/* mandel */
+	/* waves, ripples: how many of POV-Ray's wave sources, 1..10 (its
+	 * global number_of_waves, default 10) */
+	int number_of_waves;
 	/* POV-Ray's noise_generator 1, 2 (the default) or 3; cscene's one
 	 * noise serves all three (render/noise.h) */
 	int noise_generator;
