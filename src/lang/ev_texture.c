@@ -393,6 +393,39 @@ static void noise_generator(struct cursor *c, const struct item *it,
 			      ((struct sc_pattern *)obj)->noise_generator);
 }
 
+/* warp { turbulence V [octaves N] [omega F] [lambda F] }: POV-Ray's
+ * turbulence warp, which is the pattern's own turbulence when nothing has
+ * moved the pattern before it and it has no turbulence yet (POV-Ray keeps
+ * that as its first warp).  Other warps, and a turbulence warp elsewhere
+ * in the chain, are reported as unsupported. */
+static void warp_block(struct cursor *pc, const struct item *blk, void *obj)
+{
+	struct sc_pattern *pat = obj;
+	struct ev *E = pc->E;
+	struct cursor c;
+	cur_init(&c, E, blk, "warp");
+	const struct item *first = cur_peek(&c);
+	if (!first || first->kind != IT_KEYWORD || first->kw != KW_TURBULENCE)
+		ev_unsupported(E, blk->span, blk->frame, first &&
+			       first->kind == IT_KEYWORD ? "this kind of warp"
+			       : "a warp without a kind");
+	bool own = pat->kind == PAT_MARBLE || pat->kind == PAT_WOOD ||
+		   pat->kind == PAT_AGATE;
+	if (!xf_is_identity(&pat->xf) || own ||
+	    pat->turbulence.x != 0 || pat->turbulence.y != 0 ||
+	    pat->turbulence.z != 0)
+		ev_unsupported(E, blk->span, blk->frame, "a turbulence warp "
+			       "after a transform, after turbulence or in "
+			       "marble, wood or agate");
+	for (const struct item *it; (it = cur_next(&c));) {
+		bool ok = it->kind == IT_KEYWORD &&
+			  (it->kw == KW_TURBULENCE || it->kw == KW_OCTAVES ||
+			   it->kw == KW_OMEGA || it->kw == KW_LAMBDA);
+		if (!ok || !sch_apply(&sch_pattern, &c, it, pat))
+			cur_unexpected(&c, it);
+	}
+}
+
 #define PAT(field) offsetof(struct sc_pattern, field)
 #define WAVE(k, type) { k, SCH_CHOICE, PAT(wave_type), .value = type, \
 	.pov = "Wave Types" }
@@ -419,6 +452,8 @@ static const struct sch_param pattern_rows[] = {
 	  .dflt = "0.5", .pov = "Brick" },
 	{ KW_AGATE_TURB, SCH_FLOAT, PAT(agate_turb), .before = need_agate,
 	  .dflt = "1", .pov = "Agate" },
+	{ KW_WARP, SCH_BLOCK, SCH_NO_FIELD, .after = warp_block,
+	  .pov = "Warps" },
 	{ KW_NOISE_GENERATOR, SCH_INT, PAT(noise_generator),
 	  .after = noise_generator, .dflt = "2", .pov = "Noise Generators" },
 	{ KW_CONTROL0, SCH_FLOAT, PAT(control0), .before = need_quilted,

@@ -1,0 +1,1 @@
+plane { y, 0 pigment { bozo scale 2 warp { turbulence 1 } } }
