@@ -71,15 +71,19 @@ static void t_no_row_shadows_another(void **state)
 				no_other_row(b, j, x);
 }
 
-/* The lexer returns these as KEYWORD items, which is what rows match. */
+/* The lexer returns these as KEYWORD items, which is what rows match; a
+ * colour component after a pigment's colour (filter 0.9) reaches the
+ * pigment as a keyword item too (tests/eval/pigment_components). */
 static void t_row_keywords_are_scene_keywords(void **state)
 {
 	(void)state;
 	const struct sch_block *b;
 	for (size_t i = 0; (b = sch_block_at(i)); i++)
-		for (size_t j = 0; j < b->nparams; j++)
-			assert_int_equal(kw_class_of(b->params[j].kw),
-					 KWC_SCENE);
+		for (size_t j = 0; j < b->nparams; j++) {
+			enum kw_class k = kw_class_of(b->params[j].kw);
+			assert_true(k == KWC_SCENE ||
+				    (k == KWC_COMPONENT && b == &sch_pigment));
+		}
 }
 
 static void t_block_names_are_unique(void **state)
