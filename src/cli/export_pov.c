@@ -431,8 +431,32 @@ static const char *pattern_word(enum sc_pattern_kind k)
 	case PAT_BUMPS:		return "bumps";
 	case PAT_DENTS:		return "dents";
 	case PAT_WRINKLES:	return "wrinkles";
+	case PAT_CRACKLE:	return "crackle";
+	case PAT_PLANAR:	return "planar";
+	case PAT_SPHERICAL:	return "spherical";
+	case PAT_QUILTED:	return "quilted";
 	default:		return NULL;	/* written with arguments */
 	}
+}
+
+/* agate_turb, quilted's and crackle's parameters, which only their
+ * patterns take */
+static void write_pattern_parameters(struct pov *p,
+				     const struct sc_pattern *pat)
+{
+	if (pat->kind == PAT_AGATE)
+		line_num(p, "agate_turb", pat->agate_turb);
+	if (pat->kind == PAT_QUILTED) {
+		line_num(p, "control0", pat->control0);
+		line_num(p, "control1", pat->control1);
+	}
+	if (pat->kind != PAT_CRACKLE)
+		return;
+	line_vec(p, "form", pat->crackle_form);
+	line_num(p, "metric", pat->crackle_metric);
+	line_num(p, "offset", pat->crackle_offset);
+	if (pat->crackle_solid)
+		line(p, "solid");
 }
 
 static void write_brick_size(struct pov *p, const struct sc_pattern *pat)
@@ -564,6 +588,10 @@ static void write_pigment_pattern(struct pov *p, const struct sc_pattern *pat)
 		write_list_colours(p, pat);
 	} else if (pat->kind == PAT_GRADIENT) {
 		line_vec(p, "gradient", pat->gradient);
+	} else if (pat->kind == PAT_SPIRAL1) {
+		line(p, "spiral1 %d", pat->arms);
+	} else if (pat->kind == PAT_MANDEL) {
+		line(p, "mandel %d", pat->max_iterations);
 	} else if (pat->kind == PAT_COSINE_WAVES) {
 		/* cscene's pigment value 0.5 (1 + h / sum |a|), exactly */
 		cs_real total = cosine_total_amplitude(pat);
@@ -571,6 +599,7 @@ static void write_pigment_pattern(struct pov *p, const struct sc_pattern *pat)
 		write_cosine_function(p, pat, 0.5, total > 0 ? 0.5 / total : 0);
 	} else {
 		line(p, "%s", pattern_word(pat->kind));
+		write_pattern_parameters(p, pat);
 	}
 }
 
@@ -661,6 +690,7 @@ static void write_normal_pattern(struct pov *p, const struct sc_normal *n)
 	put_num(p, amount);
 	put(p, "\n");
 	write_brick_size(p, pat);
+	write_pattern_parameters(p, pat);
 	if (!is_list_pattern(pat->kind))
 		write_waves(p, pat);
 	write_turbulence(p, pat);
@@ -719,10 +749,14 @@ static void write_finish(struct pov *p, const struct sc_finish *f)
 }
 
 /* A texture inside an object: its own transform (texture space -> world)
- * as a matrix relative to the object, its patterns' relative to it. */
+ * as a matrix relative to the object, its patterns' relative to it.  The
+ * layers of a layered texture follow one another from the bottom up, as
+ * POV-Ray reads them. */
 static void write_texture(struct pov *p, const struct sc_texture *t,
 			  const struct xform *obj_xf)
 {
+	if (t->below)
+		write_texture(p, t->below, obj_xf);
 	open_block(p, "texture");
 	if (t->pigment)
 		write_pigment(p, t->pigment, &t->xf);

@@ -101,6 +101,9 @@ struct ev {
 	const struct eval_options *opt;
 	char **read_roots;	/* realpaths a scene may read under (ev_access.c) */
 	size_t nread_roots, read_roots_cap;
+	size_t nwrite_roots;	/* the first of them, where it may write */
+	struct ev_file *files;	/* open #fopen files (ev_file.c) */
+	size_t nfiles, files_cap;
 	struct arena *perm;	/* the scene arena: values that outlive items */
 	struct arena parse;	/* ASTs of every file read, kept for macros */
 	struct arena scratch;	/* evaluated items and temporaries */
@@ -123,6 +126,9 @@ struct ev {
 	struct ev_glass *glasses;
 	bool glass_inc_tried;
 	bool crand_warned;	/* crand is ignored; said once */
+	bool layers_warned;	/* layers shaded with the top's finish; once */
+	bool noise_warned;	/* noise_generator has no effect; said once */
+	int number_of_waves;	/* global_settings'; 0: POV-Ray's 10 */
 	struct cs_span break_span;	/* the last #break run */
 	unsigned *rand_streams;
 	size_t nstreams, streams_cap;
@@ -260,6 +266,20 @@ void ev_access_init(struct ev *E, const char *scene);
 void ev_access_fini(struct ev *E);
 /* Whether path (resolved with realpath) lies under one of them. */
 bool ev_may_read(const struct ev *E, const char *path);
+/* Whether the scene may write path: under its own directory or the
+ * current one (the file need not exist; its directory must). */
+bool ev_may_write(const struct ev *E, const char *path);
+
+/* ev_file.c: #fopen, #read, #write, #fclose. */
+struct ev_file {
+	char *handle;		/* the identifier that names it */
+	FILE *fp;
+	bool writing;
+};
+bool ev_is_file_directive(enum kw k);
+void ev_file_directive(struct ev *E, const struct ast *n);
+/* Closes the files a scene left open. */
+void ev_files_close(struct ev *E);
 
 /* ----------------------------------------- transforms (ev_xform.c) */
 /* When the item at c is a transform (translate rotate scale matrix
@@ -284,6 +304,23 @@ struct sc_normal *ev_normal(struct ev *E, const struct item *blk,
 struct sc_texture *ev_texture_transformed(struct ev *E,
 					  const struct sc_texture *t,
 					  const struct xform *xf);
+/* top laid over bottom (POV-Ray's texture { } texture { }, bottom the one
+ * written first): a copy of top's layers with bottom under the last, unless
+ * a layer of top is opaque everywhere. */
+struct sc_texture *ev_texture_layered(struct ev *E,
+				      const struct sc_texture *top,
+				      struct sc_texture *bottom);
+/* Warns (once, at) when a lower layer of t is lit differently from the top
+ * (its own finish or normal), which the renderer does not do; called for
+ * the textures objects of the scene wear. */
+/* global_settings' noise_generator N: reads and checks N and says once
+ * that cscene has one noise (obj unused). */
+void ev_noise_generator(struct cursor *c, const struct item *it, void *obj);
+/* global_settings' number_of_waves N, for the waves and ripples patterns
+ * made after it (obj unused). */
+void ev_number_of_waves(struct cursor *c, const struct item *it, void *obj);
+void ev_texture_check_layers(struct ev *E, struct cs_span at,
+			     const struct sc_texture *t);
 bool ev_texture_is_opaque(const struct sc_texture *t);
 void ev_default(struct ev *E, const struct item *blk);
 

@@ -79,13 +79,14 @@ static void apply_transform(struct ev_object *o, const struct xform *t)
 	o->tex_after = xf_then(o->tex_after, *t);
 }
 
-static void set_texture(struct cursor *c, const struct item *it,
-			struct ev_object *o, struct sc_texture *t)
+static struct sc_texture *own_texture(struct ev *E, struct ev_object *o);
+
+static void set_texture(struct cursor *c, struct ev_object *o,
+			struct sc_texture *t)
 {
-	if (o->texture && !ev_texture_is_opaque(t))
-		ev_unsupported(c->E, it->span, it->frame,
-			       "layering a texture that is not opaque over "
-			       "another");
+	/* a second texture is a layer over the first (POV-Ray) */
+	if (o->texture)
+		t = ev_texture_layered(c->E, t, own_texture(c->E, o));
 	o->texture = t;
 	o->tex_after = xf_identity();
 }
@@ -161,7 +162,7 @@ static void photons_block(struct cursor *oc, const struct item *blk,
 
 static void texture(struct cursor *c, const struct item *it, void *obj)
 {
-	set_texture(c, it, obj, ev_texture(c->E, it, NULL));
+	set_texture(c, obj, ev_texture(c->E, it, NULL));
 }
 
 static void pigment(struct cursor *c, const struct item *it, void *obj)
@@ -194,7 +195,7 @@ static void material(struct cursor *c, const struct item *it, void *obj)
 	struct ev_material base = { NULL, o->interior };
 	struct ev_material *m = ev_material(c->E, it, &base);
 	if (m->texture)
-		set_texture(c, it, o, m->texture);
+		set_texture(c, o, m->texture);
 	o->interior = m->interior;
 }
 

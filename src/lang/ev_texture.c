@@ -162,6 +162,12 @@ static const struct sch_param pattern_kind_rows[] = {
 	PATTERN(KW_BUMPS, PAT_BUMPS, "Bumps"),
 	PATTERN(KW_DENTS, PAT_DENTS, "Dents"),
 	PATTERN(KW_WRINKLES, PAT_WRINKLES, "Wrinkles"),
+	PATTERN(KW_CRACKLE, PAT_CRACKLE, "Crackle"),
+	PATTERN(KW_PLANAR, PAT_PLANAR, "Planar"),
+	PATTERN(KW_SPHERICAL, PAT_SPHERICAL, "Spherical"),
+	PATTERN(KW_QUILTED, PAT_QUILTED, "Quilted"),
+	PATTERN(KW_SPIRAL1, PAT_SPIRAL1, "Spiral1"),
+	PATTERN(KW_MANDEL, PAT_MANDEL, "Mandel"),
 };
 const struct sch_block sch_patterns = {
 	.name = "pattern", .kw = KW__COUNT, .parent = KW__COUNT,
@@ -212,6 +218,22 @@ static void set_pattern(struct cursor *c, struct sc_pattern *pat,
 	if (k == PAT_GRADIENT) {
 		struct vec3 g = cur_vector(c, "gradient: direction expected");
 		pat->gradient = v3_normalize(g);
+	}
+	if (k == PAT_WAVES || k == PAT_RIPPLES)
+		pat->number_of_waves = c->E->number_of_waves ?
+				       c->E->number_of_waves : 10;
+	if (k == PAT_MANDEL) {
+		double n = cur_float(c, "mandel: the number of iterations "
+				     "expected");
+		if (!(n >= 1 && n <= 1e7))
+			ev_error_item(c->E, &c->l->v[c->i - 1],
+				      "mandel: 1 to 1e7 iterations expected");
+		pat->max_iterations = (int)n;
+	}
+	if (k == PAT_SPIRAL1) {
+		/* POV-Ray's default wave for the spirals */
+		pat->wave_type = WAVE_TRIANGLE;
+		pat->arms = (int)cur_float(c, "the number of arms expected");
 	}
 	if (is_list_pattern(k) && pigment)
 		list_colours(c, pat);
@@ -311,6 +333,99 @@ static void need_brick(struct cursor *c, const struct item *it, void *obj)
 			      c->what, kw_name(it->kw));
 }
 
+static void need_agate(struct cursor *c, const struct item *it, void *obj)
+{
+	if (((struct sc_pattern *)obj)->kind != PAT_AGATE)
+		ev_error_item(c->E, it, "%s: '%s' needs the agate pattern",
+			      c->what, kw_name(it->kw));
+}
+
+static void need_quilted(struct cursor *c, const struct item *it, void *obj)
+{
+	if (((struct sc_pattern *)obj)->kind != PAT_QUILTED)
+		ev_error_item(c->E, it, "%s: '%s' needs the quilted pattern",
+			      c->what, kw_name(it->kw));
+}
+
+static void need_crackle(struct cursor *c, const struct item *it, void *obj)
+{
+	if (((struct sc_pattern *)obj)->kind != PAT_CRACKLE)
+		ev_error_item(c->E, it, "%s: '%s' needs the crackle pattern",
+			      c->what, kw_name(it->kw));
+}
+
+static void check_noise_generator(struct cursor *c, const struct item *it,
+				  int n)
+{
+	if (n < 1 || n > 3)
+		ev_error_item(c->E, it, "noise_generator: 1, 2 or 3 expected, "
+			      "not %d", n);
+	if (!c->E->noise_warned)
+		ev_warning(c->E, it->span, "noise_generator: cscene has one "
+			   "noise of its own for POV-Ray's generators 1, 2 and "
+			   "3 (said once)");
+	c->E->noise_warned = true;
+}
+
+void ev_noise_generator(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)obj;
+	check_noise_generator(c, it, (int)cur_float(c, "noise_generator: 1, 2 "
+						    "or 3 expected"));
+}
+
+void ev_number_of_waves(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)obj;
+	double n = cur_float(c, "number_of_waves: a number expected");
+	if (!(n >= 1 && n <= 1e6))
+		ev_error_item(c->E, it, "number_of_waves: 1 or more expected");
+	if (n > 10)
+		ev_warning(c->E, it->span, "number_of_waves: cscene has POV-Ray's "
+			   "first 10 wave sources and uses those");
+	c->E->number_of_waves = n > 10 ? 10 : (int)n;
+}
+
+static void noise_generator(struct cursor *c, const struct item *it,
+			    void *obj)
+{
+	check_noise_generator(c, it,
+			      ((struct sc_pattern *)obj)->noise_generator);
+}
+
+/* warp { turbulence V [octaves N] [omega F] [lambda F] }: POV-Ray's
+ * turbulence warp, which is the pattern's own turbulence when nothing has
+ * moved the pattern before it and it has no turbulence yet (POV-Ray keeps
+ * that as its first warp).  Other warps, and a turbulence warp elsewhere
+ * in the chain, are reported as unsupported. */
+static void warp_block(struct cursor *pc, const struct item *blk, void *obj)
+{
+	struct sc_pattern *pat = obj;
+	struct ev *E = pc->E;
+	struct cursor c;
+	cur_init(&c, E, blk, "warp");
+	const struct item *first = cur_peek(&c);
+	if (!first || first->kind != IT_KEYWORD || first->kw != KW_TURBULENCE)
+		ev_unsupported(E, blk->span, blk->frame, first &&
+			       first->kind == IT_KEYWORD ? "this kind of warp"
+			       : "a warp without a kind");
+	bool own = pat->kind == PAT_MARBLE || pat->kind == PAT_WOOD ||
+		   pat->kind == PAT_AGATE;
+	if (!xf_is_identity(&pat->xf) || own ||
+	    pat->turbulence.x != 0 || pat->turbulence.y != 0 ||
+	    pat->turbulence.z != 0)
+		ev_unsupported(E, blk->span, blk->frame, "a turbulence warp "
+			       "after a transform, after turbulence or in "
+			       "marble, wood or agate");
+	for (const struct item *it; (it = cur_next(&c));) {
+		bool ok = it->kind == IT_KEYWORD &&
+			  (it->kw == KW_TURBULENCE || it->kw == KW_OCTAVES ||
+			   it->kw == KW_OMEGA || it->kw == KW_LAMBDA);
+		if (!ok || !sch_apply(&sch_pattern, &c, it, pat))
+			cur_unexpected(&c, it);
+	}
+}
+
 #define PAT(field) offsetof(struct sc_pattern, field)
 #define WAVE(k, type) { k, SCH_CHOICE, PAT(wave_type), .value = type, \
 	.pov = "Wave Types" }
@@ -335,6 +450,25 @@ static const struct sch_param pattern_rows[] = {
 	  .dflt = "<8, 3, 4.5>", .pov = "Brick", .expect = "a vector expected" },
 	{ KW_MORTAR, SCH_FLOAT, PAT(mortar), .before = need_brick,
 	  .dflt = "0.5", .pov = "Brick" },
+	{ KW_AGATE_TURB, SCH_FLOAT, PAT(agate_turb), .before = need_agate,
+	  .dflt = "1", .pov = "Agate" },
+	{ KW_WARP, SCH_BLOCK, SCH_NO_FIELD, .after = warp_block,
+	  .pov = "Warps" },
+	{ KW_NOISE_GENERATOR, SCH_INT, PAT(noise_generator),
+	  .after = noise_generator, .dflt = "2", .pov = "Noise Generators" },
+	{ KW_CONTROL0, SCH_FLOAT, PAT(control0), .before = need_quilted,
+	  .dflt = "1", .pov = "Quilted" },
+	{ KW_CONTROL1, SCH_FLOAT, PAT(control1), .before = need_quilted,
+	  .dflt = "1", .pov = "Quilted" },
+	{ KW_FORM, SCH_VECTOR, PAT(crackle_form), .before = need_crackle,
+	  .dflt = "<-1, 1, 0>", .pov = "Crackle Patterns",
+	  .expect = "a vector expected" },
+	{ KW_METRIC, SCH_FLOAT, PAT(crackle_metric), .before = need_crackle,
+	  .dflt = "2", .pov = "Crackle Patterns" },
+	{ KW_OFFSET, SCH_FLOAT, PAT(crackle_offset), .before = need_crackle,
+	  .dflt = "0", .pov = "Crackle Patterns" },
+	{ KW_SOLID, SCH_FLAG, PAT(crackle_solid), .before = need_crackle,
+	  .dflt = "off", .pov = "Crackle Patterns" },
 };
 const struct sch_block sch_pattern = {
 	.name = "pattern_modifier", .kw = KW__COUNT, .parent = KW__COUNT,
@@ -379,7 +513,31 @@ static void quick_colour(struct cursor *c, const struct item *it, void *obj)
 	cur_colour(c, "quick_color: colour expected");
 }
 
+/* pigment { White filter 0.9 }: a component after the colour changes it,
+ * as POV-Ray's colour expression reads one after an identifier. */
+static void colour_component(struct cursor *c, const struct item *it,
+			     void *obj)
+{
+	struct sc_pigment *p = obj;
+	if (p->pattern.kind != PAT_SOLID)
+		ev_error_item(c->E, it, "pigment: '%s' changes a colour, and "
+			      "this pigment has a pattern", kw_name(it->kw));
+	double f = cur_float(c, "a float expected");
+	switch (it->kw) {
+	case KW_RED: p->colour.r = (cs_real)f; break;
+	case KW_GREEN: p->colour.g = (cs_real)f; break;
+	case KW_BLUE: p->colour.b = (cs_real)f; break;
+	case KW_FILTER: p->colour.f = (cs_real)f; break;
+	default: p->colour.t = (cs_real)f; break;
+	}
+}
+
+#define COMPONENT(k) { k, SCH_CUSTOM, SCH_NO_FIELD, \
+	.after = colour_component, .pov = "Color Expressions" }
+
 static const struct sch_param pigment_rows[] = {
+	COMPONENT(KW_RED), COMPONENT(KW_GREEN), COMPONENT(KW_BLUE),
+	COMPONENT(KW_FILTER), COMPONENT(KW_TRANSMIT),
 	{ KW_COLOR_MAP, SCH_BLOCK, SCH_NO_FIELD, .after = pigment_colour_map,
 	  .pov = "Color Maps" },
 	{ KW_COLOUR_MAP, SCH_BLOCK, SCH_NO_FIELD, .after = pigment_colour_map,
@@ -675,7 +833,54 @@ struct sc_texture *ev_texture_transformed(struct ev *E,
 		n->pattern.xf = xf_then(n->pattern.xf, *xf);
 		c->normal = n;
 	}
+	/* POV-Ray transforms every layer of a layered texture */
+	if (t->below)
+		c->below = ev_texture_transformed(E, t->below, xf);
 	return c;
+}
+
+/* Whether a lower layer is shaded differently from the top one, which
+ * the renderer's compositing (shade_layers) does not do. */
+static bool layer_differs(const struct sc_texture *top,
+			  const struct sc_texture *l)
+{
+	if (l->finish != top->finish &&
+	    memcmp(l->finish, top->finish, sizeof *l->finish) != 0)
+		return true;
+	if (!l->normal != !top->normal)
+		return true;
+	return l->normal && l->normal != top->normal &&
+	       memcmp(l->normal, top->normal, sizeof *l->normal) != 0;
+}
+
+struct sc_texture *ev_texture_layered(struct ev *E,
+				      const struct sc_texture *top,
+				      struct sc_texture *bottom)
+{
+	struct sc_texture *head = arena_memdup(E->perm, top, sizeof *head);
+	struct sc_texture *l = head;
+	while (l->below) {
+		l->below = arena_memdup(E->perm, l->below, sizeof *l);
+		l = l->below;
+	}
+	/* nothing shows through an opaque layer: POV-Ray stops there too */
+	if (ev_texture_is_opaque(l))
+		return head;
+	l->below = bottom;
+	return head;
+}
+
+void ev_texture_check_layers(struct ev *E, struct cs_span at,
+			     const struct sc_texture *t)
+{
+	for (const struct sc_texture *b = t->below; b && !E->layers_warned;
+	     b = b->below)
+		if (layer_differs(t, b)) {
+			ev_warning(E, at, "layered texture: cscene shades every "
+				   "layer with the top layer's finish and "
+				   "normal (said once)");
+			E->layers_warned = true;
+		}
 }
 
 static bool opaque(struct rgbft c)

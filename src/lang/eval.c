@@ -171,11 +171,6 @@ static void top_level_block(struct ev *E, const struct item *it)
 	case KW_GLASS:
 		ev_glass_block(E, it);
 		return;
-	case KW_TEXTURE:
-		/* #declare T = texture {...} texture {...} leaves the second
-		 * one here */
-		ev_unsupported(E, it->span, it->frame, "a layered texture "
-			       "(texture { } after texture { })");
 	default:
 		if (!ev_is_object_keyword(it->kw))
 			top_level_error(E, it);
@@ -299,6 +294,7 @@ static void ev_init(struct ev *E, const struct eval_options *opt,
 
 static void ev_fini(struct ev *E)
 {
+	ev_files_close(E);
 	ev_access_fini(E);
 	scope_fini(&E->scope);
 	arena_fini(&E->parse);

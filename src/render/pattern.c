@@ -19,6 +19,7 @@
 
 #include "render/noise.h"
 #include "render/pattern.h"
+#include "render/pattern_kinds.h"
 
 /* POV-Ray's EPSILON: nudges cell boundaries (checker, brick) so that
  * integer coordinates fall into the upper cell */
@@ -36,7 +37,8 @@
 
 /* ----------------------------------------------------------- constants */
 
-/* POV-Ray's ten wave sources (global_settings number_of_waves default 10),
+/* POV-Ray's ten wave sources (global_settings number_of_waves default 10;
+ * a smaller number takes the first ones, as POV-Ray's sequence does),
  * shared by waves and ripples: the centres are POV-Ray's normalised
  * DNoise(<i,0,0>) and the frequencies its generator's sequence, both
  * computed from POV-Ray 3.7's noise tables (noise.cpp Initialize_Waves). */
@@ -246,10 +248,10 @@ static cs_real wood(const struct sc_pattern *pat, struct vec3 p)
 	return sqrt(x * x + y * y);
 }
 
-/* Bands along z bent by turbulence (agate_turb is POV-Ray's default 1). */
+/* Bands along z bent by turbulence weighted by agate_turb. */
 static cs_real agate(const struct sc_pattern *pat, struct vec3 p)
 {
-	cs_real turb = turbulence_at(pat, p);
+	cs_real turb = pat->agate_turb * turbulence_at(pat, p);
 	cs_real v = 0.5 * (cycloidal(1.3 * turb + 1.1 * p.z) + 1);
 	return v < 0 ? 0 : pow(fmin(v, 1), 0.77);
 }
@@ -278,6 +280,14 @@ static cs_real wrinkles(struct vec3 p)
 	return value / 2;
 }
 
+/* The wave sources a pattern uses: its number_of_waves, all ten where a
+ * pattern was made without one. */
+static int nsources(const struct sc_pattern *pat)
+{
+	int n = pat->number_of_waves;
+	return n >= 1 && n <= NWAVE_SOURCES ? n : NWAVE_SOURCES;
+}
+
 /* Distance from wave source i, and the unit direction from it in *dir. */
 static cs_real source_distance(int i, struct vec3 p, struct vec3 *dir)
 {
@@ -294,24 +304,24 @@ static cs_real source_distance(int i, struct vec3 p, struct vec3 *dir)
 static cs_real waves(const struct sc_pattern *pat, struct vec3 p)
 {
 	cs_real sum = 0;
-	for (int i = 0; i < NWAVE_SOURCES; i++) {
+	for (int i = 0; i < nsources(pat); i++) {
 		struct vec3 dir;
 		cs_real f = wave_sources[i].frequency;
 		cs_real len = source_distance(i, p, &dir);
 		sum += cycloidal(len * pat->frequency * f + pat->phase) / f;
 	}
-	return 0.2 * (2.5 + sum / NWAVE_SOURCES);
+	return 0.2 * (2.5 + sum / nsources(pat));
 }
 
 static cs_real ripples(const struct sc_pattern *pat, struct vec3 p)
 {
 	cs_real sum = 0;
-	for (int i = 0; i < NWAVE_SOURCES; i++) {
+	for (int i = 0; i < nsources(pat); i++) {
 		struct vec3 dir;
 		cs_real len = source_distance(i, p, &dir);
 		sum += cycloidal(len * pat->frequency + pat->phase);
 	}
-	return 0.5 * (1 + sum / NWAVE_SOURCES);
+	return 0.5 * (1 + sum / nsources(pat));
 }
 
 static cs_real wave_number(const struct sc_cosine_wave *w)
@@ -380,6 +390,12 @@ static cs_real raw_value(const struct sc_pattern *pat, struct vec3 p)
 	case PAT_DENTS:		return pow(noise_value(p), 3);
 	case PAT_WRINKLES:	return wrinkles(p);
 	case PAT_COSINE_WAVES:	return cosine_value(pat, p);
+	case PAT_CRACKLE:	return pattern_crackle(pat, p);
+	case PAT_PLANAR:	return pattern_planar(p);
+	case PAT_SPHERICAL:	return pattern_spherical(p);
+	case PAT_QUILTED:	return pattern_quilted(pat, p);
+	case PAT_SPIRAL1:	return pattern_spiral1(pat, p);
+	case PAT_MANDEL:	return pattern_mandel(pat, p);
 	}
 	return 0;
 }
@@ -510,12 +526,12 @@ static struct vec3 source_bump(const struct sc_pattern *pat, cs_real amount,
 			       struct vec3 p, bool own_frequencies)
 {
 	struct vec3 d = v3(0, 0, 0);
-	for (int i = 0; i < NWAVE_SOURCES; i++) {
+	for (int i = 0; i < nsources(pat); i++) {
 		struct vec3 dir;
 		cs_real f = own_frequencies ? wave_sources[i].frequency : 1;
 		cs_real len = source_distance(i, p, &dir);
 		cs_real s = cycloidal(len * pat->frequency * f + pat->phase);
-		d = v3_madd(d, dir, s * amount / (f * NWAVE_SOURCES));
+		d = v3_madd(d, dir, s * amount / (f * nsources(pat)));
 	}
 	return d;
 }

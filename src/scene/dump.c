@@ -121,7 +121,8 @@ static const char *pattern_name(enum sc_pattern_kind k)
 		"solid", "checker", "hexagon", "brick", "gradient", "radial",
 		"onion", "leopard", "marble", "wood", "agate", "bozo", "granite",
 		"spotted", "waves", "ripples", "bumps", "dents", "wrinkles",
-		"cosine_waves",
+		"cosine_waves", "crackle", "planar", "spherical", "quilted",
+		"spiral1", "mandel",
 	};
 	return (size_t)k < sizeof names / sizeof names[0] ? names[k] : "?";
 }
@@ -143,6 +144,22 @@ static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 		ADD(" direction %s", v3s(p->gradient));
 	if (p->kind == PAT_BRICK)
 		ADD(" brick_size %s mortar %s", v3s(p->brick_size), f1(p->mortar));
+	if (p->kind == PAT_AGATE && p->agate_turb != d.agate_turb)
+		ADD(" agate_turb %s", f1(p->agate_turb));
+	if (p->noise_generator != d.noise_generator)
+		ADD(" noise_generator %d", p->noise_generator);
+	if (p->kind == PAT_QUILTED)
+		ADD(" control0 %s control1 %s", f1(p->control0), f1(p->control1));
+	if (p->number_of_waves != d.number_of_waves)
+		ADD(" number_of_waves %d", p->number_of_waves);
+	if (p->kind == PAT_MANDEL)
+		ADD(" max_iterations %d", p->max_iterations);
+	if (p->kind == PAT_SPIRAL1)
+		ADD(" arms %d", p->arms);
+	if (p->kind == PAT_CRACKLE)
+		ADD(" form %s metric %s offset %s%s", v3s(p->crackle_form),
+		    f1(p->crackle_metric), f1(p->crackle_offset),
+		    p->crackle_solid ? " solid" : "");
 	if (p->frequency != d.frequency)
 		ADD(" frequency %s", f1(p->frequency));
 	if (p->phase != d.phase)
@@ -252,6 +269,12 @@ static void dump_texture(struct out *o, const struct sc_texture *t)
 	dump_finish(o, t->finish);
 	if (t->normal)
 		dump_normal(o, t->normal);
+	if (t->below) {
+		line(o, "below");
+		o->indent++;
+		dump_texture(o, t->below);
+		o->indent--;
+	}
 	o->indent--;
 }
 

@@ -1,0 +1,27 @@
+/*
+ * pattern_kinds: the patterns that live in files of their own
+ * (pattern_NAME.c), each the raw value of its kind at a pattern-space point
+ * that turbulence has already warped, before the wave modifiers, as
+ * pattern.c's raw_value wants it.
+ */
+#ifndef CSCENE_PATTERN_KINDS_H
+#define CSCENE_PATTERN_KINDS_H
+
+#include "cscene.h"
+
+#include "base/vec.h"
+#include "scene/scene.h"
+
+/* crackle: see pattern_crackle.c */
+cs_real pattern_crackle(const struct sc_pattern *pat, struct vec3 p);
+
+/* planar, spherical, quilted, spiral1: see pattern_geometric.c */
+cs_real pattern_planar(struct vec3 p);
+cs_real pattern_spherical(struct vec3 p);
+cs_real pattern_quilted(const struct sc_pattern *pat, struct vec3 p);
+cs_real pattern_spiral1(const struct sc_pattern *pat, struct vec3 p);
+
+/* mandel: see pattern_fractal.c */
+cs_real pattern_mandel(const struct sc_pattern *pat, struct vec3 p);
+
+#endif
