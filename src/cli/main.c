@@ -20,6 +20,7 @@
 #include "base/alloc.h"
 #include "base/clock.h"
 #include "base/diag.h"
+#include "cli/animation.h"
 #include "cli/export_pov.h"
 #include "cli/options.h"
 #include "image/film.h"
@@ -31,18 +32,46 @@
 
 enum { EXIT_SCENE = 1, EXIT_USAGE = 2 };
 
-/* SCENE's base name with its extension replaced by .png, in the current
- * directory (as POV-Ray names its output).  Returns a malloc'd string. */
-static char *default_output_name(const char *scene)
+/* DIR followed by SCENE's base name with its extension replaced by ext
+ * (as POV-Ray names its output).  Returns a malloc'd string. */
+static char *default_output_name(const char *dir, const char *scene,
+				 const char *ext)
 {
 	const char *base = strrchr(scene, '/');
 	base = base ? base + 1 : scene;
 	const char *dot = strrchr(base, '.');
-	size_t n = dot && dot != base ? (size_t)(dot - base) : strlen(base);
-	char *out = cs_malloc(n + 5);
-	memcpy(out, base, n);
-	memcpy(out + n, ".png", 5);
+	int n = (int)(dot && dot != base ? (size_t)(dot - base) : strlen(base));
+	size_t size = strlen(dir) + (size_t)n + strlen(ext) + 1;
+	char *out = cs_malloc(size);
+	snprintf(out, size, "%s%.*s%s", dir, n, base, ext);
 	return out;
+}
+
+/* The image a frame writes: -o's name; +O's, with Output_File_Type's
+ * extension when it has none and the scene's name in it when it is a
+ * directory (ends with '/'), as POV-Ray; else the scene's base name.  In
+ * an animation, numbered.  Returns a malloc'd string. */
+static char *output_name(const struct cli_options *o, long frame)
+{
+	const char *ext = o->pov_extension ? o->pov_extension : ".png";
+	const char *out = o->output;
+	size_t n = out ? strlen(out) : 0;
+	char *name;
+	if (!out)
+		name = default_output_name("", o->scene, ext);
+	else if (o->pov_output && out[n - 1] == '/')
+		name = default_output_name(out, o->scene, ext);
+	else if (o->pov_output && image_format_from_name(out) == IMG_UNKNOWN) {
+		name = cs_malloc(n + strlen(ext) + 1);
+		memcpy(name, out, n);
+		strcpy(name + n, ext);
+	} else
+		name = cs_strdup(out);
+	if (!anim_is_animation(&o->anim))
+		return name;
+	char *numbered = anim_frame_name(&o->anim, name, frame);
+	cs_free(name);
+	return numbered;
 }
 
 /* An unreadable scene is an I/O error (status 2), told apart here before
@@ -134,16 +163,14 @@ static void print_world_stats(const struct world_stats *ws)
 		ws->bvh_nodes, ws->bvh_bytes / 1024, ws->build_seconds);
 }
 
-/* Builds the world, renders and writes the image. */
-static int render_and_write(const struct cli_options *o, const struct sc_scene *scene)
+/* Builds the world, renders and writes the image out. */
+static int render_and_write(const struct cli_options *o, const struct sc_scene *scene,
+			    const char *out)
 {
-	char *fallback = o->output ? NULL : default_output_name(o->scene);
-	const char *out = o->output ? o->output : fallback;
 	int status = 0;
 	if (image_format_from_name(out) == IMG_UNKNOWN) {
 		diag_plain(DIAG_ERROR, "cannot tell the image format of '%s': "
 			   "use a .png or .exr name", out);
-		cs_free(fallback);
 		return EXIT_USAGE;
 	}
 	struct world_stats ws;
@@ -154,7 +181,6 @@ static int render_and_write(const struct cli_options *o, const struct sc_scene *
 		diag_plain(DIAG_ERROR, "an image of %d x %d pixels is too large",
 			   o->render.width, o->render.height);
 		world_free(w);
-		cs_free(fallback);
 		return EXIT_USAGE;
 	}
 	struct render_stats rs;
@@ -173,19 +199,62 @@ static int render_and_write(const struct cli_options *o, const struct sc_scene *
 	}
 	film_fini(&film);
 	world_free(w);
-	cs_free(fallback);
 	return status;
 }
 
-/* The image run() would write, or NULL when it renders none. */
-static const char *image_name(const struct cli_options *o, char **fallback)
+/* Whether frame's run renders an image: --export-pov alone exports, and
+ * with -o it renders too. */
+static bool renders_image(const struct cli_options *o)
 {
-	*fallback = NULL;
-	if (o->action != ACT_RENDER || (!o->output && o->export_pov))
-		return NULL;
-	if (o->output)
-		return o->output;
-	return *fallback = default_output_name(o->scene);
+	return o->action == ACT_RENDER && (o->output || !o->export_pov);
+}
+
+/* One frame (a still is one): evaluates the scene with the frame's clock,
+ * then dumps, exports or renders it. */
+static int run_frame(const struct cli_options *o, const char *path, long frame)
+{
+	bool animation = anim_is_animation(&o->anim);
+	char *image = renders_image(o) ? output_name(o, frame) : NULL;
+	char *export = !o->export_pov ? NULL : animation
+		? anim_frame_name(&o->anim, o->export_pov, frame)
+		: cs_strdup(o->export_pov);
+	struct cli_options frame_options = *o;
+	frame_options.export_pov = export;
+	int status = 0;
+	if (!outputs_are_safe(&frame_options, path, image))
+		status = EXIT_USAGE;
+	struct eval_options eval = o->eval;
+	anim_set_frame(&o->anim, frame, &eval);
+	if (status == 0 && animation && !o->quiet)
+		diag_plain(DIAG_NOTE, "frame %ld (%ld to %ld), clock %g", frame,
+			   anim_first_frame(&o->anim), anim_last_frame(&o->anim),
+			   eval.clock);
+	struct sc_scene scene;
+	sc_scene_init(&scene);
+	if (status == 0) {
+		double t0 = clock_now();
+		bool ok = eval_scene_file(path, &eval, &scene);
+		double eval_seconds = clock_now() - t0;
+		if (diag_stop_requested())
+			status = EXIT_USAGE;	/* "interrupted", at the place it was */
+		else if (!ok || diag_worst() >= DIAG_ERROR)
+			status = EXIT_SCENE;
+		else if (o->stats)
+			print_scene_stats(&scene, eval_seconds);
+	}
+	if (status == 0 && o->action == ACT_DUMP_SCENE) {
+		if (animation)
+			printf("frame %ld\n", frame);
+		sc_scene_dump(stdout, &scene);
+	}
+	if (status == 0 && export && !export_pov_write(&scene, export, &o->render))
+		status = EXIT_USAGE;
+	if (status == 0 && image)
+		status = render_and_write(o, &scene, image);
+	sc_scene_fini(&scene);
+	cs_free(image);
+	cs_free(export);
+	return status;
 }
 
 static int run(const struct cli_options *o)
@@ -196,45 +265,26 @@ static int run(const struct cli_options *o)
 		return EXIT_USAGE;
 	}
 	const char *why;
+	int status = 0;
 	if (!is_readable_file(path, &why)) {
 		diag_plain(DIAG_ERROR, "cannot read '%s': %s", path, why);
-		cs_free(path);
-		return EXIT_USAGE;
-	}
-	char *fallback;
-	bool safe = outputs_are_safe(o, path, image_name(o, &fallback));
-	cs_free(fallback);
-	if (!safe) {
-		cs_free(path);
-		return EXIT_USAGE;
-	}
-	if (o->action == ACT_DUMP_AST) {
-		int status = dump_ast(path);
-		cs_free(path);
-		return status;
-	}
-	struct sc_scene scene;
-	sc_scene_init(&scene);
-	double t0 = clock_now();
-	bool ok = eval_scene_file(path, &o->eval, &scene);
-	double eval_seconds = clock_now() - t0;
-	cs_free(path);
-	int status = 0;
-	if (diag_stop_requested())
-		status = EXIT_USAGE;	/* "interrupted", at the place it was */
-	else if (!ok || diag_worst() >= DIAG_ERROR)
-		status = EXIT_SCENE;
-	else if (o->stats)
-		print_scene_stats(&scene, eval_seconds);
-	if (status == 0 && o->action == ACT_DUMP_SCENE)
-		sc_scene_dump(stdout, &scene);
-	if (status == 0 && o->export_pov &&
-	    !export_pov_write(&scene, o->export_pov, &o->render))
 		status = EXIT_USAGE;
-	/* --export-pov alone exports; with -o it renders too */
-	if (status == 0 && o->action == ACT_RENDER && (o->output || !o->export_pov))
-		status = render_and_write(o, &scene);
-	sc_scene_fini(&scene);
+	} else if (o->action == ACT_DUMP_AST) {
+		status = outputs_are_safe(o, path, NULL) ? dump_ast(path) : EXIT_USAGE;
+	} else {
+		long last = anim_last_frame(&o->anim);
+		for (long f = anim_first_frame(&o->anim); status == 0 && f <= last; f++) {
+			/* a stop between two frames: the frames done stay */
+			if (diag_stop_requested()) {
+				diag_plain(DIAG_ERROR, "interrupted before frame %ld: "
+					   "no image written for it or later ones", f);
+				status = EXIT_USAGE;
+			} else {
+				status = run_frame(o, path, f);
+			}
+		}
+	}
+	cs_free(path);
 	return status;
 }
 

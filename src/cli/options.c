@@ -6,6 +6,7 @@
 
 #include <errno.h>
 #include <getopt.h>
+#include <stdarg.h>
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
@@ -15,15 +16,10 @@
 
 #include "base/alloc.h"
 #include "base/diag.h"
+#include "cli/animation.h"
 #include "cli/options.h"
+#include "cli/pov_options.h"
 #include "lang/schema.h"
-
-enum { OPT_CHECK = 256, OPT_STATS, OPT_WIDTH, OPT_HEIGHT, OPT_DUMP_AST,
-       OPT_DUMP_SCENE, OPT_SAMPLES, OPT_SEED, OPT_PROGRESS, OPT_NO_PROGRESS,
-       OPT_PNG16, OPT_EXR_FLOAT, OPT_CLOCK, OPT_NO_AA,
-       OPT_LOOP_LIMIT, OPT_EXPORT_POV, OPT_AA_THRESHOLD, OPT_AA_DEPTH,
-       OPT_NO_JITTER, OPT_MEMORY_LIMIT, OPT_LIST_PARAMETERS,
-       OPT_ALLOW_READ };
 
 static const struct option long_options[] = {
 	{ "output", required_argument, NULL, 'o' },
@@ -105,10 +101,66 @@ void cli_print_usage(FILE *f)
 	      f);
 }
 
-static void add_include(struct cli_options *o, const char *dir)
+static void report(const struct cli_options *o, enum diag_level level,
+		   const char *fmt, va_list ap)
+{
+	if (o->where.src) {
+		diag_vat(level, o->where, fmt, ap);
+		return;
+	}
+	char msg[1024];
+	vsnprintf(msg, sizeof msg, fmt, ap);
+	diag_plain(level, "%s", msg);
+}
+
+void cli_error(const struct cli_options *o, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	report(o, DIAG_ERROR, fmt, ap);
+	va_end(ap);
+}
+
+void cli_warning(const struct cli_options *o, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	report(o, DIAG_WARNING, fmt, ap);
+	va_end(ap);
+}
+
+void cli_add_include(struct cli_options *o, const char *dir)
 {
 	CS_GROW(o->include_dirs, o->include_cap, o->ninclude_dirs + 1);
 	o->include_dirs[o->ninclude_dirs++] = cs_strdup(dir);
+}
+
+const char *cli_keep(struct cli_options *o, const char *s)
+{
+	CS_GROW(o->kept, o->kept_cap, o->nkept + 1);
+	return o->kept[o->nkept++] = cs_strdup(s);
+}
+
+#define SHORT_OPTIONS "o:W:H:D:I:j:qhV"
+
+bool cli_takes_value(const char *arg)
+{
+	if (arg[0] != '-' || !arg[1])
+		return false;
+	if (arg[1] == '-') {
+		for (const struct option *l = long_options; l->name; l++)
+			if (strcmp(arg + 2, l->name) == 0)
+				return l->has_arg == required_argument;
+		return false;
+	}
+	for (const char *c = arg + 1; *c; c++) {
+		const char *s = *c != ':' ? strchr(SHORT_OPTIONS, *c) : NULL;
+		if (!s)
+			return false;
+		if (s[1] == ':')
+			return c[1] == '\0';
+	}
+	return false;
 }
 
 static void add_read_dir(struct cli_options *o, const char *dir)
@@ -138,12 +190,12 @@ static void add_stdlib_dirs(struct cli_options *o)
 			char dir[PATH_MAX + 32];
 			snprintf(dir, sizeof dir, "%s%s", exe, beside_exe[i]);
 			if (is_directory(dir)) {
-				add_include(o, dir);
+				cli_add_include(o, dir);
 				return;
 			}
 		}
 	}
-	add_include(o, CSCENE_DATADIR);
+	cli_add_include(o, CSCENE_DATADIR);
 }
 
 static void add_env_path(struct cli_options *o)
@@ -153,22 +205,22 @@ static void add_env_path(struct cli_options *o)
 		return;
 	char *copy = cs_strdup(env), *save = NULL;
 	for (char *d = strtok_r(copy, ":", &save); d; d = strtok_r(NULL, ":", &save))
-		add_include(o, d);
+		cli_add_include(o, d);
 	cs_free(copy);
 }
 
-static bool add_define(struct cli_options *o, const char *arg)
+static bool add_define(struct cli_options *o, const char *arg, const char *opt)
 {
 	const char *eq = strchr(arg, '=');
 	if (!eq || eq == arg) {
-		diag_plain(DIAG_ERROR, "-D expects NAME=VALUE, not '%s'", arg);
+		cli_error(o, "%s expects NAME=VALUE, not '%s'", opt, arg);
 		return false;
 	}
 	char *name = cs_strdup(arg);
 	name[eq - arg] = '\0';
 	if (!eval_is_declarable(name)) {
-		diag_plain(DIAG_ERROR, "-D %s: not a name a scene can declare",
-			   name);
+		cli_error(o, "%s %s: not a name a scene can declare", opt,
+			  name);
 		cs_free(name);
 		return false;
 	}
@@ -178,8 +230,8 @@ static bool add_define(struct cli_options *o, const char *arg)
 	const char *value = eq + 1;
 	double f = strtod(value, &end);
 	if (*value && !*end && !isfinite(f)) {
-		diag_plain(DIAG_ERROR, "-D %s: '%s' is not a finite number",
-			   name, value);
+		cli_error(o, "%s %s: '%s' is not a finite number", opt,
+			  name, value);
 		cs_free(name);
 		return false;
 	}
@@ -188,14 +240,15 @@ static bool add_define(struct cli_options *o, const char *arg)
 	return true;
 }
 
-static bool parse_long(const char *opt, const char *s, long lo, long hi, long *out)
+static bool parse_long(const struct cli_options *o, const char *opt,
+		       const char *s, long lo, long hi, long *out)
 {
 	char *end;
 	errno = 0;
 	long v = strtol(s, &end, 10);
 	if (errno || end == s || *end || v < lo || v > hi) {
-		diag_plain(DIAG_ERROR, "%s expects a whole number from %ld to %ld, not '%s'",
-			   opt, lo, hi, s);
+		cli_error(o, "%s expects a whole number from %ld to %ld, not '%s'",
+			  opt, lo, hi, s);
 		return false;
 	}
 	*out = v;
@@ -203,13 +256,13 @@ static bool parse_long(const char *opt, const char *s, long lo, long hi, long *o
 }
 
 /* POV-Ray's +A: a difference in 0..1 colour units (3 is every channel). */
-static bool parse_threshold(const char *s, cs_real *out)
+static bool parse_threshold(const struct cli_options *o, const char *opt,
+			    const char *s, cs_real *out)
 {
 	char *end;
 	double v = strtod(s, &end);
 	if (end == s || *end || !(v >= 0 && v <= 3)) {
-		diag_plain(DIAG_ERROR, "--aa-threshold expects a number from 0 "
-			   "to 3, not '%s'", s);
+		cli_error(o, "%s expects a number from 0 to 3, not '%s'", opt, s);
 		return false;
 	}
 	*out = v;
@@ -232,20 +285,24 @@ static void set_defaults(struct cli_options *o)
 	o->render.progress = isatty(STDERR_FILENO);
 	o->image.png_bits = 8;
 	o->image.exr_half = true;
+	o->anim.initial_frame = o->anim.final_frame = 1;
+	o->anim.final_clock = 1;
 }
 
-/* One option; false after a reported usage error. */
-static bool apply_option(struct cli_options *o, int c, const char *arg)
+/* The option's name in messages: as the user wrote it, or the long name */
+#define NAME(gnu) (name ? name : (gnu))
+
+bool cli_apply(struct cli_options *o, int c, const char *arg, const char *name)
 {
 	long v;
 	switch (c) {
-	case 'o': o->output = arg; return true;
-	case 'W': return parse_long("--width", arg, 1, 65536, &v) && (o->render.width = (int)v);
-	case 'H': return parse_long("--height", arg, 1, 65536, &v) && (o->render.height = (int)v);
-	case 'D': return add_define(o, arg);
-	case 'I': add_include(o, arg); return true;
+	case 'o': o->output = arg; o->pov_output = false; return true;
+	case 'W': return parse_long(o, NAME("--width"), arg, 1, 65536, &v) && (o->render.width = (int)v);
+	case 'H': return parse_long(o, NAME("--height"), arg, 1, 65536, &v) && (o->render.height = (int)v);
+	case 'D': return add_define(o, arg, NAME("-D"));
+	case 'I': cli_add_include(o, arg); return true;
 	case OPT_ALLOW_READ: add_read_dir(o, arg); return true;
-	case 'j': return parse_long("--threads", arg, 1, 1024, &v) && (o->render.threads = (int)v);
+	case 'j': return parse_long(o, NAME("--threads"), arg, 1, 1024, &v) && (o->render.threads = (int)v);
 	case 'q': o->quiet = true; o->render.progress = false; return true;
 	case 'h': o->action = ACT_HELP; return true;
 	case 'V': o->action = ACT_VERSION; return true;
@@ -253,25 +310,26 @@ static bool apply_option(struct cli_options *o, int c, const char *arg)
 	case OPT_STATS: o->stats = true; return true;
 	case OPT_SAMPLES:
 		o->render.adaptive_aa = false;
-		return parse_long("--samples", arg, 1, 65536, &v) && (o->render.samples = (int)v);
+		return parse_long(o, NAME("--samples"), arg, 1, 65536, &v) && (o->render.samples = (int)v);
 	case OPT_NO_AA: o->render.adaptive_aa = false; return true;
-	case OPT_AA_THRESHOLD: return parse_threshold(arg, &o->render.aa_threshold);
-	case OPT_AA_DEPTH: return parse_long("--aa-depth", arg, 1, 8, &v) && (o->render.aa_depth = (int)v);
+	case OPT_AA_THRESHOLD: return parse_threshold(o, NAME("--aa-threshold"), arg, &o->render.aa_threshold);
+	case OPT_AA_DEPTH: return parse_long(o, NAME("--aa-depth"), arg, 1, 8, &v) && (o->render.aa_depth = (int)v);
 	case OPT_NO_JITTER: o->render.aa_jitter = false; return true;
-	case OPT_SEED: return parse_long("--seed", arg, 0, LONG_MAX, &v) && ((o->render.seed = (uint64_t)v), true);
+	case OPT_SEED: return parse_long(o, NAME("--seed"), arg, 0, LONG_MAX, &v) && ((o->render.seed = (uint64_t)v), true);
 	case OPT_PROGRESS: o->render.progress = true; return true;
 	case OPT_NO_PROGRESS: o->render.progress = false; return true;
 	case OPT_PNG16: o->image.png_bits = 16; return true;
 	case OPT_EXR_FLOAT: o->image.exr_half = false; return true;
-	case OPT_LOOP_LIMIT: return parse_long("--loop-limit", arg, 1, LONG_MAX, &v) && ((o->eval.loop_limit = v), true);
-	case OPT_MEMORY_LIMIT: return parse_long("--memory-limit", arg, 1, 1L << 30, &v) && ((o->eval.memory_limit = (size_t)v << 20), true);
+	case OPT_LOOP_LIMIT: return parse_long(o, NAME("--loop-limit"), arg, 1, LONG_MAX, &v) && ((o->eval.loop_limit = v), true);
+	case OPT_MEMORY_LIMIT: return parse_long(o, NAME("--memory-limit"), arg, 1, 1L << 30, &v) && ((o->eval.memory_limit = (size_t)v << 20), true);
 	case OPT_CLOCK: {
 		char *end;
 		o->eval.clock = strtod(arg, &end);
 		if (end == arg || *end || !isfinite(o->eval.clock)) {
-			diag_plain(DIAG_ERROR, "--clock expects a finite number, not '%s'", arg);
+			cli_error(o, "%s expects a finite number, not '%s'", NAME("--clock"), arg);
 			return false;
 		}
+		o->anim.clock_given = true;
 		return true;
 	}
 	case OPT_DUMP_AST: o->action = ACT_DUMP_AST; return true;
@@ -282,17 +340,46 @@ static bool apply_option(struct cli_options *o, int c, const char *arg)
 	}
 }
 
+#undef NAME
+
+static int usage_error(void)
+{
+	fputs("Try 'cscene --help' for more information.\n", stderr);
+	return 2;
+}
+
 int cli_parse(int argc, char **argv, struct cli_options *o)
 {
 	set_defaults(o);
+	/* POV-Ray's switches, Key=Value options and .ini files are applied
+	 * first, in their order; what is left is parsed the GNU way */
+	char **gnu_argv = cs_malloc(sizeof *gnu_argv * ((size_t)argc + 1));
+	int gnu_argc = pov_parse_args(o, argc, argv, gnu_argv);
+	if (gnu_argc < 0) {
+		cs_free(gnu_argv);
+		return usage_error();
+	}
+	/* "-": operands come back in order as code 1, so the scene may sit
+	 * anywhere and no argument is moved */
 	opterr = 1;
+	optind = 1;
 	int c;
-	while ((c = getopt_long(argc, argv, "o:W:H:D:I:j:qhV", long_options, NULL)) != -1) {
-		if (!apply_option(o, c, optarg)) {
-			fputs("Try 'cscene --help' for more information.\n", stderr);
-			return 2;
+	const char *operand = NULL;
+	int noperands = 0;
+	while ((c = getopt_long(gnu_argc, gnu_argv, "-" SHORT_OPTIONS, long_options, NULL)) != -1) {
+		if (c == 1) {
+			operand = optarg;
+			noperands++;
+			continue;
+		}
+		if (!cli_apply(o, c, optarg, NULL)) {
+			cs_free(gnu_argv);
+			return usage_error();
 		}
 	}
+	for (; optind < gnu_argc; optind++, noperands++)	/* after "--" */
+		operand = gnu_argv[optind];
+	cs_free(gnu_argv);
 	if (o->action == ACT_HELP) {
 		cli_print_usage(stdout);
 		return -1;
@@ -305,18 +392,19 @@ int cli_parse(int argc, char **argv, struct cli_options *o)
 		sch_print(stdout);
 		return -1;
 	}
-	if (optind != argc - 1) {
-		diag_plain(DIAG_ERROR, optind >= argc ? "no scene file given"
-					      : "only one scene file may be given");
-		fputs("Try 'cscene --help' for more information.\n", stderr);
-		return 2;
+	if (noperands + (o->scene != NULL) != 1) {
+		diag_plain(DIAG_ERROR, noperands + (o->scene != NULL) == 0
+			   ? "no scene file given" : "only one scene file may be given");
+		return usage_error();
 	}
-	o->scene = argv[optind];
+	if (operand)
+		o->scene = operand;
 	if (!*o->scene) {
 		diag_plain(DIAG_ERROR, "the scene file name is empty");
-		fputs("Try 'cscene --help' for more information.\n", stderr);
-		return 2;
+		return usage_error();
 	}
+	if (!anim_check(&o->anim))
+		return usage_error();
 	add_env_path(o);
 	add_stdlib_dirs(o);
 	o->eval.include_dirs = o->include_dirs;
@@ -341,4 +429,7 @@ void cli_options_fini(struct cli_options *o)
 	for (size_t i = 0; i < o->ndefines; i++)
 		cs_free((void *)o->defines[i].name);
 	cs_free(o->defines);
+	for (size_t i = 0; i < o->nkept; i++)
+		cs_free(o->kept[i]);
+	cs_free(o->kept);
 }

@@ -620,10 +620,7 @@ static struct value axis(int n, int i)
 bool builtin_constant(struct ev *E, const char *name, struct value *out)
 {
 	static const struct { const char *name; double value; } floats[] = {
-		{ "clock_delta", 0 }, { "clock_on", 0 }, { "false", 0 },
-		{ "final_clock", 1 }, { "final_frame", 1 }, { "frame_number", 0 },
-		{ "initial_clock", 0 }, { "initial_frame", 1 }, { "no", 0 },
-		{ "off", 0 }, { "on", 1 }, { "pi", CS_PI }, { "true", 1 },
+		{ "false", 0 }, { "no", 0 }, { "off", 0 }, { "on", 1 }, { "pi", CS_PI }, { "true", 1 },
 		{ "yes", 1 },
 	};
 	for (size_t i = 0; i < sizeof floats / sizeof floats[0]; i++)
@@ -635,8 +632,23 @@ bool builtin_constant(struct ev *E, const char *name, struct value *out)
 			 : axis(2, name[0] == 'v');
 		return true;
 	}
+	const struct eval_options *opt = E->opt;
 	if (strcmp(name, "clock") == 0)
-		*out = value_float(E->opt->clock);
+		*out = value_float(opt->clock);
+	else if (strcmp(name, "clock_delta") == 0)
+		*out = value_float(opt->clock_delta);
+	else if (strcmp(name, "clock_on") == 0)
+		*out = value_float(opt->clock_on);
+	else if (strcmp(name, "initial_clock") == 0)
+		*out = value_float(opt->initial_clock);
+	else if (strcmp(name, "final_clock") == 0)
+		*out = value_float(opt->final_clock);
+	else if (strcmp(name, "frame_number") == 0)
+		*out = value_float((double)opt->frame_number);
+	else if (strcmp(name, "initial_frame") == 0)
+		*out = value_float((double)opt->initial_frame);
+	else if (strcmp(name, "final_frame") == 0)
+		*out = value_float((double)opt->final_frame);
 	else if (strcmp(name, "image_width") == 0)
 		*out = value_float(E->opt->image_width);
 	else if (strcmp(name, "image_height") == 0)

@@ -34,6 +34,11 @@ struct eval_options {
 	 * evaluated items and syntax trees; 0: default */
 	size_t memory_limit;
 	cs_real clock;
+	/* POV-Ray's animation identifiers; all 0 and clock_on false (but
+	 * for a clock given) in a still, as in POV-Ray */
+	cs_real initial_clock, final_clock, clock_delta;
+	long frame_number, initial_frame, final_frame;
+	bool clock_on;
 	int image_width, image_height;	/* values of image_width/height */
 };
 
