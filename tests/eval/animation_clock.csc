@@ -1,0 +1,6 @@
+// args: +KFI1 +KFF3 +KC +KI2 +KF5
+// POV-Ray's animation identifiers, frame by frame; a cyclic animation
+// counts one frame more than it renders (final_frame 4, clock_delta 1).
+// Checked against POV-Ray 3.7 (povray +W16 +H12 +KFI1 +KFF3 +KC +KI2 +KF5):
+// the same values.
+#debug concat("clock=", str(clock, 0, 4), " frame=", str(frame_number, 0, 0), " ic=", str(initial_clock, 0, 3), " fc=", str(final_clock, 0, 3), " if=", str(initial_frame, 0, 0), " ff=", str(final_frame, 0, 0), " cd=", str(clock_delta, 0, 4), " on=", str(clock_on, 0, 0), "\n")

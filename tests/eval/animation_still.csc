@@ -1,0 +1,5 @@
+// args: +K0.7
+// A still with a clock: the animation identifiers are 0, clock_on is 1.
+// Checked against POV-Ray 3.7 (povray +W16 +H12 +K0.7): the same values;
+// without +K, clock_on is 0 there too.
+#debug concat("clock=", str(clock, 0, 4), " frame=", str(frame_number, 0, 0), " ic=", str(initial_clock, 0, 3), " fc=", str(final_clock, 0, 3), " if=", str(initial_frame, 0, 0), " ff=", str(final_frame, 0, 0), " cd=", str(clock_delta, 0, 4), " on=", str(clock_on, 0, 0), "\n")
