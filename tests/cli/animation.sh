@@ -2,8 +2,9 @@
 # frame evaluated anew with its clock (the images differ as the clock
 # moves a sphere); names are zero-padded to the final frame's digits
 # (pool09..pool11 of 24), as povray itself names them (compared when
-# povray is installed); --dump-scene prints each frame; a stop during a
-# frame keeps the frames done and writes no part of the others.
+# povray is installed); --dump-scene prints each frame, --export-pov
+# writes one file a frame; a stop during a frame keeps the frames done and
+# writes no part of the others.
 . "$(dirname "$0")/lib.sh"
 cd "$TEST_TMP" || exit 1
 cat >scene.pov <<'SCENE'
@@ -47,6 +48,9 @@ fi
 run --dump-scene +KFI1 +KFF3 scene.pov; expect_status 0
 [ "$(grep -c '^frame [123]$' "$TEST_TMP/stdout")" -eq 3 ] || die "--dump-scene lacks the frames"
 expect_stdout "clock 0.5"
+run +W8 +H6 +KFI1 +KFF2 --export-pov ex.pov scene.pov; expect_status 0
+[ -s ex1.pov ] && [ -s ex2.pov ] || die "--export-pov did not write ex1.pov ex2.pov"
+cmp -s ex1.pov ex2.pov && die "the exported frames are the same"
 run --check -q +KFI1 +KFF2 scene.pov; expect_status 0
 ls *.png | grep -q '^scene' && die "--check wrote an image"
 
