@@ -95,12 +95,20 @@ check() {
 		}'
 }
 
+# The sanitizer build renders each scene at 40x30 and checks only that it
+# renders without NaN: memory errors show at any size, the effects need the
+# plain build's pixels (at 160x120 the 15 scenes cost it 140 s under ASan).
+size="160 120" effects=1
+case $CSCENE in *build-asan/*) size="40 30" effects=0 ;; esac
+
 failed=0
 for scene in "$scenes"/*.csc; do
 	name=$(basename "$scene" .csc)
 	lines=$(awk -v n="$name" '$1 == n' <<<"$checks")
 	[ -n "$lines" ] || { echo "$name: no check in tests/cli/gallery.sh"; failed=1; continue; }
-	render_scene draft 160 120 "$name.exr" -j 1 "$scene"
+	# shellcheck disable=SC2086
+	render_scene draft $size "$name.exr" -j 1 "$scene"
+	[ $effects -eq 1 ] || continue
 	while read -r _ kind u0 u1 v0 v1 arg; do
 		check "$name" "$name.exr" "$kind" "$u0" "$u1" "$v0" "$v1" "$arg" ||
 			{ echo "$name: the $kind check failed"; failed=1; }
