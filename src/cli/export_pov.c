@@ -354,7 +354,10 @@ static void write_photon_settings(struct pov *p)
 	}
 	line(p, "autostop 0");
 	line_num(p, "jitter", POV_PHOTON_JITTER);
-	line(p, "max_trace_level %d", c->max_depth);
+	/* POV-Ray counts the photon's flight from the light as a level of its
+	 * own: a ball lens's two refractions need max_trace_level 3, where
+	 * max_depth 2 lets cscene's rays through */
+	line(p, "max_trace_level %d", c->max_depth + 1);
 	close_block(p);
 }
 
