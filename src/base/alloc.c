@@ -106,7 +106,12 @@ struct arena_block {
 
 /* Whether arena_reset may keep one more block: up to 8 MiB, above the
  * evaluator's 4 MiB resets. */
-#ifdef __SANITIZE_ADDRESS__
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)	/* clang's name for it */
+#define CS_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(CS_ASAN)
 static bool may_keep_spare(const struct arena *a)
 {
 	(void)a;
@@ -125,6 +130,7 @@ void arena_init(struct arena *a)
 	a->spare = NULL;
 	a->nspare = 0;
 	a->used_bytes = 0;
+	a->block_bytes = 0;
 }
 
 static void free_blocks(struct arena_block *b)
@@ -153,6 +159,7 @@ void arena_reset(struct arena *a)
 			a->spare = b;
 			a->nspare++;
 		} else {
+			a->block_bytes -= sizeof *b + b->size;
 			cs_free(b);
 		}
 		b = next;
@@ -161,18 +168,29 @@ void arena_reset(struct arena *a)
 	a->used_bytes = 0;
 }
 
+/* A block for size bytes.  One larger than ARENA_BLOCK_BYTES is made to
+ * measure and goes behind the head, which keeps the rest of its room for
+ * the small allocations that follow: put in front, a string of 100 KB
+ * would leave a fresh 64 KiB block behind every time. */
 static struct arena_block *new_block(struct arena *a, size_t size)
 {
 	size_t bsize = size > ARENA_BLOCK_BYTES ? size : ARENA_BLOCK_BYTES;
 	struct arena_block *b = a->spare;
-	if (b && bsize == ARENA_BLOCK_BYTES)
+	if (b && bsize == ARENA_BLOCK_BYTES) {
 		a->spare = b->next, a->nspare--;
-	else
+	} else {
 		b = cs_malloc(sizeof *b + bsize);
+		a->block_bytes += sizeof *b + bsize;
+	}
 	b->size = bsize;
 	b->used = 0;
-	b->next = a->head;
-	a->head = b;
+	if (bsize > ARENA_BLOCK_BYTES && a->head) {
+		b->next = a->head->next;
+		a->head->next = b;
+	} else {
+		b->next = a->head;
+		a->head = b;
+	}
 	return b;
 }
 

@@ -31,6 +31,8 @@ struct arena {
 	struct arena_block *spare;	/* kept by arena_reset for reuse */
 	size_t nspare;
 	size_t used_bytes;	/* total handed out, for --stats */
+	size_t block_bytes;	/* of the blocks held, spares too: the memory
+				 * the arena really takes */
 };
 
 void arena_init(struct arena *a);

@@ -353,9 +353,12 @@ static struct value fn_concat(struct ev *E, const struct ast *call,
 		ev_error(E, call->span, E->frame, "concat: the result would be "
 			 "%zu bytes long, more than %d (the limit)", len,
 			 CONCAT_MAX_BYTES);
-	char *s = scratch_string(E, len);
-	for (int i = 0; i < nargs; i++)
-		strcat(s, args[i].u.s);
+	char *s = scratch_string(E, len), *end = s;
+	for (int i = 0; i < nargs; i++) {
+		size_t n = strlen(args[i].u.s);
+		memcpy(end, args[i].u.s, n);
+		end += n;
+	}
 	return value_string(s);
 }
 

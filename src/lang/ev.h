@@ -104,6 +104,7 @@ struct ev {
 	struct arena *perm;	/* the scene arena: values that outlive items */
 	struct arena parse;	/* ASTs of every file read, kept for macros */
 	struct arena scratch;	/* evaluated items and temporaries */
+	struct value_strings strings;	/* the strings symbols hold */
 	struct ev_retired *retired;	/* more scratch, dropped with it */
 	struct ev_streamed *streamed;	/* streamed blocks open (ev_mesh.c) */
 	size_t stream_heap;	/* bytes of their arrays on the heap */
@@ -175,7 +176,14 @@ void ev_tick(struct ev *E, struct cs_span span);
 void ev_check_memory(struct ev *E, struct cs_span span, size_t more);
 /* value_persist into perm, within the memory budget. */
 struct value ev_persist(struct ev *E, struct cs_span span, struct value v);
-/* Called where scratch may be reset: at the top level, between items. */
+/* The same for a value a symbol is to hold: a string becomes one of
+ * E->strings, given back when the symbol no longer holds it. */
+struct value ev_persist_held(struct ev *E, struct cs_span span,
+			     struct value v);
+/* Pops the top table of the scope, giving back its symbols' strings. */
+void ev_scope_pop(struct ev *E);
+/* Called where scratch may be reset and strings given back freed: at the
+ * top level, between items and statements. */
 void ev_safe_point(struct ev *E);
 /* #ifdef and defined(): an identifier, or an assigned array element. */
 bool ev_is_defined(struct ev *E, const struct ast *n);

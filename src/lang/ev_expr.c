@@ -441,7 +441,7 @@ static void bind_arguments(struct ev *E, const struct ast *call,
 			 nparams, nparams == 1 ? "" : "s", nargs);
 	for (uint32_t i = 0; i < nargs; i++) {
 		const struct ast *a = call->list->v[i];
-		args[i] = ev_persist(E, a->span, ev_expr(E, a));
+		args[i] = ev_persist_held(E, a->span, ev_expr(E, a));
 		if (args[i].type == VT_NONE)
 			ev_error(E, a->span, E->frame, "argument %u has no value",
 				 i + 1);
@@ -508,7 +508,7 @@ void ev_call_macro(struct ev *E, const struct ast *call, const struct ast *m,
 			 m->str);
 	E->depth--;
 	E->frame = saved;
-	scope_pop(&E->scope);
+	ev_scope_pop(E);
 }
 
 /* (#if (c) A #else B #end): the branch taken must leave one value. */

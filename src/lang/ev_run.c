@@ -60,18 +60,20 @@ void ev_tick(struct ev *E, struct cs_span span)
 	ev_check_memory(E, span, 0);
 }
 
+/* The memory scratch takes: blocks, not what was handed out of them. */
 static size_t scratch_bytes(const struct ev *E)
 {
-	size_t n = E->scratch.used_bytes;
+	size_t n = E->scratch.block_bytes;
 	for (const struct ev_retired *r = E->retired; r; r = r->next)
-		n += r->arena.used_bytes;
+		n += r->arena.block_bytes;
 	return n;
 }
 
 void ev_check_memory(struct ev *E, struct cs_span span, size_t more)
 {
-	size_t used = E->perm->used_bytes + E->parse.used_bytes +
-		      scratch_bytes(E) + E->stream_heap + E->reserved;
+	size_t used = E->perm->block_bytes + E->parse.block_bytes +
+		      scratch_bytes(E) + E->strings.bytes + E->stream_heap +
+		      E->reserved;
 	if (more > E->memory_limit || used > E->memory_limit - more)
 		ev_error(E, span, E->frame,
 			 "evaluation needs more than %zu MiB of memory (the "
@@ -104,6 +106,30 @@ struct value ev_persist(struct ev *E, struct cs_span span, struct value v)
 	return v;
 }
 
+struct value ev_persist_held(struct ev *E, struct cs_span span,
+			     struct value v)
+{
+	if (v.type != VT_STRING)
+		return ev_persist(E, span, v);
+	ev_check_memory(E, span, value_own_bytes(&v));
+	return value_own(&E->strings, v);
+}
+
+/* s no longer holds its value: replaced, undefined or popped. */
+static void drop_value(struct ev *E, struct sym *s)
+{
+	if (s->kind == SYM_VALUE)
+		value_release(&E->strings, &s->val);
+}
+
+void ev_scope_pop(struct ev *E)
+{
+	struct scope_table *t = &E->scope.tables[E->scope.ntables - 1];
+	for (size_t i = 0; i < t->nsyms; i++)
+		drop_value(E, &t->syms[i]);
+	scope_pop(&E->scope);
+}
+
 /* Scratch is dropped once it holds this much: often enough to bound it,
  * seldom enough that the heap does not shrink and regrow per object.  A
  * sanitizer build may define it as 0 to drop scratch at every chance. */
@@ -114,13 +140,15 @@ struct value ev_persist(struct ev *E, struct cs_span span, struct value v)
 /* Safe because nothing on the C stack points into scratch when the top
  * level is between items: directives keep only floats across their bodies
  * (#for bounds, the #switch value), macro arguments are persisted before
- * the body runs, and while a block or a macro used as a value collects
+ * the body runs (so are the names of includes in progress), and while a block or a macro used as a value collects
  * items (collecting > 0) nothing is dropped. */
 void ev_safe_point(struct ev *E)
 {
-	if (E->collecting || scratch_bytes(E) < SCRATCH_RESET_BYTES)
+	if (E->collecting)
 		return;
-	ev_drop_scratch(E);
+	value_collect(&E->strings);
+	if (scratch_bytes(E) >= SCRATCH_RESET_BYTES)
+		ev_drop_scratch(E);
 }
 
 void ev_drop_scratch(struct ev *E)
@@ -364,11 +392,12 @@ static void run_declare(struct ev *E, const struct ast *n)
 		return;
 	}
 	check_declarable(E, n, scope_find(&E->scope, n->str));
-	v = ev_persist(E, n->span, v);
+	v = ev_persist_held(E, n->span, v);
 	struct sym *s = n->op ? scope_slot(&E->scope, E->scope.ntables - 1, n->str)
 			      : scope_declare_slot(&E->scope, n->str);
 	if (s->kind == SYM_MACRO)
 		check_declarable(E, n, s);
+	drop_value(E, s);
 	s->kind = SYM_VALUE;
 	s->val = v;
 	s->deprecated = n->b;
@@ -418,6 +447,9 @@ static void run_undef(struct ev *E, const struct ast *n)
 	if (builtin_is_reserved(n->str))
 		ev_error(E, n->span, E->frame,
 			 "'%s' is a builtin and cannot be undefined", n->str);
+	struct sym *s = scope_find(&E->scope, n->str);
+	if (s)
+		drop_value(E, s);
 	if (!scope_undef(&E->scope, n->str))
 		ev_warning(E, n->span, "#undef of '%s', which is not defined",
 			   n->str);
@@ -442,6 +474,7 @@ static void set_for_variable(struct ev *E, const struct ast *n, double v)
 	if (s->kind == SYM_MACRO)
 		ev_error(E, n->span, E->frame,
 			 "'%s' is a macro and cannot be a loop variable", n->str);
+	drop_value(E, s);
 	s->kind = SYM_VALUE;
 	s->val = value_float(v);
 }
@@ -682,6 +715,7 @@ static uint32_t declare_layers(struct ev *E, const struct ast_list *list,
 					   n->str)
 			      : scope_declare_slot(&E->scope, n->str);
 	check_declarable(E, n, s);
+	drop_value(E, s);
 	s->kind = SYM_VALUE;
 	s->val = value_ptr(VT_UNSUPPORTED, list->v[i + 1]);
 	s->deprecated = n->b;
@@ -705,6 +739,8 @@ bool ev_run(struct ev *E, const struct ast_list *list, struct item_list *out)
 			i += declare_layers(E, list, i);
 		else if (run_node(E, list->v[i], out))
 			return true;
+		if (!out)
+			ev_safe_point(E);
 	}
 	return false;
 }
@@ -765,11 +801,13 @@ void ev_run_file(struct ev *E, const char *name, struct cs_span at,
 			 E->recursion_limit);
 	ev_tick(E, at);
 	const struct ast_list *items = read_include(E, name, at);
+	/* the include may free the string or scratch name was in */
+	name = arena_strdup(&E->parse, name);
 	E->depth++;
 	scope_push(&E->scope);
 	if (ev_run(E, items, out))
 		ev_error(E, at, E->frame,
 			 "#break outside #switch, #while or #for in '%s'", name);
-	scope_pop(&E->scope);
+	ev_scope_pop(E);
 	E->depth--;
 }

@@ -277,6 +277,7 @@ static void ev_init(struct ev *E, const struct eval_options *opt,
 	E->perm = &scene->arena;
 	arena_init(&E->parse);
 	arena_init(&E->scratch);
+	value_strings_init(&E->strings);
 	scope_init(&E->scope);
 	E->work_limit = opt->loop_limit > 0 ? opt->loop_limit
 					     : EVAL_DEFAULT_LOOP_LIMIT;
@@ -295,8 +296,10 @@ static void ev_fini(struct ev *E)
 {
 	ev_access_fini(E);
 	scope_fini(&E->scope);
+	value_strings_fini(&E->strings);
 	arena_fini(&E->parse);
 	ev_drop_scratch(E);
+	arena_fini(&E->scratch);	/* and the blocks reset kept */
 	cs_free(E->rand_streams);
 }
 

@@ -4,6 +4,8 @@
  */
 #include "cscene.h"
 
+#include <assert.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "lang/value.h"
@@ -87,10 +89,89 @@ static struct value_array *persist_array(struct arena *arena,
 struct value value_persist(struct arena *arena, struct value v)
 {
 	if (v.type == VT_STRING)
-		v.u.s = arena_strdup(arena, v.u.s);
+		v.u.s = arena_strdup(arena, v.u.s), v.n = 0;
 	else if (v.type == VT_ARRAY)
 		v.u.arr = persist_array(arena, v.u.arr);
 	return v;
+}
+
+/* ---------------------------------------------------------- owned strings */
+
+struct value_owned {
+	struct value_owned *prev, *next;	/* in live, or next in dead */
+	size_t bytes;
+	char s[];
+};
+
+void value_strings_init(struct value_strings *vs)
+{
+	vs->live = vs->dead = NULL;
+	vs->bytes = 0;
+}
+
+static void free_list(struct value_strings *vs, struct value_owned *o)
+{
+	while (o) {
+		struct value_owned *next = o->next;
+		vs->bytes -= o->bytes;
+		cs_free(o);
+		o = next;
+	}
+}
+
+void value_strings_fini(struct value_strings *vs)
+{
+	free_list(vs, vs->live);
+	free_list(vs, vs->dead);
+	assert(vs->bytes == 0);
+	value_strings_init(vs);
+}
+
+size_t value_own_bytes(const struct value *v)
+{
+	return v->type == VT_STRING
+		       ? sizeof(struct value_owned) + strlen(v->u.s) + 1 : 0;
+}
+
+struct value value_own(struct value_strings *vs, struct value v)
+{
+	assert(v.type == VT_STRING);
+	size_t bytes = value_own_bytes(&v);
+	struct value_owned *o = cs_malloc(bytes);
+	memcpy(o->s, v.u.s, bytes - sizeof *o);
+	o->bytes = bytes;
+	o->prev = NULL;
+	o->next = vs->live;
+	if (vs->live)
+		vs->live->prev = o;
+	vs->live = o;
+	vs->bytes += bytes;
+	v.u.s = o->s;
+	v.n = VALUE_OWNED;
+	return v;
+}
+
+void value_release(struct value_strings *vs, const struct value *v)
+{
+	if (v->type != VT_STRING || v->n != VALUE_OWNED)
+		return;
+	struct value_owned *o = (struct value_owned *)
+		(v->u.s - offsetof(struct value_owned, s));
+	if (o->prev)
+		o->prev->next = o->next;
+	else
+		vs->live = o->next;
+	if (o->next)
+		o->next->prev = o->prev;
+	o->prev = NULL;
+	o->next = vs->dead;
+	vs->dead = o;
+}
+
+void value_collect(struct value_strings *vs)
+{
+	free_list(vs, vs->dead);
+	vs->dead = NULL;
 }
 
 void value_promote(const struct value *v, int n, double out[5])

@@ -32,7 +32,9 @@ struct value_array;
 
 struct value {
 	enum value_type type;
-	int n;			/* VT_VECTOR: 2..5 components */
+	/* VT_VECTOR: 2..5 components; VT_STRING: VALUE_OWNED when u.s is a
+	 * string of a value_strings (a copy of the value shares it) */
+	int n;
 	union {
 		double f;
 		double v[5];
@@ -43,6 +45,7 @@ struct value {
 };
 
 #define VALUE_MAX_DIMS 5
+#define VALUE_OWNED 1
 
 struct value_array {
 	int ndims;
@@ -67,6 +70,29 @@ const char *value_type_name(const struct value *v);
  * (strings and arrays are copied deep into arena; scene things are
  * already permanent).  Returns the copy. */
 struct value value_persist(struct arena *arena, struct value v);
+
+/* The strings that symbols hold, each a heap block of its own, so that a
+ * string replaced is given back: kept in the scene arena, every step of
+ * S = concat(S, ...) in a loop stayed for good.  A string released may
+ * still be in values in flight (an argument evaluated before a macro call
+ * redeclared its symbol), so it is freed only by value_collect, which the
+ * evaluator calls where no such value exists. */
+struct value_strings {
+	struct value_owned *live, *dead;
+	size_t bytes;		/* of the live and the dead ones */
+};
+
+void value_strings_init(struct value_strings *vs);
+/* Frees every string, live or dead. */
+void value_strings_fini(struct value_strings *vs);
+/* A copy of the string v that lives until released, as a VALUE_OWNED
+ * value; what it takes of memory, for a budget checked before. */
+struct value value_own(struct value_strings *vs, struct value v);
+size_t value_own_bytes(const struct value *v);
+/* v, a value a symbol held, is no longer held: a VALUE_OWNED string is
+ * freed at the next value_collect.  Other values are left alone. */
+void value_release(struct value_strings *vs, const struct value *v);
+void value_collect(struct value_strings *vs);
 
 /* Components as a 5-vector: floats fill every component (POV-Ray's
  * promotion), vectors are padded with zeros. */

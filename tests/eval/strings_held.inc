@@ -1,0 +1,3 @@
+#declare N = concat("in", "cluded");
+#local L = N;
+#debug concat(L, "\n")
