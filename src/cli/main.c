@@ -276,5 +276,12 @@ int main(int argc, char **argv)
 	else if (status < 0)
 		status = 0;
 	cli_options_fini(&o);
+	/* a dump or --help lost on a full disk or a closed stdout is an I/O
+	 * error, as a lost image is (issue 18) */
+	if (fflush(stdout) != 0 || ferror(stdout)) {
+		diag_plain(DIAG_ERROR, "cannot write standard output: %s",
+			   strerror(errno));
+		status = EXIT_USAGE;
+	}
 	return status;
 }

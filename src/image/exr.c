@@ -32,14 +32,20 @@ struct exr_io {
 	char *why;
 };
 
+/* The context being written or read on this thread.  OpenEXRCore 3.1
+ * calls the error handler with the context's lock held, and
+ * exr_get_user_data takes that lock again: a write error (a full disk,
+ * ulimit -f) hung for ever in on_error (issue 18). */
+static _Thread_local struct exr_io *current_io;
+
 static void on_error(exr_const_context_t ctx, exr_result_t code,
 		     const char *msg)
 {
-	void *user = NULL;
+	struct exr_io *io = current_io;
+	(void)ctx;
 	(void)code;
-	if (exr_get_user_data(ctx, &user) != EXR_ERR_SUCCESS || !user)
+	if (!io)
 		return;
-	struct exr_io *io = user;
 	if (!io->why[0])	/* the first message is the cause */
 		snprintf(io->why, IMAGE_WHY_MAX, "%s", msg);
 }
@@ -206,6 +212,7 @@ bool image_exr_write(struct afile *af, const struct film *f, bool half,
 	init.write_fn = on_write;
 	why[0] = '\0';
 	exr_context_t ctx = NULL;
+	current_io = &io;
 	exr_result_t rv = exr_start_write(&ctx, af->path,
 					  EXR_WRITE_FILE_DIRECTLY, &init);
 	if (rv == EXR_ERR_SUCCESS)
@@ -216,6 +223,7 @@ bool image_exr_write(struct afile *af, const struct film *f, bool half,
 		rv = write_chunks(ctx, f, half);
 	/* exr_finish writes the chunk offset table, so its result counts. */
 	exr_result_t fin = exr_finish(&ctx);
+	current_io = NULL;
 	if (rv == EXR_ERR_SUCCESS)
 		rv = fin;
 	keep_reason(why, rv);
@@ -379,10 +387,12 @@ bool image_exr_read(const char *path, struct film *f, char why[IMAGE_WHY_MAX])
 	init.size_fn = on_size;
 	why[0] = '\0';
 	exr_context_t ctx = NULL;
+	current_io = &io;
 	exr_result_t rv = exr_start_read(&ctx, path, &init);
 	if (rv == EXR_ERR_SUCCESS)
 		rv = read_part(ctx, f, why);
 	exr_finish(&ctx);
+	current_io = NULL;
 	close(io.fd);
 	keep_reason(why, rv);
 	return rv == EXR_ERR_SUCCESS;
