@@ -26,6 +26,9 @@ struct cs_source {
 	/* Where this source was included from; NULL for the main file. */
 	const struct cs_source *parent;
 	uint32_t parent_offset;	/* byte offset of the #include in parent */
+	/* A file read only because --allow-read let it (it may be anything,
+	 * /etc/shadow): messages quote the offending token, not its lines. */
+	bool quote_token_only;
 };
 
 /* A byte range [start, end) of a source: every token and AST node has one. */

@@ -82,9 +82,36 @@ static int quoted_byte(char c)
 	return c == '\t' || (unsigned char)c >= ' ' ? c : '?';
 }
 
+/* Longest token quoted from a source that quotes tokens only. */
+#define TOKEN_QUOTE_MAX_BYTES 40
+
+/* "   12 | ...Glas..." and its caret: the span's first line, cut. */
+static void quote_token(const struct cs_span *span)
+{
+	const struct cs_source *src = span->src;
+	uint32_t start = span->start > src->len ? (uint32_t)src->len : span->start;
+	uint32_t end = start;
+	while (end < src->len && end < span->end && src->text[end] != '\n' &&
+	       end - start < TOKEN_QUOTE_MAX_BYTES)
+		end++;
+	unsigned line, col;
+	diag_line_col(src, start, &line, &col);
+	fprintf(out(), "%5u | ...", line);
+	for (uint32_t i = start; i < end; i++)
+		fputc(quoted_byte(src->text[i]), out());
+	fputs("...\n      |    ^", out());
+	for (uint32_t i = start + 1; i < end; i++)
+		fputc('~', out());
+	fputc('\n', out());
+}
+
 /* "   12 |   texture { Glas }" and "      |             ^~~~" */
 static void quote_source(const struct cs_span *span)
 {
+	if (span->src->quote_token_only) {
+		quote_token(span);
+		return;
+	}
 	const struct cs_source *src = span->src;
 	uint32_t start = span->start > src->len ? (uint32_t)src->len : span->start;
 	uint32_t bol = start, eol = start;

@@ -101,6 +101,7 @@ struct ev {
 	const struct eval_options *opt;
 	char **read_roots;	/* realpaths a scene may read under (ev_access.c) */
 	size_t nread_roots, read_roots_cap;
+	size_t nown_roots;	/* the first: not from --allow-read */
 	struct arena *perm;	/* the scene arena: values that outlive items */
 	struct arena parse;	/* ASTs of every file read, kept for macros */
 	struct arena scratch;	/* evaluated items and temporaries */
@@ -268,6 +269,9 @@ void ev_access_init(struct ev *E, const char *scene);
 void ev_access_fini(struct ev *E);
 /* Whether path (resolved with realpath) lies under one of them. */
 bool ev_may_read(const struct ev *E, const char *path);
+/* Whether path is under the scene's directory, the current one or the
+ * include path: not only a file --allow-read lets the scene read. */
+bool ev_is_own_file(const struct ev *E, const char *path);
 
 /* ----------------------------------------- transforms (ev_xform.c) */
 /* When the item at c is a transform (translate rotate scale matrix

@@ -40,6 +40,7 @@ void ev_access_init(struct ev *E, const char *scene)
 	add_root(E, ".");
 	for (size_t i = 0; i < E->opt->ninclude_dirs; i++)
 		add_root(E, E->opt->include_dirs[i]);
+	E->nown_roots = E->nread_roots;
 	for (size_t i = 0; i < E->opt->nread_dirs; i++)
 		add_root(E, E->opt->read_dirs[i]);
 }
@@ -60,7 +61,8 @@ static bool is_under(const char *path, const char *root)
 	       (path[n] == '/' || path[n] == '\0' || (n == 1 && *root == '/'));
 }
 
-bool ev_may_read(const struct ev *E, const char *path)
+/* Whether path is under one of the first n roots. */
+static bool is_under_roots(const struct ev *E, const char *path, size_t n)
 {
 	char *real = realpath(path, NULL);
 	/* a file that does not resolve cannot be read either: let the read
@@ -68,8 +70,18 @@ bool ev_may_read(const struct ev *E, const char *path)
 	if (!real)
 		return true;
 	bool ok = false;
-	for (size_t i = 0; i < E->nread_roots && !ok; i++)
+	for (size_t i = 0; i < n && !ok; i++)
 		ok = is_under(real, E->read_roots[i]);
 	free(real);
 	return ok;
+}
+
+bool ev_is_own_file(const struct ev *E, const char *path)
+{
+	return is_under_roots(E, path, E->nown_roots);
+}
+
+bool ev_may_read(const struct ev *E, const char *path)
+{
+	return is_under_roots(E, path, E->nread_roots);
 }

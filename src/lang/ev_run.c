@@ -777,10 +777,14 @@ static const struct ast_list *read_include(struct ev *E, const char *name,
 			 "outside the scene's directory, the current one and the "
 			 "include path (see --allow-read)", name);
 	}
+	bool own = ev_is_own_file(E, path);
 	const struct cs_source *src =
 		source_from_file(E->perm, path, at.src, at.start);
 	int e = errno;
 	cs_free(path);
+	/* made by source_from_file in perm, and not yet shared */
+	if (src && !own)
+		((struct cs_source *)src)->quote_token_only = true;
 	if (!src)
 		ev_error(E, at, E->frame, "cannot read include file '%s': %s",
 			 name, e == ENODEV ? "it is not a regular file"

@@ -89,6 +89,21 @@ expect_status 1
 LC_ALL=de_DE.UTF-8 LC_NUMERIC=de_DE.UTF-8 "$CSCENE" --dump-scene -D R=1.5 s.csc >de.txt 2>stderr
 cmp -s c.txt de.txt || die "the locale changed the scene"
 
+# a file read only through --allow-read is quoted by its token, never by
+# its lines; the scene's own include still is by its line
+mkdir secret scene
+printf 'root:*:20228:0:99999:7:::\n' >secret/shadow
+echo '#include "../secret/shadow"' >scene/s.csc
+cd scene || exit 1	# the current directory may be read anyway
+run --check --allow-read ../secret s.csc
+cd .. || exit 1
+expect_status 1; expect_stderr "    1 | ...:..."
+grep -q 20228 stderr && die "the file's line was quoted"
+printf 'root:*:20228:0\n' >scene/own.inc
+echo '#include "own.inc"' >scene/o.csc
+run --check scene/o.csc
+expect_status 1; expect_stderr "    1 | root:*:20228:0"
+
 # a directory or an empty file as the scene
 run --check .
 expect_status 2; expect_stderr "it is a directory"
