@@ -499,7 +499,7 @@ static void t_any_input_is_survived(void **state)
 		arena_init(&a);
 		char *text = arena_memdup(&a, buf, n + 1);
 		text[n] = '\0';
-		struct cs_source src = { "fuzz", text, n, NULL, 0 };
+		struct cs_source src = { "fuzz", text, n, NULL, 0, false };
 		FILE *null = fopen("/dev/null", "w");
 		diag_set_stream(null);
 		int nerr = -1;
