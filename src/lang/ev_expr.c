@@ -75,8 +75,14 @@ static struct value identifier(struct ev *E, const struct ast *n)
 static struct value matrix_literal(struct ev *E, const struct ast *n)
 {
 	double c[12];
-	for (int i = 0; i < 12; i++)
+	for (int i = 0; i < 12; i++) {
 		c[i] = ev_float(E, n->list->v[i], "matrix element");
+		/* beyond float's range the determinant test says "singular" */
+		if (fabs(c[i]) > 1e38)
+			ev_error(E, n->list->v[i]->span, E->frame, "matrix "
+				 "element %g is out of range (more than 1e38)",
+				 c[i]);
+	}
 	struct xform *xf = ARENA_NEW(E->perm, struct xform);
 	if (!xf_from_pov_matrix(c, xf))
 		ev_error(E, n->span, E->frame, "the matrix is singular");
