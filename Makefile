@@ -141,8 +141,9 @@ clean:
 FUZZ_SAN = -fsanitize=address,undefined -fno-sanitize-recover=all
 fuzz:
 	$(MAKE) BUILD=build-fuzz CC=clang WARN=-std=c11 CFLAGS="-g -O1 -fsanitize=fuzzer-no-link $(FUZZ_SAN)" build-fuzz/libcscene.a
-	clang $(CPPFLAGS) -g -O1 -fsanitize=fuzzer $(FUZZ_SAN) -o build-fuzz/fuzz_eval \
-	    tests/fuzz/fuzz_eval.c build-fuzz/libcscene.a $(LDLIBS)
+	for h in fuzz_eval fuzz_render; do \
+	    clang $(CPPFLAGS) -g -O1 -fsanitize=fuzzer $(FUZZ_SAN) -o build-fuzz/$$h \
+	        tests/fuzz/$$h.c build-fuzz/libcscene.a $(LDLIBS) || exit 1; done
 .PHONY: fuzz
 
 # The example scenes of scenes/ as gallery/index.html and gallery/contact.png,

@@ -1,5 +1,5 @@
 #!/bin/sh
-# make_corpus.sh: the seed corpus and the dictionary of the fuzz_eval harness.
+# make_corpus.sh: the seed corpus and the dictionary of the fuzz harnesses.
 #
 #   tests/fuzz/make_corpus.sh [OUT]	(OUT: build-fuzz by default)
 #
@@ -15,6 +15,7 @@ cd "$(dirname "$0")/../.."
 out=${1:-build-fuzz}
 mkdir -p "$out/seeds"
 for f in tests/parse/*.csc tests/eval/*.csc tests/errors/*.csc \
+	 tests/render/*.csc tests/analytic/*.csc tests/bugs/*.csc scenes/*.csc \
 	 stdlib/*.inc stdlib/*.csc /usr/share/povray-3.7/include/*.inc; do
 	[ -e "$f" ] || continue
 	cp "$f" "$out/seeds/$(echo "$f" | tr / _)"
