@@ -104,9 +104,11 @@ struct ev {
 	size_t nwrite_roots;	/* the first of them, where it may write */
 	struct ev_file *files;	/* open #fopen files (ev_file.c) */
 	size_t nfiles, files_cap;
+	size_t nown_roots;	/* the first: not from --allow-read */
 	struct arena *perm;	/* the scene arena: values that outlive items */
 	struct arena parse;	/* ASTs of every file read, kept for macros */
 	struct arena scratch;	/* evaluated items and temporaries */
+	struct value_strings strings;	/* the strings symbols hold */
 	struct ev_retired *retired;	/* more scratch, dropped with it */
 	struct ev_streamed *streamed;	/* streamed blocks open (ev_mesh.c) */
 	size_t stream_heap;	/* bytes of their arrays on the heap */
@@ -181,7 +183,14 @@ void ev_tick(struct ev *E, struct cs_span span);
 void ev_check_memory(struct ev *E, struct cs_span span, size_t more);
 /* value_persist into perm, within the memory budget. */
 struct value ev_persist(struct ev *E, struct cs_span span, struct value v);
-/* Called where scratch may be reset: at the top level, between items. */
+/* The same for a value a symbol is to hold: a string becomes one of
+ * E->strings, given back when the symbol no longer holds it. */
+struct value ev_persist_held(struct ev *E, struct cs_span span,
+			     struct value v);
+/* Pops the top table of the scope, giving back its symbols' strings. */
+void ev_scope_pop(struct ev *E);
+/* Called where scratch may be reset and strings given back freed: at the
+ * top level, between items and statements. */
 void ev_safe_point(struct ev *E);
 /* #ifdef and defined(): an identifier, or an assigned array element. */
 bool ev_is_defined(struct ev *E, const struct ast *n);
@@ -280,6 +289,9 @@ bool ev_is_file_directive(enum kw k);
 void ev_file_directive(struct ev *E, const struct ast *n);
 /* Closes the files a scene left open. */
 void ev_files_close(struct ev *E);
+/* Whether path is under the scene's directory, the current one or the
+ * include path: not only a file --allow-read lets the scene read. */
+bool ev_is_own_file(const struct ev *E, const char *path);
 
 /* ----------------------------------------- transforms (ev_xform.c) */
 /* When the item at c is a transform (translate rotate scale matrix

@@ -75,8 +75,14 @@ static struct value identifier(struct ev *E, const struct ast *n)
 static struct value matrix_literal(struct ev *E, const struct ast *n)
 {
 	double c[12];
-	for (int i = 0; i < 12; i++)
+	for (int i = 0; i < 12; i++) {
 		c[i] = ev_float(E, n->list->v[i], "matrix element");
+		/* beyond float's range the determinant test says "singular" */
+		if (fabs(c[i]) > 1e38)
+			ev_error(E, n->list->v[i]->span, E->frame, "matrix "
+				 "element %g is out of range (more than 1e38)",
+				 c[i]);
+	}
 	struct xform *xf = ARENA_NEW(E->perm, struct xform);
 	if (!xf_from_pov_matrix(c, xf))
 		ev_error(E, n->span, E->frame, "the matrix is singular");
@@ -464,7 +470,7 @@ static void bind_arguments(struct ev *E, const struct ast *call,
 			 nparams, nparams == 1 ? "" : "s", nargs);
 	for (uint32_t i = 0; i < nargs; i++) {
 		const struct ast *a = call->list->v[i];
-		args[i] = ev_persist(E, a->span, ev_expr(E, a));
+		args[i] = ev_persist_held(E, a->span, ev_expr(E, a));
 		if (args[i].type == VT_NONE)
 			ev_error(E, a->span, E->frame, "argument %u has no value",
 				 i + 1);
@@ -531,7 +537,7 @@ void ev_call_macro(struct ev *E, const struct ast *call, const struct ast *m,
 			 m->str);
 	E->depth--;
 	E->frame = saved;
-	scope_pop(&E->scope);
+	ev_scope_pop(E);
 }
 
 /* (#if (c) A #else B #end): the branch taken must leave one value. */
