@@ -298,32 +298,22 @@ const struct shape_ops mesh_faces_shape = {
 	.face_texture = mesh_face_texture,
 };
 
-const struct sc_kind mesh_kind = {
-	.name = "mesh",
-	.kind = OBJ_MESH,
-	.hierarchy = true,
-	.extent = mesh_extent,
-	.dump = mesh_dump,
-	.export_pov = mesh_export,
-	.own_item = mesh_own_item,
-	.smooth_faces = mesh_smooth_faces,
-	.face_textures = mesh_face_textures,
-	.set_face_textures = mesh_set_face_textures,
-	.shape = &mesh_faces_shape,
-	WORDS(mesh_words),
-};
+/* mesh and mesh2 are one kind of object spelt two ways: the rows differ
+ * only in the keyword and the sections each block takes. */
+#define MESH_ROW(NAME, SECTIONS) { \
+	.name = NAME, \
+	.kind = OBJ_MESH, \
+	.hierarchy = true, \
+	.extent = mesh_extent, \
+	.dump = mesh_dump, \
+	.export_pov = mesh_export, \
+	.own_item = mesh_own_item, \
+	.smooth_faces = mesh_smooth_faces, \
+	.face_textures = mesh_face_textures, \
+	.set_face_textures = mesh_set_face_textures, \
+	.shape = &mesh_faces_shape, \
+	WORDS(SECTIONS), \
+}
 
-const struct sc_kind mesh2_kind = {
-	.name = "mesh2",
-	.kind = OBJ_MESH,
-	.hierarchy = true,
-	.extent = mesh_extent,
-	.dump = mesh_dump,
-	.export_pov = mesh_export,
-	.own_item = mesh_own_item,
-	.smooth_faces = mesh_smooth_faces,
-	.face_textures = mesh_face_textures,
-	.set_face_textures = mesh_set_face_textures,
-	.shape = &mesh_faces_shape,
-	WORDS(mesh2_words),
-};
+const struct sc_kind mesh_kind = MESH_ROW("mesh", mesh_words);
+const struct sc_kind mesh2_kind = MESH_ROW("mesh2", mesh2_words);

@@ -13,19 +13,17 @@
 #include "cscene.h"
 
 #include <stdint.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "accel/world.h"
-#include "base/alloc.h"
 #include "base/diag.h"
 #include "image/film.h"
 #include "lang/eval.h"
-#include "lang/parse.h"
 #include "render/render.h"
 #include "scene/scene.h"
+
+#include "fuzz_scene.h"
 
 int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -35,8 +33,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 #define FUZZ_LIGHT_DEPTH 4
 #define FUZZ_AREA_SIZE 3
 #define FUZZ_TRACE_LEVEL 5
-
-static char scene_path[64];
 
 static const struct eval_options fuzz_options = {
 	.include_dirs = NULL,
@@ -49,49 +45,12 @@ static const struct eval_options fuzz_options = {
 	.image_height = FUZZ_SIDE,
 };
 
-static void remove_scene_file(void)
-{
-	unlink(scene_path);
-}
-
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
 	(void)argc;
 	(void)argv;
-	FILE *null = fopen("/dev/null", "w");
-	if (!null) {
-		perror("fuzz_render: /dev/null");
-		exit(1);
-	}
-	diag_set_stream(null);
-	snprintf(scene_path, sizeof scene_path, "/dev/shm/fuzz_render.%ld.csc",
-		 (long)getpid());
-	atexit(remove_scene_file);
+	fuzz_scene_init("fuzz_render");
 	return 0;
-}
-
-static bool write_scene(const uint8_t *data, size_t size)
-{
-	FILE *f = fopen(scene_path, "wb");
-	if (!f)
-		return false;
-	bool ok = fwrite(data, 1, size, f) == size;
-	return fclose(f) == 0 && ok;
-}
-
-/* Parsing from memory first skips the file for the many inputs that do
- * not parse (a source must end in a NUL, so a copy). */
-static bool parses(const uint8_t *data, size_t size)
-{
-	struct arena arena;
-	arena_init(&arena);
-	char *text = arena_alloc(&arena, size + 1);
-	memcpy(text, data, size);
-	struct cs_source src = { .path = "fuzz.csc", .text = text, .len = size };
-	int nerr = 0;
-	parse_source(&arena, &src, &nerr);
-	arena_fini(&arena);
-	return nerr == 0;
 }
 
 static void cut_down(struct sc_scene *s)

@@ -30,6 +30,7 @@
 
 #define TEST_SEED 88172645463325252ull
 #include "test_random.h"
+#include "test_shapes.h"
 
 #define assert_near(a, b, tol) \
 	assert_true(fabs((double)(a) - (double)(b)) <= (tol))
@@ -128,18 +129,6 @@ static bool hit(const struct shape *s, struct vec3 o, struct vec3 d,
 }
 
 /* All hits along the ray, in order. */
-static int all_hits(const struct shape *s, struct vec3 o, struct vec3 d,
-		    struct geom_hit *h, int max)
-{
-	struct geom_ray r = { o, d, 0, INFINITY };
-	int n = 0;
-	while (n < max && shape_intersect(s, &r, &h[n])) {
-		r.tmin = h[n].t;
-		n++;
-	}
-	return n;
-}
-
 static void assert_vec_near(struct vec3 a, struct vec3 b, double tol)
 {
 	assert_near(a.x, b.x, tol);

@@ -27,6 +27,7 @@
 
 #define TEST_SEED 4485122389441ull
 #include "test_random.h"
+#include "test_shapes.h"
 
 #define assert_near(a, b, tol) \
 	assert_true(fabs((double)(a) - (double)(b)) <= (tol))
@@ -49,18 +50,6 @@ static struct shape *make(const struct sc_object *o)
 	struct shape *s = ARENA_NEW(&arena, struct shape);
 	assert_true(shape_init_primitive(s, o, &arena));
 	return s;
-}
-
-static int all_hits(const struct shape *s, struct vec3 o, struct vec3 d,
-		    struct geom_hit *h, int max)
-{
-	struct geom_ray r = { o, d, 0, INFINITY };
-	int n = 0;
-	while (n < max && shape_intersect(s, &r, &h[n])) {
-		r.tmin = h[n].t;
-		n++;
-	}
-	return n;
 }
 
 /* quadric { <1, 1, 1>, 0, 0, -4 }: the sphere of radius 2, in order 2's

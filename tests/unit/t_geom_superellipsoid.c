@@ -22,6 +22,7 @@
 
 #define TEST_SEED 99120455311ull
 #include "test_random.h"
+#include "test_shapes.h"
 
 #define assert_near(a, b, tol) \
 	assert_true(fabs((double)(a) - (double)(b)) <= (tol))
@@ -38,18 +39,6 @@ static struct shape *make(double e, double n)
 	struct shape *s = ARENA_NEW(&arena, struct shape);
 	assert_true(shape_init_primitive(s, o, &arena));
 	return s;
-}
-
-static int all_hits(const struct shape *s, struct vec3 o, struct vec3 d,
-		    struct geom_hit *h, int max)
-{
-	struct geom_ray r = { o, d, 0, INFINITY };
-	int n = 0;
-	while (n < max && shape_intersect(s, &r, &h[n])) {
-		r.tmin = h[n].t;
-		n++;
-	}
-	return n;
 }
 
 static void t_sphere(void **state)
