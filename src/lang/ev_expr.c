@@ -97,7 +97,7 @@ static bool is_poly_count(uint32_t k)
 }
 
 /* poly { N, <c, c, ...> }: the coefficients become a one-dimensional
- * array of floats, which the kind's read hook takes (geom/poly_surface.c). */
+ * array of floats, which the kind's read hook takes (geom/polynomial.c). */
 static struct value coefficient_list(struct ev *E, const struct ast *n)
 {
 	struct value_array *a = ARENA_NEW(&E->scratch, struct value_array);
