@@ -11,6 +11,11 @@
 #include "base/alloc.h"
 #include "base/parallel.h"
 
+/* glibc sizes a thread's stack by ulimit -s, so a user's small limit
+ * would crash a deep trace; every worker gets this much (address space
+ * only: pages are touched as the stack grows). */
+#define PARALLEL_STACK_BYTES (16u << 20)
+
 struct run {
 	const struct parallel *p;
 	size_t njobs;
@@ -51,8 +56,8 @@ static int start(struct thread *th, struct run *r, int first, int n)
 {
 	pthread_attr_t attr;
 	pthread_attr_init(&attr);
-	if (r->p->stack_bytes)
-		pthread_attr_setstacksize(&attr, r->p->stack_bytes);
+	pthread_attr_setstacksize(&attr, r->p->stack_bytes ? r->p->stack_bytes
+				  : PARALLEL_STACK_BYTES);
 	int started = 0;
 	for (; started < n; started++) {
 		struct thread *t = &th[started];

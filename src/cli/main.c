@@ -8,6 +8,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -316,6 +317,40 @@ static void catch_interrupts(void)
 	signal(SIGPIPE, SIG_IGN);
 }
 
+/* The evaluator recurses as deep as the scene nests (its budgets: 1000
+ * AST levels, 4 MiB of macro frames) and the main thread's stack is
+ * whatever ulimit -s says, 256 KiB on some systems; so the run gets a
+ * thread whose stack fits the budgets whatever the limit (address space
+ * only: pages are touched as the stack grows). */
+#define RUN_STACK_BYTES (64u << 20)
+
+struct run_call {
+	const struct cli_options *o;
+	int status;
+};
+
+static void *run_thread(void *arg)
+{
+	struct run_call *c = arg;
+	c->status = run(c->o);
+	return NULL;
+}
+
+static int run_on_own_stack(const struct cli_options *o)
+{
+	struct run_call c = { o, 0 };
+	pthread_attr_t attr;
+	pthread_t tid;
+	pthread_attr_init(&attr);
+	pthread_attr_setstacksize(&attr, RUN_STACK_BYTES);
+	bool started = pthread_create(&tid, &attr, run_thread, &c) == 0;
+	pthread_attr_destroy(&attr);
+	if (!started)
+		return run(o);	/* no thread to be had: the stack we have */
+	pthread_join(tid, NULL);
+	return c.status;
+}
+
 int main(int argc, char **argv)
 {
 	catch_interrupts();
@@ -323,7 +358,7 @@ int main(int argc, char **argv)
 	struct cli_options o;
 	int status = cli_parse(argc, argv, &o);
 	if (status == 0)
-		status = run(&o);
+		status = run_on_own_stack(&o);
 	else if (status < 0)
 		status = 0;
 	cli_options_fini(&o);
