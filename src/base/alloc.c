@@ -1,6 +1,6 @@
 /*
- * alloc.c: cs_realloc and the arena.  Every heap byte of cscene passes through
- * cs_realloc, so allocation failure can be injected in one place.
+ * alloc.c: cs_realloc, cs_calloc and the arena.  Every heap byte of cscene
+ * passes through one of the two, so allocation failure can be injected there.
  */
 #include "cscene.h"
 
@@ -64,13 +64,24 @@ void *cs_malloc(size_t size)
 	return cs_realloc(NULL, size ? size : 1);
 }
 
+/* calloc itself, not malloc and memset: a large block comes zeroed from
+ * the kernel and its pages are touched only when used (an area light's
+ * 25 M-point grid is 600 MB of address space, not of writes). */
 void *cs_calloc(size_t n, size_t size)
 {
 	if (size && n > SIZE_MAX / size)
 		out_of_memory();
-	void *p = cs_malloc(n * size);
-	memset(p, 0, n * size);
-	return p;
+	if (n == 0 || size == 0)
+		n = size = 1;
+	read_fail_setting();
+	void *q = NULL;
+	if (fail_countdown != 0)
+		q = calloc(n, size);
+	if (fail_countdown > 0)
+		fail_countdown--;
+	if (!q)
+		out_of_memory();
+	return q;
 }
 
 void cs_free(void *p)

@@ -24,6 +24,7 @@
 #include "base/alloc.h"
 #include "render/fog.h"
 #include "render/pattern.h"
+#include "render/render.h"
 #include "render/shade.h"
 #include "render/sky.h"
 #include "render/trace.h"
@@ -45,6 +46,8 @@
 #define IOR_EPSILON 1e-10
 /* POV-Ray subdivides an area light's grid where corners differ more */
 #define AREA_ADAPT_DISTANCE 0.1
+/* area-light shadow rays between two looks at the stop flag */
+#define AREA_STOP_CHECK 4096
 /* Filtered shadows remember this many interiors entered along the way */
 #define MAX_OPEN 8
 #define MAX_SPECTRAL 64
@@ -277,8 +280,16 @@ static struct col3 area_point(struct tracer *t, const struct area_job *job,
 			      int u, int v)
 {
 	int k = u * job->l->sc->area_size2 + v;
-	if (t->area_done[k])
+	if (t->area_stamp[k] == t->area_generation)
 		return t->area_vis[k];
+	/* a 2000 x 2000 light's penumbra costs 4 M shadow rays in one pixel:
+	 * look for a Ctrl-C now and then, the image will not be written */
+	if (++t->area_samples >= AREA_STOP_CHECK) {
+		t->area_samples = 0;
+		t->area_stopping = render_stop_requested();
+	}
+	if (t->area_stopping)
+		return black;
 	cs_real ju = u, jv = v;
 	if (job->l->sc->jitter) {
 		ju += sampler_next(t->smp) - 0.5;
@@ -292,7 +303,7 @@ static struct col3 area_point(struct tracer *t, const struct area_job *job,
 				 shadow_ray(t, job->lambda_nm, job->s, job->l,
 					    dir, dist));
 	t->area_vis[k] = c;
-	t->area_done[k] = true;
+	t->area_stamp[k] = t->area_generation;
 	return c;
 }
 
@@ -314,7 +325,7 @@ static struct col3 area_subset(struct tracer *t, const struct area_job *job,
 		area_point(t, job, u1, v1), area_point(t, job, u2, v1),
 		area_point(t, job, u1, v2), area_point(t, job, u2, v2),
 	};
-	if ((u2 - u1 > 1 || v2 - v1 > 1) &&
+	if ((u2 - u1 > 1 || v2 - v1 > 1) && !t->area_stopping &&
 	    (level < job->l->sc->adaptive || corners_differ(c))) {
 		int ulo = (u1 + u2) / 2, uhi = (u1 + u2 + 1) / 2;
 		int vlo = (v1 + v2) / 2, vhi = (v1 + v2 + 1) / 2;
@@ -332,7 +343,13 @@ static struct col3 area_shadow(struct tracer *t, const struct ray *r,
 			       struct vec3 dir, struct col3 light)
 {
 	int n1 = l->sc->area_size1, n2 = l->sc->area_size2;
-	memset(t->area_done, 0, (size_t)n1 * (size_t)n2 * sizeof *t->area_done);
+	/* a new generation forgets the last shadow's points without clearing
+	 * all n1 x n2 of them at every shading point */
+	if (++t->area_generation == 0) {
+		memset(t->area_stamp, 0, (size_t)t->ts->max_area_points *
+					 sizeof *t->area_stamp);
+		t->area_generation = 1;
+	}
 	struct area_job job = { s, l, v3(0, 0, 0), v3(0, 0, 0), light,
 				r->lambda_nm };
 	light_area_axes(l, dir, &job.axis1, &job.axis2);
@@ -896,15 +913,15 @@ void tracer_init(struct tracer *t, const struct trace_scene *ts)
 	t->ts = ts;
 	size_t n = ts->max_area_points > 0 ? (size_t)ts->max_area_points : 1;
 	t->area_vis = cs_calloc(n, sizeof *t->area_vis);
-	t->area_done = cs_calloc(n, sizeof *t->area_done);
+	t->area_stamp = cs_calloc(n, sizeof *t->area_stamp);
 }
 
 void tracer_fini(struct tracer *t)
 {
 	cs_free(t->area_vis);
-	cs_free(t->area_done);
+	cs_free(t->area_stamp);
 	t->area_vis = NULL;
-	t->area_done = NULL;
+	t->area_stamp = NULL;
 }
 
 void trace_media_at(const struct trace_scene *ts, struct vec3 p,

@@ -63,7 +63,10 @@ struct tracer {
 	struct trace_counters count;
 	int depth;			/* trace_ray's recursion depth */
 	struct col3 *area_vis;		/* area-light grid cache */
-	bool *area_done;
+	uint32_t *area_stamp;		/* area_vis[k] holds this shadow's */
+	uint32_t area_generation;	/* value when its stamp is this */
+	uint32_t area_samples;		/* taken since the last stop check */
+	bool area_stopping;		/* a stop was seen mid-shadow */
 };
 
 /* Prepares the shared state; maps may be NULL.  Lives until

@@ -16,7 +16,7 @@ for sig in INT TERM HUP ALRM USR1; do
 	sleep 0.3
 	kill -$sig $pid
 	start=$(date +%s%N)
-	(sleep 5; kill -KILL $pid 2>/dev/null) &
+	(sleep 5; kill -KILL $pid 2>/dev/null) >/dev/null 2>&1 &
 	watchdog=$!
 	wait $pid
 	status=$?
@@ -34,7 +34,7 @@ for sig in TERM HUP ALRM USR1; do
 	echo "old image" >out.png
 	"$CSCENE" -q -j 2 -W 2000 -H 2000 --no-aa -o out.png bg.csc 2>"$TEST_TMP/stderr" &
 	pid=$!
-	(sleep 30; kill -KILL $pid 2>/dev/null) &
+	(sleep 30; kill -KILL $pid 2>/dev/null) >/dev/null 2>&1 &
 	watchdog=$!
 	for _ in $(seq 2000); do
 		ls -a | grep -q '^\.out\.png\.' && break
@@ -48,6 +48,32 @@ for sig in TERM HUP ALRM USR1; do
 	[ "$(cat out.png)" = "old image" ] || die "SIG$sig during the write: out.png was replaced"
 	no_temp "SIG$sig during the write"
 done
+
+# heavy pixels: a 5000 x 5000 area light's penumbra is 25 M shadow rays in
+# one pixel, and its grid was cleared at every shading point; TERM
+# outlived the render by minutes.  It stops within seconds now (a second
+# on an idle machine; the bound allows for a loaded one).
+cat >area.csc <<'SCENE'
+camera { location <0, 2, -5> look_at 0 }
+light_source { <0, 5, 0> color rgb 1 area_light <4, 0, 0>, <0, 0, 4>, 5000, 5000 }
+plane { y, -1 pigment { rgb 1 } }
+sphere { 0, 1 pigment { rgb <1, 0, 0> } }
+SCENE
+"$CSCENE" -q -j 2 -W 64 -H 48 -o area.png area.csc 2>"$TEST_TMP/stderr" &
+pid=$!
+sleep 2
+kill -TERM $pid
+start=$(date +%s%N)
+(sleep 60; kill -KILL $pid 2>/dev/null) >/dev/null 2>&1 &
+watchdog=$!
+wait $pid
+status=$?
+kill $watchdog 2>/dev/null
+ms=$((($(date +%s%N) - start) / 1000000))
+expect_status 2
+expect_stderr "interrupted: no image written"
+[ $ms -le 5000 ] || die "SIGTERM in heavy pixels: the render took $ms ms to stop"
+[ ! -e area.png ] || die "area.png was written"
 
 # noise, so that a PNG of it is larger than ulimit -f or a pipe's buffer
 cat >noise.csc <<'SCENE'
