@@ -41,6 +41,7 @@
 #include "accel/world.h"
 #include "base/alloc.h"
 #include "base/clock.h"
+#include "base/diag.h"
 #include "geom/geom.h"
 
 /* world_hit_origin: offset = max(OFFSET_RELATIVE * scale, OFFSET_FLOOR)
@@ -325,6 +326,44 @@ static void build_bvh(struct world *w)
 	w->tri_items = NULL;
 }
 
+/* Secondary rays leave a surface world_hit_origin's offset away, and the
+ * offset grows with the coordinates: 2 units at 1e10 from the origin, the
+ * floor's 1e-12 at any scale.  Where it is a visible part of an object,
+ * shadows and reflections on it go wrong (issue 18): say so, at the first
+ * such object. */
+#define PRECISION_WARN_FRACTION 1e-2
+
+static void warn_lost_precision(const struct world *w)
+{
+	size_t n = 0;
+	const struct shape *first = NULL;
+	cs_real first_size = 0, first_at = 0, first_offset = 0;
+	for (size_t i = 0; i < w->nbounded; i++) {
+		const struct shape *s = w->bounded[i];
+		struct aabb b;
+		shape_bounds(s, &b);
+		struct vec3 d = v3_sub(b.hi, b.lo);
+		cs_real size = larger(d.x, larger(d.y, d.z));
+		cs_real at = larger(largest_abs(b.lo), largest_abs(b.hi));
+		cs_real offset = larger(at * OFFSET_RELATIVE, OFFSET_FLOOR);
+		if (!(size > 0) || !s->obj || offset <= PRECISION_WARN_FRACTION * size)
+			continue;
+		if (n++ == 0) {
+			first = s;
+			first_size = size;
+			first_at = at;
+			first_offset = offset;
+		}
+	}
+	if (n)
+		diag_at(DIAG_WARNING, first->obj->span,
+			"this object is %.3g units across at %.3g from the origin, "
+			"where rays leaving a surface start %.3g units off it: its "
+			"shadows and reflections lose precision (%zu object%s so); "
+			"scale the scene up or move it nearer the origin",
+			first_size, first_at, first_offset, n, n == 1 ? "" : "s");
+}
+
 struct world *world_build(const struct sc_scene *scene,
 			  struct world_stats *stats)
 {
@@ -335,6 +374,7 @@ struct world *world_build(const struct sc_scene *scene,
 	for (size_t i = 0; i < scene->nobjects; i++)
 		flatten(w, scene->objects[i], false);
 	build_bvh(w);
+	warn_lost_precision(w);
 	if (stats) {
 		memset(stats, 0, sizeof *stats);
 		stats->nprims = w->nleaves;

@@ -45,4 +45,24 @@ for fmt in "" --exr-float; do
 	"$IMGDIFF" --check-finite bright.exr >/dev/null ||
 		die "bright.exr $fmt holds an infinity"
 done
+# Far from the origin or very small, a surface's secondary rays start a
+# visible distance off it (world_hit_origin's offset grows with the
+# coordinates): shadows vanished without a word.  Now a warning names the
+# object; at 1e6 and at scale 1e-8 all is well and nothing is said.
+cat >far.csc <<'SCENE'
+#declare P = <O, O, O>;
+camera { location <0, 2, -5>*S + P look_at P }
+light_source { <2, 5, -3>*S + P color rgb 1 }
+plane { y, (-S + O) pigment { rgb 1 } }
+sphere { P, S pigment { rgb <1, 0, 0> } finish { reflection 0.3 } }
+SCENE
+for v in "S=1 O=1e6" "S=1e-8 O=0"; do
+	run "${size[@]}" -D ${v% *} -D ${v#* } -o far.png far.csc; expect_status 0
+	grep -q warning "$TEST_TMP/stderr" && die "$v: a precision warning"
+done
+for v in "S=1 O=1e10" "S=1e-12 O=0"; do
+	run "${size[@]}" -D ${v% *} -D ${v#* } -o far.png far.csc; expect_status 0
+	expect_stderr "far.csc:5:1: warning: this object is"
+	expect_stderr "its shadows and reflections lose precision"
+done
 exit 0
