@@ -26,13 +26,23 @@ FT_LIBS    := $(shell $(PKG_CONFIG) --libs freetype2)
 CPPFLAGS += -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE \
             -DCSCENE_DATADIR='"$(DATADIR)"' -DCSCENE_SRCDIR='"$(CURDIR)"' \
             -Isrc -I$(BUILD)
-LDLIBS   = $(PNG_LIBS) $(EXR_LIBS) $(FT_LIBS) -lpthread -lm
+# MPI (issue 17): on when Open MPI's ompi-c.pc is there, off with MPI=no.
+# Its headers are -isystem, outside the house warnings.
+MPI ?= $(shell $(PKG_CONFIG) --exists ompi-c && echo yes)
+ifeq ($(MPI),yes)
+PKG_CFLAGS += $(patsubst -I%,-isystem %,$(shell $(PKG_CONFIG) --cflags ompi-c))
+MPI_LIBS   := $(shell $(PKG_CONFIG) --libs ompi-c)
+CLUSTER_UNUSED = src/base/cluster_single.c
+else
+CLUSTER_UNUSED = src/base/cluster_mpi.c
+endif
+LDLIBS   = $(PNG_LIBS) $(EXR_LIBS) $(FT_LIBS) $(MPI_LIBS) -lpthread -lm
 -include config.mk
 
-# Every src/STAGE/*.c is part of the library but main.c, so adding a file
-# needs no edit here.
+# Every src/STAGE/*.c is part of the library but main.c (and the cluster
+# not built), so adding a file needs no edit here.
 MAIN_SRC = src/cli/main.c
-LIB_SRC  = $(filter-out $(MAIN_SRC),$(wildcard src/*/*.c))
+LIB_SRC  = $(filter-out $(MAIN_SRC) $(CLUSTER_UNUSED),$(wildcard src/*/*.c))
 GEN_SRC  = $(BUILD)/scene.tab.c $(BUILD)/scene.lex.c
 LIB_OBJ  = $(LIB_SRC:src/%.c=$(BUILD)/obj/%.o) $(GEN_SRC:.c=.o)
 UNIT_SRC = $(wildcard tests/unit/t_*.c)

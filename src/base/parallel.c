@@ -35,7 +35,8 @@ static void work(struct run *r, int worker)
 	for (;;) {
 		if (r->p->stop && r->p->stop())
 			return;
-		size_t j = atomic_fetch_add(&r->next, 1);
+		uint64_t j = r->p->claim ? r->p->claim(r->p->claim_ctx)
+					 : atomic_fetch_add(&r->next, 1);
 		if (j >= r->njobs)
 			return;
 		r->fn(r->ctx, j, worker);

@@ -24,6 +24,11 @@ struct parallel {
 	 * ones.  Else threads are started and the calling thread runs
 	 * watch(ctx) (a progress display, say), then waits for them. */
 	void (*watch)(void *ctx);
+	/* NULL, or where job numbers come from instead of the counter of
+	 * this call (a counter shared with other processes, say): a number
+	 * at or past njobs ends the worker */
+	uint64_t (*claim)(void *claim_ctx);
+	void *claim_ctx;
 };
 
 /* Runs fn(ctx, job, worker) once for every job unless stopped, and returns

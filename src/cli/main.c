@@ -20,6 +20,7 @@
 #include "base/afile.h"
 #include "base/alloc.h"
 #include "base/clock.h"
+#include "base/cluster.h"
 #include "base/diag.h"
 #include "cli/animation.h"
 #include "cli/export_pov.h"
@@ -191,9 +192,9 @@ static int render_and_write(const struct cli_options *o, const struct sc_scene *
 		diag_plain(DIAG_ERROR, "interrupted: no image written");
 		status = EXIT_USAGE;
 	}
-	else if (!image_write(&film, out, &o->image))
-		status = EXIT_USAGE;
-	if (o->stats) {
+	else if (cluster_rank() == 0 && !image_write(&film, out, &o->image))
+		status = EXIT_USAGE;	/* rank 0 holds the image (eye_share.h) */
+	if (o->stats && cluster_rank() == 0) {
 		print_world_stats(&ws);
 		stats_print(stderr, &rs);
 		fprintf(stderr, "peak memory: %.1f MiB\n",
@@ -244,12 +245,14 @@ static int run_frame(const struct cli_options *o, const char *path, long frame)
 		else if (o->stats)
 			print_scene_stats(&scene, eval_seconds);
 	}
-	if (status == 0 && o->action == ACT_DUMP_SCENE) {
+	bool speaks = cluster_rank() == 0;	/* for the cluster */
+	if (status == 0 && o->action == ACT_DUMP_SCENE && speaks) {
 		if (animation)
 			printf("frame %ld\n", frame);
 		sc_scene_dump(stdout, &scene);
 	}
-	if (status == 0 && export && !export_pov_write(&scene, export, &o->render))
+	if (status == 0 && export && speaks &&
+	    !export_pov_write(&scene, export, &o->render))
 		status = EXIT_USAGE;
 	if (status == 0 && image)
 		status = render_and_write(o, &scene, image);
@@ -257,6 +260,16 @@ static int run_frame(const struct cli_options *o, const char *path, long frame)
 	cs_free(image);
 	cs_free(export);
 	return status;
+}
+
+/* Where the ranks other than 0 send their messages, which rank 0's say
+ * too: the same scene gives each rank the same ones. */
+static FILE *quiet_stream(void)
+{
+	static FILE *null;
+	if (!null)
+		null = fopen("/dev/null", "w");
+	return null;	/* NULL: stderr after all */
 }
 
 static int run(const struct cli_options *o)
@@ -274,8 +287,17 @@ static int run(const struct cli_options *o)
 	} else if (o->action == ACT_DUMP_AST) {
 		status = outputs_are_safe(o, path, NULL) ? dump_ast(path) : EXIT_USAGE;
 	} else {
-		long last = anim_last_frame(&o->anim);
-		for (long f = anim_first_frame(&o->anim); status == 0 && f <= last; f++) {
+		long first = anim_first_frame(&o->anim), last = anim_last_frame(&o->anim);
+		/* under mpirun, more frames than ranks go to the ranks in turn,
+		 * each rendering its own alone; else every frame is shared */
+		int ranks = cluster_size(), mine = 0;
+		if (ranks > 1 && last - first + 1 > ranks)
+			mine = cluster_go_solo();
+		else if (cluster_rank() != 0)
+			diag_set_stream(quiet_stream());	/* rank 0 speaks for all */
+		for (long f = first; status == 0 && f <= last; f++) {
+			if (cluster_size() == 1 && ranks > 1 && (f - first) % ranks != mine)
+				continue;
 			/* a stop between two frames: the frames done stay */
 			if (diag_stop_requested()) {
 				diag_plain(DIAG_ERROR, "interrupted before frame %ld: "
@@ -353,15 +375,19 @@ static int run_on_own_stack(const struct cli_options *o)
 
 int main(int argc, char **argv)
 {
+	cluster_begin(&argc, &argv);
 	catch_interrupts();
 	cs_set_oom_hook(afile_remove_pending);
 	struct cli_options o;
 	int status = cli_parse(argc, argv, &o);
+	if (cluster_rank() != 0)
+		o.render.progress = false;	/* one bar, rank 0's */
 	if (status == 0)
 		status = run_on_own_stack(&o);
 	else if (status < 0)
 		status = 0;
 	cli_options_fini(&o);
+	cluster_end();
 	/* a dump or --help lost on a full disk or a closed stdout is an I/O
 	 * error, as a lost image is (issue 18) */
 	if (fflush(stdout) != 0 || ferror(stdout)) {

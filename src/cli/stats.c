@@ -55,6 +55,17 @@ static void print_light_pass(FILE *f, const struct caustics_stats *s)
 		s->trace_cpu_seconds, s->splat_cpu_seconds);
 }
 
+/* Under mpirun: how the eye pass's rays fell to the ranks (dynamic
+ * shares, so a slower rank has fewer). */
+static void print_ranks(FILE *f, const struct render_stats *s, uint64_t rays)
+{
+	fprintf(f, "ranks: %d shared the eye pass; rays by rank:", s->ranks);
+	for (int r = 0; r < s->ranks && r < RENDER_RANK_STATS; r++)
+		fprintf(f, " %.1f %%", rays ? 100.0 * (double)s->rank_rays[r] /
+					      (double)rays : 0.0);
+	fprintf(f, "%s\n", s->ranks > RENDER_RANK_STATS ? " ..." : "");
+}
+
 void stats_print(FILE *f, const struct render_stats *s)
 {
 	uint64_t rays = s->camera_rays + s->shadow_rays + s->reflected_rays +
@@ -79,6 +90,8 @@ void stats_print(FILE *f, const struct render_stats *s)
 		s->camera_rays, s->shadow_rays, s->reflected_rays,
 		s->refracted_rays, s->transmitted_rays, rays,
 		per_second(rays, s->eye_seconds) * 1e-6);
+	if (s->ranks > 1)
+		print_ranks(f, s, rays);
 	if (s->spectral)
 		fprintf(f, "spectral: on, %d wavelengths per dispersive split, "
 			"%" PRIu64 " single-wavelength rays\n",

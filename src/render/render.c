@@ -21,8 +21,10 @@
 
 #include "base/alloc.h"
 #include "base/clock.h"
+#include "base/cluster.h"
 #include "base/parallel.h"
 #include "render/camera.h"
+#include "render/eye_share.h"
 #include "render/progress.h"
 #include "render/render.h"
 #include "render/trace.h"
@@ -362,6 +364,35 @@ static void add_counts(struct render_stats *s, const struct worker *w)
 	s->pixels_supersampled += w->supersampled;
 }
 
+/* The tiles of the other ranks into rank 0's film, and the counts of the
+ * cluster into stats (a cluster of one: nothing changes). */
+static void sum_over_ranks(struct render_stats *s, struct eye_share *share,
+			   struct film *film, uint64_t *done)
+{
+	uint64_t c[] = { s->camera_rays, s->shadow_rays, s->reflected_rays,
+			 s->refracted_rays, s->transmitted_rays, s->spectral_rays,
+			 s->nonfinite_samples, s->pixels_supersampled };
+	uint64_t rays = c[0] + c[1] + c[2] + c[3] + c[4];
+	int ranks = cluster_size();
+	uint64_t *each = cs_calloc((size_t)ranks, sizeof *each);
+	eye_share_end(share, film, done, rays, each);
+	s->ranks = ranks;
+	for (int r = 0; r < ranks && r < RENDER_RANK_STATS; r++)
+		s->rank_rays[r] = each[r];
+	cs_free(each);
+	if (ranks == 1)
+		return;
+	cluster_sum(c, sizeof c / sizeof c[0]);
+	s->camera_rays = c[0];
+	s->shadow_rays = c[1];
+	s->reflected_rays = c[2];
+	s->refracted_rays = c[3];
+	s->transmitted_rays = c[4];
+	s->spectral_rays = c[5];
+	s->nonfinite_samples = c[6];
+	s->pixels_supersampled = c[7];
+}
+
 /* Draws progress, on the calling thread, until every worker has finished
  * its last tile. */
 static void watch(void *ctx)
@@ -388,9 +419,12 @@ static bool eye_pass(struct job *job, int nthreads, bool show,
 		worker_init(&e.workers[i], job);
 	uint64_t total = (uint64_t)job->width * (uint64_t)job->height;
 	progress_start(&e.bar, show ? stderr : NULL, "render", total);
+	struct eye_share share;
+	eye_share_begin(&share, (size_t)job->ntiles, TILE_SIZE, job->tiles_x);
 	struct parallel par = { .threads = nthreads,
 				.stack_bytes = WORKER_STACK_BYTES,
-				.stop = render_stop_requested, .watch = watch };
+				.stop = render_stop_requested, .watch = watch,
+				.claim = eye_share_claim, .claim_ctx = &share };
 	stats->threads = parallel_for(&par, (size_t)job->ntiles, tile_job, &e);
 	progress_finish(&e.bar, atomic_load(&job->done_pixels));
 	for (int i = 0; i < nthreads; i++) {
@@ -398,7 +432,9 @@ static bool eye_pass(struct job *job, int nthreads, bool show,
 		worker_fini(&e.workers[i]);
 	}
 	cs_free(e.workers);
-	return atomic_load(&job->done_pixels) == total;
+	uint64_t done = atomic_load(&job->done_pixels);
+	sum_over_ranks(stats, &share, job->film, &done);
+	return done == total;
 }
 
 static bool scene_may_need_light_pass(const struct sc_scene *scene)

@@ -27,6 +27,8 @@ struct render_options {
 				 * off reproduces POV-Ray -J */
 };
 
+#define RENDER_RANK_STATS 64
+
 struct render_stats {
 	uint64_t camera_rays, shadow_rays, reflected_rays, refracted_rays;
 	double eye_seconds, light_seconds;
@@ -41,6 +43,11 @@ struct render_stats {
 	bool light_pass;	/* caustics_build ran (caustics.skipped: for
 				 * nothing) */
 	struct caustics_stats caustics;
+	/* ranks of the cluster (base/cluster.h) that shared the eye pass,
+	 * and the eye pass's rays of each of the first RENDER_RANK_STATS;
+	 * the counts above are the cluster's */
+	int ranks;
+	uint64_t rank_rays[RENDER_RANK_STATS];
 };
 
 void render_options_default(struct render_options *o);

@@ -1,0 +1,65 @@
+# Under mpirun (issue 17): two ranks write the same bytes as one process
+# (the stdlib scenes, shared tiles), more frames than ranks go to the ranks
+# in turn with the same files as one process writes, --stats says how the
+# rays fell to the ranks, and a Ctrl-C to mpirun leaves no image.  Skipped
+# when cscene was built without MPI or mpirun is missing (Debian:
+# libopenmpi-dev, openmpi-bin).
+. "$(dirname "$0")/lib.sh"
+here=$(cd "$(dirname "$0")/../.." && pwd) || exit 1
+command -v mpirun >/dev/null || { echo "no mpirun"; exit 77; }
+ldd "$CSCENE" 2>/dev/null | grep -q libmpi || { echo "cscene built without MPI"; exit 77; }
+cd "$TEST_TMP" || exit 1
+# CI runs as root; Open MPI refuses root unless told.  Its own allocations
+# at MPI_Finalize are not cscene's leaks.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+mpi() { mpirun --oversubscribe -n 2 "$CSCENE" "$@"; }
+
+for s in pool prism diamond crystal; do
+	"$CSCENE" -q -j 1 -D quality=draft -W 64 -H 48 -o one.png "$here/stdlib/$s.csc" ||
+		die "$s: one process failed"
+	mpi -q -j 1 -D quality=draft -W 64 -H 48 -o two.png "$here/stdlib/$s.csc" \
+		>stdout 2>stderr || die "$s: mpirun failed"
+	cmp -s one.png two.png || die "$s: two ranks wrote other bytes than one process"
+done
+
+mpi --stats -j 1 -D quality=draft -W 64 -H 48 -o two.png "$here/stdlib/prism.csc" \
+	>stdout 2>stderr || die "mpirun --stats failed"
+[ "$(grep -c '^ranks: 2 shared the eye pass; rays by rank: [0-9.]* % [0-9.]* %$' stderr)" = 1 ] ||
+	die "--stats does not print the ranks' shares once"
+[ "$(grep -c '^eye pass:' stderr)" = 1 ] || die "--stats printed by every rank"
+
+cat >anim.pov <<'SCENE'
+camera { location <0, 1, -4> look_at 0 }
+light_source { <2, 4, -3> color rgb 1 }
+sphere { <clock * 2 - 1, 0, 0>, 0.5 pigment { rgb <1, 0.5, 0.2> } }
+plane { y, -0.5 pigment { checker } }
+SCENE
+mkdir one two
+(cd one && "$CSCENE" -q +W40 +H30 +KFI1 +KFF3 +Oanim.png ../anim.pov) || die "animation failed"
+(cd two && mpi -q +W40 +H30 +KFI1 +KFF3 +Oanim.png ../anim.pov) >stdout 2>stderr ||
+	die "mpirun animation failed"
+for f in anim1.png anim2.png anim3.png; do
+	cmp -s one/$f two/$f || die "$f: not the same file from two ranks"
+done
+
+# A stop: mpirun passes TERM on, every rank stops, rank 0 writes nothing.
+# (TERM, not INT: a script's background job ignores SIGINT, and mpirun
+# keeps that; by hand, Ctrl-C does the same.)
+cat >slow.csc <<'SCENE'
+camera { location <0, 1, -4> look_at 0 }
+light_source { <2, 4, -3> color rgb 1 area_light x, z, 8, 8 jitter }
+#for (I, 0, 40) sphere { <mod(I, 7) - 3, 0, div(I, 7)>, 0.4 pigment { rgb 1 } finish { reflection 0.5 } } #end
+plane { y, -0.5 pigment { checker } }
+SCENE
+mpirun --oversubscribe -n 2 "$CSCENE" -W 800 -H 600 --samples 16 -o slow.png \
+	slow.csc >stdout 2>stderr &
+pid=$!
+sleep 4
+kill -TERM $pid
+wait $pid
+status=$?
+[ $status -ne 0 ] || die "mpirun exited 0 after TERM"
+[ ! -e slow.png ] || die "an image was written after TERM"
+ls -a | grep -q '^\.slow\.png\.' && die "a temporary was left"
+exit 0
