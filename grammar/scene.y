@@ -69,6 +69,7 @@ void yyerror(YYLTYPE *loc, void *scanner, struct cs_parser *P,
 %token <enum kw> COLOR "colour keyword"		// color, colour
 %token <enum kw> COMPONENT "colour component"	// red green ... grey
 %token <enum kw> COLOUR_OP "colour operator"	// rgb rgbf ... srgbft
+%token <const char *> BUILTIN "builtin function"	// a builtin's name before '('
 %token ARRAY "'array'"
 %token FUNCTION "'function'"
 %token DEPRECATED "'deprecated'"
@@ -86,12 +87,12 @@ void yyerror(YYLTYPE *loc, void *scanner, struct cs_parser *P,
 
 %nterm <struct ast_list *> items vcomps args arglist dims init_elems
 %nterm <struct ast_list *> init_list indices else_part clauses params
-%nterm <struct ast_list *> param_list case_list
+%nterm <struct ast_list *> param_list case_list margs marglist
 %nterm <struct ast *> deprecation
 %nterm <const char *> word
 %nterm <struct ast *> item block bracket directive value cond name_ref
 %nterm <struct ast *> expr arith postfix primary colour arg init init_elem
-%nterm <struct ast *> clause
+%nterm <struct ast *> clause marg
 
 // Lowest first.  ITEM: an expression that could go on ends an item.
 %precedence ITEM
@@ -103,7 +104,9 @@ void yyerror(YYLTYPE *loc, void *scanner, struct cs_parser *P,
 %left '+' '-'
 %left '*' '/'
 %precedence UNARY
-%precedence '(' '[' INDEX		// calls and indices bind tightest
+%precedence '(' '[' INDEX '{'		// calls and indices bind tightest; a '{'
+				// after a name or array[N] opens its block or
+				// initialiser, not the next element of a list
 
 %%
 //////////////////////////// Files and items ///////////////////////////
@@ -220,10 +223,19 @@ lbracket:
 	| INDEX
 	;
 
-// The value of #declare and #local: an expression or a block.
+// The value of #declare and #local: an expression or a block, or a
+// directive that leaves one ("#declare S = #ifdef (D) A #else B #end",
+// "#declare M = #include F", as POV-Ray's token-level directives allow).
 value:
 	  arith %prec ITEM
 	| block
+	| IF cond items else_part END		{ $$ = ast_if(P, @$, $2, $3, $4); }
+	| IFDEF '(' name_ref ')' items else_part END
+		{ $$ = ast_ifdef(P, @$, false, $3, $5, $6); }
+	| IFNDEF '(' name_ref ')' items else_part END
+		{ $$ = ast_ifdef(P, @$, true, $3, $5, $6); }
+	| INCLUDE arith %prec ITEM
+		{ $$ = ast_directive(P, @$, AST_INCLUDE, $2); }
 	;
 
 // Conditions require their parentheses, as in POV-Ray.
@@ -325,12 +337,14 @@ primary:
 	  NUMBER				{ $$ = ast_number(P, @$, $1); }
 	| STRING				{ $$ = ast_string(P, @$, $1); }
 	| IDENT %prec ITEM			{ $$ = ast_ident(P, @$, $1); }
-	| IDENT '(' args ')'			{ $$ = ast_call(P, @$, $1, $3); }
+	| BUILTIN '(' args ')'			{ $$ = ast_call(P, @$, $1, $3); }
+	| IDENT '(' margs ')'			{ $$ = ast_call(P, @$, $1, $3); }
 	| '(' expr ')'				{ $$ = $2; }
 	// math.inc's "(#if (M) A #else #local X = 1; B #end)": the branch
 	// run must leave one value
 	| '(' IF cond items else_part END ')'	{ $$ = ast_if(P, @$, $3, $4, $5); }
 	| '<' vcomps '>'			{ $$ = ast_vector(P, @$, $2); }
+	| '<' vcomps ',' '>'			{ $$ = ast_vector(P, @$, $2); }	// float4.pov's <0.2,0.1,0.5,>
 	| ARRAY dims %prec ITEM			{ $$ = ast_array(P, @$, $2, NULL); }
 	| ARRAY dims init			{ $$ = ast_array(P, @$, $2, $3); }
 	;
@@ -354,9 +368,27 @@ arglist:
 	| arglist ',' arg			{ $$ = ast_list_append(P, $1, $3); }
 	;
 
-// Macro arguments may be blocks: Frame(texture { T }).
 arg:
 	  expr
+	| block
+	;
+
+// A macro's arguments, as POV-Ray reads them: arithmetic (a comparison
+// needs parentheses, so "M(off <1,2>)" passes off and a vector), commas
+// optional, blocks allowed: Frame(texture { T }).
+margs:
+	  %empty				{ $$ = ast_list_new(P); }
+	| marglist
+	;
+
+marglist:
+	  marg					{ $$ = ast_list_append(P, NULL, $1); }
+	| marglist ',' marg			{ $$ = ast_list_append(P, $1, $3); }
+	| marglist marg				{ $$ = ast_list_append(P, $1, $2); }
+	;
+
+marg:
+	  arith %prec ITEM
 	| block
 	;
 
@@ -376,13 +408,16 @@ init_elems:
 	| init_list ','
 	;
 
+// Commas between elements are optional, as in POV-Ray 3.7 (tiling.pov's
+// colour table misses one); expressions being greedy, {1 -1} is {0}.
 init_list:
 	  init_elem				{ $$ = ast_list_append(P, NULL, $1); }
 	| init_list ',' init_elem		{ $$ = ast_list_append(P, $1, $3); }
+	| init_list init_elem			{ $$ = ast_list_append(P, $1, $2); }
 	;
 
 init_elem:
-	  expr
+	  arith %prec ITEM
 	| block
 	| init
 	;

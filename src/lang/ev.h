@@ -25,6 +25,7 @@
 #include <setjmp.h>
 
 #include "lang/ast.h"
+#include "lang/builtin.h"
 #include "lang/eval.h"
 #include "lang/keywords.h"
 #include "lang/scope.h"
@@ -227,7 +228,6 @@ const struct ev_colour_map *ev_colour_map(struct ev *E, const struct item *blk);
 /* --------------------------------------------- builtins (builtin.c) */
 /* Constants (x, pi, true, clock...): true and *out when name is one. */
 bool builtin_constant(struct ev *E, const char *name, struct value *out);
-bool builtin_is_function(const char *name);
 struct value builtin_call(struct ev *E, const struct ast *call);
 bool builtin_is_reserved(const char *name);
 

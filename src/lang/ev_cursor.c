@@ -147,8 +147,37 @@ struct rgbft ev_value_colour(const struct value *v)
 
 /* Parse_Colour: a float sets all five components (POV-Ray's rule for a
  * bare float), a vector of 3 to 5 components is padded with zeros. */
+static bool at_component(const struct cursor *c)
+{
+	const struct item *it = cur_peek(c);
+	return it && it->kind == IT_KEYWORD && kw_class_of(it->kw) == KWC_COMPONENT;
+}
+
+/* Parse_Colour without a base: "blue 0.4 filter 0.2" sets components of
+ * black (whiltile.pov's colour_map entries). */
+static struct rgbft components(struct cursor *c)
+{
+	struct rgbft rgb = { 0, 0, 0, 0, 0 };
+	while (at_component(c)) {
+		enum kw k = cur_next(c)->kw;
+		cs_real f = (cs_real)cur_float(c, "a float expected after the "
+					       "colour component");
+		switch (k) {
+		case KW_RED: rgb.r = f; break;
+		case KW_GREEN: rgb.g = f; break;
+		case KW_BLUE: rgb.b = f; break;
+		case KW_FILTER: rgb.f = f; break;
+		case KW_TRANSMIT: rgb.t = f; break;
+		default: rgb.r = rgb.g = rgb.b = f; break;
+		}
+	}
+	return rgb;
+}
+
 struct rgbft cur_colour(struct cursor *c, const char *msg)
 {
+	if (at_component(c))
+		return components(c);
 	const struct item *it = next_value(c, msg);
 	const struct value *v = &it->val;
 	if (v->type != VT_FLOAT && (v->type != VT_VECTOR || v->n < 3))

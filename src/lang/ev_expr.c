@@ -202,9 +202,10 @@ static bool is_relational(int op)
 	       op == '=' || op == OP_NE;
 }
 
-static struct value binary(struct ev *E, const struct ast *n)
+/* n's operator applied to a and b, the values of its operands. */
+static struct value binary_values(struct ev *E, const struct ast *n,
+				  struct value a, struct value b)
 {
-	struct value a = ev_expr(E, n->a), b = ev_expr(E, n->b);
 	if (a.type == VT_STRING && b.type == VT_STRING && is_relational(n->op))
 		return value_float(compare_strings(n, strcmp(a.u.s, b.u.s)));
 	if (a.type == VT_FLOAT && b.type == VT_FLOAT)
@@ -222,6 +223,12 @@ static struct value binary(struct ev *E, const struct ast *n)
 	for (int i = 0; i < k; i++)
 		r[i] = apply(E, n, x[i], y[i]);
 	return value_vector(k, r);
+}
+
+static struct value binary(struct ev *E, const struct ast *n)
+{
+	struct value a = ev_expr(E, n->a);
+	return binary_values(E, n, a, ev_expr(E, n->b));
 }
 
 static struct value unary(struct ev *E, const struct ast *n)
@@ -459,22 +466,49 @@ static struct value array(struct ev *E, const struct ast *n)
 
 /* ------------------------------------------------------------------ macros */
 
+/* The macro argument a, into args[*k] and on.  POV-Ray ends an argument
+ * where an object or another non-number ends, and commas are optional:
+ * shapes.pov's "Align_Object(Center_Object(...) -y, <0, 0, 0>)" passes
+ * the object and -y.  So while arguments are missing (split), "A - B"
+ * whose A is no number is two arguments, A and -B. */
+static void eval_argument(struct ev *E, const struct ast *a, bool split,
+			  struct value *args, uint32_t *k)
+{
+	struct value v;
+	if (split && a->kind == AST_BINARY && (a->op == '+' || a->op == '-')) {
+		struct value left = ev_expr(E, a->a);
+		if (is_numeric(&left) || left.type == VT_STRING) {
+			v = binary_values(E, a, left, ev_expr(E, a->b));
+		} else {
+			args[(*k)++] = ev_persist_held(E, a->a->span, left);
+			struct ast neg = { .kind = AST_UNARY, .span = a->span,
+					   .op = a->op, .a = a->b };
+			neg.span.start = a->a->span.end;
+			v = ev_expr(E, &neg);
+		}
+	} else {
+		v = ev_expr(E, a);
+	}
+	args[*k] = ev_persist_held(E, a->span, v);
+	if (args[*k].type == VT_NONE)
+		ev_error(E, a->span, E->frame, "argument %u has no value",
+			 *k + 1);
+	++*k;
+}
+
 static void bind_arguments(struct ev *E, const struct ast *call,
 			   const struct ast *m, struct value *args)
 {
 	uint32_t nparams = m->list2 ? m->list2->n : 0;
-	uint32_t nargs = call->list ? call->list->n : 0;
-	if (nargs != nparams)
+	uint32_t nargs = call->list ? call->list->n : 0, k = 0;
+	for (uint32_t i = 0; i < nargs && k < nparams; i++)
+		eval_argument(E, call->list->v[i], nargs - i < nparams - k,
+			      args, &k);
+	if (k != nparams || nargs > nparams)
 		ev_error(E, call->span, E->frame,
 			 "macro '%s' takes %u argument%s, %u given", m->str,
-			 nparams, nparams == 1 ? "" : "s", nargs);
-	for (uint32_t i = 0; i < nargs; i++) {
-		const struct ast *a = call->list->v[i];
-		args[i] = ev_persist_held(E, a->span, ev_expr(E, a));
-		if (args[i].type == VT_NONE)
-			ev_error(E, a->span, E->frame, "argument %u has no value",
-				 i + 1);
-	}
+			 nparams, nparams == 1 ? "" : "s",
+			 k == nparams ? nargs : k);
 }
 
 /* A macro whose body the parser skipped (ast_macro_tokens): the error,
@@ -540,7 +574,14 @@ void ev_call_macro(struct ev *E, const struct ast *call, const struct ast *m,
 	ev_scope_pop(E);
 }
 
-/* (#if (c) A #else B #end): the branch taken must leave one value. */
+/* (#if (c) A #else B #end), and #declare's "= #ifdef ... #end" and
+ * "= #include F": what the directive runs must leave one value. */
+static const char *directive_name(const struct ast *n)
+{
+	return n->kind == AST_INCLUDE ? "#include"
+	     : n->kind == AST_IFDEF ? (n->op ? "#ifndef" : "#ifdef") : "#if";
+}
+
 static struct value directive_value(struct ev *E, const struct ast *n)
 {
 	struct item_list *l = ev_list_new(E);
@@ -553,14 +594,15 @@ static struct value directive_value(struct ev *E, const struct ast *n)
 	E->collecting--;
 	if (l->n != 1)
 		ev_error(E, n->span, E->frame,
-			 "#if used as a value produced %zu items, not one", l->n);
+			 "%s used as a value produced %zu items, not one",
+			 directive_name(n), l->n);
 	const struct item *it = &l->v[0];
 	if (it->kind == IT_VALUE)
 		return it->val;
 	if (it->kind == IT_BLOCK)
 		return ev_block_value(E, it);
-	ev_error_item(E, it, "#if used as a value produced %s",
-		      ev_describe(E, it));
+	ev_error_item(E, it, "%s used as a value produced %s",
+		      directive_name(n), ev_describe(E, it));
 }
 
 /* A macro called inside an expression must produce exactly one value. */
@@ -617,7 +659,8 @@ struct value ev_expr(struct ev *E, const struct ast *n)
 	case AST_COLOUR: return colour(E, n);
 	case AST_ARRAY: return array(E, n);
 	case AST_BLOCK: return ev_block_value(E, ev_block_item(E, n));
-	case AST_IF: return directive_value(E, n);
+	case AST_IF: case AST_IFDEF: case AST_INCLUDE:
+		return directive_value(E, n);
 	case AST_INIT:
 		ev_error(E, n->span, E->frame,
 			 "'{ ... }' is an array initialiser: 'array[N]' must "

@@ -22,6 +22,7 @@
 #include "base/alloc.h"
 #include "base/diag.h"
 #include "lang/ast.h"
+#include "lang/builtin.h"
 #include "lang/keywords.h"
 #include "lang/parse.h"
 #include "lang/parser_state.h"
@@ -363,14 +364,28 @@ int lex_eof(struct cs_parser *P, struct cs_span *loc)
 
 /* ====================================================== words and text */
 
+/* The word just scanned is followed by '(' (blanks between). */
+static bool is_call(const struct cs_parser *P)
+{
+	const char *t = P->src->text;
+	size_t i = P->lex.offset;
+	while (i < P->src->len && strchr(" \t\r\n\f\v", t[i]) && t[i])
+		i++;
+	return i < P->src->len && t[i] == '(';
+}
+
 int lex_word(struct cs_parser *P, union YYSTYPE *val, const char *text,
 	     size_t len)
 {
+	/* POV-Ray 3.1's "default { ... }", which 3.7 still reads, is #default */
+	if (len == 7 && memcmp(text, "default", 7) == 0)
+		return TOK_DEFAULT;
 	enum kw_class cls;
 	int k = kw_lookup(text, len, &cls);
 	if (k < 0) {
 		val->TOK_IDENT = arena_strndup(P->arena, text, len);
-		return TOK_IDENT;
+		return is_call(P) && builtin_is_function(val->TOK_IDENT)
+			? TOK_BUILTIN : TOK_IDENT;
 	}
 	switch (cls) {
 	case KWC_COLOR:

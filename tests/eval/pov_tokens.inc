@@ -1,0 +1,2 @@
+// the value of "#declare M = #include ..." (pov_tokens.csc)
+sphere { 0, 2 }
