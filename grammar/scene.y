@@ -136,6 +136,9 @@ block:
 	| IDENT '{' items '}'			{ $$ = ast_unknown_block(P, @1, $1); }
 	| FUNCTION '{' items '}'		{ $$ = ast_block(P, @$, KW_FUNCTION, $3); }
 	| FUNCTION '(' params ')' '{' items '}'	{ $$ = ast_block(P, @$, KW_FUNCTION, $6); }
+	// height_field's image of a pigment, W by H pixels
+	| FUNCTION NUMBER ',' arith '{' items '}'
+		{ $$ = ast_function_image(P, @$, ast_number(P, @2, $2), $4, $6); }
 	;
 
 // A colour_map entry; both spellings of '[' open one in item position.

@@ -300,6 +300,21 @@ struct ast *ast_block(struct cs_parser *P, struct cs_span span, enum kw kw,
 	return with_depth(P, n);
 }
 
+/* block -> FUNCTION NUMBER ',' arith '{' items '}': a function block of
+ * op 1 whose first two items are the width and the height. */
+struct ast *ast_function_image(struct cs_parser *P, struct cs_span span,
+			       struct ast *width, struct ast *height,
+			       struct ast_list *items)
+{
+	struct ast_list *l = ast_list_append(P, NULL, width);
+	ast_list_append(P, l, height);
+	for (uint32_t i = 0; i < items->n; i++)
+		ast_list_append(P, l, items->v[i]);
+	struct ast *n = ast_block(P, span, KW_FUNCTION, l);
+	n->op = 1;
+	return n;
+}
+
 struct ast *ast_keyword(struct cs_parser *P, struct cs_span span, enum kw kw)
 {
 	struct ast *n = ast_new(P, AST_KEYWORD, span);

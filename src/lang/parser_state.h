@@ -134,6 +134,9 @@ struct ast *ast_init(struct cs_parser *P, struct cs_span span,
 		     struct ast_list *elements);
 struct ast *ast_block(struct cs_parser *P, struct cs_span span, enum kw kw,
 		      struct ast_list *items);
+struct ast *ast_function_image(struct cs_parser *P, struct cs_span span,
+			       struct ast *width, struct ast *height,
+			       struct ast_list *items);
 struct ast *ast_keyword(struct cs_parser *P, struct cs_span span, enum kw kw);
 /* A file directive: an AST_KEYWORD of kw KW_DIR_*, with the handle's name
  * in str, the file in a and the mode (an AST_STRING) in b for #fopen, the

@@ -1,0 +1,6 @@
+// height_field's "function W, H { pigment }" (benchmark.pov, landscape.pov):
+// a function block whose first two items are the image's size.
+height_field {
+  function 300, 2 * 150 { pigment { gradient x } }
+  smooth
+}
