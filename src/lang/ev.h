@@ -336,6 +336,9 @@ void ev_texture_check_layers(struct ev *E, struct cs_span at,
 bool ev_texture_is_opaque(const struct sc_texture *t);
 void ev_default(struct ev *E, const struct item *blk);
 
+/* density { } as a value: a pigment of POV-Ray's density syntax (in perm). */
+const struct sc_pigment *ev_density(struct ev *E, const struct item *blk);
+
 /* ------------------------------------ interiors, glass (ev_interior.c) */
 struct sc_interior *ev_interior(struct ev *E, const struct item *blk,
 				const struct sc_interior *base);
@@ -420,6 +423,8 @@ void ev_global_settings(struct ev *E, const struct item *blk);
 void ev_background(struct ev *E, const struct item *blk);
 /* sky_sphere { } and fog { } (ev_sky.c) */
 void ev_sky_sphere(struct ev *E, const struct item *blk);
+/* The sky a sky_sphere block describes, in perm (#declare S = sky_sphere). */
+const struct sc_sky *ev_sky(struct ev *E, const struct item *blk);
 void ev_fog(struct ev *E, const struct item *blk);
 
 #endif

@@ -42,13 +42,28 @@ const struct sch_block sch_sky_sphere = {
 	.pov = "Reference:Sky Sphere", SCH_ROWS(sky_rows), .transforms = true,
 };
 
-/* sky_sphere { PIGMENT... [emission COLOUR] TRANSFORMS } */
-void ev_sky_sphere(struct ev *E, const struct item *blk)
+/* sky_sphere { SKY_IDENTIFIER ... }: a copy of the declared sky, to
+ * which the items after it add pigments and transforms (Parse_Skysphere). */
+static void sky_base(struct cursor *c, struct sky_read *r)
+{
+	const struct item *it = cur_peek(c);
+	if (!it || it->kind != IT_VALUE || it->val.type != VT_SKY)
+		return;
+	c->i++;
+	const struct sc_sky *base = it->val.u.p;
+	r->sky = *base;
+	for (size_t i = 0; i < base->npigments; i++)
+		r->pig[i] = base->pigments[i];
+}
+
+/* sky_sphere { [SKY_IDENTIFIER] PIGMENT... [emission COLOUR] TRANSFORMS } */
+const struct sc_sky *ev_sky(struct ev *E, const struct item *blk)
 {
 	struct cursor c;
 	cur_init(&c, E, blk, "sky_sphere");
 	struct sky_read r = { .sky = { .emission = { 1, 1, 1, 0, 0 },
 				       .xf = xf_identity() } };
+	sky_base(&c, &r);
 	struct xform t;
 	for (const struct item *it; (it = cur_next(&c));) {
 		if (ev_try_transform(&c, it, &t))
@@ -62,7 +77,12 @@ void ev_sky_sphere(struct ev *E, const struct item *blk)
 				    r.sky.npigments + 1);
 	for (size_t i = 0; i < r.sky.npigments; i++)
 		sky->pigments[i] = r.pig[i];
-	E->scene->sky = sky;
+	return sky;
+}
+
+void ev_sky_sphere(struct ev *E, const struct item *blk)
+{
+	E->scene->sky = ev_sky(E, blk);
 }
 
 /* ------------------------------------------------------------------- fog */

@@ -772,8 +772,12 @@ void lex_bad_char(struct cs_parser *P, struct cs_span span, const char *text,
 	unsigned char c = (unsigned char)text[0];
 	if (len > 1)
 		parse_error(P, span, "invalid character '%.*s'", (int)len, text);
+	else if (c == '#' && !P->quiet)
+		/* POV-Ray 3.7 skips it (image_size.pov's "look_at <0,2,0>#") */
+		diag_at(DIAG_WARNING, span, "'#' without a directive name is "
+			"ignored");
 	else if (c == '#')
-		parse_error(P, span, "'#' must be followed by a directive name");
+		return;
 	else if (isprint(c))
 		parse_error(P, span, "invalid character '%c'", c);
 	else
