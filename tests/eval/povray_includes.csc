@@ -2,7 +2,8 @@
 // POV-Ray 3.7's own include files (Debian's povray package, which .ci/run
 // installs) that cscene runs unchanged, all in one scene, in an order that
 // gives each what it needs (stdcam.inc and shapes2.inc use colors.inc's
-// and shapes.inc's names, as in POV-Ray).
+// and shapes.inc's names, as in POV-Ray).  37 of the 39: ior.inc needs
+// function { } and skies.inc pigment_map.
 #include "arrays.inc"
 #include "chars.inc"
 #include "colors.inc"
@@ -12,6 +13,7 @@
 #include "functions.inc"
 #include "glass.inc"
 #include "glass_old.inc"
+#include "logo.inc"
 #include "golds.inc"
 #include "makegrass.inc"
 #include "math.inc"
@@ -24,11 +26,15 @@
 #include "shapes2.inc"
 #include "shapes3.inc"
 #include "shapes_old.inc"
+#include "shapesq.inc"
 #include "stage1.inc"
 #include "stars.inc"
 #include "stdcam.inc"
 #include "stdinc.inc"
+#include "stoneold.inc"
 #include "stones.inc"
+#include "stones1.inc"
+#include "stones2.inc"
 #include "strings.inc"
 #include "sunpos.inc"
 #include "textures.inc"
