@@ -520,6 +520,21 @@ static void csg_body(struct cursor *c, struct ev_object *o)
 	}
 }
 
+/* object { LIGHT MODIFIERS } (desk.pov's lamp): a light source is an
+ * object in POV-Ray; here it is an empty union that holds the light, as
+ * union { light_source { } } does, so the modifiers move it. */
+static struct ev_object *light_object(struct cursor *c, const struct item *it)
+{
+	struct item as_union = *c->blk;
+	as_union.kw = KW_UNION;
+	struct ev_object *o = new_object(c->E, &as_union);
+	o->lights = ARENA_ARRAY(c->E->perm, const struct ev_light *, 1);
+	o->lights[0] = it->kind == IT_VALUE ? it->val.u.p
+					    : ev_light(c->E, it);
+	o->nlights = 1;
+	return o;
+}
+
 /* object { OBJECT MODIFIERS }: a copy of OBJECT, then its modifiers. */
 static struct ev_object *object_head(struct cursor *c)
 {
@@ -533,8 +548,7 @@ static struct ev_object *object_head(struct cursor *c)
 		src = it->val.u.p;
 	else if ((it->kind == IT_VALUE && it->val.type == VT_LIGHT) ||
 		 (it->kind == IT_BLOCK && it->kw == KW_LIGHT_SOURCE))
-		ev_unsupported(c->E, it->span, it->frame,
-			       "a light_source inside object { }");
+		return light_object(c, it);
 	else
 		ev_error_item(c->E, it, "object: an object expected, found %s",
 			      ev_describe(c->E, it));
