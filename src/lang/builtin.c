@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "base/xform.h"
 #include "lang/ev.h"
@@ -416,6 +417,34 @@ static struct value fn_case(struct ev *E, const struct ast *call,
 	return value_string(s);
 }
 
+/* POV-Ray's times are days since 2000-01-01 00:00 UTC (datetime, now). */
+#define EPOCH_2000 946684800.0
+#define SECONDS_PER_DAY 86400.0
+#define DATETIME_MAX 256
+
+/* datetime(DAYS [, FORMAT]): strftime of that UTC time; POV-Ray 3.7's
+ * default format is "%Y-%m-%d %H:%M:%SZ". */
+static struct value fn_datetime(struct ev *E, const struct ast *call,
+				const struct value *args, int nargs)
+{
+	double days = arg_float(E, call, args, 0);
+	const char *fmt = nargs > 1 ? arg_string(E, call, args, 1)
+				    : "%Y-%m-%d %H:%M:%SZ";
+	double secs = floor(EPOCH_2000 + days * SECONDS_PER_DAY);
+	if (!(fabs(secs) < 1e15))
+		ev_error(E, call->span, E->frame, "datetime: %g days is out of "
+			 "range", days);
+	time_t t = (time_t)secs;
+	struct tm tm;
+	char *out = arena_alloc(&E->scratch, DATETIME_MAX);
+	if (!gmtime_r(&t, &tm) || (fmt[0] && !strftime(out, DATETIME_MAX, fmt, &tm)))
+		ev_error(E, call->span, E->frame, "datetime: cannot write the "
+			 "time with format \"%s\"", fmt);
+	if (!fmt[0])
+		out[0] = '\0';
+	return value_string(out);
+}
+
 static struct value fn_val(struct ev *E, const struct ast *call,
 			   const struct value *args, int nargs)
 {
@@ -512,7 +541,7 @@ static const struct builtin builtins[] = {
 	{ "bitwise_xor", 2, -1, fn_bitwise },
 	{ "ceil", 1, 1, fn_unary_math }, { "chr", 1, 1, fn_chr },
 	{ "concat", 1, -1, fn_concat }, { "cos", 1, 1, fn_unary_math },
-	{ "cosh", 1, 1, fn_unary_math }, { "datetime", 0, -1, NULL },
+	{ "cosh", 1, 1, fn_unary_math }, { "datetime", 1, 2, fn_datetime },
 	{ "defined", 1, 1, NULL }, { "degrees", 1, 1, fn_unary_math },
 	{ "dimension_size", 2, 2, fn_dimension_size },
 	{ "dimensions", 1, 1, fn_dimensions }, { "div", 2, 2, fn_div },
@@ -609,7 +638,8 @@ struct value builtin_call(struct ev *E, const struct ast *call)
 static const char *const constant_names[] = {
 	"clock", "clock_delta", "clock_on", "false", "final_clock",
 	"final_frame", "frame_number", "image_height", "image_width",
-	"initial_clock", "initial_frame", "no", "off", "on", "pi", "t", "true",
+	"initial_clock", "initial_frame", "no", "now", "off", "on", "pi", "t",
+	"true",
 	"u", "v", "version", "x", "y", "yes", "z",
 };
 
@@ -656,6 +686,9 @@ bool builtin_constant(struct ev *E, const char *name, struct value *out)
 		*out = value_float(E->opt->image_width);
 	else if (strcmp(name, "image_height") == 0)
 		*out = value_float(E->opt->image_height);
+	else if (strcmp(name, "now") == 0)
+		*out = value_float(((double)time(NULL) - EPOCH_2000) /
+				   SECONDS_PER_DAY);
 	else if (strcmp(name, "version") == 0)
 		*out = value_float(E->scene->version);
 	else

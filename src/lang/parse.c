@@ -452,10 +452,8 @@ static const char *const else_openers[] = { "#if", "#ifdef", "#ifndef",
 					    "#switch", NULL };
 static const char *const switch_openers[] = { "#switch", NULL };
 
-/* POV-Ray directives cscene knows of but does not implement. */
-static const char *const unsupported_directives[] = {
-	"render", "statistics",
-};
+/* POV-Ray 3.7's streams that it sends to #debug's, with a warning. */
+static const char *const debug_streams[] = { "render", "statistics" };
 
 static const struct directive *find_directive(const char *word, size_t len)
 {
@@ -467,14 +465,12 @@ static const struct directive *find_directive(const char *word, size_t len)
 	return NULL;
 }
 
-static bool is_unsupported_directive(const char *word, size_t len)
+static bool is_debug_stream(const char *word, size_t len)
 {
-	size_t n = sizeof unsupported_directives / sizeof *unsupported_directives;
-	for (size_t i = 0; i < n; i++) {
-		const char *name = unsupported_directives[i];
-		if (strlen(name) == len && memcmp(name, word, len) == 0)
+	for (size_t i = 0; i < sizeof debug_streams / sizeof *debug_streams; i++)
+		if (strlen(debug_streams[i]) == len &&
+		    memcmp(debug_streams[i], word, len) == 0)
 			return true;
-	}
 	return false;
 }
 
@@ -638,11 +634,15 @@ int lex_directive(struct cs_parser *P, struct cs_span span, const char *text,
 	const char *word = text + skip;
 	size_t wlen = len - skip;
 	const struct directive *d = find_directive(word, wlen);
+	if (!d && is_debug_stream(word, wlen)) {
+		if (!P->quiet)
+			diag_at(DIAG_WARNING, span, "'#%.*s' writes to #debug's "
+				"stream, as in POV-Ray 3.7", (int)wlen, word);
+		return TOK_DEBUG;
+	}
 	if (!d) {
-		parse_error(P, span, "%s directive '#%.*s'",
-			    is_unsupported_directive(word, wlen) ? "unsupported"
-								 : "unknown",
-			    (int)wlen, word);
+		parse_error(P, span, "unknown directive '#%.*s'", (int)wlen,
+			    word);
 		return TOK_YYerror;
 	}
 	struct cs_lexstate *L = &P->lex;

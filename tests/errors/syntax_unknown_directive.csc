@@ -1,1 +1,1 @@
-#render "x"
+#rendr "x"
