@@ -372,6 +372,17 @@ void world_free(struct world *w)
 	cs_free(w);
 }
 
+bool world_object_inside(const struct sc_object *o, struct vec3 p)
+{
+	struct world *w = cs_malloc(sizeof *w);
+	memset(w, 0, sizeof *w);
+	arena_init(&w->arena);
+	const struct shape *s = build_shape(w, o, false);
+	bool in = s && shape_inside(s, p);
+	world_free(w);
+	return in;
+}
+
 /* ----------------------------------------------------------- tracing */
 
 struct trace_ctx {

@@ -87,6 +87,11 @@ bool world_occluded(const struct world *w, const struct ray *ray);
 size_t world_solids_containing(const struct world *w, struct vec3 p,
 			       const struct sc_object **out, size_t max);
 
+/* Whether world point p is inside o (its inside test, inverse applied),
+ * from a shape built for the question alone: POV-Ray's inside() while
+ * the scene is read. */
+bool world_object_inside(const struct sc_object *o, struct vec3 p);
+
 /* A ray origin just off the surface of hit h on the side that dir points
  * to, robust at every scene scale (Waechter & Binder, RTG ch. 6, adapted to
  * double: hit points are rebuilt on their surfaces, and the step is 2^-32

@@ -484,6 +484,25 @@ static struct value fn_extent(struct ev *E, const struct ast *call,
 	return value_vec3(strcmp(call->str, "min_extent") == 0 ? b.lo : b.hi);
 }
 
+/* inside(OBJECT, POINT): 1 when the point is inside the object, as the
+ * scene would bake it now.  Baking adds the lights an object holds to the
+ * scene; they are taken back. */
+static struct value fn_inside(struct ev *E, const struct ast *call,
+			      const struct value *args, int nargs)
+{
+	(void)nargs;
+	if (args[0].type != VT_OBJECT)
+		ev_type_error(E, arg_node(call, 0), "inside", "object", &args[0]);
+	struct vec3 p = arg_vec3(E, call, args, 1);
+	if (!E->opt->inside)
+		ev_unsupported(E, call->span, E->frame,
+			       "the function 'inside' (here, without shapes)");
+	size_t nlights = E->scene->nlights;
+	const struct sc_object *o = ev_object_bake(E, args[0].u.p);
+	E->scene->nlights = nlights;
+	return value_float(E->opt->inside(o, p));
+}
+
 /* -------------------------------------------------------- arrays, random */
 
 static struct value fn_dimensions(struct ev *E, const struct ast *call,
@@ -546,7 +565,7 @@ static const struct builtin builtins[] = {
 	{ "dimension_size", 2, 2, fn_dimension_size },
 	{ "dimensions", 1, 1, fn_dimensions }, { "div", 2, 2, fn_div },
 	{ "exp", 1, 1, fn_unary_math }, { "file_exists", 1, 1, fn_file_exists },
-	{ "floor", 1, 1, fn_unary_math }, { "inside", 0, -1, NULL },
+	{ "floor", 1, 1, fn_unary_math }, { "inside", 2, 2, fn_inside },
 	{ "int", 1, 1, fn_unary_math }, { "ln", 1, 1, fn_unary_math },
 	{ "log", 1, 1, fn_unary_math }, { "max", 1, -1, fn_minmax },
 	{ "max_extent", 1, 1, fn_extent }, { "min", 1, -1, fn_minmax },
