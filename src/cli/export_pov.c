@@ -382,6 +382,9 @@ static void write_background(struct pov *p)
 	put(p, " }\n");
 }
 
+static void write_normal(struct pov *p, const struct sc_normal *n,
+			 const struct xform *tex_xf);
+
 static void write_camera(struct pov *p)
 {
 	const struct sc_camera *c = &p->scene->camera;
@@ -402,6 +405,10 @@ static void write_camera(struct pov *p)
 		put(p, "\n");
 	} else if (c->kind != CAM_PERSPECTIVE && c->kind != CAM_ORTHOGRAPHIC) {
 		line_num(p, "angle", c->angle);
+	}
+	if (c->normal) {
+		struct xform none = xf_identity();
+		write_normal(p, c->normal, &none);
 	}
 	close_block(p);
 }

@@ -104,6 +104,7 @@ static void apply_orthographic(struct ev_camera *ec)
 struct camera_read {
 	struct ev_camera ec;
 	struct camera_given g;
+	const struct sc_normal *normal;	/* in perm; NULL: none given */
 };
 #define CAM(field) offsetof(struct camera_read, ec.field)
 
@@ -154,6 +155,13 @@ static void type_not_first(struct cursor *c, const struct item *it, void *obj)
 	ev_error_item(c->E, it, "camera: the camera type must come first");
 }
 
+/* normal { }: in screen space, which the camera's transforms do not move
+ * (checked against POV-Ray 3.7). */
+static void camera_normal(struct cursor *c, const struct item *it, void *obj)
+{
+	((struct camera_read *)obj)->normal = ev_normal(c->E, it, NULL);
+}
+
 static const struct sch_param camera_rows[] = {
 	{ KW_PERSPECTIVE, SCH_CUSTOM, SCH_NO_FIELD, .before = type_not_first,
 	  .dflt = "on", .pov = "Perspective projection" },
@@ -185,6 +193,8 @@ static const struct sch_param camera_rows[] = {
 	  .pov = "The Sky Vector" },
 	{ KW_ANGLE, SCH_CUSTOM, SCH_NO_FIELD, .after = angle, .dflt = "90",
 	  .pov = "Angles" },
+	{ KW_NORMAL, SCH_BLOCK, SCH_NO_FIELD, .after = camera_normal,
+	  .dflt = "none", .pov = "Camera Ray Perturbation" },
 };
 const struct sch_block sch_camera = {
 	.name = "camera", .kw = KW_CAMERA, .parent = KW__COUNT,
@@ -233,9 +243,6 @@ static void camera_items(struct cursor *c, struct camera_read *r)
 	for (const struct item *it; (it = cur_next(c));) {
 		if (ev_try_transform(c, it, &t))
 			r->ec.trans = xf_then(r->ec.trans, t);
-		else if (it->kind == IT_BLOCK && it->kw == KW_NORMAL)
-			ev_unsupported(c->E, it->span, it->frame,
-				       "a normal in camera");
 		else if (!sch_apply(&sch_camera, c, it, r))
 			cur_unexpected(c, it);
 	}
@@ -267,9 +274,10 @@ const void *ev_camera(struct ev *E, const struct item *blk)
 		return ec;
 	}
 	struct camera_read r = { default_camera(blk),
-				 { NULL, NULL, false, false } };
+				 { NULL, NULL, false, false }, NULL };
 	camera_type(&c, &r.ec.cam);
 	camera_items(&c, &r);
+	r.ec.cam.normal = r.normal;
 	*ec = r.ec;
 	struct camera_given g = r.g;
 	bool flat = ec->cam.kind == CAM_PERSPECTIVE ||

@@ -11,6 +11,7 @@
 #include <math.h>
 
 #include "render/camera.h"
+#include "render/pattern.h"
 
 /* POV-Ray's EPSILON and BOUND_HUGE, for the panoramic camera's poles. */
 #define CAMERA_EPSILON 1e-10
@@ -59,6 +60,7 @@ void camera_init(struct camera *c, const struct sc_camera *sc, int width,
 	c->right_len = v3_length(c->right);
 	c->up_len = v3_length(c->up);
 	c->aspect = aspect_ratio(c->kind, c->right_len, c->up_len);
+	c->normal = sc->normal;
 	if (is_normalised(c->kind)) {
 		c->right = v3_normalize(c->right);
 		c->up = v3_normalize(c->up);
@@ -221,5 +223,7 @@ bool camera_ray(const struct camera *c, cs_real fx, cs_real fy, struct ray *r)
 			return false;
 		r->dir = v3_normalize(r->dir);
 	}
+	if (c->normal)
+		r->dir = pattern_perturb_normal(c->normal, v3(sx, sy, 0), r->dir);
 	return true;
 }

@@ -24,6 +24,7 @@ struct camera {
 	 * and the aspect ratio POV-Ray derives from them */
 	cs_real angle_rad, h_angle_rad, v_angle_rad;
 	cs_real right_len, up_len, aspect;
+	const struct sc_normal *normal;	/* the camera's, or NULL */
 };
 
 /* POV-Ray 3.7 uses right and up as they are: a scene that leaves right at
@@ -33,8 +34,11 @@ void camera_init(struct camera *c, const struct sc_camera *sc, int width,
 		 int height);
 
 /* The primary ray through film position (fx, fy); unit direction, an RGB
- * ray (lambda 0) over (0, infinity).  False: the projection sees nothing
- * there (outside a fisheye's circle), which POV-Ray leaves black. */
+ * ray (lambda 0) over (0, infinity), its direction perturbed by the
+ * camera's normal taken at <sx, sy, 0>, the direction standing for the
+ * surface normal (POV-Ray's CreateCameraRay).  False: the projection
+ * sees nothing there (outside a fisheye's circle), which POV-Ray leaves
+ * black. */
 bool camera_ray(const struct camera *c, cs_real fx, cs_real fy, struct ray *r);
 /* Whether rays start off the location (orthographic, cylinder 3 and 4),
  * so that each one's medium must be found where it starts. */

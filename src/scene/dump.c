@@ -465,6 +465,8 @@ static void dump_camera(struct out *o, const struct sc_scene *s)
 		line(o, "angle %s, %s", f1(c->h_angle), f1(c->v_angle));
 	else if (c->kind != CAM_PERSPECTIVE && c->kind != CAM_ORTHOGRAPHIC)
 		line(o, "angle %s", f1(c->angle));
+	if (c->normal)
+		dump_normal(o, c->normal);
 	o->indent--;
 }
 

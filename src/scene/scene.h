@@ -262,6 +262,9 @@ struct sc_camera {
 	/* the projections other than perspective and orthographic: their
 	 * angle in degrees (default 90); spherical's two (360, 180) */
 	cs_real angle, h_angle, v_angle;
+	/* normal { }: perturbs each ray's direction, the pattern taken at
+	 * the ray's screen point <sx, sy, 0> (render/camera.h); NULL: none */
+	const struct sc_normal *normal;
 	struct cs_span span;
 };
 
