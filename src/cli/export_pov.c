@@ -365,7 +365,8 @@ static void write_global(struct pov *p)
 {
 	const struct sc_global *g = &p->scene->global;
 	open_block(p, "global_settings");
-	line_num(p, "assumed_gamma", g->assumed_gamma);
+	if (!g->gamma_none)
+		line_num(p, "assumed_gamma", g->assumed_gamma);
 	line(p, "max_trace_level %d", g->max_trace_level);
 	line_num(p, "adc_bailout", g->adc_bailout);
 	line_colour(p, "ambient_light", g->ambient_light);
@@ -1144,7 +1145,9 @@ bool export_pov_print(FILE *f, const struct sc_scene *s,
 	put(&p, "// Written by cscene " CSCENE_VERSION " --export-pov: the "
 	    "evaluated scene as POV-Ray 3.7 SDL.\n"
 	    "// Render it at the size it was exported for: povray +W%d +H%d\n"
-	    "#version 3.7;\n\n", p.width, p.height);
+	    "#version %s;\n\n", p.width, p.height,
+	    /* POV-Ray's gamma mode None needs a version below 3.7 */
+	    s->global.gamma_none ? "3.6" : "3.7");
 	write_global(&p);
 	write_background(&p);
 	write_atmosphere(&p);

@@ -155,9 +155,16 @@ static void max_intersections(struct cursor *c, const struct item *it,
 	cur_float(c, "max_intersections: a number expected");
 }
 
+static void assumed_gamma_given(struct cursor *c, const struct item *it,
+				void *obj)
+{
+	(void)c, (void)it;
+	((struct sc_global *)obj)->assumed_gamma_given = true;
+}
+
 static const struct sch_param global_rows[] = {
-	{ KW_ASSUMED_GAMMA, SCH_FLOAT, GLO(assumed_gamma), .dflt = "1",
-	  .pov = "Assumed_Gamma" },
+	{ KW_ASSUMED_GAMMA, SCH_FLOAT, GLO(assumed_gamma),
+	  .after = assumed_gamma_given, .dflt = "1", .pov = "Assumed_Gamma" },
 	{ KW_MAX_TRACE_LEVEL, SCH_INT, GLO(max_trace_level),
 	  .after = at_least_one_level, .dflt = "5", .pov = "Max_Trace_Level" },
 	{ KW_ADC_BAILOUT, SCH_FLOAT, GLO(adc_bailout), .dflt = "1/255",

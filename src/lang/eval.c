@@ -327,6 +327,10 @@ static void run_main(struct ev *E, const char *path)
 	if (ev_run(E, items, NULL))
 		ev_error(E, E->break_span, NULL,
 			 "#break outside #switch, #while or #for");
+	/* POV-Ray 3.7 decides once the scene is read, by its last #version
+	 * (here, as in cscene's own scenes, 3.7 when there is none) */
+	struct sc_global *g = &E->scene->global;
+	g->gamma_none = !g->assumed_gamma_given && E->scene->version < 3.7;
 }
 
 bool eval_scene_file(const char *path, const struct eval_options *opt,

@@ -22,6 +22,7 @@
 #include "base/alloc.h"
 #include "base/clock.h"
 #include "base/parallel.h"
+#include "image/film.h"
 #include "render/camera.h"
 #include "render/progress.h"
 #include "render/render.h"
@@ -57,6 +58,7 @@ struct job {
 	cs_real aa_threshold;
 	bool aa_jitter;
 	cs_real gamma;		/* the scene's assumed_gamma */
+	bool gamma_none;	/* and its gamma mode None (scene.h) */
 	int tiles_x, ntiles;
 	atomic_uint_least64_t done_pixels;
 };
@@ -238,7 +240,12 @@ static struct col3 pixel_adaptive(struct worker *w, int x, int y,
 
 static void store(struct job *job, int x, int y, struct col3 c)
 {
-	if (job->gamma != 1) {
+	if (job->gamma_none) {
+		/* the scene's colours are the image's values (gamma_none) */
+		c = col3(copysign(image_srgb_decode(fabs(c.r)), c.r),
+			 copysign(image_srgb_decode(fabs(c.g)), c.g),
+			 copysign(image_srgb_decode(fabs(c.b)), c.b));
+	} else if (job->gamma != 1) {
 		/* a scene with assumed_gamma g means its colours are g-encoded:
 		 * the film holds linear light */
 		c = col3(copysign(pow(fabs(c.r), job->gamma), c.r),
@@ -325,6 +332,7 @@ static void job_init(struct job *job, const struct sc_scene *scene,
 	job->aa_threshold = o->aa_threshold;
 	job->aa_jitter = o->aa_jitter;
 	job->gamma = scene->global.assumed_gamma > 0 ? scene->global.assumed_gamma : 1;
+	job->gamma_none = scene->global.gamma_none;
 	job->tiles_x = (film->width + TILE_SIZE - 1) / TILE_SIZE;
 	job->ntiles = job->tiles_x * ((film->height + TILE_SIZE - 1) / TILE_SIZE);
 	atomic_init(&job->done_pixels, 0);

@@ -520,6 +520,9 @@ static void dump_global(struct out *o, const struct sc_scene *s)
 	     "ambient_light %s spectral_samples %d", f1(g->assumed_gamma),
 	     g->max_trace_level, f1(g->adc_bailout), cs(g->ambient_light),
 	     g->spectral_samples);
+	if (g->gamma_none)
+		line(o, "gamma none (#version %s without assumed_gamma)",
+		     f1(s->version));
 	const struct sc_caustics *k = &g->caustics;
 	char kernel[48] = "";
 	if (k->fixed_kernel)

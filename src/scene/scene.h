@@ -315,6 +315,11 @@ struct sc_global {
 	int spectral_samples;	/* default 6 */
 	struct sc_caustics caustics;
 	bool photons_given;	/* POV-Ray photons {} seen in global_settings */
+	bool assumed_gamma_given;
+	/* POV-Ray 3.7's gamma mode None, for a scene of #version below 3.7
+	 * without assumed_gamma: its colours are the image's values as
+	 * written, so the film holds their sRGB decoding (render.c) */
+	bool gamma_none;
 };
 
 /* sky_sphere { PIGMENT... [emission COLOUR] TRANSFORMS }: what rays that
