@@ -216,6 +216,10 @@ struct value ev_block_value(struct ev *E, const struct item *blk)
 		return value_ptr(VT_CAMERA, ev_camera(E, blk));
 	case KW_GLASS:
 		return value_ptr(VT_GLASS, ev_glass_block(E, blk));
+	case KW_SKY_SPHERE:
+		return value_ptr(VT_SKY, ev_sky(E, blk));
+	case KW_DENSITY:
+		return value_ptr(VT_DENSITY, ev_density(E, blk));
 	case KW_COLOR_MAP:
 	case KW_COLOUR_MAP:
 		return value_ptr(VT_COLOUR_MAP, ev_colour_map(E, blk));
@@ -323,6 +327,10 @@ static void run_main(struct ev *E, const char *path)
 	if (ev_run(E, items, NULL))
 		ev_error(E, E->break_span, NULL,
 			 "#break outside #switch, #while or #for");
+	/* POV-Ray 3.7 decides once the scene is read, by its last #version
+	 * (here, as in cscene's own scenes, 3.7 when there is none) */
+	struct sc_global *g = &E->scene->global;
+	g->gamma_none = !g->assumed_gamma_given && E->scene->version < 3.7;
 }
 
 bool eval_scene_file(const char *path, const struct eval_options *opt,

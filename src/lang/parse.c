@@ -22,6 +22,7 @@
 #include "base/alloc.h"
 #include "base/diag.h"
 #include "lang/ast.h"
+#include "lang/builtin.h"
 #include "lang/keywords.h"
 #include "lang/parse.h"
 #include "lang/parser_state.h"
@@ -363,14 +364,28 @@ int lex_eof(struct cs_parser *P, struct cs_span *loc)
 
 /* ====================================================== words and text */
 
+/* The word just scanned is followed by '(' (blanks between). */
+static bool is_call(const struct cs_parser *P)
+{
+	const char *t = P->src->text;
+	size_t i = P->lex.offset;
+	while (i < P->src->len && strchr(" \t\r\n\f\v", t[i]) && t[i])
+		i++;
+	return i < P->src->len && t[i] == '(';
+}
+
 int lex_word(struct cs_parser *P, union YYSTYPE *val, const char *text,
 	     size_t len)
 {
+	/* POV-Ray 3.1's "default { ... }", which 3.7 still reads, is #default */
+	if (len == 7 && memcmp(text, "default", 7) == 0)
+		return TOK_DEFAULT;
 	enum kw_class cls;
 	int k = kw_lookup(text, len, &cls);
 	if (k < 0) {
 		val->TOK_IDENT = arena_strndup(P->arena, text, len);
-		return TOK_IDENT;
+		return is_call(P) && builtin_is_function(val->TOK_IDENT)
+			? TOK_BUILTIN : TOK_IDENT;
 	}
 	switch (cls) {
 	case KWC_COLOR:
@@ -437,10 +452,8 @@ static const char *const else_openers[] = { "#if", "#ifdef", "#ifndef",
 					    "#switch", NULL };
 static const char *const switch_openers[] = { "#switch", NULL };
 
-/* POV-Ray directives cscene knows of but does not implement. */
-static const char *const unsupported_directives[] = {
-	"render", "statistics",
-};
+/* POV-Ray 3.7's streams that it sends to #debug's, with a warning. */
+static const char *const debug_streams[] = { "render", "statistics" };
 
 static const struct directive *find_directive(const char *word, size_t len)
 {
@@ -452,14 +465,12 @@ static const struct directive *find_directive(const char *word, size_t len)
 	return NULL;
 }
 
-static bool is_unsupported_directive(const char *word, size_t len)
+static bool is_debug_stream(const char *word, size_t len)
 {
-	size_t n = sizeof unsupported_directives / sizeof *unsupported_directives;
-	for (size_t i = 0; i < n; i++) {
-		const char *name = unsupported_directives[i];
-		if (strlen(name) == len && memcmp(name, word, len) == 0)
+	for (size_t i = 0; i < sizeof debug_streams / sizeof *debug_streams; i++)
+		if (strlen(debug_streams[i]) == len &&
+		    memcmp(debug_streams[i], word, len) == 0)
 			return true;
-	}
 	return false;
 }
 
@@ -623,11 +634,15 @@ int lex_directive(struct cs_parser *P, struct cs_span span, const char *text,
 	const char *word = text + skip;
 	size_t wlen = len - skip;
 	const struct directive *d = find_directive(word, wlen);
+	if (!d && is_debug_stream(word, wlen)) {
+		if (!P->quiet)
+			diag_at(DIAG_WARNING, span, "'#%.*s' writes to #debug's "
+				"stream, as in POV-Ray 3.7", (int)wlen, word);
+		return TOK_DEBUG;
+	}
 	if (!d) {
-		parse_error(P, span, "%s directive '#%.*s'",
-			    is_unsupported_directive(word, wlen) ? "unsupported"
-								 : "unknown",
-			    (int)wlen, word);
+		parse_error(P, span, "unknown directive '#%.*s'", (int)wlen,
+			    word);
 		return TOK_YYerror;
 	}
 	struct cs_lexstate *L = &P->lex;
@@ -757,8 +772,12 @@ void lex_bad_char(struct cs_parser *P, struct cs_span span, const char *text,
 	unsigned char c = (unsigned char)text[0];
 	if (len > 1)
 		parse_error(P, span, "invalid character '%.*s'", (int)len, text);
+	else if (c == '#' && !P->quiet)
+		/* POV-Ray 3.7 skips it (image_size.pov's "look_at <0,2,0>#") */
+		diag_at(DIAG_WARNING, span, "'#' without a directive name is "
+			"ignored");
 	else if (c == '#')
-		parse_error(P, span, "'#' must be followed by a directive name");
+		return;
 	else if (isprint(c))
 		parse_error(P, span, "invalid character '%c'", c);
 	else

@@ -465,6 +465,8 @@ static void dump_camera(struct out *o, const struct sc_scene *s)
 		line(o, "angle %s, %s", f1(c->h_angle), f1(c->v_angle));
 	else if (c->kind != CAM_PERSPECTIVE && c->kind != CAM_ORTHOGRAPHIC)
 		line(o, "angle %s", f1(c->angle));
+	if (c->normal)
+		dump_normal(o, c->normal);
 	o->indent--;
 }
 
@@ -518,6 +520,9 @@ static void dump_global(struct out *o, const struct sc_scene *s)
 	     "ambient_light %s spectral_samples %d", f1(g->assumed_gamma),
 	     g->max_trace_level, f1(g->adc_bailout), cs(g->ambient_light),
 	     g->spectral_samples);
+	if (g->gamma_none)
+		line(o, "gamma none (#version %s without assumed_gamma)",
+		     f1(s->version));
 	const struct sc_caustics *k = &g->caustics;
 	char kernel[48] = "";
 	if (k->fixed_kernel)

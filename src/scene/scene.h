@@ -262,6 +262,9 @@ struct sc_camera {
 	/* the projections other than perspective and orthographic: their
 	 * angle in degrees (default 90); spherical's two (360, 180) */
 	cs_real angle, h_angle, v_angle;
+	/* normal { }: perturbs each ray's direction, the pattern taken at
+	 * the ray's screen point <sx, sy, 0> (render/camera.h); NULL: none */
+	const struct sc_normal *normal;
 	struct cs_span span;
 };
 
@@ -312,6 +315,11 @@ struct sc_global {
 	int spectral_samples;	/* default 6 */
 	struct sc_caustics caustics;
 	bool photons_given;	/* POV-Ray photons {} seen in global_settings */
+	bool assumed_gamma_given;
+	/* POV-Ray 3.7's gamma mode None, for a scene of #version below 3.7
+	 * without assumed_gamma: its colours are the image's values as
+	 * written, so the film holds their sRGB decoding (render.c) */
+	bool gamma_none;
 };
 
 /* sky_sphere { PIGMENT... [emission COLOUR] TRANSFORMS }: what rays that
