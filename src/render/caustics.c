@@ -2,9 +2,10 @@
  * caustics.c: the light pass as a whole (caustics.h).  It finds the
  * casters (casters.c), sets up each light's item buffer and ray grid
  * (caustics_lights.c), traces the wavefront blocks of all lights on the
- * threads (caustics_trace.c; one block is wavefront.c's) and builds one
- * sparse illumination map per receiving chart from the splats
- * (caustics_maps.c, which reads them back for the eye pass too).  Given
+ * threads (caustics_trace.c; one block is wavefront.c's) and builds
+ * sparse illumination maps per receiving chart from the splats
+ * (caustics_maps.c, which reads them back for the eye pass too), a batch
+ * of blocks at a time where the camera is known.  Given
  * the camera (caustics_build_viewed), rays whose kernel fits in a
  * pixel-sized view texel arrive as per-block bins instead and go to the
  * chart's view maps (viewgrid.h), so no map is finer than the image can
@@ -27,6 +28,11 @@
 #include "render/render.h"
 #include "render/viewgrid.h"
 #include "render/wavefront.h"
+
+/* Jobs traced before their splats go to the maps, with a view: some
+ * 0.25 M rays, enough to keep the threads busy, few enough that a
+ * batch's splats are small beside the maps. */
+#define TRACE_BATCH 256
 
 static void free_pass(struct pass *P)
 {
@@ -78,16 +84,6 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 	caustics_setup_grids(&P, st);
 	double ref = caustics_power_reference(&P);
 	caustics_scale_lights(&P, ref);
-	struct lp_result *res = cs_calloc(P.njobs ? P.njobs : 1, sizeof *res);
-	caustics_trace_all(&P, threads, res, ref, st);
-	if (render_stop_requested()) {	/* after a Ctrl-C: no image follows */
-		for (size_t j = 0; j < P.njobs; j++)
-			lp_result_fini(&res[j]);
-		cs_free(res);
-		free_pass(&P);
-		casters_fini(&c);
-		return NULL;
-	}
 	double t1 = clock_now(), c1 = clock_cpu_now();
 	struct caustic_maps *m = cs_calloc(1, sizeof *m);
 	m->power_scale = ref;
@@ -96,20 +92,44 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 	for (size_t i = 0; i < P.nlights; i++)
 		if (P.lights[i].refract)
 			m->covering[m->ncovering++] = P.lights[i].source;
-	caustics_build_maps(m, res, P.njobs, &scene->global.caustics, P.view,
-			    threads);
-	for (size_t j = 0; j < P.njobs; j++)
-		lp_result_fini(&res[j]);
+	const struct sc_caustics *cs = &scene->global.caustics;
+	struct map_build *mb = caustics_maps_begin(m, cs, P.view);
+	/* with a view, each splat's map is its own: batches of jobs are
+	 * traced and splatted in turn, and only a batch's splats are held */
+	size_t batch = P.view && !cs->fixed_kernel ? TRACE_BATCH : P.njobs;
+	batch = batch ? batch : 1;
+	struct lp_result *res = cs_calloc(batch, sizeof *res);
+	double trace = 0, trace_cpu = 0;
+	bool stopped = false;
+	for (size_t j0 = 0; j0 < P.njobs && !stopped; j0 += batch) {
+		size_t n = P.njobs - j0 < batch ? P.njobs - j0 : batch;
+		double b0 = clock_now(), bc0 = clock_cpu_now();
+		caustics_trace_jobs(&P, threads, j0, n, res, ref, st);
+		trace += clock_now() - b0;
+		trace_cpu += clock_cpu_now() - bc0;
+		/* after a Ctrl-C: no image follows */
+		stopped = render_stop_requested();
+		if (!stopped)
+			caustics_maps_add(mb, res, n, threads);
+		for (size_t j = 0; j < n; j++)
+			lp_result_fini(&res[j]);
+	}
 	cs_free(res);
+	caustics_maps_end(mb);
 	free_pass(&P);
+	if (stopped) {
+		m->casters = c;
+		caustics_free(m);
+		return NULL;
+	}
 	m->casters = c;
 	caustics_map_stats(m, st);
 	double t2 = clock_now(), c2 = clock_cpu_now();
-	st->trace_seconds = t1 - t0;
-	st->splat_seconds = t2 - t1;
+	st->trace_seconds = t1 - t0 + trace;
+	st->splat_seconds = t2 - t1 - trace;
 	st->seconds = t2 - t0;
-	st->trace_cpu_seconds = c1 - c0;
-	st->splat_cpu_seconds = c2 - c1;
+	st->trace_cpu_seconds = c1 - c0 + trace_cpu;
+	st->splat_cpu_seconds = c2 - c1 - trace_cpu;
 	return m;
 }
 
@@ -118,11 +138,9 @@ void caustics_free(struct caustic_maps *m)
 	if (!m)
 		return;
 	for (size_t c = 0; c < m->ncharts; c++) {
-		for (int L = 0; L < MAP_LEVELS; L++)
-			imap_free(m->charts[c].level[L]);
-		for (size_t v = 0; v < m->charts[c].nviews; v++)
-			imap_free(m->charts[c].views[v].map);
-		cs_free(m->charts[c].views);
+		for (size_t i = 0; i < m->charts[c].nmaps; i++)
+			imap_free(m->charts[c].maps[i]);
+		cs_free(m->charts[c].maps);
 	}
 	cs_free(m->charts);
 	casters_fini(&m->casters);

@@ -1,10 +1,13 @@
 /*
  * caustics_maps.c: the illumination maps made from the splats, and read.
- * The splats (and view bins) of all jobs are grouped by receiving chart;
- * each chart's splats are rasterised into a pyramid of sparse maps
- * (imap.c; kernels are splat.c's) and its bins summed into its view maps
- * (viewgrid.h).  The eye pass reads irradiance back through
- * caustics_irradiance.
+ * Each batch of jobs' splats (and view bins) is grouped by receiving
+ * chart; each chart's splats are rasterised into its sparse maps of
+ * power-of-two texel sides (imap.c; kernels are splat.c's), a splat into
+ * the one of its size but, with a view, none finer than half its view
+ * texel, and its bins summed into the maps of their view texels
+ * (viewgrid.h).  Then a batch's splats can go: the maps' memory follows
+ * the area the light covers at the image's resolution, not the rays.
+ * The eye pass reads irradiance back through caustics_irradiance.
  */
 #include "cscene.h"
 
@@ -206,28 +209,23 @@ static float select_kth(float *v, size_t n, size_t k)
 	return v[lo];
 }
 
-/* Texel side from the chart's median footprint (paper: resolution follows
- * the wavefront), over its splats and the npoint rays binned as points
- * (point_areas), so that binning leaves the splats' levels as they were;
- * fixed kernels get two texels per sigma. */
-static void choose_texel(struct chart_work *cw, const struct sc_caustics *cs,
-			 const float *point_areas, size_t npoint)
+/* The texel of a chart's level 0 from the median footprint of its
+ * splats (paper: resolution follows the wavefront), so that a regular
+ * wavefront's splats are two texels apart; fixed kernels get two texels
+ * per sigma. */
+static void choose_texel(struct chart_work *cw, const struct sc_caustics *cs)
 {
 	/* footprint areas, up to the constant factor of wavefront.h */
-	float *areas = cs_malloc((cw->n + npoint) * sizeof *areas);
-	memcpy(areas + cw->n, point_areas, npoint * sizeof *areas);
+	float *areas = cs_malloc((cw->n ? cw->n : 1) * sizeof *areas);
 	double ulo = HUGE_VAL, uhi = -HUGE_VAL;
 	for (size_t i = 0; i < cw->n; i++) {
-		const float *c = cw->splats[i]->cov;
-		double det = (double)c[0] * (double)c[2] -
-			     (double)c[1] * (double)c[1];
-		areas[i] = (float)sqrt(fmax(0, det));
+		areas[i] = cw->splats[i]->area;
 		ulo = fmin(ulo, fmin(cw->splats[i]->u, cw->splats[i]->v));
 		uhi = fmax(uhi, fmax(cw->splats[i]->u, cw->splats[i]->v));
 	}
 	const double k2 = LP_SIGMA_PER_SPACING * LP_SIGMA_PER_SPACING;
-	size_t n = cw->n + npoint;
-	double median = (double)select_kth(areas, n, n / 2) / k2;
+	double median = cw->n ? (double)select_kth(areas, cw->n, cw->n / 2) / k2
+			      : 0;
 	cs_free(areas);
 	double spacing = median > 0 ? sqrt(median) : (uhi - ulo) / 4096;
 	if (!(spacing > 0))
@@ -242,27 +240,29 @@ static void choose_texel(struct chart_work *cw, const struct sc_caustics *cs,
 	}
 }
 
-/* The pyramid level of a splat: the coarsest whose texels are no more
- * than half its geometric-mean sigma, and fine enough that its longer
- * axis stays within SIGMA_MAX_TEXELS. */
-static int splat_level(const struct lp_splat *sp, double texel0)
+/* The map level of a splat (texel unit 2^level): the coarsest whose
+ * texels are no more than half its geometric-mean sigma, and fine enough
+ * that its longer axis stays within SIGMA_MAX_TEXELS, but none finer
+ * than floor.  Levels are not capped above (but for overflow): a ray to
+ * the horizon costs its few texels at its own level. */
+static int splat_level(const struct lp_splat *sp, double unit, int floor)
 {
 	double a = (double)sp->cov[0], b = (double)sp->cov[1],
 	       c = (double)sp->cov[2];
-	double det = a * c - b * b, d = 0.5 * (a - c);
+	double d = 0.5 * (a - c);
 	double s_long = sqrt(fmax(0, 0.5 * (a + c) + sqrt(d * d + b * b)));
-	double s_mean = det > 0 ? sqrt(sqrt(det)) : 0;
-	int level = 0;
-	for (double t = texel0; level + 1 < MAP_LEVELS &&
+	double s_mean = sqrt((double)sp->area);
+	int level = floor;
+	for (double t = ldexp(unit, floor); level < floor + MAP_LEVEL_SPAN &&
 	     (s_mean > 2 * t || s_long > SIGMA_MAX_TEXELS * t); t *= 2)
 		level++;
 	return level;
 }
 
-static struct imap *build_level(struct chart_work *cw, int threads)
+/* Rasterises cw's splats into cw->map. */
+static void build_level(struct chart_work *cw, int threads)
 {
 	threads = threads < 1 ? 1 : threads > MAX_THREADS ? MAX_THREADS : threads;
-	cw->map = imap_new(cw->texel);
 	cw->bounds = cs_malloc((cw->n ? cw->n : 1) * sizeof *cw->bounds);
 	cw->weights = cs_calloc((size_t)threads, sizeof *cw->weights);
 	size_t nchunks = (cw->n + SPLAT_CHUNK - 1) / SPLAT_CHUNK;
@@ -275,75 +275,92 @@ static struct imap *build_level(struct chart_work *cw, int threads)
 	cs_free(cw->bounds);
 	cs_free(cw->row_start);
 	cs_free(cw->row_splats);
-	return cw->map;
 }
 
-/* Builds chart ch's levels from its n splats (in deposit order). */
-static void build_chart(struct chart *ch, const struct lp_splat **splats,
-			size_t n, const float *point_areas, size_t npoint,
-			const struct sc_caustics *cs, int threads)
+/* Chart ch's map of this texel side, made if missing (the sides are
+ * powers of two times a unit, exact: a splat level and a view level of
+ * the same side share their map). */
+static struct imap *level_map(struct chart *ch, double texel)
+{
+	for (size_t i = 0; i < ch->nmaps; i++)
+		if (imap_texel_size(ch->maps[i]) == texel)
+			return ch->maps[i];
+	ch->maps = cs_realloc(ch->maps, (ch->nmaps + 1) * sizeof *ch->maps);
+	struct imap *m = imap_new(texel);
+	ch->maps[ch->nmaps++] = m;
+	return m;
+}
+
+/* The level of texels at least side long, unit 2^level: ties are moved
+ * off exact powers of two, where rounding would pick either level (a
+ * scaled scene must get the same levels). */
+static int floor_level(double unit, double side)
+{
+	double r = log2(side / unit);
+	if (!(fabs(r) < MAP_LEVEL_SPAN))
+		return r > 0 ? MAP_LEVEL_SPAN : -MAP_LEVEL_SPAN;
+	return (int)ceil(r - 1e-6);
+}
+
+/* Adds chart ch's n splats (in deposit order) to its maps, a level at a
+ * time; the chart's first splats set its unit. */
+static void add_splats(struct map_build *mb, struct chart *ch,
+		       const struct lp_splat **splats, size_t n, int threads)
 {
 	struct chart_work cw = { .splats = splats, .n = n };
-	choose_texel(&cw, cs, point_areas, npoint);
-	ch->texel = cw.texel;
-	uint8_t *level = cs_malloc(n ? n : 1);
-	size_t count[MAP_LEVELS] = { 0 };
+	if (!ch->unit_set) {
+		choose_texel(&cw, mb->cs);
+		ch->unit = cw.texel;
+		ch->sigma_fixed = cw.sigma_fixed;
+		ch->unit_set = true;
+	}
+	cw.sigma_fixed = ch->sigma_fixed;
+	int *level = cs_malloc((n ? n : 1) * sizeof *level);
+	int lo = INT32_MAX, hi = INT32_MIN;
 	for (size_t i = 0; i < n; i++) {
-		level[i] = (uint8_t)(cw.sigma_fixed > 0 ? 0 :
-				     splat_level(splats[i], cw.texel));
-		count[level[i]]++;
+		/* with a view, half the view texel: rays that fit in it were
+		 * binned (wavefront.c), and a finer map of the others holds
+		 * detail no pixel shows, at a cost growing with the rays */
+		int floor = mb->view ? floor_level(ch->unit, 0.5 * vg_texel(mb->view,
+						   splats[i]->view_level)) : 0;
+		level[i] = ch->sigma_fixed > 0 ? 0 :
+			   splat_level(splats[i], ch->unit, floor);
+		lo = level[i] < lo ? level[i] : lo;
+		hi = level[i] > hi ? level[i] : hi;
 	}
 	const struct lp_splat **sel = cs_malloc((n ? n : 1) * sizeof *sel);
-	double texel = cw.texel;
-	for (int L = 0; L < MAP_LEVELS; L++, texel *= 2) {
-		if (!count[L])
-			continue;
+	for (int L = lo; n && L <= hi; L++) {
 		size_t k = 0;
 		for (size_t i = 0; i < n; i++)
 			if (level[i] == L)
 				sel[k++] = splats[i];
+		if (!k)
+			continue;
 		struct chart_work lw = cw;
 		lw.splats = sel;
 		lw.n = k;
-		lw.texel = texel;
-		ch->level[L] = build_level(&lw, threads);
+		lw.map = level_map(ch, ldexp(ch->unit, L));
+		lw.texel = imap_texel_size(lw.map);
+		build_level(&lw, threads);
 	}
 	cs_free(sel);
 	cs_free(level);
 }
 
-/* The view maps of chart ch from its n bins (in deposit order): one map
- * per view level, each texel the sum of its bins in that order. */
-static void build_views(struct chart *ch, const struct vg_bin **bins,
-			size_t n, const struct vg_view *view)
+/* Adds chart ch's n bins (in deposit order) to its maps of their view
+ * levels, whose texels the bins are. */
+static void add_bins(struct chart *ch, const struct vg_bin **bins, size_t n,
+		     const struct vg_view *view)
 {
 	for (size_t i = 0; i < n; i++) {
 		const struct vg_bin *b = bins[i];
-		struct imap *m = NULL;
-		for (size_t v = 0; v < ch->nviews && !m; v++)
-			if (ch->views[v].level == b->level)
-				m = ch->views[v].map;
-		if (!m) {
-			ch->views = cs_realloc(ch->views, (ch->nviews + 1) *
-					       sizeof *ch->views);
-			m = imap_new(vg_texel(view, b->level));
-			ch->views[ch->nviews++] = (struct view_map){ b->level, m };
-		}
+		struct imap *m = level_map(ch, vg_texel(view, b->level));
 		imap_reserve(m, b->x, b->y, b->x, b->y);
 		int run;
 		float *t = imap_row(m, b->x, b->y, &run);
 		for (int c = 0; c < 3; c++)
 			t[c] += b->power[c];
 	}
-}
-
-/* The index of chart key in ki, numbered in the order first seen: for
- * grouping.  hash_mix64 is a bijection, so the hash is the key. */
-static uint32_t key_index_get(struct table *ki, uint64_t key)
-{
-	uint32_t i = table_insert(ki, hash_mix64(key), NULL, NULL,
-				  (uint32_t)ki->count);
-	return i == TABLE_NONE ? (uint32_t)ki->count - 1 : i;
 }
 
 static int cmp_chart(const void *a, const void *b)
@@ -353,102 +370,95 @@ static int cmp_chart(const void *a, const void *b)
 	return (ka > kb) - (ka < kb);
 }
 
-/* Groups the splats and bins of all jobs by chart (job order kept within
- * each) and builds each chart's maps. */
-void caustics_build_maps(struct caustic_maps *m, const struct lp_result *res,
-			 size_t njobs, const struct sc_caustics *cs,
-			 const struct vg_view *view, int threads)
+struct map_build *caustics_maps_begin(struct caustic_maps *m,
+				      const struct sc_caustics *cs,
+				      const struct vg_view *view)
 {
-	struct table ki;
-	table_init(&ki);
+	struct map_build *mb = cs_calloc(1, sizeof *mb);
+	mb->m = m;
+	mb->cs = cs;
+	mb->view = view;
+	table_init(&mb->index);
+	return mb;
+}
+
+/* The index in m->charts of chart key, made if new.  hash_mix64 is a
+ * bijection, so the hash is the key. */
+static uint32_t chart_index(struct map_build *mb, uint64_t key)
+{
+	struct caustic_maps *m = mb->m;
+	uint32_t i = table_insert(&mb->index, hash_mix64(key), NULL, NULL,
+				  (uint32_t)m->ncharts);
+	if (i != TABLE_NONE)
+		return i;
+	CS_GROW(m->charts, mb->cap_charts, m->ncharts + 1);
+	memset(&m->charts[m->ncharts], 0, sizeof m->charts[0]);
+	m->charts[m->ncharts].key = key;
+	return (uint32_t)m->ncharts++;
+}
+
+/* Groups the batch's splats and bins by chart (job order kept within
+ * each) and adds them to the charts' maps: splats first, then bins. */
+void caustics_maps_add(struct map_build *mb, const struct lp_result *res,
+		       size_t njobs, int threads)
+{
+	struct caustic_maps *m = mb->m;
 	size_t total = 0, nbins = 0;
 	for (size_t j = 0; j < njobs; j++) {
 		for (size_t i = 0; i < res[j].nsplats; i++, total++)
-			key_index_get(&ki, res[j].splats[i].chart);
+			chart_index(mb, res[j].splats[i].chart);
 		for (size_t i = 0; i < res[j].nbins; i++, nbins++)
-			key_index_get(&ki, res[j].bins[i].chart);
+			chart_index(mb, res[j].bins[i].chart);
 	}
-	size_t nc = ki.count;
-	size_t *start = cs_calloc(2 * (nc + 1), sizeof *start);
+	size_t nc = m->ncharts;
+	size_t *start = cs_calloc(4 * (nc + 1), sizeof *start);
 	size_t *bin_start = start + nc + 1;
-	uint64_t *keys = cs_malloc((nc ? nc : 1) * sizeof *keys);
+	size_t *fill = bin_start + nc + 1, *bin_fill = fill + nc + 1;
 	for (size_t j = 0; j < njobs; j++) {
-		for (size_t i = 0; i < res[j].nsplats; i++) {
-			uint32_t c = key_index_get(&ki, res[j].splats[i].chart);
-			start[c + 1]++;
-			keys[c] = res[j].splats[i].chart;
-		}
-		for (size_t i = 0; i < res[j].nbins; i++) {
-			uint32_t c = key_index_get(&ki, res[j].bins[i].chart);
-			bin_start[c + 1]++;
-			keys[c] = res[j].bins[i].chart;
-		}
+		for (size_t i = 0; i < res[j].nsplats; i++)
+			start[chart_index(mb, res[j].splats[i].chart) + 1]++;
+		for (size_t i = 0; i < res[j].nbins; i++)
+			bin_start[chart_index(mb, res[j].bins[i].chart) + 1]++;
 	}
 	for (size_t c = 0; c < nc; c++) {
 		start[c + 1] += start[c];
 		bin_start[c + 1] += bin_start[c];
 	}
+	memcpy(fill, start, 2 * (nc + 1) * sizeof *fill);
 	const struct lp_splat **order = cs_malloc((total ? total : 1) *
 						  sizeof *order);
 	const struct vg_bin **bin_order = cs_malloc((nbins ? nbins : 1) *
 						    sizeof *bin_order);
-	size_t *fill = cs_malloc(2 * (nc + 1) * sizeof *fill);
-	size_t *bin_fill = fill + nc + 1;
-	memcpy(fill, start, 2 * (nc + 1) * sizeof *fill);
-	/* the binned rays' footprint areas per chart, for the median */
-	size_t *area_start = cs_calloc(nc + 1, sizeof *area_start), nareas = 0;
-	for (size_t j = 0; j < njobs; j++)
-		for (size_t r = 0; r < res[j].nruns; r++) {
-			uint32_t c = key_index_get(&ki, res[j].area_runs[r].chart);
-			area_start[c + 1] += res[j].area_runs[r].n;
-			nareas += res[j].area_runs[r].n;
-		}
-	for (size_t c = 0; c < nc; c++)
-		area_start[c + 1] += area_start[c];
-	float *areas = cs_malloc((nareas ? nareas : 1) * sizeof *areas);
-	size_t *area_fill = cs_malloc((nc + 1) * sizeof *area_fill);
-	memcpy(area_fill, area_start, (nc + 1) * sizeof *area_fill);
-	for (size_t j = 0; j < njobs; j++)
-		for (size_t r = 0, a = 0; r < res[j].nruns; r++) {
-			uint32_t c = key_index_get(&ki, res[j].area_runs[r].chart);
-			memcpy(areas + area_fill[c], res[j].point_areas + a,
-			       res[j].area_runs[r].n * sizeof *areas);
-			area_fill[c] += res[j].area_runs[r].n;
-			a += res[j].area_runs[r].n;
-		}
-	cs_free(area_fill);
 	for (size_t j = 0; j < njobs; j++) {
 		for (size_t i = 0; i < res[j].nsplats; i++) {
-			uint32_t c = key_index_get(&ki, res[j].splats[i].chart);
+			uint32_t c = chart_index(mb, res[j].splats[i].chart);
 			order[fill[c]++] = &res[j].splats[i];
 		}
 		for (size_t i = 0; i < res[j].nbins; i++) {
-			uint32_t c = key_index_get(&ki, res[j].bins[i].chart);
+			uint32_t c = chart_index(mb, res[j].bins[i].chart);
 			bin_order[bin_fill[c]++] = &res[j].bins[i];
 		}
 	}
-	m->charts = cs_malloc((nc ? nc : 1) * sizeof *m->charts);
-	m->ncharts = nc;
-	for (size_t c = 0; c < nc; c++) {
-		memset(&m->charts[c], 0, sizeof m->charts[c]);
-		m->charts[c].key = keys[c];
+	for (size_t c = 0; c < nc; c++)
 		if (start[c + 1] > start[c])
-			build_chart(&m->charts[c], order + start[c],
-				    start[c + 1] - start[c], areas + area_start[c],
-				    area_start[c + 1] - area_start[c], cs, threads);
-		if (bin_start[c + 1] > bin_start[c])
-			build_views(&m->charts[c], bin_order + bin_start[c],
-				    bin_start[c + 1] - bin_start[c], view);
-	}
-	qsort(m->charts, nc, sizeof *m->charts, cmp_chart);
-	cs_free(areas);
-	cs_free(area_start);
-	cs_free(fill);
+			add_splats(mb, &m->charts[c], order + start[c],
+				   start[c + 1] - start[c], threads);
+	for (size_t c = 0; c < nc; c++)
+		if (bin_start[c + 1] > bin_start[c]) {
+			add_bins(&m->charts[c], bin_order + bin_start[c],
+				 bin_start[c + 1] - bin_start[c], mb->view);
+		}
 	cs_free(bin_order);
 	cs_free(order);
-	cs_free(keys);
 	cs_free(start);
-	table_fini(&ki);
+}
+
+void caustics_maps_end(struct map_build *mb)
+{
+	struct caustic_maps *m = mb->m;
+	qsort(m->charts, m->ncharts, sizeof *m->charts, cmp_chart);
+	table_fini(&mb->index);
+	cs_free(mb);
 }
 
 /* The dense comparison is a pyramid like the sparse one, each level one
@@ -461,21 +471,12 @@ void caustics_map_stats(const struct caustic_maps *m, struct caustics_stats *st)
 	st->nmaps = m->ncharts;
 	for (size_t c = 0; c < m->ncharts; c++) {
 		const struct chart *ch = &m->charts[c];
-		for (int L = 0; L < MAP_LEVELS; L++) {
-			if (!ch->level[L])
-				continue;
+		for (size_t i = 0; i < ch->nmaps; i++) {
 			double tot[3];
-			imap_total_power(ch->level[L], tot);
+			imap_total_power(ch->maps[i], tot);
 			st->power_deposited += m->power_scale * mean3(tot);
-			st->map_bytes += imap_bytes(ch->level[L]);
-			st->dense_map_bytes += imap_dense_bytes(ch->level[L]);
-		}
-		for (size_t v = 0; v < ch->nviews; v++) {
-			double tot[3];
-			imap_total_power(ch->views[v].map, tot);
-			st->power_deposited += m->power_scale * mean3(tot);
-			st->map_bytes += imap_bytes(ch->views[v].map);
-			st->dense_map_bytes += imap_dense_bytes(ch->views[v].map);
+			st->map_bytes += imap_bytes(ch->maps[i]);
+			st->dense_map_bytes += imap_dense_bytes(ch->maps[i]);
 		}
 	}
 	double c = fabs(st->power_carried);
@@ -505,17 +506,9 @@ static void add_chart(const struct caustic_maps *m, uint64_t key,
 	const struct chart *ch = find_chart(m, key);
 	if (!ch)
 		return;
-	for (int L = 0; L < MAP_LEVELS; L++) {
-		if (!ch->level[L])
-			continue;
+	for (size_t i = 0; i < ch->nmaps; i++) {
 		cs_real e[3];
-		imap_irradiance(ch->level[L], h->uv.x, h->uv.y, e);
-		for (int k = 0; k < 3; k++)
-			rgb[k] += e[k];
-	}
-	for (size_t v = 0; v < ch->nviews; v++) {
-		cs_real e[3];
-		imap_irradiance(ch->views[v].map, h->uv.x, h->uv.y, e);
+		imap_irradiance(ch->maps[i], h->uv.x, h->uv.y, e);
 		for (int k = 0; k < 3; k++)
 			rgb[k] += e[k];
 	}

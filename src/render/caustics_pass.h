@@ -10,14 +10,16 @@
 
 #include "accel/world.h"
 #include "base/parallel.h"
+#include "base/table.h"
 #include "render/casters.h"
 #include "render/caustics.h"
 #include "render/imap.h"
 #include "render/wavefront.h"
 #include "scene/scene.h"
 
-/* Levels of a chart's map pyramid (texels up to 2^11 times the finest). */
-#define MAP_LEVELS 12
+/* Levels a splat may climb above its floor (texels 2^40 times finer
+ * than its sigma would overflow nothing: this only bounds the loop). */
+#define MAP_LEVEL_SPAN 40
 
 /* Threads the pass will use at most. */
 #define MAX_THREADS 256
@@ -27,21 +29,20 @@ struct job {
 	struct lp_block block;
 };
 
-/* A receiving chart's maps: level L has texels 2^L times the finest, and
- * holds the splats that are about 1 to 2 of its texels wide, so a
+/* A receiving chart's maps: one per texel side unit 2^L used, each
+ * holding the splats that are about 2 to 4 of its texels wide, so a
  * strongly diverging ray costs a few coarse texels instead of thousands
- * of fine ones.  Irradiance is the sum over levels. */
+ * of fine ones; the view texel bins (viewgrid.h) go to the map of their
+ * side.  Irradiance is the sum over the maps.  With a view the unit is
+ * the view's and no splat goes finer than half its view texel; without,
+ * it is half the median ray spacing of the chart's splats. */
 struct chart {
 	uint64_t key;
-	struct imap *level[MAP_LEVELS];	/* NULL where no splat went */
-	double texel;		/* of level 0 */
-	/* the view texel maps of the rays binned as points (viewgrid.h),
-	 * one per view level that received some, texel 2^level */
-	struct view_map {
-		int level;
-		struct imap *map;
-	} *views;
-	size_t nviews;
+	double unit;		/* texel side of level 0 */
+	bool unit_set;
+	double sigma_fixed;	/* texels, at level 0 only; 0: adaptive */
+	struct imap **maps;	/* in the order first used */
+	size_t nmaps;
 };
 
 struct caustic_maps {
@@ -87,15 +88,30 @@ double caustics_view_unit(const struct casters *c, const struct vg_view *view);
 /* caustics_trace.c.  fn on the threads (at most MAX_THREADS and njobs). */
 void caustics_run_jobs(int threads, size_t njobs, bool stoppable,
 		       parallel_fn *fn, void *ctx);
-/* Traces every job into res[job], and sums them into st. */
-void caustics_trace_all(struct pass *P, int threads, struct lp_result *res,
-			double ref, struct caustics_stats *st);
+/* Traces jobs [j0, j0 + n) into res[0 .. n), and adds them to st. */
+void caustics_trace_jobs(struct pass *P, int threads, size_t j0, size_t n,
+			 struct lp_result *res, double ref,
+			 struct caustics_stats *st);
 
-/* caustics_maps.c.  The maps of all jobs' splats and bins, and their
- * part of the stats. */
-void caustics_build_maps(struct caustic_maps *m, const struct lp_result *res,
-			 size_t njobs, const struct sc_caustics *cs,
-			 const struct vg_view *view, int threads);
+/* caustics_maps.c.  The maps made from batches of jobs' splats and bins
+ * (each batch's in job order: the maps do not depend on the threads nor,
+ * with a view, on the batches), and their part of the stats.  Without a
+ * view, or with fixed kernels, the first batch sets each chart's texels
+ * from its splats: give all jobs as one batch then. */
+struct map_build {
+	struct caustic_maps *m;
+	const struct sc_caustics *cs;
+	const struct vg_view *view;
+	struct table index;	/* chart key -> index in m->charts */
+	size_t cap_charts;
+};
+struct map_build *caustics_maps_begin(struct caustic_maps *m,
+				      const struct sc_caustics *cs,
+				      const struct vg_view *view);
+void caustics_maps_add(struct map_build *mb, const struct lp_result *res,
+		       size_t njobs, int threads);
+/* Sorts the charts for reading, and frees mb. */
+void caustics_maps_end(struct map_build *mb);
 void caustics_map_stats(const struct caustic_maps *m,
 			struct caustics_stats *st);
 

@@ -45,8 +45,9 @@ static void trace_job(void *ctx, size_t j, int worker)
 		       t->scratch[worker], &t->results[j]);
 }
 
-void caustics_trace_all(struct pass *P, int threads, struct lp_result *res,
-			double ref, struct caustics_stats *st)
+void caustics_trace_jobs(struct pass *P, int threads, size_t j0, size_t n,
+			 struct lp_result *res, double ref,
+			 struct caustics_stats *st)
 {
 	const struct sc_caustics *cs = &P->scene->global.caustics;
 	struct lp_scene S = {
@@ -61,11 +62,11 @@ void caustics_trace_all(struct pass *P, int threads, struct lp_result *res,
 	struct lp_scratch *scratch[MAX_THREADS];
 	for (int i = 0; i < nw; i++)
 		scratch[i] = lp_scratch_new();
-	struct trace_ctx t = { &S, P->lights, P->jobs, res, scratch };
-	caustics_run_jobs(nw, P->njobs, true, trace_job, &t);
+	struct trace_ctx t = { &S, P->lights, P->jobs + j0, res, scratch };
+	caustics_run_jobs(nw, n, true, trace_job, &t);
 	for (int i = 0; i < nw; i++)
 		lp_scratch_free(scratch[i]);
-	for (size_t j = 0; j < P->njobs; j++) {
+	for (size_t j = 0; j < n; j++) {
 		st->rays_shot += res[j].rays_shot;
 		st->rays_to_casters += res[j].rays_to_casters;
 		st->splats += res[j].nsplats + res[j].points;

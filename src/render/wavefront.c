@@ -628,11 +628,13 @@ static const struct rec *find_rec(const struct lp_scratch *s, uint64_t sig,
 
 static void add_splat(struct lp_result *out, const struct rec *r,
 		      const struct lp_hitpos *centre, const double cov[3],
-		      const double fan[4][2])
+		      const double fan[4][2], int view_level)
 {
 	CS_GROW(out->splats, out->cap, out->nsplats + 1);
 	struct lp_splat *sp = &out->splats[out->nsplats++];
 	sp->chart = r->chart;
+	sp->view_level = view_level;
+	sp->area = (float)sqrt(fmax(0, cov[0] * cov[2] - cov[1] * cov[1]));
 	sp->u = centre->u;
 	sp->v = centre->v;
 	for (int k = 0; k < 4; k++)
@@ -709,15 +711,6 @@ static bool add_point(struct lp_scratch *s, struct lp_result *out,
 			 r->power))
 		return false;
 	out->points++;
-	float c[3] = { (float)cov[0], (float)cov[1], (float)cov[2] };
-	double det = (double)c[0] * (double)c[2] - (double)c[1] * (double)c[1];
-	CS_GROW(out->point_areas, out->cap_point_areas, out->npoint_areas + 1);
-	out->point_areas[out->npoint_areas++] = (float)sqrt(fmax(0, det));
-	if (!out->nruns || out->area_runs[out->nruns - 1].chart != r->chart) {
-		CS_GROW(out->area_runs, out->cap_runs, out->nruns + 1);
-		out->area_runs[out->nruns++] = (struct lp_area_run){ r->chart, 0 };
-	}
-	out->area_runs[out->nruns - 1].n++;
 	for (int k = 0; k < 3; k++) {
 		out->power_carried[k] += r->power[k];
 		out->power_shadow[k] += r->shadow ? r->power[k] : 0;
@@ -761,7 +754,8 @@ static void splat_own_recs(struct lp_scratch *s, const struct region *g,
 		double side = view ? vg_texel(view, level) : 0;
 		if (!view || !add_point(s, out, r, &centre, cov,
 					banded ? NULL : fan, level, side))
-			add_splat(out, r, &centre, cov, banded ? NULL : fan);
+			add_splat(out, r, &centre, cov, banded ? NULL : fan,
+				  level);
 	}
 }
 
@@ -861,7 +855,5 @@ void lp_result_fini(struct lp_result *r)
 {
 	cs_free(r->splats);
 	cs_free(r->bins);
-	cs_free(r->point_areas);
-	cs_free(r->area_runs);
 	memset(r, 0, sizeof *r);
 }

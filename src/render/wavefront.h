@@ -107,6 +107,14 @@ struct lp_splat {
 				 * per spacing squared */
 	float fan[4][2];	/* lp_fan, or zero */
 	float power[3];		/* linear RGB, negative for shadow rays */
+	/* the view texel level at the hit (viewgrid.h; 0 without a view):
+	 * no finer map than half that texel is needed there */
+	int32_t view_level;
+	/* sqrt(det cov), from the covariance before it was rounded to float:
+	 * for a thin footprint the float's determinant is mostly rounding,
+	 * and the levels and texels that follow from it would differ in a
+	 * scaled scene */
+	float area;
 };
 
 struct lp_result {
@@ -116,15 +124,6 @@ struct lp_result {
 	struct vg_bin *bins;
 	size_t nbins;
 	uint64_t points;	/* rays binned */
-	/* their footprint areas as a splat's would count in the chart's
-	 * median (caustics_maps.c), in runs of one chart each */
-	float *point_areas;
-	size_t npoint_areas, cap_point_areas;
-	struct lp_area_run {
-		uint64_t chart;
-		size_t n;
-	} *area_runs;
-	size_t nruns, cap_runs;
 	double point_power[3];	/* theirs, each rounded to float as a
 				 * splat's is */
 	uint64_t rays_shot, rays_to_casters;
