@@ -1,10 +1,19 @@
-# Issue 19: the light pass's memory follows the image, not the rays.  The
-# ball lens at photon spacing 0.002 (0.9 M rays, 1.7 M splats) renders at
-# 300 x 300 in 128 MiB of address space: 1.4 M sub-pixel splats are
-# binned into pixel-sized texels per block (viewgrid.h), about 0.2 M bins
-# (some 85 MB resident).  Before, every splat was kept until the maps were
-# built (80 bytes each) and the maps ran to the rays' resolution: 254 MB
-# resident, and 256 MiB of address space did not suffice.
+# Issue 19: the light pass's memory follows the image, not the rays.
+# 1. The ball lens at photon spacing 0.002 (0.9 M rays, 1.7 M splats)
+# renders at 300 x 300 in 128 MiB of address space: 1.4 M sub-pixel
+# splats are binned into pixel-sized texels per block (viewgrid.h), about
+# 0.2 M bins (some 85 MB resident).  Before, every splat was kept until
+# the maps were built (80 bytes each) and the maps ran to the rays'
+# resolution: 254 MB resident, and 256 MiB of address space did not
+# suffice.
+# 2. The same lens as a user writes it (Reflect=1: reflected wavefronts
+# too, to the default depth) at spacing 0.001, 3.6 M rays and 13 M
+# splats, peaks under 400 MB (about 200 MB at 100 x 100): with the camera
+# known the light pass traces and splats a batch of blocks at a time and
+# keeps only the maps, whose texels are no finer than half a pixel.
+# Before, it held all 7 M splats and maps down to the rays' spacing:
+# 1.78 GB (and 1.1 GB of it maps, 800 MB for horizon rays at a capped
+# level).
 . "$(dirname "$0")/lib.sh"
 # the sanitizers reserve terabytes of address space
 case $CSCENE in *build-asan/*) exit 77 ;; esac
@@ -18,4 +27,12 @@ scene=$(dirname "$0")/../analytic/caustics_lens.csc
 status=$?
 expect_status 0
 expect_stderr "within a view texel"
+run -q -j 2 --stats -W 100 -H 100 -D Spacing=0.001 -D Reflect=1 \
+	-o "$TEST_TMP/reflect.exr" "$scene"
+expect_status 0
+# the process's peak resident set, as --stats prints it
+peak=$(sed -n 's/^peak memory: \([0-9.]*\) MiB$/\1/p' "$TEST_TMP/stderr")
+[ -n "$peak" ] || die "no peak memory in --stats"
+awk -v p="$peak" 'BEGIN { exit !(p <= 400) }' ||
+	die "the lens with reflections at S = 0.001 peaked at $peak MiB (at most 400)"
 exit 0
