@@ -312,6 +312,47 @@ struct sc_finish *ev_finish(struct ev *E, const struct item *blk,
 			    const struct sc_finish *base);
 struct sc_normal *ev_normal(struct ev *E, const struct item *blk,
 			    const struct sc_normal *base);
+/* A pigment, normal or texture block read from c's next item on (a map
+ * entry's body after its value); in perm. */
+struct sc_pigment *ev_pigment_body(struct cursor *c,
+				   const struct sc_pigment *base);
+struct sc_normal *ev_normal_body(struct cursor *c,
+				 const struct sc_normal *base);
+struct sc_texture *ev_texture_body(struct cursor *c,
+				   const struct sc_texture *base);
+struct sch_param;
+/* What a pattern's blend entries are: what owns the pattern. */
+enum ev_blend_kind { EV_BLEND_PIGMENT, EV_BLEND_NORMAL, EV_BLEND_TEXTURE };
+/* The pattern keyword it names (its row's value is the kind), or NULL. */
+const struct sch_param *ev_pattern_keyword(const struct item *it);
+/* A pattern keyword changes the type and what POV-Ray resets with it, and
+ * reads the kind's arguments (a block pattern's colours or owner's
+ * blocks). */
+void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
+		    enum sc_pattern_kind k, enum ev_blend_kind owner);
+/* A pattern modifier or transform of pat: read, and true; else false. */
+bool ev_pattern_modifier(struct cursor *c, const struct item *it,
+			 struct sc_pattern *pat);
+/* ev_map.c: pigment_map, normal_map, texture_map { [VALUE BODY] ... }
+ * into pat's blend; a block pattern's pigment { } ... list; slope_map;
+ * transforms that carry into the entries; texture-level patterns. */
+void ev_blend_map(struct cursor *c, const struct item *blk,
+		  struct sc_pattern *pat, enum ev_blend_kind owner);
+void ev_blend_list(struct cursor *c, struct sc_pattern *pat,
+		   enum ev_blend_kind owner);
+void ev_slope_map(struct cursor *c, const struct item *blk,
+		  struct sc_pattern *pat);
+/* pat->xf composed with t, its blend entries transformed the same
+ * (copies in perm, as POV-Ray's Transform_Blend_Map). */
+void ev_pattern_transform(struct ev *E, struct sc_pattern *pat,
+			  const struct xform *t);
+const struct sc_pattern *ev_pattern_transformed(struct ev *E,
+						const struct sc_pattern *pat,
+						const struct xform *t);
+/* A pattern keyword, texture_map or pattern modifier in a texture: the
+ * texture becomes a blend of textures; true when it was one. */
+bool ev_texture_pattern_item(struct cursor *c, const struct item *it,
+			     struct sc_texture *t);
 /* A copy of t with xf applied after its own transforms (in perm). */
 struct sc_texture *ev_texture_transformed(struct ev *E,
 					  const struct sc_texture *t,

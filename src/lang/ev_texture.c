@@ -168,6 +168,7 @@ static const struct sch_param pattern_kind_rows[] = {
 	PATTERN(KW_QUILTED, PAT_QUILTED, "Quilted"),
 	PATTERN(KW_SPIRAL1, PAT_SPIRAL1, "Spiral1"),
 	PATTERN(KW_MANDEL, PAT_MANDEL, "Mandel"),
+	PATTERN(KW_AVERAGE, PAT_AVERAGE, "Average"),
 };
 const struct sch_block sch_patterns = {
 	.name = "pattern", .kw = KW__COUNT, .parent = KW__COUNT,
@@ -175,8 +176,7 @@ const struct sch_block sch_patterns = {
 	.names_only = true,
 };
 
-/* The pattern keyword it names, or NULL. */
-static const struct sch_param *pattern_keyword(const struct item *it)
+const struct sch_param *ev_pattern_keyword(const struct item *it)
 {
 	return it->kind == IT_KEYWORD ? sch_find(&sch_patterns, it) : NULL;
 }
@@ -190,9 +190,10 @@ static void list_colours(struct cursor *c, struct sc_pattern *pat)
 	int n = pat->kind == PAT_HEXAGON ? 3 : 2;
 	for (int i = 0; i < n; i++) {
 		const struct item *it = cur_peek(c);
-		if (it && it->kind == IT_BLOCK && it->kw == KW_PIGMENT)
-			ev_unsupported(c->E, it->span, it->frame,
-				       "a pigment list in a pattern");
+		if (i == 0 && it && it->kind == IT_BLOCK && it->kw == KW_PIGMENT) {
+			ev_blend_list(c, pat, EV_BLEND_PIGMENT);
+			return;
+		}
 		if (!it || it->kind != IT_VALUE || it->val.type != VT_VECTOR ||
 		    it->val.n < 3)
 			break;
@@ -200,13 +201,16 @@ static void list_colours(struct cursor *c, struct sc_pattern *pat)
 	}
 }
 
-/* A pattern keyword changes the type and what POV-Ray resets with it. */
-static void set_pattern(struct cursor *c, struct sc_pattern *pat,
-			enum sc_pattern_kind k, bool pigment)
+void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
+		    enum sc_pattern_kind k, enum ev_blend_kind owner)
 {
 	enum sc_pattern_kind old = pat->kind;
 	struct sc_pattern d = sc_pattern_default(k);
 	pat->kind = k;
+	/* a new pattern drops the maps of the old one, as POV-Ray does */
+	pat->blend = NULL;
+	pat->nblend = 0;
+	pat->blend_list = false;
 	if (k == PAT_MARBLE || k == PAT_WOOD)
 		pat->wave_type = WAVE_TRIANGLE;
 	if (is_list_pattern(k))
@@ -235,8 +239,10 @@ static void set_pattern(struct cursor *c, struct sc_pattern *pat,
 		pat->wave_type = WAVE_TRIANGLE;
 		pat->arms = (int)cur_float(c, "the number of arms expected");
 	}
-	if (is_list_pattern(k) && pigment)
+	if (is_list_pattern(k) && owner == EV_BLEND_PIGMENT)
 		list_colours(c, pat);
+	else if (is_list_pattern(k))
+		ev_blend_list(c, pat, owner);
 }
 
 /* The waves of a cosine_waves { } block, in perm. */
@@ -476,12 +482,12 @@ const struct sch_block sch_pattern = {
 	.also = &sch_patterns, .transforms = true,
 };
 
-static bool pattern_modifier(struct cursor *c, const struct item *it,
-			     struct sc_pattern *pat)
+bool ev_pattern_modifier(struct cursor *c, const struct item *it,
+			 struct sc_pattern *pat)
 {
 	struct xform t;
 	if (ev_try_transform(c, it, &t)) {
-		pat->xf = xf_then(pat->xf, t);
+		ev_pattern_transform(c->E, pat, &t);
 		return true;
 	}
 	return sch_apply(&sch_pattern, c, it, pat);
@@ -504,6 +510,12 @@ static void pigment_colour_map(struct cursor *c, const struct item *it,
 			       void *obj)
 {
 	set_colour_map(c, it, &((struct sc_pigment *)obj)->pattern);
+}
+
+static void pigment_map(struct cursor *c, const struct item *it, void *obj)
+{
+	ev_blend_map(c, it, &((struct sc_pigment *)obj)->pattern,
+		     EV_BLEND_PIGMENT);
 }
 
 /* read for POV-Ray's preview renders, which cscene has none of */
@@ -544,6 +556,8 @@ static const struct sch_param pigment_rows[] = {
 	  .pov = "Color Maps" },
 	{ KW_COSINE_WAVES, SCH_BLOCK, SCH_NO_FIELD,
 	  .after = pigment_cosine_waves },
+	{ KW_PIGMENT_MAP, SCH_BLOCK, SCH_NO_FIELD, .after = pigment_map,
+	  .pov = "Pigment Maps and Pigment Lists" },
 	{ KW_QUICK_COLOR, SCH_CUSTOM, SCH_NO_FIELD, .after = quick_colour,
 	  .dflt = "ignored", .pov = "Quick Color" },
 	{ KW_QUICK_COLOUR, SCH_CUSTOM, SCH_NO_FIELD, .after = quick_colour,
@@ -558,14 +572,14 @@ const struct sch_block sch_pigment = {
 static void pigment_item(struct cursor *c, const struct item *it,
 			 struct sc_pigment *p)
 {
-	const struct sch_param *pattern = pattern_keyword(it);
+	const struct sch_param *pattern = ev_pattern_keyword(it);
 	if (is_colour_item(it)) {
 		p->pattern.kind = PAT_SOLID;
 		p->colour = ev_value_colour(&it->val);
 	} else if (pattern) {
-		set_pattern(c, &p->pattern, pattern->value, true);
+		ev_set_pattern(c, &p->pattern, pattern->value, EV_BLEND_PIGMENT);
 	} else if (!sch_apply(&sch_pigment, c, it, p) &&
-		   !pattern_modifier(c, it, &p->pattern)) {
+		   !ev_pattern_modifier(c, it, &p->pattern)) {
 		cur_unexpected(c, it);
 	}
 }
@@ -581,18 +595,25 @@ static const void *leading_value(struct cursor *c, enum value_type t)
 	return NULL;
 }
 
+struct sc_pigment *ev_pigment_body(struct cursor *c,
+				   const struct sc_pigment *base)
+{
+	struct ev *E = c->E;
+	const struct sc_pigment *src = leading_value(c, VT_PIGMENT);
+	if (!src)
+		src = base ? base : E->default_texture->pigment;
+	struct sc_pigment *p = arena_memdup(E->perm, src, sizeof *p);
+	for (const struct item *it; (it = cur_next(c));)
+		pigment_item(c, it, p);
+	return p;
+}
+
 struct sc_pigment *ev_pigment(struct ev *E, const struct item *blk,
 			      const struct sc_pigment *base)
 {
 	struct cursor c;
 	cur_init(&c, E, blk, "pigment");
-	const struct sc_pigment *src = leading_value(&c, VT_PIGMENT);
-	if (!src)
-		src = base ? base : E->default_texture->pigment;
-	struct sc_pigment *p = arena_memdup(E->perm, src, sizeof *p);
-	for (const struct item *it; (it = cur_next(&c));)
-		pigment_item(&c, it, p);
-	return p;
+	return ev_pigment_body(&c, base);
 }
 
 /* ------------------------------------------------------------------ normal */
@@ -636,7 +657,22 @@ static void bump_size(struct cursor *c, const struct item *it, void *obj)
 	set_bump_amount(r->n, cur_float(c, "bump_size: a float expected"));
 }
 
+static void normal_map(struct cursor *c, const struct item *it, void *obj)
+{
+	struct normal_read *r = obj;
+	ev_blend_map(c, it, &r->n->pattern, EV_BLEND_NORMAL);
+}
+
+static void slope_map(struct cursor *c, const struct item *it, void *obj)
+{
+	ev_slope_map(c, it, &((struct normal_read *)obj)->n->pattern);
+}
+
 static const struct sch_param normal_rows[] = {
+	{ KW_NORMAL_MAP, SCH_BLOCK, SCH_NO_FIELD, .after = normal_map,
+	  .pov = "Normal Maps and Normal Lists" },
+	{ KW_SLOPE_MAP, SCH_BLOCK, SCH_NO_FIELD, .after = slope_map,
+	  .pov = "Slope Maps" },
 	{ KW_COSINE_WAVES, SCH_BLOCK, SCH_NO_FIELD,
 	  .after = normal_cosine_waves },
 	{ KW_BUMP_SIZE, SCH_CUSTOM, SCH_NO_FIELD, .after = bump_size,
@@ -651,12 +687,13 @@ const struct sch_block sch_normal = {
 static void normal_item(struct cursor *c, const struct item *it,
 			struct normal_read *r)
 {
-	const struct sch_param *pattern = pattern_keyword(it);
+	const struct sch_param *pattern = ev_pattern_keyword(it);
 	if (pattern) {
-		set_pattern(c, &r->n->pattern, pattern->value, false);
+		ev_set_pattern(c, &r->n->pattern, pattern->value,
+			       EV_BLEND_NORMAL);
 		normal_pattern_amount(c, r);
 	} else if (!sch_apply(&sch_normal, c, it, r) &&
-		   !pattern_modifier(c, it, &r->n->pattern)) {
+		   !ev_pattern_modifier(c, it, &r->n->pattern)) {
 		cur_unexpected(c, it);
 	}
 }
@@ -670,24 +707,42 @@ static struct sc_normal *fresh_normal(struct ev *E)
 	return n;
 }
 
-struct sc_normal *ev_normal(struct ev *E, const struct item *blk,
-			    const struct sc_normal *base)
+/* A normal without a pattern is an error but in #default, where POV-Ray
+ * keeps its amount for the normals made later and perturbs nothing. */
+static struct sc_normal *normal_body(struct cursor *c,
+				     const struct sc_normal *base,
+				     bool need_pattern)
 {
-	struct cursor c;
-	cur_init(&c, E, blk, "normal");
-	const struct sc_normal *src = leading_value(&c, VT_NORMAL);
+	struct ev *E = c->E;
+	const struct sc_normal *src = leading_value(c, VT_NORMAL);
 	bool has_pattern = src || base || E->default_texture->normal;
 	if (!src)
 		src = base ? base : E->default_texture->normal;
 	struct sc_normal *n = src ? arena_memdup(E->perm, src, sizeof *n)
 				  : fresh_normal(E);
 	struct normal_read r = { n, has_pattern };
-	for (const struct item *it; (it = cur_next(&c));)
-		normal_item(&c, it, &r);
-	if (!r.has_pattern)
-		cur_missing(&c, "a pattern (bumps, dents, ripples, waves, "
+	for (const struct item *it; (it = cur_next(c));)
+		normal_item(c, it, &r);
+	if (!r.has_pattern && !need_pattern)
+		n->pattern.kind = PAT_SOLID;
+	else if (!r.has_pattern)
+		cur_missing(c, "a pattern (bumps, dents, ripples, waves, "
 			    "wrinkles, ...) expected");
 	return n;
+}
+
+struct sc_normal *ev_normal_body(struct cursor *c,
+				 const struct sc_normal *base)
+{
+	return normal_body(c, base, true);
+}
+
+struct sc_normal *ev_normal(struct ev *E, const struct item *blk,
+			    const struct sc_normal *base)
+{
+	struct cursor c;
+	cur_init(&c, E, blk, "normal");
+	return normal_body(&c, base, true);
 }
 
 /* ------------------------------------------------------------------ finish */
@@ -825,14 +880,16 @@ struct sc_texture *ev_texture_transformed(struct ev *E,
 	if (t->pigment->pattern.kind != PAT_SOLID) {
 		struct sc_pigment *p = arena_memdup(E->perm, t->pigment,
 						    sizeof *p);
-		p->pattern.xf = xf_then(p->pattern.xf, *xf);
+		ev_pattern_transform(E, &p->pattern, xf);
 		c->pigment = p;
 	}
 	if (t->normal) {
 		struct sc_normal *n = arena_memdup(E->perm, t->normal, sizeof *n);
-		n->pattern.xf = xf_then(n->pattern.xf, *xf);
+		ev_pattern_transform(E, &n->pattern, xf);
 		c->normal = n;
 	}
+	if (t->pattern)
+		c->pattern = ev_pattern_transformed(E, t->pattern, xf);
 	/* POV-Ray transforms every layer of a layered texture */
 	if (t->below)
 		c->below = ev_texture_transformed(E, t->below, xf);
@@ -890,10 +947,14 @@ static bool opaque(struct rgbft c)
 
 bool ev_texture_is_opaque(const struct sc_texture *t)
 {
+	if (t->pattern)
+		return false;
 	const struct sc_pigment *p = t->pigment;
 	const struct sc_pattern *pat = &p->pattern;
 	if (pat->kind == PAT_SOLID)
 		return opaque(p->colour);
+	if (pat->blend)
+		return false;
 	if (is_list_pattern(pat->kind)) {
 		for (int i = 0; i < 3; i++)
 			if (!opaque(pat->list[i]))
@@ -922,10 +983,20 @@ static void texture_finish(struct cursor *c, const struct item *it, void *obj)
 static void texture_normal(struct cursor *c, const struct item *it, void *obj)
 {
 	struct sc_texture *t = obj;
-	t->normal = ev_normal(c->E, it, t->normal);
+	struct cursor nc;
+	cur_init(&nc, c->E, it, "normal");
+	/* c reads #default's items when the normal is #default's */
+	t->normal = normal_body(&nc, t->normal, strcmp(c->what, "#default"));
+}
+
+static void texture_map(struct cursor *c, const struct item *it, void *obj)
+{
+	ev_texture_pattern_item(c, it, obj);
 }
 
 static const struct sch_param texture_rows[] = {
+	{ KW_TEXTURE_MAP, SCH_BLOCK, SCH_NO_FIELD, .after = texture_map,
+	  .pov = "Texture Maps" },
 	{ KW_PIGMENT, SCH_BLOCK, SCH_NO_FIELD, .after = texture_pigment,
 	  .pov = "Pigment" },
 	{ KW_FINISH, SCH_BLOCK, SCH_NO_FIELD, .after = texture_finish,
@@ -952,9 +1023,23 @@ static void texture_item(struct cursor *c, const struct item *it,
 		t->finish = (struct sc_finish *)it->val.u.p;
 	} else if (it->kind == IT_VALUE && it->val.type == VT_NORMAL) {
 		t->normal = (struct sc_normal *)it->val.u.p;
-	} else if (!sch_apply(&sch_texture, c, it, t)) {
+	} else if (!sch_apply(&sch_texture, c, it, t) &&
+		   !ev_texture_pattern_item(c, it, t)) {
 		cur_unexpected(c, it);
 	}
+}
+
+struct sc_texture *ev_texture_body(struct cursor *c,
+				   const struct sc_texture *base)
+{
+	struct ev *E = c->E;
+	const struct sc_texture *src = leading_value(c, VT_TEXTURE);
+	if (!src)
+		src = base ? base : E->default_texture;
+	struct sc_texture *t = arena_memdup(E->perm, src, sizeof *t);
+	for (const struct item *it; (it = cur_next(c));)
+		texture_item(c, it, &t);
+	return t;
 }
 
 struct sc_texture *ev_texture(struct ev *E, const struct item *blk,
@@ -962,13 +1047,7 @@ struct sc_texture *ev_texture(struct ev *E, const struct item *blk,
 {
 	struct cursor c;
 	cur_init(&c, E, blk, "texture");
-	const struct sc_texture *src = leading_value(&c, VT_TEXTURE);
-	if (!src)
-		src = base ? base : E->default_texture;
-	struct sc_texture *t = arena_memdup(E->perm, src, sizeof *t);
-	for (const struct item *it; (it = cur_next(&c));)
-		texture_item(&c, it, &t);
-	return t;
+	return ev_texture_body(&c, base);
 }
 
 /* ----------------------------------------------------------------- default */

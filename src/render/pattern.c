@@ -396,6 +396,7 @@ static cs_real raw_value(const struct sc_pattern *pat, struct vec3 p)
 	case PAT_QUILTED:	return pattern_quilted(pat, p);
 	case PAT_SPIRAL1:	return pattern_spiral1(pat, p);
 	case PAT_MANDEL:	return pattern_mandel(pat, p);
+	case PAT_AVERAGE:	return 0;
 	}
 	return 0;
 }
@@ -476,6 +477,8 @@ struct rgbft pattern_pigment(const struct sc_pigment *pig, struct vec3 p)
 	const struct sc_pattern *pat = &pig->pattern;
 	if (pat->kind == PAT_SOLID)
 		return pig->colour;
+	if (pat->blend)
+		return pattern_blend_pigment(pig, p);
 	cs_real v = pattern_value(pat, xf_point(&pat->xf.inv, p));
 	if (is_list(pat->kind)) {
 		/* compared, not cast: a NaN point picks entry 0 */
@@ -497,6 +500,8 @@ static struct vec3 slope_bump(const struct sc_pattern *pat, cs_real amount,
 	struct vec3 d = v3(0, 0, 0);
 	for (int i = 0; i < 4; i++) {
 		cs_real v = value_at(pat, v3_madd(p, pyramid[i], SLOPE_DELTA));
+		if (pat->slope)
+			v = pattern_slope_height(pat, v);
 		d = v3_madd(d, pyramid[i], v * amount * SLOPE_GAIN);
 	}
 	return d;
@@ -579,6 +584,8 @@ struct vec3 pattern_perturb_normal(const struct sc_normal *nrm, struct vec3 p,
 
 	if (pat->kind == PAT_SOLID)
 		return n;
+	if (pat->blend)
+		return pattern_blend_normal(nrm, p, n);
 	if (pat->kind == PAT_COSINE_WAVES) {
 		out = cosine_normal(nrm, pp, n);
 	} else {

@@ -41,4 +41,29 @@ cs_real pattern_cosine_height(const struct sc_pattern *pat, struct vec3 p);
 struct vec3 pattern_cosine_gradient(const struct sc_pattern *pat,
 				    struct vec3 p);
 
+/* pattern_map.c: blend maps and lists (pat->blend not NULL). */
+struct rgbft pattern_blend_pigment(const struct sc_pigment *pig,
+				   struct vec3 p);
+struct vec3 pattern_blend_normal(const struct sc_normal *nrm, struct vec3 p,
+				 struct vec3 n);
+/* slope_map's height for pattern value v (pat->slope not NULL). */
+cs_real pattern_slope_height(const struct sc_pattern *pat, cs_real v);
+
+/* A texture_map's (block pattern's, average's) plain textures at world
+ * point p with their weights, which sum to 1; a plain texture is itself
+ * with weight 1.  At most max, the rest dropped. */
+#define PATTERN_MAX_LAYERS 32
+struct pattern_layer {
+	cs_real weight;
+	const struct sc_texture *texture;
+};
+size_t pattern_texture_layers(const struct sc_texture *t, struct vec3 p,
+			      struct pattern_layer *out, size_t max);
+/* The plain texture of the largest weight at p (the light pass's). */
+const struct sc_texture *pattern_texture_at(const struct sc_texture *t,
+					    struct vec3 p);
+/* The blend of the plain textures' pigments at p. */
+struct rgbft pattern_texture_colour(const struct sc_texture *t,
+				    struct vec3 p);
+
 #endif

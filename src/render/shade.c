@@ -158,7 +158,8 @@ void shade_layers(const struct sc_texture *tex, struct vec3 p,
 	struct col3 sum = col3_splat(0), fil = col3_splat(1);
 	for (const struct sc_texture *l = tex;
 	     l && fmin(1.0, fabs(col3_grey(fil))) > bailout; l = l->below) {
-		struct rgbft c = pattern_pigment(l->pigment, p);
+		struct rgbft c = l->pattern ? pattern_texture_colour(l, p)
+					    : pattern_pigment(l->pigment, p);
 		cs_real opacity = 1 - fmin(1.0, c.f + c.t);
 		struct col3 rgb = col3(c.r, c.g, c.b);
 		sum = col3_add(sum, col3_scale(col3_mul(rgb, fil), opacity));

@@ -162,6 +162,19 @@ static struct col3 surface_filter(const struct tracer *t, const struct ray *q,
 	if (t->ts->maps && caustics_covers(t->ts->maps, l, h->obj))
 		return black;
 	const struct sc_texture *tex = texture_of(h);
+	if (tex && tex->pattern) {
+		struct pattern_layer layer[PATTERN_MAX_LAYERS];
+		size_t n = pattern_texture_layers(tex, h->p, layer,
+						  PATTERN_MAX_LAYERS);
+		struct col3 sum = black;
+		for (size_t i = 0; i < n; i++) {
+			struct hit hl = *h;
+			hl.texture = layer[i].texture;
+			sum = col3_madd(sum, surface_filter(t, q, &hl, l),
+					col3_splat(layer[i].weight));
+		}
+		return sum;
+	}
 	if (!tex || !tex->pigment)
 		return black;
 	if (tex->below) {
@@ -649,8 +662,34 @@ static struct col3 filter_colour(const struct surface *s, struct col3 reflec)
 
 static struct col3 shade(struct tracer *t, const struct ray *r,
 			 const struct hit *h, const struct trace_media *m,
+			 cs_real weight, int level, enum ray_kind kind);
+
+/* A texture_map: each plain texture shaded and weighted (POV-Ray's
+ * ComputeLightedTexture over its weighted textures). */
+static struct col3 shade_blend(struct tracer *t, const struct ray *r,
+			       const struct hit *h, const struct trace_media *m,
+			       cs_real weight, int level, enum ray_kind kind)
+{
+	struct pattern_layer l[PATTERN_MAX_LAYERS];
+	size_t n = pattern_texture_layers(texture_of(h), h->p, l,
+					  PATTERN_MAX_LAYERS);
+	struct col3 out = black;
+	for (size_t i = 0; i < n; i++) {
+		struct hit hl = *h;
+		hl.texture = l[i].texture;
+		out = col3_madd(out, shade(t, r, &hl, m, weight * l[i].weight,
+					   level, kind), col3_splat(l[i].weight));
+	}
+	return out;
+}
+
+static struct col3 shade(struct tracer *t, const struct ray *r,
+			 const struct hit *h, const struct trace_media *m,
 			 cs_real weight, int level, enum ray_kind kind)
 {
+	const struct sc_texture *tex = texture_of(h);
+	if (tex && tex->pattern)
+		return shade_blend(t, r, h, m, weight, level, kind);
 	struct surface s;
 	surface_init(t, r, h, &s);
 	struct col3 out = local_light(t, r, &s);
@@ -778,6 +817,8 @@ static bool pigment_may_pass(const struct sc_pigment *pig)
 		return true;
 	if (pig->pattern.kind == PAT_SOLID)
 		return false;
+	if (pig->pattern.blend)
+		return true;	/* maps: may, as far as this looks */
 	for (int i = 0; i < 3; i++)
 		if (rgbft_passes(pig->pattern.list[i]))
 			return true;
@@ -789,7 +830,7 @@ static bool pigment_may_pass(const struct sc_pigment *pig)
 
 static bool texture_may_pass(const struct sc_texture *tex)
 {
-	return tex && pigment_may_pass(tex->pigment);
+	return tex && (tex->pattern || pigment_may_pass(tex->pigment));
 }
 
 struct scan {

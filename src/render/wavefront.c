@@ -248,9 +248,17 @@ static double max_abs3(const double p[3])
 	return fmax(fabs(p[0]), fmax(fabs(p[1]), fabs(p[2])));
 }
 
+/* The plain texture at the hit: a texture_map's heaviest entry. */
+static const struct sc_texture *plain_texture(const struct hit *h)
+{
+	return h->texture && h->texture->pattern
+		? pattern_texture_at(h->texture, h->p) : h->texture;
+}
+
 static struct vec3 shading_normal(const struct hit *h)
 {
-	const struct sc_normal *nrm = h->texture ? h->texture->normal : NULL;
+	const struct sc_normal *nrm = h->texture ? plain_texture(h)->normal
+						 : NULL;
 	return nrm ? pattern_perturb_normal(nrm, h->p, h->ns) : h->ns;
 }
 
@@ -313,10 +321,11 @@ static void interact(struct tracer *t, const struct branch *b,
 			leave_medium(&next, h->interior);
 		eta_t = h->interior ? ior_of(top_medium(&next), lambda) : eta_i;
 	}
-	struct rgbft pig = pattern_pigment(h->texture->pigment, h->p);
+	const struct sc_texture *tex = plain_texture(h);
+	struct rgbft pig = pattern_pigment(tex->pigment, h->p);
 	double fres = optics_fresnel(cos_i, eta_i, eta_t);
 	double refl[3];
-	finish_reflectance(h->texture->finish, &pig, cos_i, fres, refl);
+	finish_reflectance(tex->finish, &pig, cos_i, fres, refl);
 	const double trans[3] = { pig.f * pig.r + pig.t, pig.f * pig.g + pig.t,
 				  pig.f * pig.b + pig.t };
 	bool transmits = pig.f + pig.t > 0;
@@ -345,8 +354,8 @@ static struct rec *new_rec(struct lp_scratch *s)
 
 static bool is_receiver(const struct hit *h)
 {
-	return h->texture && h->texture->finish &&
-	       h->texture->finish->diffuse > 0;
+	return h->texture && plain_texture(h)->finish &&
+	       plain_texture(h)->finish->diffuse > 0;
 }
 
 static void record(struct tracer *t, const struct hit *h, uint64_t sig,

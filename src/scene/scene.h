@@ -51,11 +51,31 @@ enum sc_pattern_kind {
 	PAT_PLANAR, PAT_SPHERICAL, PAT_QUILTED,	/* pattern_geometric.c */
 	PAT_SPIRAL1,
 	PAT_MANDEL,		/* the Mandelbrot set (pattern_fractal.c) */
+	PAT_AVERAGE,		/* the blend entries averaged by their values */
 };
 
 struct sc_map_entry {		/* colour_map / normal_map entry */
 	cs_real value;
 	struct rgbft colour;
+};
+
+struct sc_pigment;
+struct sc_normal;
+struct sc_texture;
+
+/* A pigment_map, normal_map or texture_map entry, or the pigment, normal
+ * or texture a block pattern (checker, hexagon, brick) gives by index,
+ * or an entry of average: exactly one pointer is set, of the kind the
+ * pattern's owner is (render/pattern_map.c). */
+struct sc_blend_entry {
+	cs_real value;
+	const struct sc_pigment *pigment;
+	const struct sc_normal *normal;
+	const struct sc_texture *texture;
+};
+
+struct sc_slope_entry {		/* slope_map [value <height, slope>] */
+	cs_real value, height, slope;
 };
 
 struct sc_cosine_wave {		/* height = amplitude*cos(k.p + phase) */
@@ -97,6 +117,14 @@ struct sc_pattern {
 	bool crackle_solid;
 	struct sc_cosine_wave *waves;	/* PAT_COSINE_WAVES */
 	size_t nwaves;
+	/* a pigment_map, normal_map or texture_map, sorted by value, or a
+	 * block pattern's own pigments, normals or textures by index; NULL:
+	 * none (colours come from map or list) */
+	const struct sc_blend_entry *blend;
+	size_t nblend;
+	bool blend_list;		/* blend is indexed by a block pattern */
+	const struct sc_slope_entry *slope;	/* normals: slope_map; NULL */
+	size_t nslope;
 	/* pattern space -> world: everything that transformed the pattern,
 	 * its texture and its object, composed by the evaluator */
 	struct xform xf;
@@ -137,6 +165,9 @@ struct sc_texture {
 	 * before it), seen through this one's filter and transmit; NULL: the
 	 * bottom layer.  Never below a layer that is opaque everywhere. */
 	struct sc_texture *below;
+	/* texture_map, a block pattern of textures or average: the texture
+	 * is its entries (pattern->blend) blended; NULL: a plain texture */
+	const struct sc_pattern *pattern;
 	/* transforms applied to the texture as a whole (already composed
 	 * into its pigment's and normal's pattern xf; kept for export) */
 	struct xform xf;

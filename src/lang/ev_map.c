@@ -1,0 +1,252 @@
+/*
+ * ev_map.c: POV-Ray's blend maps and lists, which make a pigment, normal or
+ * texture out of others chosen by a pattern's value:
+ *
+ *     pigment { PATTERN pigment_map { [VALUE PIGMENT_BODY] ... } }
+ *     normal  { PATTERN normal_map  { [VALUE NORMAL_BODY] ... } }
+ *     texture { PATTERN texture_map { [VALUE TEXTURE_BODY] ... } }
+ *     pigment { checker pigment { .. } pigment { .. } }      (block lists;
+ *     normal  { hexagon normal { .. } normal { .. } normal { .. } }  also
+ *     texture { brick texture { .. } texture { .. } }        for textures)
+ *     pigment { average pigment_map { [WEIGHT PIGMENT_BODY] ... } }
+ *     normal  { PATTERN slope_map { [VALUE <HEIGHT, SLOPE>] ... } }
+ *
+ * The entries land in the pattern's blend array (scene.h), which the
+ * renderer reads (render/pattern_map.c).  A transform of a pigment or
+ * texture carries into its entries, as POV-Ray's Transform_Blend_Map
+ * does; a normal's entries are evaluated in its pattern space, as
+ * POV-Ray's Perturb_Normal does, so they take the normal's transforms
+ * made before the map too.  Shared entries are never changed: each
+ * transform copies them in the scene arena.
+ */
+#include "cscene.h"
+
+#include <string.h>
+
+#include "lang/ev.h"
+#include "lang/schema.h"
+
+#define MAX_BLEND_ENTRIES 256	/* POV-Ray's limit for a blend map */
+
+static const char *const map_names[] = { "pigment_map", "normal_map",
+					 "texture_map" };
+static const enum kw owner_kw[] = { KW_PIGMENT, KW_NORMAL, KW_TEXTURE };
+
+static bool is_block_pattern(enum sc_pattern_kind k)
+{
+	return k == PAT_CHECKER || k == PAT_HEXAGON || k == PAT_BRICK;
+}
+
+/* The body after an entry's value, or a block of the owner's kind. */
+static void read_body(struct cursor *c, struct sc_blend_entry *e,
+		      enum ev_blend_kind owner)
+{
+	switch (owner) {
+	case EV_BLEND_PIGMENT: e->pigment = ev_pigment_body(c, NULL); break;
+	case EV_BLEND_NORMAL: e->normal = ev_normal_body(c, NULL); break;
+	case EV_BLEND_TEXTURE: e->texture = ev_texture_body(c, NULL); break;
+	}
+}
+
+static struct sc_blend_entry transformed_entry(struct ev *E,
+					       struct sc_blend_entry e,
+					       const struct xform *t)
+{
+	if (e.pigment && e.pigment->pattern.kind != PAT_SOLID) {
+		struct sc_pigment *p = arena_memdup(E->perm, e.pigment,
+						    sizeof *p);
+		ev_pattern_transform(E, &p->pattern, t);
+		e.pigment = p;
+	}
+	if (e.normal) {
+		struct sc_normal *n = arena_memdup(E->perm, e.normal, sizeof *n);
+		ev_pattern_transform(E, &n->pattern, t);
+		e.normal = n;
+	}
+	if (e.texture)
+		e.texture = ev_texture_transformed(E, e.texture, t);
+	return e;
+}
+
+void ev_pattern_transform(struct ev *E, struct sc_pattern *pat,
+			  const struct xform *t)
+{
+	pat->xf = xf_then(pat->xf, *t);
+	if (!pat->blend)
+		return;
+	struct sc_blend_entry *v = ARENA_ARRAY(E->perm, struct sc_blend_entry,
+					       pat->nblend);
+	for (size_t i = 0; i < pat->nblend; i++)
+		v[i] = transformed_entry(E, pat->blend[i], t);
+	pat->blend = v;
+}
+
+const struct sc_pattern *ev_pattern_transformed(struct ev *E,
+						const struct sc_pattern *pat,
+						const struct xform *t)
+{
+	struct sc_pattern *p = arena_memdup(E->perm, pat, sizeof *p);
+	ev_pattern_transform(E, p, t);
+	return p;
+}
+
+/* A normal's entries live in its pattern space: what moved the pattern
+ * so far moves them too (later transforms reach both anyway). */
+static void settle_normal_entries(struct ev *E, struct sc_pattern *pat,
+				  struct sc_blend_entry *v, size_t n)
+{
+	if (xf_is_identity(&pat->xf))
+		return;
+	for (size_t i = 0; i < n; i++)
+		v[i] = transformed_entry(E, v[i], &pat->xf);
+}
+
+/* PIGMENT_MAP { [VALUE BODY] ... } (or normal_map, texture_map) */
+void ev_blend_map(struct cursor *pc, const struct item *blk,
+		  struct sc_pattern *pat, enum ev_blend_kind owner)
+{
+	struct ev *E = pc->E;
+	const char *name = map_names[owner];
+	if (pat->kind == PAT_SOLID || is_block_pattern(pat->kind))
+		ev_error_item(E, blk, "%s: a %s needs a pattern that is not "
+			      "a solid colour, checker, hexagon or brick",
+			      pc->what, name);
+	struct cursor c;
+	cur_init(&c, E, blk, name);
+	struct sc_blend_entry *v = ARENA_ARRAY(E->perm, struct sc_blend_entry,
+					       MAX_BLEND_ENTRIES);
+	size_t n = 0;
+	for (const struct item *it; (it = cur_next(&c));) {
+		if (it->kind != IT_BRACKET)
+			cur_unexpected(&c, it);
+		if (n == MAX_BLEND_ENTRIES)
+			ev_error_item(E, it, "%s: more than %d entries", name,
+				      MAX_BLEND_ENTRIES);
+		struct cursor ec;
+		cur_init(&ec, E, it, name);
+		memset(&v[n], 0, sizeof v[n]);
+		/* average's weights may be left out: 1 (POV-Ray) */
+		v[n].value = pat->kind == PAT_AVERAGE && !cur_at_float(&ec)
+			? 1 : cur_float(&ec, "value expected");
+		read_body(&ec, &v[n], owner);
+		n++;
+	}
+	if (!n)
+		cur_missing(&c, "entries [value ...] expected");
+	if (owner == EV_BLEND_NORMAL)
+		settle_normal_entries(E, pat, v, n);
+	pat->blend = v;
+	pat->nblend = n;
+	pat->blend_list = false;
+}
+
+/* checker/hexagon/brick BLOCK BLOCK [BLOCK]: as many of the owner's blocks
+ * as the pattern has cells; missing ones are POV-Ray's defaults (the
+ * list's colour, no bumps, the default texture). */
+void ev_blend_list(struct cursor *c, struct sc_pattern *pat,
+		   enum ev_blend_kind owner)
+{
+	struct ev *E = c->E;
+	size_t cells = pat->kind == PAT_HEXAGON ? 3 : 2, n = 0;
+	struct sc_blend_entry *v = ARENA_ARRAY(E->perm, struct sc_blend_entry,
+					       cells);
+	memset(v, 0, cells * sizeof *v);
+	for (const struct item *it; n < cells && (it = cur_peek(c)) &&
+	     it->kind == IT_BLOCK && it->kw == owner_kw[owner]; n++) {
+		c->i++;
+		struct cursor bc;
+		cur_init(&bc, E, it, kw_name(it->kw));
+		read_body(&bc, &v[n], owner);
+	}
+	if (!n)
+		return;
+	for (size_t i = 0; i < cells; i++) {
+		v[i].value = (cs_real)i;
+		if (i >= n && owner == EV_BLEND_PIGMENT) {
+			struct sc_pigment *p = ARENA_NEW(E->perm,
+							 struct sc_pigment);
+			p->pattern = sc_pattern_default(PAT_SOLID);
+			p->colour = pat->list[i];
+			v[i].pigment = p;
+		} else if (i >= n && owner == EV_BLEND_TEXTURE) {
+			v[i].texture = E->default_texture;
+		}
+	}
+	if (owner == EV_BLEND_NORMAL)
+		settle_normal_entries(E, pat, v, cells);
+	pat->blend = v;
+	pat->nblend = cells;
+	pat->blend_list = true;
+}
+
+/* slope_map { [VALUE <HEIGHT, SLOPE>] ... } */
+void ev_slope_map(struct cursor *pc, const struct item *blk,
+		  struct sc_pattern *pat)
+{
+	struct ev *E = pc->E;
+	struct cursor c;
+	cur_init(&c, E, blk, "slope_map");
+	struct sc_slope_entry *v = ARENA_ARRAY(E->perm, struct sc_slope_entry,
+					       MAX_BLEND_ENTRIES);
+	size_t n = 0;
+	for (const struct item *it; (it = cur_next(&c));) {
+		if (it->kind != IT_BRACKET)
+			cur_unexpected(&c, it);
+		if (n == MAX_BLEND_ENTRIES)
+			ev_error_item(E, it, "slope_map: more than %d entries",
+				      MAX_BLEND_ENTRIES);
+		struct cursor ec;
+		cur_init(&ec, E, it, "slope_map");
+		v[n].value = cur_float(&ec, "value expected");
+		struct vec2 hs = cur_uv(&ec, "<height, slope> expected after "
+					"the value");
+		v[n].height = hs.x;
+		v[n].slope = hs.y;
+		if (!cur_done(&ec))
+			cur_unexpected(&ec, cur_peek(&ec));
+		n++;
+	}
+	if (!n)
+		cur_missing(&c, "entries [value <height, slope>] expected");
+	pat->slope = v;
+	pat->nslope = n;
+}
+
+/* ------------------------------------------------------- texture patterns */
+
+/* A private copy of t's pattern to change. */
+static struct sc_pattern *own_pattern(struct ev *E, struct sc_texture *t)
+{
+	struct sc_pattern *p = arena_memdup(E->perm, t->pattern, sizeof *p);
+	t->pattern = p;
+	return p;
+}
+
+bool ev_texture_pattern_item(struct cursor *c, const struct item *it,
+			     struct sc_texture *t)
+{
+	struct ev *E = c->E;
+	const struct sch_param *kind = ev_pattern_keyword(it);
+	if (kind) {
+		struct sc_pattern *p = ARENA_NEW(E->perm, struct sc_pattern);
+		*p = sc_pattern_default(PAT_SOLID);
+		ev_set_pattern(c, p, kind->value, EV_BLEND_TEXTURE);
+		t->pattern = p;
+		return true;
+	}
+	if (it->kind == IT_BLOCK && it->kw == KW_TEXTURE_MAP) {
+		if (!t->pattern)
+			ev_error_item(E, it, "texture: a texture_map needs a "
+				      "pattern before it");
+		ev_blend_map(c, it, own_pattern(E, t), EV_BLEND_TEXTURE);
+		return true;
+	}
+	if (!t->pattern)
+		return false;
+	struct sc_pattern saved = *t->pattern;
+	struct sc_pattern *p = own_pattern(E, t);
+	if (ev_pattern_modifier(c, it, p))
+		return true;
+	*p = saved;
+	return false;
+}
