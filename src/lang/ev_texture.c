@@ -169,6 +169,7 @@ static const struct sch_param pattern_kind_rows[] = {
 	PATTERN(KW_SPIRAL1, PAT_SPIRAL1, "Spiral1"),
 	PATTERN(KW_MANDEL, PAT_MANDEL, "Mandel"),
 	PATTERN(KW_AVERAGE, PAT_AVERAGE, "Average"),
+	PATTERN(KW_PIGMENT_PATTERN, PAT_PIGMENT_PATTERN, "Pigment Pattern"),
 };
 const struct sch_block sch_patterns = {
 	.name = "pattern", .kw = KW__COUNT, .parent = KW__COUNT,
@@ -178,6 +179,11 @@ const struct sch_block sch_patterns = {
 
 const struct sch_param *ev_pattern_keyword(const struct item *it)
 {
+	/* pigment_pattern { PIGMENT }: the one pattern written as a block */
+	if (it->kind == IT_BLOCK && it->kw == KW_PIGMENT_PATTERN)
+		for (size_t i = 0; i < sch_patterns.nparams; i++)
+			if (sch_patterns.params[i].kw == KW_PIGMENT_PATTERN)
+				return &sch_patterns.params[i];
 	return it->kind == IT_KEYWORD ? sch_find(&sch_patterns, it) : NULL;
 }
 
@@ -234,6 +240,9 @@ void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
 				      "mandel: 1 to 1e7 iterations expected");
 		pat->max_iterations = (int)n;
 	}
+	if (k == PAT_PIGMENT_PATTERN)
+		pat->pigment_pattern = ev_pigment(c->E, &c->l->v[c->i - 1],
+						  NULL);
 	if (k == PAT_SPIRAL1) {
 		/* POV-Ray's default wave for the spirals */
 		pat->wave_type = WAVE_TRIANGLE;

@@ -397,6 +397,7 @@ static cs_real raw_value(const struct sc_pattern *pat, struct vec3 p)
 	case PAT_SPIRAL1:	return pattern_spiral1(pat, p);
 	case PAT_MANDEL:	return pattern_mandel(pat, p);
 	case PAT_AVERAGE:	return 0;
+	case PAT_PIGMENT_PATTERN: return pattern_pigment_grey(pat, p);
 	}
 	return 0;
 }

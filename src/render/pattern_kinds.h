@@ -24,4 +24,7 @@ cs_real pattern_spiral1(const struct sc_pattern *pat, struct vec3 p);
 /* mandel: see pattern_fractal.c */
 cs_real pattern_mandel(const struct sc_pattern *pat, struct vec3 p);
 
+/* pigment_pattern: see pattern_map.c */
+cs_real pattern_pigment_grey(const struct sc_pattern *pat, struct vec3 p);
+
 #endif

@@ -15,7 +15,9 @@
 #include <assert.h>
 #include <math.h>
 
+#include "render/colour.h"
 #include "render/pattern.h"
+#include "render/pattern_kinds.h"
 
 /* POV-Ray's BlendMap::Search over n entries (values ascending): at or
  * past the last value the last entry; before the first, or exactly at an
@@ -208,6 +210,17 @@ struct rgbft pattern_texture_colour(const struct sc_texture *t,
 		sum = madd(sum, pattern_pigment(l[i].texture->pigment, p),
 			   l[i].weight);
 	return sum;
+}
+
+/* ------------------------------------------------------ pigment_pattern */
+
+/* The pigment's grey at pattern-space p, by POV-Ray's Greyscale weights
+ * (its PigmentPattern evaluates the pigment at the pattern's point). */
+cs_real pattern_pigment_grey(const struct sc_pattern *pat, struct vec3 p)
+{
+	assert(pat->pigment_pattern);
+	struct rgbft c = pattern_pigment(pat->pigment_pattern, p);
+	return col3_grey(col3(c.r, c.g, c.b));
 }
 
 /* ----------------------------------------------------------- slope_map */

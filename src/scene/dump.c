@@ -123,6 +123,7 @@ static const char *pattern_name(enum sc_pattern_kind k)
 		"spotted", "waves", "ripples", "bumps", "dents", "wrinkles",
 		"cosine_waves", "crackle", "planar", "spherical", "quilted",
 		"spiral1", "mandel", "average",
+		"pigment_pattern",
 	};
 	return (size_t)k < sizeof names / sizeof names[0] ? names[k] : "?";
 }

@@ -52,6 +52,7 @@ enum sc_pattern_kind {
 	PAT_SPIRAL1,
 	PAT_MANDEL,		/* the Mandelbrot set (pattern_fractal.c) */
 	PAT_AVERAGE,		/* the blend entries averaged by their values */
+	PAT_PIGMENT_PATTERN,	/* a pigment's grey (pattern_map.c) */
 };
 
 struct sc_map_entry {		/* colour_map / normal_map entry */
@@ -124,6 +125,8 @@ struct sc_pattern {
 	size_t nblend;
 	bool blend_list;		/* blend is indexed by a block pattern */
 	const struct sc_slope_entry *slope;	/* normals: slope_map; NULL */
+	/* pigment_pattern's pigment, in this pattern's space */
+	const struct sc_pigment *pigment_pattern;
 	size_t nslope;
 	/* pattern space -> world: everything that transformed the pattern,
 	 * its texture and its object, composed by the evaluator */
