@@ -222,10 +222,51 @@ static struct sc_pattern *own_pattern(struct ev *E, struct sc_texture *t)
 	return p;
 }
 
+/* tiles { TEXTURE... tile2 TEXTURE... }: POV-Ray's old checker of two
+ * (layered) textures. */
+static const struct sc_pattern *tiles(struct ev *E, const struct item *blk)
+{
+	struct cursor c;
+	cur_init(&c, E, blk, "tiles");
+	struct sc_pattern *p = ARENA_NEW(E->perm, struct sc_pattern);
+	*p = sc_pattern_default(PAT_CHECKER);
+	struct sc_blend_entry *v = ARENA_ARRAY(E->perm, struct sc_blend_entry,
+					       2);
+	memset(v, 0, 2 * sizeof *v);
+	int tile = 0;
+	for (const struct item *it; (it = cur_next(&c));) {
+		if (it->kind == IT_KEYWORD && it->kw == KW_TILE2 && tile == 0) {
+			tile = 1;
+			continue;
+		}
+		if (it->kind != IT_BLOCK || it->kw != KW_TEXTURE)
+			cur_unexpected(&c, it);
+		struct sc_texture *layer = ev_texture(E, it, NULL);
+		v[tile].texture = v[tile].texture
+			? ev_texture_layered(E, layer,
+					     (struct sc_texture *)v[tile].texture)
+			: layer;
+	}
+	for (int i = 0; i < 2; i++) {
+		v[i].value = i;
+		if (!v[i].texture)
+			cur_missing(&c, i ? "tile2 and a texture expected"
+				    : "a texture expected");
+	}
+	p->blend = v;
+	p->nblend = 2;
+	p->blend_list = true;
+	return p;
+}
+
 bool ev_texture_pattern_item(struct cursor *c, const struct item *it,
 			     struct sc_texture *t)
 {
 	struct ev *E = c->E;
+	if (it->kind == IT_BLOCK && it->kw == KW_TILES) {
+		t->pattern = tiles(E, it);
+		return true;
+	}
 	const struct sch_param *kind = ev_pattern_keyword(it);
 	if (kind) {
 		struct sc_pattern *p = ARENA_NEW(E->perm, struct sc_pattern);
