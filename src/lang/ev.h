@@ -461,6 +461,9 @@ void ev_global_settings(struct ev *E, const struct item *blk);
 void ev_background(struct ev *E, const struct item *blk);
 /* sky_sphere { } and fog { } (ev_sky.c) */
 void ev_sky_sphere(struct ev *E, const struct item *blk);
+/* The sky a sky_sphere { [IDENT] ... } block describes, for #declare (in
+ * perm). */
+const struct sc_sky *ev_sky(struct ev *E, const struct item *blk);
 void ev_fog(struct ev *E, const struct item *blk);
 
 #endif

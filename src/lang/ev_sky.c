@@ -42,13 +42,29 @@ const struct sch_block sch_sky_sphere = {
 	.pov = "Reference:Sky Sphere", SCH_ROWS(sky_rows), .transforms = true,
 };
 
-/* sky_sphere { PIGMENT... [emission COLOUR] TRANSFORMS } */
-void ev_sky_sphere(struct ev *E, const struct item *blk)
+/* sky_sphere { [IDENT] PIGMENT... [emission COLOUR] TRANSFORMS }: an
+ * identifier's sky gets the pigments after it (as POV-Ray adds them) and
+ * the transforms. */
+const struct sc_sky *ev_sky(struct ev *E, const struct item *blk)
 {
 	struct cursor c;
 	cur_init(&c, E, blk, "sky_sphere");
 	struct sky_read r = { .sky = { .emission = { 1, 1, 1, 0, 0 },
 				       .xf = xf_identity() } };
+	const struct item *first = cur_peek(&c);
+	if (first && first->kind == IT_VALUE && first->val.type == VT_SKY) {
+		const struct sc_sky *s = first->val.u.p;
+		c.i++;
+		r.sky = *s;
+		r.sky.npigments = 0;
+		for (size_t i = 0; i < s->npigments; i++) {
+			if (r.sky.npigments == sizeof r.pig / sizeof r.pig[0])
+				ev_error_item(E, first, "sky_sphere: more than "
+					      "%zu pigments",
+					      sizeof r.pig / sizeof r.pig[0]);
+			r.pig[r.sky.npigments++] = s->pigments[i];
+		}
+	}
 	struct xform t;
 	for (const struct item *it; (it = cur_next(&c));) {
 		if (ev_try_transform(&c, it, &t))
@@ -62,7 +78,12 @@ void ev_sky_sphere(struct ev *E, const struct item *blk)
 				    r.sky.npigments + 1);
 	for (size_t i = 0; i < r.sky.npigments; i++)
 		sky->pigments[i] = r.pig[i];
-	E->scene->sky = sky;
+	return sky;
+}
+
+void ev_sky_sphere(struct ev *E, const struct item *blk)
+{
+	E->scene->sky = ev_sky(E, blk);
 }
 
 /* ------------------------------------------------------------------- fog */

@@ -35,6 +35,8 @@ textures/pigments/pigmap.pov		0.018
 textures/pigments/spiral1a.pov		0.00004
 textures/pigments/txtravg.pov		0.020
 textures/pigments/txtrmap.pov		0.014
+textures/pigments/checker2.pov		0.005
+textures/pigments/skies/s_cloud1.pov	0.016
 textures/normals/normavg.pov		0
 textures/normals/normmap.pov		0.026
 textures/normals/slopemap.pov		0
@@ -75,7 +77,7 @@ textures/patterns/slopemt_36.pov	slope pattern
 textures/patterns/spiral2.pov		spiral2
 textures/patterns/tiling.pov		tiling
 textures/pigments/blkhole.pov		function
-textures/pigments/checker2.pov		sky_sphere identifiers
+textures/pigments/matmap.pov		material_map
 textures/pigments/irid.pov		irid
 textures/pigments/interp.pov		image_map
 "
