@@ -397,6 +397,9 @@ struct ev_object {
 	struct sc_object o;	/* kind, parameters, flags; o.xf: local */
 	const struct sc_texture *texture;	/* NULL: inherited or default */
 	struct xform tex_after;	/* applied to the object after its texture */
+	/* interior_texture, and the object's transforms after it; NULL */
+	const struct sc_texture *interior_texture;
+	struct xform itex_after;
 	struct sc_interior *interior;
 	const struct ev_object **children;	/* CSG */
 	size_t nchildren;

@@ -19,6 +19,7 @@
 struct inherit {
 	struct xform world;			/* the parent's, to world */
 	const struct sc_texture *texture;	/* baked, or NULL */
+	const struct sc_texture *interior_texture;	/* baked, or NULL */
 	struct sc_interior *interior;
 	bool no_shadow, no_image, no_reflection, double_illuminate;
 	bool hollow_set, hollow;
@@ -127,6 +128,12 @@ static struct sc_object *bake(struct ev *E, const struct ev_object *o,
 		tex = bake_texture(E, o->texture, &tw);
 		ev_texture_check_layers(E, o->o.span, o->texture);
 	}
+	const struct sc_texture *itex = in->interior_texture;
+	if (o->interior_texture) {
+		struct xform tw = xf_then(o->itex_after, in->world);
+		itex = bake_texture(E, o->interior_texture, &tw);
+	}
+	s->interior_texture = (struct sc_texture *)itex;
 	struct sc_interior *interior = o->interior ? o->interior : in->interior;
 	inherit_flags(s, o, in);
 	s->texture = (struct sc_texture *)(tex ? tex : E->default_texture);
@@ -135,6 +142,7 @@ static struct sc_object *bake(struct ev *E, const struct ev_object *o,
 	case OBJ_UNION: case OBJ_MERGE: case OBJ_INTERSECTION:
 	case OBJ_DIFFERENCE: {
 		struct inherit c = child_inherit(s, o, in, &world, tex, interior);
+		c.interior_texture = itex;
 		s->xf = xf_identity();
 		s->has_xf = false;
 		bake_children(E, s, o, &c);

@@ -65,6 +65,7 @@ static struct ev_object *new_object(struct ev *E, const struct item *blk)
 	o->o.span = blk->span;
 	o->o.xf = xf_identity();
 	o->tex_after = xf_identity();
+	o->itex_after = xf_identity();
 	o->o.photons.collect = true;
 	o->o.photons.spacing_mult = 1;
 	return o;
@@ -77,6 +78,7 @@ static void apply_transform(struct ev_object *o, const struct xform *t)
 	o->o.xf = xf_then(o->o.xf, *t);
 	o->o.has_xf = !xf_is_identity(&o->o.xf);
 	o->tex_after = xf_then(o->tex_after, *t);
+	o->itex_after = xf_then(o->itex_after, *t);
 }
 
 static struct sc_texture *own_texture(struct ev *E, struct ev_object *o);
@@ -183,6 +185,15 @@ static void normal(struct cursor *c, const struct item *it, void *obj)
 	t->normal = ev_normal(c->E, it, t->normal);
 }
 
+/* interior_texture { TEXTURE_ITEMS }: a new texture, not a layer */
+static void interior_texture(struct cursor *c, const struct item *it,
+			     void *obj)
+{
+	struct ev_object *o = obj;
+	o->interior_texture = ev_texture(c->E, it, NULL);
+	o->itex_after = xf_identity();
+}
+
 static void interior(struct cursor *c, const struct item *it, void *obj)
 {
 	struct ev_object *o = obj;
@@ -235,6 +246,8 @@ static const struct sch_param object_rows[] = {
 	  .pov = "Texture" },
 	{ KW_INTERIOR, SCH_BLOCK, SCH_NO_FIELD, .after = interior,
 	  .pov = "Interior" },
+	{ KW_INTERIOR_TEXTURE, SCH_BLOCK, SCH_NO_FIELD,
+	  .after = interior_texture, .pov = "Interior Texture" },
 	{ KW_MATERIAL, SCH_BLOCK, SCH_NO_FIELD, .after = material,
 	  .pov = "Material" },
 	{ KW_PHOTONS, SCH_BLOCK, SCH_NO_FIELD, .after = photons_block,

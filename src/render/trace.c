@@ -110,6 +110,14 @@ static const struct sc_texture *texture_of(const struct hit *h)
 	return h->texture ? h->texture : h->obj ? h->obj->texture : NULL;
 }
 
+/* A ray along dir that meets h's surface from inside sees the object's
+ * interior_texture, where it has one (POV-Ray). */
+static void see_inside(struct hit *h, struct vec3 dir)
+{
+	if (h->obj && h->obj->interior_texture && v3_dot(dir, h->ng) > 0)
+		h->texture = h->obj->interior_texture;
+}
+
 /* ------------------------------------------------------------ surfaces */
 
 static struct vec3 mirror(struct vec3 d, struct vec3 n)
@@ -246,6 +254,7 @@ static struct col3 filtered_shadow(const struct tracer *t, struct ray *q,
 		if (!world_intersect_nochart(t->ts->world, q, &h))
 			return vis;
 		travelled += h.t;
+		see_inside(&h, q->dir);
 		if (!shadow_ignores(t, &h, l)) {
 			vis = col3_mul(vis, surface_filter(t, q, &h, l));
 			if (col3_is_black(vis, LIGHT_EPSILON))
@@ -771,6 +780,7 @@ static struct col3 trace_ray(struct tracer *t, const struct ray *r,
 	struct col3 c;
 	cs_real dist = (cs_real)INFINITY;
 	if (find_hit(t, r, kind, &h)) {
+		see_inside(&h, r->dir);
 		c = shade(t, r, &h, m, weight, level, kind);
 		dist = h.t;
 	} else {

@@ -266,6 +266,9 @@ struct sc_object {
 	struct xform xf;
 	bool has_xf;			/* false: xf is the identity */
 	struct sc_texture *texture;	/* never NULL after evaluation */
+	/* what a ray hitting the surface from inside sees (POV-Ray's
+	 * interior_texture); NULL: texture */
+	struct sc_texture *interior_texture;
 	struct sc_interior *interior;	/* NULL: no interior (not glass) */
 	struct sc_photons photons;
 	bool inverse;			/* inside and outside swapped */

@@ -37,6 +37,8 @@ textures/pigments/txtravg.pov		0.020
 textures/pigments/txtrmap.pov		0.014
 textures/pigments/checker2.pov		0.005
 textures/pigments/skies/s_cloud1.pov	0.016
+textures/interior_texture.pov		0.006
+advanced/infinitybox.pov		0.002
 textures/normals/normavg.pov		0
 textures/normals/normmap.pov		0.026
 textures/normals/slopemap.pov		0
