@@ -164,6 +164,8 @@ static const struct sch_param global_rows[] = {
 	  .pov = "Adc_Bailout" },
 	{ KW_AMBIENT_LIGHT, SCH_COLOUR, GLO(ambient_light), .dflt = "1",
 	  .pov = "Ambient_Light" },
+	{ KW_IRID_WAVELENGTH, SCH_COLOUR, GLO(irid_wavelength),
+	  .dflt = "<0.25, 0.18, 0.14>", .pov = "Irid_Wavelength" },
 	{ KW_SPECTRAL_SAMPLES, SCH_INT, GLO(spectral_samples),
 	  .after = spectral_samples, .dflt = "6" },
 	{ KW_MAX_INTERSECTIONS, SCH_CUSTOM, SCH_NO_FIELD,

@@ -820,6 +820,29 @@ static void reflection_block(struct cursor *fc, const struct item *blk,
 	*f = r.f;
 }
 
+static const struct sch_param irid_rows[] = {
+	{ KW_THICKNESS, SCH_FLOAT, FIN(irid_thickness), .dflt = "0",
+	  .pov = "Iridescence" },
+	{ KW_TURBULENCE, SCH_FLOAT, FIN(irid_turbulence), .dflt = "0",
+	  .pov = "Iridescence" },
+};
+const struct sch_block sch_irid = {
+	.name = "finish.irid", .kw = KW_IRID, .parent = KW_FINISH,
+	.pov = "Reference:Finish", SCH_ROWS(irid_rows),
+};
+
+/* irid { AMOUNT [thickness T] [turbulence U] } */
+static void irid_block(struct cursor *fc, const struct item *blk, void *obj)
+{
+	struct sc_finish *f = obj;
+	struct cursor c;
+	cur_init(&c, fc->E, blk, "irid");
+	f->irid = cur_float(&c, "the amount expected");
+	for (const struct item *it; (it = cur_next(&c));)
+		if (!sch_apply(&sch_irid, &c, it, f))
+			cur_unexpected(&c, it);
+}
+
 static void crand(struct cursor *c, const struct item *it, void *obj)
 {
 	(void)obj;
@@ -855,6 +878,8 @@ static const struct sch_param finish_rows[] = {
 	  .dflt = "0", .pov = "Specular Reflection" },
 	{ KW_REFLECTION, SCH_BLOCK, SCH_NO_FIELD, .after = reflection_block,
 	  .pov = "Specular Reflection" },
+	{ KW_IRID, SCH_BLOCK, SCH_NO_FIELD, .after = irid_block,
+	  .pov = "Iridescence" },
 };
 const struct sch_block sch_finish = {
 	.name = "finish", .kw = KW_FINISH, .parent = KW__COUNT,

@@ -22,7 +22,7 @@
 static const struct sch_block *const blocks[] = {
 	&sch_object, &sch_texture, &sch_pigment, &sch_normal, &sch_finish,
 	&sch_interior, &sch_material, &sch_camera, &sch_light, &sch_global,
-	&sch_reflection, &sch_glass, &sch_cosine_waves, &sch_object_photons,
+	&sch_reflection, &sch_irid, &sch_glass, &sch_cosine_waves, &sch_object_photons,
 	&sch_light_photons, &sch_global_photons, &sch_caustics,
 	&sch_transforms, &sch_transform, &sch_pattern, &sch_patterns,
 	&sch_default, &sch_union, &sch_sky_sphere, &sch_fog,

@@ -91,7 +91,7 @@ struct sch_block {
 #define SCH_ROWS(a) .params = (a), .nparams = sizeof (a) / sizeof (a)[0]
 
 /* The blocks, each defined beside the code that reads it. */
-extern const struct sch_block sch_finish, sch_reflection;
+extern const struct sch_block sch_finish, sch_reflection, sch_irid;
 extern const struct sch_block sch_pattern, sch_patterns;
 extern const struct sch_block sch_pigment, sch_normal, sch_texture;
 extern const struct sch_block sch_cosine_waves, sch_default;

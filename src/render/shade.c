@@ -7,6 +7,7 @@
 
 #include <math.h>
 
+#include "render/noise.h"
 #include "render/pattern.h"
 #include "render/shade.h"
 
@@ -150,6 +151,28 @@ struct col3 shade_fade(const struct sc_interior *in, struct col3 fade_colour,
 	return col3(fade_channel(fade_colour.r, ratio, p),
 		    fade_channel(fade_colour.g, ratio, p),
 		    fade_channel(fade_colour.b, ratio, p));
+}
+
+/* POV-Ray 3.7: the phase 2 pi thickness (cos i + cos e), and the
+ * turbulence its irid thickness varies by */
+#define IRID_PHASE (2 * CS_PI)
+#define IRID_OCTAVES 5
+
+struct col3 shade_irid(const struct sc_finish *f, struct rgbft wavelength,
+		       struct vec3 l, struct vec3 d, struct vec3 n,
+		       struct vec3 p)
+{
+	cs_real thickness = f->irid_thickness;
+	if (f->irid_turbulence != 0)
+		thickness *= 1 + (2 * noise_turbulence(p, IRID_OCTAVES, 0.5, 2)
+				  - 1) * f->irid_turbulence;
+	cs_real phase = IRID_PHASE * thickness *
+			(fabs(v3_dot(n, l)) + fabs(v3_dot(n, d)));
+	/* a wavelength of 0 would divide by zero: that channel untinted */
+	cs_real w[3] = { wavelength.r, wavelength.g, wavelength.b }, k[3];
+	for (int i = 0; i < 3; i++)
+		k[i] = w[i] != 0 ? 1 + f->irid * cos(phase / w[i]) : 1;
+	return col3(k[0], k[1], k[2]);
 }
 
 void shade_layers(const struct sc_texture *tex, struct vec3 p,

@@ -73,4 +73,12 @@ struct col3 shade_fade(const struct sc_interior *in, struct col3 fade_colour,
 void shade_layers(const struct sc_texture *tex, struct vec3 p,
 		  cs_real bailout, struct col3 *lit, struct col3 *pass);
 
+/* POV-Ray's iridescence (ComputeIridColour): the factor per channel the
+ * diffuse light of direction l (unit, towards the light) takes on a film
+ * of the finish's thickness, seen along d, at the world point p;
+ * wavelength is global_settings' irid_wavelength. */
+struct col3 shade_irid(const struct sc_finish *f, struct rgbft wavelength,
+		       struct vec3 l, struct vec3 d, struct vec3 n,
+		       struct vec3 p);
+
 #endif

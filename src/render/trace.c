@@ -392,6 +392,10 @@ static struct col3 one_light(struct tracer *t, const struct ray *r,
 	}
 	cs_real kd = shade_diffuse(s->fin, cos_nl, s->opacity);
 	struct col3 out = col3_scale(col3_mul(s->pigment, lc), kd);
+	if (s->fin->irid > 0)
+		out = col3_mul(out, shade_irid(s->fin,
+			t->ts->scene->global.irid_wavelength, dir, s->d, s->n,
+			s->p));
 	if (l->sc->shadowless)
 		return out;
 	cs_real kh = shade_phong(s->fin, s->d, s->n, dir) +

@@ -27,6 +27,7 @@ static struct sc_global global_default(void)
 	g.max_trace_level = 5;
 	g.adc_bailout = 1.0 / 255;
 	g.ambient_light = grey(1);
+	g.irid_wavelength = rgb(0.25, 0.18, 0.14);
 	g.spectral_samples = 6;
 	g.caustics.max_depth = 10;
 	g.caustics.max_rays = 4e6;

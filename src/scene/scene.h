@@ -158,6 +158,9 @@ struct sc_finish {
 	bool reflection_fresnel;	/* reflection { fresnel on } */
 	bool conserve_energy;
 	bool reflection_metallic;
+	/* irid { AMOUNT thickness T turbulence U }: thin-film interference
+	 * tinting the diffuse light (shade_irid); amount 0: none */
+	cs_real irid, irid_thickness, irid_turbulence;
 };
 
 struct sc_texture {
@@ -346,6 +349,7 @@ struct sc_global {
 	int max_trace_level;	/* default 5 */
 	cs_real adc_bailout;	/* default 1/255 */
 	struct rgbft ambient_light;	/* default 1 */
+	struct rgbft irid_wavelength;	/* default <0.25, 0.18, 0.14> */
 	int spectral_samples;	/* default 6 */
 	struct sc_caustics caustics;
 	bool photons_given;	/* POV-Ray photons {} seen in global_settings */

@@ -7,20 +7,20 @@ man=$(dirname "$0")/../../man/cscene.5
 # a finish row with no documentation
 cat >"$TEST_TMP/extra_row" <<EOS
 #!/bin/sh
-"$CSCENE" "\$@" && printf 'finish\tirid\tblock\t-\tReference:Finish#Iridescence\n'
+"$CSCENE" "\$@" && printf 'finish\tsubsurface\tblock\t-\tReference:Finish#Subsurface Light Transport\n'
 EOS
 chmod +x "$TEST_TMP/extra_row"
 mkdir "$TEST_TMP/a"
 out=$(CSCENE=$TEST_TMP/extra_row TEST_TMP=$TEST_TMP/a sh "$check") &&
 	{ echo "an undocumented row passed"; exit 1; }
-echo "$out" | grep -q '^  finish irid$' || { echo "not reported: $out"; exit 1; }
+echo "$out" | grep -q '^  finish subsurface$' || { echo "not reported: $out"; exit 1; }
 
 # a keyword documented in the finish list that finish does not take
-sed 's/^\.It Ic crand Ar f$/.It Ic crand Ar f , Ic irid/' "$man" >"$TEST_TMP/extra.5"
+sed 's/^\.It Ic crand Ar f$/.It Ic crand Ar f , Ic subsurface/' "$man" >"$TEST_TMP/extra.5"
 mkdir "$TEST_TMP/b"
 out=$(MAN5=$TEST_TMP/extra.5 TEST_TMP=$TEST_TMP/b sh "$check") &&
 	{ echo "a keyword no block takes passed"; exit 1; }
-echo "$out" | grep -q '^  irid (in the list marked at line' ||
+echo "$out" | grep -q '^  subsurface (in the list marked at line' ||
 	{ echo "not reported: $out"; exit 1; }
 
 # the marker of a block removed

@@ -38,6 +38,7 @@ textures/pigments/txtrmap.pov		0.014
 textures/pigments/checker2.pov		0.005
 textures/pigments/skies/s_cloud1.pov	0.016
 textures/interior_texture.pov		0.006
+textures/pigments/irid.pov		0.024
 advanced/infinitybox.pov		0.002
 textures/normals/normavg.pov		0
 textures/normals/normmap.pov		0.026
@@ -68,6 +69,7 @@ incdemo/woods/cedar.pov			no assumed_gamma: POV-Ray's gamma for old scenes
 incdemo/stones/stones1.pov		noise: granite, and layers lit by the top layer's finish
 incdemo/texture1.pov			noise, and layers lit by the top layer's finish
 templates/Basic_Scenes/Squared_plane_XY_2D.pov	layers lit by the top layer's finish
+advanced/diffract.pov			irid: a thin film's rings differ from POV-Ray's (mae 0.094)
 "
 
 # scenes cscene does not read yet: the feature they lack
@@ -80,7 +82,6 @@ textures/patterns/spiral2.pov		spiral2
 textures/patterns/tiling.pov		tiling
 textures/pigments/blkhole.pov		function
 textures/pigments/matmap.pov		material_map
-textures/pigments/irid.pov		irid
 textures/pigments/interp.pov		image_map
 "
 
