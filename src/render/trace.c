@@ -113,6 +113,14 @@ static const struct sc_texture *texture_of(const struct hit *h)
 	return h->texture ? h->texture : h->obj ? h->obj->texture : NULL;
 }
 
+/* A ray along dir that meets h's surface from inside sees the object's
+ * interior_texture, where it has one (POV-Ray). */
+static void see_inside(struct hit *h, struct vec3 dir)
+{
+	if (h->obj && h->obj->interior_texture && v3_dot(dir, h->ng) > 0)
+		h->texture = h->obj->interior_texture;
+}
+
 /* ------------------------------------------------------------ surfaces */
 
 static struct vec3 mirror(struct vec3 d, struct vec3 n)
@@ -165,6 +173,19 @@ static struct col3 surface_filter(const struct tracer *t, const struct ray *q,
 	if (t->ts->maps && caustics_covers(t->ts->maps, l, h->obj))
 		return black;
 	const struct sc_texture *tex = texture_of(h);
+	if (tex && tex->pattern) {
+		struct pattern_layer layer[PATTERN_MAX_LAYERS];
+		size_t n = pattern_texture_layers(tex, h->p, layer,
+						  PATTERN_MAX_LAYERS);
+		struct col3 sum = black;
+		for (size_t i = 0; i < n; i++) {
+			struct hit hl = *h;
+			hl.texture = layer[i].texture;
+			sum = col3_madd(sum, surface_filter(t, q, &hl, l),
+					col3_splat(layer[i].weight));
+		}
+		return sum;
+	}
 	if (!tex || !tex->pigment)
 		return black;
 	if (tex->below) {
@@ -236,6 +257,7 @@ static struct col3 filtered_shadow(const struct tracer *t, struct ray *q,
 		if (!world_intersect_nochart(t->ts->world, q, &h))
 			return vis;
 		travelled += h.t;
+		see_inside(&h, q->dir);
 		if (!shadow_ignores(t, &h, l)) {
 			vis = col3_mul(vis, surface_filter(t, q, &h, l));
 			if (col3_is_black(vis, LIGHT_EPSILON))
@@ -387,6 +409,10 @@ static struct col3 one_light(struct tracer *t, const struct ray *r,
 	}
 	cs_real kd = shade_diffuse(s->fin, cos_nl, s->opacity);
 	struct col3 out = col3_scale(col3_mul(s->pigment, lc), kd);
+	if (s->fin->irid > 0)
+		out = col3_mul(out, shade_irid(s->fin,
+			t->ts->scene->global.irid_wavelength, dir, s->d, s->n,
+			s->p));
 	if (l->sc->shadowless)
 		return out;
 	cs_real kh = shade_phong(s->fin, s->d, s->n, dir) +
@@ -666,8 +692,34 @@ static struct col3 filter_colour(const struct surface *s, struct col3 reflec)
 
 static struct col3 shade(struct tracer *t, const struct ray *r,
 			 const struct hit *h, const struct trace_media *m,
+			 cs_real weight, int level, enum ray_kind kind);
+
+/* A texture_map: each plain texture shaded and weighted (POV-Ray's
+ * ComputeLightedTexture over its weighted textures). */
+static struct col3 shade_blend(struct tracer *t, const struct ray *r,
+			       const struct hit *h, const struct trace_media *m,
+			       cs_real weight, int level, enum ray_kind kind)
+{
+	struct pattern_layer l[PATTERN_MAX_LAYERS];
+	size_t n = pattern_texture_layers(texture_of(h), h->p, l,
+					  PATTERN_MAX_LAYERS);
+	struct col3 out = black;
+	for (size_t i = 0; i < n; i++) {
+		struct hit hl = *h;
+		hl.texture = l[i].texture;
+		out = col3_madd(out, shade(t, r, &hl, m, weight * l[i].weight,
+					   level, kind), col3_splat(l[i].weight));
+	}
+	return out;
+}
+
+static struct col3 shade(struct tracer *t, const struct ray *r,
+			 const struct hit *h, const struct trace_media *m,
 			 cs_real weight, int level, enum ray_kind kind)
 {
+	const struct sc_texture *tex = texture_of(h);
+	if (tex && tex->pattern)
+		return shade_blend(t, r, h, m, weight, level, kind);
 	struct surface s;
 	surface_init(t, r, h, &s);
 	struct col3 out = local_light(t, r, &s);
@@ -749,6 +801,7 @@ static struct col3 trace_ray(struct tracer *t, const struct ray *r,
 	struct col3 c;
 	cs_real dist = (cs_real)INFINITY;
 	if (find_hit(t, r, kind, &h)) {
+		see_inside(&h, r->dir);
 		c = shade(t, r, &h, m, weight, level, kind);
 		dist = h.t;
 	} else {
@@ -795,6 +848,8 @@ static bool pigment_may_pass(const struct sc_pigment *pig)
 		return true;
 	if (pig->pattern.kind == PAT_SOLID)
 		return false;
+	if (pig->pattern.blend)
+		return true;	/* maps: may, as far as this looks */
 	for (int i = 0; i < 3; i++)
 		if (rgbft_passes(pig->pattern.list[i]))
 			return true;
@@ -806,7 +861,7 @@ static bool pigment_may_pass(const struct sc_pigment *pig)
 
 static bool texture_may_pass(const struct sc_texture *tex)
 {
-	return tex && pigment_may_pass(tex->pigment);
+	return tex && (tex->pattern || pigment_may_pass(tex->pigment));
 }
 
 struct scan {
