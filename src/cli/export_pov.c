@@ -44,6 +44,7 @@
 #include "base/vec.h"
 #include "base/xform.h"
 #include "cli/export_pov.h"
+#include "render/casters.h"
 #include "render/caustics.h"
 #include "scene/kind.h"
 #include "scene/query.h"
@@ -238,15 +239,24 @@ static bool colour_positive(struct rgbft c)
 
 /* As the light pass decides: in a scene with photons { target }, the
  * targets (and the leaves of target CSGs, which the evaluator marks too)
- * cast caustics; in one without, every specular leaf. */
-static bool casts_caustics(const struct pov *p, const struct sc_object *o)
+ * cast caustics; in one without, casters_is_caster's leaves. */
+static bool casts_caustics_as(const struct pov *p, const struct sc_object *o,
+			      bool flipped)
 {
+	flipped ^= o->inverse;
 	if (!sc_is_csg(o))
-		return p->targets_only ? o->photons.target : sc_is_specular(o);
+		return p->targets_only ? o->photons.target :
+			casters_is_caster(p->scene, o, flipped);
 	for (size_t i = 0; i < o->u.csg.nchildren; i++)
-		if (casts_caustics(p, o->u.csg.children[i]))
+		if (casts_caustics_as(p, o->u.csg.children[i],
+				      flipped ^ (o->kind == OBJ_DIFFERENCE && i > 0)))
 			return true;
 	return false;
+}
+
+static bool casts_caustics(const struct pov *p, const struct sc_object *o)
+{
+	return casts_caustics_as(p, o, false);
 }
 
 /* POV-Ray aims photons at a target object as a whole, and looks inside a

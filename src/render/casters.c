@@ -78,24 +78,106 @@ static void add_bound(struct casters *c, struct aabb b, int group)
 	bd->radius = 0.5 * v3_length(v3_sub(b.hi, b.lo));
 }
 
-/* inherited: a CSG above o is a target, with multiplier mult. */
-static void collect_casters(struct casters *c, const struct sc_object *o,
-			    bool targets_only, bool inherited, double mult)
+/* Whether convex leaf o is seen from inside by some light (a light in its
+ * box, conservatively), where its surface is a concave mirror. */
+static bool light_inside(const struct sc_scene *scene,
+			 const struct sc_object *o)
+{
+	struct aabb b = sc_object_bounds(o);
+	for (size_t i = 0; i < scene->nlights; i++) {
+		struct vec3 p = scene->lights[i].location;
+		if (p.x >= b.lo.x && p.x <= b.hi.x && p.y >= b.lo.y &&
+		    p.y <= b.hi.y && p.z >= b.lo.z && p.z <= b.hi.z)
+			return true;
+	}
+	return false;
+}
+
+/*
+ * Whether mirror leaf o can make light converge: only then does the
+ * light it reflects onto a receiver exceed that receiver's share of the
+ * mirror's own direct light, which is what makes a caustic worth a pass.
+ * Flat faces (box, plane, disc, polygon, flat triangle) keep a wavefront's
+ * divergence; a convex solid (sphere, closed cylinder or cone, under any
+ * transform, as affine maps keep convexity) spreads it, its virtual focus
+ * inside it.  Either adds at most the mirror's reflectance times the
+ * light's direct irradiance, and for a sphere of radius r, d away, only
+ * about (r / 2d)^2 of that.  A convex leaf turned inside out (flipped: an
+ * inverse, a difference's subtracted part) or with a light inside is a
+ * concave mirror; every other kind may have concave parts.
+ */
+static bool mirror_may_focus(const struct sc_scene *scene,
+			     const struct sc_object *o, bool flipped)
+{
+	switch (o->kind) {
+	case OBJ_BOX: case OBJ_PLANE: case OBJ_DISC: case OBJ_POLYGON:
+		return false;
+	case OBJ_TRIANGLE:	/* interpolated normals bend like a curve */
+		return o->u.triangle.smooth;
+	case OBJ_SPHERE:
+		break;
+	case OBJ_CYLINDER:
+		if (o->u.cylinder.open)
+			return true;
+		break;
+	case OBJ_CONE:
+		if (o->u.cone.open)
+			return true;
+		break;
+	default:
+		return true;
+	}
+	return flipped || light_inside(scene, o);
+}
+
+bool casters_is_caster(const struct sc_scene *scene,
+		       const struct sc_object *o, bool flipped)
+{
+	if (sc_refracts(o))
+		return true;
+	return sc_is_specular(o) && mirror_may_focus(scene, o, flipped);
+}
+
+/* inherited: a CSG above o is a target, with multiplier mult; flipped:
+ * o's surface is turned inside out (mirror_may_focus). */
+static void collect_casters(struct casters *c, const struct sc_scene *scene,
+			    const struct sc_object *o, bool targets_only,
+			    bool inherited, double mult, bool flipped)
 {
 	bool target = inherited || o->photons.target;
 	if (o->photons.target && o->photons.spacing_mult > 0)
 		mult = o->photons.spacing_mult;
+	flipped ^= o->inverse;
 	if (sc_is_csg(o)) {
 		for (size_t i = 0; i < o->u.csg.nchildren; i++)
-			collect_casters(c, o->u.csg.children[i], targets_only,
-					target, mult);
+			collect_casters(c, scene, o->u.csg.children[i],
+					targets_only, target, mult,
+					flipped ^ (o->kind == OBJ_DIFFERENCE &&
+						   i > 0));
 		return;
 	}
-	if (targets_only ? target : sc_is_specular(o)) {
+	if (targets_only ? target : casters_is_caster(scene, o, flipped)) {
 		int g = group_of(c, mult);
 		add_caster(c, o, g);
 		add_bound(c, sc_object_bounds(o), g);
 	}
+}
+
+/* Whether some leaf under o that is not a caster has a diffuse finish
+ * (or none, which is POV-Ray's diffuse 0.6): a receiver of the light
+ * pass. */
+static bool has_receiver(const struct casters *c, const struct sc_object *o)
+{
+	if (sc_is_csg(o)) {
+		for (size_t i = 0; i < o->u.csg.nchildren; i++)
+			if (has_receiver(c, o->u.csg.children[i]))
+				return true;
+		return false;
+	}
+	if (find(c, o) != TABLE_NONE)
+		return false;
+	const struct sc_texture *tex = o->texture;
+	return !tex || !tex->finish || tex->finish->diffuse > 0;
 }
 
 void casters_find(const struct sc_scene *scene, struct casters *c)
@@ -106,7 +188,16 @@ void casters_find(const struct sc_scene *scene, struct casters *c)
 	for (size_t i = 0; i < scene->nobjects; i++)
 		targets |= sc_any_photon_target(scene->objects[i]);
 	for (size_t i = 0; i < scene->nobjects; i++)
-		collect_casters(c, scene->objects[i], targets, false, 1);
+		collect_casters(c, scene, scene->objects[i], targets, false, 1,
+				false);
+	bool receiver = false;
+	for (size_t i = 0; i < scene->nobjects && !receiver; i++)
+		receiver = has_receiver(c, scene->objects[i]);
+	if (!receiver) {	/* nowhere to put the power: no pass */
+		casters_fini(c);
+		memset(c, 0, sizeof *c);
+		table_init(&c->index);
+	}
 }
 
 void casters_fini(struct casters *c)

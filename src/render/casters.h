@@ -1,7 +1,7 @@
 /*
  * casters: the objects the light pass shoots at (the rule is caustics.h's:
- * the photons { target } objects when there are any, else the specular
- * ones), each with a stable id, its spacing group and a bounding sphere
+ * the photons { target } objects when there are any, else the refracting
+ * ones and the mirrors that may focus light), each with a stable id, its spacing group and a bounding sphere
  * for the item buffers.  Found once per pass, read by every thread.
  */
 #ifndef CSCENE_CASTERS_H
@@ -36,6 +36,12 @@ struct casters {
 	double mult[CASTERS_MAX_GROUPS];
 	int ngroups;
 };
+
+/* Whether leaf o is a caster in a scene without photons { target }: it
+ * refracts, or it is a mirror that may focus light (casters.c; flipped:
+ * its surface is turned inside out by inverse or a difference). */
+bool casters_is_caster(const struct sc_scene *scene,
+		       const struct sc_object *o, bool flipped);
 
 /* Fills c with the casters of the scene (c need not be initialised);
  * casters_fini frees it. */

@@ -16,7 +16,10 @@
  * flag; a target CSG makes all its leaves targets), exactly those objects.
  * Otherwise every object whose interior refracts (ior != 1 or a glass)
  * under a pigment that lets light through (filter or transmit), and every
- * object with a reflective finish.  Receivers: every other surface with
+ * object with a reflective finish that may focus light: not a flat one
+ * (box, plane, disc, polygon, flat triangle) nor a convex one seen from
+ * outside (sphere, closed cylinder or cone), which can only spread the
+ * light they mirror (casters.c says why).  Receivers: every other surface with
  * finish diffuse > 0.  Rays end on a receiver, past max_depth specular
  * events, below min_power of their starting power, or when absorbed.
  *

@@ -57,12 +57,17 @@ static bool rgb_positive(const struct rgbft *c)
 	return c->r > 0 || c->g > 0 || c->b > 0;
 }
 
+bool sc_refracts(const struct sc_object *o)
+{
+	const struct sc_interior *in = o->interior;
+	return in && (in->ior != 1 || in->glass.kind != GLASS_NONE) &&
+	       o->texture && pigment_may_transmit(o->texture->pigment);
+}
+
 bool sc_is_specular(const struct sc_object *o)
 {
 	const struct sc_texture *tex = o->texture;
-	const struct sc_interior *in = o->interior;
-	bool refracts = in && (in->ior != 1 || in->glass.kind != GLASS_NONE) &&
-			tex && pigment_may_transmit(tex->pigment);
+	bool refracts = sc_refracts(o);
 	bool reflects = tex && tex->finish &&
 			(rgb_positive(&tex->finish->reflection_max) ||
 			 rgb_positive(&tex->finish->reflection_min));

@@ -20,6 +20,9 @@ bool sc_any_photon_target(const struct sc_object *o);
  * or refracts through an interior that bends light under a pigment that
  * lets light through (caustics.h). */
 bool sc_is_specular(const struct sc_object *o);
+/* Its refracting half: an interior that bends light, a pigment that lets
+ * light through. */
+bool sc_refracts(const struct sc_object *o);
 
 /* A box holding o in world space (spline shapes with a margin, since
  * their curves may bulge past their points); infinite on every side for

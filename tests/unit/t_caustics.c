@@ -847,7 +847,8 @@ static void t_negative_shadow(void **state)
 	t.s.global.caustics.photon_spacing = 0.01;
 	t.s.global.caustics.shadow_rays_negative = true;
 	add_floor(&t, 0);
-	add_box(&t, v3(-0.5, 1, -0.4), v3(0.5, 1.2, 0.4), 0);
+	/* a target: a flat mirror focuses nothing, so is no caster of its own */
+	add_box(&t, v3(-0.5, 1, -0.4), v3(0.5, 1.2, 0.4), 0)->photons.target = true;
 	t.pig[1].colour = (struct rgbft){ 1, 1, 1, 0, 0 };
 	t.fin[1].reflection_min = t.fin[1].reflection_max =
 		(struct rgbft){ 1, 1, 1, 0, 0 };
