@@ -564,9 +564,14 @@ static uint32_t make_blocks(struct bvh *b, const struct flat_src *src,
 			blk->id[k] = BVH_EMPTY;
 			if (at >= l->count)
 				continue;
-			uint32_t i = src->items[l->first + at].src;
-			if (i >= src->ntris) {
+			const struct build_item *it = &src->items[l->first + at];
+			uint32_t i = it->src;
+			if (i >= src->ntris) {	/* its box, for the leaf's test */
 				blk->id[k] = src->box_ids[i - src->ntris];
+				for (int a = 0; a < 3; a++) {
+					blk->v[0][a][k] = it->lo[a];
+					blk->v[1][a][k] = it->hi[a];
+				}
 				*mixed = true;
 				continue;
 			}

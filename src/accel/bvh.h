@@ -51,7 +51,9 @@ struct bvh_tri {
 
 /* A leaf: up to BVH_BLOCK items side by side (SoA), so that one SIMD test
  * handles them all; 160 bytes.  Triangles are stored once, in their leaf,
- * with no indirection.  Item number i of the BVH is lane i % BVH_BLOCK of
+ * with no indirection; a BVH_ITEM_OTHER lane holds its box (rounded
+ * outward) as corners 0 (lo) and 1 (hi), which rays test before they ask
+ * the callback.  Item number i of the BVH is lane i % BVH_BLOCK of
  * block i / BVH_BLOCK. */
 #define BVH_BLOCK 4
 #define BVH_LEAF_MAX (2 * BVH_BLOCK)	/* items in a leaf at most */

@@ -554,6 +554,44 @@ static uint32_t block_lanes(uint32_t count, uint32_t j)
 	return left < BVH_BLOCK ? left : BVH_BLOCK;
 }
 
+/* The lanes of others whose boxes (corners 0 and 1 of an other's lane)
+ * r meets in its (tmin, tmax), by the nodes' conservative test: the
+ * callbacks are asked only about those (a leaf of ten spheres mostly
+ * misses).  Lanes are taken four at a time, whatever they hold. */
+static inline unsigned other_box_hits(const struct bvh_block *blk,
+				      const struct bvh_ray *r, unsigned others)
+{
+#if defined(__SSE2__)
+	__m128 tn = _mm_set1_ps(r->ftmin), tf = _mm_set1_ps(r->ftmax);
+	for (int a = 0; a < 3; a++) {
+		bool neg = r->rcp[a] < 0;
+		__m128 lo = _mm_loadu_ps(blk->v[0][a]);
+		__m128 hi = _mm_loadu_ps(blk->v[1][a]);
+		__m128 dn = _mm_sub_ps(neg ? hi : lo, _mm_set1_ps(r->near_org[a]));
+		__m128 df = _mm_sub_ps(neg ? lo : hi, _mm_set1_ps(r->far_org[a]));
+		tn = _mm_max_ps(tn, _mm_mul_ps(dn, _mm_set1_ps(r->rcp[a])));
+		tf = _mm_min_ps(tf, _mm_mul_ps(df, _mm_set1_ps(r->rcp_far[a])));
+	}
+	return others & (unsigned)_mm_movemask_ps(_mm_cmple_ps(tn, tf));
+#else
+	unsigned hits = 0;
+	for (unsigned m = others; m; m &= m - 1) {
+		int k = __builtin_ctz(m);
+		float tn = r->ftmin, tf = r->ftmax;
+		for (int a = 0; a < 3; a++) {
+			bool neg = r->rcp[a] < 0;
+			float lo = blk->v[0][a][k], hi = blk->v[1][a][k];
+			float n = ((neg ? hi : lo) - r->near_org[a]) * r->rcp[a];
+			float f = ((neg ? lo : hi) - r->far_org[a]) * r->rcp_far[a];
+			tn = n > tn ? n : tn;
+			tf = f < tf ? f : tf;
+		}
+		hits |= (unsigned)(tn <= tf) << k;
+	}
+	return hits;
+#endif
+}
+
 /* The lanes of a block: all triangles unless the leaf is mixed. */
 static inline void block_kinds(const struct bvh_block *blk, uint32_t lanes,
 			       bool mixed, uint32_t skip, unsigned *tris,
@@ -592,6 +630,8 @@ block_closest(const struct bvh *b, uint32_t block, uint32_t lanes,
 		if (edge && edge_lanes(b, block, edge, r, h, false))
 			found = true;
 	}
+	if (others)
+		others = other_box_hits(blk, r, others);
 	for (unsigned m = others; m; m &= m - 1) {
 		int k = __builtin_ctz(m);
 		if (other(ctx, blk->id[k], r)) {
@@ -633,6 +673,8 @@ block_any(const struct bvh *b, uint32_t block, uint32_t lanes, bool mixed,
 		if (edge && edge_lanes(b, block, edge, r, NULL, true))
 			return true;
 	}
+	if (others)
+		others = other_box_hits(blk, r, others);
 	for (unsigned m = others; m; m &= m - 1)
 		if (other(ctx, blk->id[__builtin_ctz(m)], r))
 			return true;
