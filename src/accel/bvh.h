@@ -121,6 +121,12 @@ bool bvh_intersect(const struct bvh *b, struct bvh_ray *r, struct bvh_hit *h,
 /* Any hit in (tmin, tmax), skipping BVH_NO_SHADOW items. */
 bool bvh_occluded(const struct bvh *b, struct bvh_ray *r, bvh_other_fn other,
 		  void *ctx);
+/* The same, trying first the leaf block *cache (BVH_EMPTY: none), the one
+ * that occluded an earlier ray toward the same light (POV-Ray's shadow
+ * cache: neighbouring shadow rays meet the same occluder), and leaving
+ * this ray's occluding block in *cache.  The answer is bvh_occluded's. */
+bool bvh_occluded_cached(const struct bvh *b, struct bvh_ray *r,
+			 bvh_other_fn other, void *ctx, uint32_t *cache);
 
 /* Whether traversal may use AVX2 where the processor has it (default
  * yes; tests and benchmarks also run the SSE2 path).  Returns whether it

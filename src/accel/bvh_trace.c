@@ -20,6 +20,7 @@
  */
 #include "cscene.h"
 
+#include <assert.h>
 #include <float.h>
 #include <math.h>
 #include <string.h>
@@ -681,18 +682,35 @@ block_any(const struct bvh *b, uint32_t block, uint32_t lanes, bool mixed,
 	return false;
 }
 
+/* Whether some block of the leaf occludes r; *hit_block gets it. */
 static inline __attribute__((always_inline)) bool
 leaf_any(const struct bvh *b, uint32_t first, uint32_t count,
 	 struct bvh_ray *r, bvh_other_fn other, void *ctx,
-	 block_test_fn *test)
+	 block_test_fn *test, uint32_t *hit_block)
 {
 	bool mixed = count & BVH_LEAF_MIXED;
 	count &= BVH_COUNT_MASK;
 	for (uint32_t j = 0; j * BVH_BLOCK < count; j++)
 		if (block_any(b, first + j, block_lanes(count, j), mixed, r, other,
-			      ctx, test))
+			      ctx, test)) {
+			*hit_block = first + j;
 			return true;
+		}
 	return false;
+}
+
+/* Whether block `block` alone occludes r (its lanes in use are its first
+ * ones: blocks are packed).  The cached occluder's test: the same tests
+ * as the traversal's, so the answer is the same. */
+static inline __attribute__((always_inline)) bool
+cached_any(const struct bvh *b, uint32_t block, struct bvh_ray *r,
+	   bvh_other_fn other, void *ctx, block_test_fn *test)
+{
+	const struct bvh_block *blk = &b->blocks[block];
+	uint32_t lanes = 0;
+	while (lanes < BVH_BLOCK && blk->id[lanes] != BVH_EMPTY)
+		lanes++;
+	return block_any(b, block, lanes, true, r, other, ctx, test);
 }
 
 /* All the lines of a node at once, before its first line is even
@@ -825,10 +843,14 @@ closest(const struct bvh *b, struct bvh_ray *r, struct bvh_hit *h,
 	}
 }
 
+/* Any hit; *cache: the block that occluded the last ray of the same
+ * light, tried first (BVH_EMPTY: none), and set to this ray's. */
 static inline __attribute__((always_inline)) bool
 any(const struct bvh *b, struct bvh_ray *r, bvh_other_fn other, void *ctx,
-    node_test_fn *node_test, block_test_fn *block_test)
+    node_test_fn *node_test, block_test_fn *block_test, uint32_t *cache)
 {
+	if (*cache != BVH_EMPTY && cached_any(b, *cache, r, other, ctx, block_test))
+		return true;
 	struct box_ray w;
 	box_ray_init(&w, r);
 	struct stack_entry stack[STACK_SIZE];
@@ -843,7 +865,7 @@ any(const struct bvh *b, struct bvh_ray *r, bvh_other_fn other, void *ctx,
 			if (push_any(b, n, mask, stack, &sp, &cur))
 				continue;
 		} else if (leaf_any(b, cur.ref, cur.count, r, other, ctx,
-				    block_test)) {
+				    block_test, cache)) {
 			return true;
 		}
 		if (sp == 0)
@@ -859,9 +881,9 @@ static bool closest_sse(const struct bvh *b, struct bvh_ray *r,
 }
 
 static bool any_sse(const struct bvh *b, struct bvh_ray *r,
-		    bvh_other_fn other, void *ctx)
+		    bvh_other_fn other, void *ctx, uint32_t *cache)
 {
-	return any(b, r, other, ctx, node_hits_sse, block_hits_sse);
+	return any(b, r, other, ctx, node_hits_sse, block_hits_sse, cache);
 }
 
 #if HAVE_AVX2_PATH
@@ -874,9 +896,9 @@ closest_avx2(const struct bvh *b, struct bvh_ray *r, struct bvh_hit *h,
 
 __attribute__((target("avx2"))) static bool
 any_avx2(const struct bvh *b, struct bvh_ray *r, bvh_other_fn other,
-	 void *ctx)
+	 void *ctx, uint32_t *cache)
 {
-	return any(b, r, other, ctx, node_hits_avx2, block_hits_avx2);
+	return any(b, r, other, ctx, node_hits_avx2, block_hits_avx2, cache);
 }
 
 #endif
@@ -967,12 +989,20 @@ bool bvh_intersect(const struct bvh *b, struct bvh_ray *r, struct bvh_hit *h,
 	return closest_sse(b, r, h, other, ctx);
 }
 
+bool bvh_occluded_cached(const struct bvh *b, struct bvh_ray *r,
+			 bvh_other_fn other, void *ctx, uint32_t *cache)
+{
+	assert(*cache == BVH_EMPTY || *cache < b->nblocks);
+#if HAVE_AVX2_PATH
+	if (has_avx2())
+		return any_avx2(b, r, other, ctx, cache);
+#endif
+	return any_sse(b, r, other, ctx, cache);
+}
+
 bool bvh_occluded(const struct bvh *b, struct bvh_ray *r, bvh_other_fn other,
 		  void *ctx)
 {
-#if HAVE_AVX2_PATH
-	if (has_avx2())
-		return any_avx2(b, r, other, ctx);
-#endif
-	return any_sse(b, r, other, ctx);
+	uint32_t none = BVH_EMPTY;
+	return bvh_occluded_cached(b, r, other, ctx, &none);
 }

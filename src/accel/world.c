@@ -511,11 +511,19 @@ bool world_intersect(const struct world *w, const struct ray *ray,
 
 bool world_occluded(const struct world *w, const struct ray *ray)
 {
+	uint32_t none = WORLD_NO_OCCLUDER;
+	return world_occluded_cached(w, ray, &none);
+}
+
+bool world_occluded_cached(const struct world *w, const struct ray *ray,
+			   uint32_t *cache)
+{
+	_Static_assert(WORLD_NO_OCCLUDER == BVH_EMPTY, "one 'none'");
 	struct trace_ctx c;
 	c.w = w;
 	struct bvh_ray br;
 	bvh_ray_init(&br, ray->org, ray->dir, ray->tmin, ray->tmax);
-	if (bvh_occluded(w->bvh, &br, other_any, &c))
+	if (bvh_occluded_cached(w->bvh, &br, other_any, &c, cache))
 		return true;
 	struct geom_ray gr = { ray->org, ray->dir, ray->tmin, ray->tmax };
 	for (size_t i = 0; i < w->nunbounded; i++) {

@@ -80,6 +80,11 @@ bool world_intersect_nochart(const struct world *w, const struct ray *ray,
 void world_hit_chart(struct hit *h);
 /* Any hit in (tmin, tmax) by an object that casts shadows. */
 bool world_occluded(const struct world *w, const struct ray *ray);
+/* The same with an occluder cache (bvh_occluded_cached): *cache starts
+ * as WORLD_NO_OCCLUDER, one per light and thread. */
+#define WORLD_NO_OCCLUDER 0xffffffffu
+bool world_occluded_cached(const struct world *w, const struct ray *ray,
+			   uint32_t *cache);
 /* Number of solids (objects with an interior) containing p, written to
  * out[0..max) innermost last as far as can be told (by the size of their
  * bounds); used to start eye rays inside water or glass.  For CSG the

@@ -260,7 +260,9 @@ static struct col3 shadow_ray(struct tracer *t, cs_real lambda_nm,
 		dist * SHADOW_SHORTEN, lambda_nm
 	};
 	if (!t->ts->transparent_shadows)
-		return world_occluded(t->ts->world, &q) ? black : col3_splat(1);
+		return world_occluded_cached(t->ts->world, &q,
+					     &t->occluder[l - t->ts->lights]) ?
+			black : col3_splat(1);
 	return filtered_shadow(t, &q, l->sc);
 }
 
@@ -897,14 +899,19 @@ void tracer_init(struct tracer *t, const struct trace_scene *ts)
 	size_t n = ts->max_area_points > 0 ? (size_t)ts->max_area_points : 1;
 	t->area_vis = cs_calloc(n, sizeof *t->area_vis);
 	t->area_done = cs_calloc(n, sizeof *t->area_done);
+	t->occluder = cs_malloc((ts->nlights + 1) * sizeof *t->occluder);
+	for (size_t i = 0; i <= ts->nlights; i++)
+		t->occluder[i] = WORLD_NO_OCCLUDER;
 }
 
 void tracer_fini(struct tracer *t)
 {
 	cs_free(t->area_vis);
 	cs_free(t->area_done);
+	cs_free(t->occluder);
 	t->area_vis = NULL;
 	t->area_done = NULL;
+	t->occluder = NULL;
 }
 
 void trace_media_at(const struct trace_scene *ts, struct vec3 p,

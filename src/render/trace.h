@@ -64,6 +64,7 @@ struct tracer {
 	int depth;			/* trace_ray's recursion depth */
 	struct col3 *area_vis;		/* area-light grid cache */
 	bool *area_done;
+	uint32_t *occluder;		/* by light: world_occluded_cached's */
 };
 
 /* Prepares the shared state; maps may be NULL.  Lives until

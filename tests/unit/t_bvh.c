@@ -184,10 +184,33 @@ static void check_invariants(const struct bvh *b)
 	cs_free(seen);
 }
 
+/* The occluder cache changes no answer: with the cache the last rays
+ * left, the whole ray and its first half (which misses the hit, if any)
+ * are occluded exactly when bvh_occluded says. */
+static void check_cached(const struct bvh *b, struct balls *bs,
+			 struct vec3 org, struct vec3 d, bool g2,
+			 const struct bvh_hit *h2, uint32_t *cache)
+{
+	cs_real ends[2] = { HUGE_VAL, g2 ? 0.5 * h2->t : HUGE_VAL };
+	for (int i = 0; i < 2; i++) {
+		struct bvh_ray r, rc;
+		bvh_ray_init(&r, org, d, 0, ends[i]);
+		bvh_ray_init(&rc, org, d, 0, ends[i]);
+		bool want = bvh_occluded(b, &r, ball_callback, bs);
+		assert_int_equal(bvh_occluded_cached(b, &rc, ball_callback, bs,
+						     cache), want);
+		assert_true(*cache == BVH_EMPTY || *cache < b->nblocks);
+	}
+}
+
+/* The occluder cache of the BVH being checked (run_soup empties it). */
+static uint32_t occluder_cache = BVH_EMPTY;
+
 static void check_against(const struct bvh *b, struct balls *bs,
 			  struct vec3 org, struct vec3 d, bool g2,
 			  const struct bvh_hit *h2)
 {
+	check_cached(b, bs, org, d, g2, h2, &occluder_cache);
 	struct bvh_ray r1;
 	struct bvh_hit h1 = { 0 };
 	bvh_ray_init(&r1, org, d, 0, HUGE_VAL);
@@ -241,6 +264,7 @@ static void run_soup(struct bvh_tri *tris, size_t n, struct balls *bs,
 	assert_int_equal(b->nitems, n + bs->n);
 	assert_true(b->nblocks * BVH_BLOCK >= b->nitems);
 	check_invariants(b);
+	occluder_cache = BVH_EMPTY;
 	compare_with_brute_force(b, bs, size, 10000);
 	bvh_free(b);
 	cs_free(boxes);
