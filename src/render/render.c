@@ -9,7 +9,9 @@
  * or, with adaptive_aa, by POV-Ray 3.7's adaptive method 2
  * (tracetask.cpp AdaptiveSupersamplingM2): rays through the pixel corners,
  * and a pixel is split into quarters, recursively, while its corners
- * differ by aa_threshold or more, up to aa_depth - 1 times.
+ * differ by aa_threshold or more, up to aa_depth - 1 times.  Unlike
+ * POV-Ray 3.7, which traces the points on a pixel's edges again for its
+ * neighbour, each grid point of a tile is traced once.
  */
 #include "cscene.h"
 
@@ -61,13 +63,25 @@ struct job {
 	atomic_uint_least64_t done_pixels;
 };
 
+/* An adaptive sample and its colour gamma-encoded, which the corner
+ * comparisons read several times. */
+struct aa_sample {
+	struct col3 c, e;
+};
+
 struct worker {
 	struct job *job;
 	struct tracer tracer;
 	uint64_t supersampled;
-	struct col3 *aa_buf;	/* (aa_grid+1)^2 sub-pixel samples */
+	struct aa_sample *aa_buf;	/* (aa_grid+1)^2 sub-pixel samples */
 	bool *aa_have;
-	struct col3 *corners;	/* (TILE_SIZE+1)^2 pixel corners */
+	/* The current tile's samples on pixel edges, shared by the two
+	 * pixels of an edge (as POV-Ray's method 2 shares them): rows
+	 * y = 0..TILE_SIZE of the tile's pixel lines, then its columns,
+	 * TILE_SIZE aa_grid + 1 points each; the tile's origin. */
+	struct aa_sample *edge_buf;
+	bool *edge_have;
+	int tile_x0, tile_y0;
 };
 
 void render_options_default(struct render_options *o)
@@ -167,11 +181,11 @@ static struct col3 gamma_encoded(struct col3 c)
 		    pow(fmax(c.b, 0.0), 1 / AA_GAMMA));
 }
 
-static bool differ(const struct job *job, struct col3 a, struct col3 b,
-		   struct col3 c, struct col3 d)
+static bool differ(const struct job *job, const struct aa_sample *a,
+		   const struct aa_sample *b, const struct aa_sample *c,
+		   const struct aa_sample *d)
 {
-	struct col3 e[4] = { gamma_encoded(a), gamma_encoded(b),
-			     gamma_encoded(c), gamma_encoded(d) };
+	struct col3 e[4] = { a->e, b->e, c->e, d->e };
 	for (int i = 0; i < 4; i++)
 		for (int j = i + 1; j < 4; j++)
 			if (col3_distance(e[i], e[j]) >= job->aa_threshold)
@@ -184,15 +198,38 @@ struct aa_pixel {
 	int x, y;
 };
 
-static struct col3 *aa_at(struct worker *w, const struct aa_pixel *px, int bx,
-			  int by)
+/* Points on a line of the tile's edge buffer. */
+static size_t edge_line(const struct job *job)
 {
-	int stride = w->job->aa_grid + 1;
-	struct col3 *c = &w->aa_buf[by * stride + bx];
-	bool *have = &w->aa_have[by * stride + bx];
+	return (size_t)TILE_SIZE * (size_t)job->aa_grid + 1;
+}
+
+/* Grid point (bx, by) of pixel px (0..aa_grid each way): traced once, a
+ * point on the pixel's edge kept in the tile's edge buffer for the
+ * neighbour, one inside in the pixel's own.  Each point's sample is the
+ * same whoever asks (grid_sample), so sharing changes no value. */
+static const struct aa_sample *aa_at(struct worker *w,
+				     const struct aa_pixel *px, int bx, int by)
+{
+	int g = w->job->aa_grid;
+	struct aa_sample *c;
+	bool *have;
+	if (bx % g == 0 || by % g == 0) {
+		size_t n = edge_line(w->job);
+		size_t lx = (size_t)((px->x - w->tile_x0) * g + bx);
+		size_t ly = (size_t)((px->y - w->tile_y0) * g + by);
+		size_t i = by % g == 0 ? ly / (size_t)g * n + lx :
+			(TILE_SIZE + 1 + lx / (size_t)g) * n + ly;
+		c = &w->edge_buf[i];
+		have = &w->edge_have[i];
+	} else {
+		int stride = g + 1;
+		c = &w->aa_buf[by * stride + bx];
+		have = &w->aa_have[by * stride + bx];
+	}
 	if (!*have) {
-		*c = grid_sample(w, px->x * w->job->aa_grid + bx,
-				 px->y * w->job->aa_grid + by);
+		c->c = grid_sample(w, px->x * g + bx, px->y * g + by);
+		c->e = gamma_encoded(c->c);
 		*have = true;
 	}
 	return c;
@@ -202,12 +239,13 @@ static struct col3 *aa_at(struct worker *w, const struct aa_pixel *px, int bx,
 static struct col3 aa_subdivide(struct worker *w, const struct aa_pixel *px,
 				int bx, int by, int step, int level)
 {
-	struct col3 c00 = *aa_at(w, px, bx, by), c02 = *aa_at(w, px, bx, by + step);
-	struct col3 c20 = *aa_at(w, px, bx + step, by);
-	struct col3 c22 = *aa_at(w, px, bx + step, by + step);
+	const struct aa_sample *c00 = aa_at(w, px, bx, by);
+	const struct aa_sample *c02 = aa_at(w, px, bx, by + step);
+	const struct aa_sample *c20 = aa_at(w, px, bx + step, by);
+	const struct aa_sample *c22 = aa_at(w, px, bx + step, by + step);
 	if (level <= 0 || !differ(w->job, c00, c02, c20, c22))
-		return col3_scale(col3_add(col3_add(c00, c02), col3_add(c20, c22)),
-				  0.25);
+		return col3_scale(col3_add(col3_add(c00->c, c02->c),
+					   col3_add(c20->c, c22->c)), 0.25);
 	int h = step / 2;
 	struct col3 sum = aa_subdivide(w, px, bx, by, h, level - 1);
 	sum = col3_add(sum, aa_subdivide(w, px, bx, by + h, h, level - 1));
@@ -216,20 +254,15 @@ static struct col3 aa_subdivide(struct worker *w, const struct aa_pixel *px,
 	return col3_scale(sum, 0.25);
 }
 
-/* An adaptive pixel whose corners come from the tile's corner grid. */
-static struct col3 pixel_adaptive(struct worker *w, int x, int y,
-				  const struct col3 corner[4])
+/* An adaptive pixel of the current tile. */
+static struct col3 pixel_adaptive(struct worker *w, int x, int y)
 {
 	int g = w->job->aa_grid;
 	memset(w->aa_have, 0, (size_t)(g + 1) * (size_t)(g + 1) * sizeof *w->aa_have);
-	int at[4][2] = { { 0, 0 }, { g, 0 }, { 0, g }, { g, g } };
-	for (int i = 0; i < 4; i++) {
-		w->aa_buf[at[i][1] * (g + 1) + at[i][0]] = corner[i];
-		w->aa_have[at[i][1] * (g + 1) + at[i][0]] = true;
-	}
 	struct aa_pixel px = { x, y };
 	if (w->job->aa_levels > 0 &&
-	    differ(w->job, corner[0], corner[1], corner[2], corner[3]))
+	    differ(w->job, aa_at(w, &px, 0, 0), aa_at(w, &px, g, 0),
+		   aa_at(w, &px, 0, g), aa_at(w, &px, g, g)))
 		w->supersampled++;
 	return aa_subdivide(w, &px, 0, 0, g, w->job->aa_levels);
 }
@@ -261,17 +294,13 @@ static void tile_jittered(struct worker *w, int x0, int y0, int x1, int y1)
 
 static void tile_adaptive(struct worker *w, int x0, int y0, int x1, int y1)
 {
-	int g = w->job->aa_grid, cw = x1 - x0 + 1;
-	for (int y = y0; y <= y1; y++)
-		for (int x = x0; x <= x1; x++)
-			w->corners[(y - y0) * cw + (x - x0)] = grid_sample(w, x * g, y * g);
-	for (int y = y0; y < y1; y++) {
-		for (int x = x0; x < x1; x++) {
-			const struct col3 *c = &w->corners[(y - y0) * cw + (x - x0)];
-			struct col3 corner[4] = { c[0], c[1], c[cw], c[cw + 1] };
-			store(w->job, x, y, pixel_adaptive(w, x, y, corner));
-		}
-	}
+	w->tile_x0 = x0;
+	w->tile_y0 = y0;
+	memset(w->edge_have, 0, 2 * (TILE_SIZE + 1) * edge_line(w->job) *
+	       sizeof *w->edge_have);
+	for (int y = y0; y < y1; y++)
+		for (int x = x0; x < x1; x++)
+			store(w->job, x, y, pixel_adaptive(w, x, y));
 }
 
 static void render_tile(struct worker *w, int tile)
@@ -338,7 +367,9 @@ static void worker_init(struct worker *w, struct job *job)
 	size_t g = (size_t)job->aa_grid + 1;
 	w->aa_buf = cs_calloc(g * g, sizeof *w->aa_buf);
 	w->aa_have = cs_calloc(g * g, sizeof *w->aa_have);
-	w->corners = cs_calloc((TILE_SIZE + 1) * (TILE_SIZE + 1), sizeof *w->corners);
+	size_t edges = 2 * (TILE_SIZE + 1) * edge_line(job);
+	w->edge_buf = cs_calloc(edges, sizeof *w->edge_buf);
+	w->edge_have = cs_calloc(edges, sizeof *w->edge_have);
 }
 
 static void worker_fini(struct worker *w)
@@ -346,7 +377,8 @@ static void worker_fini(struct worker *w)
 	tracer_fini(&w->tracer);
 	cs_free(w->aa_buf);
 	cs_free(w->aa_have);
-	cs_free(w->corners);
+	cs_free(w->edge_buf);
+	cs_free(w->edge_have);
 }
 
 static void add_counts(struct render_stats *s, const struct worker *w)
