@@ -1,9 +1,12 @@
 // Extreme indices of refraction: a glass sphere of index N (-D N=...)
 // over a checkered floor under a point light, casting its caustic.  At
 // N = 1.0001 the sphere barely bends light (deflections of 1e-4 rad,
-// Fresnel reflectance 2.5e-9), so the image must be the one at N = 1,
-// where the sphere is not even a caster and the floor is lit directly;
-// at N = 4 (reflectance 0.36 at normal incidence, a critical angle of
+// Fresnel reflectance 2.5e-9), so the image must be the one at N = 1.
+// The sphere is a photons target so that it is a caster at N = 1 too
+// (a clear ball of index 1 bends nothing and is no caster of its own:
+// the eye pass would light the floor through it by shadow rays, without
+// the spreading behind a pass-through caster that caustics.h describes,
+// mrse 0.07 from the light pass's image); at N = 4 (reflectance 0.36 at normal incidence, a critical angle of
 // 14.5 degrees) only finiteness is asked.
 #version 3.7;
 #ifndef (N) #declare N = 1.5; #end
@@ -17,4 +20,5 @@ plane { y, 0
 sphere { <0, 1, 0>, 1
   pigment { color rgbf 1 }
   finish { ambient 0 diffuse 0 reflection { 0, 1 fresnel on } conserve_energy }
-  interior { ior N } }
+  interior { ior N }
+  photons { target } }
