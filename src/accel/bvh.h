@@ -51,7 +51,9 @@ struct bvh_tri {
 
 /* A leaf: up to BVH_BLOCK items side by side (SoA), so that one SIMD test
  * handles them all; 160 bytes.  Triangles are stored once, in their leaf,
- * with no indirection.  Item number i of the BVH is lane i % BVH_BLOCK of
+ * with no indirection; a BVH_ITEM_OTHER lane holds its box (rounded
+ * outward) as corners 0 (lo) and 1 (hi), which rays test before they ask
+ * the callback.  Item number i of the BVH is lane i % BVH_BLOCK of
  * block i / BVH_BLOCK. */
 #define BVH_BLOCK 4
 #define BVH_LEAF_MAX (2 * BVH_BLOCK)	/* items in a leaf at most */
@@ -119,6 +121,12 @@ bool bvh_intersect(const struct bvh *b, struct bvh_ray *r, struct bvh_hit *h,
 /* Any hit in (tmin, tmax), skipping BVH_NO_SHADOW items. */
 bool bvh_occluded(const struct bvh *b, struct bvh_ray *r, bvh_other_fn other,
 		  void *ctx);
+/* The same, trying first the leaf block *cache (BVH_EMPTY: none), the one
+ * that occluded an earlier ray toward the same light (POV-Ray's shadow
+ * cache: neighbouring shadow rays meet the same occluder), and leaving
+ * this ray's occluding block in *cache.  The answer is bvh_occluded's. */
+bool bvh_occluded_cached(const struct bvh *b, struct bvh_ray *r,
+			 bvh_other_fn other, void *ctx, uint32_t *cache);
 
 /* Whether traversal may use AVX2 where the processor has it (default
  * yes; tests and benchmarks also run the SSE2 path).  Returns whether it

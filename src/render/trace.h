@@ -67,6 +67,7 @@ struct tracer {
 	uint32_t area_generation;	/* value when its stamp is this */
 	uint32_t area_samples;		/* taken since the last stop check */
 	bool area_stopping;		/* a stop was seen mid-shadow */
+	uint32_t *occluder;		/* by light: world_occluded_cached's */
 };
 
 /* Prepares the shared state; maps may be NULL.  Lives until
