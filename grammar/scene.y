@@ -91,7 +91,7 @@ void yyerror(YYLTYPE *loc, void *scanner, struct cs_parser *P,
 %nterm <const char *> word
 %nterm <struct ast *> item block bracket directive value cond name_ref
 %nterm <struct ast *> expr arith postfix primary colour arg init init_elem
-%nterm <struct ast *> clause
+%nterm <struct ast *> clause fbody
 
 // Lowest first.  ITEM: an expression that could go on ends an item.
 %precedence ITEM
@@ -131,8 +131,15 @@ item:
 block:
 	  KEYWORD '{' items '}'			{ $$ = ast_block(P, @$, $1, $3); }
 	| IDENT '{' items '}'			{ $$ = ast_unknown_block(P, @1, $1); }
-	| FUNCTION '{' items '}'		{ $$ = ast_block(P, @$, KW_FUNCTION, $3); }
-	| FUNCTION '(' params ')' '{' items '}'	{ $$ = ast_block(P, @$, KW_FUNCTION, $6); }
+	| FUNCTION '{' fbody '}'		{ $$ = ast_function(P, @$, NULL, $3); }
+	| FUNCTION '(' params ')' '{' fbody '}'	{ $$ = ast_function(P, @$, $3, $6); }
+	;
+
+// A function's body: one full expression (comparisons need no
+// parentheses there, as in POV-Ray), or a pattern or pigment block.
+fbody:
+	  expr
+	| block
 	;
 
 // A colour_map entry; both spellings of '[' open one in item position.

@@ -300,6 +300,15 @@ struct ast *ast_block(struct cs_parser *P, struct cs_span span, enum kw kw,
 	return with_depth(P, n);
 }
 
+struct ast *ast_function(struct cs_parser *P, struct cs_span span,
+			 struct ast_list *params, struct ast *body)
+{
+	struct ast *n = ast_block(P, span, KW_FUNCTION,
+				  ast_list_append(P, NULL, body));
+	n->list2 = params;
+	return n;
+}
+
 struct ast *ast_keyword(struct cs_parser *P, struct cs_span span, enum kw kw)
 {
 	struct ast *n = ast_new(P, AST_KEYWORD, span);

@@ -217,6 +217,14 @@ _Noreturn void ev_unknown(struct ev *E, struct cs_span span, const char *name);
  * (eval.c). */
 struct value ev_block_value(struct ev *E, const struct item *blk);
 
+/* ------------------------------------------------ functions (ev_fn.c) */
+struct fn_program;
+/* function [(params)] { body }, compiled: a VT_FUNCTION value. */
+struct value ev_function(struct ev *E, const struct ast *blk);
+/* F(args) in an expression: a float, or a colour for a pigment's. */
+struct value ev_call_function(struct ev *E, const struct ast *call,
+			      const struct fn_program *f);
+
 /* A colour_map's entries, sorted by value (VT_COLOUR_MAP). */
 struct ev_colour_map {
 	struct sc_map_entry *v;

@@ -64,6 +64,9 @@ static struct value identifier(struct ev *E, const struct ast *n)
 	struct value v;
 	if (builtin_constant(E, n->str, &v))
 		return v;
+	/* a word only function bodies know, as internal(N) */
+	if (strcmp(n->str, "internal") == 0)
+		ev_unsupported(E, n->span, E->frame, "'internal'");
 	if (builtin_is_function(n->str))
 		ev_error(E, n->span, E->frame,
 			 "'%s' is a function: call it as %s(...)", n->str, n->str);
@@ -593,6 +596,8 @@ static struct value call(struct ev *E, const struct ast *n)
 		ev_unknown(E, n->span, n->str);
 	if (s->kind == SYM_VALUE && s->val.type == VT_UNSUPPORTED)
 		ev_use_unsupported(E, n->span, n->str, &s->val);
+	if (s->kind == SYM_VALUE && s->val.type == VT_FUNCTION)
+		return ev_call_function(E, n, s->val.u.p);
 	if (s->kind != SYM_MACRO)
 		ev_error(E, n->span, E->frame, "'%s' is a %s, not a macro",
 			 n->str, value_type_name(&s->val));
@@ -616,7 +621,10 @@ struct value ev_expr(struct ev *E, const struct ast *n)
 	case AST_INDEX: return index_value(E, n);
 	case AST_COLOUR: return colour(E, n);
 	case AST_ARRAY: return array(E, n);
-	case AST_BLOCK: return ev_block_value(E, ev_block_item(E, n));
+	case AST_BLOCK:
+		if (n->kw == KW_FUNCTION)
+			return ev_function(E, n);
+		return ev_block_value(E, ev_block_item(E, n));
 	case AST_IF: return directive_value(E, n);
 	case AST_INIT:
 		ev_error(E, n->span, E->frame,

@@ -666,6 +666,13 @@ static bool run_node(struct ev *E, const struct ast *n, struct item_list *out)
 		run_call(E, n, out);
 		return false;
 	case AST_BLOCK:
+		if (n->kw == KW_FUNCTION) {
+			it = make_item(E, IT_VALUE, n);
+			it.val = ev_function(E, n);
+			emit(E, out, &it);
+			return false;
+		}
+		/* fall through */
 	case AST_BRACKET:
 		emit(E, out, ev_block_item(E, n));
 		return false;

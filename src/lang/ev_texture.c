@@ -239,6 +239,18 @@ static void set_pattern(struct cursor *c, struct sc_pattern *pat,
 		list_colours(c, pat);
 }
 
+/* function { ... } among a pigment's or a normal's items: the function
+ * pattern, POV-Ray's value of the function at the pattern-space point. */
+static bool function_pattern(struct cursor *c, const struct item *it,
+			     struct sc_pattern *pat)
+{
+	if (it->kind != IT_VALUE || it->val.type != VT_FUNCTION)
+		return false;
+	set_pattern(c, pat, PAT_FUNCTION, false);
+	pat->fn = it->val.u.p;
+	return true;
+}
+
 /* The waves of a cosine_waves { } block, in perm. */
 struct wave_list {
 	struct sc_cosine_wave *v;
@@ -564,6 +576,8 @@ static void pigment_item(struct cursor *c, const struct item *it,
 		p->colour = ev_value_colour(&it->val);
 	} else if (pattern) {
 		set_pattern(c, &p->pattern, pattern->value, true);
+	} else if (function_pattern(c, it, &p->pattern)) {
+		return;
 	} else if (!sch_apply(&sch_pigment, c, it, p) &&
 		   !pattern_modifier(c, it, &p->pattern)) {
 		cur_unexpected(c, it);
@@ -654,6 +668,8 @@ static void normal_item(struct cursor *c, const struct item *it,
 	const struct sch_param *pattern = pattern_keyword(it);
 	if (pattern) {
 		set_pattern(c, &r->n->pattern, pattern->value, false);
+		normal_pattern_amount(c, r);
+	} else if (function_pattern(c, it, &r->n->pattern)) {
 		normal_pattern_amount(c, r);
 	} else if (!sch_apply(&sch_normal, c, it, r) &&
 		   !pattern_modifier(c, it, &r->n->pattern)) {

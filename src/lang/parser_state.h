@@ -135,6 +135,10 @@ struct ast *ast_init(struct cs_parser *P, struct cs_span span,
 struct ast *ast_block(struct cs_parser *P, struct cs_span span, enum kw kw,
 		      struct ast_list *items);
 struct ast *ast_keyword(struct cs_parser *P, struct cs_span span, enum kw kw);
+/* function [(params)] { body }: an AST_BLOCK of kw KW_FUNCTION whose list
+ * holds the body alone and list2 the parameters (NULL: x, y, z). */
+struct ast *ast_function(struct cs_parser *P, struct cs_span span,
+			 struct ast_list *params, struct ast *body);
 /* A file directive: an AST_KEYWORD of kw KW_DIR_*, with the handle's name
  * in str, the file in a and the mode (an AST_STRING) in b for #fopen, the
  * items in list for #read and #write. */

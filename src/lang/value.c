@@ -69,6 +69,7 @@ const char *value_type_name(const struct value *v)
 	case VT_GLASS: return "glass";
 	case VT_TRANSFORM: return "transform";
 	case VT_COLOUR_MAP: return "colour_map";
+	case VT_FUNCTION: return "function";
 	case VT_UNSUPPORTED: return "unsupported block";
 	}
 	return "value";

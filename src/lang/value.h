@@ -22,6 +22,7 @@ enum value_type {
 	VT_OBJECT, VT_TEXTURE, VT_PIGMENT, VT_FINISH, VT_NORMAL,
 	VT_INTERIOR, VT_MATERIAL, VT_CAMERA, VT_LIGHT, VT_GLASS,
 	VT_TRANSFORM, VT_COLOUR_MAP,
+	VT_FUNCTION,	/* u.p: a struct fn_program (scene/fn.h) */
 	/* a block of a kind cscene lacks (function { }, spline { } ...),
 	 * declared so that an include file defining one still runs; using
 	 * it is the error.  u.p: its AST_BLOCK node */

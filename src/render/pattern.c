@@ -396,6 +396,7 @@ static cs_real raw_value(const struct sc_pattern *pat, struct vec3 p)
 	case PAT_QUILTED:	return pattern_quilted(pat, p);
 	case PAT_SPIRAL1:	return pattern_spiral1(pat, p);
 	case PAT_MANDEL:	return pattern_mandel(pat, p);
+	case PAT_FUNCTION:	return pattern_function(pat, p);
 	}
 	return 0;
 }

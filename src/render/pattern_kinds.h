@@ -24,4 +24,7 @@ cs_real pattern_spiral1(const struct sc_pattern *pat, struct vec3 p);
 /* mandel: see pattern_fractal.c */
 cs_real pattern_mandel(const struct sc_pattern *pat, struct vec3 p);
 
+/* function { ... } as a pattern: see pattern_fn.c */
+cs_real pattern_function(const struct sc_pattern *pat, struct vec3 p);
+
 #endif

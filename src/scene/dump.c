@@ -122,7 +122,7 @@ static const char *pattern_name(enum sc_pattern_kind k)
 		"onion", "leopard", "marble", "wood", "agate", "bozo", "granite",
 		"spotted", "waves", "ripples", "bumps", "dents", "wrinkles",
 		"cosine_waves", "crackle", "planar", "spherical", "quilted",
-		"spiral1", "mandel",
+		"spiral1", "mandel", "function",
 	};
 	return (size_t)k < sizeof names / sizeof names[0] ? names[k] : "?";
 }

@@ -51,6 +51,7 @@ enum sc_pattern_kind {
 	PAT_PLANAR, PAT_SPHERICAL, PAT_QUILTED,	/* pattern_geometric.c */
 	PAT_SPIRAL1,
 	PAT_MANDEL,		/* the Mandelbrot set (pattern_fractal.c) */
+	PAT_FUNCTION,		/* a user function's value (pattern_fn.c) */
 };
 
 struct sc_map_entry {		/* colour_map / normal_map entry */
@@ -63,8 +64,11 @@ struct sc_cosine_wave {		/* height = amplitude*cos(k.p + phase) */
 	cs_real amplitude, wavelength, phase_radians;
 };
 
+struct fn_program;
+
 struct sc_pattern {
 	enum sc_pattern_kind kind;
+	const struct fn_program *fn;	/* PAT_FUNCTION (scene/fn.h) */
 	/* list patterns: checker (2), hexagon (3), brick (2: mortar, brick) */
 	struct rgbft list[3];
 	struct sc_map_entry *map;	/* colour_map, sorted by value; NULL: default */

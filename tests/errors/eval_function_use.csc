@@ -1,2 +1,2 @@
 #declare F = function(x) { x * x }
-#declare A = F(2);
+#declare A = F(2, 3);

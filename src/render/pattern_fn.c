@@ -1,0 +1,37 @@
+/*
+ * pattern_fn.c: what scene/fn.h declares for the pattern engine, so that
+ * a function's code (run in any stage) reaches patterns, pigments and
+ * noise, which live here: function { pattern { } }, function
+ * { pigment { } } and f_noise3d.  Also the raw value of the function
+ * pattern (pigment { function { ... } }).
+ */
+#include "cscene.h"
+
+#include "render/noise.h"
+#include "render/pattern.h"
+#include "render/pattern_kinds.h"
+#include "scene/fn.h"
+
+double fn_pattern_at(const struct sc_pattern *pat, const double p[3])
+{
+	struct vec3 q = xf_point(&pat->xf.inv, v3(p[0], p[1], p[2]));
+	return pattern_value(pat, q);
+}
+
+void fn_pigment_at(const struct sc_pigment *pig, const double p[3],
+		   double out[5])
+{
+	struct rgbft c = pattern_pigment(pig, v3(p[0], p[1], p[2]));
+	out[0] = c.r, out[1] = c.g, out[2] = c.b, out[3] = c.f, out[4] = c.t;
+}
+
+double fn_noise_at(const double p[3])
+{
+	return noise_value(v3(p[0], p[1], p[2]));
+}
+
+cs_real pattern_function(const struct sc_pattern *pat, struct vec3 p)
+{
+	double a[FN_MAX_PARAMS] = { p.x, p.y, p.z };
+	return fn_eval(pat->fn, a);
+}
