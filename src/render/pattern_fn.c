@@ -22,7 +22,9 @@ void fn_pigment_at(const struct sc_pigment *pig, const double p[3],
 		   double out[5])
 {
 	struct rgbft c = pattern_pigment(pig, v3(p[0], p[1], p[2]));
-	out[0] = c.r, out[1] = c.g, out[2] = c.b, out[3] = c.f, out[4] = c.t;
+	/* POV-Ray keeps colour channels in single precision */
+	out[0] = (float)c.r, out[1] = (float)c.g, out[2] = (float)c.b;
+	out[3] = (float)c.f, out[4] = (float)c.t;
 }
 
 double fn_noise_at(const double p[3])
