@@ -11,6 +11,7 @@
  */
 #include "cscene.h"
 
+#include <assert.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -311,15 +312,22 @@ const struct sch_block sch_union = {
 
 /* ------------------------------------------------------------ primitives */
 
-/* A cursor seen by a kind's read hook (scene/kind.h). */
+/* Blocks a read hook may enter at once (contained_by { box { } }). */
+#define READER_DEPTH 4
+
+/* A cursor seen by a kind's read hook (scene/kind.h); c is the block's,
+ * or the innermost entered block's, at inner[depth - 1]. */
 struct reader {
 	struct sc_reader r;
 	struct cursor *c;
+	struct cursor inner[READER_DEPTH];
+	int depth;
 };
 
 static struct cursor *cursor_of(struct sc_reader *r)
 {
-	return ((struct reader *)r)->c;
+	struct reader *rd = (struct reader *)r;
+	return rd->depth ? &rd->inner[rd->depth - 1] : rd->c;
 }
 
 static struct vec3 read_vector(struct sc_reader *r, const char *missing)
@@ -458,6 +466,44 @@ static const char *read_file(struct sc_reader *r, const char *name,
 	return kept;
 }
 
+static const struct fn_program *read_function(struct sc_reader *r,
+					      const char *missing)
+{
+	struct cursor *c = cursor_of(r);
+	const struct item *it = cur_peek(c);
+	if (!it)
+		cur_missing(c, missing);
+	if (it->kind != IT_VALUE || it->val.type != VT_FUNCTION)
+		ev_error_item(c->E, it, "%s: %s, found %s", c->what, missing,
+			      ev_describe(c->E, it));
+	c->i++;
+	return it->val.u.p;
+}
+
+static bool read_enter(struct sc_reader *r, const char *word)
+{
+	struct reader *rd = (struct reader *)r;
+	struct cursor *c = cursor_of(r);
+	const struct item *it = cur_peek(c);
+	if (!it || it->kind != IT_BLOCK || strcmp(kw_name(it->kw), word) != 0)
+		return false;
+	assert(rd->depth < READER_DEPTH);
+	c->i++;
+	cur_init(&rd->inner[rd->depth++], c->E, it, kw_name(it->kw));
+	return true;
+}
+
+static void read_leave(struct sc_reader *r)
+{
+	struct reader *rd = (struct reader *)r;
+	assert(rd->depth > 0);
+	struct cursor *c = cursor_of(r);
+	const struct item *it = cur_next(c);
+	if (it)
+		cur_unexpected(c, it);
+	rd->depth--;
+}
+
 /* ------------------------------------------------------------ CSG, object */
 
 static bool add_child(struct ev *E, struct ev_object *o, const struct item *it,
@@ -556,8 +602,8 @@ static void primitive_params(struct cursor *c, struct ev_object *o, enum kw k)
 		{ read_vector, read_real, read_opt_real, read_unit, warn_last,
 		  read_uv, read_count, read_word, read_mark, error_at,
 		  warn_block, read_alloc, read_floats, read_string,
-		  read_file },
-		c,
+		  read_file, read_function, read_enter, read_leave },
+		c, { { 0 } }, 0,
 	};
 	kind->read(&r.r, &o->o);
 }

@@ -55,6 +55,18 @@ int fn_math2_index(const char *name)
 	return -1;
 }
 
+const char *fn_math1_name(int i)
+{
+	assert(i >= 0 && i < COUNT(math1));
+	return math1[i].name;
+}
+
+const char *fn_math2_name(int i)
+{
+	assert(i >= 0 && i < COUNT(math2));
+	return math2[i].name;
+}
+
 /* ------------------------------------------------------------- the loop */
 
 /* POV-Ray's gray: its weights of red, green and blue. */

@@ -80,6 +80,13 @@ static inline bool fn_is_colour(const struct fn_program *f)
  * natural, int truncates, mod is fmod).  Returns the index or -1. */
 int fn_math1_index(const char *name);
 int fn_math2_index(const char *name);
+const char *fn_math1_name(int i);
+const char *fn_math2_name(int i);
+
+/* f as POV-Ray's function text, its parameters x, y, z (fn_text.c);
+ * calls of declared functions inlined. */
+struct sc_writer;
+void fn_write(struct sc_writer *w, const struct fn_program *f);
 
 /* POV-Ray's internal functions, internal(N) of functions.inc. */
 struct fn_internal {

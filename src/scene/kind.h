@@ -26,6 +26,7 @@
 #include "scene/scene.h"
 
 struct shape_ops;
+struct fn_program;
 
 /* What a kind's read hook reads its block's leading parameters with
  * (implemented by the evaluator, ev_object.c).  Errors do not return. */
@@ -70,6 +71,15 @@ struct sc_reader {
 	 * (an error there otherwise; what: "font file") */
 	const char *(*file)(struct sc_reader *r, const char *name,
 			    const char *what);
+	/* the function { } at the next item (a struct fn_program, scene/
+	 * fn.h); missing: the message when the next item is none */
+	const struct fn_program *(*function)(struct sc_reader *r,
+					     const char *missing);
+	/* whether the next item is the block word { ... }; then what is
+	 * read next are its items, until leave (an error there when some
+	 * are left unread) */
+	bool (*enter)(struct sc_reader *r, const char *word);
+	void (*leave)(struct sc_reader *r);
 };
 
 /* Where a kind's dump and export hooks write (implemented by scene/dump.c

@@ -170,7 +170,7 @@ struct sc_photons {
 enum sc_object_kind {
 	OBJ_SPHERE, OBJ_BOX, OBJ_PLANE, OBJ_CYLINDER, OBJ_CONE, OBJ_DISC,
 	OBJ_TORUS, OBJ_TRIANGLE, OBJ_POLYGON, OBJ_MESH, OBJ_PRISM, OBJ_LATHE,
-	OBJ_SOR, OBJ_POLY, OBJ_SUPERELLIPSOID,
+	OBJ_SOR, OBJ_POLY, OBJ_SUPERELLIPSOID, OBJ_ISOSURFACE,
 	OBJ_UNION, OBJ_MERGE, OBJ_INTERSECTION, OBJ_DIFFERENCE,
 };
 
@@ -227,6 +227,14 @@ struct sc_object {
 		struct { int order; cs_real *coef; } poly;
 		/* (|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n) = 1 */
 		struct { cs_real e, n; } superellipsoid;
+		/* f(x, y, z) = threshold inside its container (a box
+		 * lo..hi, or a sphere about centre), inside where f is
+		 * below (geom/isosurface.c) */
+		struct { const struct fn_program *fn; bool sphere, open;
+			 struct vec3 lo, hi, centre; cs_real radius;
+			 cs_real threshold, accuracy, max_gradient;
+			 int max_trace; bool all_intersections;
+			 bool evaluate; cs_real eval[3]; } iso;
 		struct { struct sc_object **children; size_t nchildren; } csg;
 	} u;
 	/* Object space -> WORLD, for every object including CSG children:
