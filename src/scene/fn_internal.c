@@ -44,6 +44,32 @@ static double f_ph(const double *a) { return atan2(sqrt(X * X + Z * Z), Y); }
 
 static double f_noise3d(const double *a) { return fn_noise_at(a); }
 
+static double f_ellipsoid(const double *a)
+{
+	return sqrt(sq(X * P(0)) + sq(Y * P(1)) + sq(Z * P(2)));
+}
+
+/* POV-Ray's rounded box: P0 the corners' radius, P1..P3 the half sizes;
+ * its value is a millionth below the distance */
+static double f_rounded_box(const double *a)
+{
+	double r = P(0);
+	double qx = fmax(fabs(X) - (P(1) - r), 0);
+	double qy = fmax(fabs(Y) - (P(2) - r), 0);
+	double qz = fmax(fabs(Z) - (P(3) - r), 0);
+	return sqrt(qx * qx + qy * qy + qz * qz) - r - 1e-6;
+}
+
+/* POV-Ray's superellipsoid with exponents e = P0, n = P1: positive
+ * inside */
+static double f_superellipsoid(const double *a)
+{
+	double e = P(0), n = P(1);
+	double s = pow(pow(fabs(X), 2 / e) + pow(fabs(Y), 2 / e), e / n) +
+		   pow(fabs(Z), 2 / n);
+	return 1 - pow(s, n / 2);
+}
+
 /* ---------------------------------------------------- algebraic surfaces */
 
 static double f_bicorn(const double *a)
@@ -283,7 +309,7 @@ static const struct fn_internal internals[] = {
 	ROW(f_crossed_trough, 4, f_crossed_trough),
 	ROW(f_cubic_saddle, 4, f_cubic_saddle), ROW(f_cushion, 4, f_cushion),
 	ROW(f_devils_curve, 4, f_devils_curve), NONE(f_devils_curve_2d, 9),
-	NONE(f_dupin_cyclid, 9), NONE(f_ellipsoid, 6),
+	NONE(f_dupin_cyclid, 9), ROW(f_ellipsoid, 6, f_ellipsoid),
 	ROW(f_enneper, 4, f_enneper), NONE(f_flange_cover, 7),
 	ROW(f_folium_surface, 6, f_folium_surface),
 	NONE(f_folium_surface_2d, 9), ROW(f_glob, 4, f_glob),
@@ -311,11 +337,11 @@ static const struct fn_internal internals[] = {
 	ROW(f_quartic_paraboloid, 4, f_quartic_paraboloid),
 	ROW(f_quartic_saddle, 4, f_quartic_saddle),
 	ROW(f_quartic_cylinder, 6, f_quartic_cylinder), ROW(f_r, 3, f_r),
-	NONE(f_ridge, 9), NONE(f_ridged_mf, 9), NONE(f_rounded_box, 7),
+	NONE(f_ridge, 9), NONE(f_ridged_mf, 9), ROW(f_rounded_box, 7, f_rounded_box),
 	ROW(f_sphere, 4, f_sphere), NONE(f_spikes, 8), NONE(f_spikes_2d, 7),
 	NONE(f_spiral, 9), ROW(f_steiners_roman, 4, f_steiners_roman),
 	ROW(f_strophoid, 7, f_strophoid), NONE(f_strophoid_2d, 10),
-	NONE(f_superellipsoid, 5), ROW(f_th, 3, f_th),
+	ROW(f_superellipsoid, 5, f_superellipsoid), ROW(f_th, 3, f_th),
 	ROW(f_torus, 5, f_torus), ROW(f_torus2, 6, f_torus2),
 	ROW(f_torus_gumdrop, 4, f_torus_gumdrop),
 	ROW(f_umbrella, 4, f_umbrella),
