@@ -45,6 +45,7 @@
 #include "base/xform.h"
 #include "cli/export_pov.h"
 #include "render/caustics.h"
+#include "scene/fn.h"
 #include "scene/kind.h"
 #include "scene/query.h"
 #include "spectral/optics.h"
@@ -595,6 +596,11 @@ static void write_pigment_pattern(struct pov *p, const struct sc_pattern *pat)
 		line(p, "spiral1 %d", pat->arms);
 	} else if (pat->kind == PAT_MANDEL) {
 		line(p, "mandel %d", pat->max_iterations);
+	} else if (pat->kind == PAT_FUNCTION) {
+		char *s = fn_text(pat->fn);
+		indent(p);
+		put(p, "function { %s }\n", s);
+		free(s);
 	} else if (pat->kind == PAT_COSINE_WAVES) {
 		/* cscene's pigment value 0.5 (1 + h / sum |a|), exactly */
 		cs_real total = cosine_total_amplitude(pat);
@@ -1126,6 +1132,27 @@ static void write_atmosphere(struct pov *p)
 		write_fog(p, &p->scene->fogs[i]);
 }
 
+static bool pattern_uses_internal(const struct sc_pattern *pat)
+{
+	return pat->kind == PAT_FUNCTION && fn_uses_internal(pat->fn);
+}
+
+/* Whether a function of o, its textures or its children names an
+ * internal function: the export then includes functions.inc. */
+static bool uses_internal(const struct sc_object *o)
+{
+	if (o->kind == OBJ_ISOSURFACE && fn_uses_internal(o->u.iso.fn))
+		return true;
+	for (const struct sc_texture *t = o->texture; t; t = t->below)
+		if (pattern_uses_internal(&t->pigment->pattern) ||
+		    (t->normal && pattern_uses_internal(&t->normal->pattern)))
+			return true;
+	for (size_t i = 0; sc_is_csg(o) && i < o->u.csg.nchildren; i++)
+		if (uses_internal(o->u.csg.children[i]))
+			return true;
+	return false;
+}
+
 bool export_pov_print(FILE *f, const struct sc_scene *s,
 		      const struct render_options *ro)
 {
@@ -1138,6 +1165,11 @@ bool export_pov_print(FILE *f, const struct sc_scene *s,
 	    "evaluated scene as POV-Ray 3.7 SDL.\n"
 	    "// Render it at the size it was exported for: povray +W%d +H%d\n"
 	    "#version 3.7;\n\n", p.width, p.height);
+	for (size_t i = 0; i < s->nobjects; i++)
+		if (uses_internal(s->objects[i])) {
+			put(&p, "#include \"functions.inc\"\n\n");
+			break;
+		}
 	write_global(&p);
 	write_background(&p);
 	write_atmosphere(&p);

@@ -87,6 +87,11 @@ const char *fn_math2_name(int i);
  * calls of declared functions inlined. */
 struct sc_writer;
 void fn_write(struct sc_writer *w, const struct fn_program *f);
+/* The same text, on the heap (the caller frees it). */
+char *fn_text(const struct fn_program *f);
+/* Whether f or a function it calls uses an internal function (whose
+ * text needs functions.inc). */
+bool fn_uses_internal(const struct fn_program *f);
 
 /* POV-Ray's internal functions, internal(N) of functions.inc. */
 struct fn_internal {

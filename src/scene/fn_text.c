@@ -30,6 +30,32 @@ static char *take(struct strbuf *b)
 
 static char *text_of(const struct fn_program *f, char *const *args);
 
+/* v in the fewest digits that read back as v; a negative one in
+ * parentheses, as a term of any operator. */
+static void number(struct strbuf *b, double v)
+{
+	char s[32];
+	for (int digits = 1; digits <= 17; digits++) {
+		snprintf(s, sizeof s, "%.*g", digits, v);
+		if (strtod(s, NULL) == v)
+			break;
+	}
+	strbuf_printf(b, v < 0 ? "(%s)" : "%s", s);
+}
+
+bool fn_uses_internal(const struct fn_program *f)
+{
+	for (uint32_t pc = 0; f->code && pc < f->ncode; pc++)
+		if (f->code[pc].op == FN_INTERNAL)
+			return true;
+	for (uint32_t pc = 0; f->code && pc < f->ncode; pc++)
+		if ((f->code[pc].op == FN_CALL ||
+		     f->code[pc].op == FN_CALL_COMP) &&
+		    fn_uses_internal(f->subs[f->code[pc].arg]))
+			return true;
+	return false;
+}
+
 static const char *op_text(enum fn_opcode op)
 {
 	static const char *const ops[] = {
@@ -82,7 +108,7 @@ static char *text_of(const struct fn_program *f, char *const *args)
 		struct strbuf b;
 		strbuf_init(&b);
 		switch ((enum fn_opcode)o->op) {
-		case FN_CONST: strbuf_printf(&b, "%.17g", f->k[o->arg]); break;
+		case FN_CONST: number(&b, f->k[o->arg]); break;
 		case FN_ARG: strbuf_add(&b, args[o->arg]); break;
 		case FN_NEG: case FN_NOT:
 			strbuf_printf(&b, o->op == FN_NEG ? "(-%s)" : "(%s = 0)",
@@ -117,11 +143,11 @@ static char *text_of(const struct fn_program *f, char *const *args)
 			continue;
 		case FN_JUMP:
 			continue;
-		case FN_CALL: case FN_INTERNAL:
-			st[sp] = call_text(f, o, st, &sp);
-			sp++;
-			strbuf_fini(&b);
+		case FN_CALL: case FN_INTERNAL: {
+			char *t = call_text(f, o, st, &sp);
+			st[sp++] = t;
 			goto joined;
+		}
 		case FN_CALL_COMP:
 			strbuf_add(&b, "0 /* a pigment function */");
 			sp -= f->subs[o->arg]->nparams;
@@ -143,7 +169,7 @@ static char *text_of(const struct fn_program *f, char *const *args)
 			struct strbuf s;
 			strbuf_init(&s);
 			strbuf_printf(&s, "select(-((%s) != 0), %s, %s)", st[c],
-				      st[c + 2], st[c + 1]);
+				      st[c + 1], st[c + 2]);
 			free(st[c]), free(st[c + 1]), free(st[c + 2]);
 			st[c] = take(&s);
 			assert(sp == c + 3);
@@ -154,11 +180,11 @@ static char *text_of(const struct fn_program *f, char *const *args)
 	return st[0];
 }
 
-void fn_write(struct sc_writer *w, const struct fn_program *f)
+char *fn_text(const struct fn_program *f)
 {
 	static char names[3][2] = { "x", "y", "z" };
 	char *args[FN_MAX_PARAMS];
-	char more[FN_MAX_PARAMS][8];
+	char more[FN_MAX_PARAMS][12];
 	for (int i = 0; i < f->nparams; i++) {
 		if (i < 3) {
 			args[i] = names[i];
@@ -167,7 +193,12 @@ void fn_write(struct sc_writer *w, const struct fn_program *f)
 			args[i] = more[i];
 		}
 	}
-	char *s = text_of(f, args);
+	return text_of(f, args);
+}
+
+void fn_write(struct sc_writer *w, const struct fn_program *f)
+{
+	char *s = fn_text(f);
 	w->text(w, s);
 	free(s);
 }
