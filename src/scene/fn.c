@@ -82,9 +82,9 @@ static double run(const struct fn_program *f, const double *args)
 	double st[FN_MAX_STACK];
 	int sp = 0;
 	const struct fn_op *code = f->code;
+	assert(f->max_stack <= FN_MAX_STACK);
 	for (uint32_t pc = 0; pc < f->ncode; pc++) {
 		const struct fn_op *o = &code[pc];
-		assert(sp <= f->max_stack && f->max_stack <= FN_MAX_STACK);
 		switch ((enum fn_opcode)o->op) {
 		case FN_CONST: st[sp++] = f->k[o->arg]; break;
 		case FN_ARG: st[sp++] = args[o->arg]; break;
