@@ -601,6 +601,12 @@ static void run_call(struct ev *E, const struct ast *n, struct item_list *out)
 		ev_unknown(E, n->span, n->str);
 	if (s->kind == SYM_VALUE && s->val.type == VT_UNSUPPORTED)
 		ev_use_unsupported(E, n->span, n->str, &s->val);
+	if (s->kind == SYM_VALUE && s->val.type == VT_FUNCTION) {
+		struct item it = make_item(E, IT_VALUE, n);
+		it.val = ev_call_function(E, n, s->val.u.p);
+		emit(E, out, &it);
+		return;
+	}
 	if (s->kind != SYM_MACRO)
 		ev_error(E, n->span, E->frame, "'%s' is a %s, not a macro",
 			 n->str, value_type_name(&s->val));
