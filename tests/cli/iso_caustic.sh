@@ -3,6 +3,7 @@
 # same image, pixel for pixel.
 . "$(dirname "$0")/lib.sh"
 cat >"$TEST_TMP/gl.pov" <<'POV'
+global_settings { photons { count 3000 } }
 camera { location <0, 4, -4> look_at 0 }
 light_source { <0, 6, 0> rgb 1 }
 plane { y, -1 pigment { rgb 1 } }
