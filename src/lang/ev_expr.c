@@ -598,6 +598,8 @@ static struct value call(struct ev *E, const struct ast *n)
 		ev_use_unsupported(E, n->span, n->str, &s->val);
 	if (s->kind == SYM_VALUE && s->val.type == VT_FUNCTION)
 		return ev_call_function(E, n, s->val.u.p);
+	if (s->kind == SYM_VALUE && s->val.type == VT_SPLINE)
+		return ev_call_spline(E, n, s->val.u.p);
 	if (s->kind != SYM_MACRO)
 		ev_error(E, n->span, E->frame, "'%s' is a %s, not a macro",
 			 n->str, value_type_name(&s->val));

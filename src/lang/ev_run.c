@@ -601,9 +601,12 @@ static void run_call(struct ev *E, const struct ast *n, struct item_list *out)
 		ev_unknown(E, n->span, n->str);
 	if (s->kind == SYM_VALUE && s->val.type == VT_UNSUPPORTED)
 		ev_use_unsupported(E, n->span, n->str, &s->val);
-	if (s->kind == SYM_VALUE && s->val.type == VT_FUNCTION) {
+	if (s->kind == SYM_VALUE &&
+	    (s->val.type == VT_FUNCTION || s->val.type == VT_SPLINE)) {
 		struct item it = make_item(E, IT_VALUE, n);
-		it.val = ev_call_function(E, n, s->val.u.p);
+		it.val = s->val.type == VT_FUNCTION ?
+			 ev_call_function(E, n, s->val.u.p) :
+			 ev_call_spline(E, n, s->val.u.p);
 		emit(E, out, &it);
 		return;
 	}

@@ -216,6 +216,8 @@ struct value ev_block_value(struct ev *E, const struct item *blk)
 		return value_ptr(VT_CAMERA, ev_camera(E, blk));
 	case KW_GLASS:
 		return value_ptr(VT_GLASS, ev_glass_block(E, blk));
+	case KW_SPLINE:
+		return ev_spline(E, blk);
 	case KW_COLOR_MAP:
 	case KW_COLOUR_MAP:
 		return value_ptr(VT_COLOUR_MAP, ev_colour_map(E, blk));

@@ -70,6 +70,7 @@ const char *value_type_name(const struct value *v)
 	case VT_TRANSFORM: return "transform";
 	case VT_COLOUR_MAP: return "colour_map";
 	case VT_FUNCTION: return "function";
+	case VT_SPLINE: return "spline";
 	case VT_UNSUPPORTED: return "unsupported block";
 	}
 	return "value";
