@@ -226,13 +226,12 @@ struct value ev_call_function(struct ev *E, const struct ast *call,
 			      const struct fn_program *f);
 
 /* ------------------------------------------------ splines (ev_spline.c) */
-struct ev_spline;
-/* spline { ... }: a VT_SPLINE value. */
+struct fn_spline;
+/* spline { ... }: a VT_SPLINE value (a struct fn_spline, scene/fn.h). */
 struct value ev_spline(struct ev *E, const struct item *blk);
 /* S(t): the spline's vector at t. */
-struct value ev_spline_at(const struct ev_spline *s, double t);
 struct value ev_call_spline(struct ev *E, const struct ast *call,
-			    const struct ev_spline *s);
+			    const struct fn_spline *s);
 
 /* A colour_map's entries, sorted by value (VT_COLOUR_MAP). */
 struct ev_colour_map {

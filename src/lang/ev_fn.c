@@ -277,6 +277,11 @@ static struct fn_program *block_function(struct ev *E, const struct ast *b)
 	struct fn_program *f = ARENA_NEW(E->perm, struct fn_program);
 	f->nparams = 3;
 	struct item *it = ev_block_item(E, b);
+	if (b->kw == KW_SPLINE) {
+		f->nparams = 1;
+		f->spline = ev_spline(E, it).u.p;
+		return f;
+	}
 	if (b->kw == KW_PIGMENT || b->kw == KW_PATTERN) {
 		struct sc_pigment *p = ev_pigment(E, it, NULL);
 		if (b->kw == KW_PIGMENT)
@@ -285,8 +290,8 @@ static struct fn_program *block_function(struct ev *E, const struct ast *b)
 			f->pattern = &p->pattern;
 		return f;
 	}
-	ev_error(E, b->span, E->frame, "function: an expression, a pattern "
-		 "or a pigment expected, found %s", ev_describe(E, it));
+	ev_error(E, b->span, E->frame, "function: an expression, a pattern, "
+		 "a pigment or a spline expected, found %s", ev_describe(E, it));
 }
 
 /* Whether a pattern or pigment block names a pattern cscene lacks
@@ -352,7 +357,7 @@ struct value ev_call_function(struct ev *E, const struct ast *call,
 	if (fn_is_colour(f)) {
 		double c[5];
 		fn_eval_colour(f, args, c);
-		return value_vector(5, c);
+		return value_vector(f->spline ? f->spline->dims : 5, c);
 	}
 	return value_float(fn_eval(f, args));
 }

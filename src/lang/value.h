@@ -23,7 +23,7 @@ enum value_type {
 	VT_INTERIOR, VT_MATERIAL, VT_CAMERA, VT_LIGHT, VT_GLASS,
 	VT_TRANSFORM, VT_COLOUR_MAP,
 	VT_FUNCTION,	/* u.p: a struct fn_program (scene/fn.h) */
-	VT_SPLINE,	/* u.p: a struct ev_spline (lang/ev_spline.c) */
+	VT_SPLINE,	/* u.p: a struct fn_spline (scene/fn.h) */
 	/* a block of a kind cscene lacks (function { }, spline { } ...),
 	 * declared so that an include file defining one still runs; using
 	 * it is the error.  u.p: its AST_BLOCK node */

@@ -164,7 +164,7 @@ double fn_eval(const struct fn_program *f, const double *args)
 	if (f->pattern)
 		return fn_pattern_at(f->pattern, args);
 	double c[5];
-	fn_pigment_at(f->pigment, args, c);
+	fn_eval_colour(f, args, c);
 	return c[0];
 }
 
@@ -173,6 +173,10 @@ void fn_eval_colour(const struct fn_program *f, const double *args,
 {
 	if (f->pigment) {
 		fn_pigment_at(f->pigment, args, out);
+		return;
+	}
+	if (f->spline) {
+		fn_spline_at(f->spline, args[0], out);
 		return;
 	}
 	double v = fn_eval(f, args);

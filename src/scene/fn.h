@@ -63,7 +63,24 @@ struct fn_program {
 	const struct sc_pattern *pattern;
 	/* function { pigment { } }: colour-valued */
 	const struct sc_pigment *pigment;
+	/* function { spline { } }: a vector of t */
+	const struct fn_spline *spline;
 };
+
+/* POV-Ray's spline { }: entries (t, value) sorted by t, each value a
+ * float promoted or a vector padded to five components (fn_spline.c). */
+enum fn_spline_kind { FN_SPLINE_LINEAR, FN_SPLINE_QUADRATIC,
+		      FN_SPLINE_CUBIC, FN_SPLINE_NATURAL };
+struct fn_spline {
+	enum fn_spline_kind kind;
+	size_t n;
+	double *t;
+	double (*v)[5];
+	int dims;		/* of the values it gives: the longest vector's */
+	double (*d2)[5];	/* natural: second derivatives; NULL: linear */
+};
+/* The spline's value at t, in out. */
+void fn_spline_at(const struct fn_spline *s, double t, double out[5]);
 
 /* The value of f at args (f->nparams of them).  A colour-valued f gives
  * its red component; fn_eval_colour gives all five. */
@@ -72,7 +89,7 @@ void fn_eval_colour(const struct fn_program *f, const double *args,
 		    double out[5]);
 static inline bool fn_is_colour(const struct fn_program *f)
 {
-	return f->pigment != NULL;
+	return f->pigment != NULL || f->spline != NULL;
 }
 
 /* The builtin functions of function bodies: one argument (fn_math1) and

@@ -15,3 +15,8 @@
 #declare G = spline { linear_spline 0, <1,2>  1, <3,4,5> }
 #declare H = spline { G 0.5, <9,9,9> 1, <0,0,0> }
 #debug concat(str(F(0.5).y, 0, 3), " ", vstr(3, G(0.5), ",", 0, 3), " ", vstr(3, H(0.25), ",", 0, 3), " ", vstr(3, H(1), ",", 0, 3), "\n")
+// a spline function: a vector of t, its components read in functions
+#declare SF = function { spline { cubic_spline -0.001, <0, 0, 0> 0.25, <0.25, 0.5, 0>
+                                  0.5, <0.5, 0.1, 0> 0.75, <0.75, 0.9, 0> 1.001, <1, 0, 0> } }
+#declare P = function { SF(x).y * 2 + SF(y).x }
+#debug concat(vstr(3, SF(0.3), ",", 0, 6), " ", str(P(0.6, 0.4, 0), 0, 6), "\n")
