@@ -16,6 +16,7 @@
 
 #include "base/xform.h"
 #include "lang/ev.h"
+#include "scene/fn.h"
 
 typedef struct value (*builtin_fn)(struct ev *E, const struct ast *call,
 				   const struct value *args, int nargs);
@@ -500,6 +501,24 @@ static struct value fn_rand(struct ev *E, const struct ast *call,
 	return value_float((double)r / 4294967295.0);
 }
 
+/* vturbulence(lambda, omega, octaves, P): on cscene's noise, so with
+ * POV-Ray's scale and look but not its values */
+static struct value fn_vturbulence(struct ev *E, const struct ast *call,
+				   const struct value *args, int nargs)
+{
+	(void)nargs;
+	double lambda = arg_float(E, call, args, 0);
+	double omega = arg_float(E, call, args, 1);
+	int octaves = arg_int(E, call, args, 2);
+	struct vec3 p = arg_vec3(E, call, args, 3);
+	if (octaves < 1 || octaves > 10)
+		ev_error(E, call->span, E->frame, "vturbulence: 1 to 10 "
+			 "octaves expected, %d given", octaves);
+	double q[3] = { p.x, p.y, p.z }, d[3];
+	fn_vturbulence_at(lambda, omega, octaves, q, d);
+	return value_vector(3, d);
+}
+
 /* ------------------------------------------------------------- the table */
 
 static const struct builtin builtins[] = {
@@ -534,7 +553,7 @@ static const struct builtin builtins[] = {
 	{ "vaxis_rotate", 3, 3, fn_vaxis_rotate }, { "vcross", 2, 2, fn_vcross },
 	{ "vdot", 2, 2, fn_vdot }, { "vlength", 1, 1, fn_vlength },
 	{ "vnormalize", 1, 1, fn_vnormalize }, { "vrotate", 2, 2, fn_vrotate },
-	{ "vstr", 5, 5, fn_vstr }, { "vturbulence", 0, -1, NULL },
+	{ "vstr", 5, 5, fn_vstr }, { "vturbulence", 4, 4, fn_vturbulence },
 };
 
 #define NBUILTINS (sizeof builtins / sizeof builtins[0])

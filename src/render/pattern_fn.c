@@ -32,6 +32,14 @@ double fn_noise_at(const double p[3])
 	return noise_value(v3(p[0], p[1], p[2]));
 }
 
+void fn_vturbulence_at(double lambda, double omega, int octaves,
+		       const double p[3], double out[3])
+{
+	struct vec3 d = noise_dturbulence(v3(p[0], p[1], p[2]), octaves,
+					  omega, lambda);
+	out[0] = d.x, out[1] = d.y, out[2] = d.z;
+}
+
 cs_real pattern_function(const struct sc_pattern *pat, struct vec3 p)
 {
 	double a[FN_MAX_PARAMS] = { p.x, p.y, p.z };

@@ -125,5 +125,9 @@ double fn_pattern_at(const struct sc_pattern *pat, const double p[3]);
 void fn_pigment_at(const struct sc_pigment *pig, const double p[3],
 		   double out[5]);
 double fn_noise_at(const double p[3]);
+/* POV-Ray's vturbulence(lambda, omega, octaves, p): the turbulence warp's
+ * displacement at p, in out. */
+void fn_vturbulence_at(double lambda, double omega, int octaves,
+		       const double p[3], double out[3]);
 
 #endif

@@ -12,3 +12,6 @@
 #declare P = function { pigment { gradient x color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } } }
 #declare C = P(0.25, 0, 0);
 #debug concat(vstr(5, C, ", ", 0, 3), " ", str(P(0.5, 0, 0).blue, 0, 3), "\n")
+// vturbulence: a vector on cscene's noise (its values are not POV-Ray's)
+#declare V = vturbulence(2, 0.5, 6, <0.3, 0.2, 1.7>);
+#if (vlength(V) > 0 & vlength(V) < 2) #debug "vturbulence: a small displacement\n" #end
