@@ -549,7 +549,7 @@ static const struct builtin builtins[] = {
 	{ "strlen", 1, 1, fn_strlen }, { "strlwr", 1, 1, fn_case },
 	{ "strupr", 1, 1, fn_case }, { "substr", 3, 3, fn_substr },
 	{ "tan", 1, 1, fn_unary_math }, { "tanh", 1, 1, fn_unary_math },
-	{ "trace", 0, -1, NULL }, { "val", 1, 1, fn_val },
+	{ "trace", 3, 4, NULL }, { "val", 1, 1, fn_val },
 	{ "vaxis_rotate", 3, 3, fn_vaxis_rotate }, { "vcross", 2, 2, fn_vcross },
 	{ "vdot", 2, 2, fn_vdot }, { "vlength", 1, 1, fn_vlength },
 	{ "vnormalize", 1, 1, fn_vnormalize }, { "vrotate", 2, 2, fn_vrotate },
@@ -604,6 +604,8 @@ struct value builtin_call(struct ev *E, const struct ast *call)
 	}
 	if (strcmp(b->name, "defined") == 0)
 		return call_defined(E, call);
+	if (strcmp(b->name, "trace") == 0)
+		return ev_trace(E, call);
 	if (!b->fn) {
 		char what[48];
 		snprintf(what, sizeof what, "the function '%s'", b->name);

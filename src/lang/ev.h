@@ -130,6 +130,9 @@ struct ev {
 	bool crand_warned;	/* crand is ignored; said once */
 	bool layers_warned;	/* layers shaded with the top's finish; once */
 	bool noise_warned;	/* noise_generator has no effect; said once */
+	/* trace(): the last object traced and its tracer (ev_trace.c) */
+	const struct ev_object *trace_obj;
+	struct sc_tracer *tracer;
 	int number_of_waves;	/* global_settings'; 0: POV-Ray's 10 */
 	struct cs_span break_span;	/* the last #break run */
 	unsigned *rand_streams;
@@ -224,6 +227,10 @@ struct value ev_function(struct ev *E, const struct ast *blk);
 /* F(args) in an expression: a float, or a colour for a pigment's. */
 struct value ev_call_function(struct ev *E, const struct ast *call,
 			      const struct fn_program *f);
+
+/* ------------------------------------------------ trace() (ev_trace.c) */
+struct value ev_trace(struct ev *E, const struct ast *call);
+void ev_trace_fini(struct ev *E);
 
 /* ------------------------------------------------ splines (ev_spline.c) */
 struct fn_spline;

@@ -298,6 +298,7 @@ static void ev_init(struct ev *E, const struct eval_options *opt,
 static void ev_fini(struct ev *E)
 {
 	ev_files_close(E);
+	ev_trace_fini(E);
 	ev_access_fini(E);
 	scope_fini(&E->scope);
 	value_strings_fini(&E->strings);

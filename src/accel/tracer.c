@@ -1,0 +1,52 @@
+/*
+ * tracer.c: scene/tracer.h's rays against one object, for trace() while
+ * the scene is read: a world of that one object, built once per object
+ * (the evaluator keeps the last one, as scripts trace one object many
+ * times).
+ */
+#include "cscene.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "accel/world.h"
+#include "base/alloc.h"
+#include "scene/tracer.h"
+
+struct sc_tracer {
+	struct sc_scene scene;		/* the object alone */
+	struct sc_object *objects[1];
+	struct world *world;
+};
+
+struct sc_tracer *sc_tracer_new(const struct sc_object *o)
+{
+	struct sc_tracer *t = cs_malloc(sizeof *t);
+	memset(t, 0, sizeof *t);
+	t->objects[0] = (struct sc_object *)o;
+	t->scene.objects = t->objects;
+	t->scene.nobjects = 1;
+	struct world_stats stats;
+	t->world = world_build(&t->scene, &stats);
+	return t;
+}
+
+bool sc_tracer_hit(const struct sc_tracer *t, struct vec3 org,
+		   struct vec3 dir, struct vec3 *p, struct vec3 *n)
+{
+	struct ray r = { org, dir, 0, INFINITY, 0 };
+	struct hit h;
+	if (!(v3_dot(dir, dir) > 0) || !world_intersect_nochart(t->world, &r, &h))
+		return false;
+	*p = h.p;
+	*n = v3_dot(h.ng, dir) > 0 ? v3_scale(h.ng, -1) : h.ng;
+	return true;
+}
+
+void sc_tracer_free(struct sc_tracer *t)
+{
+	if (!t)
+		return;
+	world_free(t->world);
+	cs_free(t);
+}
