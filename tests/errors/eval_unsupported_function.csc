@@ -1,2 +1,2 @@
 #declare S = sphere { 0, 1 }
-#declare P = trace(S, <0, 5, 0>, -y);
+#declare P = inside(S, <0, 5, 0>);
