@@ -131,6 +131,9 @@ struct ev {
 	bool crand_warned;	/* crand is ignored; said once */
 	bool layers_warned;	/* layers shaded with the top's finish; once */
 	bool noise_warned;	/* noise_generator has no effect; said once */
+	/* trace(): the last object traced and its tracer (ev_trace.c) */
+	const struct ev_object *trace_obj;
+	struct sc_tracer *tracer;
 	int number_of_waves;	/* global_settings'; 0: POV-Ray's 10 */
 	struct cs_span break_span;	/* the last #break run */
 	unsigned *rand_streams;
@@ -217,6 +220,26 @@ _Noreturn void ev_unknown(struct ev *E, struct cs_span span, const char *name);
 /* The value a block item stands for: an object, a texture, a colour map
  * (eval.c). */
 struct value ev_block_value(struct ev *E, const struct item *blk);
+
+/* ------------------------------------------------ functions (ev_fn.c) */
+struct fn_program;
+/* function [(params)] { body }, compiled: a VT_FUNCTION value. */
+struct value ev_function(struct ev *E, const struct ast *blk);
+/* F(args) in an expression: a float, or a colour for a pigment's. */
+struct value ev_call_function(struct ev *E, const struct ast *call,
+			      const struct fn_program *f);
+
+/* ------------------------------------------------ trace() (ev_trace.c) */
+struct value ev_trace(struct ev *E, const struct ast *call);
+void ev_trace_fini(struct ev *E);
+
+/* ------------------------------------------------ splines (ev_spline.c) */
+struct fn_spline;
+/* spline { ... }: a VT_SPLINE value (a struct fn_spline, scene/fn.h). */
+struct value ev_spline(struct ev *E, const struct item *blk);
+/* S(t): the spline's vector at t. */
+struct value ev_call_spline(struct ev *E, const struct ast *call,
+			    const struct fn_spline *s);
 
 /* A colour_map's entries, sorted by value (VT_COLOUR_MAP). */
 struct ev_colour_map {

@@ -601,6 +601,15 @@ static void run_call(struct ev *E, const struct ast *n, struct item_list *out)
 		ev_unknown(E, n->span, n->str);
 	if (s->kind == SYM_VALUE && s->val.type == VT_UNSUPPORTED)
 		ev_use_unsupported(E, n->span, n->str, &s->val);
+	if (s->kind == SYM_VALUE &&
+	    (s->val.type == VT_FUNCTION || s->val.type == VT_SPLINE)) {
+		struct item it = make_item(E, IT_VALUE, n);
+		it.val = s->val.type == VT_FUNCTION ?
+			 ev_call_function(E, n, s->val.u.p) :
+			 ev_call_spline(E, n, s->val.u.p);
+		emit(E, out, &it);
+		return;
+	}
 	if (s->kind != SYM_MACRO)
 		ev_error(E, n->span, E->frame, "'%s' is a %s, not a macro",
 			 n->str, value_type_name(&s->val));
@@ -666,6 +675,13 @@ static bool run_node(struct ev *E, const struct ast *n, struct item_list *out)
 		run_call(E, n, out);
 		return false;
 	case AST_BLOCK:
+		if (n->kw == KW_FUNCTION) {
+			it = make_item(E, IT_VALUE, n);
+			it.val = ev_function(E, n);
+			emit(E, out, &it);
+			return false;
+		}
+		/* fall through */
 	case AST_BRACKET:
 		emit(E, out, ev_block_item(E, n));
 		return false;

@@ -254,6 +254,18 @@ void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
 		ev_blend_list(c, pat, owner);
 }
 
+/* function { ... } among a pigment's or a normal's items: the function
+ * pattern, POV-Ray's value of the function at the pattern-space point. */
+static bool function_pattern(struct cursor *c, const struct item *it,
+			     struct sc_pattern *pat)
+{
+	if (it->kind != IT_VALUE || it->val.type != VT_FUNCTION)
+		return false;
+	ev_set_pattern(c, pat, PAT_FUNCTION, EV_BLEND_NORMAL);	/* no list */
+	pat->fn = it->val.u.p;
+	return true;
+}
+
 /* The waves of a cosine_waves { } block, in perm. */
 struct wave_list {
 	struct sc_cosine_wave *v;
@@ -587,6 +599,8 @@ static void pigment_item(struct cursor *c, const struct item *it,
 		p->colour = ev_value_colour(&it->val);
 	} else if (pattern) {
 		ev_set_pattern(c, &p->pattern, pattern->value, EV_BLEND_PIGMENT);
+	} else if (function_pattern(c, it, &p->pattern)) {
+		return;
 	} else if (!sch_apply(&sch_pigment, c, it, p) &&
 		   !ev_pattern_modifier(c, it, &p->pattern)) {
 		cur_unexpected(c, it);
@@ -700,6 +714,8 @@ static void normal_item(struct cursor *c, const struct item *it,
 	if (pattern) {
 		ev_set_pattern(c, &r->n->pattern, pattern->value,
 			       EV_BLEND_NORMAL);
+		normal_pattern_amount(c, r);
+	} else if (function_pattern(c, it, &r->n->pattern)) {
 		normal_pattern_amount(c, r);
 	} else if (!sch_apply(&sch_normal, c, it, r) &&
 		   !ev_pattern_modifier(c, it, &r->n->pattern)) {

@@ -220,6 +220,8 @@ struct value ev_block_value(struct ev *E, const struct item *blk)
 		return value_ptr(VT_SKY, ev_sky(E, blk));
 	case KW_DENSITY:
 		return value_ptr(VT_DENSITY, ev_density(E, blk));
+	case KW_SPLINE:
+		return ev_spline(E, blk);
 	case KW_COLOR_MAP:
 	case KW_COLOUR_MAP:
 		return value_ptr(VT_COLOUR_MAP, ev_colour_map(E, blk));
@@ -300,6 +302,7 @@ static void ev_init(struct ev *E, const struct eval_options *opt,
 static void ev_fini(struct ev *E)
 {
 	ev_files_close(E);
+	ev_trace_fini(E);
 	ev_access_fini(E);
 	scope_fini(&E->scope);
 	value_strings_fini(&E->strings);

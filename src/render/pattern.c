@@ -398,6 +398,7 @@ static cs_real raw_value(const struct sc_pattern *pat, struct vec3 p)
 	case PAT_MANDEL:	return pattern_mandel(pat, p);
 	case PAT_AVERAGE:	return 0;
 	case PAT_PIGMENT_PATTERN: return pattern_pigment_grey(pat, p);
+	case PAT_FUNCTION:	return pattern_function(pat, p);
 	}
 	return 0;
 }

@@ -26,5 +26,7 @@ cs_real pattern_mandel(const struct sc_pattern *pat, struct vec3 p);
 
 /* pigment_pattern: see pattern_map.c */
 cs_real pattern_pigment_grey(const struct sc_pattern *pat, struct vec3 p);
+/* function { ... } as a pattern: see pattern_fn.c */
+cs_real pattern_function(const struct sc_pattern *pat, struct vec3 p);
 
 #endif

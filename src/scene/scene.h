@@ -53,6 +53,7 @@ enum sc_pattern_kind {
 	PAT_MANDEL,		/* the Mandelbrot set (pattern_fractal.c) */
 	PAT_AVERAGE,		/* the blend entries averaged by their values */
 	PAT_PIGMENT_PATTERN,	/* a pigment's grey (pattern_map.c) */
+	PAT_FUNCTION,		/* a user function's value (pattern_fn.c) */
 };
 
 struct sc_map_entry {		/* colour_map / normal_map entry */
@@ -84,8 +85,11 @@ struct sc_cosine_wave {		/* height = amplitude*cos(k.p + phase) */
 	cs_real amplitude, wavelength, phase_radians;
 };
 
+struct fn_program;
+
 struct sc_pattern {
 	enum sc_pattern_kind kind;
+	const struct fn_program *fn;	/* PAT_FUNCTION (scene/fn.h) */
 	/* list patterns: checker (2), hexagon (3), brick (2: mortar, brick) */
 	struct rgbft list[3];
 	struct sc_map_entry *map;	/* colour_map, sorted by value; NULL: default */
@@ -203,7 +207,7 @@ struct sc_photons {
 enum sc_object_kind {
 	OBJ_SPHERE, OBJ_BOX, OBJ_PLANE, OBJ_CYLINDER, OBJ_CONE, OBJ_DISC,
 	OBJ_TORUS, OBJ_TRIANGLE, OBJ_POLYGON, OBJ_MESH, OBJ_PRISM, OBJ_LATHE,
-	OBJ_SOR, OBJ_POLY, OBJ_SUPERELLIPSOID,
+	OBJ_SOR, OBJ_POLY, OBJ_SUPERELLIPSOID, OBJ_ISOSURFACE,
 	OBJ_UNION, OBJ_MERGE, OBJ_INTERSECTION, OBJ_DIFFERENCE,
 };
 
@@ -260,6 +264,14 @@ struct sc_object {
 		struct { int order; cs_real *coef; } poly;
 		/* (|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n) = 1 */
 		struct { cs_real e, n; } superellipsoid;
+		/* f(x, y, z) = threshold inside its container (a box
+		 * lo..hi, or a sphere about centre), inside where f is
+		 * below (geom/isosurface.c) */
+		struct { const struct fn_program *fn; bool sphere, open;
+			 struct vec3 lo, hi, centre; cs_real radius;
+			 cs_real threshold, accuracy, max_gradient;
+			 int max_trace; bool all_intersections;
+			 bool evaluate; cs_real eval[3]; } iso;
 		struct { struct sc_object **children; size_t nchildren; } csg;
 	} u;
 	/* Object space -> WORLD, for every object including CSG children:
