@@ -23,10 +23,13 @@ EXR_LIBS   := $(filter -L% -lOpenEXRCore%,$(shell $(PKG_CONFIG) --libs OpenEXR))
 PNG_LIBS   := $(shell $(PKG_CONFIG) --libs libpng)
 # FreeType reads the fonts of text objects (image/font.c)
 FT_LIBS    := $(shell $(PKG_CONFIG) --libs freetype2)
+# libjpeg and giflib read a scene's JPEG and GIF images (image/jpeg.c, gif.c)
+PKG_CFLAGS += $(shell $(PKG_CONFIG) --cflags libjpeg libgif)
+PIC_LIBS   := $(shell $(PKG_CONFIG) --libs libjpeg libgif)
 CPPFLAGS += -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE \
             -DCSCENE_DATADIR='"$(DATADIR)"' -DCSCENE_SRCDIR='"$(CURDIR)"' \
             -Isrc -I$(BUILD)
-LDLIBS   = $(PNG_LIBS) $(EXR_LIBS) $(FT_LIBS) -lpthread -lm
+LDLIBS   = $(PNG_LIBS) $(EXR_LIBS) $(FT_LIBS) $(PIC_LIBS) -lpthread -lm
 -include config.mk
 
 # Every src/STAGE/*.c is part of the library but main.c, so adding a file

@@ -18,6 +18,7 @@
 #include "base/alloc.h"
 #include "image/codec.h"
 #include "image/film.h"
+#include "image/picture.h"
 
 /* What the callbacks need: where to write and where to put a reason. */
 struct codec_io {
@@ -218,6 +219,147 @@ bool image_png_read(const char *path, struct film *f, char why[IMAGE_WHY_MAX])
 		ok = decode(png, info, &io, f);
 	} else {
 		snprintf(why, IMAGE_WHY_MAX, "libpng could not start");
+	}
+	png_destroy_read_struct(&png, &info, NULL);
+	cs_free(io.rows);
+	cs_free(io.pixels);
+	fclose(fp);
+	return ok;
+}
+
+//////////////////////////// Reading a picture ////////////////////////////
+
+/* The file's own statement of its gamma. */
+static void picture_gamma(png_structp png, png_infop info, struct picture *p)
+{
+	int intent;
+	double g;
+	if (png_get_sRGB(png, info, &intent)) {
+		p->gamma_kind = PIC_GAMMA_SRGB;
+	} else if (png_get_gAMA(png, info, &g) && g > 0) {
+		p->gamma_kind = PIC_GAMMA_VALUE;
+		p->gamma = 1 / g;
+	}
+}
+
+/* A palette image: indices, and the palette with tRNS's alphas. */
+static void picture_palette(png_structp png, png_infop info,
+			    struct codec_io *io, struct picture *p)
+{
+	png_colorp plte;
+	int n = 0;
+	if (!png_get_PLTE(png, info, &plte, &n) || n < 1 || n > 256)
+		png_error(png, "a palette image without a palette");
+	picture_alloc_palette(p, n);
+	for (int i = 0; i < n; i++) {
+		p->palette[i][0] = plte[i].red / 255.0f;
+		p->palette[i][1] = plte[i].green / 255.0f;
+		p->palette[i][2] = plte[i].blue / 255.0f;
+	}
+	png_bytep trans;
+	int ntrans = 0;
+	if (png_get_tRNS(png, info, &trans, &ntrans, NULL)) {
+		for (int i = 0; i < ntrans && i < 256; i++)
+			p->palette[i][3] = trans[i] / 255.0f;
+		p->alpha = true;
+	}
+	for (int y = 0; y < p->height; y++)
+		for (int x = 0; x < p->width; x++) {
+			uint8_t k = io->rows[y][x];
+			size_t i = (size_t)y * (size_t)p->width + (size_t)x;
+			p->index[i] = k;
+			memcpy(p->rgba + 4 * i, p->palette[k], sizeof p->palette[k]);
+		}
+}
+
+/* Samples of 1 to 4 channels, 8 or 16 bits, into p as stored. */
+static void picture_samples(const struct codec_io *io, int channels,
+			    int depth, struct picture *p)
+{
+	double max = depth == 16 ? 65535.0 : 255.0;
+	for (int y = 0; y < p->height; y++) {
+		const unsigned char *row = io->rows[y];
+		for (int x = 0; x < p->width; x++) {
+			float s[4] = { 0, 0, 0, 0 };
+			for (int c = 0; c < channels; c++) {
+				size_t i = (size_t)x * (size_t)channels + (size_t)c;
+				unsigned q = depth == 16
+					? (unsigned)row[2 * i] << 8 | row[2 * i + 1]
+					: row[i];
+				s[c] = (float)(q / max);
+			}
+			float *o = p->rgba + 4 * ((size_t)y * (size_t)p->width + (size_t)x);
+			bool gray = channels <= 2;
+			o[0] = s[0];
+			o[1] = gray ? s[0] : s[1];
+			o[2] = gray ? s[0] : s[2];
+			o[3] = channels == 2 ? s[1] : channels == 4 ? s[3] : 1.0f;
+		}
+	}
+}
+
+static void read_picture(png_structp png, png_infop info, struct codec_io *io,
+			 struct picture *p)
+{
+	png_read_info(png, info);
+	bool palette = png_get_color_type(png, info) == PNG_COLOR_TYPE_PALETTE;
+	if (palette)
+		png_set_packing(png);
+	else
+		png_set_expand(png);
+	png_set_interlace_handling(png);
+	png_read_update_info(png, info);
+	png_uint_32 width = png_get_image_width(png, info);
+	png_uint_32 height = png_get_image_height(png, info);
+	int channels = png_get_channels(png, info);
+	int depth = png_get_bit_depth(png, info);
+	if (width > FILM_MAX_SIDE || height > FILM_MAX_SIDE ||
+	    !picture_alloc(p, (int)width, (int)height))
+		png_error(png, "image too large");
+	size_t row_bytes = png_get_rowbytes(png, info);
+	io->pixels = cs_malloc(row_bytes * height);
+	io->rows = cs_malloc(sizeof *io->rows * height);
+	for (png_uint_32 y = 0; y < height; y++)
+		io->rows[y] = io->pixels + row_bytes * y;
+	png_read_image(png, io->rows);
+	png_read_end(png, NULL);
+	picture_gamma(png, info, p);
+	p->bits = palette ? 8 : depth;
+	if (palette) {
+		picture_palette(png, info, io, p);
+		return;
+	}
+	p->gray = channels <= 2;
+	p->alpha = channels == 2 || channels == 4;
+	picture_samples(io, channels, depth, p);
+}
+
+static bool decode_picture(png_structp png, png_infop info,
+			   struct codec_io *io, struct picture *p)
+{
+	if (setjmp(png_jmpbuf(png)))
+		return false;
+	read_picture(png, info, io, p);
+	return true;
+}
+
+bool picture_read_png(const char *path, struct picture *p, char *why)
+{
+	FILE *fp = fopen(path, "rb");
+	if (!fp) {
+		snprintf(why, PICTURE_WHY_MAX, "%s", strerror(errno));
+		return false;
+	}
+	struct codec_io io = { .why = why };
+	png_structp png = png_create_read_struct_2(PNG_LIBPNG_VER_STRING, &io,
+		on_error, on_warning, NULL, on_malloc, on_free);
+	png_infop info = png ? png_create_info_struct(png) : NULL;
+	bool ok = false;
+	if (info) {
+		png_init_io(png, fp);
+		ok = decode_picture(png, info, &io, p);
+	} else {
+		snprintf(why, PICTURE_WHY_MAX, "libpng could not start");
 	}
 	png_destroy_read_struct(&png, &info, NULL);
 	cs_free(io.rows);

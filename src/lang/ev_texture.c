@@ -20,6 +20,7 @@
 #include <string.h>
 
 #include "lang/ev.h"
+#include "lang/ev_image.h"
 #include "lang/schema.h"
 
 #define MAX_MAP_ENTRIES 256	/* POV-Ray's limit for a colour_map */
@@ -506,6 +507,15 @@ static void pigment_colour_map(struct cursor *c, const struct item *it,
 	set_colour_map(c, it, &((struct sc_pigment *)obj)->pattern);
 }
 
+/* image_map { ... } and image_pattern { ... } (ev_image.c) */
+static void pigment_image(struct cursor *c, const struct item *it, void *obj)
+{
+	struct sc_pattern *pat = &((struct sc_pigment *)obj)->pattern;
+	bool map = it->kw == KW_IMAGE_MAP;
+	pat->image = ev_image(c->E, it, kw_name(it->kw), NULL);
+	pat->kind = map ? PAT_IMAGE_MAP : PAT_IMAGE_PATTERN;
+}
+
 /* read for POV-Ray's preview renders, which cscene has none of */
 static void quick_colour(struct cursor *c, const struct item *it, void *obj)
 {
@@ -544,6 +554,10 @@ static const struct sch_param pigment_rows[] = {
 	  .pov = "Color Maps" },
 	{ KW_COSINE_WAVES, SCH_BLOCK, SCH_NO_FIELD,
 	  .after = pigment_cosine_waves },
+	{ KW_IMAGE_MAP, SCH_BLOCK, SCH_NO_FIELD, .after = pigment_image,
+	  .pov = "Image Maps" },
+	{ KW_IMAGE_PATTERN, SCH_BLOCK, SCH_NO_FIELD, .after = pigment_image,
+	  .pov = "Image Pattern" },
 	{ KW_QUICK_COLOR, SCH_CUSTOM, SCH_NO_FIELD, .after = quick_colour,
 	  .dflt = "ignored", .pov = "Quick Color" },
 	{ KW_QUICK_COLOUR, SCH_CUSTOM, SCH_NO_FIELD, .after = quick_colour,
@@ -636,7 +650,24 @@ static void bump_size(struct cursor *c, const struct item *it, void *obj)
 	set_bump_amount(r->n, cur_float(c, "bump_size: a float expected"));
 }
 
+/* bump_map { ... } (its bump_size is the amount) and image_pattern */
+static void normal_image(struct cursor *c, const struct item *it, void *obj)
+{
+	struct normal_read *r = obj;
+	bool map = it->kw == KW_BUMP_MAP;
+	cs_real amount = r->n->amount;
+	r->n->pattern.image = ev_image(c->E, it, kw_name(it->kw),
+				       map ? &amount : NULL);
+	r->n->pattern.kind = map ? PAT_IMAGE_MAP : PAT_IMAGE_PATTERN;
+	r->n->amount = amount;
+	normal_pattern_amount(c, r);
+}
+
 static const struct sch_param normal_rows[] = {
+	{ KW_BUMP_MAP, SCH_BLOCK, SCH_NO_FIELD, .after = normal_image,
+	  .pov = "Bump Maps" },
+	{ KW_IMAGE_PATTERN, SCH_BLOCK, SCH_NO_FIELD, .after = normal_image,
+	  .pov = "Image Pattern" },
 	{ KW_COSINE_WAVES, SCH_BLOCK, SCH_NO_FIELD,
 	  .after = normal_cosine_waves },
 	{ KW_BUMP_SIZE, SCH_CUSTOM, SCH_NO_FIELD, .after = bump_size,
@@ -894,6 +925,8 @@ bool ev_texture_is_opaque(const struct sc_texture *t)
 	const struct sc_pattern *pat = &p->pattern;
 	if (pat->kind == PAT_SOLID)
 		return opaque(p->colour);
+	if (pat->kind == PAT_IMAGE_MAP)
+		return false;	/* alpha, filter, transmit or once */
 	if (is_list_pattern(pat->kind)) {
 		for (int i = 0; i < 3; i++)
 			if (!opaque(pat->list[i]))

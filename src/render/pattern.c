@@ -396,6 +396,8 @@ static cs_real raw_value(const struct sc_pattern *pat, struct vec3 p)
 	case PAT_QUILTED:	return pattern_quilted(pat, p);
 	case PAT_SPIRAL1:	return pattern_spiral1(pat, p);
 	case PAT_MANDEL:	return pattern_mandel(pat, p);
+	case PAT_IMAGE_MAP:	return 0;
+	case PAT_IMAGE_PATTERN:	return pattern_image_value(pat->image, p);
 	}
 	return 0;
 }
@@ -476,6 +478,9 @@ struct rgbft pattern_pigment(const struct sc_pigment *pig, struct vec3 p)
 	const struct sc_pattern *pat = &pig->pattern;
 	if (pat->kind == PAT_SOLID)
 		return pig->colour;
+	if (pat->kind == PAT_IMAGE_MAP)
+		return pattern_image_colour(pat->image,
+					    xf_point(&pat->xf.inv, p));
 	cs_real v = pattern_value(pat, xf_point(&pat->xf.inv, p));
 	if (is_list(pat->kind)) {
 		/* compared, not cast: a NaN point picks entry 0 */
@@ -585,7 +590,11 @@ struct vec3 pattern_perturb_normal(const struct sc_normal *nrm, struct vec3 p,
 		/* as POV-Ray: perturb the unit normal in pattern space */
 		struct xform to_pattern = xf_inverse(pat->xf);
 		struct vec3 np = v3_normalize(xf_normal(&to_pattern, n));
-		np = v3_add(np, pattern_bump(nrm, pp));
+		if (pat->kind == PAT_IMAGE_MAP)
+			np = pattern_image_bump(pat->image, nrm->amount *
+						nrm->bump_size, pp, np);
+		else
+			np = v3_add(np, pattern_bump(nrm, pp));
 		out = xf_normal(&pat->xf, np);
 	}
 	return is_usable(out) ? v3_normalize(out) : n;

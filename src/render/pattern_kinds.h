@@ -24,4 +24,12 @@ cs_real pattern_spiral1(const struct sc_pattern *pat, struct vec3 p);
 /* mandel: see pattern_fractal.c */
 cs_real pattern_mandel(const struct sc_pattern *pat, struct vec3 p);
 
+/* image_map, image_pattern and bump_map at pattern-space point p: see
+ * pattern_image.c.  The bump is the unit normal n (pattern space) tilted
+ * by the image's heights times amount. */
+struct rgbft pattern_image_colour(const struct sc_image *im, struct vec3 p);
+cs_real pattern_image_value(const struct sc_image *im, struct vec3 p);
+struct vec3 pattern_image_bump(const struct sc_image *im, cs_real amount,
+			       struct vec3 p, struct vec3 n);
+
 #endif

@@ -51,6 +51,38 @@ enum sc_pattern_kind {
 	PAT_PLANAR, PAT_SPHERICAL, PAT_QUILTED,	/* pattern_geometric.c */
 	PAT_SPIRAL1,
 	PAT_MANDEL,		/* the Mandelbrot set (pattern_fractal.c) */
+	/* images (pattern_image.c): image_map's colours in a pigment,
+	 * bump_map's slopes in a normal; image_pattern's values */
+	PAT_IMAGE_MAP, PAT_IMAGE_PATTERN,
+};
+
+/* An image as image_map, bump_map and image_pattern read it, with its
+ * block's modifiers (render/pattern_image.c), in the scene arena. */
+struct sc_image {
+	const char *name;	/* the file as written, for dump and export */
+	const char *format;	/* its format keyword ("png") */
+	int width, height;
+	/* width * height RGBA, row 0 at the top: colour, as an image_map
+	 * shows it (decoded by the gamma); raw, as the file stores it
+	 * (bump_map's and image_pattern's values) */
+	const float *colour, *raw;
+	const uint8_t *index;	/* palette images: each pixel's index */
+	int npalette;
+	/* filter and transmit per palette index (filter N, v; transmit
+	 * from the palette's alpha), and of every pixel (filter all) */
+	float *filter, *transmit;
+	cs_real filter_all, transmit_all;
+	bool has_filter_all, has_transmit_all;
+	bool alpha;		/* the file has alpha: transmit 1 - alpha */
+	int map_type;		/* 0 planar, 1 spherical, 2 cylindrical, 5 torus */
+	int interpolate;	/* 0 none, 2 bilinear, 4 normalised distance */
+	bool once;
+	cs_real gamma;		/* as written; 0: the file's */
+	bool premultiplied;
+	/* bump_map and image_pattern: the palette index (use_index, the
+	 * default for palette images), the colour's gray, or alpha */
+	enum { IMG_USE_DEFAULT, IMG_USE_INDEX, IMG_USE_COLOUR,
+	       IMG_USE_ALPHA } use;
 };
 
 struct sc_map_entry {		/* colour_map / normal_map entry */
@@ -95,6 +127,7 @@ struct sc_pattern {
 	cs_real crackle_metric;		/* default 2 */
 	cs_real crackle_offset;		/* default 0 */
 	bool crackle_solid;
+	const struct sc_image *image;	/* PAT_IMAGE_MAP, PAT_IMAGE_PATTERN */
 	struct sc_cosine_wave *waves;	/* PAT_COSINE_WAVES */
 	size_t nwaves;
 	/* pattern space -> world: everything that transformed the pattern,
