@@ -207,8 +207,12 @@ struct vec3 pattern_image_bump(const struct sc_image *im, cs_real amount,
 	struct rgbft c3 = colour_at(im, im->raw, x + 1, y - 1, &i3);
 	cs_real h1 = height_of(im, c1, i1), h2 = height_of(im, c2, i2),
 		h3 = height_of(im, c3, i3);
-	if (im->index && im->use != IMG_USE_COLOUR)
+	/* POV-Ray: the palette's indices themselves, unless blended */
+	if (im->index && im->use != IMG_USE_COLOUR && im->use != IMG_USE_ALPHA &&
+	    im->interpolate == 0)
 		h1 = i1, h2 = i2, h3 = i3;
+	else if (im->index && im->use != IMG_USE_ALPHA)
+		h1 = gray(c1), h2 = gray(c2), h3 = gray(c3);
 	struct vec3 p1 = v3(0, amount * h1, 0), p2 = v3(-1, amount * h2, 1),
 		    p3 = v3(1, amount * h3, 1);
 	struct vec3 b = v3_normalize(v3_cross(v3_sub(p3, p2), v3_sub(p1, p2)));
