@@ -584,10 +584,51 @@ static void write_list_colours(struct pov *p, const struct sc_pattern *pat)
 	write_brick_size(p, pat);
 }
 
+/* image_map, bump_map, image_pattern { FORMAT "FILE" modifiers }: the
+ * file as the scene named it, what the block changed. */
+static void write_image(struct pov *p, const char *keyword,
+			const struct sc_image *im, cs_real bump_size)
+{
+	open_block(p, keyword);
+	line(p, "%s \"%s\"", im->format, im->name);
+	if (im->map_type)
+		line(p, "map_type %d", im->map_type);
+	if (im->interpolate)
+		line(p, "interpolate %d", im->interpolate);
+	if (im->once)
+		line(p, "once");
+	if (im->gamma < 0)
+		line(p, "gamma srgb");
+	else if (im->gamma > 0)
+		line_num(p, "gamma", im->gamma);
+	/* as the format has it unless changed (bump_map takes none) */
+	if (im->premultiplied != (strcmp(im->format, "exr") == 0))
+		line(p, "premultiplied %s", im->premultiplied ? "on" : "off");
+	for (int i = 0; im->index && i < im->npalette; i++) {
+		if (im->filter[i] != 0)
+			line(p, "filter %d, %.9g", i, (double)im->filter[i]);
+		line(p, "transmit %d, %.9g", i, (double)im->transmit[i]);
+	}
+	if (im->has_filter_all)
+		line_num(p, "filter all", im->filter_all);
+	if (im->has_transmit_all)
+		line_num(p, "transmit all", im->transmit_all);
+	static const char *const use[] = { NULL, "use_index", "use_color",
+					   "use_alpha" };
+	if (use[im->use])
+		line(p, "%s", use[im->use]);
+	if (bump_size != 0)
+		line_num(p, "bump_size", bump_size);
+	close_block(p);
+}
+
 /* The pattern's own words: its name and arguments. */
 static void write_pigment_pattern(struct pov *p, const struct sc_pattern *pat)
 {
-	if (is_list_pattern(pat->kind)) {
+	if (pat->kind == PAT_IMAGE_MAP || pat->kind == PAT_IMAGE_PATTERN) {
+		write_image(p, pat->kind == PAT_IMAGE_MAP ? "image_map"
+			    : "image_pattern", pat->image, 0);
+	} else if (is_list_pattern(pat->kind)) {
 		write_list_colours(p, pat);
 	} else if (pat->kind == PAT_GRADIENT) {
 		line_vec(p, "gradient", pat->gradient);
@@ -619,7 +660,7 @@ static void write_pigment(struct pov *p, const struct sc_pigment *pig,
 	}
 	open_block(p, "pigment");
 	write_pigment_pattern(p, pat);
-	if (!is_list_pattern(pat->kind)) {
+	if (!is_list_pattern(pat->kind) && pat->kind != PAT_IMAGE_MAP) {
 		write_colour_map(p, pat);
 		write_waves(p, pat);
 	}
@@ -705,6 +746,9 @@ static void write_normal(struct pov *p, const struct sc_normal *n,
 	open_block(p, "normal");
 	if (n->pattern.kind == PAT_COSINE_WAVES)
 		write_cosine_normal(p, n);
+	else if (n->pattern.kind == PAT_IMAGE_MAP)
+		write_image(p, "bump_map", n->pattern.image,
+			    n->amount * n->bump_size);
 	else
 		write_normal_pattern(p, n);
 	write_relative_xf(p, &n->pattern.xf, tex_xf);

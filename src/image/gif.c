@@ -15,6 +15,13 @@
 #include "base/alloc.h"
 #include "image/picture.h"
 
+/* giflib's message for err, which it has not for every code. */
+static const char *gif_why(int err)
+{
+	const char *s = GifErrorString(err);
+	return s ? s : "not a GIF file, or cut short";
+}
+
 /* The transparent index of image 0, or -1. */
 static int transparent_index(GifFileType *g)
 {
@@ -63,12 +70,12 @@ bool picture_read_gif(const char *path, struct picture *p, char *why)
 	int err = 0;
 	GifFileType *g = DGifOpenFileName(path, &err);
 	if (!g) {
-		snprintf(why, PICTURE_WHY_MAX, "%s", GifErrorString(err));
+		snprintf(why, PICTURE_WHY_MAX, "%s", gif_why(err));
 		return false;
 	}
 	bool ok = false;
 	if (DGifSlurp(g) != GIF_OK)
-		snprintf(why, PICTURE_WHY_MAX, "%s", GifErrorString(g->Error));
+		snprintf(why, PICTURE_WHY_MAX, "%s", gif_why(g->Error));
 	else if (g->ImageCount < 1)
 		snprintf(why, PICTURE_WHY_MAX, "no image in the file");
 	else

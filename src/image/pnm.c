@@ -1,7 +1,7 @@
 /*
  * pnm.c: Netpbm's PGM and PPM, read here: plain (P2, P3) or raw (P5, P6),
  * a maxval up to 65535 (two bytes big-endian per raw sample past 255), the
- * '#' comments of the header.  A sample past maxval, a missing sample or a
+ * '#' comments of the header.  POV-Ray 3.7 takes the samples as linear.  A sample past maxval, a missing sample or a
  * cut file is an error.
  */
 #include "cscene.h"
@@ -97,6 +97,8 @@ static bool parse(struct pnm *r, struct picture *p, char *why)
 	}
 	p->gray = chans == 1;
 	p->bits = maxval > 255 ? 16 : 8;
+	/* POV-Ray 3.7 shows Netpbm samples as linear light */
+	p->gamma_kind = PIC_GAMMA_LINEAR;
 	return samples(r, plain, chans, maxval, p, why);
 }
 

@@ -9,7 +9,7 @@
  * read into a struct sc_image: the file (image/picture.h) found as an
  * include file is, under the scene's read rules, its colours decoded as
  * POV-Ray 3.7 does (the gamma written, else the file's: PNG's sRGB or
- * gAMA chunk, OpenEXR linear, any other sRGB), its raw samples kept for
+ * gAMA chunk, OpenEXR, PPM and PGM linear, any other sRGB), its raw samples kept for
  * bump_map and image_pattern.  A file that cannot be read is an error at
  * its name.
  */
@@ -260,7 +260,7 @@ const struct sc_image *ev_image(struct ev *E, const struct item *blk,
 	im->height = p.height;
 	im->alpha = p.alpha;
 	/* POV-Ray 3.7: OpenEXR's colours are premultiplied, the others not */
-	im->premultiplied = p.gamma_kind == PIC_GAMMA_LINEAR;
+	im->premultiplied = strcmp(im->format, "exr") == 0;
 	if (p.index)
 		palette_ft(E, &p, im);
 	for (const struct item *it; (it = cur_next(&c));)

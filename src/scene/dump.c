@@ -122,7 +122,7 @@ static const char *pattern_name(enum sc_pattern_kind k)
 		"onion", "leopard", "marble", "wood", "agate", "bozo", "granite",
 		"spotted", "waves", "ripples", "bumps", "dents", "wrinkles",
 		"cosine_waves", "crackle", "planar", "spherical", "quilted",
-		"spiral1", "mandel",
+		"spiral1", "mandel", "image_map", "image_pattern",
 	};
 	return (size_t)k < sizeof names / sizeof names[0] ? names[k] : "?";
 }
@@ -156,6 +156,11 @@ static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 		ADD(" max_iterations %d", p->max_iterations);
 	if (p->kind == PAT_SPIRAL1)
 		ADD(" arms %d", p->arms);
+	if (p->image)
+		ADD(" file \"%s\" %dx%d map_type %d interpolate %d%s",
+		    p->image->name, p->image->width, p->image->height,
+		    p->image->map_type, p->image->interpolate,
+		    p->image->once ? " once" : "");
 	if (p->kind == PAT_CRACKLE)
 		ADD(" form %s metric %s offset %s%s", v3s(p->crackle_form),
 		    f1(p->crackle_metric), f1(p->crackle_offset),
