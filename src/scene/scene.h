@@ -199,7 +199,7 @@ struct sc_photons {
 enum sc_object_kind {
 	OBJ_SPHERE, OBJ_BOX, OBJ_PLANE, OBJ_CYLINDER, OBJ_CONE, OBJ_DISC,
 	OBJ_TORUS, OBJ_TRIANGLE, OBJ_POLYGON, OBJ_MESH, OBJ_PRISM, OBJ_LATHE,
-	OBJ_SOR, OBJ_POLY, OBJ_SUPERELLIPSOID,
+	OBJ_SOR, OBJ_POLY, OBJ_SUPERELLIPSOID, OBJ_HEIGHT_FIELD,
 	OBJ_UNION, OBJ_MERGE, OBJ_INTERSECTION, OBJ_DIFFERENCE,
 };
 
@@ -256,6 +256,13 @@ struct sc_object {
 		struct { int order; cs_real *coef; } poly;
 		/* (|x|^(2/e) + |y|^(2/e))^(e/n) + |z|^(2/n) = 1 */
 		struct { cs_real e, n; } superellipsoid;
+		/* height_field: heights in 0..1 of a grid of width x height
+		 * points over the unit square of x-z, point (i, j) at
+		 * x = i / (width - 1), z = j / (height - 1), heights[j *
+		 * width + i] (geom/height_field.c); the image as written */
+		struct { const char *name, *format; int width, height;
+			 const float *heights; cs_real water_level;
+			 bool smooth, gray16; } height_field;
 		struct { struct sc_object **children; size_t nchildren; } csg;
 	} u;
 	/* Object space -> WORLD, for every object including CSG children:
