@@ -30,6 +30,8 @@
 #define HF_BLOCK 8
 /* A hair of the unit box's size, against rounding at the box's walls. */
 #define HF_PAD 1e-9
+/* How near a cell's edge (in the unit square) a ray tries the neighbour. */
+#define HF_NEAR 1e-9
 
 struct hf_data {
 	const float *h;		/* (nx + 1) * (nz + 1) heights */
@@ -340,7 +342,7 @@ static void triangle(const struct hf_data *d, int i, int j, int tri,
 	c[2] = tri ? vertex(d, i + 1, j + 1) : vertex(d, i + 1, j);
 }
 
-/* Both triangles of cell (i, j) against the ray in (tmin, tmax). */
+/* Both triangles of cell (i, j) against the ray in (tmin, best->t). */
 static bool hit_cell(const struct hf_data *d, const struct geom_ray *r,
 		     int i, int j, struct cell_hit *best)
 {
@@ -349,9 +351,8 @@ static bool hit_cell(const struct hf_data *d, const struct geom_ray *r,
 		struct vec3 c[3];
 		triangle(d, i, j, tri, c);
 		cs_real t, u, v;
-		cs_real tmax = found ? best->t : r->tmax;
 		if (!geom_facet_watertight(r->org, r->dir, c[0], c[1], c[2],
-					   r->tmin, tmax, &t, &u, &v))
+					   r->tmin, best->t, &t, &u, &v))
 			continue;
 		if (d->water > 0 && r->org.y + t * r->dir.y < d->water)
 			continue;
@@ -378,7 +379,33 @@ static cs_real cell_min(const struct hf_data *d, int i, int j, cs_real *hi)
 	return fmin(fmin(a, b), fmin(c, e));
 }
 
-/* The cells of block (bi, bj) the ray crosses in [t0, t1], in order. */
+/* Cell (i, j), and the cells across an edge that the ray's stretch over
+ * [ta, tb] comes within HF_NEAR of: where the walk's arithmetic and the
+ * triangle test's round differently, the hit may be the neighbour's. */
+static bool test_cells(const struct hf_data *d, const struct geom_ray *r,
+		       int i, int j, cs_real ta, cs_real tb,
+		       struct cell_hit *best)
+{
+	cs_real xa = r->org.x + ta * r->dir.x, xb = r->org.x + tb * r->dir.x;
+	cs_real za = r->org.z + ta * r->dir.z, zb = r->org.z + tb * r->dir.z;
+	int i0 = fmin(xa, xb) < (cs_real)i / d->nx + HF_NEAR ? i - 1 : i;
+	int i1 = fmax(xa, xb) > (cs_real)(i + 1) / d->nx - HF_NEAR ? i + 1 : i;
+	int j0 = fmin(za, zb) < (cs_real)j / d->nz + HF_NEAR ? j - 1 : j;
+	int j1 = fmax(za, zb) > (cs_real)(j + 1) / d->nz - HF_NEAR ? j + 1 : j;
+	bool found = false;
+	for (int cj = j0 < 0 ? 0 : j0; cj <= j1 && cj < d->nz; cj++)
+		for (int ci = i0 < 0 ? 0 : i0; ci <= i1 && ci < d->nx; ci++) {
+			cs_real hi, lo = cell_min(d, ci, cj, &hi);
+			bool own = ci == i && cj == j;
+			if ((!own || meets(r, ta, tb, lo, hi)) &&
+			    hit_cell(d, r, ci, cj, best))
+				found = true;
+		}
+	return found;
+}
+
+/* The cells of block (bi, bj) the ray crosses in [t0, t1], in order,
+ * until one holds a hit before the next begins. */
 static bool walk_block(const struct hf_data *d, const struct geom_ray *r,
 		       int bi, int bj, cs_real t0, cs_real t1,
 		       struct cell_hit *best)
@@ -394,21 +421,22 @@ static bool walk_block(const struct hf_data *d, const struct geom_ray *r,
 	walk_start(&wx, r->org.x, r->dir.x, t0, d->nx, i_lo, i_hi);
 	walk_start(&wz, r->org.z, r->dir.z, t0, d->nz, j_lo, j_hi);
 	cs_real t = t0;
+	bool found = false;
 	for (;;) {
 		cs_real t_exit = fmin(fmin(wx.t_next, wz.t_next), t1);
-		cs_real hi, lo = cell_min(d, wx.cell, wz.cell, &hi);
-		if (meets(r, t, t_exit, lo, hi) &&
-		    hit_cell(d, r, wx.cell, wz.cell, best))
+		if (test_cells(d, r, wx.cell, wz.cell, t, t_exit, best))
+			found = true;
+		if (found && best->t <= t_exit)
 			return true;
 		if (t_exit >= t1)
-			return false;
+			return found;
 		t = t_exit;
 		struct walk_axis *w = wx.t_next < wz.t_next ? &wx : &wz;
 		w->cell += w->step;
 		w->t_next += w->t_delta;
 		if (wx.cell < i_lo || wx.cell > i_hi || wz.cell < j_lo ||
 		    wz.cell > j_hi)
-			return false;
+			return found;
 	}
 }
 
@@ -424,20 +452,24 @@ static bool hf_hit(const struct hf_data *d, const struct geom_ray *r,
 	walk_start(&bz, r->org.z * d->nz / (d->bz * HF_BLOCK), r->dir.z *
 		   d->nz / (d->bz * HF_BLOCK), t0, d->bz, 0, d->bz - 1);
 	cs_real t = t0;
+	bool found = false;
+	best->t = r->tmax;
 	for (;;) {
 		cs_real t_exit = fmin(fmin(bx.t_next, bz.t_next), t1);
 		size_t k = (size_t)bz.cell * (size_t)d->bx + (size_t)bx.cell;
 		if (meets(r, t, t_exit, d->bmin[k], d->bmax[k]) &&
 		    walk_block(d, r, bx.cell, bz.cell, t, t_exit, best))
+			found = true;
+		if (found && best->t <= t_exit)
 			return true;
 		if (t_exit >= t1)
-			return false;
+			return found;
 		t = t_exit;
 		struct walk_axis *w = bx.t_next < bz.t_next ? &bx : &bz;
 		w->cell += w->step;
 		w->t_next += w->t_delta;
 		if (w->cell < 0 || w->cell >= w->n)
-			return false;
+			return found;
 	}
 }
 
@@ -445,7 +477,7 @@ static bool hf_intersect(const struct shape *s, const struct geom_ray *r,
 			 struct geom_hit *h)
 {
 	const struct hf_data *d = data(s);
-	struct cell_hit c;
+	struct cell_hit c = { 0, 0, 0, 0, 0, 0 };
 	if (!hf_hit(d, r, &c))
 		return false;
 	struct vec3 v[3];

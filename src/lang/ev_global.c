@@ -155,6 +155,15 @@ static void max_intersections(struct cursor *c, const struct item *it,
 	cur_float(c, "max_intersections: a number expected");
 }
 
+/* POV-Ray's switch to writing height fields as 16-bit gray images */
+static void hf_gray_16(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)obj;
+	cur_opt_bool(c);
+	ev_warning(c->E, it->span, "'hf_gray_16' has no effect: cscene writes "
+		   "colour images");
+}
+
 static const struct sch_param global_rows[] = {
 	{ KW_ASSUMED_GAMMA, SCH_FLOAT, GLO(assumed_gamma), .dflt = "1",
 	  .pov = "Assumed_Gamma" },
@@ -173,6 +182,8 @@ static const struct sch_param global_rows[] = {
 	  .after = ev_number_of_waves, .dflt = "10", .pov = "Number_Of_Waves" },
 	{ KW_NOISE_GENERATOR, SCH_CUSTOM, SCH_NO_FIELD,
 	  .after = ev_noise_generator, .dflt = "2", .pov = "Noise_generator" },
+	{ KW_HF_GRAY_16, SCH_CUSTOM, SCH_NO_FIELD, .after = hf_gray_16,
+	  .dflt = "ignored", .pov = "HF_Gray_16" },
 	{ KW_CAUSTICS, SCH_BLOCK, SCH_NO_FIELD, .after = caustics_block },
 	{ KW_PHOTONS, SCH_BLOCK, SCH_NO_FIELD, .after = photons_block,
 	  .pov = "Photons" },
