@@ -32,9 +32,7 @@ static bool is_other_format(enum kw k)
 	       k == KW_HDR || k == KW_FUNCTION;
 }
 
-/* name next to the scene file that names it, else as include files are
- * found; a malloc'd path or NULL. */
-static char *find_image(struct ev *E, const char *name, struct cs_span at)
+char *ev_find_beside(struct ev *E, const char *name, struct cs_span at)
 {
 	const char *from = at.src ? at.src->path : NULL;
 	const char *slash = from ? strrchr(from, '/') : NULL;
@@ -53,7 +51,7 @@ static char *find_image(struct ev *E, const char *name, struct cs_span at)
 const char *ev_image_path(struct ev *E, const struct item *it,
 			  const char *what, const char *name)
 {
-	char *path = find_image(E, name, it->span);
+	char *path = ev_find_beside(E, name, it->span);
 	if (!path)
 		ev_error_item(E, it, "%s: cannot find the image '%s'", what, name);
 	if (!ev_may_read(E, path)) {

@@ -20,6 +20,9 @@ const struct sc_image *ev_image(struct ev *E, const struct item *blk,
  * format keyword as written (in perm or static).  Errors at the name. */
 void ev_image_file(struct cursor *c, struct picture *p, const char **name,
 		   const char **format);
+/* name in the current directory, else beside the scene file whose span
+ * at names it, else on the include path; a malloc'd path or NULL. */
+char *ev_find_beside(struct ev *E, const char *name, struct cs_span at);
 /* The path of image file name, named by item it, readable under the
  * scene's access rules (an error there otherwise), in perm. */
 const char *ev_image_path(struct ev *E, const struct item *it,

@@ -18,6 +18,7 @@
 #include <string.h>
 
 #include "lang/ev.h"
+#include "lang/ev_image.h"
 #include "lang/schema.h"
 #include "scene/kind.h"
 
@@ -439,7 +440,7 @@ static const char *read_file(struct sc_reader *r, const char *name,
 {
 	struct cursor *c = cursor_of(r);
 	const struct item *it = &c->l->v[c->i - 1];
-	char *path = eval_find_file(c->E->opt, name);
+	char *path = ev_find_beside(c->E, name, it->span);
 	if (!path)
 		ev_error_item(c->E, it, "%s: cannot find %s '%s'", c->what,
 			      what, name);

@@ -6,22 +6,34 @@
 # mrse 2.1 against the image without it, so a caustic 0.1 % too bright
 # or dim fails, as does one pixel off by 10 % (acne, a leak, a missed
 # re-entry).  The light pass's power sent must scale as S^2 (its units
-# carry D^2 d_omega) to the 6 digits --stats prints.
+# carry D^2 d_omega) to the 6 digits --stats prints.  The same for the
+# kinds of their own scenes: a glass height field (hf_scale.csc).
 . "$(dirname "$0")/../stress/lib.bash"
 size=(-W 64 -H 48 --no-aa)
-render one.exr scale.csc "${size[@]}"
-render none.exr scale.csc "${size[@]}" -D NoCaustics=1
-"$IMGDIFF" --metric mrse --tol 0.5 "$TEST_TMP/none.exr" "$TEST_TMP/one.exr" >/dev/null 2>&1 &&
-	fail "the caustic is missing from scale.csc: the test would prove nothing"
-p1=$(light_power one.exr "power sent")
-is_finite "$p1" || fail "power sent at scale 1 is '$p1'"
-for s in 1e-4 1e-2 1e3 1e5; do
-	render "s$s.exr" scale.csc "${size[@]}" -D S="$s"
-	same "s$s.exr" one.exr mrse 1e-6
-	same "s$s.exr" one.exr maxabs 1e-3
-	p=$(light_power "s$s.exr" "power sent")
-	awk -v p="$p" -v p1="$p1" -v s="$s" 'BEGIN {
-		r = p / (p1 * s * s); exit !(r > 1 - 1e-5 && r < 1 + 1e-5) }' ||
-		fail "scale $s: power sent $p, expected $p1 * $s^2"
-done
+# sweep SCENE MRSE MAXABS: the sweep above over one scene
+sweep() {
+	local scene=$1 p1 p s
+	render one.exr "$scene" "${size[@]}"
+	render none.exr "$scene" "${size[@]}" -D NoCaustics=1
+	"$IMGDIFF" --metric mrse --tol 0.5 "$TEST_TMP/none.exr" "$TEST_TMP/one.exr" >/dev/null 2>&1 &&
+		fail "the caustic is missing from $scene: the test would prove nothing"
+	p1=$(light_power one.exr "power sent")
+	is_finite "$p1" || fail "$scene: power sent at scale 1 is '$p1'"
+	for s in 1e-4 1e-2 1e3 1e5; do
+		render "s$s.exr" "$scene" "${size[@]}" -D S="$s"
+		same "s$s.exr" one.exr mrse "$2"
+		same "s$s.exr" one.exr maxabs "$3"
+		p=$(light_power "s$s.exr" "power sent")
+		awk -v p="$p" -v p1="$p1" -v s="$s" 'BEGIN {
+			r = p / (p1 * s * s); exit !(r > 1 - 1e-5 && r < 1 + 1e-5) }' ||
+			fail "$scene scale $s: power sent $p, expected $p1 * $s^2"
+	done
+}
+sweep scale.csc 1e-6 1e-3
+# A glass height field (hf_scale.csc: a smooth dome cut by a box): rays
+# inside it reflect many times off facets whose shading normals jump
+# where a rounding moves a hit across an edge, so a few pixels of the
+# caustic differ by scale (measured mrse <= 5.6e-6, maxabs <= 0.021;
+# without the caustic mrse is above 0.5).
+sweep hf_scale.csc 2e-5 0.05
 exit 0
