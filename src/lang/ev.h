@@ -380,6 +380,8 @@ bool ev_object_bounds(const struct ev_object *o, struct aabb *out);
 /* The parameters of the kinds whose blocks stream their entries, which
  * the evaluator reads itself (sc_kind.read NULL: ev_mesh.c), spelt k. */
 void ev_stream_kind_params(struct cursor *c, struct ev_object *o, enum kw k);
+/* blob's components and threshold (ev_blob.c), for ev_stream_kind_params. */
+void ev_blob_params(struct cursor *c, struct ev_object *o);
 /* Streamed blocks (ev_mesh.c): whether a block of keyword k opened here
  * streams its items; then ev_stream_new makes its stream (in keep) for
  * the block's item blk.  Every other block's body runs between

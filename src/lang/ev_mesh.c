@@ -864,8 +864,10 @@ static void ev_mesh2_params(struct cursor *c, struct ev_object *o)
 
 void ev_stream_kind_params(struct cursor *c, struct ev_object *o, enum kw k)
 {
-	assert(k == KW_MESH || k == KW_MESH2);
-	if (k == KW_MESH)
+	assert(k == KW_MESH || k == KW_MESH2 || k == KW_BLOB);
+	if (k == KW_BLOB)
+		ev_blob_params(c, o);
+	else if (k == KW_MESH)
 		ev_mesh_params(c, o);
 	else
 		ev_mesh2_params(c, o);

@@ -199,7 +199,7 @@ struct sc_photons {
 enum sc_object_kind {
 	OBJ_SPHERE, OBJ_BOX, OBJ_PLANE, OBJ_CYLINDER, OBJ_CONE, OBJ_DISC,
 	OBJ_TORUS, OBJ_TRIANGLE, OBJ_POLYGON, OBJ_MESH, OBJ_PRISM, OBJ_LATHE,
-	OBJ_SOR, OBJ_POLY, OBJ_SUPERELLIPSOID, OBJ_HEIGHT_FIELD,
+	OBJ_SOR, OBJ_POLY, OBJ_SUPERELLIPSOID, OBJ_HEIGHT_FIELD, OBJ_BLOB,
 	OBJ_UNION, OBJ_MERGE, OBJ_INTERSECTION, OBJ_DIFFERENCE,
 };
 
@@ -221,6 +221,17 @@ struct sc_mesh {
 	int32_t *face_texture;		/* -1: the object's texture; NULL: all -1 */
 	bool has_inside_vector;		/* inside_vector given: mesh is a solid */
 	struct vec3 inside_vector;
+};
+
+/* A blob's component (geom/blob.c): strength * (1 - r^2 / radius^2)^2
+ * within radius of its centre, or of its axis from a to b (a cylinder,
+ * with hemispheres on its ends), r measured in its own space. */
+struct sc_blob_component {
+	bool cylinder;
+	struct vec3 a, b;		/* the centre is a */
+	cs_real radius, strength;
+	struct xform xf;		/* its own space -> the blob's */
+	int texture;			/* in the blob's textures, or -1 */
 };
 
 struct sc_object {
@@ -263,6 +274,10 @@ struct sc_object {
 		struct { const char *name, *format; int width, height;
 			 const float *heights; cs_real water_level;
 			 bool smooth, gray16; } height_field;
+		/* blob: the surface where the components' sum is threshold */
+		struct { struct sc_blob_component *c; size_t n;
+			 cs_real threshold; struct sc_texture **textures;
+			 size_t ntextures; } blob;
 		struct { struct sc_object **children; size_t nchildren; } csg;
 	} u;
 	/* Object space -> WORLD, for every object including CSG children:
