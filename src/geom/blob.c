@@ -465,7 +465,7 @@ static const struct sc_texture *blob_face_texture(const struct shape *s,
 	const struct blob_data *d = data(s);
 	assert(f < d->ncomp);
 	int t = d->comp[f].texture;
-	return t >= 0 ? d->textures[t] : NULL;
+	return t >= 0 ? d->textures[t] : s->obj->texture;
 }
 
 static bool blob_inside(const struct shape *s, struct vec3 p)

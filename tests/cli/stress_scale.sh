@@ -10,17 +10,18 @@
 # kinds of their own scenes: a glass height field (hf_scale.csc).
 . "$(dirname "$0")/../stress/lib.bash"
 size=(-W 64 -H 48 --no-aa)
-# sweep SCENE MRSE MAXABS: the sweep above over one scene
+# sweep SCENE MRSE MAXABS [DEFINES]: the sweep above over one scene
 sweep() {
 	local scene=$1 p1 p s
-	render one.exr "$scene" "${size[@]}"
-	render none.exr "$scene" "${size[@]}" -D NoCaustics=1
+	local -a defs=("${@:4}")
+	render one.exr "$scene" "${size[@]}" "${defs[@]}"
+	render none.exr "$scene" "${size[@]}" -D NoCaustics=1 "${defs[@]}"
 	"$IMGDIFF" --metric mrse --tol 0.5 "$TEST_TMP/none.exr" "$TEST_TMP/one.exr" >/dev/null 2>&1 &&
 		fail "the caustic is missing from $scene: the test would prove nothing"
 	p1=$(light_power one.exr "power sent")
 	is_finite "$p1" || fail "$scene: power sent at scale 1 is '$p1'"
 	for s in 1e-4 1e-2 1e3 1e5; do
-		render "s$s.exr" "$scene" "${size[@]}" -D S="$s"
+		render "s$s.exr" "$scene" "${size[@]}" -D S="$s" "${defs[@]}"
 		same "s$s.exr" one.exr mrse "$2"
 		same "s$s.exr" one.exr maxabs "$3"
 		p=$(light_power "s$s.exr" "power sent")
@@ -30,6 +31,12 @@ sweep() {
 	done
 }
 sweep scale.csc 1e-6 1e-3
+cp "$TEST_TMP/one.exr" "$TEST_TMP/sphere.exr"
+# The sphere as a one-component glass blob: the same image, caustic
+# included, at every scale (the blob's exact quartic roots; measured:
+# mrse 5e-17 against the sphere, 3e-8 and maxabs 6e-4 at scale 1e5)
+sweep scale.csc 1e-6 1e-3 -D Blob=1
+same one.exr sphere.exr mrse 1e-6
 # A glass height field (hf_scale.csc: a smooth dome cut by a box): rays
 # inside it reflect many times off facets whose shading normals jump
 # where a rounding moves a hit across an edge, so a few pixels of the

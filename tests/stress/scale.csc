@@ -1,5 +1,6 @@
 // The scale sweep's scene: a glass sphere on a checkered floor under a
-// point light, and the caustic the sphere focuses on the floor.  Every
+// point light, and the caustic the sphere focuses on the floor; with
+// -D Blob=1 the sphere is a blob of one component.  Every
 // length is multiplied by S (-D S=...): the camera, the light, the
 // objects and the checker.  The light has no fade, so its irradiance
 // does not depend on distance and the image must not depend on S.
@@ -14,7 +15,15 @@ light_source { <-3, 5, 3>*S color rgb 1 }
 plane { y, 0
   pigment { checker color rgb 0.9 color rgb 0.4 scale 0.5*S }
   finish { ambient 0 diffuse 0.7 } }
-sphere { <0, 1, 0>*S, S
-  pigment { color rgbf <1, 1, 1, 1> }
-  finish { ambient 0 diffuse 0 phong 0.5 reflection { 0, 1 fresnel on } }
+#declare Glass = material {
+  texture {
+    pigment { color rgbf <1, 1, 1, 1> }
+    finish { ambient 0 diffuse 0 phong 0.5 reflection { 0, 1 fresnel on } } }
   interior { ior 1.5 } }
+#ifdef (Blob)
+// the same sphere as a blob: (1 - r^2 / 2)^2 = 0.25 at r = 1
+blob { threshold 0.25 sphere { 0, sqrt(2), 1 } scale S translate <0, 1, 0>*S
+  material { Glass } }
+#else
+sphere { <0, 1, 0>*S, S material { Glass } }
+#end
