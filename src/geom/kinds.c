@@ -18,7 +18,8 @@
 	X(triangle) X(smooth_triangle) X(polygon) X(mesh) X(mesh2) \
 	X(prism) X(lathe) X(sor) \
 	X(poly) X(cubic) X(quartic) X(quadric) X(text) \
-	X(superellipsoid) X(height_field) X(blob)
+	X(superellipsoid) X(height_field) X(blob) \
+	X(bicubic_patch)
 
 /* each defined in its own file, and named only here */
 #define DECLARE(name) extern const struct sc_kind name##_kind;
