@@ -3,9 +3,11 @@
  * encodes the film's linear values with the exact sRGB curve to 8 or 16
  * bits RGBA and marks the file with an sRGB chunk (and the matching gAMA and
  * cHRM for older readers).  Reading accepts whatever libpng can expand to
- * RGB(A) and decodes it back to linear, assuming sRGB.  libpng reports errors
- * by longjmp, so each setjmp sits in a function of its own that touches no
- * local after the jump.
+ * RGB(A) and decodes it back to linear, assuming sRGB; reading a picture
+ * (image/picture.h, a scene's image) keeps the samples as stored, the
+ * palette and indices of a palette image, and the file's sRGB or gAMA
+ * chunk.  libpng reports errors by longjmp, so each setjmp sits in a
+ * function of its own that touches no local after the jump.
  */
 #include "cscene.h"
 
