@@ -129,7 +129,10 @@ static void hf_read(struct sc_reader *r, struct sc_object *o)
 		r->error_at(r, name_at, "height_field: the image '%s' has fewer "
 			    "than 2 pixels on a side", name);
 	}
-	o->u.height_field.name = name;
+	/* kept in the scene arena: the string may live in the parse arena */
+	char *kept = r->alloc(r, strlen(name) + 1);
+	strcpy(kept, name);
+	o->u.height_field.name = kept;
 	o->u.height_field.format = format ? format : formats[f];
 	o->u.height_field.width = p.width;
 	o->u.height_field.height = p.height;

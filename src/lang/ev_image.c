@@ -86,7 +86,9 @@ void ev_image_file(struct cursor *c, struct picture *p, const char **name,
 		*format = kw_name(it->kw);
 		c->i++;
 	}
-	*name = cur_string(c, "the image file's name expected");
+	/* kept in perm: the string may live in the parse arena */
+	*name = arena_strdup(E->perm, cur_string(c, "the image file's name "
+						 "expected"));
 	const struct item *at = &c->l->v[c->i - 1];
 	if (f == PIC_UNKNOWN) {
 		f = picture_format_of_path(*name);
