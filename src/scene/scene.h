@@ -54,6 +54,38 @@ enum sc_pattern_kind {
 	PAT_AVERAGE,		/* the blend entries averaged by their values */
 	PAT_PIGMENT_PATTERN,	/* a pigment's grey (pattern_map.c) */
 	PAT_FUNCTION,		/* a user function's value (pattern_fn.c) */
+	/* images (pattern_image.c): image_map's colours in a pigment,
+	 * bump_map's slopes in a normal; image_pattern's values */
+	PAT_IMAGE_MAP, PAT_IMAGE_PATTERN,
+};
+
+/* An image as image_map, bump_map and image_pattern read it, with its
+ * block's modifiers (render/pattern_image.c), in the scene arena. */
+struct sc_image {
+	const char *name;	/* the file as written, for dump and export */
+	const char *format;	/* its format keyword ("png") */
+	int width, height;
+	/* width * height RGBA, row 0 at the top: colour, as an image_map
+	 * shows it (decoded by the gamma); raw, as the file stores it
+	 * (bump_map's and image_pattern's values) */
+	const float *colour, *raw;
+	const uint8_t *index;	/* palette images: each pixel's index */
+	int npalette;
+	/* filter and transmit per palette index (filter N, v; transmit
+	 * from the palette's alpha), and of every pixel (filter all) */
+	float *filter, *transmit;
+	cs_real filter_all, transmit_all;
+	bool has_filter_all, has_transmit_all;
+	bool alpha;		/* the file has alpha: transmit 1 - alpha */
+	int map_type;		/* 0 planar, 1 spherical, 2 cylindrical, 5 torus */
+	int interpolate;	/* 0 none, 2 bilinear, 4 normalised distance */
+	bool once;
+	cs_real gamma;		/* as written; 0: the file's */
+	bool premultiplied;
+	/* bump_map and image_pattern: the palette index (use_index, the
+	 * default for palette images), the colour's gray, or alpha */
+	enum { IMG_USE_DEFAULT, IMG_USE_INDEX, IMG_USE_COLOUR,
+	       IMG_USE_ALPHA } use;
 };
 
 struct sc_map_entry {		/* colour_map / normal_map entry */
@@ -120,6 +152,7 @@ struct sc_pattern {
 	cs_real crackle_metric;		/* default 2 */
 	cs_real crackle_offset;		/* default 0 */
 	bool crackle_solid;
+	const struct sc_image *image;	/* PAT_IMAGE_MAP, PAT_IMAGE_PATTERN */
 	struct sc_cosine_wave *waves;	/* PAT_COSINE_WAVES */
 	size_t nwaves;
 	/* a pigment_map, normal_map or texture_map, sorted by value, or a
@@ -207,7 +240,8 @@ struct sc_photons {
 enum sc_object_kind {
 	OBJ_SPHERE, OBJ_BOX, OBJ_PLANE, OBJ_CYLINDER, OBJ_CONE, OBJ_DISC,
 	OBJ_TORUS, OBJ_TRIANGLE, OBJ_POLYGON, OBJ_MESH, OBJ_PRISM, OBJ_LATHE,
-	OBJ_SOR, OBJ_POLY, OBJ_SUPERELLIPSOID, OBJ_ISOSURFACE,
+	OBJ_SOR, OBJ_POLY, OBJ_SUPERELLIPSOID, OBJ_ISOSURFACE, OBJ_HEIGHT_FIELD,
+	OBJ_BLOB,
 	OBJ_UNION, OBJ_MERGE, OBJ_INTERSECTION, OBJ_DIFFERENCE,
 };
 
@@ -229,6 +263,17 @@ struct sc_mesh {
 	int32_t *face_texture;		/* -1: the object's texture; NULL: all -1 */
 	bool has_inside_vector;		/* inside_vector given: mesh is a solid */
 	struct vec3 inside_vector;
+};
+
+/* A blob's component (geom/blob.c): strength * (1 - r^2 / radius^2)^2
+ * within radius of its centre, or of its axis from a to b (a cylinder,
+ * with hemispheres on its ends), r measured in its own space. */
+struct sc_blob_component {
+	bool cylinder;
+	struct vec3 a, b;		/* the centre is a */
+	cs_real radius, strength;
+	struct xform xf;		/* its own space -> the blob's */
+	int texture;			/* in the blob's textures, or -1 */
 };
 
 struct sc_object {
@@ -272,6 +317,17 @@ struct sc_object {
 			 cs_real threshold, accuracy, max_gradient;
 			 int max_trace; bool all_intersections;
 			 bool evaluate; cs_real eval[3]; } iso;
+		/* height_field: heights in 0..1 of a grid of width x height
+		 * points over the unit square of x-z, point (i, j) at
+		 * x = i / (width - 1), z = j / (height - 1), heights[j *
+		 * width + i] (geom/height_field.c); the image as written */
+		struct { const char *name, *format; int width, height;
+			 const float *heights; cs_real water_level;
+			 bool smooth, gray16; } height_field;
+		/* blob: the surface where the components' sum is threshold */
+		struct { struct sc_blob_component *c; size_t n;
+			 cs_real threshold; struct sc_texture **textures;
+			 size_t ntextures; } blob;
 		struct { struct sc_object **children; size_t nchildren; } csg;
 	} u;
 	/* Object space -> WORLD, for every object including CSG children:
