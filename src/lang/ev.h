@@ -336,6 +336,20 @@ void ev_texture_check_layers(struct ev *E, struct cs_span at,
 bool ev_texture_is_opaque(const struct sc_texture *t);
 void ev_default(struct ev *E, const struct item *blk);
 
+/* ----------------------------------------------- media (ev_media.c) */
+struct sc_media *ev_media(struct ev *E, const struct item *blk);
+struct sc_pigment *ev_density(struct ev *E, const struct item *blk);
+/* interior { media { } }: a row's hook, obj the sc_interior */
+void ev_interior_media(struct cursor *c, const struct item *it, void *obj);
+/* media { } at the top level: the atmosphere's */
+void ev_atmosphere_media(struct ev *E, const struct item *blk);
+/* in, or a copy whose media are moved by world (an object's transform) */
+struct sc_interior *ev_interior_placed(struct ev *E, struct sc_interior *in,
+				       const struct xform *world);
+/* One item of a pigment block (ev_texture.c), for density { } */
+void ev_pigment_item(struct cursor *c, const struct item *it,
+		     struct sc_pigment *p);
+
 /* ------------------------------------ interiors, glass (ev_interior.c) */
 struct sc_interior *ev_interior(struct ev *E, const struct item *blk,
 				const struct sc_interior *base);

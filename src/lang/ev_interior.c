@@ -266,6 +266,8 @@ static const struct sch_param interior_rows[] = {
 	  .pov = "Attenuation" },
 	{ KW_CAUSTICS, SCH_FLOAT, INTERIOR(caustics), .dflt = "0",
 	  .pov = "Faked Caustics" },
+	{ KW_MEDIA, SCH_BLOCK, SCH_NO_FIELD, .after = ev_interior_media,
+	  .pov = "Media" },
 	{ KW_GLASS, SCH_CUSTOM, SCH_NO_FIELD, .after = glass_keyword },
 	{ KW_GLASS, SCH_BLOCK, SCH_NO_FIELD, .after = glass_block },
 };

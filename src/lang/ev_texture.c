@@ -570,6 +570,12 @@ static void pigment_item(struct cursor *c, const struct item *it,
 	}
 }
 
+void ev_pigment_item(struct cursor *c, const struct item *it,
+		     struct sc_pigment *p)
+{
+	pigment_item(c, it, p);
+}
+
 /* The first item may name a value of the block's own type to start from. */
 static const void *leading_value(struct cursor *c, enum value_type t)
 {

@@ -168,6 +168,9 @@ static void top_level_block(struct ev *E, const struct item *it)
 	case KW_FOG:
 		ev_fog(E, it);
 		return;
+	case KW_MEDIA:
+		ev_atmosphere_media(E, it);
+		return;
 	case KW_GLASS:
 		ev_glass_block(E, it);
 		return;
@@ -219,6 +222,10 @@ struct value ev_block_value(struct ev *E, const struct item *blk)
 	case KW_COLOR_MAP:
 	case KW_COLOUR_MAP:
 		return value_ptr(VT_COLOUR_MAP, ev_colour_map(E, blk));
+	case KW_MEDIA:
+		return value_ptr(VT_MEDIA, ev_media(E, blk));
+	case KW_DENSITY:
+		return value_ptr(VT_DENSITY, ev_density(E, blk));
 	case KW_TRANSFORM: {
 		struct xform *xf = ARENA_NEW(E->perm, struct xform);
 		*xf = ev_transform_block(E, blk);

@@ -69,6 +69,8 @@ const char *value_type_name(const struct value *v)
 	case VT_GLASS: return "glass";
 	case VT_TRANSFORM: return "transform";
 	case VT_COLOUR_MAP: return "colour_map";
+	case VT_MEDIA: return "media";
+	case VT_DENSITY: return "density";
 	case VT_UNSUPPORTED: return "unsupported block";
 	}
 	return "value";

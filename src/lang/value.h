@@ -21,7 +21,7 @@ enum value_type {
 	VT_FLOAT, VT_VECTOR, VT_STRING, VT_ARRAY,
 	VT_OBJECT, VT_TEXTURE, VT_PIGMENT, VT_FINISH, VT_NORMAL,
 	VT_INTERIOR, VT_MATERIAL, VT_CAMERA, VT_LIGHT, VT_GLASS,
-	VT_TRANSFORM, VT_COLOUR_MAP,
+	VT_TRANSFORM, VT_COLOUR_MAP, VT_MEDIA, VT_DENSITY,
 	/* a block of a kind cscene lacks (function { }, spline { } ...),
 	 * declared so that an include file defining one still runs; using
 	 * it is the error.  u.p: its AST_BLOCK node */

@@ -23,6 +23,7 @@
 
 #include "base/alloc.h"
 #include "render/fog.h"
+#include "render/media.h"
 #include "render/pattern.h"
 #include "render/shade.h"
 #include "render/sky.h"
@@ -246,22 +247,35 @@ static struct col3 filtered_shadow(const struct tracer *t, struct ray *q,
 	return vis;
 }
 
-/* The part of light l's light from (dir, dist) that reaches s. */
-static struct col3 shadow_ray(struct tracer *t, cs_real lambda_nm,
-			      const struct surface *s, const struct light *l,
-			      struct vec3 dir, cs_real dist)
+/* The part of light l's light from (dir, dist) that reaches org; media
+ * dim it for lights with media_attenuation. */
+static struct col3 shadow_from(struct tracer *t, struct vec3 org,
+			       cs_real lambda_nm, const struct light *l,
+			       struct vec3 dir, cs_real dist)
 {
 	t->count.shadow++;
 	/* in front of a parallel light's plane nothing can be in the way */
 	if (!(dist > 0))
 		return col3_splat(1);
-	struct ray q = {
-		world_hit_origin(s->hit, dir), dir, 0,
-		dist * SHADOW_SHORTEN, lambda_nm
-	};
+	struct ray q = { org, dir, 0, dist * SHADOW_SHORTEN, lambda_nm };
+	struct col3 vis;
 	if (!t->ts->transparent_shadows)
-		return world_occluded(t->ts->world, &q) ? black : col3_splat(1);
-	return filtered_shadow(t, &q, l->sc);
+		vis = world_occluded(t->ts->world, &q) ? black : col3_splat(1);
+	else
+		vis = filtered_shadow(t, &q, l->sc);
+	if (t->ts->has_media && l->sc->media_attenuation &&
+	    !col3_is_black(vis, 0))
+		vis = col3_mul(vis, media_shadow(t->ts->world, t->ts->scene, org,
+						 dir, dist, lambda_nm));
+	return vis;
+}
+
+static struct col3 shadow_ray(struct tracer *t, cs_real lambda_nm,
+			      const struct surface *s, const struct light *l,
+			      struct vec3 dir, cs_real dist)
+{
+	return shadow_from(t, world_hit_origin(s->hit, dir), lambda_nm, l,
+			   dir, dist);
 }
 
 /* An area light's grid, shared by the recursion of area_subset. */
@@ -717,6 +731,39 @@ static struct col3 through_fog(const struct sc_scene *s, const struct ray *r,
 	return col3_add(sum, col3_mul(att, c));
 }
 
+/* media.h's light at p in a medium: the light's centre, attenuated and
+ * shadowed as for a surface. */
+static struct col3 media_light(void *ctx, const struct light *l, struct vec3 p,
+			       cs_real lambda_nm, struct vec3 *to_light)
+{
+	struct tracer *t = ctx;
+	cs_real dist;
+	light_toward(l, v3(0, 0, 0), p, to_light, &dist);
+	struct ray mode = { p, *to_light, 0, 0, lambda_nm };
+	struct col3 lc = col3_scale(rgbft_in_mode(&mode, l->sc->colour),
+				    light_attenuation(l, p, *to_light, dist));
+	if (col3_is_black(lc, LIGHT_EPSILON) || l->sc->shadowless)
+		return lc;
+	return col3_mul(lc, shadow_from(t, p, lambda_nm, l, *to_light, dist));
+}
+
+/* The media of the ray's interiors (or the atmosphere's) between its
+ * origin and dist along it, over c. */
+static struct col3 through_media(struct tracer *t, const struct ray *r,
+				 const struct trace_media *m, struct col3 c,
+				 cs_real dist)
+{
+	struct media_set ms;
+	media_gather(t->ts->scene, m->in, m->n, &ms);
+	if (ms.n == 0)
+		return c;
+	cs_real len = v3_length(r->dir);
+	struct media_lights L = { media_light, t, t->ts->lights,
+				  t->ts->nlights };
+	return media_along(&ms, r->org, v3_scale(r->dir, 1 / len), dist * len,
+			   r->lambda_nm, &L, t->smp, c);
+}
+
 /* POV-Ray's TraceRay: black past max_trace_level or below adc_bailout,
  * the background where nothing is hit; the segment fades inside the
  * innermost medium. */
@@ -738,6 +785,8 @@ static struct col3 trace_ray(struct tracer *t, const struct ray *r,
 		c = rgbft_in_mode(r, sky_colour(ts->scene,
 						v3_normalize(r->dir)));
 	}
+	if (ts->has_media)
+		c = through_media(t, r, m, c, dist);
 	if (m->n == 0 && ts->scene->nfogs > 0)
 		c = through_fog(ts->scene, r, c, dist);
 	if (m->n > 0 && shade_has_fade(m->in[m->n - 1])) {
@@ -871,6 +920,10 @@ void trace_scene_init(struct trace_scene *ts, const struct sc_scene *scene,
 		scan_object(scene->objects[i], &sc);
 	ts->spectral = sc.dispersive;
 	ts->any_interior = sc.interior;
+	/* a light with media_attenuation is dimmed by fog too */
+	ts->has_media = media_in_scene(scene);
+	for (size_t i = 0; i < scene->nlights && scene->nfogs; i++)
+		ts->has_media |= scene->lights[i].media_attenuation;
 	ts->negative_shadows = maps && caustics_negative_shadows(maps);
 	/* casters must be walked through, not merely hit, for negative
 	 * shadows */

@@ -54,6 +54,7 @@ struct trace_scene {
 	bool transparent_shadows;	/* a shadow caster may let light through */
 	bool negative_shadows;	/* the light pass makes casters' shadows */
 	bool any_interior;	/* some object has an interior */
+	bool has_media;		/* some interior or the atmosphere has media */
 	struct sc_finish default_finish;
 };
 

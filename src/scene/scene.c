@@ -127,6 +127,7 @@ struct sc_light sc_light_default(void)
 	 * (measured with 3.7.0.10), not as adaptive 0. */
 	l.adaptive = 100;
 	l.photons_refraction = l.photons_reflection = true;
+	l.media_interaction = true;
 	return l;
 }
 

@@ -142,6 +142,35 @@ struct sc_texture {
 	struct xform xf;
 };
 
+/* POV-Ray 3.7's media { } (render/media.c): what a ray meets per unit of
+ * length, each coefficient times the product of the density blocks'
+ * colours at the point.  Extinction is absorption + extinction *
+ * scattering; in-scattered light is scattering * phase * light, POV-Ray's
+ * phase with mean near 1 over the sphere (not 1/4pi: cscene.5). */
+enum sc_scattering_kind {
+	SCATTER_ISOTROPIC = 1, SCATTER_MIE_HAZY, SCATTER_MIE_MURKY,
+	SCATTER_RAYLEIGH, SCATTER_HENYEY_GREENSTEIN,
+};
+
+struct sc_media {
+	struct rgbft absorption, emission, scattering;	/* default 0 */
+	enum sc_scattering_kind scattering_kind;	/* default isotropic */
+	cs_real eccentricity;		/* Henyey-Greenstein's g, default 0 */
+	cs_real extinction;		/* scattering's share, default 1 */
+	/* density { }: pigments whose rgb is the density; all multiply */
+	const struct sc_pigment **density;
+	size_t ndensity;
+	int method;			/* 1..3, default 3 */
+	int intervals;			/* default 1 */
+	int samples_min, samples_max;	/* default 10, 10 */
+	cs_real confidence, variance, ratio;	/* 0.9, 1/128, 0.9 */
+	cs_real jitter;			/* default 0 */
+	int aa_level;			/* default 3 */
+	cs_real aa_threshold;		/* default 0.1 */
+	bool ignore_photons;
+	struct xform xf;		/* transforms written in the block */
+};
+
 struct sc_interior {
 	cs_real ior;			/* default 1 */
 	cs_real dispersion;		/* POV-Ray: 1 means none */
@@ -150,6 +179,8 @@ struct sc_interior {
 	cs_real fade_distance, fade_power;	/* Beer-Lambert; 0: off */
 	struct rgbft fade_colour;
 	cs_real caustics;		/* POV-Ray's fake caustics; parsed only */
+	const struct sc_media *media;	/* media { } in order; all apply */
+	size_t nmedia;
 };
 
 /* POV-Ray's per-object photons { } block: marks caustic casters. */
@@ -284,6 +315,9 @@ struct sc_light {
 	bool shadowless;
 	bool photons_refraction, photons_reflection;	/* light's photons {} */
 	struct sc_object *looks_like;	/* NULL */
+	/* media_attenuation (default off): media along the shadow ray dim
+	 * the light; media_interaction (default on): media scatter it */
+	bool media_attenuation, media_interaction;
 	struct cs_span span;
 };
 
@@ -304,6 +338,25 @@ struct sc_caustics {
 	bool enabled;		/* false only when caustics { off } */
 };
 
+/* global_settings { radiosity { } }: POV-Ray 3.7's parameters, all read;
+ * render/radiosity.c says which it uses and how. */
+struct sc_radiosity {
+	bool enabled;			/* the block was given */
+	int count, count_max;		/* 35, 1600 */
+	int nearest_count, nearest_min;	/* 5, 1 */
+	cs_real error_bound;		/* 1.8 */
+	int recursion_limit;		/* 2 */
+	cs_real low_error_factor;	/* 0.5 */
+	cs_real gray_threshold;		/* 0 */
+	cs_real minimum_reuse, maximum_reuse;	/* 0.015, 0.2 */
+	cs_real brightness;		/* 1 */
+	cs_real adc_bailout;		/* 0.01 */
+	bool always_sample;		/* off */
+	cs_real pretrace_start, pretrace_end;	/* 0.08, 0.04 */
+	cs_real max_sample;		/* below 0: none (default) */
+	bool normal, media, subsurface;	/* off */
+};
+
 struct sc_global {
 	cs_real assumed_gamma;	/* default 1 (POV-Ray 3.7 with #version 3.7) */
 	int max_trace_level;	/* default 5 */
@@ -311,6 +364,7 @@ struct sc_global {
 	struct rgbft ambient_light;	/* default 1 */
 	int spectral_samples;	/* default 6 */
 	struct sc_caustics caustics;
+	struct sc_radiosity radiosity;
 	bool photons_given;	/* POV-Ray photons {} seen in global_settings */
 };
 
@@ -346,6 +400,8 @@ struct sc_scene {
 	const struct sc_sky *sky;	/* NULL: none */
 	struct sc_fog *fogs;	/* in scene order; all apply */
 	size_t nfogs;
+	struct sc_media *media;	/* the atmosphere's media, in scene order */
+	size_t nmedia;
 	struct sc_global global;
 	struct sc_light *lights;
 	size_t nlights;

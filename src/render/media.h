@@ -1,0 +1,66 @@
+/*
+ * media: participating media along the eye pass's ray segments (POV-Ray
+ * 3.7's MediaFunction): absorption, emission and single scattering of the
+ * lights, by POV-Ray's sampling methods 1 to 3 over intervals, and the
+ * transmittance of a shadow ray.  The tracer supplies the light that
+ * reaches a point (its shadows), so this file knows no surfaces.
+ */
+#ifndef CSCENE_MEDIA_H
+#define CSCENE_MEDIA_H
+
+#include "cscene.h"
+
+#include "accel/world.h"
+#include "render/colour.h"
+#include "render/light.h"
+#include "render/sampler.h"
+#include "scene/scene.h"
+
+/* Media one segment sees at most (more are ignored) */
+#define MEDIA_MAX 32
+
+struct media_set {
+	const struct sc_media *m[MEDIA_MAX];
+	int n;
+};
+
+/* What the tracer tells the integrator: the light of l that reaches p
+ * (attenuation, shadows, media along the way) and the unit direction
+ * from p to it. */
+struct media_lights {
+	struct col3 (*reach)(void *ctx, const struct light *l, struct vec3 p,
+			     cs_real lambda_nm, struct vec3 *to_light);
+	void *ctx;
+	const struct light *lights;
+	size_t nlights;
+};
+
+/* Whether the scene has any medium at all (then media_* are never
+ * called). */
+bool media_in_scene(const struct sc_scene *s);
+
+/* The media of the interiors in[0..n) (all of them, as POV-Ray's ray
+ * interior list), or the atmosphere's when n is 0. */
+void media_gather(const struct sc_scene *s, const struct sc_interior *const *in,
+		  int n, struct media_set *out);
+
+/* The light seen from org along unit dir across depth of media ms, with
+ * behind the light at its far end (RGB, or values at lambda_nm). */
+struct col3 media_along(const struct media_set *ms, struct vec3 org,
+			struct vec3 dir, cs_real depth, cs_real lambda_nm,
+			const struct media_lights *L, struct sampler *smp,
+			struct col3 behind);
+
+/* The fraction of light a shadow ray keeps from org along unit dir for
+ * dist through the media of the scene's interiors and atmosphere:
+ * interiors are told by the surfaces it crosses (an exit first met was
+ * entered before org). */
+struct col3 media_shadow(const struct world *w, const struct sc_scene *s,
+			 struct vec3 org, struct vec3 dir, cs_real dist,
+			 cs_real lambda_nm);
+
+/* POV-Ray's phase factor of kind k (1 for isotropic light) for the
+ * cosine between the directions to the light and of the ray. */
+cs_real media_phase(const struct sc_media *m, cs_real cos_angle);
+
+#endif

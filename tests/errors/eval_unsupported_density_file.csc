@@ -1,0 +1,1 @@
+sphere { 0, 1 hollow interior { media { density { density_file df3 "x.df3" } } } }

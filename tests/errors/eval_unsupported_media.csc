@@ -1,1 +1,0 @@
-sphere { 0, 1 hollow interior { media { emission 1 } } }
