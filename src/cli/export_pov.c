@@ -791,7 +791,63 @@ static void write_glass_ior(struct pov *p, const struct sc_interior *in)
 	line(p, "dispersion_samples %d", in->dispersion_samples);
 }
 
-static void write_interior(struct pov *p, const struct sc_interior *in)
+/* A density as POV-Ray reads one: a pigment under another name. */
+static void write_density(struct pov *p, const struct sc_pigment *d,
+			  const struct xform *enclosing)
+{
+	const struct sc_pattern *pat = &d->pattern;
+	open_block(p, "density");
+	if (pat->kind == PAT_SOLID) {
+		indent(p);
+		put(p, "color ");
+		put_rgbft(p, d->colour);
+		put(p, "\n");
+	} else {
+		write_pigment_pattern(p, pat);
+		if (!is_list_pattern(pat->kind))
+			write_colour_map(p, pat);
+		write_turbulence(p, pat);
+		write_relative_xf(p, &pat->xf, enclosing);
+	}
+	close_block(p);
+}
+
+/* media { }; its densities relative to the enclosing object's transform
+ * (POV-Ray moves them with it). */
+static void write_media(struct pov *p, const struct sc_media *m,
+			const struct xform *enclosing)
+{
+	open_block(p, "media");
+	line(p, "method %d", m->method);
+	line(p, "intervals %d", m->intervals);
+	line(p, "samples %d, %d", m->samples_min, m->samples_max);
+	line_num(p, "confidence", m->confidence);
+	line_num(p, "variance", m->variance);
+	line_num(p, "ratio", m->ratio);
+	line_num(p, "jitter", m->jitter);
+	line(p, "aa_level %d", m->aa_level);
+	line_num(p, "aa_threshold", m->aa_threshold);
+	line_colour(p, "absorption", m->absorption);
+	line_colour(p, "emission", m->emission);
+	open_block(p, "scattering");
+	indent(p);
+	put(p, "%d, color ", (int)m->scattering_kind);
+	put_rgbft(p, m->scattering);
+	put(p, "\n");
+	/* POV-Ray takes eccentricity for Henyey-Greenstein only */
+	if (m->scattering_kind == SCATTER_HENYEY_GREENSTEIN)
+		line_num(p, "eccentricity", m->eccentricity);
+	line_num(p, "extinction", m->extinction);
+	close_block(p);
+	for (size_t i = 0; i < m->ndensity; i++)
+		write_density(p, m->density[i], enclosing);
+	if (m->ignore_photons)
+		line(p, "ignore_photons");
+	close_block(p);
+}
+
+static void write_interior(struct pov *p, const struct sc_interior *in,
+			   const struct xform *enclosing)
 {
 	open_block(p, "interior");
 	if (in->glass.kind != GLASS_NONE) {
@@ -809,6 +865,8 @@ static void write_interior(struct pov *p, const struct sc_interior *in)
 		line_colour(p, "fade_color", in->fade_colour);
 	}
 	/* fake caustics are not written: cscene computes real ones */
+	for (size_t i = 0; i < in->nmedia; i++)
+		write_media(p, &in->media[i], enclosing);
 	close_block(p);
 }
 
@@ -991,7 +1049,7 @@ static void write_object(struct pov *p, const struct sc_object *o,
 	if (o->texture && !p->in_clip)
 		write_texture(p, o->texture, &o->xf);
 	if (writes_interior(p, o) && !p->in_clip)
-		write_interior(p, o->interior);
+		write_interior(p, o->interior, &o->xf);
 	if (o->has_xf)
 		line_matrix(p, &o->xf);
 	/* after the matrix: the clip is in world space already */
@@ -1070,6 +1128,10 @@ static void write_light(struct pov *p, const struct sc_light *l)
 	}
 	if (l->shadowless)
 		line(p, "shadowless");
+	if (l->media_attenuation)
+		line(p, "media_attenuation on");
+	if (!l->media_interaction)
+		line(p, "media_interaction off");
 	if (p->photons)
 		line(p, "photons { refraction %s reflection %s }",
 		     l->photons_refraction ? "on" : "off",
@@ -1124,6 +1186,9 @@ static void write_atmosphere(struct pov *p)
 		write_sky(p, p->scene->sky);
 	for (size_t i = 0; i < p->scene->nfogs; i++)
 		write_fog(p, &p->scene->fogs[i]);
+	const struct xform id = xf_identity();
+	for (size_t i = 0; i < p->scene->nmedia; i++)
+		write_media(p, &p->scene->media[i], &id);
 }
 
 bool export_pov_print(FILE *f, const struct sc_scene *s,
