@@ -336,6 +336,10 @@ void ev_texture_check_layers(struct ev *E, struct cs_span at,
 bool ev_texture_is_opaque(const struct sc_texture *t);
 void ev_default(struct ev *E, const struct item *blk);
 
+/* ---------------------------------------- radiosity (ev_radiosity.c) */
+/* global_settings { radiosity { } }: a row's hook */
+void ev_radiosity_block(struct cursor *gc, const struct item *blk, void *obj);
+
 /* ----------------------------------------------- media (ev_media.c) */
 struct sc_media *ev_media(struct ev *E, const struct item *blk);
 struct sc_pigment *ev_density(struct ev *E, const struct item *blk);

@@ -176,6 +176,8 @@ static const struct sch_param global_rows[] = {
 	{ KW_CAUSTICS, SCH_BLOCK, SCH_NO_FIELD, .after = caustics_block },
 	{ KW_PHOTONS, SCH_BLOCK, SCH_NO_FIELD, .after = photons_block,
 	  .pov = "Photons" },
+	{ KW_RADIOSITY, SCH_BLOCK, SCH_NO_FIELD, .after = ev_radiosity_block,
+	  .pov = "Radiosity" },
 };
 const struct sch_block sch_global = {
 	.name = "global_settings", .kw = KW_GLOBAL_SETTINGS,

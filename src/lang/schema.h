@@ -100,6 +100,7 @@ extern const struct sch_block sch_light, sch_light_photons;
 extern const struct sch_block sch_camera;
 extern const struct sch_block sch_sky_sphere, sch_fog;
 extern const struct sch_block sch_media, sch_scattering, sch_density;
+extern const struct sch_block sch_radiosity;
 extern const struct sch_block sch_global, sch_global_photons, sch_caustics;
 extern const struct sch_block sch_transforms, sch_transform;
 extern const struct sch_block sch_object, sch_object_photons, sch_union;

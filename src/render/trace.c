@@ -25,6 +25,7 @@
 #include "render/fog.h"
 #include "render/media.h"
 #include "render/pattern.h"
+#include "render/radiosity.h"
 #include "render/shade.h"
 #include "render/sky.h"
 #include "render/trace.h"
@@ -53,7 +54,7 @@
  * table underneath is linear over 5 nm */
 #define STRATUM_QUADRATURE 256
 
-enum ray_kind { RAY_CAMERA, RAY_REFLECTED, RAY_REFRACTED };
+enum ray_kind { RAY_CAMERA, RAY_REFLECTED, RAY_REFRACTED, RAY_RADIOSITY };
 
 /* The shading point, as the tracer's helpers need it. */
 struct surface {
@@ -409,23 +410,69 @@ static struct col3 caustic_light(const struct tracer *t, const struct ray *r,
 			  s->fin->diffuse * s->opacity);
 }
 
+/* What one radiosity ray brings back to the point being shaded. */
+struct gather {
+	struct tracer *t;
+	const struct surface *s;
+	const struct trace_media *m;	/* the ray's side of the surface */
+	int level;
+	cs_real lambda_nm;
+};
+
+static struct col3 gather_ray(void *ctx, struct vec3 dir, cs_real weight)
+{
+	const struct gather *g = ctx;
+	struct ray q = { world_hit_origin(g->s->hit, dir), dir, 0,
+			 (cs_real)INFINITY, g->lambda_nm };
+	return trace_ray(g->t, &q, g->m, weight, g->level, RAY_RADIOSITY);
+}
+
+/* POV-Ray 3.7's radiosity term at s: pigment * diffuse * opacity times
+ * the light gathered over the hemisphere (radiosity.h), when it weighs
+ * enough in the image. */
+static struct col3 radiosity_light(struct tracer *t, const struct ray *r,
+				   const struct surface *s,
+				   const struct trace_media *m, cs_real weight,
+				   int level)
+{
+	const struct sc_radiosity *rs = &t->ts->scene->global.radiosity;
+	int n = radiosity_rays(rs, t->radiosity_depth);
+	struct col3 albedo = col3_scale(s->pigment, s->fin->diffuse * s->opacity);
+	cs_real w = weight * fabs(col3_grey(albedo));
+	if (n == 0 || !(w > t->ts->bailout))
+		return black;
+	struct gather g = { t, s, m, level, r->lambda_nm };
+	struct radiosity_tracer T = { gather_ray, &g };
+	t->radiosity_depth++;
+	struct col3 e = radiosity_gather(rs, rs->normal ? s->n : s->raw, n, w,
+					 t->smp, &T);
+	t->radiosity_depth--;
+	return col3_mul(albedo, e);
+}
+
 /* Everything the surface itself sends back: ambient, emission, direct and
- * caustic light, all scaled by the pigment's opacity as in POV-Ray 3.7. */
+ * caustic light, all scaled by the pigment's opacity as in POV-Ray 3.7;
+ * with radiosity the light gathered from other surfaces takes ambient's
+ * place (which stays only in scenes older than 3.7, as in POV-Ray). */
 static struct col3 local_light(struct tracer *t, const struct ray *r,
-			       const struct surface *s)
+			       const struct surface *s,
+			       const struct trace_media *m, cs_real weight,
+			       int level)
 {
 	const struct sc_finish *f = s->fin;
 	const struct trace_scene *ts = t->ts;
-	struct col3 glow = col3_add(
-		col3_mul(rgbft_in_mode(r, f->ambient),
-			 rgbft_in_mode(r, ts->scene->global.ambient_light)),
-		rgbft_in_mode(r, f->emission));
+	struct col3 glow = rgbft_in_mode(r, f->emission);
+	if (!ts->radiosity || ts->scene->version < 3.7)
+		glow = col3_add(glow, col3_mul(rgbft_in_mode(r, f->ambient),
+			rgbft_in_mode(r, ts->scene->global.ambient_light)));
 	struct col3 out = col3_scale(col3_mul(s->pigment, glow), s->opacity);
 	if (f->diffuse != 0 || f->phong != 0 || f->specular != 0)
 		for (size_t i = 0; i < ts->nlights; i++)
 			out = col3_add(out, one_light(t, r, s, &ts->lights[i]));
 	if (ts->maps && f->diffuse > 0 && s->obj->photons.collect)
 		out = col3_add(out, caustic_light(t, r, s));
+	if (ts->radiosity && f->diffuse != 0)
+		out = col3_add(out, radiosity_light(t, r, s, m, weight, level));
 	return out;
 }
 
@@ -667,7 +714,7 @@ static struct col3 shade(struct tracer *t, const struct ray *r,
 {
 	struct surface s;
 	surface_init(t, r, h, &s);
-	struct col3 out = local_light(t, r, &s);
+	struct col3 out = local_light(t, r, &s, m, weight, level);
 	struct crossing crossing, *c = NULL;
 	if (h->interior) {
 		cross(m, h->interior, s.entering, &crossing);
@@ -922,6 +969,7 @@ void trace_scene_init(struct trace_scene *ts, const struct sc_scene *scene,
 	ts->any_interior = sc.interior;
 	/* a light with media_attenuation is dimmed by fog too */
 	ts->has_media = media_in_scene(scene);
+	ts->radiosity = scene->global.radiosity.enabled;
 	for (size_t i = 0; i < scene->nlights && scene->nfogs; i++)
 		ts->has_media |= scene->lights[i].media_attenuation;
 	ts->negative_shadows = maps && caustics_negative_shadows(maps);

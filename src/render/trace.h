@@ -55,6 +55,7 @@ struct trace_scene {
 	bool negative_shadows;	/* the light pass makes casters' shadows */
 	bool any_interior;	/* some object has an interior */
 	bool has_media;		/* some interior or the atmosphere has media */
+	bool radiosity;		/* global_settings { radiosity { } } */
 	struct sc_finish default_finish;
 };
 
@@ -63,6 +64,7 @@ struct tracer {
 	struct sampler *smp;		/* the current camera sample's numbers */
 	struct trace_counters count;
 	int depth;			/* trace_ray's recursion depth */
+	int radiosity_depth;		/* radiosity gathers above this ray */
 	struct col3 *area_vis;		/* area-light grid cache */
 	bool *area_done;
 };
