@@ -361,6 +361,35 @@ static void write_photon_settings(struct pov *p)
 	close_block(p);
 }
 
+static const char *on_off(bool b)
+{
+	return b ? "on" : "off";
+}
+
+static void write_radiosity(struct pov *p, const struct sc_radiosity *r)
+{
+	open_block(p, "radiosity");
+	line(p, "count %d, %d", r->count, r->count_max);
+	line(p, "nearest_count %d, %d", r->nearest_count, r->nearest_min);
+	line_num(p, "error_bound", r->error_bound);
+	line(p, "recursion_limit %d", r->recursion_limit);
+	line_num(p, "low_error_factor", r->low_error_factor);
+	line_num(p, "gray_threshold", r->gray_threshold);
+	line_num(p, "minimum_reuse", r->minimum_reuse);
+	line_num(p, "maximum_reuse", r->maximum_reuse);
+	line_num(p, "brightness", r->brightness);
+	line_num(p, "adc_bailout", r->adc_bailout);
+	line(p, "always_sample %s", on_off(r->always_sample));
+	line_num(p, "pretrace_start", r->pretrace_start);
+	line_num(p, "pretrace_end", r->pretrace_end);
+	if (r->max_sample >= 0)
+		line_num(p, "max_sample", r->max_sample);
+	line(p, "normal %s", on_off(r->normal));
+	line(p, "media %s", on_off(r->media));
+	line(p, "subsurface %s", on_off(r->subsurface));
+	close_block(p);
+}
+
 static void write_global(struct pov *p)
 {
 	const struct sc_global *g = &p->scene->global;
@@ -371,6 +400,8 @@ static void write_global(struct pov *p)
 	line_colour(p, "ambient_light", g->ambient_light);
 	if (p->photons)
 		write_photon_settings(p);
+	if (g->radiosity.enabled)
+		write_radiosity(p, &g->radiosity);
 	close_block(p);
 }
 
