@@ -54,7 +54,7 @@ static const struct sch_param global_photons_rows[] = {
 	  .pov = "Photons" },
 	KNOB(KW_AUTOSTOP), KNOB(KW_EXPAND_THRESHOLDS), KNOB(KW_GATHER),
 	KNOB(KW_JITTER), KNOB(KW_RADIUS), KNOB(KW_MAX_TRACE_LEVEL),
-	KNOB(KW_ADC_BAILOUT),
+	KNOB(KW_ADC_BAILOUT), KNOB(KW_MEDIA),
 };
 const struct sch_block sch_global_photons = {
 	.name = "global_settings.photons", .kw = KW_PHOTONS,
