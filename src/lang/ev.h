@@ -347,9 +347,10 @@ struct sc_pigment *ev_density(struct ev *E, const struct item *blk);
 void ev_interior_media(struct cursor *c, const struct item *it, void *obj);
 /* media { } at the top level: the atmosphere's */
 void ev_atmosphere_media(struct ev *E, const struct item *blk);
-/* in, or a copy whose media are moved by world (an object's transform) */
+/* in, or a copy whose media are moved by world (an object's transform)
+ * and that holds the object's hollow */
 struct sc_interior *ev_interior_placed(struct ev *E, struct sc_interior *in,
-				       const struct xform *world);
+				       const struct xform *world, bool hollow);
 /* One item of a pigment block (ev_texture.c), for density { } */
 void ev_pigment_item(struct cursor *c, const struct item *it,
 		     struct sc_pigment *p);

@@ -127,10 +127,11 @@ static struct sc_object *bake(struct ev *E, const struct ev_object *o,
 		tex = bake_texture(E, o->texture, &tw);
 		ev_texture_check_layers(E, o->o.span, o->texture);
 	}
+	inherit_flags(s, o, in);
 	/* media move with the object that was given them */
 	struct sc_interior *interior = o->interior
-		? ev_interior_placed(E, o->interior, &world) : in->interior;
-	inherit_flags(s, o, in);
+		? ev_interior_placed(E, o->interior, &world, s->hollow)
+		: in->interior;
 	s->texture = (struct sc_texture *)(tex ? tex : E->default_texture);
 	s->interior = interior;
 	switch (s->kind) {

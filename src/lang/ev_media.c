@@ -293,11 +293,15 @@ void ev_atmosphere_media(struct ev *E, const struct item *blk)
 
 struct sc_interior *ev_interior_placed(struct ev *E,
 				       struct sc_interior *in,
-				       const struct xform *world)
+				       const struct xform *world, bool hollow)
 {
-	if (!in || !in->nmedia || xf_is_identity(world))
+	if (!in || ((!in->nmedia || xf_is_identity(world)) &&
+		    in->hollow == hollow))
 		return in;
 	struct sc_interior *c = arena_memdup(E->perm, in, sizeof *c);
+	c->hollow = hollow;
+	if (!in->nmedia || xf_is_identity(world))
+		return c;
 	struct sc_media *m = ARENA_ARRAY(E->perm, struct sc_media, in->nmedia);
 	for (size_t i = 0; i < in->nmedia; i++) {
 		m[i] = in->media[i];

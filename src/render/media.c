@@ -95,14 +95,14 @@ void media_gather(const struct sc_scene *s, const struct sc_interior *const *in,
 		  int n, struct media_set *out)
 {
 	out->n = 0;
-	if (n == 0) {
-		for (size_t i = 0; i < s->nmedia && out->n < MEDIA_MAX; i++)
-			out->m[out->n++] = &s->media[i];
-		return;
-	}
+	for (int k = 0; k < n; k++)
+		if (!in[k]->hollow)
+			return;
 	for (int k = 0; k < n; k++)
 		for (size_t i = 0; i < in[k]->nmedia && out->n < MEDIA_MAX; i++)
 			out->m[out->n++] = &in[k]->media[i];
+	for (size_t i = 0; i < s->nmedia && out->n < MEDIA_MAX; i++)
+		out->m[out->n++] = &s->media[i];
 }
 
 cs_real media_phase(const struct sc_media *m, cs_real cos_angle)

@@ -39,8 +39,9 @@ struct media_lights {
  * called). */
 bool media_in_scene(const struct sc_scene *s);
 
-/* The media of the interiors in[0..n) (all of them, as POV-Ray's ray
- * interior list), or the atmosphere's when n is 0. */
+/* The media a ray inside the interiors in[0..n) sees, as POV-Ray's
+ * hollow rays: none when one of them is not hollow, else theirs (all of
+ * them, as POV-Ray's ray interior list) and the atmosphere's. */
 void media_gather(const struct sc_scene *s, const struct sc_interior *const *in,
 		  int n, struct media_set *out);
 

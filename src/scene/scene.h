@@ -181,6 +181,9 @@ struct sc_interior {
 	cs_real caustics;		/* POV-Ray's fake caustics; parsed only */
 	const struct sc_media *media;	/* media { } in order; all apply */
 	size_t nmedia;
+	/* the object's hollow, kept here as POV-Ray keeps it: media apply
+	 * only where every interior around the ray is hollow */
+	bool hollow;
 };
 
 /* POV-Ray's per-object photons { } block: marks caustic casters. */

@@ -2,8 +2,9 @@
 # cone in scattering atmosphere (lit stretches, media_attenuation and
 # media_interaction off), a sphere of patterned density with Mie hazy
 # scattering, absorption and emission, Henyey-Greenstein by method 2 and
-# Rayleigh by method 1 lit from behind; POV-Ray's own media1, media4 and
-# hollow3 examples; and the export of one, rendered by POV-Ray.
+# Rayleigh by method 1 lit from behind; POV-Ray's own media1, media4,
+# hollow2 (media only where every interior around is hollow) and hollow3
+# examples; and the export of one, rendered by POV-Ray.
 . "$(dirname "$0")/pov_lib.sh"
 scene() { cat >"$TEST_TMP/$1.pov"; }
 scene spot <<'POV'
@@ -42,11 +43,12 @@ POV
 pov_match back 64 48 0.01
 ex=/usr/share/doc/povray/examples/interior/media
 [ -d "$ex" ] || exit 77
-for n in media1 media4 hollow3; do
+for n in media1 media4 hollow2 hollow3; do
 	cp "$ex/$n.pov" "$TEST_TMP/$n.pov"
 done
 pov_match media1 64 48 0.01
 pov_match media4 64 48 0.01
+pov_match hollow2 64 48 0.03
 pov_match hollow3 64 48 0.03
 # --export-pov writes media: POV-Ray renders the export as the original
 (cd "$TEST_TMP" && "$CSCENE" -q -W 64 -H 48 --export-pov exported.pov blob.pov) ||
