@@ -246,9 +246,8 @@ static bool jitter_amount_key(struct cli_options *o, const struct pov_opt *p,
 	return jitter_amount(o, a);
 }
 
-/* cscene has one quality, all that POV-Ray's 9 computes (10 and 11 add
- * radiosity, which cscene does not have: a scene with radiosity warns on
- * its own).  A lower quality is a request for a quicker preview, and a
+/* cscene has one quality, all that POV-Ray's 9 computes, and radiosity
+ * (POV-Ray's 10 and 11) whenever the scene asks for it.  A lower quality is a request for a quicker preview, and a
  * full-quality image still answers it: a warning, not an error. */
 static bool quality(struct cli_options *o, const struct pov_opt *p,
 		    const struct pov_arg *a)
