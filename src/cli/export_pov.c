@@ -372,6 +372,35 @@ static void write_photon_settings(struct pov *p)
 	close_block(p);
 }
 
+static const char *on_off(bool b)
+{
+	return b ? "on" : "off";
+}
+
+static void write_radiosity(struct pov *p, const struct sc_radiosity *r)
+{
+	open_block(p, "radiosity");
+	line(p, "count %d, %d", r->count, r->count_max);
+	line(p, "nearest_count %d, %d", r->nearest_count, r->nearest_min);
+	line_num(p, "error_bound", r->error_bound);
+	line(p, "recursion_limit %d", r->recursion_limit);
+	line_num(p, "low_error_factor", r->low_error_factor);
+	line_num(p, "gray_threshold", r->gray_threshold);
+	line_num(p, "minimum_reuse", r->minimum_reuse);
+	line_num(p, "maximum_reuse", r->maximum_reuse);
+	line_num(p, "brightness", r->brightness);
+	line_num(p, "adc_bailout", r->adc_bailout);
+	line(p, "always_sample %s", on_off(r->always_sample));
+	line_num(p, "pretrace_start", r->pretrace_start);
+	line_num(p, "pretrace_end", r->pretrace_end);
+	if (r->max_sample >= 0)
+		line_num(p, "max_sample", r->max_sample);
+	line(p, "normal %s", on_off(r->normal));
+	line(p, "media %s", on_off(r->media));
+	line(p, "subsurface %s", on_off(r->subsurface));
+	close_block(p);
+}
+
 static void write_global(struct pov *p)
 {
 	const struct sc_global *g = &p->scene->global;
@@ -383,6 +412,8 @@ static void write_global(struct pov *p)
 	line_colour(p, "ambient_light", g->ambient_light);
 	if (p->photons)
 		write_photon_settings(p);
+	if (g->radiosity.enabled)
+		write_radiosity(p, &g->radiosity);
 	close_block(p);
 }
 
@@ -859,7 +890,63 @@ static void write_glass_ior(struct pov *p, const struct sc_interior *in)
 	line(p, "dispersion_samples %d", in->dispersion_samples);
 }
 
-static void write_interior(struct pov *p, const struct sc_interior *in)
+/* A density as POV-Ray reads one: a pigment under another name. */
+static void write_density(struct pov *p, const struct sc_pigment *d,
+			  const struct xform *enclosing)
+{
+	const struct sc_pattern *pat = &d->pattern;
+	open_block(p, "density");
+	if (pat->kind == PAT_SOLID) {
+		indent(p);
+		put(p, "color ");
+		put_rgbft(p, d->colour);
+		put(p, "\n");
+	} else {
+		write_pigment_pattern(p, pat);
+		if (!is_list_pattern(pat->kind))
+			write_colour_map(p, pat);
+		write_turbulence(p, pat);
+		write_relative_xf(p, &pat->xf, enclosing);
+	}
+	close_block(p);
+}
+
+/* media { }; its densities relative to the enclosing object's transform
+ * (POV-Ray moves them with it). */
+static void write_media(struct pov *p, const struct sc_media *m,
+			const struct xform *enclosing)
+{
+	open_block(p, "media");
+	line(p, "method %d", m->method);
+	line(p, "intervals %d", m->intervals);
+	line(p, "samples %d, %d", m->samples_min, m->samples_max);
+	line_num(p, "confidence", m->confidence);
+	line_num(p, "variance", m->variance);
+	line_num(p, "ratio", m->ratio);
+	line_num(p, "jitter", m->jitter);
+	line(p, "aa_level %d", m->aa_level);
+	line_num(p, "aa_threshold", m->aa_threshold);
+	line_colour(p, "absorption", m->absorption);
+	line_colour(p, "emission", m->emission);
+	open_block(p, "scattering");
+	indent(p);
+	put(p, "%d, color ", (int)m->scattering_kind);
+	put_rgbft(p, m->scattering);
+	put(p, "\n");
+	/* POV-Ray takes eccentricity for Henyey-Greenstein only */
+	if (m->scattering_kind == SCATTER_HENYEY_GREENSTEIN)
+		line_num(p, "eccentricity", m->eccentricity);
+	line_num(p, "extinction", m->extinction);
+	close_block(p);
+	for (size_t i = 0; i < m->ndensity; i++)
+		write_density(p, m->density[i], enclosing);
+	if (m->ignore_photons)
+		line(p, "ignore_photons");
+	close_block(p);
+}
+
+static void write_interior(struct pov *p, const struct sc_interior *in,
+			   const struct xform *enclosing)
 {
 	open_block(p, "interior");
 	if (in->glass.kind != GLASS_NONE) {
@@ -877,6 +964,8 @@ static void write_interior(struct pov *p, const struct sc_interior *in)
 		line_colour(p, "fade_color", in->fade_colour);
 	}
 	/* fake caustics are not written: cscene computes real ones */
+	for (size_t i = 0; i < in->nmedia; i++)
+		write_media(p, &in->media[i], enclosing);
 	close_block(p);
 }
 
@@ -1059,7 +1148,7 @@ static void write_object(struct pov *p, const struct sc_object *o,
 	if (o->texture && !p->in_clip)
 		write_texture(p, o->texture, &o->xf);
 	if (writes_interior(p, o) && !p->in_clip)
-		write_interior(p, o->interior);
+		write_interior(p, o->interior, &o->xf);
 	if (o->has_xf)
 		line_matrix(p, &o->xf);
 	/* after the matrix: the clip is in world space already */
@@ -1138,6 +1227,10 @@ static void write_light(struct pov *p, const struct sc_light *l)
 	}
 	if (l->shadowless)
 		line(p, "shadowless");
+	if (l->media_attenuation)
+		line(p, "media_attenuation on");
+	if (!l->media_interaction)
+		line(p, "media_interaction off");
 	if (p->photons)
 		line(p, "photons { refraction %s reflection %s }",
 		     l->photons_refraction ? "on" : "off",
@@ -1192,6 +1285,9 @@ static void write_atmosphere(struct pov *p)
 		write_sky(p, p->scene->sky);
 	for (size_t i = 0; i < p->scene->nfogs; i++)
 		write_fog(p, &p->scene->fogs[i]);
+	const struct xform id = xf_identity();
+	for (size_t i = 0; i < p->scene->nmedia; i++)
+		write_media(p, &p->scene->media[i], &id);
 }
 
 static bool pattern_uses_internal(const struct sc_pattern *pat)

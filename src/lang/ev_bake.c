@@ -134,8 +134,11 @@ static struct sc_object *bake(struct ev *E, const struct ev_object *o,
 		itex = bake_texture(E, o->interior_texture, &tw);
 	}
 	s->interior_texture = (struct sc_texture *)itex;
-	struct sc_interior *interior = o->interior ? o->interior : in->interior;
 	inherit_flags(s, o, in);
+	/* media move with the object that was given them */
+	struct sc_interior *interior = o->interior
+		? ev_interior_placed(E, o->interior, &world, s->hollow)
+		: in->interior;
 	s->texture = (struct sc_texture *)(tex ? tex : E->default_texture);
 	s->interior = interior;
 	switch (s->kind) {

@@ -73,6 +73,7 @@ const char *value_type_name(const struct value *v)
 	case VT_DENSITY: return "density";
 	case VT_FUNCTION: return "function";
 	case VT_SPLINE: return "spline";
+	case VT_MEDIA: return "media";
 	case VT_UNSUPPORTED: return "unsupported block";
 	}
 	return "value";

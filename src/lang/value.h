@@ -22,7 +22,7 @@ enum value_type {
 	VT_OBJECT, VT_TEXTURE, VT_PIGMENT, VT_FINISH, VT_NORMAL,
 	VT_INTERIOR, VT_MATERIAL, VT_CAMERA, VT_LIGHT, VT_GLASS,
 	VT_TRANSFORM, VT_COLOUR_MAP, VT_SKY,
-	VT_DENSITY,	/* u.p: a struct sc_pigment (ev_density.c) */
+	VT_MEDIA, VT_DENSITY,	/* u.p: sc_media; a struct sc_pigment (ev_media.c) */
 	VT_FUNCTION,	/* u.p: a struct fn_program (scene/fn.h) */
 	VT_SPLINE,	/* u.p: a struct fn_spline (scene/fn.h) */
 	/* a block of a kind cscene lacks (function { }, spline { } ...),

@@ -23,8 +23,10 @@
 
 #include "base/alloc.h"
 #include "render/fog.h"
+#include "render/media.h"
 #include "render/pattern.h"
 #include "render/render.h"
+#include "render/radiosity.h"
 #include "render/shade.h"
 #include "render/sky.h"
 #include "render/trace.h"
@@ -55,7 +57,7 @@
  * table underneath is linear over 5 nm */
 #define STRATUM_QUADRATURE 256
 
-enum ray_kind { RAY_CAMERA, RAY_REFLECTED, RAY_REFRACTED };
+enum ray_kind { RAY_CAMERA, RAY_REFLECTED, RAY_REFRACTED, RAY_RADIOSITY };
 
 /* The shading point, as the tracer's helpers need it. */
 struct surface {
@@ -271,24 +273,37 @@ static struct col3 filtered_shadow(const struct tracer *t, struct ray *q,
 	return vis;
 }
 
-/* The part of light l's light from (dir, dist) that reaches s. */
-static struct col3 shadow_ray(struct tracer *t, cs_real lambda_nm,
-			      const struct surface *s, const struct light *l,
-			      struct vec3 dir, cs_real dist)
+/* The part of light l's light from (dir, dist) that reaches org; media
+ * dim it for lights with media_attenuation. */
+static struct col3 shadow_from(struct tracer *t, struct vec3 org,
+			       cs_real lambda_nm, const struct light *l,
+			       struct vec3 dir, cs_real dist)
 {
 	t->count.shadow++;
 	/* in front of a parallel light's plane nothing can be in the way */
 	if (!(dist > 0))
 		return col3_splat(1);
-	struct ray q = {
-		world_hit_origin(s->hit, dir), dir, 0,
-		dist * SHADOW_SHORTEN, lambda_nm
-	};
+	struct ray q = { org, dir, 0, dist * SHADOW_SHORTEN, lambda_nm };
+	struct col3 vis;
 	if (!t->ts->transparent_shadows)
-		return world_occluded_cached(t->ts->world, &q,
+		vis = world_occluded_cached(t->ts->world, &q,
 					     &t->occluder[l - t->ts->lights]) ?
 			black : col3_splat(1);
-	return filtered_shadow(t, &q, l->sc);
+	else
+		vis = filtered_shadow(t, &q, l->sc);
+	if (t->ts->has_media && l->sc->media_attenuation &&
+	    !col3_is_black(vis, 0))
+		vis = col3_mul(vis, media_shadow(t->ts->world, t->ts->scene, org,
+						 dir, dist, lambda_nm));
+	return vis;
+}
+
+static struct col3 shadow_ray(struct tracer *t, cs_real lambda_nm,
+			      const struct surface *s, const struct light *l,
+			      struct vec3 dir, cs_real dist)
+{
+	return shadow_from(t, world_hit_origin(s->hit, dir), lambda_nm, l,
+			   dir, dist);
 }
 
 /* An area light's grid, shared by the recursion of area_subset. */
@@ -440,23 +455,69 @@ static struct col3 caustic_light(const struct tracer *t, const struct ray *r,
 			  s->fin->diffuse * s->opacity);
 }
 
+/* What one radiosity ray brings back to the point being shaded. */
+struct gather {
+	struct tracer *t;
+	const struct surface *s;
+	const struct trace_media *m;	/* the ray's side of the surface */
+	int level;
+	cs_real lambda_nm;
+};
+
+static struct col3 gather_ray(void *ctx, struct vec3 dir, cs_real weight)
+{
+	const struct gather *g = ctx;
+	struct ray q = { world_hit_origin(g->s->hit, dir), dir, 0,
+			 (cs_real)INFINITY, g->lambda_nm };
+	return trace_ray(g->t, &q, g->m, weight, g->level, RAY_RADIOSITY);
+}
+
+/* POV-Ray 3.7's radiosity term at s: pigment * diffuse * opacity times
+ * the light gathered over the hemisphere (radiosity.h), when it weighs
+ * enough in the image. */
+static struct col3 radiosity_light(struct tracer *t, const struct ray *r,
+				   const struct surface *s,
+				   const struct trace_media *m, cs_real weight,
+				   int level)
+{
+	const struct sc_radiosity *rs = &t->ts->scene->global.radiosity;
+	int n = radiosity_rays(rs, t->radiosity_depth);
+	struct col3 albedo = col3_scale(s->pigment, s->fin->diffuse * s->opacity);
+	cs_real w = weight * fabs(col3_grey(albedo));
+	if (n == 0 || !(w > t->ts->bailout))
+		return black;
+	struct gather g = { t, s, m, level, r->lambda_nm };
+	struct radiosity_tracer T = { gather_ray, &g };
+	t->radiosity_depth++;
+	struct col3 e = radiosity_gather(rs, rs->normal ? s->n : s->raw, n, w,
+					 t->smp, &T);
+	t->radiosity_depth--;
+	return col3_mul(albedo, e);
+}
+
 /* Everything the surface itself sends back: ambient, emission, direct and
- * caustic light, all scaled by the pigment's opacity as in POV-Ray 3.7. */
+ * caustic light, all scaled by the pigment's opacity as in POV-Ray 3.7;
+ * with radiosity the light gathered from other surfaces takes ambient's
+ * place (which stays only in scenes older than 3.7, as in POV-Ray). */
 static struct col3 local_light(struct tracer *t, const struct ray *r,
-			       const struct surface *s)
+			       const struct surface *s,
+			       const struct trace_media *m, cs_real weight,
+			       int level)
 {
 	const struct sc_finish *f = s->fin;
 	const struct trace_scene *ts = t->ts;
-	struct col3 glow = col3_add(
-		col3_mul(rgbft_in_mode(r, f->ambient),
-			 rgbft_in_mode(r, ts->scene->global.ambient_light)),
-		rgbft_in_mode(r, f->emission));
+	struct col3 glow = rgbft_in_mode(r, f->emission);
+	if (!ts->radiosity || ts->scene->version < 3.7)
+		glow = col3_add(glow, col3_mul(rgbft_in_mode(r, f->ambient),
+			rgbft_in_mode(r, ts->scene->global.ambient_light)));
 	struct col3 out = col3_scale(col3_mul(s->pigment, glow), s->opacity);
 	if (f->diffuse != 0 || f->phong != 0 || f->specular != 0)
 		for (size_t i = 0; i < ts->nlights; i++)
 			out = col3_add(out, one_light(t, r, s, &ts->lights[i]));
 	if (ts->maps && f->diffuse > 0 && s->obj->photons.collect)
 		out = col3_add(out, caustic_light(t, r, s));
+	if (ts->radiosity && f->diffuse != 0)
+		out = col3_add(out, radiosity_light(t, r, s, m, weight, level));
 	return out;
 }
 
@@ -724,7 +785,7 @@ static struct col3 shade(struct tracer *t, const struct ray *r,
 		return shade_blend(t, r, h, m, weight, level, kind);
 	struct surface s;
 	surface_init(t, r, h, &s);
-	struct col3 out = local_light(t, r, &s);
+	struct col3 out = local_light(t, r, &s, m, weight, level);
 	struct crossing crossing, *c = NULL;
 	if (h->interior) {
 		cross(m, h->interior, s.entering, &crossing);
@@ -788,6 +849,39 @@ static struct col3 through_fog(const struct sc_scene *s, const struct ray *r,
 	return col3_add(sum, col3_mul(att, c));
 }
 
+/* media.h's light at p in a medium: the light's centre, attenuated and
+ * shadowed as for a surface. */
+static struct col3 media_light(void *ctx, const struct light *l, struct vec3 p,
+			       cs_real lambda_nm, struct vec3 *to_light)
+{
+	struct tracer *t = ctx;
+	cs_real dist;
+	light_toward(l, v3(0, 0, 0), p, to_light, &dist);
+	struct ray mode = { p, *to_light, 0, 0, lambda_nm };
+	struct col3 lc = col3_scale(rgbft_in_mode(&mode, l->sc->colour),
+				    light_attenuation(l, p, *to_light, dist));
+	if (col3_is_black(lc, LIGHT_EPSILON) || l->sc->shadowless)
+		return lc;
+	return col3_mul(lc, shadow_from(t, p, lambda_nm, l, *to_light, dist));
+}
+
+/* The media of the ray's interiors (or the atmosphere's) between its
+ * origin and dist along it, over c. */
+static struct col3 through_media(struct tracer *t, const struct ray *r,
+				 const struct trace_media *m, struct col3 c,
+				 cs_real dist)
+{
+	struct media_set ms;
+	media_gather(t->ts->scene, m->in, m->n, &ms);
+	if (ms.n == 0)
+		return c;
+	cs_real len = v3_length(r->dir);
+	struct media_lights L = { media_light, t, t->ts->lights,
+				  t->ts->nlights };
+	return media_along(&ms, r->org, v3_scale(r->dir, 1 / len), dist * len,
+			   r->lambda_nm, &L, t->smp, c);
+}
+
 /* POV-Ray's TraceRay: black past max_trace_level or below adc_bailout,
  * the background where nothing is hit; the segment fades inside the
  * innermost medium. */
@@ -810,6 +904,8 @@ static struct col3 trace_ray(struct tracer *t, const struct ray *r,
 		c = rgbft_in_mode(r, sky_colour(ts->scene,
 						v3_normalize(r->dir)));
 	}
+	if (ts->has_media)
+		c = through_media(t, r, m, c, dist);
 	if (m->n == 0 && ts->scene->nfogs > 0)
 		c = through_fog(ts->scene, r, c, dist);
 	if (m->n > 0 && shade_has_fade(m->in[m->n - 1])) {
@@ -945,6 +1041,11 @@ void trace_scene_init(struct trace_scene *ts, const struct sc_scene *scene,
 		scan_object(scene->objects[i], &sc);
 	ts->spectral = sc.dispersive;
 	ts->any_interior = sc.interior;
+	/* a light with media_attenuation is dimmed by fog too */
+	ts->has_media = media_in_scene(scene);
+	ts->radiosity = scene->global.radiosity.enabled;
+	for (size_t i = 0; i < scene->nlights && scene->nfogs; i++)
+		ts->has_media |= scene->lights[i].media_attenuation;
 	ts->negative_shadows = maps && caustics_negative_shadows(maps);
 	/* casters must be walked through, not merely hit, for negative
 	 * shadows */
