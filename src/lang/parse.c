@@ -183,6 +183,19 @@ static bool is_at_eof(const struct cs_parser *P, struct cs_span at)
 	return at.start == at.end && at.start + 1 >= P->src->len;
 }
 
+/* Operators that POV-Ray reads only inside parentheses (a '<' opens a
+ * vector instead), so that an unexpected one is most likely a comparison
+ * written without them: M(A = 2), <1, 2 > 1, 3>. */
+static bool needs_parentheses(const char *token)
+{
+	static const char *const ops[] = { "'='", "'>'", "'&'", "'|'", "'?'",
+					   "'<='", "'>='", "'!='" };
+	for (size_t i = 0; i < sizeof ops / sizeof *ops; i++)
+		if (strcmp(token, ops[i]) == 0)
+			return true;
+	return false;
+}
+
 /* "syntax error, unexpected X 'text', expecting A or B" into buf. */
 static void phrase_syntax_error(const struct cs_parser *P, struct cs_span at,
 				const char *unexpected,
@@ -211,6 +224,12 @@ static void phrase_syntax_error(const struct cs_parser *P, struct cs_span at,
 	for (int i = 0; nunique <= 4 && i < nunique && len < size; i++)
 		len += (size_t)snprintf(buf + len, size - len, "%s%s",
 					i ? " or " : ", expecting ", unique[i]);
+	/* only where nothing precise was expected: "#declare = 5" is no
+	 * comparison */
+	if ((nunique == 0 || nunique > 4) && needs_parentheses(unexpected) &&
+	    len < size)
+		snprintf(buf + len, size - len, " (comparisons and logical "
+			 "operators need parentheses here, as in POV-Ray)");
 }
 
 void parse_syntax_error(struct cs_parser *P, struct cs_span at,
