@@ -1,4 +1,4 @@
 // A comparison in a macro argument needs parentheses, as in POV-Ray 3.7
 // ("Expected ')', = found instead").
 #macro M(A) #end
-M(A = 2)
+M(1 = 2)
