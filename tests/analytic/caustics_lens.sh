@@ -43,3 +43,12 @@ for s in $spacings; do
 		exit bad }' || exit 1
 	prev=$errs
 done
+# the light pass traces and splats in batches of blocks (caustics.c):
+# S = 0.002 has four, and one thread must give the bytes of two
+case $CSCENE in *build-asan/*) exit 0 ;; esac
+render lens1.exr "$here/caustics_lens.csc" -W 300 -H 300 -j 1 -D Spacing=0.002
+cmp -s "$TEST_TMP/lens1.exr" "$TEST_TMP/lens0.002.exr" || {
+	echo "1 and 2 threads gave different images at S = 0.002"
+	"$IMGDIFF" "$TEST_TMP/lens1.exr" "$TEST_TMP/lens0.002.exr"
+	exit 1
+}
