@@ -14,7 +14,7 @@
 /* glibc sizes a thread's stack by ulimit -s, so a user's small limit
  * would crash a deep trace; every worker gets this much (address space
  * only: pages are touched as the stack grows). */
-#define PARALLEL_STACK_BYTES (16u << 20)
+#define PARALLEL_STACK_BYTES (8u << 20)
 
 struct run {
 	const struct parallel *p;

@@ -17,7 +17,7 @@ typedef void parallel_fn(void *ctx, size_t job, int worker);
 
 struct parallel {
 	int threads;		/* workers; below 1 means 1 */
-	size_t stack_bytes;	/* of each thread started; 0: 16 MiB */
+	size_t stack_bytes;	/* of each thread started; 0: 8 MiB */
 	/* NULL, or polled before each job: true drops the jobs not started */
 	bool (*stop)(void);
 	/* NULL: the calling thread is worker 0, beside threads - 1 started

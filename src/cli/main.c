@@ -345,7 +345,7 @@ static void catch_interrupts(void)
  * whatever ulimit -s says, 256 KiB on some systems; so the run gets a
  * thread whose stack fits the budgets whatever the limit (address space
  * only: pages are touched as the stack grows). */
-#define RUN_STACK_BYTES (64u << 20)
+#define RUN_STACK_BYTES (16u << 20)
 
 struct run_call {
 	const struct cli_options *o;
