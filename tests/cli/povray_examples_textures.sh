@@ -16,6 +16,7 @@ includes=/usr/share/povray-3.7/include
 
 # scenes that match (mae measured at 80 x 60 when written)
 MATCH="
+textures/pigments/interp.pov		0.002
 textures/patterns/brick.pov		0
 textures/patterns/fractals3.pov		0
 textures/patterns/gradient.pov		0.002
@@ -56,6 +57,7 @@ textures/patterns/agate.pov		noise: cscene's noise is not POV-Ray's
 textures/patterns/bozo.pov		noise: cscene's noise is not POV-Ray's
 textures/patterns/bumps.pov		noise: cscene's noise is not POV-Ray's
 textures/patterns/crackle1.pov		crackle: cscene's cell points are not POV-Ray's
+textures/patterns/crackle2.pov		crackle: cscene's cell points are not POV-Ray's
 textures/patterns/crackle_solid.pov	crackle: cscene's cell points are not POV-Ray's
 textures/patterns/dents.pov		noise: cscene's noise is not POV-Ray's
 textures/patterns/granite.pov		noise: cscene's noise is not POV-Ray's
@@ -74,7 +76,6 @@ advanced/diffract.pov			irid: a thin film's rings differ from POV-Ray's (mae 0.0
 
 # scenes cscene does not read yet: the feature they lack
 FAIL="
-textures/patterns/crackle2.pov		isosurface
 textures/patterns/densfile.pov		density_file
 textures/patterns/fractals1.pov		magnet, julia, interior, exterior
 textures/patterns/slopemt_36.pov	slope pattern
@@ -82,7 +83,6 @@ textures/patterns/spiral2.pov		spiral2
 textures/patterns/tiling.pov		tiling
 textures/pigments/blkhole.pov		function
 textures/pigments/matmap.pov		material_map
-textures/pigments/interp.pov		image_map
 "
 
 # render NAME FILE: both programs, in the scene's folder; prints the mae
