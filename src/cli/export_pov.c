@@ -487,6 +487,8 @@ static const char *pattern_word(enum sc_pattern_kind k)
 	case PAT_CRACKLE:	return "crackle";
 	case PAT_PLANAR:	return "planar";
 	case PAT_SPHERICAL:	return "spherical";
+	case PAT_CYLINDRICAL:	return "cylindrical";
+	case PAT_BOXED:		return "boxed";
 	case PAT_QUILTED:	return "quilted";
 	default:		return NULL;	/* written with arguments */
 	}

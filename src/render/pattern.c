@@ -393,6 +393,8 @@ static cs_real raw_value(const struct sc_pattern *pat, struct vec3 p)
 	case PAT_CRACKLE:	return pattern_crackle(pat, p);
 	case PAT_PLANAR:	return pattern_planar(p);
 	case PAT_SPHERICAL:	return pattern_spherical(p);
+	case PAT_CYLINDRICAL:	return pattern_cylindrical(p);
+	case PAT_BOXED:		return pattern_boxed(p);
 	case PAT_QUILTED:	return pattern_quilted(pat, p);
 	case PAT_SPIRAL1:	return pattern_spiral1(pat, p);
 	case PAT_MANDEL:	return pattern_mandel(pat, p);

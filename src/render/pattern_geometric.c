@@ -22,6 +22,16 @@ cs_real pattern_spherical(struct vec3 p)
 	return 1 - fmin(1.0, v3_length(p));
 }
 
+cs_real pattern_cylindrical(struct vec3 p)
+{
+	return 1 - fmin(1.0, sqrt(p.x * p.x + p.z * p.z));
+}
+
+cs_real pattern_boxed(struct vec3 p)
+{
+	return 1 - fmin(1.0, fmax(fabs(p.x), fmax(fabs(p.y), fabs(p.z))));
+}
+
 /* The cubic Bezier from 0 to 1 with inner control values c0 and c1. */
 static cs_real quilt_cubic(cs_real t, cs_real c0, cs_real c1)
 {

@@ -15,9 +15,12 @@
 /* crackle: see pattern_crackle.c */
 cs_real pattern_crackle(const struct sc_pattern *pat, struct vec3 p);
 
-/* planar, spherical, quilted, spiral1: see pattern_geometric.c */
+/* planar, spherical, cylindrical, boxed, quilted, spiral1: see
+ * pattern_geometric.c */
 cs_real pattern_planar(struct vec3 p);
 cs_real pattern_spherical(struct vec3 p);
+cs_real pattern_cylindrical(struct vec3 p);
+cs_real pattern_boxed(struct vec3 p);
 cs_real pattern_quilted(const struct sc_pattern *pat, struct vec3 p);
 cs_real pattern_spiral1(const struct sc_pattern *pat, struct vec3 p);
 

@@ -124,6 +124,7 @@ static const char *pattern_name(enum sc_pattern_kind k)
 		"cosine_waves", "crackle", "planar", "spherical", "quilted",
 		"spiral1", "mandel", "average",
 		"pigment_pattern", "function", "image_map", "image_pattern",
+		"cylindrical", "boxed",
 	};
 	return (size_t)k < sizeof names / sizeof names[0] ? names[k] : "?";
 }

@@ -57,6 +57,7 @@ enum sc_pattern_kind {
 	/* images (pattern_image.c): image_map's colours in a pigment,
 	 * bump_map's slopes in a normal; image_pattern's values */
 	PAT_IMAGE_MAP, PAT_IMAGE_PATTERN,
+	PAT_CYLINDRICAL, PAT_BOXED,	/* pattern_geometric.c */
 };
 
 /* An image as image_map, bump_map and image_pattern read it, with its
