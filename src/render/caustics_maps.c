@@ -456,7 +456,8 @@ void caustics_maps_add(struct map_build *mb, const struct lp_result *res,
 void caustics_maps_end(struct map_build *mb)
 {
 	struct caustic_maps *m = mb->m;
-	qsort(m->charts, m->ncharts, sizeof *m->charts, cmp_chart);
+	if (m->ncharts > 1)	/* no charts: charts is NULL, not for qsort */
+		qsort(m->charts, m->ncharts, sizeof *m->charts, cmp_chart);
 	table_fini(&mb->index);
 	cs_free(mb);
 }
