@@ -1,7 +1,7 @@
 /*
  * png.c: PNG through libpng, the only file that includes png.h.  Writing
- * encodes the film's linear values with the exact sRGB curve to 8 or 16
- * bits RGBA and marks the file with an sRGB chunk (and the matching gAMA and
+ * maps the film's linear values into the sRGB gamut (colourspace.h),
+ * encodes them with the exact sRGB curve to 8 or 16 bits RGBA and marks the file with an sRGB chunk (and the matching gAMA and
  * cHRM for older readers).  Reading accepts whatever libpng can expand to
  * RGB(A) and decodes it back to linear, assuming sRGB.  libpng reports errors
  * by longjmp, so each setjmp sits in a function of its own that touches no
@@ -17,6 +17,7 @@
 
 #include "base/alloc.h"
 #include "image/codec.h"
+#include "image/colourspace.h"
 #include "image/film.h"
 
 /* What the callbacks need: where to write and where to put a reason. */
@@ -75,22 +76,27 @@ static double clamp01(double v)
 	return v > 0 ? (v < 1 ? v : 1) : 0;	/* NaN fails v > 0: 0 */
 }
 
-/* One row as big-endian samples of png_bits each. */
+/* One row as big-endian samples of png_bits each: colours mapped into the
+ * sRGB gamut (colourspace.h) and encoded, alpha clamped. */
 static void pack_row(const struct film *f, int y, int png_bits,
 		     unsigned char *row)
 {
 	const float *p = f->rgba + (size_t)y * (size_t)f->width * 4;
 	double max = png_bits == 16 ? 65535.0 : 255.0;
-	for (size_t i = 0; i < (size_t)f->width * 4; i++) {
-		double v = clamp01((double)p[i]);
-		if (i % 4 != 3)
-			v = image_srgb_encode(v);
-		unsigned q = (unsigned)floor(v * max + 0.5);
-		if (png_bits == 16) {
-			row[2 * i] = (unsigned char)(q >> 8);
-			row[2 * i + 1] = (unsigned char)(q & 0xff);
-		} else {
-			row[i] = (unsigned char)q;
+	for (size_t x = 0; x < (size_t)f->width; x++) {
+		double v[4] = { p[4 * x], p[4 * x + 1], p[4 * x + 2],
+				clamp01((double)p[4 * x + 3]) };
+		cspace_map_to_srgb(v);
+		for (size_t c = 0; c < 4; c++) {
+			size_t i = 4 * x + c;
+			unsigned q = (unsigned)floor((c < 3 ? image_srgb_encode(v[c])
+						      : v[c]) * max + 0.5);
+			if (png_bits == 16) {
+				row[2 * i] = (unsigned char)(q >> 8);
+				row[2 * i + 1] = (unsigned char)(q & 0xff);
+			} else {
+				row[i] = (unsigned char)q;
+			}
 		}
 	}
 }

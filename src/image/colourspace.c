@@ -1,0 +1,183 @@
+/*
+ * colourspace.c: Oklab, the BT.709 <-> BT.2020 matrices and the gamut
+ * mapping of PNG output.
+ *
+ * Clipping each linear channel at 0 and 1 turns a dispersed spectrum, which
+ * lies outside sRGB (R, G or B negative over most of it), into bands: where
+ * a channel crosses zero the clipped colour's hue jumps and its luminance
+ * with it.  cspace_map_to_srgb instead keeps the colour's hue and luminance
+ * and gives up chroma, as CSS Color Module Level 4 (W3C, section 13.2,
+ * "binary search gamut mapping with local MINDE") gives up chroma at
+ * constant OkLCh lightness and hue; here the quantity held is the CIE
+ * luminance Y rather than Oklab's L, because a renderer's pixel is light:
+ * the mapped spectrum keeps the energy the unmapped one shows, and a
+ * continuous spectrum stays continuous in brightness.  The search is a
+ * bisection on the chroma of the colour with the original's OkLCh hue,
+ * whose Oklab L is solved (by a second bisection) for the original Y.
+ * Oklab: B. Ottosson, "A perceptual color space for image processing",
+ * 2020, https://bottosson.github.io/posts/oklab/ (its matrices below).
+ */
+#include "cscene.h"
+
+#include <math.h>
+
+#include "image/colourspace.h"
+
+const struct cspace_chromaticities cspace_rec709 = {
+	0.640f, 0.330f, 0.300f, 0.600f, 0.150f, 0.060f, 0.3127f, 0.3290f
+};
+const struct cspace_chromaticities cspace_rec2020 = {
+	0.708f, 0.292f, 0.170f, 0.797f, 0.131f, 0.046f, 0.3127f, 0.3290f
+};
+
+/* Bisection steps: the chroma to 2^-24 of the original's, L to 2^-32. */
+#define CHROMA_STEPS 24
+#define LIGHTNESS_STEPS 32
+/* Oklab L bracket searched for a luminance in [0, 1] */
+#define LIGHTNESS_MAX 2.0
+/* A mapped colour may lie this far outside [0, 1] before it is clamped */
+#define GAMUT_EPS 1e-9
+
+static void mat3(const double m[3][3], const double in[3], double out[3])
+{
+	double x = in[0], y = in[1], z = in[2];
+	for (int i = 0; i < 3; i++)
+		out[i] = m[i][0] * x + m[i][1] * y + m[i][2] * z;
+}
+
+double cspace_luminance(const double rgb[3])
+{
+	return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
+}
+
+//////////////////////////// Oklab ////////////////////////////
+
+static const double srgb_to_lms[3][3] = {
+	{ 0.4122214708, 0.5363325363, 0.0514459929 },
+	{ 0.2119034982, 0.6806995451, 0.1073969566 },
+	{ 0.0883024619, 0.2817188376, 0.6299787005 },
+};
+static const double lms_to_lab[3][3] = {
+	{ 0.2104542553, 0.7936177850, -0.0040720468 },
+	{ 1.9779984951, -2.4285922050, 0.4505937099 },
+	{ 0.0259040371, 0.7827717662, -0.8086757660 },
+};
+static const double lab_to_lms[3][3] = {
+	{ 1, 0.3963377774, 0.2158037573 },
+	{ 1, -0.1055613458, -0.0638541728 },
+	{ 1, -0.0894841775, -1.2914855480 },
+};
+static const double lms_to_srgb[3][3] = {
+	{ 4.0767416621, -3.3077115913, 0.2309699292 },
+	{ -1.2684380046, 2.6097574011, -0.3413193965 },
+	{ -0.0041960863, -0.7034186147, 1.7076147010 },
+};
+
+void cspace_srgb_to_oklab(const double rgb[3], double lab[3])
+{
+	double lms[3];
+	mat3(srgb_to_lms, rgb, lms);
+	for (int i = 0; i < 3; i++)
+		lms[i] = cbrt(lms[i]);
+	mat3(lms_to_lab, lms, lab);
+}
+
+void cspace_oklab_to_srgb(const double lab[3], double rgb[3])
+{
+	double lms[3];
+	mat3(lab_to_lms, lab, lms);
+	for (int i = 0; i < 3; i++)
+		lms[i] = lms[i] * lms[i] * lms[i];
+	mat3(lms_to_srgb, lms, rgb);
+}
+
+//////////////////////////// BT.2020 ////////////////////////////
+
+/* ITU-R BT.2087-0, equation (4) and its inverse. */
+static const double bt709_to_bt2020[3][3] = {
+	{ 0.627403895934699, 0.329283038377884, 0.043313065687417 },
+	{ 0.069097289358232, 0.919540395075459, 0.011362315566309 },
+	{ 0.016391438875150, 0.088013307877226, 0.895595253247624 },
+};
+static const double bt2020_to_bt709[3][3] = {
+	{ 1.660491002108435, -0.587641138788550, -0.072849863319885 },
+	{ -0.124550474521591, 1.132899897125960, -0.008349422604369 },
+	{ -0.018150763354905, -0.100578898008007, 1.118729661362913 },
+};
+
+void cspace_709_to_2020(const double in[3], double out[3])
+{
+	mat3(bt709_to_bt2020, in, out);
+}
+
+void cspace_2020_to_709(const double in[3], double out[3])
+{
+	mat3(bt2020_to_bt709, in, out);
+}
+
+//////////////////////////// Gamut mapping ////////////////////////////
+
+static bool in_gamut(const double rgb[3], double eps)
+{
+	for (int i = 0; i < 3; i++)
+		if (!(rgb[i] >= -eps && rgb[i] <= 1 + eps))
+			return false;
+	return true;
+}
+
+/* The colour of Oklab chroma (a, b) whose luminance is y, into rgb: Y grows
+ * with L at fixed (a, b) wherever the gamut is, so a bisection finds it. */
+static void at_luminance(double y, double a, double b, double rgb[3])
+{
+	double lo = 0, hi = LIGHTNESS_MAX;
+	for (int i = 0; i < LIGHTNESS_STEPS; i++) {
+		double lab[3] = { 0.5 * (lo + hi), a, b };
+		cspace_oklab_to_srgb(lab, rgb);
+		if (cspace_luminance(rgb) < y)
+			lo = lab[0];
+		else
+			hi = lab[0];
+	}
+	double lab[3] = { 0.5 * (lo + hi), a, b };
+	cspace_oklab_to_srgb(lab, rgb);
+}
+
+static void set_grey(double rgb[3], double y)
+{
+	rgb[0] = rgb[1] = rgb[2] = y;
+}
+
+void cspace_map_to_srgb(double rgb[3])
+{
+	if (in_gamut(rgb, 0))
+		return;
+	double y = cspace_luminance(rgb);
+	if (!(y > 0) || !isfinite(rgb[0] + rgb[1] + rgb[2])) {
+		set_grey(rgb, y > 0 ? 1 : 0);	/* NaN fails y > 0: black */
+		return;
+	}
+	if (y >= 1) {
+		set_grey(rgb, 1);
+		return;
+	}
+	double lab[3];
+	cspace_srgb_to_oklab(rgb, lab);
+	double chroma = hypot(lab[1], lab[2]);
+	double best[3], ca = lab[1] / chroma, cb = lab[2] / chroma;
+	set_grey(best, y);
+	/* the grey of luminance y is inside; the original is not */
+	double lo = 0, hi = chroma;
+	for (int i = 0; i < CHROMA_STEPS && chroma > 0; i++) {
+		double mid = 0.5 * (lo + hi), c[3];
+		at_luminance(y, mid * ca, mid * cb, c);
+		if (in_gamut(c, GAMUT_EPS)) {
+			lo = mid;
+			for (int k = 0; k < 3; k++)
+				best[k] = c[k];
+		} else {
+			hi = mid;
+		}
+	}
+	for (int k = 0; k < 3; k++)
+		rgb[k] = best[k] < 0 ? 0 : best[k] > 1 ? 1 : best[k];
+}
