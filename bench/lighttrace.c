@@ -728,7 +728,7 @@ static bool write_images(const struct lt_run *run, double *const *stage,
 		fill_film(&f, sum, per_stage * (s == 2 ? 4 : s + 1), cov,
 			  compose ? &base : NULL, compose ? &fallback : NULL);
 		char *path = stage_path(o->path, tags[s]);
-		struct image_write_options wo = { 8, false };
+		struct image_write_options wo = { 8, false, IMG_REC2020 };
 		ok &= image_write(&f, path, &wo);
 		cs_free(path);
 	}

@@ -174,6 +174,11 @@ static int render_and_write(const struct cli_options *o, const struct sc_scene *
 			   "use a .png or .exr name", out);
 		return EXIT_USAGE;
 	}
+	if (o->render.aov && image_format_from_name(out) != IMG_EXR) {
+		diag_plain(DIAG_ERROR, "--aov writes its layers into OpenEXR "
+			   "only: '%s' is not an .exr name", out);
+		return EXIT_USAGE;
+	}
 	struct world_stats ws;
 	memset(&ws, 0, sizeof ws);
 	struct world *w = world_build(scene, &ws);

@@ -20,6 +20,7 @@
 #include "cli/options.h"
 #include "cli/pov_options.h"
 #include "lang/schema.h"
+#include "render/aov.h"
 
 static const struct option long_options[] = {
 	{ "output", required_argument, NULL, 'o' },
@@ -43,6 +44,8 @@ static const struct option long_options[] = {
 	{ "no-progress", no_argument, NULL, OPT_NO_PROGRESS },
 	{ "png16", no_argument, NULL, OPT_PNG16 },
 	{ "exr-float", no_argument, NULL, OPT_EXR_FLOAT },
+	{ "exr-primaries", required_argument, NULL, OPT_EXR_PRIMARIES },
+	{ "aov", required_argument, NULL, OPT_AOV },
 	{ "clock", required_argument, NULL, OPT_CLOCK },
 	{ "allow-read", required_argument, NULL, OPT_ALLOW_READ },
 	{ "loop-limit", required_argument, NULL, OPT_LOOP_LIMIT },
@@ -83,6 +86,10 @@ void cli_print_usage(FILE *f)
 	      "      --memory-limit MIB memory the evaluation may hold (default 4096)\n"
 	      "      --png16            16-bit PNG\n"
 	      "      --exr-float        32-bit float EXR (default half)\n"
+	      "      --exr-primaries P  EXR colours in rec2020 (default) or rec709\n"
+	      "      --aov LIST         EXR layers besides the beauty, e.g.\n"
+	      "                         direct,caustics,emission,background,\n"
+	      "                         Z,N,albedo,object_id\n"
 	      "      --check            parse and evaluate only; write no image\n"
 	      "      --stats            print statistics after rendering\n"
 	      "      --progress         progress bar even when stderr is no terminal\n"
@@ -293,6 +300,28 @@ static void set_defaults(struct cli_options *o)
 	o->anim.final_clock = 1;
 }
 
+static bool parse_primaries(struct cli_options *o, const char *name,
+			    const char *arg)
+{
+	if (strcmp(arg, "rec2020") == 0)
+		o->image.exr_primaries = IMG_REC2020;
+	else if (strcmp(arg, "rec709") == 0)
+		o->image.exr_primaries = IMG_REC709;
+	else
+		cli_error(o, "%s expects rec2020 or rec709, not '%s'", name, arg);
+	return strcmp(arg, "rec2020") == 0 || strcmp(arg, "rec709") == 0;
+}
+
+static bool parse_aov(struct cli_options *o, const char *name, const char *arg)
+{
+	char bad[AOV_NAME_MAX];
+	if (aov_parse(arg, &o->render.aov, bad))
+		return true;
+	cli_error(o, "%s: unknown layer '%s' (known: %s)", name, bad,
+		  aov_known_names());
+	return false;
+}
+
 /* The option's name in messages: as the user wrote it, or the long name */
 #define NAME(gnu) (name ? name : (gnu))
 
@@ -324,6 +353,8 @@ bool cli_apply(struct cli_options *o, int c, const char *arg, const char *name)
 	case OPT_NO_PROGRESS: o->render.progress = false; return true;
 	case OPT_PNG16: o->image.png_bits = 16; return true;
 	case OPT_EXR_FLOAT: o->image.exr_half = false; return true;
+	case OPT_EXR_PRIMARIES: return parse_primaries(o, NAME("--exr-primaries"), arg);
+	case OPT_AOV: return parse_aov(o, NAME("--aov"), arg);
 	case OPT_LOOP_LIMIT: return parse_long(o, NAME("--loop-limit"), arg, 1, LONG_MAX, &v) && ((o->eval.loop_limit = v), true);
 	case OPT_MEMORY_LIMIT: return parse_long(o, NAME("--memory-limit"), arg, 1, 1L << 30, &v) && ((o->eval.memory_limit = (size_t)v << 20), true);
 	case OPT_CLOCK: {

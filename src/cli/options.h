@@ -23,7 +23,7 @@ enum { OPT_CHECK = 256, OPT_STATS, OPT_WIDTH, OPT_HEIGHT, OPT_DUMP_AST,
        OPT_PNG16, OPT_EXR_FLOAT, OPT_CLOCK, OPT_NO_AA,
        OPT_LOOP_LIMIT, OPT_EXPORT_POV, OPT_AA_THRESHOLD, OPT_AA_DEPTH,
        OPT_NO_JITTER, OPT_MEMORY_LIMIT, OPT_LIST_PARAMETERS,
-       OPT_ALLOW_READ };
+       OPT_ALLOW_READ, OPT_EXR_PRIMARIES, OPT_AOV };
 
 /* POV-Ray's animation settings (+KFI +KFF +KI +KF +SF +EF +KC), with its
  * defaults: frames 1 to 1, clock 0 to 1.  animation.h turns them into

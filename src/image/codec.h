@@ -21,8 +21,13 @@ bool image_png_write(struct afile *af, const struct film *f, int png_bits,
 /* On success f is initialised and owned by the caller. */
 bool image_png_read(const char *path, struct film *f, char why[IMAGE_WHY_MAX]);
 
-bool image_exr_write(struct afile *af, const struct film *f, bool half,
+/* Writes the beauty and every layer of f. */
+bool image_exr_write(struct afile *af, const struct film *f,
+		     const struct image_write_options *o,
 		     char why[IMAGE_WHY_MAX]);
-bool image_exr_read(const char *path, struct film *f, char why[IMAGE_WHY_MAX]);
+/* Reads the beauty (layer NULL) or the layer of that name (film.h's
+ * image_read_layer) into f's RGBA. */
+bool image_exr_read(const char *path, const char *layer, struct film *f,
+		    char why[IMAGE_WHY_MAX]);
 
 #endif

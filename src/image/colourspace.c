@@ -20,6 +20,7 @@
 #include "cscene.h"
 
 #include <math.h>
+#include <string.h>
 
 #include "image/colourspace.h"
 
@@ -113,6 +114,79 @@ void cspace_709_to_2020(const double in[3], double out[3])
 void cspace_2020_to_709(const double in[3], double out[3])
 {
 	mat3(bt2020_to_bt709, in, out);
+}
+
+/* The inverse of a into inv; false when a is (nearly) singular. */
+static bool invert3(const double a[3][3], double inv[3][3])
+{
+	double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+		     a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+		     a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+	if (!(fabs(det) > 1e-12))
+		return false;
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++) {
+			int i1 = (j + 1) % 3, i2 = (j + 2) % 3;
+			int j1 = (i + 1) % 3, j2 = (i + 2) % 3;
+			inv[i][j] = (a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1]) / det;
+		}
+	return true;
+}
+
+/* RGB to XYZ for primaries c: the primaries' XYZ at Y 1, scaled so that
+ * RGB (1, 1, 1) is the white point at Y 1. */
+static bool rgb_to_xyz(const struct cspace_chromaticities *c, double m[3][3])
+{
+	double xy[4][2] = { { c->red_x, c->red_y }, { c->green_x, c->green_y },
+			    { c->blue_x, c->blue_y }, { c->white_x, c->white_y } };
+	double p[3][3], inv[3][3], s[3];
+	for (int k = 0; k < 4; k++)
+		if (!(xy[k][1] > 0))
+			return false;
+	for (int k = 0; k < 3; k++) {
+		p[0][k] = xy[k][0] / xy[k][1];
+		p[1][k] = 1;
+		p[2][k] = (1 - xy[k][0] - xy[k][1]) / xy[k][1];
+	}
+	double white[3] = { xy[3][0] / xy[3][1], 1,
+			    (1 - xy[3][0] - xy[3][1]) / xy[3][1] };
+	if (!invert3(p, inv))
+		return false;
+	mat3(inv, white, s);
+	for (int i = 0; i < 3; i++)
+		for (int k = 0; k < 3; k++)
+			m[i][k] = p[i][k] * s[k];
+	return true;
+}
+
+static bool same_chromaticities(const struct cspace_chromaticities *a,
+				const struct cspace_chromaticities *b)
+{
+	return a->red_x == b->red_x && a->red_y == b->red_y &&
+	       a->green_x == b->green_x && a->green_y == b->green_y &&
+	       a->blue_x == b->blue_x && a->blue_y == b->blue_y &&
+	       a->white_x == b->white_x && a->white_y == b->white_y;
+}
+
+bool cspace_matrix_to_srgb(const struct cspace_chromaticities *c,
+			   double m[3][3])
+{
+	if (same_chromaticities(c, &cspace_rec709))
+		return false;
+	if (same_chromaticities(c, &cspace_rec2020)) {
+		memcpy(m, bt2020_to_bt709, sizeof bt2020_to_bt709);
+		return true;
+	}
+	double from[3][3], to[3][3], srgb_from_xyz[3][3];
+	if (!rgb_to_xyz(c, from) || !rgb_to_xyz(&cspace_rec709, to) ||
+	    !invert3(to, srgb_from_xyz))
+		return false;
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			m[i][j] = srgb_from_xyz[i][0] * from[0][j] +
+				  srgb_from_xyz[i][1] * from[1][j] +
+				  srgb_from_xyz[i][2] * from[2][j];
+	return true;
 }
 
 //////////////////////////// Gamut mapping ////////////////////////////

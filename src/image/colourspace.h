@@ -32,6 +32,13 @@ void cspace_oklab_to_srgb(const double lab[3], double rgb[3]);
 void cspace_709_to_2020(const double in[3], double out[3]);
 void cspace_2020_to_709(const double in[3], double out[3]);
 
+/* The matrix from linear RGB in primaries c to linear sRGB, through CIE
+ * XYZ (SMPTE RP 177's derivation; no chromatic adaptation, so a white
+ * other than D65 maps to a tinted sRGB).  Returns false, leaving m alone,
+ * when c is BT.709 exactly (nothing to convert) or degenerate. */
+bool cspace_matrix_to_srgb(const struct cspace_chromaticities *c,
+			   double m[3][3]);
+
 /* Maps linear sRGB rgb into the display gamut [0, 1]^3, in place.  Colours
  * inside are unchanged.  Outside, the hue (OkLCh h) and the luminance Y are
  * kept and the chroma is reduced to the most the gamut holds at that hue

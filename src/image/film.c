@@ -18,8 +18,7 @@
 
 bool film_init(struct film *f, int width, int height)
 {
-	f->width = f->height = 0;
-	f->rgba = NULL;
+	memset(f, 0, sizeof *f);
 	if (width <= 0 || height <= 0 || width > FILM_MAX_SIDE ||
 	    height > FILM_MAX_SIDE ||
 	    (int64_t)width * height > FILM_MAX_PIXELS)
@@ -33,8 +32,31 @@ bool film_init(struct film *f, int width, int height)
 void film_fini(struct film *f)
 {
 	cs_free(f->rgba);
-	f->rgba = NULL;
-	f->width = f->height = 0;
+	for (int i = 0; i < f->nlayers; i++)
+		cs_free(f->layer[i].data);
+	memset(f, 0, sizeof *f);
+}
+
+int film_layer_channels(const struct film_layer *l)
+{
+	return l->kind == FILM_SCALAR ? 1 : 3;
+}
+
+struct film_layer *film_add_layer(struct film *f, const char *name,
+				  enum film_layer_kind kind, bool full_float)
+{
+	assert(f->rgba);
+	size_t len = strlen(name);
+	if (f->nlayers >= FILM_MAX_LAYERS || len == 0 ||
+	    len >= FILM_LAYER_NAME_MAX)
+		return NULL;
+	struct film_layer *l = &f->layer[f->nlayers++];
+	memcpy(l->name, name, len + 1);
+	l->kind = kind;
+	l->full_float = full_float;
+	l->data = cs_calloc((size_t)f->width * (size_t)f->height *
+			    (size_t)film_layer_channels(l), sizeof *l->data);
+	return l;
 }
 
 /* The extension of the last path component, with its dot, or NULL. */
@@ -78,7 +100,7 @@ static bool write_atomically(const struct film *f, const char *path,
 		return false;
 	bool ok = format == IMG_PNG
 		? image_png_write(&af, f, o->png_bits == 16 ? 16 : 8, why)
-		: image_exr_write(&af, f, o->exr_half, why);
+		: image_exr_write(&af, f, o, why);
 	if (!ok) {
 		afile_discard(&af);
 		return false;
@@ -113,8 +135,18 @@ bool image_read(const char *path, struct film *f)
 	else if (format == IMG_PNG)
 		ok = image_png_read(path, f, why);
 	else
-		ok = image_exr_read(path, f, why);
+		ok = image_exr_read(path, NULL, f, why);
 	if (!ok)
 		diag_plain(DIAG_ERROR, "cannot read '%s': %s", path, why);
+	return ok;
+}
+
+bool image_read_layer(const char *path, const char *name, struct film *f)
+{
+	char why[IMAGE_WHY_MAX];
+	bool ok = image_exr_read(path, name, f, why);
+	if (!ok)
+		diag_plain(DIAG_ERROR, "cannot read layer '%s' of '%s': %s",
+			   name, path, why);
 	return ok;
 }

@@ -22,6 +22,7 @@
 #include "base/alloc.h"
 #include "base/clock.h"
 #include "base/parallel.h"
+#include "render/aov.h"
 #include "render/camera.h"
 #include "render/progress.h"
 #include "render/render.h"
@@ -59,6 +60,9 @@ struct job {
 	cs_real gamma;		/* the scene's assumed_gamma */
 	int tiles_x, ntiles;
 	atomic_uint_least64_t done_pixels;
+	unsigned aov;		/* render_options aov */
+	struct film_layer *layer[AOV_COUNT];	/* NULL: not asked for */
+	struct aov_ids ids;
 };
 
 struct worker {
@@ -68,6 +72,7 @@ struct worker {
 	struct col3 *aa_buf;	/* (aa_grid+1)^2 sub-pixel samples */
 	bool *aa_have;
 	struct col3 *corners;	/* (TILE_SIZE+1)^2 pixel corners */
+	double *aa_weight;	/* (aa_grid+1)^2: AOV layers' sample weights */
 };
 
 void render_options_default(struct render_options *o)
@@ -234,6 +239,90 @@ static struct col3 pixel_adaptive(struct worker *w, int x, int y,
 	return aa_subdivide(w, &px, 0, 0, g, w->job->aa_levels);
 }
 
+/* ------------------------------------------------------------ AOV layers */
+
+/* Each sub-pixel point's weight in the adaptive pixel whose samples aa_buf
+ * holds: aa_subdivide's recursion replayed on them (nothing is traced, as
+ * every point it visits is cached). */
+static void aa_weights(struct worker *w, int bx, int by, int step, int level,
+		       double weight)
+{
+	int stride = w->job->aa_grid + 1;
+	const struct col3 *b = w->aa_buf;
+	int at[4] = { by * stride + bx, (by + step) * stride + bx,
+		      by * stride + bx + step, (by + step) * stride + bx + step };
+	if (level <= 0 || !differ(w->job, b[at[0]], b[at[1]], b[at[2]], b[at[3]])) {
+		for (int i = 0; i < 4; i++)
+			w->aa_weight[at[i]] += 0.25 * weight;
+		return;
+	}
+	int h = step / 2;
+	aa_weights(w, bx, by, h, level - 1, 0.25 * weight);
+	aa_weights(w, bx, by + h, h, level - 1, 0.25 * weight);
+	aa_weights(w, bx + h, by, h, level - 1, 0.25 * weight);
+	aa_weights(w, bx + h, by + h, h, level - 1, 0.25 * weight);
+}
+
+/* The adaptive pixel (x, y) again, at the beauty's points and weights. */
+static struct col3 pixel_weighted(struct worker *w, int x, int y)
+{
+	int g = w->job->aa_grid;
+	struct col3 sum = { 0, 0, 0 };
+	for (int by = 0; by <= g; by++)
+		for (int bx = 0; bx <= g; bx++) {
+			double wt = w->aa_weight[by * (g + 1) + bx];
+			if (wt > 0)
+				sum = col3_add(sum, col3_scale(grid_sample(
+					w, x * g + bx, y * g + by), wt));
+		}
+	return sum;
+}
+
+/* Converts c to what the film holds, as store does: with assumed_gamma g
+ * a layer is scaled channel by channel as the beauty was, by
+ * |beauty|^(g - 1), so the layers still add up to the beauty. */
+static void put_layer(const struct job *job, struct film_layer *l, int x,
+		      int y, struct col3 beauty, struct col3 c)
+{
+	if (job->gamma != 1) {
+		cs_real g = job->gamma;
+		c = col3(beauty.r != 0 ? c.r * pow(fabs(beauty.r), g - 1) : 0,
+			 beauty.g != 0 ? c.g * pow(fabs(beauty.g), g - 1) : 0,
+			 beauty.b != 0 ? c.b * pow(fabs(beauty.b), g - 1) : 0);
+	}
+	float *p = l->data + ((size_t)y * (size_t)job->width + (size_t)x) * 3;
+	p[0] = (float)c.r;
+	p[1] = (float)c.g;
+	p[2] = (float)c.b;
+}
+
+/* The AOV layers of pixel (x, y), right after its beauty: each light
+ * layer's term through the same samples, then the data layers. */
+static void store_aovs(struct worker *w, int x, int y, struct col3 beauty)
+{
+	struct job *job = w->job;
+	if (job->adaptive) {
+		size_t g = (size_t)job->aa_grid + 1;
+		memset(w->aa_weight, 0, g * g * sizeof *w->aa_weight);
+		aa_weights(w, 0, 0, job->aa_grid, job->aa_levels, 1);
+	}
+	bool data = false;
+	for (int k = 0; k < AOV_COUNT; k++) {
+		if (!job->layer[k] || !aov_table[k].term) {
+			data |= job->layer[k] != NULL;
+			continue;
+		}
+		w->tracer.terms = aov_table[k].term;
+		struct col3 c = job->adaptive ? pixel_weighted(w, x, y)
+					      : pixel_jittered(w, x, y);
+		w->tracer.terms = TRACE_TERM_ALL;
+		put_layer(job, job->layer[k], x, y, beauty, c);
+	}
+	if (data)
+		aov_data_pixel(job->ts, &job->ids, &job->cam, job->layer, x, y,
+			       job->width);
+}
+
 /* ------------------------------------------------------------ tiles */
 
 static void store(struct job *job, int x, int y, struct col3 c)
@@ -255,8 +344,12 @@ static void store(struct job *job, int x, int y, struct col3 c)
 static void tile_jittered(struct worker *w, int x0, int y0, int x1, int y1)
 {
 	for (int y = y0; y < y1; y++)
-		for (int x = x0; x < x1; x++)
-			store(w->job, x, y, pixel_jittered(w, x, y));
+		for (int x = x0; x < x1; x++) {
+			struct col3 c = pixel_jittered(w, x, y);
+			store(w->job, x, y, c);
+			if (w->job->aov)
+				store_aovs(w, x, y, c);
+		}
 }
 
 static void tile_adaptive(struct worker *w, int x0, int y0, int x1, int y1)
@@ -269,7 +362,10 @@ static void tile_adaptive(struct worker *w, int x0, int y0, int x1, int y1)
 		for (int x = x0; x < x1; x++) {
 			const struct col3 *c = &w->corners[(y - y0) * cw + (x - x0)];
 			struct col3 corner[4] = { c[0], c[1], c[cw], c[cw + 1] };
-			store(w->job, x, y, pixel_adaptive(w, x, y, corner));
+			struct col3 px = pixel_adaptive(w, x, y, corner);
+			store(w->job, x, y, px);
+			if (w->job->aov)
+				store_aovs(w, x, y, px);
 		}
 	}
 }
@@ -339,6 +435,7 @@ static void worker_init(struct worker *w, struct job *job)
 	w->aa_buf = cs_calloc(g * g, sizeof *w->aa_buf);
 	w->aa_have = cs_calloc(g * g, sizeof *w->aa_have);
 	w->corners = cs_calloc((TILE_SIZE + 1) * (TILE_SIZE + 1), sizeof *w->corners);
+	w->aa_weight = cs_calloc(g * g, sizeof *w->aa_weight);
 }
 
 static void worker_fini(struct worker *w)
@@ -347,6 +444,7 @@ static void worker_fini(struct worker *w)
 	cs_free(w->aa_buf);
 	cs_free(w->aa_have);
 	cs_free(w->corners);
+	cs_free(w->aa_weight);
 }
 
 static void add_counts(struct render_stats *s, const struct worker *w)
@@ -426,6 +524,11 @@ bool render_scene(const struct sc_scene *scene, const struct world *w,
 	trace_scene_init(&ts, scene, w, maps);
 	struct job job;
 	job_init(&job, scene, &ts, o, film);
+	if (o->aov) {
+		job.aov = o->aov;
+		aov_add_layers(film, o->aov, job.layer);
+		aov_ids_init(&job.ids, scene);
+	}
 	stats->spectral = ts.spectral;
 	stats->spectral_samples = ts.spectral ? ts.nspectral : 0;
 	stats->adaptive_aa = job.adaptive;
@@ -436,6 +539,7 @@ bool render_scene(const struct sc_scene *scene, const struct world *w,
 	double t0 = clock_now();
 	bool complete = eye_pass(&job, nthreads, show, stats);
 	stats->eye_seconds = clock_now() - t0;
+	aov_ids_fini(&job.ids);
 	trace_scene_fini(&ts);
 	caustics_free(maps);
 	atomic_store(&stop_requested, false);

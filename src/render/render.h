@@ -22,6 +22,8 @@ struct render_options {
 	int aa_depth;		/* default 3 */
 	bool progress;		/* progress bar on stderr */
 	uint64_t seed;		/* base seed; default 0 */
+	unsigned aov;		/* layers besides the beauty: bit 1 << kind of
+				 * render/aov.h; 0 (default): none */
 	bool aa_jitter;		/* jitter sub-pixel points, adaptive AA's and
 				 * --samples' strata (POV-Ray +J, default on);
 				 * off reproduces POV-Ray -J */
@@ -45,7 +47,8 @@ struct render_stats {
 
 void render_options_default(struct render_options *o);
 
-/* Renders into film (already sized width x height).  Returns false only
+/* Renders into film (already sized width x height), adding to it the
+ * layers o->aov asks for.  Returns false only
  * on an interrupted render (nothing is written then). */
 bool render_scene(const struct sc_scene *scene, const struct world *w,
 		  const struct render_options *o, struct film *film,

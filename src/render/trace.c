@@ -406,11 +406,18 @@ static struct col3 local_light(struct tracer *t, const struct ray *r,
 		col3_mul(rgbft_in_mode(r, f->ambient),
 			 rgbft_in_mode(r, ts->scene->global.ambient_light)),
 		rgbft_in_mode(r, f->emission));
-	struct col3 out = col3_scale(col3_mul(s->pigment, glow), s->opacity);
+	struct col3 out = t->terms & TRACE_TERM_EMISSION
+		? col3_scale(col3_mul(s->pigment, glow), s->opacity) : black;
+	/* every light is traced whatever is summed: area lights draw random
+	 * numbers that later rays of the sample depend on */
 	if (f->diffuse != 0 || f->phong != 0 || f->specular != 0)
-		for (size_t i = 0; i < ts->nlights; i++)
-			out = col3_add(out, one_light(t, r, s, &ts->lights[i]));
-	if (ts->maps && f->diffuse > 0 && s->obj->photons.collect)
+		for (size_t i = 0; i < ts->nlights; i++) {
+			struct col3 d = one_light(t, r, s, &ts->lights[i]);
+			if (t->terms & TRACE_TERM_DIRECT)
+				out = col3_add(out, d);
+		}
+	if (ts->maps && f->diffuse > 0 && s->obj->photons.collect &&
+	    (t->terms & TRACE_TERM_CAUSTICS))
 		out = col3_add(out, caustic_light(t, r, s));
 	return out;
 }
@@ -706,7 +713,7 @@ static bool find_hit(const struct tracer *t, const struct ray *r,
 /* What the atmosphere's fogs make of c, seen along r for dist (INFINITY:
  * the sky) when the ray is in no medium (POV-Ray's hollow rays). */
 static struct col3 through_fog(const struct sc_scene *s, const struct ray *r,
-			       struct col3 c, cs_real dist)
+			       struct col3 c, cs_real dist, unsigned terms)
 {
 	cs_real len = v3_length(r->dir);
 	cs_real depth = isfinite(dist) ? dist * len : FOG_SKY_DEPTH;
@@ -714,6 +721,8 @@ static struct col3 through_fog(const struct sc_scene *s, const struct ray *r,
 					depth);
 	struct col3 sum = in_mode(r, e.sum[0], e.sum[1], e.sum[2]);
 	struct col3 att = in_mode(r, e.att[0], e.att[1], e.att[2]);
+	if (!(terms & TRACE_TERM_EMISSION))
+		return col3_mul(att, c);
 	return col3_add(sum, col3_mul(att, c));
 }
 
@@ -734,12 +743,14 @@ static struct col3 trace_ray(struct tracer *t, const struct ray *r,
 	if (find_hit(t, r, kind, &h)) {
 		c = shade(t, r, &h, m, weight, level, kind);
 		dist = h.t;
-	} else {
+	} else if (t->terms & TRACE_TERM_BACKGROUND) {
 		c = rgbft_in_mode(r, sky_colour(ts->scene,
 						v3_normalize(r->dir)));
+	} else {
+		c = black;
 	}
 	if (m->n == 0 && ts->scene->nfogs > 0)
-		c = through_fog(ts->scene, r, c, dist);
+		c = through_fog(ts->scene, r, c, dist, t->terms);
 	if (m->n > 0 && shade_has_fade(m->in[m->n - 1])) {
 		const struct sc_interior *in = m->in[m->n - 1];
 		c = col3_mul(c, shade_fade(in, rgbft_in_mode(r, in->fade_colour),
@@ -747,6 +758,13 @@ static struct col3 trace_ray(struct tracer *t, const struct ray *r,
 	}
 	t->depth--;
 	return c;
+}
+
+bool trace_first_hit(const struct trace_scene *ts, const struct ray *r,
+		     struct hit *h)
+{
+	struct tracer t = { .ts = ts, .terms = TRACE_TERM_ALL };
+	return find_hit(&t, r, RAY_CAMERA, h);
 }
 
 struct col3 trace_camera_ray(struct tracer *t, const struct ray *r,
@@ -894,6 +912,7 @@ void tracer_init(struct tracer *t, const struct trace_scene *ts)
 {
 	memset(t, 0, sizeof *t);
 	t->ts = ts;
+	t->terms = TRACE_TERM_ALL;
 	size_t n = ts->max_area_points > 0 ? (size_t)ts->max_area_points : 1;
 	t->area_vis = cs_calloc(n, sizeof *t->area_vis);
 	t->area_done = cs_calloc(n, sizeof *t->area_done);

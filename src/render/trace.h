@@ -57,8 +57,20 @@ struct trace_scene {
 	struct sc_finish default_finish;
 };
 
+/* The terms trace_camera_ray sums: all of them for the beauty, one for a
+ * light layer of render/aov.h.  The same rays are traced whichever are
+ * summed, so a sample's terms add up to its beauty. */
+enum {
+	TRACE_TERM_DIRECT = 1,		/* the lights, shadowed */
+	TRACE_TERM_CAUSTICS = 2,	/* the caustic maps' light */
+	TRACE_TERM_EMISSION = 4,	/* ambient, emission, fog's own colour */
+	TRACE_TERM_BACKGROUND = 8,	/* the sky where a ray leaves */
+	TRACE_TERM_ALL = 15
+};
+
 struct tracer {
 	const struct trace_scene *ts;
+	unsigned terms;			/* TRACE_TERM_*: tracer_init sets ALL */
 	struct sampler *smp;		/* the current camera sample's numbers */
 	struct trace_counters count;
 	int depth;			/* trace_ray's recursion depth */
@@ -79,6 +91,11 @@ void tracer_fini(struct tracer *t);
  * inside them. */
 void trace_media_at(const struct trace_scene *ts, struct vec3 p,
 		    struct trace_media *m);
+
+/* The surface camera ray r sees first (past no_image objects), as the
+ * eye pass finds it; false where it sees the sky. */
+bool trace_first_hit(const struct trace_scene *ts, const struct ray *r,
+		     struct hit *h);
 
 /* Linear RGB radiance along camera ray r starting inside media m; random
  * numbers come from smp.  Never NaN or Inf (such a sample counts in

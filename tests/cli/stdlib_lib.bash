@@ -10,12 +10,15 @@
 command -v convert >/dev/null || { echo "no ImageMagick convert"; exit 77; }
 cd "$TEST_TMP" || exit 1
 
-# render_scene QUALITY W H OUT.exr ARGS... SCENE: a preset at a size.
+# render_scene QUALITY W H OUT.exr ARGS... SCENE: a preset at a size, in
+# sRGB's primaries: ImageMagick reads an EXR's channels as they are,
+# without its chromaticities, and the checks below take them for sRGB.
 render_scene() {
 	local quality=$1 w=$2 h=$3 out=$4 aa=()
 	shift 4
 	[ "$quality" = draft ] && aa=(--no-aa)
-	run -q -D quality="$quality" -W "$w" -H "$h" "${aa[@]}" -o "$out" --exr-float "$@"
+	run -q -D quality="$quality" -W "$w" -H "$h" "${aa[@]}" -o "$out" --exr-float \
+		--exr-primaries rec709 "$@"
 	expect_status 0
 	"$IMGDIFF" --check-finite "$out" || die "NaN or Inf in $out"
 }

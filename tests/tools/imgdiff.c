@@ -102,7 +102,7 @@ static bool write_diff(const struct film *a, const struct film *b,
 						  b->rgba[4 * i + c]);
 		d.rgba[4 * i + 3] = 1;
 	}
-	struct image_write_options o = { 8, false };
+	struct image_write_options o = { 8, false, IMG_REC2020 };
 	bool ok = image_write(&d, path, &o);
 	film_fini(&d);
 	return ok;

@@ -74,6 +74,24 @@ static void t_rec2020_round_trip(void **state)
 		assert_true(fabs(back[k] - red[k]) < 1e-9);
 }
 
+/* Display P3 through XYZ (the derivation any other primaries take): white
+ * stays white, and P3 red is sRGB (1.2249, -0.0421, -0.0196). */
+static void t_other_primaries(void **state)
+{
+	(void)state;
+	const struct cspace_chromaticities p3 = {
+		0.680f, 0.320f, 0.265f, 0.690f, 0.150f, 0.060f, 0.3127f, 0.3290f
+	};
+	double m[3][3];
+	assert_true(cspace_matrix_to_srgb(&p3, m));
+	assert_false(cspace_matrix_to_srgb(&cspace_rec709, m));
+	assert_true(cspace_matrix_to_srgb(&p3, m));
+	for (int i = 0; i < 3; i++)
+		assert_true(fabs(m[i][0] + m[i][1] + m[i][2] - 1) < 1e-6);
+	assert_true(fabs(m[0][0] - 1.2249) < 1e-3 && fabs(m[1][0] + 0.0421) < 1e-3 &&
+		    fabs(m[2][0] + 0.0196) < 1e-3);
+}
+
 static void t_inside_unchanged(void **state)
 {
 	(void)state;
@@ -148,6 +166,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(t_oklab_round_trip),
 		cmocka_unit_test(t_rec2020_round_trip),
+		cmocka_unit_test(t_other_primaries),
 		cmocka_unit_test(t_inside_unchanged),
 		cmocka_unit_test(t_spectral_lines),
 		cmocka_unit_test(t_clipping_would_fail),

@@ -200,7 +200,7 @@ static void check_png_round_trip(struct fixture *fx, int bits)
 	struct film f, g;
 	assert_true(film_init(&f, 61, 23));
 	fill_uniform(&f, 0, 1, 7 + (uint64_t)bits);
-	struct image_write_options o = { bits, true };
+	struct image_write_options o = { bits, true, IMG_REC2020 };
 	const char *path = in_dir(fx, "rt.png");
 	assert_true(image_write(&f, path, &o));
 	assert_true(image_read(path, &g));
@@ -236,7 +236,7 @@ static void check_png_header(struct fixture *fx, int bits)
 {
 	struct film f;
 	assert_true(film_init(&f, 3, 2));
-	struct image_write_options o = { bits, true };
+	struct image_write_options o = { bits, true, IMG_REC2020 };
 	const char *path = in_dir(fx, "h.png");
 	assert_true(image_write(&f, path, &o));
 	size_t len;
@@ -246,7 +246,17 @@ static void check_png_header(struct fixture *fx, int bits)
 	assert_memory_equal(buf + 12, "IHDR", 4);
 	assert_int_equal((unsigned char)buf[24], bits);
 	assert_int_equal((unsigned char)buf[25], 6);
-	assert_true(contains(buf, len, "sRGB", 4));
+	/* the colour space: sRGB, perceptual intent, and for readers that
+	 * know no sRGB chunk its gAMA (1/2.2) and cHRM (BT.709, D65) as
+	 * PNG 1.2 (section 11.3.3.5) says an sRGB file carries them */
+	assert_true(contains(buf, len, "sRGB\0", 5));
+	assert_true(contains(buf, len, "gAMA\0\0\xb1\x8f", 8));
+	static const unsigned char chrm[] = { 'c', 'H', 'R', 'M',
+		0, 0, 0x7a, 0x26, 0, 0, 0x80, 0x84,	/* white 31270 32900 */
+		0, 0, 0xfa, 0, 0, 0, 0x80, 0xe8,	/* red 64000 33000 */
+		0, 0, 0x75, 0x30, 0, 0, 0xea, 0x60,	/* green 30000 60000 */
+		0, 0, 0x3a, 0x98, 0, 0, 0x17, 0x70 };	/* blue 15000 6000 */
+	assert_true(contains(buf, len, (const char *)chrm, sizeof chrm));
 	cs_free(buf);
 	film_fini(&f);
 }
@@ -297,7 +307,7 @@ static void t_exr_half_round_trip(void **state)
 	struct film f, g;
 	assert_true(film_init(&f, 45, 37));	/* not a multiple of 16 rows */
 	fill_wide(&f);
-	struct image_write_options o = { 8, true };
+	struct image_write_options o = { 8, true, IMG_REC709 };
 	const char *path = in_dir(*state, "half.exr");
 	assert_true(image_write(&f, path, &o));
 	assert_true(image_read(path, &g));
@@ -322,7 +332,7 @@ static void t_exr_float_round_trip(void **state)
 	f.rgba[5] = -1e-30f;
 	f.rgba[6] = INFINITY;
 	f.rgba[7] = 0.1f;
-	struct image_write_options o = { 8, false };
+	struct image_write_options o = { 8, false, IMG_REC709 };
 	const char *path = in_dir(*state, "float.exr");
 	assert_true(image_write(&f, path, &o));
 	assert_true(image_read(path, &g));
@@ -343,7 +353,7 @@ static void check_exr_header(struct fixture *fx, bool half)
 {
 	struct film f;
 	assert_true(film_init(&f, 2, 2));
-	struct image_write_options o = { 8, half };
+	struct image_write_options o = { 8, half, IMG_REC2020 };
 	const char *path = in_dir(fx, "h.exr");
 	assert_true(image_write(&f, path, &o));
 	size_t len;
@@ -358,6 +368,38 @@ static void check_exr_header(struct fixture *fx, bool half)
 	}
 	cs_free(buf);
 	film_fini(&f);
+}
+
+/* The default primaries are BT.2020: a colour outside sRGB (a green like
+ * a 530 nm line's, R and B negative) comes back as it went, and the file
+ * declares its primaries and D65 white in the chromaticities attribute
+ * (type chromaticities, 32 bytes: eight floats).  That the pixels are
+ * BT.2020 in the file, tests/cli/exr_colour.sh reads with ImageMagick. */
+static void t_exr_rec2020(void **state)
+{
+	struct film f, g;
+	assert_true(film_init(&f, 2, 1));
+	float line[4] = { -0.3f, 1.2f, -0.1f, 1 }, red[4] = { 1, 0, 0, 1 };
+	memcpy(film_pixel(&f, 0, 0), line, sizeof line);
+	memcpy(film_pixel(&f, 1, 0), red, sizeof red);
+	struct image_write_options o = { 8, false, IMG_REC2020 };
+	const char *path = in_dir(*state, "wide.exr");
+	assert_true(image_write(&f, path, &o));
+	assert_true(image_read(path, &g));
+	for (int k = 0; k < 4; k++) {
+		assert_true(fabs(film_pixel(&g, 0, 0)[k] - line[k]) < 1e-6);
+		assert_true(fabs(film_pixel(&g, 1, 0)[k] - red[k]) < 1e-6);
+	}
+	size_t len;
+	char *buf = slurp(path, &len);
+	const char attr[] = "chromaticities\0chromaticities\0\x20\0\0\0";
+	assert_true(contains(buf, len, attr, sizeof attr - 1));
+	float want[8] = { 0.708f, 0.292f, 0.170f, 0.797f, 0.131f, 0.046f,
+			  0.3127f, 0.3290f };
+	assert_true(contains(buf, len, (const char *)want, sizeof want));
+	cs_free(buf);
+	film_fini(&f);
+	film_fini(&g);
 }
 
 static void t_exr_header(void **state)
@@ -485,7 +527,9 @@ static void t_replaces_existing_file(void **state)
 	assert_int_equal(stat(path, &st), 0);
 	assert_int_equal(st.st_mode & 0777, 0644);	/* not mkstemp's 0600 */
 	assert_true(image_read(path, &g));
-	assert_true(g.rgba[0] == (float)nearest_half(f.rgba[0]));
+	/* the default: half floats in BT.2020, back to sRGB within a few
+	 * half steps */
+	assert_true(fabs(g.rgba[0] - f.rgba[0]) <= ldexp(fabs(f.rgba[0]), -9));
 	assert_int_equal(count_entries(fx->dir), 1);
 	film_fini(&f);
 	film_fini(&g);
@@ -572,6 +616,7 @@ int main(void)
 		T(t_exr_half_round_trip),
 		T(t_exr_float_round_trip),
 		T(t_exr_header),
+		T(t_exr_rec2020),
 		T(t_missing_directory),
 		T(t_read_only_directory),
 		T(t_failure_mid_write),
