@@ -691,7 +691,7 @@ static bool skips(const struct sc_object *obj, enum ray_kind kind)
 
 /* The closest surface the ray sees, past those hidden from its kind; h->t
  * is the distance from r's origin. */
-static bool find_hit(const struct tracer *t, const struct ray *r,
+static inline bool find_hit(const struct tracer *t, const struct ray *r,
 		     enum ray_kind kind, struct hit *h)
 {
 	struct ray q = *r;
