@@ -30,8 +30,11 @@ static int sum(const char *path, char **layers, int n, double tol)
 	size_t count = (size_t)beauty.width * (size_t)beauty.height;
 	double *total = calloc(count * 3, sizeof *total);
 	for (int i = 0; i < n; i++) {
-		if (!image_read_layer(path, layers[i], &l))
+		if (!image_read_layer(path, layers[i], &l)) {
+			free(total);
+			film_fini(&beauty);
 			return 2;
+		}
 		for (size_t p = 0; p < count; p++)
 			for (int c = 0; c < 3; c++)
 				total[3 * p + c] += (double)l.rgba[4 * p + c];
@@ -73,17 +76,21 @@ int main(int argc, char **argv)
 				hi = fmax(hi, (double)l.rgba[4 * p + c]);
 			}
 		printf("%.9g %.9g\n", lo, hi);
+		film_fini(&l);
 		return 0;
 	}
 	if (argc - i == 5 && strcmp(argv[i], "at") == 0) {
 		if (!read_layer(argv[i + 1], argv[i + 2], &l))
 			return 2;
 		int x = atoi(argv[i + 3]), y = atoi(argv[i + 4]);
-		if (x < 0 || y < 0 || x >= l.width || y >= l.height)
-			return 2;
-		const float *p = film_pixel(&l, x, y);
-		printf("%.9g %.9g %.9g\n", (double)p[0], (double)p[1], (double)p[2]);
-		return 0;
+		bool inside = x >= 0 && y >= 0 && x < l.width && y < l.height;
+		if (inside) {
+			const float *p = film_pixel(&l, x, y);
+			printf("%.9g %.9g %.9g\n", (double)p[0], (double)p[1],
+			       (double)p[2]);
+		}
+		film_fini(&l);
+		return inside ? 0 : 2;
 	}
 	fprintf(stderr, "usage: aovcheck [--tol T] sum FILE LAYER...\n"
 		"       aovcheck range FILE LAYER\n"
