@@ -137,8 +137,12 @@ static bool invert3(const double a[3][3], double inv[3][3])
  * RGB (1, 1, 1) is the white point at Y 1. */
 static bool rgb_to_xyz(const struct cspace_chromaticities *c, double m[3][3])
 {
-	double xy[4][2] = { { c->red_x, c->red_y }, { c->green_x, c->green_y },
-			    { c->blue_x, c->blue_y }, { c->white_x, c->white_y } };
+	double xy[4][2] = {
+		{ (double)c->red_x, (double)c->red_y },
+		{ (double)c->green_x, (double)c->green_y },
+		{ (double)c->blue_x, (double)c->blue_y },
+		{ (double)c->white_x, (double)c->white_y },
+	};
 	double p[3][3], inv[3][3], s[3];
 	for (int k = 0; k < 4; k++)
 		if (!(xy[k][1] > 0))

@@ -217,7 +217,7 @@ static exr_result_t define_part(exr_context_t ctx, const struct film *f,
  * take for a broken pixel. */
 static float finite_in(double v, bool half)
 {
-	double hi = half ? HALF_MAX : FLT_MAX;
+	double hi = half ? (double)HALF_MAX : (double)FLT_MAX;
 	return v != v ? 0 : v > hi ? (float)hi : v < -hi ? (float)-hi : (float)v;
 }
 
@@ -226,7 +226,8 @@ static float finite_in(double v, bool half)
 static void put3(const float *src, bool colour, const struct out_layout *lo,
 		 int slot, float *dst)
 {
-	double in[3] = { src[0], src[1], src[2] }, out[3];
+	double in[3] = { (double)src[0], (double)src[1], (double)src[2] };
+	double out[3];
 	if (colour && lo->rec2020)
 		cspace_709_to_2020(in, out);
 	else
@@ -245,13 +246,13 @@ static void fill_rows(const struct film *f, const struct out_layout *lo, int y,
 		size_t px = (size_t)y * (size_t)f->width + k;
 		float *dst = rows + k * (size_t)lo->n;
 		put3(f->rgba + 4 * px, true, lo, 0, dst);
-		dst[3] = finite_in(f->rgba[4 * px + 3], lo->half[3]);
+		dst[3] = finite_in((double)f->rgba[4 * px + 3], lo->half[3]);
 		int slot = 4;
 		for (int i = 0; i < f->nlayers; i++) {
 			const struct film_layer *l = &f->layer[i];
 			int nc = film_layer_channels(l);
 			if (nc == 1)
-				dst[slot] = finite_in(l->data[px], lo->half[slot]);
+				dst[slot] = finite_in((double)l->data[px], lo->half[slot]);
 			else
 				put3(l->data + 3 * px, l->kind == FILM_COLOUR, lo,
 				     slot, dst);
@@ -493,7 +494,7 @@ static void to_srgb(exr_const_context_t ctx, struct film *f)
 		return;
 	for (size_t i = 0; i < (size_t)f->width * (size_t)f->height; i++) {
 		float *p = f->rgba + 4 * i;
-		double in[3] = { p[0], p[1], p[2] };
+		double in[3] = { (double)p[0], (double)p[1], (double)p[2] };
 		for (int k = 0; k < 3; k++)
 			p[k] = (float)(m[k][0] * in[0] + m[k][1] * in[1] +
 				       m[k][2] * in[2]);

@@ -84,8 +84,9 @@ static void pack_row(const struct film *f, int y, int png_bits,
 	const float *p = f->rgba + (size_t)y * (size_t)f->width * 4;
 	double max = png_bits == 16 ? 65535.0 : 255.0;
 	for (size_t x = 0; x < (size_t)f->width; x++) {
-		double v[4] = { p[4 * x], p[4 * x + 1], p[4 * x + 2],
-				clamp01((double)p[4 * x + 3]) };
+		const float *px = p + 4 * x;
+		double v[4] = { (double)px[0], (double)px[1], (double)px[2],
+				clamp01((double)px[3]) };
 		cspace_map_to_srgb(v);
 		for (size_t c = 0; c < 4; c++) {
 			size_t i = 4 * x + c;
