@@ -12,8 +12,9 @@
  * luminance Y rather than Oklab's L, because a renderer's pixel is light:
  * the mapped spectrum keeps the energy the unmapped one shows, and a
  * continuous spectrum stays continuous in brightness.  The search is a
- * bisection on the chroma of the colour with the original's OkLCh hue,
- * whose Oklab L is solved (by a second bisection) for the original Y.
+ * regula falsi on the chroma of the colour with the original's OkLCh hue,
+ * whose Oklab L is solved (Newton's method on a cubic) for the original Y
+ * at each step.
  * Oklab: B. Ottosson, "A perceptual color space for image processing",
  * 2020, https://bottosson.github.io/posts/oklab/ (its matrices below).
  */
@@ -31,13 +32,15 @@ const struct cspace_chromaticities cspace_rec2020 = {
 	0.708f, 0.292f, 0.170f, 0.797f, 0.131f, 0.046f, 0.3127f, 0.3290f
 };
 
-/* Bisection steps: the chroma to 2^-24 of the original's, L to 2^-32. */
-#define CHROMA_STEPS 24
-#define LIGHTNESS_STEPS 32
-/* Oklab L bracket searched for a luminance in [0, 1] */
+/* Newton steps for the Oklab L of a luminance (a cubic in L), and the
+ * regula falsi steps for the chroma at the gamut's edge. */
+#define LIGHTNESS_STEPS 8
+#define CHROMA_STEPS 40
+/* The chroma search stops within this fraction of the original chroma */
+#define CHROMA_TOL 1e-7
+/* Oklab L bracket of the bisection that backs up Newton's method */
 #define LIGHTNESS_MAX 2.0
-/* A mapped colour may lie this far outside [0, 1] before it is clamped */
-#define GAMUT_EPS 1e-9
+#define BISECTION_STEPS 48
 
 static void mat3(const double m[3][3], const double in[3], double out[3])
 {
@@ -203,21 +206,71 @@ static bool in_gamut(const double rgb[3], double eps)
 	return true;
 }
 
-/* The colour of Oklab chroma (a, b) whose luminance is y, into rgb: Y grows
- * with L at fixed (a, b) wherever the gamut is, so a bisection finds it. */
-static void at_luminance(double y, double a, double b, double rgb[3])
+/* Luminance of Oklab (l, a, b) is sum_i w[i] (l + k[i])^3: w the
+ * luminance row of lms_to_srgb, k the chroma's share of each cone's root. */
+static void luminance_cubic(double a, double b, double w[3], double k[3])
 {
-	double lo = 0, hi = LIGHTNESS_MAX;
-	for (int i = 0; i < LIGHTNESS_STEPS; i++) {
-		double lab[3] = { 0.5 * (lo + hi), a, b };
-		cspace_oklab_to_srgb(lab, rgb);
-		if (cspace_luminance(rgb) < y)
-			lo = lab[0];
-		else
-			hi = lab[0];
+	for (int i = 0; i < 3; i++) {
+		w[i] = 0.2126 * lms_to_srgb[0][i] + 0.7152 * lms_to_srgb[1][i] +
+		       0.0722 * lms_to_srgb[2][i];
+		k[i] = lab_to_lms[i][1] * a + lab_to_lms[i][2] * b;
 	}
-	double lab[3] = { 0.5 * (lo + hi), a, b };
+}
+
+static double cubic_at(const double w[3], const double k[3], double l,
+		       double *slope)
+{
+	double f = 0, df = 0;
+	for (int i = 0; i < 3; i++) {
+		double u = l + k[i];
+		f += w[i] * u * u * u;
+		df += 3 * w[i] * u * u;
+	}
+	*slope = df;
+	return f;
+}
+
+/* The colour of Oklab chroma (a, b) whose luminance is y, into rgb; *l is
+ * the lightness to start from and becomes the one found.  Newton's method
+ * on the cubic, warm-started from the previous chroma's lightness, takes a
+ * few steps; where it does not settle (a slope of 0 or less, far outside
+ * the gamut) a bisection over [0, LIGHTNESS_MAX] decides, Y growing with L
+ * at fixed (a, b) wherever the gamut is. */
+static void at_luminance(double y, double a, double b, double *l,
+			 double rgb[3])
+{
+	double w[3], k[3], slope, x = *l;
+	luminance_cubic(a, b, w, k);
+	bool settled = false;
+	for (int i = 0; i < LIGHTNESS_STEPS && !settled; i++) {
+		double f = cubic_at(w, k, x, &slope) - y;
+		if (!(slope > 0))
+			break;
+		x -= f / slope;
+		settled = fabs(f) < 1e-12;
+	}
+	if (!settled) {
+		double lo = 0, hi = LIGHTNESS_MAX;
+		for (int i = 0; i < BISECTION_STEPS; i++) {
+			x = 0.5 * (lo + hi);
+			if (cubic_at(w, k, x, &slope) < y)
+				lo = x;
+			else
+				hi = x;
+		}
+	}
+	*l = x;
+	double lab[3] = { x, a, b };
 	cspace_oklab_to_srgb(lab, rgb);
+}
+
+/* How far inside [0, 1]^3 rgb is: negative outside. */
+static double margin(const double rgb[3])
+{
+	double m = INFINITY;
+	for (int i = 0; i < 3; i++)
+		m = fmin(m, fmin(rgb[i], 1 - rgb[i]));
+	return m;
 }
 
 static void set_grey(double rgb[3], double y)
@@ -241,19 +294,41 @@ void cspace_map_to_srgb(double rgb[3])
 	double lab[3];
 	cspace_srgb_to_oklab(rgb, lab);
 	double chroma = hypot(lab[1], lab[2]);
-	double best[3], ca = lab[1] / chroma, cb = lab[2] / chroma;
+	if (!(chroma > 0)) {
+		set_grey(rgb, y);
+		return;
+	}
+	/* The largest chroma c along the hue whose colour of luminance y is
+	 * inside: the root of the margin, inside (> 0) at c = 0, the grey of
+	 * luminance y, and outside at the original's chroma.  The Illinois
+	 * variant of the regula falsi keeps the root bracketed. */
+	double ca = lab[1] / chroma, cb = lab[2] / chroma, l = cbrt(y), c[3];
+	double lo = 0, glo = fmin(y, 1 - y), hi = chroma, ghi;
+	double best[3];
 	set_grey(best, y);
-	/* the grey of luminance y is inside; the original is not */
-	double lo = 0, hi = chroma;
-	for (int i = 0; i < CHROMA_STEPS && chroma > 0; i++) {
-		double mid = 0.5 * (lo + hi), c[3];
-		at_luminance(y, mid * ca, mid * cb, c);
-		if (in_gamut(c, GAMUT_EPS)) {
+	at_luminance(y, hi * ca, hi * cb, &l, c);
+	ghi = margin(c);
+	if (ghi >= 0)	/* the original, back from Oklab, within rounding */
+		memcpy(best, c, sizeof best);
+	int side = 0;
+	for (int i = 0; i < CHROMA_STEPS && ghi < 0 &&
+	     hi - lo > CHROMA_TOL * chroma; i++) {
+		double mid = (lo * ghi - hi * glo) / (ghi - glo);
+		at_luminance(y, mid * ca, mid * cb, &l, c);
+		double g = margin(c);
+		if (g >= 0) {
 			lo = mid;
-			for (int k = 0; k < 3; k++)
-				best[k] = c[k];
+			glo = g;
+			memcpy(best, c, sizeof best);
+			if (side == 1)
+				ghi *= 0.5;
+			side = 1;
 		} else {
 			hi = mid;
+			ghi = g;
+			if (side == -1)
+				glo *= 0.5;
+			side = -1;
 		}
 	}
 	for (int k = 0; k < 3; k++)
