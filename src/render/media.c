@@ -125,9 +125,11 @@ cs_real media_phase(const struct sc_media *m, cs_real cos_angle)
 
 /* ------------------------------------------------------------ samples */
 
-/* One point's coefficients: light added and extinction, per unit length */
+/* One point's coefficients: light added and extinction, per unit length;
+ * kept: the part of c the lights' caller sums (media_lights), which the
+ * sampling's decisions, taken on c, do not see. */
 struct sample {
-	struct col3 c, ext;
+	struct col3 c, ext, kept;
 };
 
 struct segment {
@@ -176,7 +178,7 @@ static struct col3 in_scattered(const struct segment *g, struct vec3 p,
 static struct sample sample_at(const struct segment *g, cs_real s)
 {
 	struct vec3 p = v3_madd(g->org, g->dir, s);
-	struct sample r = { { 0, 0, 0 }, { 0, 0, 0 } };
+	struct sample r = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
 	struct col3 sc[MEDIA_MAX];
 	for (int i = 0; i < g->ms->n; i++) {
 		const struct sc_media *m = g->ms->m[i];
@@ -189,15 +191,22 @@ static struct sample sample_at(const struct segment *g, cs_real s)
 		if (g->L)
 			r.c = col3_madd(r.c, d, in_mode(m->emission, g->lambda_nm));
 	}
-	if (g->L && g->scatters)
-		r.c = col3_add(r.c, in_scattered(g, p, sc));
+	if (g->L && g->L->sum_emission)
+		r.kept = r.c;
+	if (g->L && g->scatters) {
+		struct col3 in = in_scattered(g, p, sc);
+		r.c = col3_add(r.c, in);
+		if (g->L->sum_lights)
+			r.kept = col3_add(r.kept, in);
+	}
 	return r;
 }
 
 static struct sample mean2(struct sample a, struct sample b)
 {
 	return (struct sample){ col3_scale(col3_add(a.c, b.c), 0.5),
-				col3_scale(col3_add(a.ext, b.ext), 0.5) };
+				col3_scale(col3_add(a.ext, b.ext), 0.5),
+				col3_scale(col3_add(a.kept, b.kept), 0.5) };
 }
 
 /* ------------------------------------------------------- method 3 */
@@ -253,7 +262,7 @@ static void adaptive(const struct segment *g, const struct sc_media *im,
 		struct sample mean = refine(g, im, a, b, s0, s1, im->aa_level - 1,
 					    threshold);
 		struct col3 tau = col3_scale(mean.ext, dd);
-		struct col3 add = col3_mul(col3_scale(mean.c, dd),
+		struct col3 add = col3_mul(col3_scale(mean.kept, dd),
 					   col3_exp_ratio(tau));
 		iv->te = col3_madd(iv->te, add, col3_exp_neg(iv->od));
 		iv->od = col3_add(iv->od, tau);
@@ -268,6 +277,7 @@ static void regular(const struct segment *g, const struct sc_media *im,
 {
 	cs_real len = iv->s1 - iv->s0;
 	struct col3 te = { 0, 0, 0 }, te2 = { 0, 0, 0 }, od = { 0, 0, 0 };
+	struct col3 kept = { 0, 0, 0 };
 	int n = 0;
 	for (;;) {
 		cs_real d;
@@ -277,9 +287,10 @@ static void regular(const struct segment *g, const struct sc_media *im,
 		else
 			d = sampler_next(g->smp);
 		struct sample s = sample_at(g, iv->s0 + d * len);
-		struct col3 c = col3_mul(col3_scale(s.c, len),
-					 col3_exp_neg(col3_scale(s.ext, d * len)));
+		struct col3 fade = col3_exp_neg(col3_scale(s.ext, d * len));
+		struct col3 c = col3_mul(col3_scale(s.c, len), fade);
 		te = col3_add(te, c);
+		kept = col3_add(kept, col3_mul(col3_scale(s.kept, len), fade));
 		te2 = col3_add(te2, col3_mul(c, c));
 		od = col3_madd(od, s.ext, col3_splat(len));
 		n++;
@@ -295,7 +306,7 @@ static void regular(const struct segment *g, const struct sc_media *im,
 		if (col3_max_abs(va) <= im->variance)
 			break;
 	}
-	iv->te = col3_scale(te, 1.0 / n);
+	iv->te = col3_scale(kept, 1.0 / n);
 	iv->od = col3_scale(od, 1.0 / n);
 }
 

@@ -26,13 +26,16 @@ struct media_set {
 
 /* What the tracer tells the integrator: the light of l that reaches p
  * (attenuation, shadows, media along the way) and the unit direction
- * from p to it. */
+ * from p to it; and which of the media's light to sum, its emission and
+ * the lights it scatters (both for the beauty; one for an AOV layer,
+ * sampled as for the beauty). */
 struct media_lights {
 	struct col3 (*reach)(void *ctx, const struct light *l, struct vec3 p,
 			     cs_real lambda_nm, struct vec3 *to_light);
 	void *ctx;
 	const struct light *lights;
 	size_t nlights;
+	bool sum_emission, sum_lights;
 };
 
 /* Whether the scene has any medium at all (then media_* are never

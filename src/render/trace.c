@@ -887,7 +887,9 @@ static struct col3 through_media(struct tracer *t, const struct ray *r,
 		return c;
 	cs_real len = v3_length(r->dir);
 	struct media_lights L = { media_light, t, t->ts->lights,
-				  t->ts->nlights };
+				  t->ts->nlights,
+				  (t->terms & TRACE_TERM_EMISSION) != 0,
+				  (t->terms & TRACE_TERM_DIRECT) != 0 };
 	return media_along(&ms, r->org, v3_scale(r->dir, 1 / len), dist * len,
 			   r->lambda_nm, &L, t->smp, c);
 }

@@ -1,7 +1,8 @@
 # --aov writes named layers into one multi-layer OpenEXR: the light layers
 # (direct, caustics, emission, background) add up to the beauty within
 # float rounding, with adaptive anti-aliasing and with jittered samples
-# in fog;
+# in fog, and in scattering and emitting media and under radiosity (whose
+# sampling decides on the whole light);
 # the beauty is the same bytes as without --aov; a scene without glass has
 # a caustics layer of zeros; Z of a plane 5 units before an orthographic
 # camera is 5 exactly, N faces the camera, object_id numbers the objects.
@@ -71,6 +72,26 @@ albedo=$("$aovcheck" at plane.exr albedo 8 6)
 awk -v a="$albedo" 'BEGIN { split(a, v, " ")
 	exit !(v[1] > 0.19 && v[1] < 0.21 && v[3] > 0.59 && v[3] < 0.61) }' ||
 	die "albedo is not the pigment: $albedo"
+
+# media and radiosity split too: media's adaptive sampling and the gathered
+# rays follow the beauty's light, each layer keeping its own part
+cat >media.csc <<'SCENE'
+#version 3.7;
+global_settings { assumed_gamma 1 radiosity { count 12 recursion_limit 2 } }
+camera { location <0, 2, -6> look_at <0, 1, 0> angle 60 }
+light_source { <0, 5, 0> color rgb 1 spotlight point_at <0, 0, 0>
+  radius 12 falloff 18 media_attenuation on }
+light_source { <3, 4, -4> color rgb 0.4 }
+media { scattering { 1, 0.04 } emission 0.02 method 3 intervals 6 samples 3 }
+plane { y, 0 pigment { rgb 0.6 } }
+sphere { <0, 1.2, 0>, 0.4 pigment { rgb <1, 0.3, 0.2> } hollow
+  interior { media { scattering { 2, 0.3 } method 1 samples 4, 12 } } }
+SCENE
+run -q -W 24 -H 18 --exr-float --aov direct,caustics,emission,background \
+	media.csc -o media.exr
+expect_status 0
+"$aovcheck" sum media.exr direct caustics emission background ||
+	die "the light layers do not add up to the beauty (media, radiosity)"
 
 run -q --aov caustics plane.csc -o plane.png
 expect_status 2
