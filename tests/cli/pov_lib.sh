@@ -11,16 +11,28 @@
 command -v povray >/dev/null 2>&1 || exit 77
 command -v compare >/dev/null 2>&1 || exit 77
 
-# pov_match NAME W H TOL: $TEST_TMP/NAME.pov renders in both within a mean
-# absolute difference of TOL; prints it.
+# pov_match NAME W H TOL [clipped]: $TEST_TMP/NAME.pov renders in both
+# within a mean absolute difference of TOL; prints it.  clipped: for a
+# scene with colours outside sRGB (brighter than white), cscene's float
+# EXR is encoded by ImageMagick clipping each channel, as POV-Ray does,
+# instead of by cscene's PNG, which maps them into the gamut keeping hue.
 pov_match() {
-	local name=$1 w=$2 h=$3 tol=$4 mae
+	local name=$1 w=$2 h=$3 tol=$4 mode=${5:-} mae
 	(cd "$TEST_TMP" && povray +I"$name.pov" +W"$w" +H"$h" -D -GA \
 		+O"$name.pov.png" >povray.log 2>&1) ||
 		die "povray failed on $name: $(tail -5 "$TEST_TMP/povray.log")"
-	(cd "$TEST_TMP" && "$CSCENE" -q --no-aa -W "$w" -H "$h" "$name.pov" \
-		-o "$name.png" >stdout 2>stderr) ||
-		die "cscene failed on $name: $(head -5 "$TEST_TMP/stderr")"
+	if [ "$mode" = clipped ]; then
+		(cd "$TEST_TMP" && "$CSCENE" -q --no-aa -W "$w" -H "$h" "$name.pov" \
+			--exr-float --exr-primaries rec709 -o "$name.exr" \
+			>stdout 2>stderr &&
+			convert "$name.exr" -set colorspace RGB -colorspace sRGB \
+				-depth 8 "$name.png") ||
+			die "cscene failed on $name: $(head -5 "$TEST_TMP/stderr")"
+	else
+		(cd "$TEST_TMP" && "$CSCENE" -q --no-aa -W "$w" -H "$h" "$name.pov" \
+			-o "$name.png" >stdout 2>stderr) ||
+			die "cscene failed on $name: $(head -5 "$TEST_TMP/stderr")"
+	fi
 	mae=$(compare -metric MAE "$TEST_TMP/$name.png" "$TEST_TMP/$name.pov.png" \
 		null: 2>&1 | sed -n 's/.*(\(.*\)).*/\1/p')
 	[ -n "$mae" ] || die "compare gave no difference for $name"

@@ -47,8 +47,9 @@ for n in media1 media4 hollow2 hollow3; do
 	cp "$ex/$n.pov" "$TEST_TMP/$n.pov"
 done
 pov_match media1 64 48 0.01
-pov_match media4 64 48 0.01
-pov_match hollow2 64 48 0.03
+# media4 and hollow2 glow brighter than white: POV-Ray clips them
+pov_match media4 64 48 0.01 clipped
+pov_match hollow2 64 48 0.03 clipped
 pov_match hollow3 64 48 0.03
 # --export-pov writes media: POV-Ray renders the export as the original
 (cd "$TEST_TMP" && "$CSCENE" -q -W 64 -H 48 --export-pov exported.pov blob.pov) ||
