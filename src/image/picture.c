@@ -84,7 +84,7 @@ void picture_free(struct picture *p)
 static bool read_exr(const char *path, struct picture *p, char *why)
 {
 	struct film f;
-	if (!image_exr_read(path, &f, why))
+	if (!image_exr_read(path, NULL, &f, why))
 		return false;
 	p->width = f.width;
 	p->height = f.height;

@@ -26,6 +26,7 @@
 #include "base/cluster.h"
 #include "base/parallel.h"
 #include "image/film.h"
+#include "render/aov.h"
 #include "render/camera.h"
 #include "render/eye_share.h"
 #include "render/progress.h"
@@ -65,6 +66,9 @@ struct job {
 	bool gamma_none;	/* and its gamma mode None (scene.h) */
 	int tiles_x, ntiles;
 	atomic_uint_least64_t done_pixels;
+	unsigned aov;		/* render_options aov */
+	struct film_layer *layer[AOV_COUNT];	/* NULL: not asked for */
+	struct aov_ids ids;
 };
 
 /* An adaptive sample and its colour gamma-encoded, which the corner
@@ -86,6 +90,7 @@ struct worker {
 	struct aa_sample *edge_buf;
 	bool *edge_have;
 	int tile_x0, tile_y0;
+	double *aa_weight;	/* (aa_grid+1)^2: AOV layers' sample weights */
 };
 
 void render_options_default(struct render_options *o)
@@ -271,6 +276,105 @@ static struct col3 pixel_adaptive(struct worker *w, int x, int y)
 	return aa_subdivide(w, &px, 0, 0, g, w->job->aa_levels);
 }
 
+/* ------------------------------------------------------------ AOV layers */
+
+/* Each sub-pixel point's weight in adaptive pixel px, just rendered:
+ * aa_subdivide's recursion replayed on its samples (nothing is traced, as
+ * every point it visits is still in the pixel's or the tile's edge
+ * buffer). */
+static void aa_weights(struct worker *w, const struct aa_pixel *px, int bx,
+		       int by, int step, int level, double weight)
+{
+	int stride = w->job->aa_grid + 1;
+	int at[4][2] = { { bx, by }, { bx, by + step }, { bx + step, by },
+			 { bx + step, by + step } };
+	const struct aa_sample *c[4];
+	for (int i = 0; i < 4; i++)
+		c[i] = aa_at(w, px, at[i][0], at[i][1]);
+	if (level <= 0 || !differ(w->job, c[0], c[1], c[2], c[3])) {
+		for (int i = 0; i < 4; i++)
+			w->aa_weight[at[i][1] * stride + at[i][0]] += 0.25 * weight;
+		return;
+	}
+	int h = step / 2;
+	aa_weights(w, px, bx, by, h, level - 1, 0.25 * weight);
+	aa_weights(w, px, bx, by + h, h, level - 1, 0.25 * weight);
+	aa_weights(w, px, bx + h, by, h, level - 1, 0.25 * weight);
+	aa_weights(w, px, bx + h, by + h, h, level - 1, 0.25 * weight);
+}
+
+/* The adaptive pixel (x, y) again, at the beauty's points and weights. */
+static struct col3 pixel_weighted(struct worker *w, int x, int y)
+{
+	int g = w->job->aa_grid;
+	struct col3 sum = { 0, 0, 0 };
+	for (int by = 0; by <= g; by++)
+		for (int bx = 0; bx <= g; bx++) {
+			double wt = w->aa_weight[by * (g + 1) + bx];
+			if (wt > 0)
+				sum = col3_add(sum, col3_scale(grid_sample(
+					w, x * g + bx, y * g + by), wt));
+		}
+	return sum;
+}
+
+/* The factor store's decoding of a scene colour scales channel v by. */
+static cs_real decoded_ratio(cs_real v)
+{
+	return v != 0 ? image_srgb_decode(fabs(v)) / fabs(v) : 0;
+}
+
+/* Converts c to what the film holds, as store does: with assumed_gamma g
+ * a layer is scaled channel by channel as the beauty was, by
+ * |beauty|^(g - 1) (by decode(|beauty|) / |beauty| with gamma None), so
+ * the layers still add up to the beauty. */
+static void put_layer(const struct job *job, struct film_layer *l, int x,
+		      int y, struct col3 beauty, struct col3 c)
+{
+	if (job->gamma_none) {
+		c = col3(c.r * decoded_ratio(beauty.r),
+			 c.g * decoded_ratio(beauty.g),
+			 c.b * decoded_ratio(beauty.b));
+	} else if (job->gamma != 1) {
+		cs_real g = job->gamma;
+		c = col3(beauty.r != 0 ? c.r * pow(fabs(beauty.r), g - 1) : 0,
+			 beauty.g != 0 ? c.g * pow(fabs(beauty.g), g - 1) : 0,
+			 beauty.b != 0 ? c.b * pow(fabs(beauty.b), g - 1) : 0);
+	}
+	float *p = l->data + ((size_t)y * (size_t)job->width + (size_t)x) * 3;
+	p[0] = (float)c.r;
+	p[1] = (float)c.g;
+	p[2] = (float)c.b;
+}
+
+/* The AOV layers of pixel (x, y), right after its beauty: each light
+ * layer's term through the same samples, then the data layers. */
+static void store_aovs(struct worker *w, int x, int y, struct col3 beauty)
+{
+	struct job *job = w->job;
+	if (job->adaptive) {
+		size_t g = (size_t)job->aa_grid + 1;
+		memset(w->aa_weight, 0, g * g * sizeof *w->aa_weight);
+		struct aa_pixel px = { x, y };
+		aa_weights(w, &px, 0, 0, job->aa_grid, job->aa_levels, 1);
+	}
+	bool data = false;
+	for (int k = 0; k < AOV_COUNT; k++) {
+		if (!job->layer[k] || !aov_table[k].term) {
+			data |= job->layer[k] != NULL;
+			continue;
+		}
+		w->tracer.terms = aov_table[k].term;
+		struct col3 c = job->adaptive ? pixel_weighted(w, x, y)
+					      : pixel_jittered(w, x, y);
+		w->tracer.terms = TRACE_TERM_ALL;
+		put_layer(job, job->layer[k], x, y, beauty, c);
+	}
+	if (data)
+		aov_data_pixel(job->ts, &job->ids, &job->cam, job->layer, x, y,
+			       job->width);
+}
+
 /* ------------------------------------------------------------ tiles */
 
 static void store(struct job *job, int x, int y, struct col3 c)
@@ -297,8 +401,12 @@ static void store(struct job *job, int x, int y, struct col3 c)
 static void tile_jittered(struct worker *w, int x0, int y0, int x1, int y1)
 {
 	for (int y = y0; y < y1; y++)
-		for (int x = x0; x < x1; x++)
-			store(w->job, x, y, pixel_jittered(w, x, y));
+		for (int x = x0; x < x1; x++) {
+			struct col3 c = pixel_jittered(w, x, y);
+			store(w->job, x, y, c);
+			if (w->job->aov)
+				store_aovs(w, x, y, c);
+		}
 }
 
 static void tile_adaptive(struct worker *w, int x0, int y0, int x1, int y1)
@@ -308,8 +416,12 @@ static void tile_adaptive(struct worker *w, int x0, int y0, int x1, int y1)
 	memset(w->edge_have, 0, 2 * (TILE_SIZE + 1) * edge_line(w->job) *
 	       sizeof *w->edge_have);
 	for (int y = y0; y < y1; y++)
-		for (int x = x0; x < x1; x++)
-			store(w->job, x, y, pixel_adaptive(w, x, y));
+		for (int x = x0; x < x1; x++) {
+			struct col3 px = pixel_adaptive(w, x, y);
+			store(w->job, x, y, px);
+			if (w->job->aov)
+				store_aovs(w, x, y, px);
+		}
 }
 
 static void render_tile(struct worker *w, int tile)
@@ -380,6 +492,7 @@ static void worker_init(struct worker *w, struct job *job)
 	size_t edges = 2 * (TILE_SIZE + 1) * edge_line(job);
 	w->edge_buf = cs_calloc(edges, sizeof *w->edge_buf);
 	w->edge_have = cs_calloc(edges, sizeof *w->edge_have);
+	w->aa_weight = cs_calloc(g * g, sizeof *w->aa_weight);
 }
 
 static void worker_fini(struct worker *w)
@@ -389,6 +502,7 @@ static void worker_fini(struct worker *w)
 	cs_free(w->aa_have);
 	cs_free(w->edge_buf);
 	cs_free(w->edge_have);
+	cs_free(w->aa_weight);
 }
 
 static void add_counts(struct render_stats *s, const struct worker *w)
@@ -502,6 +616,11 @@ bool render_scene(const struct sc_scene *scene, const struct world *w,
 	trace_scene_init(&ts, scene, w, maps);
 	struct job job;
 	job_init(&job, scene, &ts, o, film);
+	if (o->aov) {
+		job.aov = o->aov;
+		aov_add_layers(film, o->aov, job.layer);
+		aov_ids_init(&job.ids, scene);
+	}
 	stats->spectral = ts.spectral;
 	stats->spectral_samples = ts.spectral ? ts.nspectral : 0;
 	stats->adaptive_aa = job.adaptive;
@@ -512,6 +631,7 @@ bool render_scene(const struct sc_scene *scene, const struct world *w,
 	double t0 = clock_now();
 	bool complete = eye_pass(&job, nthreads, show, stats);
 	stats->eye_seconds = clock_now() - t0;
+	aov_ids_fini(&job.ids);
 	trace_scene_fini(&ts);
 	caustics_free(maps);
 	atomic_store(&stop_requested, false);
