@@ -29,6 +29,13 @@ mpi --stats -j 1 -D quality=draft -W 64 -H 48 -o two.png "$here/stdlib/prism.csc
 	die "--stats does not print the ranks' shares once"
 [ "$(grep -c '^eye pass:' stderr)" = 1 ] || die "--stats printed by every rank"
 
+# --aov's layers are not gathered from the ranks: refused, not half-written
+mpi -q -W 16 -H 12 --aov Z -o layers.exr "$here/stdlib/prism.csc" >stdout 2>stderr &&
+	die "--aov under mpirun was accepted"
+grep -q -- "--aov cannot share a frame among MPI ranks yet" stderr ||
+	die "--aov under mpirun: no clear error"
+[ ! -e layers.exr ] || die "--aov under mpirun wrote an image"
+
 cat >anim.pov <<'SCENE'
 camera { location <0, 1, -4> look_at 0 }
 light_source { <2, 4, -3> color rgb 1 }
