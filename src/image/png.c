@@ -211,11 +211,18 @@ static bool decode(png_structp png, png_infop info, struct codec_io *io,
 	return true;
 }
 
-bool image_png_read(const char *path, struct film *f, char why[IMAGE_WHY_MAX])
+/* One of the decoders below, into out (a film or a picture). */
+typedef bool png_decode_fn(png_structp png, png_infop info,
+			   struct codec_io *io, void *out);
+
+/* Opens path and runs decode on it under libpng's error handlers; why
+ * (why_max bytes) says what failed. */
+static bool read_png_file(const char *path, char *why, size_t why_max,
+			  png_decode_fn *decode_fn, void *out)
 {
 	FILE *fp = fopen(path, "rb");
 	if (!fp) {
-		snprintf(why, IMAGE_WHY_MAX, "%s", strerror(errno));
+		snprintf(why, why_max, "%s", strerror(errno));
 		return false;
 	}
 	struct codec_io io = { .why = why };
@@ -225,15 +232,26 @@ bool image_png_read(const char *path, struct film *f, char why[IMAGE_WHY_MAX])
 	bool ok = false;
 	if (info) {
 		png_init_io(png, fp);
-		ok = decode(png, info, &io, f);
+		ok = decode_fn(png, info, &io, out);
 	} else {
-		snprintf(why, IMAGE_WHY_MAX, "libpng could not start");
+		snprintf(why, why_max, "libpng could not start");
 	}
 	png_destroy_read_struct(&png, &info, NULL);
 	cs_free(io.rows);
 	cs_free(io.pixels);
 	fclose(fp);
 	return ok;
+}
+
+static bool decode_film(png_structp png, png_infop info, struct codec_io *io,
+			void *out)
+{
+	return decode(png, info, io, out);
+}
+
+bool image_png_read(const char *path, struct film *f, char why[IMAGE_WHY_MAX])
+{
+	return read_png_file(path, why, IMAGE_WHY_MAX, decode_film, f);
 }
 
 //////////////////////////// Reading a picture ////////////////////////////
@@ -352,27 +370,13 @@ static bool decode_picture(png_structp png, png_infop info,
 	return true;
 }
 
+static bool decode_into_picture(png_structp png, png_infop info,
+				struct codec_io *io, void *out)
+{
+	return decode_picture(png, info, io, out);
+}
+
 bool picture_read_png(const char *path, struct picture *p, char *why)
 {
-	FILE *fp = fopen(path, "rb");
-	if (!fp) {
-		snprintf(why, PICTURE_WHY_MAX, "%s", strerror(errno));
-		return false;
-	}
-	struct codec_io io = { .why = why };
-	png_structp png = png_create_read_struct_2(PNG_LIBPNG_VER_STRING, &io,
-		on_error, on_warning, NULL, on_malloc, on_free);
-	png_infop info = png ? png_create_info_struct(png) : NULL;
-	bool ok = false;
-	if (info) {
-		png_init_io(png, fp);
-		ok = decode_picture(png, info, &io, p);
-	} else {
-		snprintf(why, PICTURE_WHY_MAX, "libpng could not start");
-	}
-	png_destroy_read_struct(&png, &info, NULL);
-	cs_free(io.rows);
-	cs_free(io.pixels);
-	fclose(fp);
-	return ok;
+	return read_png_file(path, why, PICTURE_WHY_MAX, decode_into_picture, p);
 }
