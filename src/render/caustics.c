@@ -47,13 +47,13 @@ struct caustic_maps *caustics_build(const struct sc_scene *scene,
 				    const struct world *w, int threads,
 				    struct caustics_stats *st)
 {
-	return caustics_build_viewed(scene, w, NULL, threads, st);
+	return caustics_build_viewed(scene, w, NULL, threads, NULL, st);
 }
 
 struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 					   const struct world *w,
 					   const struct vg_view *view,
-					   int threads,
+					   int threads, FILE *progress_out,
 					   struct caustics_stats *st)
 {
 	memset(st, 0, sizeof *st);
@@ -99,6 +99,12 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 	size_t batch = P.view && !cs->fixed_kernel ? TRACE_BATCH : P.njobs;
 	batch = batch ? batch : 1;
 	struct lp_result *res = cs_calloc(batch, sizeof *res);
+	struct progress bar;
+	if (progress_out) {
+		progress_start(&bar, progress_out, "light pass", P.njobs);
+		P.bar = &bar;
+	}
+	atomic_init(&P.jobs_done, 0);
 	double trace = 0, trace_cpu = 0;
 	bool stopped = false;
 	for (size_t j0 = 0; j0 < P.njobs && !stopped; j0 += batch) {
@@ -115,6 +121,8 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 			lp_result_fini(&res[j]);
 	}
 	cs_free(res);
+	if (P.bar)
+		progress_finish(P.bar, atomic_load(&P.jobs_done));
 	caustics_maps_end(mb);
 	free_pass(&P);
 	if (stopped) {

@@ -87,6 +87,8 @@
 
 #include "cscene.h"
 
+#include <stdio.h>
+
 #include "accel/world.h"
 #include "scene/scene.h"
 
@@ -128,12 +130,13 @@ struct caustic_maps *caustics_build(const struct sc_scene *scene,
 				    const struct world *w, int threads,
 				    struct caustics_stats *stats);
 /* The same, for an image through view (render/viewgrid.h): the maps are
- * no finer than its pixels (NULL: as fine as the rays make them). */
+ * no finer than its pixels (NULL: as fine as the rays make them); a
+ * progress bar of its blocks on progress_out (NULL: none). */
 struct vg_view;
 struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 					   const struct world *w,
 					   const struct vg_view *view,
-					   int threads,
+					   int threads, FILE *progress_out,
 					   struct caustics_stats *stats);
 void caustics_free(struct caustic_maps *m);
 

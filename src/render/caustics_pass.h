@@ -8,12 +8,15 @@
 
 #include "cscene.h"
 
+#include <stdatomic.h>
+
 #include "accel/world.h"
 #include "base/parallel.h"
 #include "base/table.h"
 #include "render/casters.h"
 #include "render/caustics.h"
 #include "render/imap.h"
+#include "render/progress.h"
 #include "render/wavefront.h"
 #include "scene/scene.h"
 
@@ -66,6 +69,8 @@ struct pass {
 	struct job *jobs;
 	size_t njobs, cap_jobs;
 	const struct vg_view *view;	/* NULL: no view maps */
+	struct progress *bar;		/* NULL: no progress shown */
+	atomic_size_t jobs_done;	/* for the bar, over all batches */
 };
 
 static inline double mean3(const double v[3])
@@ -88,6 +93,10 @@ double caustics_view_unit(const struct casters *c, const struct vg_view *view);
 /* caustics_trace.c.  fn on the threads (at most MAX_THREADS and njobs). */
 void caustics_run_jobs(int threads, size_t njobs, bool stoppable,
 		       parallel_fn *fn, void *ctx);
+/* The same, the calling thread running watch(ctx) (NULL: none) while the
+ * workers run. */
+void caustics_run_watched(int threads, size_t njobs, bool stoppable,
+			  parallel_fn *fn, void (*watch)(void *ctx), void *ctx);
 /* Traces jobs [j0, j0 + n) into res[0 .. n), and adds them to st. */
 void caustics_trace_jobs(struct pass *P, int threads, size_t j0, size_t n,
 			 struct lp_result *res, double ref,

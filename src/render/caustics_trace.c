@@ -5,6 +5,8 @@
  */
 #include "cscene.h"
 
+#include <time.h>
+
 #include "base/parallel.h"
 #include "render/casters.h"
 #include "render/caustics_pass.h"
@@ -19,13 +21,19 @@
 void caustics_run_jobs(int threads, size_t njobs, bool stoppable,
 		       parallel_fn *fn, void *ctx)
 {
+	caustics_run_watched(threads, njobs, stoppable, fn, NULL, ctx);
+}
+
+void caustics_run_watched(int threads, size_t njobs, bool stoppable,
+			  parallel_fn *fn, void (*watch)(void *ctx), void *ctx)
+{
 	if (threads < 1)
 		threads = 1;
 	if (threads > MAX_THREADS)
 		threads = MAX_THREADS;
 	if ((size_t)threads > njobs)
 		threads = njobs ? (int)njobs : 1;
-	struct parallel p = { .threads = threads };
+	struct parallel p = { .threads = threads, .watch = watch };
 	p.stop = stoppable ? render_stop_requested : NULL;
 	parallel_for(&p, njobs, fn, ctx);
 }
@@ -36,6 +44,8 @@ struct trace_ctx {
 	const struct job *jobs;
 	struct lp_result *results;
 	struct lp_scratch **scratch;
+	struct pass *P;
+	size_t until;		/* jobs_done once this batch is traced */
 };
 
 static void trace_job(void *ctx, size_t j, int worker)
@@ -43,6 +53,20 @@ static void trace_job(void *ctx, size_t j, int worker)
 	struct trace_ctx *t = ctx;
 	lp_trace_block(t->S, &t->lights[t->jobs[j].light], &t->jobs[j].block,
 		       t->scratch[worker], &t->results[j]);
+	atomic_fetch_add(&t->P->jobs_done, 1);
+}
+
+/* The light pass's bar, drawn on the calling thread while the workers
+ * trace a batch (base/parallel.h's watch). */
+static void watch_batch(void *ctx)
+{
+	struct trace_ctx *t = ctx;
+	while (atomic_load(&t->P->jobs_done) < t->until &&
+	       !render_stop_requested()) {
+		struct timespec pause = { 0, 100000000L };	/* 0.1 s */
+		nanosleep(&pause, NULL);
+		progress_update(t->P->bar, atomic_load(&t->P->jobs_done));
+	}
 }
 
 void caustics_trace_jobs(struct pass *P, int threads, size_t j0, size_t n,
@@ -62,8 +86,10 @@ void caustics_trace_jobs(struct pass *P, int threads, size_t j0, size_t n,
 	struct lp_scratch *scratch[MAX_THREADS];
 	for (int i = 0; i < nw; i++)
 		scratch[i] = lp_scratch_new();
-	struct trace_ctx t = { &S, P->lights, P->jobs + j0, res, scratch };
-	caustics_run_jobs(nw, n, true, trace_job, &t);
+	struct trace_ctx t = { &S, P->lights, P->jobs + j0, res, scratch, P,
+			       j0 + n };
+	caustics_run_watched(nw, n, true, trace_job, P->bar ? watch_batch : NULL,
+			     &t);
 	for (int i = 0; i < nw; i++)
 		lp_scratch_free(scratch[i]);
 	for (size_t j = 0; j < n; j++) {

@@ -608,6 +608,7 @@ bool render_scene(const struct sc_scene *scene, const struct world *w,
 		struct vg_view view;
 		vg_view_init(&view, &scene->camera, film->width, film->height);
 		maps = caustics_build_viewed(scene, w, &view, nthreads,
+					     o->progress ? stderr : NULL,
 					     &stats->caustics);
 		stats->light_seconds = clock_now() - t0;
 		stats->light_pass = true;
