@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -352,11 +353,11 @@ static void catch_interrupts(void)
 }
 
 /* The evaluator recurses as deep as the scene nests (its budgets: 1000
- * AST levels, 4 MiB of macro frames) and the main thread's stack is
- * whatever ulimit -s says, 256 KiB on some systems; so the run gets a
- * thread whose stack fits the budgets whatever the limit (address space
- * only: pages are touched as the stack grows). */
-#define RUN_STACK_BYTES (16u << 20)
+ * AST levels, 4 MiB of macro frames), which fits the usual 8 MiB stack;
+ * under a smaller ulimit -s (256 KiB on some systems) the run gets a
+ * thread with a stack of that size instead.  Only then: a thread's stack
+ * is address space reserved whole, which ulimit -v counts. */
+#define RUN_STACK_BYTES (8u << 20)
 
 struct run_call {
 	const struct cli_options *o;
@@ -370,8 +371,17 @@ static void *run_thread(void *arg)
 	return NULL;
 }
 
+static bool stack_is_small(void)
+{
+	struct rlimit r;
+	return getrlimit(RLIMIT_STACK, &r) == 0 && r.rlim_cur != RLIM_INFINITY &&
+	       r.rlim_cur < RUN_STACK_BYTES;
+}
+
 static int run_on_own_stack(const struct cli_options *o)
 {
+	if (!stack_is_small())
+		return run(o);
 	struct run_call c = { o, 0 };
 	pthread_attr_t attr;
 	pthread_t tid;
