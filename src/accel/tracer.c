@@ -34,7 +34,7 @@ struct sc_tracer *sc_tracer_new(const struct sc_object *o)
 bool sc_tracer_hit(const struct sc_tracer *t, struct vec3 org,
 		   struct vec3 dir, struct vec3 *p, struct vec3 *n)
 {
-	struct ray r = { org, dir, 0, INFINITY, 0 };
+	struct ray r = { org, dir, 0, HUGE_VAL, 0 };
 	struct hit h;
 	if (!(v3_dot(dir, dir) > 0) || !world_intersect_nochart(t->world, &r, &h))
 		return false;

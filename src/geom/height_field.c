@@ -149,8 +149,8 @@ static void height_range(const struct sc_object *o, cs_real *lo, cs_real *hi)
 		   (size_t)o->u.height_field.height;
 	*lo = 1, *hi = 0;
 	for (size_t i = 0; i < n; i++) {
-		*lo = fmin(*lo, o->u.height_field.heights[i]);
-		*hi = fmax(*hi, o->u.height_field.heights[i]);
+		*lo = fmin(*lo, (double)o->u.height_field.heights[i]);
+		*hi = fmax(*hi, (double)o->u.height_field.heights[i]);
 	}
 	*lo = fmax(*lo, o->u.height_field.water_level);
 	if (*hi < *lo)
@@ -203,7 +203,7 @@ static void hf_export(struct sc_writer *w, const struct sc_object *o)
 
 static cs_real height_at(const struct hf_data *d, int i, int j)
 {
-	return d->h[(size_t)j * (size_t)(d->nx + 1) + (size_t)i];
+	return (cs_real)d->h[(size_t)j * (size_t)(d->nx + 1) + (size_t)i];
 }
 
 static struct vec3 vertex(const struct hf_data *d, int i, int j)
@@ -460,7 +460,7 @@ static bool hf_hit(const struct hf_data *d, const struct geom_ray *r,
 	for (;;) {
 		cs_real t_exit = fmin(fmin(bx.t_next, bz.t_next), t1);
 		size_t k = (size_t)bz.cell * (size_t)d->bx + (size_t)bx.cell;
-		if (meets(r, t, t_exit, d->bmin[k], d->bmax[k]) &&
+		if (meets(r, t, t_exit, (cs_real)d->bmin[k], (cs_real)d->bmax[k]) &&
 		    walk_block(d, r, bx.cell, bz.cell, t, t_exit, best))
 			found = true;
 		if (found && best->t <= t_exit)

@@ -267,7 +267,7 @@ static void at_luminance(double y, double a, double b, double *l,
 /* How far inside [0, 1]^3 rgb is: negative outside. */
 static double margin(const double rgb[3])
 {
-	double m = INFINITY;
+	double m = HUGE_VAL;
 	for (int i = 0; i < 3; i++)
 		m = fmin(m, fmin(rgb[i], 1 - rgb[i]));
 	return m;

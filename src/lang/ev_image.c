@@ -135,9 +135,9 @@ static float *decode_colours(struct ev *E, const struct picture *p,
 			if (im->premultiplied && a > 0)
 				v /= a;
 			if (how == DECODE_SRGB)
-				v = (float)image_srgb_decode(v);
+				v = (float)image_srgb_decode((double)v);
 			else if (how == DECODE_POWER)
-				v = v > 0 ? (float)pow(v, gamma) : 0.0f;
+				v = v > 0 ? (float)pow((double)v, gamma) : 0.0f;
 			out[4 * i + c] = v;
 		}
 		out[4 * i + 3] = a;

@@ -385,7 +385,7 @@ static const struct sc_media *leading(const struct media_set *ms,
 				      cs_real *aa_threshold)
 {
 	const struct sc_media *im = ms->m[0];
-	*aa_threshold = INFINITY;
+	*aa_threshold = HUGE_VAL;
 	for (int i = 0; i < ms->n; i++) {
 		if (ms->m[i]->intervals > im->intervals)
 			im = ms->m[i];

@@ -21,10 +21,12 @@ double fn_pattern_at(const struct sc_pattern *pat, const double p[3])
 void fn_pigment_at(const struct sc_pigment *pig, const double p[3],
 		   double out[5])
 {
-	struct rgbft c = pattern_pigment(pig, v3(p[0], p[1], p[2]));
+	struct rgbft c = pattern_pigment(pig, v3((cs_real)p[0], (cs_real)p[1],
+						(cs_real)p[2]));
 	/* POV-Ray keeps colour channels in single precision */
-	out[0] = (float)c.r, out[1] = (float)c.g, out[2] = (float)c.b;
-	out[3] = (float)c.f, out[4] = (float)c.t;
+	out[0] = (double)(float)c.r, out[1] = (double)(float)c.g;
+	out[2] = (double)(float)c.b, out[3] = (double)(float)c.f;
+	out[4] = (double)(float)c.t;
 }
 
 double fn_noise_at(const double p[3])

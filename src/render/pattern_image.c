@@ -109,12 +109,12 @@ static struct rgbft pixel_rgbft(const struct sc_image *im, const float *src,
 				size_t i)
 {
 	const float *s = src + 4 * i;
-	struct rgbft c = { s[0], s[1], s[2], 0, 0 };
+	struct rgbft c = { (cs_real)s[0], (cs_real)s[1], (cs_real)s[2], 0, 0 };
 	if (im->index) {
-		c.f = im->filter[im->index[i]];
-		c.t = im->transmit[im->index[i]];
+		c.f = (cs_real)im->filter[im->index[i]];
+		c.t = (cs_real)im->transmit[im->index[i]];
 	} else if (im->alpha) {
-		c.t = 1 - s[3];
+		c.t = 1 - (cs_real)s[3];
 	}
 	if (im->has_filter_all)
 		c.f = im->filter_all;
