@@ -60,9 +60,28 @@ static bool uses_params(const struct fnc *c, const struct ast *n)
 	       uses_params(c, n->c);
 }
 
+/* CS_GROW in the scratch arena: an error unwinds the compile with
+ * longjmp, which would leak heap arrays (found by fuzz_render). */
+static void grow(struct fnc *c, void **arr, size_t *cap, size_t need,
+		 size_t elem)
+{
+	if (need <= *cap)
+		return;
+	size_t n = *cap ? 2 * *cap : 16;
+	while (n < need)
+		n *= 2;
+	void *p = arena_alloc(&c->E->scratch, n * elem);
+	if (*cap)
+		memcpy(p, *arr, *cap * elem);
+	*arr = p;
+	*cap = n;
+}
+#define GROW(c, arr, cap, need) \
+	grow((c), (void **)&(arr), &(cap), (need), sizeof *(arr))
+
 static void emit(struct fnc *c, enum fn_opcode op, int32_t arg, int pushes)
 {
-	CS_GROW(c->code, c->code_cap, c->ncode + 1);
+	GROW(c, c->code, c->code_cap, c->ncode + 1);
 	c->code[c->ncode++] = (struct fn_op){ .op = (uint16_t)op, .arg = arg };
 	c->depth += pushes;
 	if (c->depth > c->max_depth)
@@ -71,7 +90,7 @@ static void emit(struct fnc *c, enum fn_opcode op, int32_t arg, int pushes)
 
 static void constant(struct fnc *c, double v)
 {
-	CS_GROW(c->k, c->k_cap, c->nk + 1);
+	GROW(c, c->k, c->k_cap, c->nk + 1);
 	c->k[c->nk] = v;
 	emit(c, FN_CONST, (int32_t)c->nk++, 1);
 }
@@ -81,7 +100,7 @@ static int32_t sub_index(struct fnc *c, const struct fn_program *f)
 	for (size_t i = 0; i < c->nsubs; i++)
 		if (c->subs[i] == f)
 			return (int32_t)i;
-	CS_GROW(c->subs, c->subs_cap, c->nsubs + 1);
+	GROW(c, c->subs, c->subs_cap, c->nsubs + 1);
 	c->subs[c->nsubs] = f;
 	return (int32_t)c->nsubs++;
 }
@@ -337,9 +356,6 @@ struct value ev_function(struct ev *E, const struct ast *blk)
 	f->subs = c.nsubs ? arena_memdup(E->perm, c.subs,
 					 c.nsubs * sizeof *c.subs) : NULL;
 	f->max_stack = c.max_depth;
-	cs_free(c.code);
-	cs_free(c.k);
-	cs_free(c.subs);
 	return value_ptr(VT_FUNCTION, f);
 }
 
