@@ -38,6 +38,10 @@ void cluster_counter_close(struct cluster_counter *c);
  * array of cluster_size()); the other ranks get *all = NULL. */
 void cluster_gather(const void *mine, size_t bytes, void **all, size_t *sizes);
 
+/* The same, every rank receiving all ranks' bytes (sizes on every rank). */
+void cluster_allgather(const void *mine, size_t bytes, void **all,
+		       size_t *sizes);
+
 /* v[i] summed over the ranks, on every rank. */
 void cluster_sum(uint64_t *v, size_t n);
 

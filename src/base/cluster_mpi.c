@@ -160,6 +160,31 @@ void cluster_gather(const void *mine, size_t bytes, void **all, size_t *sizes)
 	cs_free(counts);
 }
 
+/* Rank 0 gathers, then sends everything on (MPI_Bcast's count is an int:
+ * in chunks as the gather's messages are). */
+void cluster_allgather(const void *mine, size_t bytes, void **all,
+		       size_t *sizes)
+{
+	cluster_gather(mine, bytes, all, sizes);
+	if (!joined)
+		return;
+	uint64_t *counts = cs_malloc((size_t)size * sizeof *counts);
+	for (int r = 0; r < size; r++)
+		counts[r] = rank == 0 ? sizes[r] : 0;
+	MPI_Bcast(counts, size, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+	size_t total = 0;
+	for (int r = 0; r < size; r++)
+		total += sizes[r] = (size_t)counts[r];
+	cs_free(counts);
+	if (rank != 0)
+		*all = cs_malloc(total ? total : 1);
+	char *p = *all;
+	for (size_t done = 0; done < total; done += GATHER_CHUNK) {
+		size_t k = total - done < GATHER_CHUNK ? total - done : GATHER_CHUNK;
+		MPI_Bcast(p + done, (int)k, MPI_BYTE, 0, MPI_COMM_WORLD);
+	}
+}
+
 void cluster_sum(uint64_t *v, size_t n)
 {
 	if (joined)

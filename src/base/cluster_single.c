@@ -61,6 +61,12 @@ void cluster_gather(const void *mine, size_t bytes, void **all, size_t *sizes)
 	sizes[0] = bytes;
 }
 
+void cluster_allgather(const void *mine, size_t bytes, void **all,
+		       size_t *sizes)
+{
+	cluster_gather(mine, bytes, all, sizes);
+}
+
 void cluster_sum(uint64_t *v, size_t n)
 {
 	(void)v;

@@ -55,15 +55,19 @@ static void print_light_pass(FILE *f, const struct caustics_stats *s)
 		s->trace_cpu_seconds, s->splat_cpu_seconds);
 }
 
-/* Under mpirun: how the eye pass's rays fell to the ranks (dynamic
+/* Under mpirun: how a pass's rays fell to the ranks (dynamic
  * shares, so a slower rank has fewer). */
-static void print_ranks(FILE *f, const struct render_stats *s, uint64_t rays)
+static void print_shares(FILE *f, const char *pass, int ranks,
+			 const uint64_t *rank_rays, int listed)
 {
-	fprintf(f, "ranks: %d shared the eye pass; rays by rank:", s->ranks);
-	for (int r = 0; r < s->ranks && r < RENDER_RANK_STATS; r++)
-		fprintf(f, " %.1f %%", rays ? 100.0 * (double)s->rank_rays[r] /
+	uint64_t rays = 0;
+	for (int r = 0; r < ranks && r < listed; r++)
+		rays += rank_rays[r];
+	fprintf(f, "ranks: %d shared the %s pass; rays by rank:", ranks, pass);
+	for (int r = 0; r < ranks && r < listed; r++)
+		fprintf(f, " %.1f %%", rays ? 100.0 * (double)rank_rays[r] /
 					      (double)rays : 0.0);
-	fprintf(f, "%s\n", s->ranks > RENDER_RANK_STATS ? " ..." : "");
+	fprintf(f, "%s\n", ranks > listed ? " ..." : "");
 }
 
 void stats_print(FILE *f, const struct render_stats *s)
@@ -73,6 +77,9 @@ void stats_print(FILE *f, const struct render_stats *s)
 	if (s->light_pass) {
 		print_light_pass(f, &s->caustics);
 		fprintf(f, "light pass time: %.3f s\n", s->light_seconds);
+		if (s->caustics.ranks > 1)
+			print_shares(f, "light", s->caustics.ranks,
+				     s->caustics.rank_rays, CAUSTICS_RANK_STATS);
 	} else {
 		fprintf(f, "light pass: off (caustics off, or no light)\n");
 	}
@@ -91,7 +98,7 @@ void stats_print(FILE *f, const struct render_stats *s)
 		s->refracted_rays, s->transmitted_rays, rays,
 		per_second(rays, s->eye_seconds) * 1e-6);
 	if (s->ranks > 1)
-		print_ranks(f, s, rays);
+		print_shares(f, "eye", s->ranks, s->rank_rays, RENDER_RANK_STATS);
 	if (s->spectral)
 		fprintf(f, "spectral: on, %d wavelengths per dispersive split, "
 			"%" PRIu64 " single-wavelength rays\n",

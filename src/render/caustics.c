@@ -2,7 +2,8 @@
  * caustics.c: the light pass as a whole (caustics.h).  It finds the
  * casters (casters.c), sets up each light's item buffer and ray grid
  * (caustics_lights.c), traces the wavefront blocks of all lights on the
- * threads (caustics_trace.c; one block is wavefront.c's) and builds
+ * threads (caustics_trace.c; one block is wavefront.c's), under mpirun
+ * on all ranks (caustics_share.c), and builds
  * sparse illumination maps per receiving chart from the splats
  * (caustics_maps.c, which reads them back for the eye pass too), a batch
  * of blocks at a time where the camera is known.  Given
@@ -110,11 +111,11 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 	for (size_t j0 = 0; j0 < P.njobs && !stopped; j0 += batch) {
 		size_t n = P.njobs - j0 < batch ? P.njobs - j0 : batch;
 		double b0 = clock_now(), bc0 = clock_cpu_now();
-		caustics_trace_jobs(&P, threads, j0, n, res, ref, st);
+		caustics_share_trace(&P, threads, j0, n, res, ref, st);
 		trace += clock_now() - b0;
 		trace_cpu += clock_cpu_now() - bc0;
 		/* after a Ctrl-C: no image follows */
-		stopped = render_stop_requested();
+		stopped = caustics_share_stopped();
 		if (!stopped)
 			caustics_maps_add(mb, res, n, threads);
 		for (size_t j = 0; j < n; j++)

@@ -98,6 +98,8 @@
 #define DEFAULT_RAYS_PER_LIGHT 3.0e5
 
 /* Powers are means of the three RGB channels, in the units above. */
+#define CAUSTICS_RANK_STATS 64
+
 struct caustics_stats {
 	uint64_t rays_shot, rays_to_casters, splats;
 	uint64_t points, bins;	/* splats within one view texel, and the
@@ -120,6 +122,10 @@ struct caustics_stats {
 	bool capped;		/* the density asked for more than the budget */
 	double trace_seconds, splat_seconds;	/* wall */
 	double trace_cpu_seconds, splat_cpu_seconds;	/* all threads */
+	/* under mpirun: the ranks that shared the pass, and the rays that
+	 * each of the first CAUSTICS_RANK_STATS shot */
+	int ranks;
+	uint64_t rank_rays[CAUSTICS_RANK_STATS];
 };
 
 struct caustic_maps;

@@ -102,6 +102,19 @@ void caustics_trace_jobs(struct pass *P, int threads, size_t j0, size_t n,
 			 struct lp_result *res, double ref,
 			 struct caustics_stats *st);
 
+/* What n traced jobs' results add to st. */
+void caustics_count_jobs(const struct pass *P, const struct lp_result *res,
+			 size_t n, double ref, struct caustics_stats *st);
+
+/* caustics_share.c.  caustics_trace_jobs over the ranks of a cluster:
+ * every rank gets every job's result (a cluster of one traces them all).
+ * The rank of each job's tracer adds its rays to st->rank_rays. */
+void caustics_share_trace(struct pass *P, int threads, size_t j0, size_t n,
+			  struct lp_result *res, double ref,
+			  struct caustics_stats *st);
+/* Whether a stop was requested on any rank (collective). */
+bool caustics_share_stopped(void);
+
 /* caustics_maps.c.  The maps made from batches of jobs' splats and bins
  * (each batch's in job order: the maps do not depend on the threads nor,
  * with a view, on the batches), and their part of the stats.  Without a

@@ -92,6 +92,12 @@ void caustics_trace_jobs(struct pass *P, int threads, size_t j0, size_t n,
 			     &t);
 	for (int i = 0; i < nw; i++)
 		lp_scratch_free(scratch[i]);
+	caustics_count_jobs(P, res, n, ref, st);
+}
+
+void caustics_count_jobs(const struct pass *P, const struct lp_result *res,
+			 size_t n, double ref, struct caustics_stats *st)
+{
 	for (size_t j = 0; j < n; j++) {
 		st->rays_shot += res[j].rays_shot;
 		st->rays_to_casters += res[j].rays_to_casters;

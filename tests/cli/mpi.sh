@@ -1,5 +1,6 @@
 # Under mpirun (issue 17): two ranks write the same bytes as one process
-# (the stdlib scenes, shared tiles), more frames than ranks go to the ranks
+# (the stdlib scenes: the light pass's blocks and the eye pass's tiles
+# shared), more frames than ranks go to the ranks
 # in turn with the same files as one process writes, --stats says how the
 # rays fell to the ranks, and a Ctrl-C to mpirun leaves no image.  Skipped
 # when cscene was built without MPI or mpirun is missing (Debian:
@@ -23,11 +24,21 @@ for s in pool prism diamond crystal; do
 	cmp -s one.png two.png || die "$s: two ranks wrote other bytes than one process"
 done
 
+# fixed kernels: the whole pass is one batch; an EXR keeps every bit
+sed 's/caustics {/caustics { fixed_kernel 0.02/' "$here/tests/analytic/caustics_lens.csc" >fixed.csc
+"$CSCENE" -q -j 1 -D Spacing=0.02 -W 32 -H 32 -o one.exr fixed.csc || die "fixed: one process failed"
+mpi -q -j 1 -D Spacing=0.02 -W 32 -H 32 -o two.exr fixed.csc >stdout 2>stderr ||
+	die "fixed: mpirun failed"
+cmp -s one.exr two.exr || die "fixed kernels: two ranks wrote other bytes than one process"
+
 mpi --stats -j 1 -D quality=draft -W 64 -H 48 -o two.png "$here/stdlib/prism.csc" \
 	>stdout 2>stderr || die "mpirun --stats failed"
 [ "$(grep -c '^ranks: 2 shared the eye pass; rays by rank: [0-9.]* % [0-9.]* %$' stderr)" = 1 ] ||
 	die "--stats does not print the ranks' shares once"
 [ "$(grep -c '^eye pass:' stderr)" = 1 ] || die "--stats printed by every rank"
+# the light pass's blocks are shared too: each rank shot some of its rays
+grep -q '^ranks: 2 shared the light pass; rays by rank: [1-9][0-9.]* % [1-9][0-9.]* %$' stderr ||
+	die "--stats does not show both ranks tracing the light pass"
 
 # --aov's layers are not gathered from the ranks: refused, not half-written
 mpi -q -W 16 -H 12 --aov Z -o layers.exr "$here/stdlib/prism.csc" >stdout 2>stderr &&
@@ -69,4 +80,15 @@ status=$?
 [ $status -ne 0 ] || die "mpirun exited 0 after TERM"
 [ ! -e slow.png ] || die "an image was written after TERM"
 ls -a | grep -q '^\.slow\.png\.' && die "a temporary was left"
+
+# ... and in the light pass, which the ranks share batch by batch
+mpirun --oversubscribe -n 2 "$CSCENE" -D Spacing=0.0005 -D Max_Rays=1e9 -W 64 -H 64 \
+	-o lens.png "$here/tests/analytic/caustics_lens.csc" >stdout 2>stderr &
+pid=$!
+sleep 3
+kill -TERM $pid
+wait $pid
+status=$?
+[ $status -ne 0 ] || die "mpirun exited 0 after TERM in the light pass"
+[ ! -e lens.png ] || die "an image was written after TERM in the light pass"
 exit 0
