@@ -77,9 +77,13 @@ void stats_print(FILE *f, const struct render_stats *s)
 	if (s->light_pass) {
 		print_light_pass(f, &s->caustics);
 		fprintf(f, "light pass time: %.3f s\n", s->light_seconds);
-		if (s->caustics.ranks > 1)
+		if (s->caustics.ranks > 1) {
 			print_shares(f, "light", s->caustics.ranks,
 				     s->caustics.rank_rays, CAUSTICS_RANK_STATS);
+			fprintf(f, "  %.1f MiB of traced blocks sent to every "
+				"rank\n", (double)s->caustics.shared_bytes /
+				(1 << 20));
+		}
 	} else {
 		fprintf(f, "light pass: off (caustics off, or no light)\n");
 	}

@@ -126,6 +126,7 @@ struct caustics_stats {
 	 * each of the first CAUSTICS_RANK_STATS shot */
 	int ranks;
 	uint64_t rank_rays[CAUSTICS_RANK_STATS];
+	uint64_t shared_bytes;	/* of traced blocks, each rank's to all */
 };
 
 struct caustic_maps;

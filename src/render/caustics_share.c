@@ -115,6 +115,8 @@ void caustics_share_trace(struct pass *P, int threads, size_t j0, size_t n,
 	size_t *sizes = cs_calloc((size_t)ranks, sizeof *sizes);
 	cluster_allgather(mine.p, mine.n, &all, sizes);
 	const char *at = all;
+	for (int r = 0; r < ranks; r++)
+		st->shared_bytes += sizes[r];
 	for (int r = 0; r < ranks; r++) {
 		uint64_t rays = 0;
 		if (r != rank)
