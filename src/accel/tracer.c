@@ -2,7 +2,7 @@
  * tracer.c: scene/tracer.h's rays against one object, for trace() while
  * the scene is read: a world of that one object, built once per object
  * (the evaluator keeps the last one, as scripts trace one object many
- * times).
+ * times); inside() needs only the object's shape (accel/world.h).
  */
 #include "cscene.h"
 
@@ -41,6 +41,11 @@ bool sc_tracer_hit(const struct sc_tracer *t, struct vec3 org,
 	*p = h.p;
 	*n = v3_dot(h.ng, dir) > 0 ? v3_scale(h.ng, -1) : h.ng;
 	return true;
+}
+
+bool sc_object_inside(const struct sc_object *o, struct vec3 p)
+{
+	return world_object_inside(o, p);
 }
 
 void sc_tracer_free(struct sc_tracer *t)

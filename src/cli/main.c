@@ -239,7 +239,6 @@ static int run_frame(const struct cli_options *o, const char *path, long frame)
 	if (!outputs_are_safe(&frame_options, path, image))
 		status = EXIT_USAGE;
 	struct eval_options eval = o->eval;
-	eval.inside = world_object_inside;
 	anim_set_frame(&o->anim, frame, &eval);
 	if (status == 0 && animation && !o->quiet)
 		diag_plain(DIAG_NOTE, "frame %ld (%ld to %ld), clock %g", frame,

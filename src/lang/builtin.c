@@ -18,6 +18,7 @@
 #include "base/xform.h"
 #include "lang/ev.h"
 #include "scene/fn.h"
+#include "scene/tracer.h"
 
 typedef struct value (*builtin_fn)(struct ev *E, const struct ast *call,
 				   const struct value *args, int nargs);
@@ -495,13 +496,10 @@ static struct value fn_inside(struct ev *E, const struct ast *call,
 	if (args[0].type != VT_OBJECT)
 		ev_type_error(E, arg_node(call, 0), "inside", "object", &args[0]);
 	struct vec3 p = arg_vec3(E, call, args, 1);
-	if (!E->opt->inside)
-		ev_unsupported(E, call->span, E->frame,
-			       "the function 'inside' (here, without shapes)");
 	size_t nlights = E->scene->nlights;
 	const struct sc_object *o = ev_object_bake(E, args[0].u.p);
 	E->scene->nlights = nlights;
-	return value_float(E->opt->inside(o, p));
+	return value_float(sc_object_inside(o, p));
 }
 
 /* -------------------------------------------------------- arrays, random */

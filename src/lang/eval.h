@@ -40,10 +40,6 @@ struct eval_options {
 	long frame_number, initial_frame, final_frame;
 	bool clock_on;
 	int image_width, image_height;	/* values of image_width/height */
-	/* POV-Ray's inside(O, P): whether world point p is inside o, which
-	 * only a later stage's shapes can tell (cli sets it to
-	 * world_object_inside); NULL: inside() is not supported */
-	bool (*inside)(const struct sc_object *o, struct vec3 p);
 };
 
 #define EVAL_DEFAULT_LOOP_LIMIT 10000000L
