@@ -44,9 +44,11 @@ for s in prism pool diamond crystal; do
 	"$cscene" --dump-scene -D quality=draft "stdlib/$s.csc" >"$tmp/out.txt" 2>/dev/null
 	digest "$tmp/out.txt" "stdlib/$s.csc --dump-scene"
 done
+# (from a folder of their own: some #write files into the current one)
+mkdir "$tmp/cwd" || exit 2
 for f in tests/eval/*.csc tests/parse/*.csc; do
 	args=$(sed -n '1s|^// args:||p' "$f")
 	# shellcheck disable=SC2086
-	"$cscene" --dump-scene $args "$f" >"$tmp/out.txt" 2>&1
+	(cd "$tmp/cwd" && "$cscene" --dump-scene $args "$OLDPWD/$f") >"$tmp/out.txt" 2>&1
 	digest "$tmp/out.txt" "$f --dump-scene"
 done
