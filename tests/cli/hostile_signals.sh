@@ -7,6 +7,19 @@
 . "$(dirname "$0")/lib.sh"
 cd "$TEST_TMP" || exit 1
 no_temp() { ls -a | grep -q '^\..*\.png\.' && die "$1: a temporary was left behind"; true; }
+# stop PID SIG BOUND: sends SIG to the background job PID and waits for it
+# (killed after BOUND seconds), setting status and ms, the time it took
+stop() {
+	local pid=$1 sig=$2 bound=$3 start watchdog
+	kill -"$sig" "$pid"
+	start=$(date +%s%N)
+	(sleep "$bound"; kill -KILL "$pid" 2>/dev/null) >/dev/null 2>&1 &
+	watchdog=$!
+	wait "$pid"
+	status=$?
+	kill $watchdog 2>/dev/null
+	ms=$((($(date +%s%N) - start) / 1000000))
+}
 
 # evaluation: a loop of 10^12 iterations, stopped within a second
 echo '#declare I = 0; #while (1) #declare I = I + 1; #end' >forever.csc
@@ -14,14 +27,7 @@ for sig in INT TERM HUP ALRM USR1; do
 	"$CSCENE" --check --loop-limit 1000000000000 forever.csc 2>"$TEST_TMP/stderr" &
 	pid=$!
 	sleep 0.3
-	kill -$sig $pid
-	start=$(date +%s%N)
-	(sleep 5; kill -KILL $pid 2>/dev/null) >/dev/null 2>&1 &
-	watchdog=$!
-	wait $pid
-	status=$?
-	kill $watchdog 2>/dev/null
-	ms=$((($(date +%s%N) - start) / 1000000))
+	stop $pid $sig 5
 	expect_status 2
 	expect_stderr "forever.csc:1:"
 	expect_stderr "evaluation interrupted"
@@ -34,16 +40,11 @@ for sig in TERM HUP ALRM USR1; do
 	echo "old image" >out.png
 	"$CSCENE" -q -j 2 -W 2000 -H 2000 --no-aa -o out.png bg.csc 2>"$TEST_TMP/stderr" &
 	pid=$!
-	(sleep 30; kill -KILL $pid 2>/dev/null) >/dev/null 2>&1 &
-	watchdog=$!
 	for _ in $(seq 2000); do
 		ls -a | grep -q '^\.out\.png\.' && break
 		sleep 0.01
 	done
-	kill -$sig $pid
-	wait $pid
-	status=$?
-	kill $watchdog 2>/dev/null
+	stop $pid $sig 30
 	expect_status 2
 	[ "$(cat out.png)" = "old image" ] || die "SIG$sig during the write: out.png was replaced"
 	no_temp "SIG$sig during the write"
@@ -62,14 +63,7 @@ SCENE
 "$CSCENE" -q -j 2 -W 64 -H 48 -o area.png area.csc 2>"$TEST_TMP/stderr" &
 pid=$!
 sleep 2
-kill -TERM $pid
-start=$(date +%s%N)
-(sleep 60; kill -KILL $pid 2>/dev/null) >/dev/null 2>&1 &
-watchdog=$!
-wait $pid
-status=$?
-kill $watchdog 2>/dev/null
-ms=$((($(date +%s%N) - start) / 1000000))
+stop $pid TERM 60
 expect_status 2
 expect_stderr "interrupted: no image written"
 [ $ms -le 5000 ] || die "SIGTERM in heavy pixels: the render took $ms ms to stop"
