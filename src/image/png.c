@@ -176,6 +176,19 @@ static void unpack(const struct codec_io *io, int channels, int depth,
 	}
 }
 
+/* The image's rows, as the transformations set up ask, into io. */
+static void read_rows(png_structp png, png_infop info, struct codec_io *io,
+		      png_uint_32 height)
+{
+	size_t row_bytes = png_get_rowbytes(png, info);
+	io->pixels = cs_malloc(row_bytes * height);
+	io->rows = cs_malloc(sizeof *io->rows * height);
+	for (png_uint_32 y = 0; y < height; y++)
+		io->rows[y] = io->pixels + row_bytes * y;
+	png_read_image(png, io->rows);
+	png_read_end(png, NULL);
+}
+
 static void read_all(png_structp png, png_infop info, struct codec_io *io,
 		     struct film *f)
 {
@@ -190,25 +203,10 @@ static void read_all(png_structp png, png_infop info, struct codec_io *io,
 	int depth = png_get_bit_depth(png, info);
 	if (width > FILM_MAX_SIDE || height > FILM_MAX_SIDE)
 		png_error(png, "image too large");
-	size_t row_bytes = png_get_rowbytes(png, info);
-	io->pixels = cs_malloc(row_bytes * height);
-	io->rows = cs_malloc(sizeof *io->rows * height);
-	for (png_uint_32 y = 0; y < height; y++)
-		io->rows[y] = io->pixels + row_bytes * y;
-	png_read_image(png, io->rows);
-	png_read_end(png, NULL);
+	read_rows(png, info, io, height);
 	if (!film_init(f, (int)width, (int)height))
 		png_error(png, "image too large");
 	unpack(io, channels, depth, f);
-}
-
-static bool decode(png_structp png, png_infop info, struct codec_io *io,
-		   struct film *f)
-{
-	if (setjmp(png_jmpbuf(png)))
-		return false;
-	read_all(png, info, io, f);
-	return true;
 }
 
 /* One of the decoders below, into out (a film or a picture). */
@@ -246,7 +244,10 @@ static bool read_png_file(const char *path, char *why, size_t why_max,
 static bool decode_film(png_structp png, png_infop info, struct codec_io *io,
 			void *out)
 {
-	return decode(png, info, io, out);
+	if (setjmp(png_jmpbuf(png)))
+		return false;
+	read_all(png, info, io, out);
+	return true;
 }
 
 bool image_png_read(const char *path, struct film *f, char why[IMAGE_WHY_MAX])
@@ -343,13 +344,7 @@ static void read_picture(png_structp png, png_infop info, struct codec_io *io,
 	if (width > FILM_MAX_SIDE || height > FILM_MAX_SIDE ||
 	    !picture_alloc(p, (int)width, (int)height))
 		png_error(png, "image too large");
-	size_t row_bytes = png_get_rowbytes(png, info);
-	io->pixels = cs_malloc(row_bytes * height);
-	io->rows = cs_malloc(sizeof *io->rows * height);
-	for (png_uint_32 y = 0; y < height; y++)
-		io->rows[y] = io->pixels + row_bytes * y;
-	png_read_image(png, io->rows);
-	png_read_end(png, NULL);
+	read_rows(png, info, io, height);
 	picture_gamma(png, info, p);
 	p->bits = palette ? 8 : depth;
 	if (palette) {
@@ -361,19 +356,13 @@ static void read_picture(png_structp png, png_infop info, struct codec_io *io,
 	picture_samples(io, channels, depth, p);
 }
 
-static bool decode_picture(png_structp png, png_infop info,
-			   struct codec_io *io, struct picture *p)
-{
-	if (setjmp(png_jmpbuf(png)))
-		return false;
-	read_picture(png, info, io, p);
-	return true;
-}
-
 static bool decode_into_picture(png_structp png, png_infop info,
 				struct codec_io *io, void *out)
 {
-	return decode_picture(png, info, io, out);
+	if (setjmp(png_jmpbuf(png)))
+		return false;
+	read_picture(png, info, io, out);
+	return true;
 }
 
 bool picture_read_png(const char *path, struct picture *p, char *why)
