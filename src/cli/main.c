@@ -182,12 +182,6 @@ static int render_and_write(const struct cli_options *o, const struct sc_scene *
 			   "only: '%s' is not an .exr name", out);
 		return EXIT_USAGE;
 	}
-	/* the ranks' tiles come back as RGBA only (render/eye_share.c) */
-	if (o->render.aov && cluster_size() > 1) {
-		diag_plain(DIAG_ERROR, "--aov cannot share a frame among MPI "
-			   "ranks yet: run it in one process");
-		return EXIT_USAGE;
-	}
 	struct world_stats ws;
 	memset(&ws, 0, sizeof ws);
 	struct world *w = world_build(scene, &ws);

@@ -1,7 +1,8 @@
 /*
  * eye_share.c: the eye pass's tiles across a cluster (eye_share.h).  A
- * rank sends rank 0 the pixels of the tiles it drew, in tile order; rank 0
- * knows which tiles those are from the same counter's record, sent first.
+ * rank sends rank 0 the pixels of the tiles it drew, in tile order, the
+ * beauty's and then each --aov layer's; rank 0 knows which tiles those
+ * are from the same counter's record, sent first.
  */
 #include "cscene.h"
 
@@ -30,7 +31,8 @@ uint64_t eye_share_claim(void *share)
 	return tile;
 }
 
-/* Calls fn on each row of tile t: its first pixel and its length. */
+/* Calls fn on each row of tile t in the beauty and then in each layer
+ * (--aov): the row's first float and its length. */
 static void tile_rows(const struct eye_share *s, struct film *f, size_t t,
 		      void (*fn)(float *row, size_t floats, void *ctx), void *ctx)
 {
@@ -38,8 +40,13 @@ static void tile_rows(const struct eye_share *s, struct film *f, size_t t,
 	int y0 = (int)(t / (size_t)s->tiles_x) * s->tile_size;
 	int x1 = x0 + s->tile_size < f->width ? x0 + s->tile_size : f->width;
 	int y1 = y0 + s->tile_size < f->height ? y0 + s->tile_size : f->height;
-	for (int y = y0; y < y1; y++)
-		fn(film_pixel(f, x0, y), (size_t)(x1 - x0) * 4, ctx);
+	for (int i = -1; i < f->nlayers; i++) {
+		float *data = i < 0 ? f->rgba : f->layer[i].data;
+		size_t ch = i < 0 ? 4 : (size_t)film_layer_channels(&f->layer[i]);
+		for (int y = y0; y < y1; y++)
+			fn(data + ((size_t)y * (size_t)f->width + (size_t)x0) * ch,
+			   (size_t)(x1 - x0) * ch, ctx);
+	}
 }
 
 struct cursor {
@@ -63,7 +70,9 @@ static void unpack_row(float *row, size_t n, void *ctx)
 static size_t floats_of(const struct eye_share *s, struct film *f,
 			const uint8_t *tiles)
 {
-	size_t n = 0;
+	size_t n = 0, ch = 4;
+	for (int i = 0; i < f->nlayers; i++)
+		ch += (size_t)film_layer_channels(&f->layer[i]);
 	int ts = s->tile_size;
 	for (size_t t = 0; t < s->ntiles; t++) {
 		if (!tiles[t])
@@ -72,7 +81,7 @@ static size_t floats_of(const struct eye_share *s, struct film *f,
 		int y0 = (int)(t / (size_t)s->tiles_x) * ts;
 		int w = x0 + ts < f->width ? ts : f->width - x0;
 		int h = y0 + ts < f->height ? ts : f->height - y0;
-		n += (size_t)w * (size_t)h * 4;
+		n += (size_t)w * (size_t)h * ch;
 	}
 	return n;
 }

@@ -2,7 +2,7 @@
  * eye_share: the eye pass's tiles shared among the ranks of a cluster
  * (base/cluster.h, issue 17).  Every rank draws tiles from one counter, so
  * a slow rank takes fewer; at the end rank 0 collects the others' tiles
- * into its film.  A pixel's colour depends only on the seed and the pixel,
+ * into its film, the beauty and its layers.  A pixel's colour depends only on the seed and the pixel,
  * so the image is the same bytes whoever renders which tile.  With one
  * rank it costs a counter and nothing else.
  */

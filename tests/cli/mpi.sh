@@ -40,12 +40,12 @@ mpi --stats -j 1 -D quality=draft -W 64 -H 48 -o two.png "$here/stdlib/prism.csc
 grep -q '^ranks: 2 shared the light pass; rays by rank: [1-9][0-9.]* % [1-9][0-9.]* %$' stderr ||
 	die "--stats does not show both ranks tracing the light pass"
 
-# --aov's layers are not gathered from the ranks: refused, not half-written
-mpi -q -W 16 -H 12 --aov Z -o layers.exr "$here/stdlib/prism.csc" >stdout 2>stderr &&
-	die "--aov under mpirun was accepted"
-grep -q -- "--aov cannot share a frame among MPI ranks yet" stderr ||
-	die "--aov under mpirun: no clear error"
-[ ! -e layers.exr ] || die "--aov under mpirun wrote an image"
+# --aov's layers come back from the ranks with the beauty's tiles
+"$CSCENE" -q -j 1 -W 48 -H 36 -D quality=draft --aov direct,caustics,emission,background,Z,N,albedo,object_id -o one.exr "$here/stdlib/prism.csc" ||
+	die "--aov: one process failed"
+mpi -q -j 1 -W 48 -H 36 -D quality=draft --aov direct,caustics,emission,background,Z,N,albedo,object_id -o two.exr "$here/stdlib/prism.csc" \
+	>stdout 2>stderr || die "--aov under mpirun failed"
+cmp -s one.exr two.exr || die "--aov: two ranks wrote other layers than one process"
 
 cat >anim.pov <<'SCENE'
 camera { location <0, 1, -4> look_at 0 }
