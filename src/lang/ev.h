@@ -138,6 +138,13 @@ struct ev {
 	struct cs_span break_span;	/* the last #break run */
 	unsigned *rand_streams;
 	size_t nstreams, streams_cap;
+	/* the arguments of the macro calls in progress, innermost last, that
+	 * go back to their identifiers (ev_call_macro) */
+	struct ev_passed {
+		const struct ast *ident;	/* NULL: not an identifier */
+		struct value val;		/* as passed in */
+	} *passed;
+	size_t npassed, passed_cap;
 	jmp_buf fail;
 };
 

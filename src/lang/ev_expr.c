@@ -475,15 +475,19 @@ static struct value array(struct ev *E, const struct ast *n)
  * the object and -y.  So while arguments are missing (split), "A - B"
  * whose A is no number is two arguments, A and -B. */
 static void eval_argument(struct ev *E, const struct ast *a, bool split,
-			  struct value *args, uint32_t *k)
+			  struct value *args, const struct ast **from,
+			  uint32_t *k)
 {
 	struct value v;
+	from[*k] = a;
 	if (split && a->kind == AST_BINARY && (a->op == '+' || a->op == '-')) {
 		struct value left = ev_expr(E, a->a);
 		if (is_numeric(&left) || left.type == VT_STRING) {
 			v = binary_values(E, a, left, ev_expr(E, a->b));
 		} else {
+			from[*k] = a->a;
 			args[(*k)++] = ev_persist_held(E, a->a->span, left);
+			from[*k] = NULL;
 			struct ast neg = { .kind = AST_UNARY, .span = a->span,
 					   .op = a->op, .a = a->b };
 			neg.span.start = a->a->span.end;
@@ -499,14 +503,16 @@ static void eval_argument(struct ev *E, const struct ast *a, bool split,
 	++*k;
 }
 
+/* args[k] from the argument node from[k] (NULL: part of one). */
 static void bind_arguments(struct ev *E, const struct ast *call,
-			   const struct ast *m, struct value *args)
+			   const struct ast *m, struct value *args,
+			   const struct ast **from)
 {
 	uint32_t nparams = m->list2 ? m->list2->n : 0;
 	uint32_t nargs = call->list ? call->list->n : 0, k = 0;
 	for (uint32_t i = 0; i < nargs && k < nparams; i++)
 		eval_argument(E, call->list->v[i], nargs - i < nparams - k,
-			      args, &k);
+			      args, from, &k);
 	if (k != nparams || nargs > nparams)
 		ev_error(E, call->span, E->frame,
 			 "macro '%s' takes %u argument%s, %u given", m->str,
@@ -527,8 +533,35 @@ static _Noreturn void tokens_macro(struct ev *E, const struct ast *call,
 	ev_fail(E);
 }
 
-/* Parameters are passed by value: the macro gets copies of its arguments
- * in a new local table (POV-Ray passes a lone identifier by reference). */
+/* POV-Ray passes an argument that is a lone identifier by reference: a
+ * value the macro gave parameter i, or an array's elements, go back to
+ * the caller's name when the call ends (copy in, copy out).  Taken from
+ * the macro's table before it is popped; *v is then the caller's. */
+static bool assigned_parameter(struct ev *E, const struct ast *m, uint32_t i,
+			       const struct value *arg, struct value *v)
+{
+	struct sym *s = scope_find_top(&E->scope, m->list2->v[i]->str);
+	if (!s || s->kind != SYM_VALUE ||
+	    (s->val.type != VT_ARRAY && !memcmp(&s->val, arg, sizeof *arg)))
+		return false;
+	*v = s->val;
+	s->kind = SYM_UNDEF;
+	return true;
+}
+
+static void copy_out(struct ev *E, const struct ast *ident, struct value v)
+{
+	struct sym *s = scope_find(&E->scope, ident->str);
+	if (s && s->kind == SYM_VALUE) {
+		value_release(&E->strings, &s->val);
+		s->val = v;
+	} else {
+		value_release(&E->strings, &v);	/* the macro undefined it */
+	}
+}
+
+/* The macro gets its arguments in a new local table; those that are lone
+ * identifiers are copied back when it returns (assigned_parameter). */
 void ev_call_macro(struct ev *E, const struct ast *call, const struct ast *m,
 		   struct item_list *out)
 {
@@ -536,9 +569,21 @@ void ev_call_macro(struct ev *E, const struct ast *call, const struct ast *m,
 		tokens_macro(E, call, m);
 	uint32_t nparams = m->list2 ? m->list2->n : 0;
 	struct value few[8];
+	const struct ast *few_from[8];
 	struct value *args = nparams <= 8 ? few
 			   : ARENA_ARRAY(&E->scratch, struct value, nparams);
-	bind_arguments(E, call, m, args);
+	const struct ast **from = nparams <= 8 ? few_from
+			: ARENA_ARRAY(&E->scratch, const struct ast *, nparams);
+	bind_arguments(E, call, m, args, from);
+	/* kept past the body, whose safe points may drop scratch */
+	size_t base = E->npassed;
+	cs_grow((void **)&E->passed, &E->passed_cap, base + nparams,
+		sizeof *E->passed);
+	for (uint32_t i = 0; i < nparams; i++)
+		E->passed[base + i] = (struct ev_passed){
+			from[i] && from[i]->kind == AST_IDENT ? from[i] : NULL,
+			args[i] };
+	E->npassed = base + nparams;
 	if (E->depth >= E->recursion_limit)
 		ev_error(E, call->span, E->frame,
 			 "macro calls nested deeper than %d (the limit) in '%s'",
@@ -574,7 +619,16 @@ void ev_call_macro(struct ev *E, const struct ast *call, const struct ast *m,
 			 m->str);
 	E->depth--;
 	E->frame = saved;
+	/* each passed entry becomes the value to copy out, or no ident */
+	struct ev_passed *p = E->passed + base;
+	for (uint32_t i = 0; i < nparams; i++)
+		if (p[i].ident && !assigned_parameter(E, m, i, &p[i].val, &p[i].val))
+			p[i].ident = NULL;
 	ev_scope_pop(E);
+	for (uint32_t i = 0; i < nparams; i++)
+		if (p[i].ident)
+			copy_out(E, p[i].ident, p[i].val);
+	E->npassed = base;
 }
 
 /* (#if (c) A #else B #end), and #declare's "= #ifdef ... #end" and

@@ -315,6 +315,7 @@ static void ev_fini(struct ev *E)
 	ev_drop_scratch(E);
 	arena_fini(&E->scratch);	/* and the blocks reset kept */
 	cs_free(E->rand_streams);
+	cs_free(E->passed);
 }
 
 static void run_main(struct ev *E, const char *path)

@@ -1,9 +1,9 @@
 // A macro called inside an expression stands for the one value its body
 // produces.  POV-Ray 3.7 substitutes the body's tokens instead, so there
 // Ret() * 10 reads R + 1 * 10 and gives 12; cscene gives 30, as if the
-// body were parenthesised.  Arguments are passed by value: POV-Ray passes
-// a lone identifier by reference, so there SetTo(V) changes V to 99.
-// Not comparable with POV-Ray 3.7 by design (the two differences above).
+// body were parenthesised.  A lone identifier is passed by reference, as
+// in POV-Ray: SetTo(V) changes V to 99 (macro_by_reference has more).
+// Not comparable with POV-Ray 3.7 by design (the difference above).
 #macro Ret() #local R = 2; R + 1 #end
 #declare X = Ret() * 10;
 #debug concat(str(X, 0, 0), "\n")
