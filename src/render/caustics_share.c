@@ -27,6 +27,8 @@ struct bytes {
 
 static void put(struct bytes *b, const void *p, size_t n)
 {
+	if (!n)
+		return;	/* p may be NULL */
 	cs_grow((void **)&b->p, &b->cap, b->n + n, 1);
 	memcpy(b->p + b->n, p, n);
 	b->n += n;

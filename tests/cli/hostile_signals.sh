@@ -26,7 +26,7 @@ echo '#declare I = 0; #while (1) #declare I = I + 1; #end' >forever.csc
 for sig in INT TERM HUP ALRM USR1; do
 	"$CSCENE" --check --loop-limit 1000000000000 forever.csc 2>"$TEST_TMP/stderr" &
 	pid=$!
-	sleep 0.3
+	sleep 1	# evaluating by then, even under a sanitizer on a loaded machine
 	stop $pid $sig 5
 	expect_status 2
 	expect_stderr "forever.csc:1:"
