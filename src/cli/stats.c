@@ -42,6 +42,9 @@ static void print_light_pass(FILE *f, const struct caustics_stats *s)
 		(unsigned long long)s->bins, s->nmaps,
 		(double)s->map_bytes / 1048576.0,
 		(double)s->dense_map_bytes / 1048576.0);
+	if (s->nbeams)
+		fprintf(f, "  beams %zu in media, %.2f MiB\n", s->nbeams,
+			(double)s->beam_bytes / 1048576.0);
 	fprintf(f, "  power sent %.6g, at receivers %.6g, in maps %.6g "
 		"(energy error %.2e)\n", s->power_sent, s->power_carried,
 		s->power_deposited, s->energy_error);

@@ -11,6 +11,7 @@
 
 #include "base/alloc.h"
 #include "base/hash.h"
+#include "render/beams.h"
 #include "render/casters.h"
 #include "scene/query.h"
 #include "spectral/optics.h"
@@ -193,7 +194,8 @@ void casters_find(const struct sc_scene *scene, struct casters *c)
 	bool receiver = false;
 	for (size_t i = 0; i < scene->nobjects && !receiver; i++)
 		receiver = has_receiver(c, scene->objects[i]);
-	if (!receiver) {	/* nowhere to put the power: no pass */
+	if (!receiver && !bm_scene_has_media(scene)) {	/* nowhere to put
+							 * the power: no pass */
 		casters_fini(c);
 		memset(c, 0, sizeof *c);
 		table_init(&c->index);

@@ -20,6 +20,7 @@
 
 #include "base/alloc.h"
 #include "base/clock.h"
+#include "render/beams.h"
 #include "render/casters.h"
 #include "render/caustics.h"
 #include "render/caustics_pass.h"
@@ -124,6 +125,7 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 	if (P.bar)
 		progress_finish(P.bar, atomic_load(&P.jobs_done));
 	caustics_maps_end(mb);
+	m->beams = bm_store_build(&P.beams, ref);
 	free_pass(&P);
 	if (stopped) {
 		m->casters = c;
@@ -132,6 +134,8 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 	}
 	m->casters = c;
 	caustics_map_stats(m, st);
+	st->nbeams = bm_store_count(m->beams);
+	st->beam_bytes = bm_store_bytes(m->beams);
 	double t2 = clock_now(), c2 = clock_cpu_now();
 	st->trace_seconds = t1 - t0 + trace;
 	st->splat_seconds = t2 - t1 - trace;
@@ -153,6 +157,7 @@ void caustics_free(struct caustic_maps *m)
 	cs_free(m->charts);
 	casters_fini(&m->casters);
 	cs_free(m->covering);
+	bm_store_free(m->beams);
 	cs_free(m);
 }
 

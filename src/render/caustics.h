@@ -107,6 +107,7 @@ struct caustics_stats {
 	size_t dense_map_bytes;	/* the pyramid's levels dense over their
 				 * tiles' bounding rectangles */
 	size_t nmaps;
+	size_t nbeams, beam_bytes;	/* volumetric caustics (beams.h) */
 	double seconds;
 	double power_sent, power_deposited;	/* watts, summed over lights */
 	bool skipped;		/* no caster seen from any light */

@@ -13,6 +13,7 @@
 #include "accel/world.h"
 #include "base/parallel.h"
 #include "base/table.h"
+#include "render/beams.h"
 #include "render/casters.h"
 #include "render/caustics.h"
 #include "render/imap.h"
@@ -56,6 +57,7 @@ struct caustic_maps {
 	double power_scale;	/* of the maps' texels: the power reference */
 	const struct sc_light **covering;	/* lights shot that refract */
 	size_t ncovering;
+	struct bm_store *beams;	/* volumetric caustics; NULL: none */
 };
 
 struct pass {
@@ -71,6 +73,7 @@ struct pass {
 	const struct vg_view *view;	/* NULL: no view maps */
 	struct progress *bar;		/* NULL: no progress shown */
 	atomic_size_t jobs_done;	/* for the bar, over all batches */
+	struct bm_list beams;	/* the jobs', in job order */
 };
 
 static inline double mean3(const double v[3])

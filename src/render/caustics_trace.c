@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include "base/parallel.h"
+#include "render/beams.h"
 #include "render/casters.h"
 #include "render/caustics_pass.h"
 #include "render/render.h"
@@ -82,6 +83,9 @@ void caustics_trace_jobs(struct pass *P, int threads, size_t j0, size_t n,
 		.negative_shadows = cs->shadow_rays_negative,
 		.view = P->view,
 	};
+	struct bm_config beams = { P->scene };
+	if (bm_scene_has_media(P->scene))
+		S.beams = &beams;
 	int nw = threads < 1 ? 1 : threads > MAX_THREADS ? MAX_THREADS : threads;
 	struct lp_scratch *scratch[MAX_THREADS];
 	for (int i = 0; i < nw; i++)
@@ -101,6 +105,7 @@ void caustics_trace_jobs(struct pass *P, int threads, size_t j0, size_t n,
 		st->power_carried += ref * mean3(res[j].point_power);
 		st->power_sent += ref * mean3(res[j].power_sent);
 		st->power_shadow += ref * mean3(res[j].power_shadow);
+		bm_list_append(&P->beams, &res[j].beams);
 		for (size_t i = 0; i < res[j].nsplats; i++) {
 			const float *p = res[j].splats[i].power;
 			st->power_carried += ref * ((double)p[0] + (double)p[1] +

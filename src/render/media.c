@@ -483,6 +483,67 @@ static int cut(const struct segment *g, const struct sc_media *im,
 	return n;
 }
 
+/* ------------------------------------------------------------ beams */
+
+struct beam_sum {
+	const struct segment *g;
+	const struct interval *iv;
+	const struct col3 *od_at;
+	int n;
+	struct col3 sum;
+};
+
+/* The optical depth from the segment's start to s, from its intervals
+ * (linear within each: exact for constant media). */
+static struct col3 depth_to(const struct beam_sum *b, cs_real s)
+{
+	int lo = 0, hi = b->n - 1;
+	while (lo < hi) {
+		int mid = (lo + hi + 1) / 2;
+		if (b->iv[mid].s0 <= s)
+			lo = mid;
+		else
+			hi = mid - 1;
+	}
+	const struct interval *iv = &b->iv[lo];
+	cs_real w = iv->s1 - iv->s0;
+	cs_real f = w > 0 ? fmin(1.0, fmax(0.0, (s - iv->s0) / w)) : 0;
+	return col3_madd(b->od_at[lo], iv->od, col3_splat(f));
+}
+
+/* A beam's light scattered toward the ray where it crosses it: its flux
+ * times each medium's scattering and phase there (beams.h), behind the
+ * ray's extinction up to there. */
+static void add_crossing(void *ctx, const struct bm_crossing *x)
+{
+	struct beam_sum *b = ctx;
+	const struct segment *g = b->g;
+	struct vec3 p = v3_madd(g->org, g->dir, x->t);
+	cs_real cos_angle = -v3_dot(x->dir, g->dir);
+	struct col3 k = { 0, 0, 0 };
+	for (int j = 0; j < g->ms->n; j++) {
+		const struct sc_media *m = g->ms->m[j];
+		if (m->ignore_photons)
+			continue;
+		struct col3 sc = col3_mul(density_at(m, p, g->lambda_nm),
+					  in_mode(m->scattering, g->lambda_nm));
+		k = col3_madd(k, sc, col3_splat(media_phase(m, cos_angle)));
+	}
+	struct rgbft flux = { x->flux[0], x->flux[1], x->flux[2], 0, 0 };
+	struct col3 add = col3_mul(k, in_mode(flux, g->lambda_nm));
+	b->sum = col3_madd(b->sum, add, col3_exp_neg(depth_to(b, x->t)));
+}
+
+static struct col3 from_beams(const struct segment *g, cs_real depth,
+			      const struct interval *iv,
+			      const struct col3 *od_at, int n)
+{
+	struct beam_sum b = { g, iv, od_at, n, { 0, 0, 0 } };
+	bm_gather(g->L->beams, g->L->chart, g->org, g->dir, depth,
+		  add_crossing, &b);
+	return b.sum;
+}
+
 struct col3 media_along(const struct media_set *ms, struct vec3 org,
 			struct vec3 dir, cs_real depth, cs_real lambda_nm,
 			const struct media_lights *L, struct sampler *smp,
@@ -501,22 +562,26 @@ struct col3 media_along(const struct media_set *ms, struct vec3 org,
 	struct interval iv[MAX_INTERVALS];
 	int n = cut(&g, im, depth, set_is_constant(ms), iv);
 	struct col3 te = { 0, 0, 0 }, od = { 0, 0, 0 };
+	struct col3 od_at[MAX_INTERVALS];	/* before interval i */
 	for (int i = 0; i < n; i++) {
 		if (im->method == 3)
 			adaptive(&g, im, aa_threshold, &iv[i]);
 		else
 			regular(&g, im, &iv[i]);
 		te = col3_madd(te, iv[i].te, col3_exp_neg(od));
+		od_at[i] = od;
 		od = col3_add(od, iv[i].od);
 	}
+	if (L && L->beams && L->sum_beams && g.scatters)
+		te = col3_add(te, from_beams(&g, depth, iv, od_at, n));
 	return col3_madd(te, behind, col3_exp_neg(od));
 }
 
 /* ------------------------------------------------------------ shadows */
 
-/* The optical depth of ms over [a, b] along the ray: one sample when the
- * media are constant, else the midpoints of intervals * samples pieces. */
-static struct col3 optical_depth(const struct media_set *ms, struct vec3 org,
+/* One sample when the media are constant, else the midpoints of
+ * intervals * samples pieces. */
+struct col3 media_depth(const struct media_set *ms, struct vec3 org,
 				 struct vec3 dir, cs_real a, cs_real b,
 				 cs_real lambda_nm)
 {
@@ -613,7 +678,7 @@ struct col3 media_shadow(const struct world *w, const struct sc_scene *s,
 		cs_real to = i < nx ? x[i].t : dist;
 		struct media_set ms;
 		media_gather(s, open, nopen, &ms);
-		od = col3_add(od, optical_depth(&ms, org, dir, from, to,
+		od = col3_add(od, media_depth(&ms, org, dir, from, to,
 						lambda_nm));
 		if (nopen == 0 && s->nfogs && to > from)
 			od = col3_add(od, fog_depth(s, v3_madd(org, dir, from),

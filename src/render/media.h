@@ -11,6 +11,7 @@
 #include "cscene.h"
 
 #include "accel/world.h"
+#include "render/beams.h"
 #include "render/colour.h"
 #include "render/light.h"
 #include "render/sampler.h"
@@ -36,6 +37,11 @@ struct media_lights {
 	const struct light *lights;
 	size_t nlights;
 	bool sum_emission, sum_lights;
+	/* the light pass's beams (beams.h; NULL: none) in the ray's medium
+	 * chart, and whether to sum their light (the caustics' term) */
+	const struct bm_store *beams;
+	const struct sc_interior *chart;
+	bool sum_beams;
 };
 
 /* Whether the scene has any medium at all (then media_* are never
@@ -54,6 +60,10 @@ struct col3 media_along(const struct media_set *ms, struct vec3 org,
 			struct vec3 dir, cs_real depth, cs_real lambda_nm,
 			const struct media_lights *L, struct sampler *smp,
 			struct col3 behind);
+
+/* The optical depth of ms over [a, b] along unit dir from org. */
+struct col3 media_depth(const struct media_set *ms, struct vec3 org,
+			struct vec3 dir, cs_real a, cs_real b, cs_real lambda_nm);
 
 /* The fraction of light a shadow ray keeps from org along unit dir for
  * dist through the media of the scene's interiors and atmosphere:

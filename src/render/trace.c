@@ -241,7 +241,7 @@ static bool shadow_ignores(const struct tracer *t, const struct hit *h,
 			   const struct sc_light *l)
 {
 	return h->obj->no_shadow ||
-	       (t->ts->maps && t->ts->negative_shadows &&
+	       (t->ts->maps && t->ts->negative_shadows && !t->media_shadow &&
 		caustics_covers(t->ts->maps, l, h->obj));
 }
 
@@ -872,7 +872,10 @@ static struct col3 media_light(void *ctx, const struct light *l, struct vec3 p,
 				    light_attenuation(l, p, *to_light, dist));
 	if (col3_is_black(lc, LIGHT_EPSILON) || l->sc->shadowless)
 		return lc;
-	return col3_mul(lc, shadow_from(t, p, lambda_nm, l, *to_light, dist));
+	t->media_shadow = bm_store_of(t->ts->maps) != NULL;
+	struct col3 vis = shadow_from(t, p, lambda_nm, l, *to_light, dist);
+	t->media_shadow = false;
+	return col3_mul(lc, vis);
 }
 
 /* The media of the ray's interiors (or the atmosphere's) between its
@@ -889,7 +892,10 @@ static struct col3 through_media(struct tracer *t, const struct ray *r,
 	struct media_lights L = { media_light, t, t->ts->lights,
 				  t->ts->nlights,
 				  (t->terms & TRACE_TERM_EMISSION) != 0,
-				  (t->terms & TRACE_TERM_DIRECT) != 0 };
+				  (t->terms & TRACE_TERM_DIRECT) != 0,
+				  bm_store_of(t->ts->maps),
+				  m->n ? m->in[m->n - 1] : NULL,
+				  (t->terms & TRACE_TERM_CAUSTICS) != 0 };
 	return media_along(&ms, r->org, v3_scale(r->dir, 1 / len), dist * len,
 			   r->lambda_nm, &L, t->smp, c);
 }

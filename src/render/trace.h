@@ -82,6 +82,10 @@ struct tracer {
 	uint32_t area_generation;	/* value when its stamp is this */
 	uint32_t area_samples;		/* taken since the last stop check */
 	bool area_stopping;		/* a stop was seen mid-shadow */
+	/* a shadow ray from a point in a medium with beams (beams.h): the
+	 * casters block it even under negative shadows, as the beams carry
+	 * their light there and no negative beam takes it away */
+	bool media_shadow;
 	uint32_t *occluder;		/* by light: world_occluded_cached's */
 };
 

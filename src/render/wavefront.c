@@ -64,6 +64,7 @@ struct lp_scratch {
 	size_t cap_first_hits;
 	struct branch stack[MAX_BRANCHES];
 	struct vg_bins bins;	/* the block's point deposits */
+	struct bm_scratch *beams;	/* the block's stretches in media */
 };
 
 /* The cell a ray starts from: its geometry and its share of the light. */
@@ -375,6 +376,16 @@ static void record(struct tracer *t, const struct hit *h, uint64_t sig,
 	r->shadow = false;
 }
 
+/* The stretch of b to len through media (beams.h). */
+static void in_media(struct tracer *t, struct branch *b, double len,
+		     bool keep)
+{
+	struct bm_stretch st = { &b->ray, len, b->length, b->media, b->nmedia,
+		t->cell, b->sig, t->cr->measure, t->cr->beam,
+		t->L->source->media_attenuation };
+	bm_segment(t->S->beams, keep ? t->s->beams : NULL, &st, b->power);
+}
+
 /* Follows the branches of one ray tree until each ends on a receiver,
  * leaves the scene, dies of weakness or depth, or is absorbed. */
 static void follow(struct tracer *t)
@@ -382,7 +393,10 @@ static void follow(struct tracer *t)
 	while (t->nstack) {
 		struct branch b = t->s->stack[--t->nstack];
 		struct hit h;
-		if (!world_intersect(t->S->w, &b.ray, &h))
+		bool hit = world_intersect(t->S->w, &b.ray, &h);
+		if (t->S->beams)
+			in_media(t, &b, hit ? h.t : HUGE_VAL, true);
+		if (!hit)
 			continue;
 		apply_fade(top_medium(&b), h.t, b.power);
 		b.length += h.t;
@@ -448,6 +462,8 @@ static void trace_cell(struct tracer *t, int face, int32_t x, int32_t y,
 	memcpy(b.media, t->L->media, sizeof b.media);
 	start_power(t->L, &cr, t->wave, h.p, b.power);
 	apply_fade(top_medium(&b), h.t, b.power);
+	if (t->S->beams)	/* the eye pass's direct light: no beam */
+		in_media(t, &b, h.t, false);
 	if (own) {
 		out->rays_to_casters++;
 		for (int k = 0; k < 3; k++)
@@ -796,6 +812,7 @@ void lp_trace_block(const struct lp_scene *S, const struct lp_light *L,
 	int32_t ncells = g.w * g.h;
 	struct tracer t = { .S = S, .L = L, .s = s, .ncells = ncells };
 	s->nrecs = 0;
+	bm_scratch_reset(s->beams);
 	CS_GROW(s->first_hits, s->cap_first_hits, (size_t)ncells);
 	for (t.wave = 0; t.wave < L->nwaves; t.wave++)
 		for (int32_t ly = 0; ly < g.h; ly++)
@@ -812,6 +829,10 @@ void lp_trace_block(const struct lp_scene *S, const struct lp_light *L,
 	index_cells(s, (size_t)ncells * (size_t)L->nwaves);
 	vg_bins_reset(&s->bins);
 	splat_own_recs(s, &g, b, L->nwaves, S->view, out);
+	struct bm_region bg = { g.w, g.h, b->x0 - g.x0, b->y0 - g.y0,
+				b->x0 - g.x0 + LP_BLOCK, b->y0 - g.y0 + LP_BLOCK,
+				L->nwaves };
+	bm_block(s->beams, &bg, &out->beams);
 	if (s->bins.n) {	/* kept at their size: the block's result */
 		size_t n = out->nbins + s->bins.n;
 		out->bins = cs_realloc(out->bins, n * sizeof *out->bins);
@@ -846,7 +867,9 @@ size_t lp_blocks(const struct lp_light *L, struct lp_block **out)
 
 struct lp_scratch *lp_scratch_new(void)
 {
-	return cs_calloc(1, sizeof(struct lp_scratch));
+	struct lp_scratch *s = cs_calloc(1, sizeof(struct lp_scratch));
+	s->beams = bm_scratch_new();
+	return s;
 }
 
 void lp_scratch_free(struct lp_scratch *s)
@@ -857,6 +880,7 @@ void lp_scratch_free(struct lp_scratch *s)
 	cs_free(s->first);
 	cs_free(s->first_hits);
 	vg_bins_fini(&s->bins);
+	bm_scratch_free(s->beams);
 	cs_free(s);
 }
 
@@ -864,5 +888,6 @@ void lp_result_fini(struct lp_result *r)
 {
 	cs_free(r->splats);
 	cs_free(r->bins);
+	bm_list_fini(&r->beams);
 	memset(r, 0, sizeof *r);
 }

@@ -26,6 +26,7 @@
 
 #include "accel/world.h"
 #include "base/vec.h"
+#include "render/beams.h"
 #include "render/itembuf.h"
 #include "render/light.h"
 #include "render/viewgrid.h"
@@ -52,6 +53,9 @@ struct lp_scene {
 	/* the camera's view (viewgrid.h): splats that fit in one view
 	 * texel are binned as points; NULL: every ray is a splat */
 	const struct vg_view *view;
+	/* the scene's media (beams.h): stretches in media are dimmed and,
+	 * where they scatter, become beams; NULL: no media */
+	const struct bm_config *beams;
 };
 
 /* One light's ray grids and spectral split. */
@@ -130,6 +134,7 @@ struct lp_result {
 	double power_sent[3];	/* leaving toward the casters */
 	double power_carried[3];	/* arriving at receivers (splats) */
 	double power_shadow[3];	/* of it, taken by shadow rays (<= 0) */
+	struct bm_list beams;	/* volumetric caustics (beams.h) */
 };
 
 /* The blocks of L's grids that hold a marked cell, in a fixed order;
