@@ -24,6 +24,10 @@
 #define MAX_SHADOW_SKIPS 64
 /* Branches alive at once in one ray tree (max_depth is checked first). */
 #define MAX_BRANCHES 256
+/* The caster index of the specular surfaces a ray meets past its first
+ * caster that are not casters themselves (as POV-Ray's photons, which
+ * every surface reflects and refracts once they are shot). */
+#define PASSING_ID 0x7fffffff
 /* Path events, mixed into signatures. */
 enum { EV_REFLECT = 1, EV_REFRACT = 2, EV_RECEIVE = 3, EV_SHADOW = 4 };
 
@@ -405,6 +409,8 @@ static void follow(struct tracer *t)
 			interact(t, &b, &h, id);
 		else if (is_receiver(&h))
 			record(t, &h, b.sig, b.power, b.length, b.ray.dir);
+		else	/* a mirror or window past the casters passes it on */
+			interact(t, &b, &h, PASSING_ID);
 	}
 }
 
