@@ -28,6 +28,10 @@
  * its width there is zero; this bounds the kernel's peak (the 1D kernel
  * then concentrates the light at most 1 / MIN_WIDTH-fold). */
 #define MIN_WIDTH 0.02
+/* Beams are cut into pieces whose bounds are at most this many times
+ * as wide as their tube, and a stretch into at most MAX_PIECES. */
+#define PIECE_LENGTH 8.0
+#define MAX_PIECES 16
 /* A neighbour's ray this far from parallel to the beam's is not its
  * neighbour across the tube (the wavefront folds there). */
 #define MIN_COS 0.5
@@ -254,30 +258,78 @@ static void put(float out[3], struct vec3 a)
 	out[2] = (float)a.z;
 }
 
-static void emit(const struct stretch_rec *e, const struct stretch_rec *nb[6],
-		 struct bm_list *out)
+/* The tube at distance at along e: its three half-axes and least sigma. */
+struct tube {
+	struct vec3 a[3];
+	double min_sigma;
+};
+
+static struct tube tube_of(const struct stretch_rec *e,
+			   const struct stretch_rec *nb[6], double at)
+{
+	struct tube t;
+	double f = e->len > 0 ? at / e->len : 0;
+	double a0 = sqrt(e->a0) * (1 - f) + sqrt(e->a1) * f;
+	a0 *= a0;	/* the unfocused side grows linearly along the ray */
+	tube_at(e, nb, at, a0, &t.a[0], &t.a[1]);
+	if (!axis_at(e, nb[4], nb[5], at, &t.a[2]))
+		t.a[2] = v3(0, 0, 0);
+	t.min_sigma = LP_SIGMA_PER_SPACING * MIN_WIDTH * sqrt(a0);
+	return t;
+}
+
+static double tube_radius(const struct tube *t)
+{
+	double s2 = 0;
+	for (int i = 0; i < 3; i++)
+		s2 += v3_dot(t->a[i], t->a[i]);
+	return fmax(sqrt(s2), t->min_sigma);
+}
+
+/* A beam of e from at0 to at1, its tube t0 at at0 and t1 at at1. */
+static void emit_piece(const struct stretch_rec *e, double at0, double at1,
+		       const struct tube *t0, const struct tube *t1,
+		       struct bm_list *out)
 {
 	CS_GROW(out->v, out->cap, out->n + 1);
 	struct bm_beam *b = &out->v[out->n++];
 	b->chart = e->chart;
-	put(b->org, e->org);
+	put(b->org, v3_madd(e->org, e->dir, at0));
 	put(b->dir, e->dir);
-	b->len = (float)e->len;
+	b->len = (float)(at1 - at0);
 	for (int k = 0; k < 3; k++) {
-		b->power[k] = (float)e->power[k];
+		b->power[k] = (float)(e->power[k] * exp(-e->decay[k] * at0));
 		b->decay[k] = (float)e->decay[k];
 	}
-	b->min_sigma[0] = (float)(LP_SIGMA_PER_SPACING * MIN_WIDTH * sqrt(e->a0));
-	b->min_sigma[1] = (float)(LP_SIGMA_PER_SPACING * MIN_WIDTH * sqrt(e->a1));
-	struct vec3 u, v, w;
-	tube_at(e, nb, 0, e->a0, &u, &v);
-	put(b->axis0[0], u);
-	put(b->axis0[1], v);
-	put(b->axis0[2], axis_at(e, nb[4], nb[5], 0, &w) ? w : v3(0, 0, 0));
-	tube_at(e, nb, e->len, e->a1, &u, &v);
-	put(b->axis1[0], u);
-	put(b->axis1[1], v);
-	put(b->axis1[2], axis_at(e, nb[4], nb[5], e->len, &w) ? w : v3(0, 0, 0));
+	b->min_sigma[0] = (float)t0->min_sigma;
+	b->min_sigma[1] = (float)t1->min_sigma;
+	for (int i = 0; i < 3; i++) {
+		put(b->axis0[i], t0->a[i]);
+		put(b->axis1[i], t1->a[i]);
+	}
+}
+
+/* The stretch as beams whose bounds are at most PIECE_LENGTH times as
+ * wide as their tube (at most MAX_PIECES of them): a long beam askew to
+ * the axes has bounds of much empty space, which the eye pass's rays
+ * would search. */
+static void emit(const struct stretch_rec *e, const struct stretch_rec *nb[6],
+		 struct bm_list *out)
+{
+	struct tube t0 = tube_of(e, nb, 0), t1 = tube_of(e, nb, e->len);
+	double r = fmin(tube_radius(&t0), tube_radius(&t1));
+	double along = fmax(fabs(e->dir.x), fmax(fabs(e->dir.y), fabs(e->dir.z)));
+	double askew = sqrt(fmax(0.0, 1 - along * along));
+	double want = ceil(e->len * askew / (PIECE_LENGTH * r));
+	int n = !(want >= 1) ? 1 : want > MAX_PIECES ? MAX_PIECES : (int)want;
+	double at = 0;
+	for (int i = 1; i <= n; i++) {
+		double next = e->len * i / n;
+		struct tube t = i == n ? t1 : tube_of(e, nb, next);
+		emit_piece(e, at, next, &t0, &t, out);
+		t0 = t;
+		at = next;
+	}
 }
 
 void bm_block(struct bm_scratch *s, const struct bm_region *g,
