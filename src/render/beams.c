@@ -132,7 +132,8 @@ void bm_segment(const struct bm_config *c, struct bm_scratch *s,
 {
 	struct media_set ms;
 	media_gather(c->scene, st->media, st->nmedia, &ms);
-	if (ms.n == 0)
+	bool fogged = st->nmedia == 0 && c->scene->nfogs && st->attenuate;
+	if (ms.n == 0 && !fogged)
 		return;
 	double len = isfinite(st->len) ? st->len
 		: FAR_FACTOR * fmax(st->from_light, 1.0);
@@ -140,6 +141,9 @@ void bm_segment(const struct bm_config *c, struct bm_scratch *s,
 	struct col3 od = st->attenuate
 		? media_depth(&ms, r->org, r->dir, 0, len, r->lambda_nm)
 		: col3_splat(0);
+	if (fogged)
+		od = col3_add(od, media_fog_depth(c->scene, r->org, r->dir, len,
+						  r->lambda_nm));
 	const double od3[3] = { od.r, od.g, od.b };
 	double p0[3];
 	memcpy(p0, power, sizeof p0);

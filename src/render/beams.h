@@ -62,7 +62,8 @@ struct bm_config {
 	const struct sc_scene *scene;
 };
 
-/* Whether the scene has media at all (else no bm_segment is needed). */
+/* Whether the scene has media at all (else no bm_segment is needed but
+ * for fogs, which dim the lights with media_attenuation). */
 bool bm_scene_has_media(const struct sc_scene *s);
 
 /* One straight stretch of a light-pass ray: from r->org along unit
@@ -71,7 +72,8 @@ bool bm_scene_has_media(const struct sc_scene *s);
  * the light, in the grid cell `cell` (wavefront.c's numbering) on path
  * sig; the cell's measure (solid angle, or area for a parallel light)
  * gives its unfocused cross-section.  power is dimmed by the media's
- * extinction over the stretch when attenuate (media_attenuation). */
+ * extinction (and in the atmosphere the fogs') over the stretch when
+ * attenuate (media_attenuation). */
 struct bm_stretch {
 	const struct ray *r;
 	double len, from_light;

@@ -84,7 +84,7 @@ void caustics_trace_jobs(struct pass *P, int threads, size_t j0, size_t n,
 		.view = P->view,
 	};
 	struct bm_config beams = { P->scene };
-	if (bm_scene_has_media(P->scene))
+	if (bm_scene_has_media(P->scene) || P->scene->nfogs)
 		S.beams = &beams;
 	int nw = threads < 1 ? 1 : threads > MAX_THREADS ? MAX_THREADS : threads;
 	struct lp_scratch *scratch[MAX_THREADS];

@@ -601,9 +601,7 @@ struct col3 media_depth(const struct media_set *ms, struct vec3 org,
 	return od;
 }
 
-/* The fogs' optical depth over a stretch of the atmosphere: POV-Ray
- * dims the light of a light with media_attenuation by its fogs too. */
-static struct col3 fog_depth(const struct sc_scene *s, struct vec3 org,
+struct col3 media_fog_depth(const struct sc_scene *s, struct vec3 org,
 			     struct vec3 dir, cs_real len, cs_real lambda_nm)
 {
 	struct fog_effect e = fog_along(s, org, dir, len);
@@ -681,7 +679,7 @@ struct col3 media_shadow(const struct world *w, const struct sc_scene *s,
 		od = col3_add(od, media_depth(&ms, org, dir, from, to,
 						lambda_nm));
 		if (nopen == 0 && s->nfogs && to > from)
-			od = col3_add(od, fog_depth(s, v3_madd(org, dir, from),
+			od = col3_add(od, media_fog_depth(s, v3_madd(org, dir, from),
 						    dir, to - from, lambda_nm));
 		if (i < nx)
 			toggle(open, &nopen, &x[i]);

@@ -65,6 +65,12 @@ struct col3 media_along(const struct media_set *ms, struct vec3 org,
 struct col3 media_depth(const struct media_set *ms, struct vec3 org,
 			struct vec3 dir, cs_real a, cs_real b, cs_real lambda_nm);
 
+/* The fogs' optical depth over a stretch of the atmosphere of unit dir
+ * from org for len: POV-Ray dims the light of a light with
+ * media_attenuation by its fogs too. */
+struct col3 media_fog_depth(const struct sc_scene *s, struct vec3 org,
+			    struct vec3 dir, cs_real len, cs_real lambda_nm);
+
 /* The fraction of light a shadow ray keeps from org along unit dir for
  * dist through the media of the scene's interiors and atmosphere:
  * interiors are told by the surfaces it crosses (an exit first met was

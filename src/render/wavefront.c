@@ -414,6 +414,17 @@ static void follow(struct tracer *t)
 	}
 }
 
+/* Dims power as the media and fogs around the light dim the direct light
+ * over dist along the cell's unbent ray (the casters' media aside). */
+static void dim_unbent(struct tracer *t, double dist, double power[3])
+{
+	struct branch b = { .ray = t->cr->ray, .nmedia = t->L->nmedia };
+	memcpy(b.media, t->L->media, sizeof b.media);
+	memcpy(b.power, power, sizeof b.power);
+	in_media(t, &b, dist, false);
+	memcpy(power, b.power, sizeof b.power);
+}
+
 /* The paper's shadow wavefront (3.3): from the first caster on, the ray
  * goes on as if casters were not there and takes away, where it lands,
  * the direct light the eye pass gave there, of all wavelengths. */
@@ -438,6 +449,8 @@ static void shadow_ray(struct tracer *t, const struct hit *first)
 			for (int k = 0; k < 3; k++)
 				p[k] -= w[k];
 		}
+		if (t->S->beams)	/* the media and fogs the direct light crossed */
+			dim_unbent(t, dist, p);
 		record(t, &h, sig_step(0, 0, EV_SHADOW), p, dist, ray.dir);
 		t->s->recs[t->s->nrecs - 1].shadow = true;
 		return;
