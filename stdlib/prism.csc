@@ -29,6 +29,11 @@
 #include "shapes.inc"
 
 // ---------------------------------------------------------------- settings
+// -D haze=on fills the room with a thin isotropic haze: the beam shows
+// on its way to the prism and the dispersed fan beyond it (the light
+// pass's beams); the lamp does not light the haze.
+#ifndef (haze) #declare haze = "off"; #end
+#declare Hazy = (strcmp(haze, "on") = 0);
 #declare Prism_N = 1.635;            // n_d of glass 635577
 #declare Prism_Side = 1.2;
 #declare Prism_Height = 1.0;
@@ -93,7 +98,10 @@ light_source {
   <2, 5, -7>
   color rgb 0.35
   photons { refraction off reflection off }   // the beam alone casts
+  media_interaction !Hazy
 }
+
+#if (Hazy) media { scattering { 1, 0.1 } } #end
 
 // ------------------------------------------------------------------ objects
 #declare Flint = material {

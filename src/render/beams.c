@@ -30,8 +30,8 @@
 #define MIN_WIDTH 0.02
 /* Beams are cut into pieces whose bounds are at most this many times
  * as wide as their tube, and a stretch into at most MAX_PIECES. */
-#define PIECE_LENGTH 8.0
-#define MAX_PIECES 16
+#define PIECE_LENGTH 16.0
+#define MAX_PIECES 8
 /* A neighbour's ray this far from parallel to the beam's is not its
  * neighbour across the tube (the wavefront folds there). */
 #define MIN_COS 0.5
