@@ -105,12 +105,14 @@ void caustics_trace_jobs(struct pass *P, int threads, size_t j0, size_t n,
 			 struct lp_result *res, double ref,
 			 struct caustics_stats *st);
 
-/* What n traced jobs' results add to st. */
-void caustics_count_jobs(const struct pass *P, const struct lp_result *res,
-			 size_t n, double ref, struct caustics_stats *st);
+/* What n traced jobs' results add to st; their beams move to P's. */
+void caustics_count_jobs(struct pass *P, struct lp_result *res, size_t n,
+			 double ref, struct caustics_stats *st);
 
 /* caustics_share.c.  caustics_trace_jobs over the ranks of a cluster:
- * every rank gets every job's result (a cluster of one traces them all).
+ * every rank gets every job's result (a cluster of one traces them all,
+ * and so does every rank where beams may be made: they point into the
+ * rank's own scene).
  * The rank of each job's tracer adds its rays to st->rank_rays. */
 void caustics_share_trace(struct pass *P, int threads, size_t j0, size_t n,
 			  struct lp_result *res, double ref,

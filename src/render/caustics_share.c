@@ -13,6 +13,7 @@
 
 #include "base/alloc.h"
 #include "base/cluster.h"
+#include "render/beams.h"
 #include "render/caustics_pass.h"
 #include "render/render.h"
 
@@ -89,9 +90,12 @@ void caustics_share_trace(struct pass *P, int threads, size_t j0, size_t n,
 {
 	int ranks = cluster_size(), rank = cluster_rank();
 	st->ranks = ranks;
-	if (ranks == 1) {
+	/* a beam names its medium by the rank's own interior */
+	bool beams = bm_scene_has_media(P->scene) || P->scene->nfogs;
+	if (ranks == 1 || beams) {
 		caustics_trace_jobs(P, threads, j0, n, res, ref, st);
-		st->rank_rays[0] += rays_of(res, n);
+		if (rank < CAUSTICS_RANK_STATS)
+			st->rank_rays[rank] += rays_of(res, n);
 		return;
 	}
 	/* the bar follows the whole batch, not the chunks */

@@ -99,8 +99,8 @@ void caustics_trace_jobs(struct pass *P, int threads, size_t j0, size_t n,
 	caustics_count_jobs(P, res, n, ref, st);
 }
 
-void caustics_count_jobs(const struct pass *P, const struct lp_result *res,
-			 size_t n, double ref, struct caustics_stats *st)
+void caustics_count_jobs(struct pass *P, struct lp_result *res, size_t n,
+			 double ref, struct caustics_stats *st)
 {
 	for (size_t j = 0; j < n; j++) {
 		st->rays_shot += res[j].rays_shot;
