@@ -458,40 +458,12 @@ static void write_camera(struct pov *p)
 
 /* ------------------------------------------------------------- patterns */
 
-static bool is_list_pattern(enum sc_pattern_kind k)
-{
-	return k == PAT_CHECKER || k == PAT_HEXAGON || k == PAT_BRICK;
-}
-
-/* POV-Ray's name of a pattern written as one word. */
+/* POV-Ray's name of a pattern written as one word; NULL for those
+ * written with arguments or blocks. */
 static const char *pattern_word(enum sc_pattern_kind k)
 {
-	switch (k) {
-	case PAT_CHECKER:	return "checker";
-	case PAT_HEXAGON:	return "hexagon";
-	case PAT_BRICK:		return "brick";
-	case PAT_RADIAL:	return "radial";
-	case PAT_ONION:		return "onion";
-	case PAT_LEOPARD:	return "leopard";
-	case PAT_MARBLE:	return "marble";
-	case PAT_WOOD:		return "wood";
-	case PAT_AGATE:		return "agate";
-	case PAT_BOZO:		return "bozo";
-	case PAT_GRANITE:	return "granite";
-	case PAT_SPOTTED:	return "spotted";
-	case PAT_WAVES:		return "waves";
-	case PAT_RIPPLES:	return "ripples";
-	case PAT_BUMPS:		return "bumps";
-	case PAT_DENTS:		return "dents";
-	case PAT_WRINKLES:	return "wrinkles";
-	case PAT_CRACKLE:	return "crackle";
-	case PAT_PLANAR:	return "planar";
-	case PAT_SPHERICAL:	return "spherical";
-	case PAT_CYLINDRICAL:	return "cylindrical";
-	case PAT_BOXED:		return "boxed";
-	case PAT_QUILTED:	return "quilted";
-	default:		return NULL;	/* written with arguments */
-	}
+	const struct sc_pattern_info *info = sc_pattern_info(k);
+	return info->flags & SC_PATF_WORD ? info->name : NULL;
 }
 
 /* agate_turb, quilted's and crackle's parameters, which only their
@@ -625,7 +597,7 @@ static void write_cosine_function(struct pov *p, const struct sc_pattern *pat,
 
 static void write_list_colours(struct pov *p, const struct sc_pattern *pat)
 {
-	int n = pat->kind == PAT_HEXAGON ? 3 : 2;
+	int n = sc_pattern_cells(pat->kind);
 	indent(p);
 	put(p, "%s", pattern_word(pat->kind));
 	for (int i = 0; i < n; i++) {
@@ -680,7 +652,7 @@ static void write_pigment_pattern(struct pov *p, const struct sc_pattern *pat)
 	if (pat->kind == PAT_IMAGE_MAP || pat->kind == PAT_IMAGE_PATTERN) {
 		write_image(p, pat->kind == PAT_IMAGE_MAP ? "image_map"
 			    : "image_pattern", pat->image, 0);
-	} else if (is_list_pattern(pat->kind)) {
+	} else if (sc_pattern_is_list(pat->kind)) {
 		write_list_colours(p, pat);
 	} else if (pat->kind == PAT_GRADIENT) {
 		line_vec(p, "gradient", pat->gradient);
@@ -717,7 +689,7 @@ static void write_pigment(struct pov *p, const struct sc_pigment *pig,
 	}
 	open_block(p, "pigment");
 	write_pigment_pattern(p, pat);
-	if (!is_list_pattern(pat->kind) && pat->kind != PAT_IMAGE_MAP) {
+	if (!sc_pattern_is_list(pat->kind) && pat->kind != PAT_IMAGE_MAP) {
 		write_colour_map(p, pat);
 		write_waves(p, pat);
 	}
@@ -792,7 +764,7 @@ static void write_normal_pattern(struct pov *p, const struct sc_normal *n)
 	put(p, "\n");
 	write_brick_size(p, pat);
 	write_pattern_parameters(p, pat);
-	if (!is_list_pattern(pat->kind))
+	if (!sc_pattern_is_list(pat->kind))
 		write_waves(p, pat);
 	write_turbulence(p, pat);
 }
@@ -905,7 +877,7 @@ static void write_density(struct pov *p, const struct sc_pigment *d,
 		put(p, "\n");
 	} else {
 		write_pigment_pattern(p, pat);
-		if (!is_list_pattern(pat->kind))
+		if (!sc_pattern_is_list(pat->kind))
 			write_colour_map(p, pat);
 		write_turbulence(p, pat);
 		write_relative_xf(p, &pat->xf, enclosing);

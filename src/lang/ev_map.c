@@ -32,11 +32,6 @@ static const char *const map_names[] = { "pigment_map", "normal_map",
 					 "texture_map" };
 static const enum kw owner_kw[] = { KW_PIGMENT, KW_NORMAL, KW_TEXTURE };
 
-static bool is_block_pattern(enum sc_pattern_kind k)
-{
-	return k == PAT_CHECKER || k == PAT_HEXAGON || k == PAT_BRICK;
-}
-
 /* The body after an entry's value, or a block of the owner's kind. */
 static void read_body(struct cursor *c, struct sc_blend_entry *e,
 		      enum ev_blend_kind owner)
@@ -107,7 +102,7 @@ void ev_blend_map(struct cursor *pc, const struct item *blk,
 {
 	struct ev *E = pc->E;
 	const char *name = map_names[owner];
-	if (pat->kind == PAT_SOLID || is_block_pattern(pat->kind))
+	if (pat->kind == PAT_SOLID || sc_pattern_is_list(pat->kind))
 		ev_error_item(E, blk, "%s: a %s needs a pattern that is not "
 			      "a solid colour, checker, hexagon or brick",
 			      pc->what, name);
@@ -147,7 +142,7 @@ void ev_blend_list(struct cursor *c, struct sc_pattern *pat,
 		   enum ev_blend_kind owner)
 {
 	struct ev *E = c->E;
-	size_t cells = pat->kind == PAT_HEXAGON ? 3 : 2, n = 0;
+	size_t cells = (size_t)sc_pattern_cells(pat->kind), n = 0;
 	struct sc_blend_entry *v = ARENA_ARRAY(E->perm, struct sc_blend_entry,
 					       cells);
 	memset(v, 0, cells * sizeof *v);

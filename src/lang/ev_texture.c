@@ -134,45 +134,16 @@ const struct ev_colour_map *ev_colour_map(struct ev *E, const struct item *blk)
 
 /* ----------------------------------------------------------------- patterns */
 
-static bool is_list_pattern(enum sc_pattern_kind k)
-{
-	return k == PAT_CHECKER || k == PAT_HEXAGON || k == PAT_BRICK;
-}
-
-#define PATTERN(k, kind, section) { k, SCH_CUSTOM, SCH_NO_FIELD, \
-	.value = kind, .pov = section }
-
-/* The pattern keywords of pigments and normals; a row's value is its
- * kind, which set_pattern applies (the arguments are the kind's). */
+/* The pattern keywords of pigments and normals, the K rows of
+ * scene/pattern_list.h; a row's value is its kind, which set_pattern
+ * applies (the arguments are the kind's). */
 static const struct sch_param pattern_kind_rows[] = {
-	PATTERN(KW_CHECKER, PAT_CHECKER, "Checker"),
-	PATTERN(KW_HEXAGON, PAT_HEXAGON, "Hexagon"),
-	PATTERN(KW_BRICK, PAT_BRICK, "Brick"),
-	PATTERN(KW_GRADIENT, PAT_GRADIENT, "Gradient"),
-	PATTERN(KW_RADIAL, PAT_RADIAL, "Radial"),
-	PATTERN(KW_ONION, PAT_ONION, "Onion"),
-	PATTERN(KW_LEOPARD, PAT_LEOPARD, "Leopard"),
-	PATTERN(KW_MARBLE, PAT_MARBLE, "Marble"),
-	PATTERN(KW_WOOD, PAT_WOOD, "Wood"),
-	PATTERN(KW_AGATE, PAT_AGATE, "Agate"),
-	PATTERN(KW_BOZO, PAT_BOZO, "Bozo"),
-	PATTERN(KW_GRANITE, PAT_GRANITE, "Granite"),
-	PATTERN(KW_SPOTTED, PAT_SPOTTED, "Spotted"),
-	PATTERN(KW_WAVES, PAT_WAVES, "Waves"),
-	PATTERN(KW_RIPPLES, PAT_RIPPLES, "Ripples"),
-	PATTERN(KW_BUMPS, PAT_BUMPS, "Bumps"),
-	PATTERN(KW_DENTS, PAT_DENTS, "Dents"),
-	PATTERN(KW_WRINKLES, PAT_WRINKLES, "Wrinkles"),
-	PATTERN(KW_CRACKLE, PAT_CRACKLE, "Crackle"),
-	PATTERN(KW_PLANAR, PAT_PLANAR, "Planar"),
-	PATTERN(KW_SPHERICAL, PAT_SPHERICAL, "Spherical"),
-	PATTERN(KW_CYLINDRICAL, PAT_CYLINDRICAL, "Cylindrical"),
-	PATTERN(KW_BOXED, PAT_BOXED, "Boxed"),
-	PATTERN(KW_QUILTED, PAT_QUILTED, "Quilted"),
-	PATTERN(KW_SPIRAL1, PAT_SPIRAL1, "Spiral1"),
-	PATTERN(KW_MANDEL, PAT_MANDEL, "Mandel"),
-	PATTERN(KW_AVERAGE, PAT_AVERAGE, "Average"),
-	PATTERN(KW_PIGMENT_PATTERN, PAT_PIGMENT_PATTERN, "Pigment Pattern"),
+#define ROW_K(id, name, section, flags) { KW_##id, SCH_CUSTOM, SCH_NO_FIELD, \
+	.value = PAT_##id, .pov = section },
+#define ROW_I(id, name, flags)
+	SC_PATTERNS(ROW_K, ROW_I)
+#undef ROW_K
+#undef ROW_I
 };
 const struct sch_block sch_patterns = {
 	.name = "pattern", .kw = KW__COUNT, .parent = KW__COUNT,
@@ -196,7 +167,7 @@ static void list_colours(struct cursor *c, struct sc_pattern *pat)
 {
 	struct sc_pattern d = sc_pattern_default(pat->kind);
 	memcpy(pat->list, d.list, sizeof pat->list);
-	int n = pat->kind == PAT_HEXAGON ? 3 : 2;
+	int n = sc_pattern_cells(pat->kind);
 	for (int i = 0; i < n; i++) {
 		const struct item *it = cur_peek(c);
 		if (i == 0 && it && it->kind == IT_BLOCK && it->kw == KW_PIGMENT) {
@@ -220,9 +191,9 @@ void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
 	pat->blend = NULL;
 	pat->nblend = 0;
 	pat->blend_list = false;
-	if (k == PAT_MARBLE || k == PAT_WOOD)
+	if (sc_pattern_info(k)->flags & SC_PATF_TRIANGLE_WAVE)
 		pat->wave_type = WAVE_TRIANGLE;
-	if (is_list_pattern(k))
+	if (sc_pattern_is_list(k))
 		pat->frequency = 0;
 	if (k == PAT_BRICK && old != PAT_BRICK) {
 		pat->brick_size = d.brick_size;
@@ -251,9 +222,9 @@ void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
 		pat->wave_type = WAVE_TRIANGLE;
 		pat->arms = (int)cur_float(c, "the number of arms expected");
 	}
-	if (is_list_pattern(k) && owner == EV_BLEND_PIGMENT)
+	if (sc_pattern_is_list(k) && owner == EV_BLEND_PIGMENT)
 		list_colours(c, pat);
-	else if (is_list_pattern(k))
+	else if (sc_pattern_is_list(k))
 		ev_blend_list(c, pat, owner);
 }
 
@@ -331,7 +302,7 @@ static void cosine_waves(struct ev *E, const struct item *blk,
 static void set_colour_map(struct cursor *c, const struct item *it,
 			   struct sc_pattern *pat)
 {
-	if (pat->kind == PAT_SOLID || is_list_pattern(pat->kind))
+	if (pat->kind == PAT_SOLID || sc_pattern_is_list(pat->kind))
 		ev_error_item(c->E, it, "%s: a colour_map needs a pattern that "
 			      "is not a solid colour, checker, hexagon or brick",
 			      c->what);
@@ -439,8 +410,7 @@ static void warp_block(struct cursor *pc, const struct item *blk, void *obj)
 		ev_unsupported(E, blk->span, blk->frame, first &&
 			       first->kind == IT_KEYWORD ? "this kind of warp"
 			       : "a warp without a kind");
-	bool own = pat->kind == PAT_MARBLE || pat->kind == PAT_WOOD ||
-		   pat->kind == PAT_AGATE;
+	bool own = sc_pattern_info(pat->kind)->flags & SC_PATF_OWN_TURBULENCE;
 	if (!xf_is_identity(&pat->xf) || own ||
 	    pat->turbulence.x != 0 || pat->turbulence.y != 0 ||
 	    pat->turbulence.z != 0)
@@ -1046,7 +1016,7 @@ bool ev_texture_is_opaque(const struct sc_texture *t)
 		return false;
 	if (pat->kind == PAT_IMAGE_MAP)
 		return false;	/* alpha, filter, transmit or once */
-	if (is_list_pattern(pat->kind)) {
+	if (sc_pattern_is_list(pat->kind)) {
 		for (int i = 0; i < 3; i++)
 			if (!opaque(pat->list[i]))
 				return false;

@@ -118,15 +118,10 @@ static cs_real frac(cs_real x)
 	return x - floor(x);
 }
 
-static bool is_list(enum sc_pattern_kind kind)
-{
-	return kind == PAT_CHECKER || kind == PAT_HEXAGON || kind == PAT_BRICK;
-}
-
 /* Marble, wood and agate read the turbulence themselves. */
 static bool has_own_turbulence(enum sc_pattern_kind kind)
 {
-	return kind == PAT_MARBLE || kind == PAT_WOOD || kind == PAT_AGATE;
+	return sc_pattern_info(kind)->flags & SC_PATF_OWN_TURBULENCE;
 }
 
 static bool has_turbulence(const struct sc_pattern *pat)
@@ -152,8 +147,9 @@ static struct vec3 warp_point(const struct sc_pattern *pat, struct vec3 p)
 
 /* --------------------------------------------------------- list patterns */
 
-static cs_real checker(struct vec3 p)
+static cs_real checker(const struct sc_pattern *pat, struct vec3 p)
 {
+	(void)pat;
 	double sum = floor(p.x + POV_EPSILON) + floor(p.y + POV_EPSILON) +
 		     floor(p.z + POV_EPSILON);
 	return fmod(fabs(sum), 2);
@@ -162,8 +158,9 @@ static cs_real checker(struct vec3 p)
 /* Hexagons in the x-z plane, after Ernest MacDougal Campbell III: the
  * plane is folded into a 6 x 6 grid of half-triangle blocks whose colour
  * is known, and the diagonal blocks are split by their slope. */
-static cs_real hexagon(struct vec3 p)
+static cs_real hexagon(const struct sc_pattern *pat, struct vec3 p)
 {
+	(void)pat;
 	static const unsigned char plain_outer[6] = { 0, 1, 1, 2, 2, 0 };
 	static const unsigned char plain_inner[6] = { 2, 2, 0, 0, 1, 1 };
 	static const unsigned char split_below[6] = { 0, 2, 1, 0, 2, 1 };
@@ -215,15 +212,17 @@ static cs_real gradient(const struct sc_pattern *pat, struct vec3 p)
 /* The angle about y as POV-Ray measures it, 0.25 + (atan2(x, z) + pi)/2pi:
  * after the wave modifiers' wrap, 0 (or 1) at +x, 0.25 at -z, 0.5 at -x and
  * 0.75 at +z. */
-static cs_real radial(struct vec3 p)
+static cs_real radial(const struct sc_pattern *pat, struct vec3 p)
 {
+	(void)pat;
 	if (fabs(p.x) < 0.001 && fabs(p.z) < 0.001)
 		return 0.25;
 	return 0.25 + (atan2(p.x, p.z) + CS_PI) / (2 * CS_PI);
 }
 
-static cs_real leopard(struct vec3 p)
+static cs_real leopard(const struct sc_pattern *pat, struct vec3 p)
 {
+	(void)pat;
 	cs_real s = (sin(p.x) + sin(p.y) + sin(p.z)) / 3;
 	return s * s;
 }
@@ -257,8 +256,9 @@ static cs_real agate(const struct sc_pattern *pat, struct vec3 p)
 }
 
 /* 1/f sum of |noise| (POV-Ray's granite with its default generator). */
-static cs_real granite(struct vec3 p)
+static cs_real granite(const struct sc_pattern *pat, struct vec3 p)
 {
+	(void)pat;
 	cs_real sum = 0, freq = 1;
 	for (int i = 0; i < GRANITE_OCTAVES; i++, freq *= 2) {
 		cs_real n = noise_value(v3_scale(p, 4 * freq));
@@ -267,8 +267,9 @@ static cs_real granite(struct vec3 p)
 	return sum;
 }
 
-static cs_real wrinkles(struct vec3 p)
+static cs_real wrinkles(const struct sc_pattern *pat, struct vec3 p)
 {
+	(void)pat;
 	cs_real value = fmin(fmax(2 * noise_value(p) - 0.5, 0), 1);
 	cs_real lambda = 2, omega = 0.5;
 	for (int i = 1; i < WRINKLES_OCTAVES; i++) {
@@ -369,43 +370,64 @@ static cs_real cosine_value(const struct sc_pattern *pat, struct vec3 p)
 /* The pattern's own value at an already warped point, before waves. */
 static cs_real raw_value(const struct sc_pattern *pat, struct vec3 p)
 {
-	switch (pat->kind) {
-	case PAT_SOLID:		return 0;
-	case PAT_CHECKER:	return checker(p);
-	case PAT_HEXAGON:	return hexagon(p);
-	case PAT_BRICK:		return brick(pat, p);
-	case PAT_GRADIENT:	return gradient(pat, p);
-	case PAT_RADIAL:	return radial(p);
-	case PAT_ONION:		return fmod(v3_length(p), 1);
-	case PAT_LEOPARD:	return leopard(p);
-	case PAT_MARBLE:	return marble(pat, p);
-	case PAT_WOOD:		return wood(pat, p);
-	case PAT_AGATE:		return agate(pat, p);
-	case PAT_BOZO:
-	case PAT_SPOTTED:
-	case PAT_BUMPS:		return noise_value(p);
-	case PAT_GRANITE:	return granite(p);
-	case PAT_WAVES:		return waves(pat, p);
-	case PAT_RIPPLES:	return ripples(pat, p);
-	case PAT_DENTS:		return pow(noise_value(p), 3);
-	case PAT_WRINKLES:	return wrinkles(p);
-	case PAT_COSINE_WAVES:	return cosine_value(pat, p);
-	case PAT_CRACKLE:	return pattern_crackle(pat, p);
-	case PAT_PLANAR:	return pattern_planar(p);
-	case PAT_SPHERICAL:	return pattern_spherical(p);
-	case PAT_CYLINDRICAL:	return pattern_cylindrical(p);
-	case PAT_BOXED:		return pattern_boxed(p);
-	case PAT_QUILTED:	return pattern_quilted(pat, p);
-	case PAT_SPIRAL1:	return pattern_spiral1(pat, p);
-	case PAT_MANDEL:	return pattern_mandel(pat, p);
-	case PAT_AVERAGE:	return 0;
-	case PAT_PIGMENT_PATTERN: return pattern_pigment_grey(pat, p);
-	case PAT_FUNCTION:	return pattern_function(pat, p);
-	case PAT_IMAGE_MAP:	return 0;
-	case PAT_IMAGE_PATTERN:	return pattern_image_value(pat->image, p);
-	}
+	return pattern_kind_of(pat->kind)->value(pat, p);
+}
+
+/* ------------------------------------------------------------- the rows */
+
+/* No value of their own: a solid colour, image_map's colours, average's
+ * entries (pattern_map.c) */
+static cs_real no_value(const struct sc_pattern *pat, struct vec3 p)
+{
+	(void)pat, (void)p;
 	return 0;
 }
+
+static cs_real noise_pattern(const struct sc_pattern *pat, struct vec3 p)
+{
+	(void)pat;
+	return noise_value(p);
+}
+
+static cs_real onion(const struct sc_pattern *pat, struct vec3 p)
+{
+	(void)pat;
+	return fmod(v3_length(p), 1);
+}
+
+static cs_real dents(const struct sc_pattern *pat, struct vec3 p)
+{
+	(void)pat;
+	return pow(noise_value(p), 3);
+}
+
+#define ROW(name, fn) const struct pattern_kind name##_pattern = { .value = fn }
+#define ROW_MAP(name, fn, m) const struct pattern_kind name##_pattern = { \
+	.value = fn, .map = m, .nmap = sizeof m / sizeof m[0] }
+ROW(solid, no_value);
+ROW(checker, checker);
+ROW(hexagon, hexagon);
+ROW(brick, brick);
+ROW(gradient, gradient);
+ROW_MAP(radial, radial, map_radial);
+ROW(onion, onion);
+ROW(leopard, leopard);
+ROW_MAP(marble, marble, map_marble);
+ROW_MAP(wood, wood, map_wood);
+ROW_MAP(agate, agate, map_agate);
+ROW_MAP(bozo, noise_pattern, map_bozo);
+ROW(granite, granite);
+ROW(spotted, noise_pattern);
+ROW(waves, waves);
+ROW(ripples, ripples);
+ROW(bumps, noise_pattern);
+ROW(dents, dents);
+ROW(wrinkles, wrinkles);
+ROW(cosine_waves, cosine_value);
+ROW(average, no_value);
+ROW(image_map, no_value);
+#undef ROW
+#undef ROW_MAP
 
 /* frequency, phase and the wave shape (POV-Ray ContinuousPattern). */
 static cs_real apply_wave(const struct sc_pattern *pat, cs_real v)
@@ -429,7 +451,7 @@ static cs_real apply_wave(const struct sc_pattern *pat, cs_real v)
 static cs_real value_at(const struct sc_pattern *pat, struct vec3 p)
 {
 	cs_real v = raw_value(pat, p);
-	return is_list(pat->kind) || pat->kind == PAT_SOLID ? v
+	return sc_pattern_is_list(pat->kind) || pat->kind == PAT_SOLID ? v
 							    : apply_wave(pat, v);
 }
 
@@ -468,14 +490,10 @@ struct rgbft pattern_map_colour(const struct sc_pattern *pat, cs_real value)
 {
 	if (pat->map && pat->nmap > 0)
 		return map_lookup(pat->map, pat->nmap, value);
-	switch (pat->kind) {
-	case PAT_AGATE:		return map_lookup(MAP(map_agate), value);
-	case PAT_BOZO:		return map_lookup(MAP(map_bozo), value);
-	case PAT_MARBLE:	return map_lookup(MAP(map_marble), value);
-	case PAT_RADIAL:	return map_lookup(MAP(map_radial), value);
-	case PAT_WOOD:		return map_lookup(MAP(map_wood), value);
-	default:		return map_lookup(MAP(map_gray), value);
-	}
+	const struct pattern_kind *k = pattern_kind_of(pat->kind);
+	if (k->map)
+		return map_lookup(k->map, k->nmap, value);
+	return map_lookup(MAP(map_gray), value);
 }
 
 struct rgbft pattern_pigment(const struct sc_pigment *pig, struct vec3 p)
@@ -489,7 +507,7 @@ struct rgbft pattern_pigment(const struct sc_pigment *pig, struct vec3 p)
 		return pattern_image_colour(pat->image,
 					    xf_point(&pat->xf.inv, p));
 	cs_real v = pattern_value(pat, xf_point(&pat->xf.inv, p));
-	if (is_list(pat->kind)) {
+	if (sc_pattern_is_list(pat->kind)) {
 		/* compared, not cast: a NaN point picks entry 0 */
 		int i = v >= 2 && pat->kind == PAT_HEXAGON ? 2 : v >= 1 ? 1 : 0;
 		return pat->list[i];

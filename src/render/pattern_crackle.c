@@ -61,7 +61,7 @@ static cs_real distance(struct vec3 d, cs_real metric)
 		   pow(fabs(d.z), metric), 1 / metric);
 }
 
-cs_real pattern_crackle(const struct sc_pattern *pat, struct vec3 p)
+static cs_real crackle(const struct sc_pattern *pat, struct vec3 p)
 {
 	int64_t cx = (int64_t)floor(p.x), cy = (int64_t)floor(p.y),
 		cz = (int64_t)floor(p.z);
@@ -85,7 +85,7 @@ cs_real pattern_crackle(const struct sc_pattern *pat, struct vec3 p)
 	if (pat->crackle_solid) {
 		struct sc_pattern cell = *pat;
 		cell.crackle_solid = false;
-		return pattern_crackle(&cell, nearest);
+		return crackle(&cell, nearest);
 	}
 	struct vec3 form = pat->crackle_form;
 	cs_real v = form.x * f[0] + form.y * f[1] + form.z * f[2] +
@@ -94,3 +94,5 @@ cs_real pattern_crackle(const struct sc_pattern *pat, struct vec3 p)
 	 * POV-Ray's F1 under metric 1 passes 1 and stays white */
 	return fmin(1.0, fmax(0.0, v));
 }
+
+const struct pattern_kind crackle_pattern = { .value = crackle };

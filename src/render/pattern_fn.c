@@ -42,8 +42,10 @@ void fn_vturbulence_at(double lambda, double omega, int octaves,
 	out[0] = d.x, out[1] = d.y, out[2] = d.z;
 }
 
-cs_real pattern_function(const struct sc_pattern *pat, struct vec3 p)
+static cs_real function(const struct sc_pattern *pat, struct vec3 p)
 {
 	double a[FN_MAX_PARAMS] = { p.x, p.y, p.z };
 	return fn_eval(pat->fn, a);
 }
+
+const struct pattern_kind function_pattern = { .value = function };

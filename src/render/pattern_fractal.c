@@ -14,7 +14,7 @@
 /* POV-Ray's bailout: |z|^2 past 4 escapes */
 #define MANDEL_BAILOUT 4.0
 
-cs_real pattern_mandel(const struct sc_pattern *pat, struct vec3 p)
+static cs_real mandel(const struct sc_pattern *pat, struct vec3 p)
 {
 	cs_real a = p.x, b = p.y;
 	int n = pat->max_iterations;
@@ -27,3 +27,5 @@ cs_real pattern_mandel(const struct sc_pattern *pat, struct vec3 p)
 	}
 	return 1;
 }
+
+const struct pattern_kind mandel_pattern = { .value = mandel };

@@ -12,23 +12,27 @@
 
 #include "render/pattern_kinds.h"
 
-cs_real pattern_planar(struct vec3 p)
+static cs_real planar(const struct sc_pattern *pat, struct vec3 p)
 {
+	(void)pat;
 	return 1 - fmin(1.0, fabs(p.y));
 }
 
-cs_real pattern_spherical(struct vec3 p)
+static cs_real spherical(const struct sc_pattern *pat, struct vec3 p)
 {
+	(void)pat;
 	return 1 - fmin(1.0, v3_length(p));
 }
 
-cs_real pattern_cylindrical(struct vec3 p)
+static cs_real cylindrical(const struct sc_pattern *pat, struct vec3 p)
 {
+	(void)pat;
 	return 1 - fmin(1.0, sqrt(p.x * p.x + p.z * p.z));
 }
 
-cs_real pattern_boxed(struct vec3 p)
+static cs_real boxed(const struct sc_pattern *pat, struct vec3 p)
 {
+	(void)pat;
 	return 1 - fmin(1.0, fmax(fabs(p.x), fmax(fabs(p.y), fabs(p.z))));
 }
 
@@ -39,7 +43,7 @@ static cs_real quilt_cubic(cs_real t, cs_real c0, cs_real c1)
 	return 3 * s * s * t * c0 + 3 * s * t * t * c1 + t * t * t;
 }
 
-cs_real pattern_quilted(const struct sc_pattern *pat, struct vec3 p)
+static cs_real quilted(const struct sc_pattern *pat, struct vec3 p)
 {
 	struct vec3 v = v3(p.x - floor(p.x) - 0.5, p.y - floor(p.y) - 0.5,
 			   p.z - floor(p.z) - 0.5);
@@ -58,9 +62,16 @@ static cs_real turns(struct vec3 p, cs_real rad)
 /* spiral1's value: z plus the distance from the z axis plus arms times
  * the angle about z in turns, counted from -y (found from POV-Ray's
  * renders, to which it is exact). */
-cs_real pattern_spiral1(const struct sc_pattern *pat, struct vec3 p)
+static cs_real spiral1(const struct sc_pattern *pat, struct vec3 p)
 {
 	cs_real rad = sqrt(p.x * p.x + p.y * p.y);
 	cs_real v = p.z + rad + pat->arms * turns(p, rad);
 	return v - floor(v);
 }
+
+const struct pattern_kind planar_pattern = { .value = planar };
+const struct pattern_kind spherical_pattern = { .value = spherical };
+const struct pattern_kind cylindrical_pattern = { .value = cylindrical };
+const struct pattern_kind boxed_pattern = { .value = boxed };
+const struct pattern_kind quilted_pattern = { .value = quilted };
+const struct pattern_kind spiral1_pattern = { .value = spiral1 };

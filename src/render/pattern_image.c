@@ -193,6 +193,13 @@ cs_real pattern_image_value(const struct sc_image *im, struct vec3 p)
 	return height_of(im, c, index);
 }
 
+static cs_real image_pattern(const struct sc_pattern *pat, struct vec3 p)
+{
+	return pattern_image_value(pat->image, p);
+}
+
+const struct pattern_kind image_pattern_pattern = { .value = image_pattern };
+
 struct vec3 pattern_image_bump(const struct sc_image *im, cs_real amount,
 			       struct vec3 p, struct vec3 n)
 {

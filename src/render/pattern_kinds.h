@@ -1,8 +1,10 @@
 /*
- * pattern_kinds: the patterns that live in files of their own
- * (pattern_NAME.c), each the raw value of its kind at a pattern-space point
- * that turbulence has already warped, before the wave modifiers, as
- * pattern.c's raw_value wants it.
+ * pattern_kinds: the renderer's half of a pattern kind (the rows of
+ * scene/pattern_list.h): how its raw value is computed, at a pattern-space
+ * point that turbulence has already warped and before the wave modifiers,
+ * and POV-Ray's default colour map for it.  Each pattern's file defines
+ * its `const struct pattern_kind NAME_pattern`; pattern_kinds.c gathers
+ * them into the table pattern_kind_of reads.
  */
 #ifndef CSCENE_PATTERN_KINDS_H
 #define CSCENE_PATTERN_KINDS_H
@@ -12,25 +14,15 @@
 #include "base/vec.h"
 #include "scene/scene.h"
 
-/* crackle: see pattern_crackle.c */
-cs_real pattern_crackle(const struct sc_pattern *pat, struct vec3 p);
+struct pattern_kind {
+	cs_real (*value)(const struct sc_pattern *pat, struct vec3 p);
+	/* the colour map without a colour_map; NULL: black to white */
+	const struct sc_map_entry *map;
+	size_t nmap;
+};
 
-/* planar, spherical, cylindrical, boxed, quilted, spiral1: see
- * pattern_geometric.c */
-cs_real pattern_planar(struct vec3 p);
-cs_real pattern_spherical(struct vec3 p);
-cs_real pattern_cylindrical(struct vec3 p);
-cs_real pattern_boxed(struct vec3 p);
-cs_real pattern_quilted(const struct sc_pattern *pat, struct vec3 p);
-cs_real pattern_spiral1(const struct sc_pattern *pat, struct vec3 p);
+const struct pattern_kind *pattern_kind_of(enum sc_pattern_kind k);
 
-/* mandel: see pattern_fractal.c */
-cs_real pattern_mandel(const struct sc_pattern *pat, struct vec3 p);
-
-/* pigment_pattern: see pattern_map.c */
-cs_real pattern_pigment_grey(const struct sc_pattern *pat, struct vec3 p);
-/* function { ... } as a pattern: see pattern_fn.c */
-cs_real pattern_function(const struct sc_pattern *pat, struct vec3 p);
 /* image_map, image_pattern and bump_map at pattern-space point p: see
  * pattern_image.c.  The bump is the unit normal n (pattern space) tilted
  * by the image's heights times amount. */

@@ -216,12 +216,14 @@ struct rgbft pattern_texture_colour(const struct sc_texture *t,
 
 /* The pigment's grey at pattern-space p, by POV-Ray's Greyscale weights
  * (its PigmentPattern evaluates the pigment at the pattern's point). */
-cs_real pattern_pigment_grey(const struct sc_pattern *pat, struct vec3 p)
+static cs_real pigment_grey(const struct sc_pattern *pat, struct vec3 p)
 {
 	assert(pat->pigment_pattern);
 	struct rgbft c = pattern_pigment(pat->pigment_pattern, p);
 	return col3_grey(col3(c.r, c.g, c.b));
 }
+
+const struct pattern_kind pigment_pattern_pattern = { .value = pigment_grey };
 
 /* ----------------------------------------------------------- slope_map */
 
@@ -247,3 +249,4 @@ cs_real pattern_slope_height(const struct sc_pattern *pat, cs_real v)
 		return pat->slope[hi].height;
 	return hermite(w, &pat->slope[lo], &pat->slope[hi]);
 }
+

@@ -117,16 +117,7 @@ static const char *on_off(bool b)
 
 static const char *pattern_name(enum sc_pattern_kind k)
 {
-	static const char *const names[] = {
-		"solid", "checker", "hexagon", "brick", "gradient", "radial",
-		"onion", "leopard", "marble", "wood", "agate", "bozo", "granite",
-		"spotted", "waves", "ripples", "bumps", "dents", "wrinkles",
-		"cosine_waves", "crackle", "planar", "spherical", "quilted",
-		"spiral1", "mandel", "average",
-		"pigment_pattern", "function", "image_map", "image_pattern",
-		"cylindrical", "boxed",
-	};
-	return (size_t)k < sizeof names / sizeof names[0] ? names[k] : "?";
+	return sc_pattern_info(k)->name;
 }
 
 static const char *wave_name(int w)
@@ -202,21 +193,19 @@ static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 static void dump_pigment(struct out *o, const struct sc_pigment *p)
 {
 	const struct sc_pattern *pat = &p->pattern;
-	switch (pat->kind) {
-	case PAT_SOLID:
+	int cells = sc_pattern_cells(pat->kind);
+	if (pat->kind == PAT_SOLID) {
 		line(o, "pigment solid %s", cs(p->colour));
 		return;
-	case PAT_CHECKER: case PAT_BRICK:
+	}
+	if (cells == 3)
+		line(o, "pigment %s %s %s %s", pattern_name(pat->kind),
+		     cs(pat->list[0]), cs(pat->list[1]), cs(pat->list[2]));
+	else if (cells == 2)
 		line(o, "pigment %s %s %s", pattern_name(pat->kind),
 		     cs(pat->list[0]), cs(pat->list[1]));
-		break;
-	case PAT_HEXAGON:
-		line(o, "pigment hexagon %s %s %s", cs(pat->list[0]),
-		     cs(pat->list[1]), cs(pat->list[2]));
-		break;
-	default:
+	else
 		line(o, "pigment %s", pattern_name(pat->kind));
-	}
 	o->indent++;
 	pattern_modifiers(o, pat);
 	o->indent--;

@@ -44,8 +44,7 @@ static bool pigment_may_transmit(const struct sc_pigment *pig)
 	for (size_t i = 0; i < pat->nmap; i++)
 		if (colour_transmits(&pat->map[i].colour))
 			return true;
-	if (pat->kind == PAT_CHECKER || pat->kind == PAT_HEXAGON ||
-	    pat->kind == PAT_BRICK)
+	if (sc_pattern_is_list(pat->kind))
 		for (int i = 0; i < 3; i++)
 			if (colour_transmits(&pat->list[i]))
 				return true;

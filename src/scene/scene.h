@@ -16,6 +16,7 @@
 #include "base/alloc.h"
 #include "base/vec.h"
 #include "base/xform.h"
+#include "scene/pattern_list.h"
 
 /* A POV-Ray colour: red, green, blue, filter, transmit (linear). */
 struct rgbft {
@@ -39,26 +40,22 @@ struct sc_glass {
 
 /* ---------------------------------------------------------------- patterns */
 
-/* One pattern engine serves pigments and normals, as in POV-Ray. */
+/* One pattern engine serves pigments and normals, as in POV-Ray; the
+ * kinds are the rows of scene/pattern_list.h. */
 enum sc_pattern_kind {
-	PAT_SOLID,		/* pigments only: one colour */
-	PAT_CHECKER, PAT_HEXAGON, PAT_BRICK,	/* list patterns */
-	PAT_GRADIENT, PAT_RADIAL, PAT_ONION, PAT_LEOPARD, PAT_MARBLE,
-	PAT_WOOD, PAT_AGATE, PAT_BOZO, PAT_GRANITE, PAT_SPOTTED,
-	PAT_WAVES, PAT_RIPPLES, PAT_BUMPS, PAT_DENTS, PAT_WRINKLES,
-	PAT_COSINE_WAVES,	/* cscene: a sum of plane cosine waves (pool water) */
-	PAT_CRACKLE,		/* cells about random points (pattern_crackle.c) */
-	PAT_PLANAR, PAT_SPHERICAL, PAT_QUILTED,	/* pattern_geometric.c */
-	PAT_SPIRAL1,
-	PAT_MANDEL,		/* the Mandelbrot set (pattern_fractal.c) */
-	PAT_AVERAGE,		/* the blend entries averaged by their values */
-	PAT_PIGMENT_PATTERN,	/* a pigment's grey (pattern_map.c) */
-	PAT_FUNCTION,		/* a user function's value (pattern_fn.c) */
-	/* images (pattern_image.c): image_map's colours in a pigment,
-	 * bump_map's slopes in a normal; image_pattern's values */
-	PAT_IMAGE_MAP, PAT_IMAGE_PATTERN,
-	PAT_CYLINDRICAL, PAT_BOXED,	/* pattern_geometric.c */
+#define SC_PATTERN_ENUM_K(id, name, pov, flags) PAT_##id,
+#define SC_PATTERN_ENUM_I(id, name, flags) PAT_##id,
+	SC_PATTERNS(SC_PATTERN_ENUM_K, SC_PATTERN_ENUM_I)
+#undef SC_PATTERN_ENUM_K
+#undef SC_PATTERN_ENUM_I
+	PAT__COUNT
 };
+
+/* The row of kind k (scene/pattern_list.c); whether it is a block pattern
+ * (checker, hexagon, brick) and how many cells it has (0 for others). */
+const struct sc_pattern_info *sc_pattern_info(enum sc_pattern_kind k);
+bool sc_pattern_is_list(enum sc_pattern_kind k);
+int sc_pattern_cells(enum sc_pattern_kind k);
 
 /* An image as image_map, bump_map and image_pattern read it, with its
  * block's modifiers (render/pattern_image.c), in the scene arena. */
