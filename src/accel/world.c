@@ -500,6 +500,7 @@ static void fill_hit(const struct geom_hit *g, cs_real extent,
 	h->extent = extent;
 	h->chart_leaf = chart_leaf;
 	h->chart_local = g->local;
+	h->leaf = s;
 }
 
 bool world_intersect_nochart(const struct world *w, const struct ray *ray,
@@ -549,6 +550,17 @@ void world_hit_chart(struct hit *h)
 	shape_hit_chart(&g);
 	h->uv = g.uv;
 	h->chart_leaf = NULL;
+}
+
+struct vec2 world_hit_uv(const struct hit *h)
+{
+	struct geom_hit g;
+	memset(&g, 0, sizeof g);
+	g.p = h->p;
+	g.local = h->chart_local;
+	g.face = h->face;
+	g.leaf = h->leaf;
+	return h->leaf ? shape_uv(&g) : (struct vec2){ h->p.x, h->p.y };
 }
 
 bool world_intersect(const struct world *w, const struct ray *ray,

@@ -53,6 +53,7 @@ struct hit {
 	 * be made by world_hit_chart, and what it needs; NULL: uv is set. */
 	const struct shape *chart_leaf;
 	struct vec3 chart_local;
+	const struct shape *leaf;	/* the primitive hit, for world_hit_uv */
 };
 
 struct world_stats {
@@ -78,6 +79,8 @@ bool world_intersect_nochart(const struct world *w, const struct ray *ray,
 			     struct hit *h);
 /* Sets h->uv of a hit of world_intersect_nochart (once; then nothing). */
 void world_hit_chart(struct hit *h);
+/* POV-Ray's uv coordinates of the hit (uv_mapping; geom's shape_uv). */
+struct vec2 world_hit_uv(const struct hit *h);
 /* Any hit in (tmin, tmax) by an object that casts shadows. */
 bool world_occluded(const struct world *w, const struct ray *ray);
 /* The same with an occluder cache (bvh_occluded_cached): *cache starts

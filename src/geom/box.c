@@ -153,6 +153,34 @@ static struct vec2 box_chart(const struct shape *s, const struct geom_hit *h)
 	return (struct vec2){ v3_get(q, u), v3_get(q, v) };
 }
 
+/* POV-Ray's uv_mapping of a box (Box::UVCoord): the box unfolded as a
+ * cross over the unit square, each face a quarter wide and a third high,
+ * at the point's place in the box's extent:
+ *
+ *        +-----+
+ *        | +y  |
+ *  +-----+-----+-----+-----+
+ *  | -x  | -z  | +x  | +z  |
+ *  +-----+-----+-----+-----+
+ *        | -y  |
+ *        +-----+
+ */
+static struct vec2 box_uv(const struct shape *s, const struct geom_hit *h)
+{
+	struct vec3 lo = data(s)->lo, d = v3_sub(data(s)->hi, lo);
+	struct vec3 q = v3_sub(h->local, lo);
+	q = v3(d.x > 0 ? q.x / d.x : 0, d.y > 0 ? q.y / d.y : 0,
+	       d.z > 0 ? q.z / d.z : 0);
+	switch (h->face) {
+	case 0:	return (struct vec2){ q.z / 4, (1 + q.y) / 3 };
+	case 1:	return (struct vec2){ (3 - q.z) / 4, (1 + q.y) / 3 };
+	case 2:	return (struct vec2){ (1 + q.x) / 4, q.z / 3 };
+	case 3:	return (struct vec2){ (1 + q.x) / 4, (3 - q.z) / 3 };
+	case 4:	return (struct vec2){ (1 + q.x) / 4, (1 + q.y) / 3 };
+	default: return (struct vec2){ (4 - q.x) / 4, (1 + q.y) / 3 };
+	}
+}
+
 static bool box_inside(const struct shape *s, struct vec3 p)
 {
 	struct vec3 lo = data(s)->lo, hi = data(s)->hi;
@@ -170,6 +198,7 @@ static const struct shape_ops box_shape = {
 	.intersect = box_intersect,
 	.finish = box_finish,
 	.chart = box_chart,
+	.uv = box_uv,
 	.inside = box_inside,
 	.bounds = box_bounds,
 };

@@ -86,6 +86,9 @@ struct shape_ops {
 	void (*finish)(const struct shape *s, struct geom_hit *h);
 	/* chart in shape-space lengths; NULL: intersect left it in h->uv */
 	struct vec2 (*chart)(const struct shape *s, const struct geom_hit *h);
+	/* POV-Ray's uv_mapping coordinates (its UVCoord) of a finished hit;
+	 * NULL: the world point's x and y, POV-Ray's default */
+	struct vec2 (*uv)(const struct shape *s, const struct geom_hit *h);
 	/* point in the solid; NULL: a surface that encloses nothing */
 	bool (*inside)(const struct shape *s, struct vec3 p);
 	/* shape-space box; NULL: unbounded */
@@ -160,6 +163,12 @@ bool shape_intersect_local(const struct shape *s, const struct geom_ray *ray,
 void shape_hit_finish(const struct shape *s, struct geom_hit *h);
 /* The chart of a finished hit, h->uv in world lengths. */
 void shape_hit_chart(struct geom_hit *h);
+/* The angle of p about the y axis from +x towards +z, in turns [0, 1)
+ * (POV-Ray's UVCoord longitude, acos-based as its code is); 0 on the
+ * axis. */
+cs_real geom_turns_about_y(struct vec3 p);
+/* POV-Ray's uv_mapping coordinates of the finished hit h (ops->uv). */
+struct vec2 shape_uv(const struct geom_hit *h);
 /* Whether world point p is inside the solid (inverse applied). */
 bool shape_inside(const struct shape *s, struct vec3 p);
 /* World-space bounds; false: unbounded (an unbounded kind, inverse, ...). */

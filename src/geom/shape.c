@@ -102,6 +102,25 @@ void shape_hit_chart(struct geom_hit *h)
 	h->uv = (struct vec2){ uv.x * s->uv_scale, uv.y * s->uv_scale };
 }
 
+cs_real geom_turns_about_y(struct vec3 p)
+{
+	cs_real len = sqrt(p.x * p.x + p.z * p.z);
+	if (!(len > 1e-10))
+		return 0;
+	cs_real theta = acos(fmax(-1.0, fmin(1.0, p.x / len)));
+	if (p.z < 0)
+		theta = 2 * CS_PI - theta;
+	return theta / (2 * CS_PI);
+}
+
+struct vec2 shape_uv(const struct geom_hit *h)
+{
+	const struct shape *s = h->leaf;
+	if (s->ops && s->ops->uv)
+		return s->ops->uv(s, h);
+	return (struct vec2){ h->p.x, h->p.y };
+}
+
 bool shape_intersect(const struct shape *s, const struct geom_ray *ray,
 		     struct geom_hit *h)
 {

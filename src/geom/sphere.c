@@ -143,6 +143,17 @@ static struct vec2 sphere_chart(const struct shape *s, const struct geom_hit *h)
 			      acos(fmax(-1.0, fmin(1.0, n.y))) * radius };
 }
 
+/* POV-Ray's uv_mapping of a sphere (Sphere::UVCoord): u the longitude
+ * from +x towards +z in turns, v the latitude from 0 at the south pole
+ * to 1 at the north. */
+static struct vec2 sphere_uv(const struct shape *s, const struct geom_hit *h)
+{
+	(void)s;
+	return (struct vec2){ geom_turns_about_y(h->local),
+			      0.5 + asin(fmax(-1.0, fmin(1.0, h->local.y))) /
+			      CS_PI };
+}
+
 static bool sphere_inside(const struct shape *s, struct vec3 p)
 {
 	struct vec3 f = v3_sub(p, data(s)->centre);
@@ -176,6 +187,7 @@ static const struct shape_ops sphere_shape = {
 	.intersect = sphere_intersect,
 	.finish = sphere_finish,
 	.chart = sphere_chart,
+	.uv = sphere_uv,
 	.inside = sphere_inside,
 	.bounds = sphere_bounds,
 	.world_bounds = sphere_world_bounds,

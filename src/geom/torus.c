@@ -158,6 +158,18 @@ static struct vec2 torus_chart(const struct shape *s, const struct geom_hit *h)
 	return (struct vec2){ atan2(p.z, p.x) * R, atan2(p.y, q - R) * rr };
 }
 
+/* POV-Ray's uv_mapping of a torus (Torus::UVCoord): u the angle about y
+ * from +x towards +z in turns, v the angle about the tube's centre
+ * circle in turns. */
+static struct vec2 torus_uv(const struct shape *s, const struct geom_hit *h)
+{
+	struct vec3 p = h->local;
+	cs_real q = sqrt(p.x * p.x + p.z * p.z) - data(s)->major;
+	cs_real u = 0.5 - geom_turns_about_y(p);
+	cs_real v = atan2(-p.y, -q) / (2 * CS_PI);
+	return (struct vec2){ u < 0 ? u + 1 : u, v < 0 ? v + 1 : v };
+}
+
 static bool torus_inside(const struct shape *s, struct vec3 p)
 {
 	cs_real q = sqrt(p.x * p.x + p.z * p.z) - data(s)->major;
@@ -174,6 +186,7 @@ static const struct shape_ops torus_shape = {
 	.init = torus_init,
 	.intersect = torus_intersect,
 	.chart = torus_chart,
+	.uv = torus_uv,
 	.inside = torus_inside,
 	.bounds = torus_bounds,
 };

@@ -367,6 +367,10 @@ void ev_slope_map(struct cursor *c, const struct item *blk,
 		  struct sc_pattern *pat);
 /* pat->xf composed with t, its blend entries transformed the same
  * (copies in perm, as POV-Ray's Transform_Blend_Map). */
+/* uv_mapping's block has ended: later transforms leave pat alone. */
+void ev_seal_uv(struct sc_pattern *pat);
+/* t with its pigment and normal at the uv coordinates (in perm). */
+struct sc_texture *ev_texture_uv(struct ev *E, const struct sc_texture *t);
 void ev_pattern_transform(struct ev *E, struct sc_pattern *pat,
 			  const struct xform *t);
 const struct sc_pattern *ev_pattern_transformed(struct ev *E,
@@ -448,6 +452,7 @@ struct ev_object {
 	const struct ev_light **lights;		/* light_source in a CSG */
 	size_t nlights;
 	bool hollow_set, refl_set, refr_set;
+	bool uv_mapping;	/* its textures at the uv coordinates */
 	/* clipped_by's objects (an intersection), or NULL; clip_undo takes
 	 * back the transforms the object had when it was clipped, which do
 	 * not move the clip (ev_clip.c) */

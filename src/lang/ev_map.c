@@ -66,6 +66,8 @@ static struct sc_blend_entry transformed_entry(struct ev *E,
 void ev_pattern_transform(struct ev *E, struct sc_pattern *pat,
 			  const struct xform *t)
 {
+	if (pat->uv_sealed)
+		return;	/* lives in the uv plane */
 	pat->xf = xf_then(pat->xf, *t);
 	if (!pat->blend)
 		return;

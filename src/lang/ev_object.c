@@ -89,6 +89,8 @@ static void set_texture(struct cursor *c, struct ev_object *o,
 			struct sc_texture *t)
 {
 	/* a second texture is a layer over the first (POV-Ray) */
+	if (o->uv_mapping)
+		t = ev_texture_uv(c->E, t);
 	if (o->texture)
 		t = ev_texture_layered(c->E, t, own_texture(c->E, o));
 	o->texture = t;
@@ -171,8 +173,11 @@ static void texture(struct cursor *c, const struct item *it, void *obj)
 
 static void pigment(struct cursor *c, const struct item *it, void *obj)
 {
-	struct sc_texture *t = own_texture(c->E, obj);
+	struct ev_object *o = obj;
+	struct sc_texture *t = own_texture(c->E, o);
 	t->pigment = ev_pigment(c->E, it, t->pigment);
+	if (o->uv_mapping)
+		o->texture = ev_texture_uv(c->E, t);
 }
 
 static void finish(struct cursor *c, const struct item *it, void *obj)
@@ -183,8 +188,20 @@ static void finish(struct cursor *c, const struct item *it, void *obj)
 
 static void normal(struct cursor *c, const struct item *it, void *obj)
 {
-	struct sc_texture *t = own_texture(c->E, obj);
+	struct ev_object *o = obj;
+	struct sc_texture *t = own_texture(c->E, o);
 	t->normal = ev_normal(c->E, it, t->normal);
+	if (o->uv_mapping)
+		o->texture = ev_texture_uv(c->E, t);
+}
+
+/* uv_mapping: the textures given after it are evaluated at the uv
+ * coordinates (POV-Ray's object flag UV_FLAG) */
+static void object_uv_mapping(struct cursor *c, const struct item *it,
+			      void *obj)
+{
+	(void)c, (void)it;
+	((struct ev_object *)obj)->uv_mapping = true;
 }
 
 /* interior_texture { TEXTURE_ITEMS }: a new texture, not a layer */
@@ -246,6 +263,8 @@ static const struct sch_param object_rows[] = {
 	  .pov = "Texture" },
 	{ KW_NORMAL, SCH_BLOCK, SCH_NO_FIELD, .after = normal,
 	  .pov = "Texture" },
+	{ KW_UV_MAPPING, SCH_CUSTOM, SCH_NO_FIELD, .after = object_uv_mapping,
+	  .pov = "UV Mapping" },
 	{ KW_INTERIOR, SCH_BLOCK, SCH_NO_FIELD, .after = interior,
 	  .pov = "Interior" },
 	{ KW_INTERIOR_TEXTURE, SCH_BLOCK, SCH_NO_FIELD,

@@ -426,6 +426,24 @@ static void warp_block(struct cursor *pc, const struct item *blk, void *obj)
 	}
 }
 
+/* uv_mapping: the rest of the block is evaluated at the surface's uv
+ * coordinates <u, v, 0>, as POV-Ray's UV_MAP_PATTERN evaluates the
+ * pigment that follows it; transforms before it are dropped, as they
+ * belong to the outer pattern POV-Ray makes. */
+static void uv_mapping(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)c, (void)it;
+	struct sc_pattern *pat = obj;
+	pat->uv_mapping = true;
+	pat->xf = xf_identity();
+}
+
+void ev_seal_uv(struct sc_pattern *pat)
+{
+	if (pat->uv_mapping)
+		pat->uv_sealed = true;
+}
+
 #define PAT(field) offsetof(struct sc_pattern, field)
 #define WAVE(k, type) { k, SCH_CHOICE, PAT(wave_type), .value = type, \
 	.pov = "Wave Types" }
@@ -454,6 +472,8 @@ static const struct sch_param pattern_rows[] = {
 	  .dflt = "1", .pov = "Agate" },
 	{ KW_WARP, SCH_BLOCK, SCH_NO_FIELD, .after = warp_block,
 	  .pov = "Warps" },
+	{ KW_UV_MAPPING, SCH_CUSTOM, SCH_NO_FIELD, .after = uv_mapping,
+	  .pov = "UV Mapping" },
 	{ KW_NOISE_GENERATOR, SCH_INT, PAT(noise_generator),
 	  .after = noise_generator, .dflt = "2", .pov = "Noise Generators" },
 	{ KW_CONTROL0, SCH_FLOAT, PAT(control0), .before = need_quilted,
@@ -620,6 +640,7 @@ struct sc_pigment *ev_pigment_body(struct cursor *c,
 	struct sc_pigment *p = arena_memdup(E->perm, src, sizeof *p);
 	for (const struct item *it; (it = cur_next(c));)
 		pigment_item(c, it, p);
+	ev_seal_uv(&p->pattern);
 	return p;
 }
 
@@ -757,6 +778,7 @@ static struct sc_normal *normal_body(struct cursor *c,
 	struct normal_read r = { n, has_pattern };
 	for (const struct item *it; (it = cur_next(c));)
 		normal_item(c, it, &r);
+	ev_seal_uv(&n->pattern);
 	if (!r.has_pattern && !need_pattern)
 		n->pattern.kind = PAT_SOLID;
 	else if (!r.has_pattern)
@@ -1098,9 +1120,34 @@ struct sc_texture *ev_texture_body(struct cursor *c,
 	if (!src)
 		src = base ? base : E->default_texture;
 	struct sc_texture *t = arena_memdup(E->perm, src, sizeof *t);
+	bool uv = false;
 	for (const struct item *it; (it = cur_next(c));)
-		texture_item(c, it, &t);
-	return t;
+		if (it->kind == IT_KEYWORD && it->kw == KW_UV_MAPPING)
+			uv = true;
+		else
+			texture_item(c, it, &t);
+	return uv ? ev_texture_uv(E, t) : t;
+}
+
+/* t with its pigment and normal evaluated at the uv coordinates, as
+ * texture { uv_mapping ... } and an object's uv_mapping make it; in
+ * perm, t's parts unchanged. */
+struct sc_texture *ev_texture_uv(struct ev *E, const struct sc_texture *t)
+{
+	struct sc_texture *out = arena_memdup(E->perm, t, sizeof *out);
+	if (t->pigment && t->pigment->pattern.kind != PAT_SOLID) {
+		struct sc_pigment *p = arena_memdup(E->perm, t->pigment,
+						    sizeof *p);
+		p->pattern.uv_mapping = p->pattern.uv_sealed = true;
+		out->pigment = p;
+	}
+	if (t->normal && t->normal->pattern.kind != PAT_SOLID) {
+		struct sc_normal *n = arena_memdup(E->perm, t->normal,
+						   sizeof *n);
+		n->pattern.uv_mapping = n->pattern.uv_sealed = true;
+		out->normal = n;
+	}
+	return out;
 }
 
 struct sc_texture *ev_texture(struct ev *E, const struct item *blk,

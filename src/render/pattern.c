@@ -496,17 +496,33 @@ struct rgbft pattern_map_colour(const struct sc_pattern *pat, cs_real value)
 	return map_lookup(MAP(map_gray), value);
 }
 
+struct vec3 pattern_space_point(const struct sc_pattern *pat, struct vec3 p,
+				const struct pattern_surface *s)
+{
+	if (pat->uv_mapping && s) {
+		struct vec2 uv = pattern_surface_uv(s);
+		p = v3(uv.x, uv.y, 0);
+	}
+	return xf_point(&pat->xf.inv, p);
+}
+
 struct rgbft pattern_pigment(const struct sc_pigment *pig, struct vec3 p)
+{
+	return pattern_pigment_on(pig, p, NULL);
+}
+
+struct rgbft pattern_pigment_on(const struct sc_pigment *pig, struct vec3 p,
+				const struct pattern_surface *s)
 {
 	const struct sc_pattern *pat = &pig->pattern;
 	if (pat->kind == PAT_SOLID)
 		return pig->colour;
 	if (pat->blend)
-		return pattern_blend_pigment(pig, p);
+		return pattern_blend_pigment(pig, p, s);
 	if (pat->kind == PAT_IMAGE_MAP)
 		return pattern_image_colour(pat->image,
-					    xf_point(&pat->xf.inv, p));
-	cs_real v = pattern_value(pat, xf_point(&pat->xf.inv, p));
+					    pattern_space_point(pat, p, s));
+	cs_real v = pattern_value(pat, pattern_space_point(pat, p, s));
 	if (sc_pattern_is_list(pat->kind)) {
 		/* compared, not cast: a NaN point picks entry 0 */
 		int i = v >= 2 && pat->kind == PAT_HEXAGON ? 2 : v >= 1 ? 1 : 0;
@@ -606,13 +622,20 @@ static bool is_usable(struct vec3 v)
 struct vec3 pattern_perturb_normal(const struct sc_normal *nrm, struct vec3 p,
 				   struct vec3 n)
 {
+	return pattern_perturb_normal_on(nrm, p, n, NULL);
+}
+
+struct vec3 pattern_perturb_normal_on(const struct sc_normal *nrm,
+				      struct vec3 p, struct vec3 n,
+				      const struct pattern_surface *s)
+{
 	const struct sc_pattern *pat = &nrm->pattern;
-	struct vec3 pp = xf_point(&pat->xf.inv, p), out;
+	struct vec3 pp = pattern_space_point(pat, p, s), out;
 
 	if (pat->kind == PAT_SOLID)
 		return n;
 	if (pat->blend)
-		return pattern_blend_normal(nrm, p, n);
+		return pattern_blend_normal(nrm, p, n, s);
 	if (pat->kind == PAT_COSINE_WAVES) {
 		out = cosine_normal(nrm, pp, n);
 	} else {

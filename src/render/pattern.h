@@ -9,8 +9,25 @@
 
 #include "cscene.h"
 
+#include "accel/world.h"
 #include "base/vec.h"
 #include "scene/scene.h"
+
+/* The surface a pattern is evaluated on, for the patterns that read more
+ * than the point: uv_mapping's coordinates, slope's normal and aoi's
+ * angle.  NULL where there is no surface (media, the sky, the camera). */
+struct pattern_surface {
+	const struct hit *hit;
+	struct vec3 dir;	/* the ray that found it */
+};
+
+/* POV-Ray's uv coordinates of the surface point (pattern_uv.c). */
+struct vec2 pattern_surface_uv(const struct pattern_surface *s);
+
+/* World point p in pat's pattern space; with uv_mapping and a surface,
+ * the point <u, v, 0> of its uv coordinates instead. */
+struct vec3 pattern_space_point(const struct sc_pattern *pat, struct vec3 p,
+				const struct pattern_surface *s);
 
 /* The pattern's value at pattern-space point p, turbulence and the wave
  * modifiers applied; list patterns return their index 0, 1 or 2 (checker
@@ -26,6 +43,9 @@ struct rgbft pattern_map_colour(const struct sc_pattern *pat, cs_real value);
 /* Colour of the pigment at world point p (pig->pattern.xf maps pattern
  * space to world).  List patterns take pattern.list[value]. */
 struct rgbft pattern_pigment(const struct sc_pigment *pig, struct vec3 p);
+/* The same on surface s (which may be NULL). */
+struct rgbft pattern_pigment_on(const struct sc_pigment *pig, struct vec3 p,
+				const struct pattern_surface *s);
 
 /* Shading normal n (unit, world) at world point p perturbed by nrm;
  * returns a unit vector, n itself where the perturbation degenerates.
@@ -34,6 +54,9 @@ struct rgbft pattern_pigment(const struct sc_pigment *pig, struct vec3 p);
  * surface p + h(p) n would be tilted. */
 struct vec3 pattern_perturb_normal(const struct sc_normal *nrm, struct vec3 p,
 				   struct vec3 n);
+struct vec3 pattern_perturb_normal_on(const struct sc_normal *nrm,
+				      struct vec3 p, struct vec3 n,
+				      const struct pattern_surface *s);
 
 /* cosine_waves' height h(p) = sum amplitude * cos(2 pi direction.p /
  * wavelength + phase) at pattern-space p, and its exact gradient. */
@@ -43,9 +66,10 @@ struct vec3 pattern_cosine_gradient(const struct sc_pattern *pat,
 
 /* pattern_map.c: blend maps and lists (pat->blend not NULL). */
 struct rgbft pattern_blend_pigment(const struct sc_pigment *pig,
-				   struct vec3 p);
+				   struct vec3 p,
+				   const struct pattern_surface *s);
 struct vec3 pattern_blend_normal(const struct sc_normal *nrm, struct vec3 p,
-				 struct vec3 n);
+				 struct vec3 n, const struct pattern_surface *s);
 /* slope_map's height for pattern value v (pat->slope not NULL). */
 cs_real pattern_slope_height(const struct sc_pattern *pat, cs_real v);
 
@@ -59,6 +83,9 @@ struct pattern_layer {
 };
 size_t pattern_texture_layers(const struct sc_texture *t, struct vec3 p,
 			      struct pattern_layer *out, size_t max);
+size_t pattern_texture_layers_on(const struct sc_texture *t, struct vec3 p,
+				 const struct pattern_surface *s,
+				 struct pattern_layer *out, size_t max);
 /* The plain texture of the largest weight at p (the light pass's). */
 const struct sc_texture *pattern_texture_at(const struct sc_texture *t,
 					    struct vec3 p);

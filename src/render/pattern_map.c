@@ -44,10 +44,11 @@ static void search(const cs_real *values, size_t stride, size_t n,
 }
 
 /* The entries pat's value at world point p falls between. */
-static void blend_at(const struct sc_pattern *pat, struct vec3 p, size_t *lo,
-		     size_t *hi, cs_real *w_hi)
+static void blend_at(const struct sc_pattern *pat, struct vec3 p,
+		     const struct pattern_surface *s, size_t *lo, size_t *hi,
+		     cs_real *w_hi)
 {
-	cs_real v = pattern_value(pat, xf_point(&pat->xf.inv, p));
+	cs_real v = pattern_value(pat, pattern_space_point(pat, p, s));
 	if (pat->blend_list) {
 		/* compared, not cast: a NaN point picks entry 0 */
 		size_t i = v >= 2 && pat->nblend > 2 ? 2 : v >= 1 ? 1 : 0;
@@ -71,9 +72,9 @@ static cs_real total_weight(const struct sc_pattern *pat)
 /* ------------------------------------------------------------- pigments */
 
 static struct rgbft entry_colour(const struct sc_blend_entry *e,
-				 struct vec3 p)
+				 struct vec3 p, const struct pattern_surface *s)
 {
-	return e->pigment ? pattern_pigment(e->pigment, p)
+	return e->pigment ? pattern_pigment_on(e->pigment, p, s)
 			  : (struct rgbft){ 0, 0, 0, 0, 0 };
 }
 
@@ -89,7 +90,8 @@ static struct rgbft scaled(struct rgbft a, cs_real w)
 }
 
 struct rgbft pattern_blend_pigment(const struct sc_pigment *pig,
-				   struct vec3 p)
+				   struct vec3 p,
+				   const struct pattern_surface *s)
 {
 	const struct sc_pattern *pat = &pig->pattern;
 	assert(pat->blend && pat->nblend > 0);
@@ -99,29 +101,30 @@ struct rgbft pattern_blend_pigment(const struct sc_pigment *pig,
 		if (total == 0)
 			return sum;
 		for (size_t i = 0; i < pat->nblend; i++)
-			sum = madd(sum, entry_colour(&pat->blend[i], p),
+			sum = madd(sum, entry_colour(&pat->blend[i], p, s),
 				   pat->blend[i].value / total);
 		return sum;
 	}
 	size_t lo, hi;
 	cs_real w;
-	blend_at(pat, p, &lo, &hi, &w);
-	struct rgbft c = entry_colour(&pat->blend[hi], p);
+	blend_at(pat, p, s, &lo, &hi, &w);
+	struct rgbft c = entry_colour(&pat->blend[hi], p, s);
 	if (lo == hi)
 		return c;
-	return madd(scaled(c, w), entry_colour(&pat->blend[lo], p), 1 - w);
+	return madd(scaled(c, w), entry_colour(&pat->blend[lo], p, s), 1 - w);
 }
 
 /* -------------------------------------------------------------- normals */
 
 static struct vec3 entry_normal(const struct sc_blend_entry *e,
-				struct vec3 p, struct vec3 n)
+				struct vec3 p, struct vec3 n,
+				const struct pattern_surface *s)
 {
-	return e->normal ? pattern_perturb_normal(e->normal, p, n) : n;
+	return e->normal ? pattern_perturb_normal_on(e->normal, p, n, s) : n;
 }
 
 struct vec3 pattern_blend_normal(const struct sc_normal *nrm, struct vec3 p,
-				 struct vec3 n)
+				 struct vec3 n, const struct pattern_surface *s)
 {
 	const struct sc_pattern *pat = &nrm->pattern;
 	assert(pat->blend && pat->nblend > 0);
@@ -129,17 +132,17 @@ struct vec3 pattern_blend_normal(const struct sc_normal *nrm, struct vec3 p,
 	if (pat->kind == PAT_AVERAGE) {
 		out = v3(0, 0, 0);
 		for (size_t i = 0; i < pat->nblend; i++)
-			out = v3_madd(out, entry_normal(&pat->blend[i], p, n),
+			out = v3_madd(out, entry_normal(&pat->blend[i], p, n, s),
 				      pat->blend[i].value);
 	} else {
 		size_t lo, hi;
 		cs_real w;
-		blend_at(pat, p, &lo, &hi, &w);
-		out = entry_normal(&pat->blend[hi], p, n);
+		blend_at(pat, p, s, &lo, &hi, &w);
+		out = entry_normal(&pat->blend[hi], p, n, s);
 		if (lo != hi)
 			out = v3_add(v3_scale(out, w),
 				     v3_scale(entry_normal(&pat->blend[lo], p,
-							   n), 1 - w));
+							   n, s), 1 - w));
 	}
 	cs_real len = v3_length(out);
 	return isfinite(len) && len > 0 ? v3_scale(out, 1 / len) : n;
@@ -148,7 +151,7 @@ struct vec3 pattern_blend_normal(const struct sc_normal *nrm, struct vec3 p,
 /* ------------------------------------------------------------- textures */
 
 static size_t add_layers(const struct sc_texture *t, struct vec3 p,
-			 cs_real weight, struct pattern_layer *out, size_t n,
+			 const struct pattern_surface *s, cs_real weight, struct pattern_layer *out, size_t n,
 			 size_t max)
 {
 	if (weight == 0)
@@ -165,27 +168,34 @@ static size_t add_layers(const struct sc_texture *t, struct vec3 p,
 		cs_real total = total_weight(pat);
 		for (size_t i = 0; total != 0 && i < pat->nblend; i++)
 			if (pat->blend[i].texture)
-				n = add_layers(pat->blend[i].texture, p,
+				n = add_layers(pat->blend[i].texture, p, s,
 					       weight * pat->blend[i].value /
 					       total, out, n, max);
 		return n;
 	}
 	size_t lo, hi;
 	cs_real w;
-	blend_at(pat, p, &lo, &hi, &w);
+	blend_at(pat, p, s, &lo, &hi, &w);
 	if (lo != hi && pat->blend[lo].texture)
-		n = add_layers(pat->blend[lo].texture, p, weight * (1 - w), out,
+		n = add_layers(pat->blend[lo].texture, p, s, weight * (1 - w), out,
 			       n, max);
 	if (pat->blend[hi].texture)
-		n = add_layers(pat->blend[hi].texture, p, lo != hi ?
+		n = add_layers(pat->blend[hi].texture, p, s, lo != hi ?
 			       weight * w : weight, out, n, max);
 	return n;
+}
+
+size_t pattern_texture_layers_on(const struct sc_texture *t, struct vec3 p,
+				 const struct pattern_surface *s,
+				 struct pattern_layer *out, size_t max)
+{
+	return add_layers(t, p, s, 1, out, 0, max);
 }
 
 size_t pattern_texture_layers(const struct sc_texture *t, struct vec3 p,
 			      struct pattern_layer *out, size_t max)
 {
-	return add_layers(t, p, 1, out, 0, max);
+	return pattern_texture_layers_on(t, p, NULL, out, max);
 }
 
 const struct sc_texture *pattern_texture_at(const struct sc_texture *t,

@@ -143,11 +143,13 @@ static void surface_init(const struct tracer *t, const struct ray *r,
 	s->raw = v3_dot(h->ns, r->dir) > 0 ? v3_neg(h->ns) : h->ns;
 	const struct sc_texture *tex = texture_of(h);
 	s->fin = tex && tex->finish ? tex->finish : &t->ts->default_finish;
+	struct pattern_surface on = { h, r->dir };
 	s->n = tex && tex->normal
-		? pattern_perturb_normal(tex->normal, h->p, s->raw) : s->raw;
+		? pattern_perturb_normal_on(tex->normal, h->p, s->raw, &on)
+		: s->raw;
 	struct rgbft pig = { 0, 0, 0, 0, 0 };
 	if (tex && tex->pigment)
-		pig = pattern_pigment(tex->pigment, h->p);
+		pig = pattern_pigment_on(tex->pigment, h->p, &on);
 	s->pigment = in_mode(r, pig.r, pig.g, pig.b);
 	s->filter = pig.f;
 	s->transmit = pig.t;
@@ -175,10 +177,11 @@ static struct col3 surface_filter(const struct tracer *t, const struct ray *q,
 	if (t->ts->maps && caustics_covers(t->ts->maps, l, h->obj))
 		return black;
 	const struct sc_texture *tex = texture_of(h);
+	struct pattern_surface on = { h, q->dir };
 	if (tex && tex->pattern) {
 		struct pattern_layer layer[PATTERN_MAX_LAYERS];
-		size_t n = pattern_texture_layers(tex, h->p, layer,
-						  PATTERN_MAX_LAYERS);
+		size_t n = pattern_texture_layers_on(tex, h->p, &on, layer,
+						     PATTERN_MAX_LAYERS);
 		struct col3 sum = black;
 		for (size_t i = 0; i < n; i++) {
 			struct hit hl = *h;
@@ -195,7 +198,7 @@ static struct col3 surface_filter(const struct tracer *t, const struct ray *q,
 		shade_layers(tex, h->p, t->ts->bailout, &lit, &pass);
 		return in_mode(q, pass.r, pass.g, pass.b);
 	}
-	struct rgbft c = pattern_pigment(tex->pigment, h->p);
+	struct rgbft c = pattern_pigment_on(tex->pigment, h->p, &on);
 	if (fabs(c.f) + fabs(c.t) < t->ts->bailout)
 		return black;
 	struct col3 pig = in_mode(q, c.r, c.g, c.b);
@@ -772,8 +775,9 @@ static struct col3 shade_blend(struct tracer *t, const struct ray *r,
 			       cs_real weight, int level, enum ray_kind kind)
 {
 	struct pattern_layer l[PATTERN_MAX_LAYERS];
-	size_t n = pattern_texture_layers(texture_of(h), h->p, l,
-					  PATTERN_MAX_LAYERS);
+	struct pattern_surface on = { h, r->dir };
+	size_t n = pattern_texture_layers_on(texture_of(h), h->p, &on, l,
+					     PATTERN_MAX_LAYERS);
 	struct col3 out = black;
 	for (size_t i = 0; i < n; i++) {
 		struct hit hl = *h;

@@ -164,8 +164,14 @@ struct sc_pattern {
 	const struct sc_pigment *pigment_pattern;
 	size_t nslope;
 	/* pattern space -> world: everything that transformed the pattern,
-	 * its texture and its object, composed by the evaluator */
+	 * its texture and its object, composed by the evaluator; with
+	 * uv_mapping, pattern space -> the uv plane <u, v, 0> instead, and
+	 * only the transforms written inside the block after uv_mapping */
 	struct xform xf;
+	/* uv_mapping: evaluated at the surface's uv coordinates (POV-Ray's
+	 * UVCoord of each shape, render/pattern_uv.c); uv_sealed: its block
+	 * has ended, and later transforms leave it alone */
+	bool uv_mapping, uv_sealed;
 };
 
 struct sc_pigment {

@@ -1,1 +1,1 @@
-box { -1, 1 pigment { rgb 1 } uv_mapping }
+box { -1, 1 pigment { rgb 1 } cutaway_textures }
