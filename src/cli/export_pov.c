@@ -510,15 +510,58 @@ static void write_waves(struct pov *p, const struct sc_pattern *pat)
 	}
 }
 
+static bool is_near_identity(const struct xform *x);
+
+static void write_warp(struct pov *p, const struct sc_warp *w)
+{
+	static const char *const names[] = { "turbulence", "repeat",
+		"cylindrical", "spherical", "toroidal", "planar" };
+	if (!is_near_identity(&w->inner))
+		line_matrix(p, &w->inner);
+	open_block(p, "warp");
+	if (w->kind == WARP_TURBULENCE) {
+		line_vec(p, "turbulence", w->turbulence);
+		line(p, "octaves %d", w->octaves);
+		line_num(p, "omega", w->omega);
+		line_num(p, "lambda", w->lambda);
+	} else if (w->kind == WARP_REPEAT) {
+		struct vec3 r = v3(w->axis == 0 ? w->width : 0,
+				   w->axis == 1 ? w->width : 0,
+				   w->axis == 2 ? w->width : 0);
+		line_vec(p, "repeat", r);
+		line_vec(p, "offset", w->offset);
+		line_vec(p, "flip", v3(w->flip.x < 0, w->flip.y < 0,
+				       w->flip.z < 0));
+	} else if (w->kind == WARP_PLANAR) {
+		indent(p);
+		put(p, "planar ");
+		put_vec(p, w->orientation);
+		put(p, ", ");
+		put_num(p, w->dist_exp);
+		put(p, "\n");
+	} else {
+		line(p, "%s", names[w->kind]);
+		line_vec(p, "orientation", w->orientation);
+		line_num(p, "dist_exp", w->dist_exp);
+		if (w->kind == WARP_TOROIDAL)
+			line_num(p, "major_radius", w->major_radius);
+	}
+	close_block(p);
+}
+
+/* The pattern's turbulence and its warps, each after the transforms
+ * written before it (the pattern's xf follows them). */
 static void write_turbulence(struct pov *p, const struct sc_pattern *pat)
 {
 	struct vec3 t = pat->turbulence;
-	if (t.x == 0 && t.y == 0 && t.z == 0)
-		return;
-	line_vec(p, "turbulence", t);
-	line(p, "octaves %d", pat->octaves);
-	line_num(p, "omega", pat->omega);
-	line_num(p, "lambda", pat->lambda);
+	if (t.x != 0 || t.y != 0 || t.z != 0) {
+		line_vec(p, "turbulence", t);
+		line(p, "octaves %d", pat->octaves);
+		line_num(p, "omega", pat->omega);
+		line_num(p, "lambda", pat->lambda);
+	}
+	for (size_t i = 0; i < pat->nwarps; i++)
+		write_warp(p, &pat->warps[i]);
 }
 
 static bool is_near_identity(const struct xform *x)
@@ -536,6 +579,9 @@ static bool is_near_identity(const struct xform *x)
 static void write_relative_xf(struct pov *p, const struct xform *from,
 			      const struct xform *enclosing)
 {
+	struct xform identity = xf_identity();
+	if (!enclosing)
+		enclosing = &identity;
 	struct xform rel = xf_then(*from, xf_inverse(*enclosing));
 	if (!is_near_identity(&rel))
 		line_matrix(p, &rel);
@@ -688,13 +734,16 @@ static void write_pigment(struct pov *p, const struct sc_pigment *pig,
 		return;
 	}
 	open_block(p, "pigment");
+	if (pat->uv_mapping)
+		line(p, "uv_mapping");
 	write_pigment_pattern(p, pat);
 	if (!sc_pattern_is_list(pat->kind) && pat->kind != PAT_IMAGE_MAP) {
 		write_colour_map(p, pat);
 		write_waves(p, pat);
 	}
 	write_turbulence(p, pat);
-	write_relative_xf(p, &pat->xf, tex_xf);
+	/* a uv_mapping pattern lives in the uv plane: no texture's moves */
+	write_relative_xf(p, &pat->xf, pat->uv_mapping ? NULL : tex_xf);
 	close_block(p);
 }
 
@@ -773,6 +822,8 @@ static void write_normal(struct pov *p, const struct sc_normal *n,
 			 const struct xform *tex_xf)
 {
 	open_block(p, "normal");
+	if (n->pattern.uv_mapping)
+		line(p, "uv_mapping");
 	if (n->pattern.kind == PAT_COSINE_WAVES)
 		write_cosine_normal(p, n);
 	else if (n->pattern.kind == PAT_IMAGE_MAP)
@@ -780,7 +831,8 @@ static void write_normal(struct pov *p, const struct sc_normal *n,
 			    n->amount * n->bump_size);
 	else
 		write_normal_pattern(p, n);
-	write_relative_xf(p, &n->pattern.xf, tex_xf);
+	write_relative_xf(p, &n->pattern.xf,
+			  n->pattern.uv_mapping ? NULL : tex_xf);
 	close_block(p);
 }
 

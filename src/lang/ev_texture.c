@@ -394,36 +394,161 @@ static void noise_generator(struct cursor *c, const struct item *it,
 			      ((struct sc_pattern *)obj)->noise_generator);
 }
 
-/* warp { turbulence V [octaves N] [omega F] [lambda F] }: POV-Ray's
- * turbulence warp, which is the pattern's own turbulence when nothing has
- * moved the pattern before it and it has no turbulence yet (POV-Ray keeps
- * that as its first warp).  Other warps, and a turbulence warp elsewhere
- * in the chain, are reported as unsupported. */
+/* The leading warp { turbulence ... } POV-Ray keeps as the pattern's
+ * first warp: the pattern's own turbulence, when nothing has moved the
+ * pattern yet and it has no turbulence and no formula of its own that
+ * reads turbulence (marble, wood, agate). */
+static bool is_own_turbulence(const struct sc_pattern *pat,
+			      const struct item *first)
+{
+	return first->kw == KW_TURBULENCE && !pat->nwarps &&
+	       xf_is_identity(&pat->xf) &&
+	       !(sc_pattern_info(pat->kind)->flags & SC_PATF_OWN_TURBULENCE) &&
+	       pat->turbulence.x == 0 && pat->turbulence.y == 0 &&
+	       pat->turbulence.z == 0;
+}
+
+/* warp { turbulence V [octaves N] [omega F] [lambda F] } as the pattern's
+ * own turbulence */
+static void own_turbulence(struct cursor *c, struct sc_pattern *pat)
+{
+	for (const struct item *it; (it = cur_next(c));) {
+		bool ok = it->kind == IT_KEYWORD &&
+			  (it->kw == KW_TURBULENCE || it->kw == KW_OCTAVES ||
+			   it->kw == KW_OMEGA || it->kw == KW_LAMBDA);
+		if (!ok || !sch_apply(&sch_pattern, c, it, pat))
+			cur_unexpected(c, it);
+	}
+}
+
+static bool next_is(struct cursor *c, enum kw k)
+{
+	const struct item *it = cur_peek(c);
+	if (!it || it->kind != IT_KEYWORD || it->kw != k)
+		return false;
+	c->i++;
+	return true;
+}
+
+/* turbulence V [octaves N] [omega F] [lambda F] */
+static void turbulence_warp(struct cursor *c, struct sc_warp *w)
+{
+	w->turbulence = cur_vector(c, "turbulence: amount expected");
+	w->octaves = 6, w->omega = 0.5, w->lambda = 2;
+	for (;;)
+		if (next_is(c, KW_OCTAVES)) {
+			double n = cur_float(c, "octaves: a number expected");
+			w->octaves = n < 1 ? 1 : n > 10 ? 10 : (int)n;
+		} else if (next_is(c, KW_OMEGA)) {
+			w->omega = cur_float(c, "omega: a float expected");
+		} else if (next_is(c, KW_LAMBDA)) {
+			w->lambda = cur_float(c, "lambda: a float expected");
+		} else {
+			return;
+		}
+}
+
+/* repeat V [offset V] [flip V]: V along one axis */
+static void repeat_warp(struct cursor *c, const struct item *at,
+			struct sc_warp *w)
+{
+	struct vec3 r = cur_vector(c, "repeat: a vector along an axis "
+				   "expected");
+	int n = (r.x != 0) + (r.y != 0) + (r.z != 0);
+	if (n != 1)
+		ev_error_item(c->E, at, "repeat: the vector must lie along x, "
+			      "y or z");
+	w->axis = r.x != 0 ? 0 : r.y != 0 ? 1 : 2;
+	w->width = fabs(v3_get(r, w->axis));
+	w->flip = v3(1, 1, 1);
+	for (;;)
+		if (next_is(c, KW_OFFSET)) {
+			w->offset = cur_vector(c, "offset: a vector expected");
+		} else if (next_is(c, KW_FLIP)) {
+			struct vec3 f = cur_vector(c, "flip: a vector expected");
+			w->flip = v3(f.x != 0 ? -1 : 1, f.y != 0 ? -1 : 1,
+				     f.z != 0 ? -1 : 1);
+		} else {
+			return;
+		}
+}
+
+/* cylindrical, spherical, toroidal: [orientation V] [dist_exp F]
+ * [major_radius F]; planar: [V [, F]] */
+static void mapping_warp(struct cursor *c, enum kw k, struct sc_warp *w)
+{
+	w->orientation = v3(0, 0, 1);
+	w->major_radius = 1;
+	if (k == KW_PLANAR) {
+		const struct item *it = cur_peek(c);
+		if (it && it->kind == IT_VALUE && it->val.type == VT_VECTOR) {
+			w->orientation = v3_normalize(cur_vector(c, "planar: "
+						      "orientation expected"));
+			w->dist_exp = cur_opt_float(c, 0);
+		}
+		return;
+	}
+	for (;;)
+		if (next_is(c, KW_ORIENTATION))
+			w->orientation = v3_normalize(cur_vector(c,
+					"orientation: a vector expected"));
+		else if (next_is(c, KW_DIST_EXP))
+			w->dist_exp = cur_float(c, "dist_exp: a float expected");
+		else if (k == KW_TOROIDAL && next_is(c, KW_MAJOR_RADIUS))
+			w->major_radius = cur_float(c, "major_radius: a float "
+						    "expected");
+		else
+			return;
+}
+
+/* warp { KIND ... }: POV-Ray's warps, kept in the order written with the
+ * transforms written before each (sc_warp.inner); the pattern's xf then
+ * holds only those after the last (render/pattern_warp.c). */
 static void warp_block(struct cursor *pc, const struct item *blk, void *obj)
 {
 	struct sc_pattern *pat = obj;
 	struct ev *E = pc->E;
 	struct cursor c;
 	cur_init(&c, E, blk, "warp");
-	const struct item *first = cur_peek(&c);
-	if (!first || first->kind != IT_KEYWORD || first->kw != KW_TURBULENCE)
-		ev_unsupported(E, blk->span, blk->frame, first &&
-			       first->kind == IT_KEYWORD ? "this kind of warp"
-			       : "a warp without a kind");
-	bool own = sc_pattern_info(pat->kind)->flags & SC_PATF_OWN_TURBULENCE;
-	if (!xf_is_identity(&pat->xf) || own ||
-	    pat->turbulence.x != 0 || pat->turbulence.y != 0 ||
-	    pat->turbulence.z != 0)
-		ev_unsupported(E, blk->span, blk->frame, "a turbulence warp "
-			       "after a transform, after turbulence or in "
-			       "marble, wood or agate");
-	for (const struct item *it; (it = cur_next(&c));) {
-		bool ok = it->kind == IT_KEYWORD &&
-			  (it->kw == KW_TURBULENCE || it->kw == KW_OCTAVES ||
-			   it->kw == KW_OMEGA || it->kw == KW_LAMBDA);
-		if (!ok || !sch_apply(&sch_pattern, &c, it, pat))
-			cur_unexpected(&c, it);
+	const struct item *first = cur_next(&c);
+	if (!first || first->kind != IT_KEYWORD)
+		ev_unsupported(E, blk->span, blk->frame, "a warp without a "
+			       "kind");
+	if (is_own_turbulence(pat, first)) {
+		c.i--;
+		own_turbulence(&c, pat);
+		return;
 	}
+	struct sc_warp w;
+	memset(&w, 0, sizeof w);
+	w.inner = pat->xf;
+	switch (first->kw) {
+	case KW_TURBULENCE:	w.kind = WARP_TURBULENCE; break;
+	case KW_REPEAT:		w.kind = WARP_REPEAT; break;
+	case KW_CYLINDRICAL:	w.kind = WARP_CYLINDRICAL; break;
+	case KW_SPHERICAL:	w.kind = WARP_SPHERICAL; break;
+	case KW_TOROIDAL:	w.kind = WARP_TOROIDAL; break;
+	case KW_PLANAR:		w.kind = WARP_PLANAR; break;
+	default:
+		ev_unsupported(E, first->span, first->frame, "this kind of "
+			       "warp");
+	}
+	if (w.kind == WARP_TURBULENCE)
+		turbulence_warp(&c, &w);
+	else if (w.kind == WARP_REPEAT)
+		repeat_warp(&c, first, &w);
+	else
+		mapping_warp(&c, first->kw, &w);
+	if (!cur_done(&c))
+		cur_unexpected(&c, cur_peek(&c));
+	struct sc_warp *v = ARENA_ARRAY(E->perm, struct sc_warp,
+					pat->nwarps + 1);
+	if (pat->nwarps)
+		memcpy(v, pat->warps, pat->nwarps * sizeof *v);
+	v[pat->nwarps] = w;
+	pat->warps = v;
+	pat->nwarps++;
+	pat->xf = xf_identity();
 }
 
 /* uv_mapping: the rest of the block is evaluated at the surface's uv

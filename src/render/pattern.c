@@ -457,7 +457,7 @@ static cs_real value_at(const struct sc_pattern *pat, struct vec3 p)
 
 cs_real pattern_value(const struct sc_pattern *pat, struct vec3 p)
 {
-	return value_at(pat, warp_point(pat, p));
+	return value_at(pat, warp_point(pat, pattern_warps(pat, p)));
 }
 
 /* ------------------------------------------------------------- pigments */
@@ -520,8 +520,8 @@ struct rgbft pattern_pigment_on(const struct sc_pigment *pig, struct vec3 p,
 	if (pat->blend)
 		return pattern_blend_pigment(pig, p, s);
 	if (pat->kind == PAT_IMAGE_MAP)
-		return pattern_image_colour(pat->image,
-					    pattern_space_point(pat, p, s));
+		return pattern_image_colour(pat->image, warp_point(pat,
+			pattern_warps(pat, pattern_space_point(pat, p, s))));
 	cs_real v = pattern_value(pat, pattern_space_point(pat, p, s));
 	if (sc_pattern_is_list(pat->kind)) {
 		/* compared, not cast: a NaN point picks entry 0 */
@@ -589,7 +589,7 @@ static struct vec3 pattern_bump(const struct sc_normal *nrm, struct vec3 p)
 {
 	const struct sc_pattern *pat = &nrm->pattern;
 	cs_real amount = nrm->amount * nrm->bump_size;
-	struct vec3 q = warp_point(pat, p);
+	struct vec3 q = warp_point(pat, pattern_warps(pat, p));
 
 	switch (pat->kind) {
 	case PAT_BUMPS:		return v3_scale(noise_dnoise(q), amount);
@@ -639,15 +639,19 @@ struct vec3 pattern_perturb_normal_on(const struct sc_normal *nrm,
 	if (pat->kind == PAT_COSINE_WAVES) {
 		out = cosine_normal(nrm, pp, n);
 	} else {
-		/* as POV-Ray: perturb the unit normal in pattern space */
-		struct xform to_pattern = xf_inverse(pat->xf);
+		/* as POV-Ray: perturb the unit normal in pattern space (its
+		 * Warp_Normal: through the transforms, not the warps) */
+		struct xform to_world = pat->xf;
+		for (size_t i = pat->nwarps; i-- > 0;)
+			to_world = xf_then(pat->warps[i].inner, to_world);
+		struct xform to_pattern = xf_inverse(to_world);
 		struct vec3 np = v3_normalize(xf_normal(&to_pattern, n));
 		if (pat->kind == PAT_IMAGE_MAP)
 			np = pattern_image_bump(pat->image, nrm->amount *
 						nrm->bump_size, pp, np);
 		else
 			np = v3_add(np, pattern_bump(nrm, pp));
-		out = xf_normal(&pat->xf, np);
+		out = xf_normal(&to_world, np);
 	}
 	return is_usable(out) ? v3_normalize(out) : n;
 }

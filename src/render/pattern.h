@@ -36,6 +36,10 @@ struct vec3 pattern_space_point(const struct sc_pattern *pat, struct vec3 p,
  * colour map absorbs by holding its end colours. */
 cs_real pattern_value(const struct sc_pattern *pat, struct vec3 p);
 
+/* Pattern-space point p through pat's warp { } blocks (pattern_warp.c),
+ * the last written first; p itself when it has none. */
+struct vec3 pattern_warps(const struct sc_pattern *pat, struct vec3 p);
+
 /* The colour pat's colour_map gives value, or POV-Ray's default map for
  * the pattern kind when it has none (black to white for most). */
 struct rgbft pattern_map_colour(const struct sc_pattern *pat, cs_real value);

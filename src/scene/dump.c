@@ -127,6 +127,25 @@ static const char *wave_name(int w)
 	return w >= 0 && w < 6 ? names[w] : "?";
 }
 
+static void dump_warp(struct out *o, const struct sc_warp *w)
+{
+	static const char *const names[] = { "turbulence", "repeat",
+		"cylindrical", "spherical", "toroidal", "planar" };
+	if (!xf_is_identity(&w->inner))
+		xform_line(o, "warp_inner", &w->inner);
+	if (w->kind == WARP_TURBULENCE)
+		line(o, "warp turbulence %s octaves %d omega %s lambda %s",
+		     v3s(w->turbulence), w->octaves, f1(w->omega),
+		     f1(w->lambda));
+	else if (w->kind == WARP_REPEAT)
+		line(o, "warp repeat axis %d width %s offset %s flip %s",
+		     w->axis, f1(w->width), v3s(w->offset), v3s(w->flip));
+	else
+		line(o, "warp %s orientation %s dist_exp %s major_radius %s",
+		     names[w->kind], v3s(w->orientation), f1(w->dist_exp),
+		     f1(w->major_radius));
+}
+
 static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 {
 	struct sc_pattern d = sc_pattern_default(p->kind);
@@ -178,6 +197,10 @@ static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 	if (buf.len)
 		line(o, "modifiers%s", strbuf_str(&buf));
 	strbuf_fini(&buf);
+	for (size_t i = 0; i < p->nwarps; i++)
+		dump_warp(o, &p->warps[i]);
+	if (p->uv_mapping)
+		line(o, "uv_mapping");
 	if (!xf_is_identity(&p->xf))
 		xform_line(o, "xf", &p->xf);
 	for (size_t i = 0; i < p->nmap; i++)

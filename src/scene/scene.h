@@ -117,6 +117,31 @@ struct sc_cosine_wave {		/* height = amplitude*cos(k.p + phase) */
 
 struct fn_program;
 
+/* A warp { } of a pattern (render/pattern_warp.c), in the order written;
+ * the transforms written before it, since the warp before, are its inner
+ * transform (the pattern's xf holds those after the last warp). */
+enum sc_warp_kind {
+	WARP_TURBULENCE, WARP_REPEAT, WARP_CYLINDRICAL, WARP_SPHERICAL,
+	WARP_TOROIDAL, WARP_PLANAR,
+};
+
+struct sc_warp {
+	enum sc_warp_kind kind;
+	struct xform inner;
+	struct vec3 turbulence;		/* turbulence: amount, octaves... */
+	int octaves;
+	cs_real omega, lambda;
+	/* repeat: the axis (0, 1, 2) and width, the offset per block and
+	 * -1 where flip mirrors a coordinate (1 elsewhere) */
+	int axis;
+	cs_real width;
+	struct vec3 offset, flip;
+	/* mapping warps: the axis orientation (unit), dist_exp, and the
+	 * toroidal warp's major_radius */
+	struct vec3 orientation;
+	cs_real dist_exp, major_radius;
+};
+
 struct sc_pattern {
 	enum sc_pattern_kind kind;
 	const struct fn_program *fn;	/* PAT_FUNCTION (scene/fn.h) */
@@ -172,6 +197,8 @@ struct sc_pattern {
 	 * UVCoord of each shape, render/pattern_uv.c); uv_sealed: its block
 	 * has ended, and later transforms leave it alone */
 	bool uv_mapping, uv_sealed;
+	const struct sc_warp *warps;	/* warp { }s but a leading turbulence */
+	size_t nwarps;
 };
 
 struct sc_pigment {

@@ -1,1 +1,0 @@
-plane { y, 0 pigment { bozo warp { repeat x } } }
