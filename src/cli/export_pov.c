@@ -706,6 +706,23 @@ static void write_pigment_pattern(struct pov *p, const struct sc_pattern *pat)
 		line(p, "spiral1 %d", pat->arms);
 	} else if (pat->kind == PAT_MANDEL) {
 		line(p, "mandel %d", pat->max_iterations);
+	} else if (pat->kind == PAT_SLOPE) {
+		indent(p);
+		put(p, "slope { ");
+		put_vec(p, pat->slope_direction);
+		put(p, ", ");
+		put_num(p, pat->slope_lo);
+		put(p, ", ");
+		put_num(p, pat->slope_hi);
+		if (v3_length(pat->altitude) > 0) {
+			put(p, " altitude ");
+			put_vec(p, pat->altitude);
+			put(p, ", ");
+			put_num(p, pat->altitude_lo);
+			put(p, ", ");
+			put_num(p, pat->altitude_hi);
+		}
+		put(p, " }\n");
 	} else if (pat->kind == PAT_FUNCTION) {
 		char *s = fn_text(pat->fn);
 		indent(p);

@@ -154,9 +154,11 @@ const struct sch_block sch_patterns = {
 const struct sch_param *ev_pattern_keyword(const struct item *it)
 {
 	/* pigment_pattern { PIGMENT }: the one pattern written as a block */
-	if (it->kind == IT_BLOCK && it->kw == KW_PIGMENT_PATTERN)
+	/* and slope { ... }, its new form */
+	if (it->kind == IT_BLOCK && (it->kw == KW_PIGMENT_PATTERN ||
+				     it->kw == KW_SLOPE))
 		for (size_t i = 0; i < sch_patterns.nparams; i++)
-			if (sch_patterns.params[i].kw == KW_PIGMENT_PATTERN)
+			if (sch_patterns.params[i].kw == it->kw)
 				return &sch_patterns.params[i];
 	return it->kind == IT_KEYWORD ? sch_find(&sch_patterns, it) : NULL;
 }
@@ -179,6 +181,48 @@ static void list_colours(struct cursor *c, struct sc_pattern *pat)
 			break;
 		pat->list[i] = cur_colour(c, "colour expected");
 	}
+}
+
+/* V [, LO, HI] of slope's direction or altitude; LO, HI default 0, 1 */
+static struct vec3 slope_vector(struct cursor *c, cs_real *lo, cs_real *hi,
+				const char *what)
+{
+	struct vec3 v = cur_vector(c, what);
+	*lo = 0, *hi = 1;
+	if (cur_at_float(c)) {
+		*lo = cur_float(c, "the low value expected");
+		*hi = cur_float(c, "the high value expected");
+	}
+	return v;
+}
+
+/* slope <D> (the old form) or slope { <D> [, LO, HI] [altitude <A>
+ * [, LO, HI]] } */
+static void slope_arguments(struct cursor *pc, struct sc_pattern *pat)
+{
+	const struct item *it = &pc->l->v[pc->i - 1];
+	pat->altitude = v3(0, 0, 0);
+	pat->altitude_lo = 0, pat->altitude_hi = 1;
+	if (it->kind != IT_BLOCK) {
+		pat->slope_direction = cur_vector(pc, "slope: a direction "
+						  "expected");
+		pat->slope_lo = 0, pat->slope_hi = 1;
+		return;
+	}
+	struct cursor c;
+	cur_init(&c, pc->E, it, "slope");
+	pat->slope_direction = slope_vector(&c, &pat->slope_lo,
+					    &pat->slope_hi,
+					    "slope: a direction expected");
+	const struct item *a = cur_peek(&c);
+	if (a && a->kind == IT_KEYWORD && a->kw == KW_ALTITUDE) {
+		c.i++;
+		pat->altitude = slope_vector(&c, &pat->altitude_lo,
+					     &pat->altitude_hi, "altitude: a "
+					     "direction expected");
+	}
+	if (!cur_done(&c))
+		cur_unexpected(&c, cur_peek(&c));
 }
 
 void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
@@ -217,6 +261,8 @@ void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
 	if (k == PAT_PIGMENT_PATTERN)
 		pat->pigment_pattern = ev_pigment(c->E, &c->l->v[c->i - 1],
 						  NULL);
+	if (k == PAT_SLOPE)
+		slope_arguments(c, pat);
 	if (k == PAT_SPIRAL1) {
 		/* POV-Ray's default wave for the spirals */
 		pat->wave_type = WAVE_TRIANGLE;

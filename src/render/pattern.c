@@ -460,6 +460,16 @@ cs_real pattern_value(const struct sc_pattern *pat, struct vec3 p)
 	return value_at(pat, warp_point(pat, pattern_warps(pat, p)));
 }
 
+cs_real pattern_value_on(const struct sc_pattern *pat, struct vec3 p,
+			 const struct pattern_surface *s)
+{
+	const struct pattern_kind *k = pattern_kind_of(pat->kind);
+	if (!k->on_surface)
+		return pattern_value(pat, p);
+	struct vec3 q = warp_point(pat, pattern_warps(pat, p));
+	return apply_wave(pat, s ? k->on_surface(pat, q, s) : 0);
+}
+
 /* ------------------------------------------------------------- pigments */
 
 static struct rgbft lerp_colour(struct rgbft a, struct rgbft b, cs_real t)
@@ -522,7 +532,7 @@ struct rgbft pattern_pigment_on(const struct sc_pigment *pig, struct vec3 p,
 	if (pat->kind == PAT_IMAGE_MAP)
 		return pattern_image_colour(pat->image, warp_point(pat,
 			pattern_warps(pat, pattern_space_point(pat, p, s))));
-	cs_real v = pattern_value(pat, pattern_space_point(pat, p, s));
+	cs_real v = pattern_value_on(pat, pattern_space_point(pat, p, s), s);
 	if (sc_pattern_is_list(pat->kind)) {
 		/* compared, not cast: a NaN point picks entry 0 */
 		int i = v >= 2 && pat->kind == PAT_HEXAGON ? 2 : v >= 1 ? 1 : 0;

@@ -35,6 +35,10 @@ struct vec3 pattern_space_point(const struct sc_pattern *pat, struct vec3 p,
  * (granite, waves with frequency 0) may stray a little outside, which the
  * colour map absorbs by holding its end colours. */
 cs_real pattern_value(const struct sc_pattern *pat, struct vec3 p);
+/* The same on surface s (may be NULL), for the patterns that read the
+ * surface's normal or the ray (slope, aoi). */
+cs_real pattern_value_on(const struct sc_pattern *pat, struct vec3 p,
+			 const struct pattern_surface *s);
 
 /* Pattern-space point p through pat's warp { } blocks (pattern_warp.c),
  * the last written first; p itself when it has none. */

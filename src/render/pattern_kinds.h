@@ -14,8 +14,14 @@
 #include "base/vec.h"
 #include "scene/scene.h"
 
+struct pattern_surface;
+
 struct pattern_kind {
 	cs_real (*value)(const struct sc_pattern *pat, struct vec3 p);
+	/* for patterns of the surface (slope, aoi): the value at p on s,
+	 * which value (off a surface) does not know; NULL: value's */
+	cs_real (*on_surface)(const struct sc_pattern *pat, struct vec3 p,
+			      const struct pattern_surface *s);
 	/* the colour map without a colour_map; NULL: black to white */
 	const struct sc_map_entry *map;
 	size_t nmap;

@@ -48,7 +48,7 @@ static void blend_at(const struct sc_pattern *pat, struct vec3 p,
 		     const struct pattern_surface *s, size_t *lo, size_t *hi,
 		     cs_real *w_hi)
 {
-	cs_real v = pattern_value(pat, pattern_space_point(pat, p, s));
+	cs_real v = pattern_value_on(pat, pattern_space_point(pat, p, s), s);
 	if (pat->blend_list) {
 		/* compared, not cast: a NaN point picks entry 0 */
 		size_t i = v >= 2 && pat->nblend > 2 ? 2 : v >= 1 ? 1 : 0;

@@ -65,7 +65,9 @@ enum {
 	K(PIGMENT_PATTERN, pigment_pattern, "Pigment Pattern", 0) \
 	I(FUNCTION, function, 0) \
 	I(IMAGE_MAP, image_map, 0) \
-	I(IMAGE_PATTERN, image_pattern, 0)
+	I(IMAGE_PATTERN, image_pattern, 0) \
+	K(SLOPE, slope, "Slope", 0) \
+	K(AOI, aoi, "Aoi", SC_PATF_WORD)
 
 /* What every stage may ask of a pattern kind. */
 struct sc_pattern_info {

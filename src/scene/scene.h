@@ -197,6 +197,10 @@ struct sc_pattern {
 	 * UVCoord of each shape, render/pattern_uv.c); uv_sealed: its block
 	 * has ended, and later transforms leave it alone */
 	bool uv_mapping, uv_sealed;
+	/* slope: the direction (its length the weight) and the slopes that
+	 * map to 0 and 1; altitude: the same for the height along it */
+	struct vec3 slope_direction, altitude;
+	cs_real slope_lo, slope_hi, altitude_lo, altitude_hi;
 	const struct sc_warp *warps;	/* warp { }s but a leading turbulence */
 	size_t nwarps;
 };
