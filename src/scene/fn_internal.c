@@ -295,6 +295,66 @@ static double f_witch_of_agnesi(const double *a)
 	return field(a, -(P(1) * (Y - 1) + (X * X + Z * Z) * Y));
 }
 
+/* ------------------------------------------------------------- fractals */
+
+/* The noise in [-1, 1] at p (POV-Ray's 2 Noise - 1). */
+static double signed_noise(const double p[3])
+{
+	return 2 * fn_noise_at(p) - 1;
+}
+
+/* f_ridged_mf(x, y, z, H, lacunarity, octaves, offset, gain, generator):
+ * Musgrave's ridged multifractal (Texturing and Modeling, 2nd ed., ch.
+ * 14), as POV-Ray's internal(59) builds it: each octave's ridge
+ * (offset - |noise|)^2, weighted by the one before times gain (held in
+ * [0, 1]) and by lacunarity^(-i H).  cscene's noise, not POV-Ray's. */
+static double f_ridged_mf(const double *a)
+{
+	double p[3] = { X, Y, Z }, h = P(0), lacunarity = P(1);
+	double offset = P(3), gain = P(4);
+	double signal = offset - fabs(signed_noise(p));
+	signal *= signal;
+	double result = signal;
+	for (int i = 1; i < P(2) && i < 64; i++) {
+		for (int k = 0; k < 3; k++)
+			p[k] *= lacunarity;
+		double weight = fmin(1.0, fmax(0.0, signal * gain));
+		signal = offset - fabs(signed_noise(p));
+		signal *= signal * weight;
+		result += signal * pow(lacunarity, -i * h);
+	}
+	return result;
+}
+
+/* f_hetero_mf(x, y, z, H, lacunarity, octaves, offset, T, generator):
+ * Musgrave's hetero terrain (the same chapter), POV-Ray's internal(29):
+ * each octave (noise + offset) lacunarity^(-i H) scaled by the sum so
+ * far, the fraction of octaves left over added in part.  cscene's
+ * noise. */
+static double f_hetero_mf(const double *a)
+{
+	double p[3] = { X, Y, Z }, h = P(0), lacunarity = P(1);
+	double octaves = fmin(P(2), 64), offset = P(3);
+	double result = offset + signed_noise(p);
+	int i = 1;
+	for (; i < octaves; i++) {
+		for (int k = 0; k < 3; k++)
+			p[k] *= lacunarity;
+		double increment = (signed_noise(p) + offset) *
+				   pow(lacunarity, -i * h);
+		result += increment * result;
+	}
+	double remainder = octaves - floor(octaves);
+	if (remainder > 0) {
+		for (int k = 0; k < 3; k++)
+			p[k] *= lacunarity;
+		double increment = (signed_noise(p) + offset) *
+				   pow(lacunarity, -i * h);
+		result += remainder * increment * result;
+	}
+	return result;
+}
+
 /* ---------------------------------------------------------------- table */
 
 #define ROW(name, n, fn) { #name, n, fn }
@@ -315,7 +375,7 @@ static const struct fn_internal internals[] = {
 	NONE(f_folium_surface_2d, 9), ROW(f_glob, 4, f_glob),
 	ROW(f_heart, 4, f_heart), NONE(f_helical_torus, 13),
 	NONE(f_helix1, 10), NONE(f_helix2, 10), NONE(f_hex_x, 4),
-	NONE(f_hex_y, 4), NONE(f_hetero_mf, 9),
+	NONE(f_hex_y, 4), ROW(f_hetero_mf, 9, f_hetero_mf),
 	ROW(f_hunt_surface, 4, f_hunt_surface),
 	ROW(f_hyperbolic_torus, 6, f_hyperbolic_torus),
 	NONE(f_isect_ellipsoids, 7),
@@ -337,7 +397,7 @@ static const struct fn_internal internals[] = {
 	ROW(f_quartic_paraboloid, 4, f_quartic_paraboloid),
 	ROW(f_quartic_saddle, 4, f_quartic_saddle),
 	ROW(f_quartic_cylinder, 6, f_quartic_cylinder), ROW(f_r, 3, f_r),
-	NONE(f_ridge, 9), NONE(f_ridged_mf, 9), ROW(f_rounded_box, 7, f_rounded_box),
+	NONE(f_ridge, 9), ROW(f_ridged_mf, 9, f_ridged_mf), ROW(f_rounded_box, 7, f_rounded_box),
 	ROW(f_sphere, 4, f_sphere), NONE(f_spikes, 8), NONE(f_spikes_2d, 7),
 	NONE(f_spiral, 9), ROW(f_steiners_roman, 4, f_steiners_roman),
 	ROW(f_strophoid, 7, f_strophoid), NONE(f_strophoid_2d, 10),
