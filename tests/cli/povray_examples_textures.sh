@@ -49,6 +49,7 @@ incdemo/woods/wood_5.pov		0.016
 incdemo/woods/woods1.pov		0.029
 incdemo/stones/benediti.pov		0.017
 incdemo/stones/pinkmarb.pov		0.009
+textures/patterns/slopemt_36.pov	0.026
 "
 
 # scenes that render but differ, and why
@@ -72,13 +73,15 @@ incdemo/stones/stones1.pov		noise: granite, and layers lit by the top layer's fi
 incdemo/texture1.pov			noise, and layers lit by the top layer's finish
 templates/Basic_Scenes/Squared_plane_XY_2D.pov	layers lit by the top layer's finish
 advanced/diffract.pov			irid: a thin film's rings differ from POV-Ray's (mae 0.094)
+textures/patterns/slopemt_37.pov	noise: the water's bumps, and the slope bands' edges (mae 0.044)
+textures/pigments/warp1.pov		noise: the turbulence warps' noise is cscene's (mae 0.099)
+textures/pigments/warp2.pov		noise: wood's turbulence (mae 0.070); the repeat warps match
 "
 
 # scenes cscene does not read yet: the feature they lack
 FAIL="
 textures/patterns/densfile.pov		density_file
 textures/patterns/fractals1.pov		magnet, julia, interior, exterior
-textures/patterns/slopemt_36.pov	slope pattern
 textures/patterns/spiral2.pov		spiral2
 textures/patterns/tiling.pov		tiling
 textures/pigments/blkhole.pov		function
