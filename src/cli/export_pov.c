@@ -458,40 +458,12 @@ static void write_camera(struct pov *p)
 
 /* ------------------------------------------------------------- patterns */
 
-static bool is_list_pattern(enum sc_pattern_kind k)
-{
-	return k == PAT_CHECKER || k == PAT_HEXAGON || k == PAT_BRICK;
-}
-
-/* POV-Ray's name of a pattern written as one word. */
+/* POV-Ray's name of a pattern written as one word; NULL for those
+ * written with arguments or blocks. */
 static const char *pattern_word(enum sc_pattern_kind k)
 {
-	switch (k) {
-	case PAT_CHECKER:	return "checker";
-	case PAT_HEXAGON:	return "hexagon";
-	case PAT_BRICK:		return "brick";
-	case PAT_RADIAL:	return "radial";
-	case PAT_ONION:		return "onion";
-	case PAT_LEOPARD:	return "leopard";
-	case PAT_MARBLE:	return "marble";
-	case PAT_WOOD:		return "wood";
-	case PAT_AGATE:		return "agate";
-	case PAT_BOZO:		return "bozo";
-	case PAT_GRANITE:	return "granite";
-	case PAT_SPOTTED:	return "spotted";
-	case PAT_WAVES:		return "waves";
-	case PAT_RIPPLES:	return "ripples";
-	case PAT_BUMPS:		return "bumps";
-	case PAT_DENTS:		return "dents";
-	case PAT_WRINKLES:	return "wrinkles";
-	case PAT_CRACKLE:	return "crackle";
-	case PAT_PLANAR:	return "planar";
-	case PAT_SPHERICAL:	return "spherical";
-	case PAT_CYLINDRICAL:	return "cylindrical";
-	case PAT_BOXED:		return "boxed";
-	case PAT_QUILTED:	return "quilted";
-	default:		return NULL;	/* written with arguments */
-	}
+	const struct sc_pattern_info *info = sc_pattern_info(k);
+	return info->flags & SC_PATF_WORD ? info->name : NULL;
 }
 
 /* agate_turb, quilted's and crackle's parameters, which only their
@@ -538,15 +510,58 @@ static void write_waves(struct pov *p, const struct sc_pattern *pat)
 	}
 }
 
+static bool is_near_identity(const struct xform *x);
+
+static void write_warp(struct pov *p, const struct sc_warp *w)
+{
+	static const char *const names[] = { "turbulence", "repeat",
+		"cylindrical", "spherical", "toroidal", "planar" };
+	if (!is_near_identity(&w->inner))
+		line_matrix(p, &w->inner);
+	open_block(p, "warp");
+	if (w->kind == WARP_TURBULENCE) {
+		line_vec(p, "turbulence", w->turbulence);
+		line(p, "octaves %d", w->octaves);
+		line_num(p, "omega", w->omega);
+		line_num(p, "lambda", w->lambda);
+	} else if (w->kind == WARP_REPEAT) {
+		struct vec3 r = v3(w->axis == 0 ? w->width : 0,
+				   w->axis == 1 ? w->width : 0,
+				   w->axis == 2 ? w->width : 0);
+		line_vec(p, "repeat", r);
+		line_vec(p, "offset", w->offset);
+		line_vec(p, "flip", v3(w->flip.x < 0, w->flip.y < 0,
+				       w->flip.z < 0));
+	} else if (w->kind == WARP_PLANAR) {
+		indent(p);
+		put(p, "planar ");
+		put_vec(p, w->orientation);
+		put(p, ", ");
+		put_num(p, w->dist_exp);
+		put(p, "\n");
+	} else {
+		line(p, "%s", names[w->kind]);
+		line_vec(p, "orientation", w->orientation);
+		line_num(p, "dist_exp", w->dist_exp);
+		if (w->kind == WARP_TOROIDAL)
+			line_num(p, "major_radius", w->major_radius);
+	}
+	close_block(p);
+}
+
+/* The pattern's turbulence and its warps, each after the transforms
+ * written before it (the pattern's xf follows them). */
 static void write_turbulence(struct pov *p, const struct sc_pattern *pat)
 {
 	struct vec3 t = pat->turbulence;
-	if (t.x == 0 && t.y == 0 && t.z == 0)
-		return;
-	line_vec(p, "turbulence", t);
-	line(p, "octaves %d", pat->octaves);
-	line_num(p, "omega", pat->omega);
-	line_num(p, "lambda", pat->lambda);
+	if (t.x != 0 || t.y != 0 || t.z != 0) {
+		line_vec(p, "turbulence", t);
+		line(p, "octaves %d", pat->octaves);
+		line_num(p, "omega", pat->omega);
+		line_num(p, "lambda", pat->lambda);
+	}
+	for (size_t i = 0; i < pat->nwarps; i++)
+		write_warp(p, &pat->warps[i]);
 }
 
 static bool is_near_identity(const struct xform *x)
@@ -564,6 +579,9 @@ static bool is_near_identity(const struct xform *x)
 static void write_relative_xf(struct pov *p, const struct xform *from,
 			      const struct xform *enclosing)
 {
+	struct xform identity = xf_identity();
+	if (!enclosing)
+		enclosing = &identity;
 	struct xform rel = xf_then(*from, xf_inverse(*enclosing));
 	if (!is_near_identity(&rel))
 		line_matrix(p, &rel);
@@ -625,7 +643,7 @@ static void write_cosine_function(struct pov *p, const struct sc_pattern *pat,
 
 static void write_list_colours(struct pov *p, const struct sc_pattern *pat)
 {
-	int n = pat->kind == PAT_HEXAGON ? 3 : 2;
+	int n = sc_pattern_cells(pat->kind);
 	indent(p);
 	put(p, "%s", pattern_word(pat->kind));
 	for (int i = 0; i < n; i++) {
@@ -680,7 +698,7 @@ static void write_pigment_pattern(struct pov *p, const struct sc_pattern *pat)
 	if (pat->kind == PAT_IMAGE_MAP || pat->kind == PAT_IMAGE_PATTERN) {
 		write_image(p, pat->kind == PAT_IMAGE_MAP ? "image_map"
 			    : "image_pattern", pat->image, 0);
-	} else if (is_list_pattern(pat->kind)) {
+	} else if (sc_pattern_is_list(pat->kind)) {
 		write_list_colours(p, pat);
 	} else if (pat->kind == PAT_GRADIENT) {
 		line_vec(p, "gradient", pat->gradient);
@@ -688,6 +706,23 @@ static void write_pigment_pattern(struct pov *p, const struct sc_pattern *pat)
 		line(p, "spiral1 %d", pat->arms);
 	} else if (pat->kind == PAT_MANDEL) {
 		line(p, "mandel %d", pat->max_iterations);
+	} else if (pat->kind == PAT_SLOPE) {
+		indent(p);
+		put(p, "slope { ");
+		put_vec(p, pat->slope_direction);
+		put(p, ", ");
+		put_num(p, pat->slope_lo);
+		put(p, ", ");
+		put_num(p, pat->slope_hi);
+		if (v3_length(pat->altitude) > 0) {
+			put(p, " altitude ");
+			put_vec(p, pat->altitude);
+			put(p, ", ");
+			put_num(p, pat->altitude_lo);
+			put(p, ", ");
+			put_num(p, pat->altitude_hi);
+		}
+		put(p, " }\n");
 	} else if (pat->kind == PAT_FUNCTION) {
 		char *s = fn_text(pat->fn);
 		indent(p);
@@ -716,13 +751,16 @@ static void write_pigment(struct pov *p, const struct sc_pigment *pig,
 		return;
 	}
 	open_block(p, "pigment");
+	if (pat->uv_mapping)
+		line(p, "uv_mapping");
 	write_pigment_pattern(p, pat);
-	if (!is_list_pattern(pat->kind) && pat->kind != PAT_IMAGE_MAP) {
+	if (!sc_pattern_is_list(pat->kind) && pat->kind != PAT_IMAGE_MAP) {
 		write_colour_map(p, pat);
 		write_waves(p, pat);
 	}
 	write_turbulence(p, pat);
-	write_relative_xf(p, &pat->xf, tex_xf);
+	/* a uv_mapping pattern lives in the uv plane: no texture's moves */
+	write_relative_xf(p, &pat->xf, pat->uv_mapping ? NULL : tex_xf);
 	close_block(p);
 }
 
@@ -792,7 +830,7 @@ static void write_normal_pattern(struct pov *p, const struct sc_normal *n)
 	put(p, "\n");
 	write_brick_size(p, pat);
 	write_pattern_parameters(p, pat);
-	if (!is_list_pattern(pat->kind))
+	if (!sc_pattern_is_list(pat->kind))
 		write_waves(p, pat);
 	write_turbulence(p, pat);
 }
@@ -801,6 +839,8 @@ static void write_normal(struct pov *p, const struct sc_normal *n,
 			 const struct xform *tex_xf)
 {
 	open_block(p, "normal");
+	if (n->pattern.uv_mapping)
+		line(p, "uv_mapping");
 	if (n->pattern.kind == PAT_COSINE_WAVES)
 		write_cosine_normal(p, n);
 	else if (n->pattern.kind == PAT_IMAGE_MAP)
@@ -808,7 +848,8 @@ static void write_normal(struct pov *p, const struct sc_normal *n,
 			    n->amount * n->bump_size);
 	else
 		write_normal_pattern(p, n);
-	write_relative_xf(p, &n->pattern.xf, tex_xf);
+	write_relative_xf(p, &n->pattern.xf,
+			  n->pattern.uv_mapping ? NULL : tex_xf);
 	close_block(p);
 }
 
@@ -905,7 +946,7 @@ static void write_density(struct pov *p, const struct sc_pigment *d,
 		put(p, "\n");
 	} else {
 		write_pigment_pattern(p, pat);
-		if (!is_list_pattern(pat->kind))
+		if (!sc_pattern_is_list(pat->kind))
 			write_colour_map(p, pat);
 		write_turbulence(p, pat);
 		write_relative_xf(p, &pat->xf, enclosing);

@@ -134,45 +134,16 @@ const struct ev_colour_map *ev_colour_map(struct ev *E, const struct item *blk)
 
 /* ----------------------------------------------------------------- patterns */
 
-static bool is_list_pattern(enum sc_pattern_kind k)
-{
-	return k == PAT_CHECKER || k == PAT_HEXAGON || k == PAT_BRICK;
-}
-
-#define PATTERN(k, kind, section) { k, SCH_CUSTOM, SCH_NO_FIELD, \
-	.value = kind, .pov = section }
-
-/* The pattern keywords of pigments and normals; a row's value is its
- * kind, which set_pattern applies (the arguments are the kind's). */
+/* The pattern keywords of pigments and normals, the K rows of
+ * scene/pattern_list.h; a row's value is its kind, which set_pattern
+ * applies (the arguments are the kind's). */
 static const struct sch_param pattern_kind_rows[] = {
-	PATTERN(KW_CHECKER, PAT_CHECKER, "Checker"),
-	PATTERN(KW_HEXAGON, PAT_HEXAGON, "Hexagon"),
-	PATTERN(KW_BRICK, PAT_BRICK, "Brick"),
-	PATTERN(KW_GRADIENT, PAT_GRADIENT, "Gradient"),
-	PATTERN(KW_RADIAL, PAT_RADIAL, "Radial"),
-	PATTERN(KW_ONION, PAT_ONION, "Onion"),
-	PATTERN(KW_LEOPARD, PAT_LEOPARD, "Leopard"),
-	PATTERN(KW_MARBLE, PAT_MARBLE, "Marble"),
-	PATTERN(KW_WOOD, PAT_WOOD, "Wood"),
-	PATTERN(KW_AGATE, PAT_AGATE, "Agate"),
-	PATTERN(KW_BOZO, PAT_BOZO, "Bozo"),
-	PATTERN(KW_GRANITE, PAT_GRANITE, "Granite"),
-	PATTERN(KW_SPOTTED, PAT_SPOTTED, "Spotted"),
-	PATTERN(KW_WAVES, PAT_WAVES, "Waves"),
-	PATTERN(KW_RIPPLES, PAT_RIPPLES, "Ripples"),
-	PATTERN(KW_BUMPS, PAT_BUMPS, "Bumps"),
-	PATTERN(KW_DENTS, PAT_DENTS, "Dents"),
-	PATTERN(KW_WRINKLES, PAT_WRINKLES, "Wrinkles"),
-	PATTERN(KW_CRACKLE, PAT_CRACKLE, "Crackle"),
-	PATTERN(KW_PLANAR, PAT_PLANAR, "Planar"),
-	PATTERN(KW_SPHERICAL, PAT_SPHERICAL, "Spherical"),
-	PATTERN(KW_CYLINDRICAL, PAT_CYLINDRICAL, "Cylindrical"),
-	PATTERN(KW_BOXED, PAT_BOXED, "Boxed"),
-	PATTERN(KW_QUILTED, PAT_QUILTED, "Quilted"),
-	PATTERN(KW_SPIRAL1, PAT_SPIRAL1, "Spiral1"),
-	PATTERN(KW_MANDEL, PAT_MANDEL, "Mandel"),
-	PATTERN(KW_AVERAGE, PAT_AVERAGE, "Average"),
-	PATTERN(KW_PIGMENT_PATTERN, PAT_PIGMENT_PATTERN, "Pigment Pattern"),
+#define ROW_K(id, name, section, flags) { KW_##id, SCH_CUSTOM, SCH_NO_FIELD, \
+	.value = PAT_##id, .pov = section },
+#define ROW_I(id, name, flags)
+	SC_PATTERNS(ROW_K, ROW_I)
+#undef ROW_K
+#undef ROW_I
 };
 const struct sch_block sch_patterns = {
 	.name = "pattern", .kw = KW__COUNT, .parent = KW__COUNT,
@@ -183,9 +154,11 @@ const struct sch_block sch_patterns = {
 const struct sch_param *ev_pattern_keyword(const struct item *it)
 {
 	/* pigment_pattern { PIGMENT }: the one pattern written as a block */
-	if (it->kind == IT_BLOCK && it->kw == KW_PIGMENT_PATTERN)
+	/* and slope { ... }, its new form */
+	if (it->kind == IT_BLOCK && (it->kw == KW_PIGMENT_PATTERN ||
+				     it->kw == KW_SLOPE))
 		for (size_t i = 0; i < sch_patterns.nparams; i++)
-			if (sch_patterns.params[i].kw == KW_PIGMENT_PATTERN)
+			if (sch_patterns.params[i].kw == it->kw)
 				return &sch_patterns.params[i];
 	return it->kind == IT_KEYWORD ? sch_find(&sch_patterns, it) : NULL;
 }
@@ -196,7 +169,7 @@ static void list_colours(struct cursor *c, struct sc_pattern *pat)
 {
 	struct sc_pattern d = sc_pattern_default(pat->kind);
 	memcpy(pat->list, d.list, sizeof pat->list);
-	int n = pat->kind == PAT_HEXAGON ? 3 : 2;
+	int n = sc_pattern_cells(pat->kind);
 	for (int i = 0; i < n; i++) {
 		const struct item *it = cur_peek(c);
 		if (i == 0 && it && it->kind == IT_BLOCK && it->kw == KW_PIGMENT) {
@@ -210,6 +183,48 @@ static void list_colours(struct cursor *c, struct sc_pattern *pat)
 	}
 }
 
+/* V [, LO, HI] of slope's direction or altitude; LO, HI default 0, 1 */
+static struct vec3 slope_vector(struct cursor *c, cs_real *lo, cs_real *hi,
+				const char *what)
+{
+	struct vec3 v = cur_vector(c, what);
+	*lo = 0, *hi = 1;
+	if (cur_at_float(c)) {
+		*lo = cur_float(c, "the low value expected");
+		*hi = cur_float(c, "the high value expected");
+	}
+	return v;
+}
+
+/* slope <D> (the old form) or slope { <D> [, LO, HI] [altitude <A>
+ * [, LO, HI]] } */
+static void slope_arguments(struct cursor *pc, struct sc_pattern *pat)
+{
+	const struct item *it = &pc->l->v[pc->i - 1];
+	pat->altitude = v3(0, 0, 0);
+	pat->altitude_lo = 0, pat->altitude_hi = 1;
+	if (it->kind != IT_BLOCK) {
+		pat->slope_direction = cur_vector(pc, "slope: a direction "
+						  "expected");
+		pat->slope_lo = 0, pat->slope_hi = 1;
+		return;
+	}
+	struct cursor c;
+	cur_init(&c, pc->E, it, "slope");
+	pat->slope_direction = slope_vector(&c, &pat->slope_lo,
+					    &pat->slope_hi,
+					    "slope: a direction expected");
+	const struct item *a = cur_peek(&c);
+	if (a && a->kind == IT_KEYWORD && a->kw == KW_ALTITUDE) {
+		c.i++;
+		pat->altitude = slope_vector(&c, &pat->altitude_lo,
+					     &pat->altitude_hi, "altitude: a "
+					     "direction expected");
+	}
+	if (!cur_done(&c))
+		cur_unexpected(&c, cur_peek(&c));
+}
+
 void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
 		    enum sc_pattern_kind k, enum ev_blend_kind owner)
 {
@@ -220,9 +235,9 @@ void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
 	pat->blend = NULL;
 	pat->nblend = 0;
 	pat->blend_list = false;
-	if (k == PAT_MARBLE || k == PAT_WOOD)
+	if (sc_pattern_info(k)->flags & SC_PATF_TRIANGLE_WAVE)
 		pat->wave_type = WAVE_TRIANGLE;
-	if (is_list_pattern(k))
+	if (sc_pattern_is_list(k))
 		pat->frequency = 0;
 	if (k == PAT_BRICK && old != PAT_BRICK) {
 		pat->brick_size = d.brick_size;
@@ -246,14 +261,16 @@ void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
 	if (k == PAT_PIGMENT_PATTERN)
 		pat->pigment_pattern = ev_pigment(c->E, &c->l->v[c->i - 1],
 						  NULL);
+	if (k == PAT_SLOPE)
+		slope_arguments(c, pat);
 	if (k == PAT_SPIRAL1) {
 		/* POV-Ray's default wave for the spirals */
 		pat->wave_type = WAVE_TRIANGLE;
 		pat->arms = (int)cur_float(c, "the number of arms expected");
 	}
-	if (is_list_pattern(k) && owner == EV_BLEND_PIGMENT)
+	if (sc_pattern_is_list(k) && owner == EV_BLEND_PIGMENT)
 		list_colours(c, pat);
-	else if (is_list_pattern(k))
+	else if (sc_pattern_is_list(k))
 		ev_blend_list(c, pat, owner);
 }
 
@@ -331,7 +348,7 @@ static void cosine_waves(struct ev *E, const struct item *blk,
 static void set_colour_map(struct cursor *c, const struct item *it,
 			   struct sc_pattern *pat)
 {
-	if (pat->kind == PAT_SOLID || is_list_pattern(pat->kind))
+	if (pat->kind == PAT_SOLID || sc_pattern_is_list(pat->kind))
 		ev_error_item(c->E, it, "%s: a colour_map needs a pattern that "
 			      "is not a solid colour, checker, hexagon or brick",
 			      c->what);
@@ -423,37 +440,179 @@ static void noise_generator(struct cursor *c, const struct item *it,
 			      ((struct sc_pattern *)obj)->noise_generator);
 }
 
-/* warp { turbulence V [octaves N] [omega F] [lambda F] }: POV-Ray's
- * turbulence warp, which is the pattern's own turbulence when nothing has
- * moved the pattern before it and it has no turbulence yet (POV-Ray keeps
- * that as its first warp).  Other warps, and a turbulence warp elsewhere
- * in the chain, are reported as unsupported. */
+/* The leading warp { turbulence ... } POV-Ray keeps as the pattern's
+ * first warp: the pattern's own turbulence, when nothing has moved the
+ * pattern yet and it has no turbulence and no formula of its own that
+ * reads turbulence (marble, wood, agate). */
+static bool is_own_turbulence(const struct sc_pattern *pat,
+			      const struct item *first)
+{
+	return first->kw == KW_TURBULENCE && !pat->nwarps &&
+	       xf_is_identity(&pat->xf) &&
+	       !(sc_pattern_info(pat->kind)->flags & SC_PATF_OWN_TURBULENCE) &&
+	       pat->turbulence.x == 0 && pat->turbulence.y == 0 &&
+	       pat->turbulence.z == 0;
+}
+
+/* warp { turbulence V [octaves N] [omega F] [lambda F] } as the pattern's
+ * own turbulence */
+static void own_turbulence(struct cursor *c, struct sc_pattern *pat)
+{
+	for (const struct item *it; (it = cur_next(c));) {
+		bool ok = it->kind == IT_KEYWORD &&
+			  (it->kw == KW_TURBULENCE || it->kw == KW_OCTAVES ||
+			   it->kw == KW_OMEGA || it->kw == KW_LAMBDA);
+		if (!ok || !sch_apply(&sch_pattern, c, it, pat))
+			cur_unexpected(c, it);
+	}
+}
+
+static bool next_is(struct cursor *c, enum kw k)
+{
+	const struct item *it = cur_peek(c);
+	if (!it || it->kind != IT_KEYWORD || it->kw != k)
+		return false;
+	c->i++;
+	return true;
+}
+
+/* turbulence V [octaves N] [omega F] [lambda F] */
+static void turbulence_warp(struct cursor *c, struct sc_warp *w)
+{
+	w->turbulence = cur_vector(c, "turbulence: amount expected");
+	w->octaves = 6, w->omega = 0.5, w->lambda = 2;
+	for (;;)
+		if (next_is(c, KW_OCTAVES)) {
+			double n = cur_float(c, "octaves: a number expected");
+			w->octaves = n < 1 ? 1 : n > 10 ? 10 : (int)n;
+		} else if (next_is(c, KW_OMEGA)) {
+			w->omega = cur_float(c, "omega: a float expected");
+		} else if (next_is(c, KW_LAMBDA)) {
+			w->lambda = cur_float(c, "lambda: a float expected");
+		} else {
+			return;
+		}
+}
+
+/* repeat V [offset V] [flip V]: V along one axis */
+static void repeat_warp(struct cursor *c, const struct item *at,
+			struct sc_warp *w)
+{
+	struct vec3 r = cur_vector(c, "repeat: a vector along an axis "
+				   "expected");
+	int n = (r.x != 0) + (r.y != 0) + (r.z != 0);
+	if (n != 1)
+		ev_error_item(c->E, at, "repeat: the vector must lie along x, "
+			      "y or z");
+	w->axis = r.x != 0 ? 0 : r.y != 0 ? 1 : 2;
+	w->width = fabs(v3_get(r, w->axis));
+	w->flip = v3(1, 1, 1);
+	for (;;)
+		if (next_is(c, KW_OFFSET)) {
+			w->offset = cur_vector(c, "offset: a vector expected");
+		} else if (next_is(c, KW_FLIP)) {
+			struct vec3 f = cur_vector(c, "flip: a vector expected");
+			w->flip = v3(f.x != 0 ? -1 : 1, f.y != 0 ? -1 : 1,
+				     f.z != 0 ? -1 : 1);
+		} else {
+			return;
+		}
+}
+
+/* cylindrical, spherical, toroidal: [orientation V] [dist_exp F]
+ * [major_radius F]; planar: [V [, F]] */
+static void mapping_warp(struct cursor *c, enum kw k, struct sc_warp *w)
+{
+	w->orientation = v3(0, 0, 1);
+	w->major_radius = 1;
+	if (k == KW_PLANAR) {
+		const struct item *it = cur_peek(c);
+		if (it && it->kind == IT_VALUE && it->val.type == VT_VECTOR) {
+			w->orientation = v3_normalize(cur_vector(c, "planar: "
+						      "orientation expected"));
+			w->dist_exp = cur_opt_float(c, 0);
+		}
+		return;
+	}
+	for (;;)
+		if (next_is(c, KW_ORIENTATION))
+			w->orientation = v3_normalize(cur_vector(c,
+					"orientation: a vector expected"));
+		else if (next_is(c, KW_DIST_EXP))
+			w->dist_exp = cur_float(c, "dist_exp: a float expected");
+		else if (k == KW_TOROIDAL && next_is(c, KW_MAJOR_RADIUS))
+			w->major_radius = cur_float(c, "major_radius: a float "
+						    "expected");
+		else
+			return;
+}
+
+/* warp { KIND ... }: POV-Ray's warps, kept in the order written with the
+ * transforms written before each (sc_warp.inner); the pattern's xf then
+ * holds only those after the last (render/pattern_warp.c). */
 static void warp_block(struct cursor *pc, const struct item *blk, void *obj)
 {
 	struct sc_pattern *pat = obj;
 	struct ev *E = pc->E;
 	struct cursor c;
 	cur_init(&c, E, blk, "warp");
-	const struct item *first = cur_peek(&c);
-	if (!first || first->kind != IT_KEYWORD || first->kw != KW_TURBULENCE)
-		ev_unsupported(E, blk->span, blk->frame, first &&
-			       first->kind == IT_KEYWORD ? "this kind of warp"
-			       : "a warp without a kind");
-	bool own = pat->kind == PAT_MARBLE || pat->kind == PAT_WOOD ||
-		   pat->kind == PAT_AGATE;
-	if (!xf_is_identity(&pat->xf) || own ||
-	    pat->turbulence.x != 0 || pat->turbulence.y != 0 ||
-	    pat->turbulence.z != 0)
-		ev_unsupported(E, blk->span, blk->frame, "a turbulence warp "
-			       "after a transform, after turbulence or in "
-			       "marble, wood or agate");
-	for (const struct item *it; (it = cur_next(&c));) {
-		bool ok = it->kind == IT_KEYWORD &&
-			  (it->kw == KW_TURBULENCE || it->kw == KW_OCTAVES ||
-			   it->kw == KW_OMEGA || it->kw == KW_LAMBDA);
-		if (!ok || !sch_apply(&sch_pattern, &c, it, pat))
-			cur_unexpected(&c, it);
+	const struct item *first = cur_next(&c);
+	if (!first || first->kind != IT_KEYWORD)
+		ev_unsupported(E, blk->span, blk->frame, "a warp without a "
+			       "kind");
+	if (is_own_turbulence(pat, first)) {
+		c.i--;
+		own_turbulence(&c, pat);
+		return;
 	}
+	struct sc_warp w;
+	memset(&w, 0, sizeof w);
+	w.inner = pat->xf;
+	switch (first->kw) {
+	case KW_TURBULENCE:	w.kind = WARP_TURBULENCE; break;
+	case KW_REPEAT:		w.kind = WARP_REPEAT; break;
+	case KW_CYLINDRICAL:	w.kind = WARP_CYLINDRICAL; break;
+	case KW_SPHERICAL:	w.kind = WARP_SPHERICAL; break;
+	case KW_TOROIDAL:	w.kind = WARP_TOROIDAL; break;
+	case KW_PLANAR:		w.kind = WARP_PLANAR; break;
+	default:
+		ev_unsupported(E, first->span, first->frame, "this kind of "
+			       "warp");
+	}
+	if (w.kind == WARP_TURBULENCE)
+		turbulence_warp(&c, &w);
+	else if (w.kind == WARP_REPEAT)
+		repeat_warp(&c, first, &w);
+	else
+		mapping_warp(&c, first->kw, &w);
+	if (!cur_done(&c))
+		cur_unexpected(&c, cur_peek(&c));
+	struct sc_warp *v = ARENA_ARRAY(E->perm, struct sc_warp,
+					pat->nwarps + 1);
+	if (pat->nwarps)
+		memcpy(v, pat->warps, pat->nwarps * sizeof *v);
+	v[pat->nwarps] = w;
+	pat->warps = v;
+	pat->nwarps++;
+	pat->xf = xf_identity();
+}
+
+/* uv_mapping: the rest of the block is evaluated at the surface's uv
+ * coordinates <u, v, 0>, as POV-Ray's UV_MAP_PATTERN evaluates the
+ * pigment that follows it; transforms before it are dropped, as they
+ * belong to the outer pattern POV-Ray makes. */
+static void uv_mapping(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)c, (void)it;
+	struct sc_pattern *pat = obj;
+	pat->uv_mapping = true;
+	pat->xf = xf_identity();
+}
+
+void ev_seal_uv(struct sc_pattern *pat)
+{
+	if (pat->uv_mapping)
+		pat->uv_sealed = true;
 }
 
 #define PAT(field) offsetof(struct sc_pattern, field)
@@ -484,6 +643,8 @@ static const struct sch_param pattern_rows[] = {
 	  .dflt = "1", .pov = "Agate" },
 	{ KW_WARP, SCH_BLOCK, SCH_NO_FIELD, .after = warp_block,
 	  .pov = "Warps" },
+	{ KW_UV_MAPPING, SCH_CUSTOM, SCH_NO_FIELD, .after = uv_mapping,
+	  .pov = "UV Mapping" },
 	{ KW_NOISE_GENERATOR, SCH_INT, PAT(noise_generator),
 	  .after = noise_generator, .dflt = "2", .pov = "Noise Generators" },
 	{ KW_CONTROL0, SCH_FLOAT, PAT(control0), .before = need_quilted,
@@ -650,6 +811,7 @@ struct sc_pigment *ev_pigment_body(struct cursor *c,
 	struct sc_pigment *p = arena_memdup(E->perm, src, sizeof *p);
 	for (const struct item *it; (it = cur_next(c));)
 		pigment_item(c, it, p);
+	ev_seal_uv(&p->pattern);
 	return p;
 }
 
@@ -787,6 +949,7 @@ static struct sc_normal *normal_body(struct cursor *c,
 	struct normal_read r = { n, has_pattern };
 	for (const struct item *it; (it = cur_next(c));)
 		normal_item(c, it, &r);
+	ev_seal_uv(&n->pattern);
 	if (!r.has_pattern && !need_pattern)
 		n->pattern.kind = PAT_SOLID;
 	else if (!r.has_pattern)
@@ -1046,7 +1209,7 @@ bool ev_texture_is_opaque(const struct sc_texture *t)
 		return false;
 	if (pat->kind == PAT_IMAGE_MAP)
 		return false;	/* alpha, filter, transmit or once */
-	if (is_list_pattern(pat->kind)) {
+	if (sc_pattern_is_list(pat->kind)) {
 		for (int i = 0; i < 3; i++)
 			if (!opaque(pat->list[i]))
 				return false;
@@ -1128,9 +1291,34 @@ struct sc_texture *ev_texture_body(struct cursor *c,
 	if (!src)
 		src = base ? base : E->default_texture;
 	struct sc_texture *t = arena_memdup(E->perm, src, sizeof *t);
+	bool uv = false;
 	for (const struct item *it; (it = cur_next(c));)
-		texture_item(c, it, &t);
-	return t;
+		if (it->kind == IT_KEYWORD && it->kw == KW_UV_MAPPING)
+			uv = true;
+		else
+			texture_item(c, it, &t);
+	return uv ? ev_texture_uv(E, t) : t;
+}
+
+/* t with its pigment and normal evaluated at the uv coordinates, as
+ * texture { uv_mapping ... } and an object's uv_mapping make it; in
+ * perm, t's parts unchanged. */
+struct sc_texture *ev_texture_uv(struct ev *E, const struct sc_texture *t)
+{
+	struct sc_texture *out = arena_memdup(E->perm, t, sizeof *out);
+	if (t->pigment && t->pigment->pattern.kind != PAT_SOLID) {
+		struct sc_pigment *p = arena_memdup(E->perm, t->pigment,
+						    sizeof *p);
+		p->pattern.uv_mapping = p->pattern.uv_sealed = true;
+		out->pigment = p;
+	}
+	if (t->normal && t->normal->pattern.kind != PAT_SOLID) {
+		struct sc_normal *n = arena_memdup(E->perm, t->normal,
+						   sizeof *n);
+		n->pattern.uv_mapping = n->pattern.uv_sealed = true;
+		out->normal = n;
+	}
+	return out;
 }
 
 struct sc_texture *ev_texture(struct ev *E, const struct item *blk,

@@ -117,16 +117,7 @@ static const char *on_off(bool b)
 
 static const char *pattern_name(enum sc_pattern_kind k)
 {
-	static const char *const names[] = {
-		"solid", "checker", "hexagon", "brick", "gradient", "radial",
-		"onion", "leopard", "marble", "wood", "agate", "bozo", "granite",
-		"spotted", "waves", "ripples", "bumps", "dents", "wrinkles",
-		"cosine_waves", "crackle", "planar", "spherical", "quilted",
-		"spiral1", "mandel", "average",
-		"pigment_pattern", "function", "image_map", "image_pattern",
-		"cylindrical", "boxed",
-	};
-	return (size_t)k < sizeof names / sizeof names[0] ? names[k] : "?";
+	return sc_pattern_info(k)->name;
 }
 
 static const char *wave_name(int w)
@@ -134,6 +125,25 @@ static const char *wave_name(int w)
 	static const char *const names[] = { "ramp_wave", "sine_wave",
 		"triangle_wave", "scallop_wave", "cubic_wave", "poly_wave" };
 	return w >= 0 && w < 6 ? names[w] : "?";
+}
+
+static void dump_warp(struct out *o, const struct sc_warp *w)
+{
+	static const char *const names[] = { "turbulence", "repeat",
+		"cylindrical", "spherical", "toroidal", "planar" };
+	if (!xf_is_identity(&w->inner))
+		xform_line(o, "warp_inner", &w->inner);
+	if (w->kind == WARP_TURBULENCE)
+		line(o, "warp turbulence %s octaves %d omega %s lambda %s",
+		     v3s(w->turbulence), w->octaves, f1(w->omega),
+		     f1(w->lambda));
+	else if (w->kind == WARP_REPEAT)
+		line(o, "warp repeat axis %d width %s offset %s flip %s",
+		     w->axis, f1(w->width), v3s(w->offset), v3s(w->flip));
+	else
+		line(o, "warp %s orientation %s dist_exp %s major_radius %s",
+		     names[w->kind], v3s(w->orientation), f1(w->dist_exp),
+		     f1(w->major_radius));
 }
 
 static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
@@ -187,6 +197,10 @@ static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 	if (buf.len)
 		line(o, "modifiers%s", strbuf_str(&buf));
 	strbuf_fini(&buf);
+	for (size_t i = 0; i < p->nwarps; i++)
+		dump_warp(o, &p->warps[i]);
+	if (p->uv_mapping)
+		line(o, "uv_mapping");
 	if (!xf_is_identity(&p->xf))
 		xform_line(o, "xf", &p->xf);
 	for (size_t i = 0; i < p->nmap; i++)
@@ -202,21 +216,19 @@ static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 static void dump_pigment(struct out *o, const struct sc_pigment *p)
 {
 	const struct sc_pattern *pat = &p->pattern;
-	switch (pat->kind) {
-	case PAT_SOLID:
+	int cells = sc_pattern_cells(pat->kind);
+	if (pat->kind == PAT_SOLID) {
 		line(o, "pigment solid %s", cs(p->colour));
 		return;
-	case PAT_CHECKER: case PAT_BRICK:
+	}
+	if (cells == 3)
+		line(o, "pigment %s %s %s %s", pattern_name(pat->kind),
+		     cs(pat->list[0]), cs(pat->list[1]), cs(pat->list[2]));
+	else if (cells == 2)
 		line(o, "pigment %s %s %s", pattern_name(pat->kind),
 		     cs(pat->list[0]), cs(pat->list[1]));
-		break;
-	case PAT_HEXAGON:
-		line(o, "pigment hexagon %s %s %s", cs(pat->list[0]),
-		     cs(pat->list[1]), cs(pat->list[2]));
-		break;
-	default:
+	else
 		line(o, "pigment %s", pattern_name(pat->kind));
-	}
 	o->indent++;
 	pattern_modifiers(o, pat);
 	o->indent--;
