@@ -438,6 +438,20 @@ static void read_floats(struct sc_reader *r, cs_real *out, size_t n,
 	const struct item *it = cur_peek(c);
 	if (!it)
 		cur_missing(c, missing);
+	/* a short list may be a vector (Parse_Vector4D: a float fills it,
+	 * missing components are 0) */
+	if (n <= 5 && it->kind == IT_VALUE &&
+	    (it->val.type == VT_FLOAT || it->val.type == VT_VECTOR)) {
+		double v[5];
+		if (it->val.type == VT_VECTOR && (size_t)it->val.n > n)
+			ev_error_item(c->E, it, "%s: %s, found %d components",
+				      c->what, missing, it->val.n);
+		value_promote(&it->val, (int)n, v);
+		for (size_t i = 0; i < n; i++)
+			out[i] = v[i];
+		c->i++;
+		return;
+	}
 	const struct value_array *a = it->kind == IT_VALUE &&
 		it->val.type == VT_ARRAY ? it->val.u.arr : NULL;
 	if (a && a->ndims == 1 && a->n != n)

@@ -276,9 +276,12 @@ enum sc_object_kind {
 	OBJ_SPHERE, OBJ_BOX, OBJ_PLANE, OBJ_CYLINDER, OBJ_CONE, OBJ_DISC,
 	OBJ_TORUS, OBJ_TRIANGLE, OBJ_POLYGON, OBJ_MESH, OBJ_PRISM, OBJ_LATHE,
 	OBJ_SOR, OBJ_POLY, OBJ_SUPERELLIPSOID, OBJ_ISOSURFACE, OBJ_HEIGHT_FIELD,
-	OBJ_BLOB,
+	OBJ_BLOB, OBJ_JULIA,
 	OBJ_UNION, OBJ_MERGE, OBJ_INTERSECTION, OBJ_DIFFERENCE,
 };
+
+/* julia_fractal's iterated function (geom/julia_fractal.c) */
+enum sc_julia_func { JULIA_SQR, JULIA_CUBE, JULIA_RECIPROCAL };
 
 enum sc_spline_kind { SPLINE_LINEAR, SPLINE_QUADRATIC, SPLINE_CUBIC,
 		      SPLINE_BEZIER };
@@ -363,6 +366,12 @@ struct sc_object {
 		struct { struct sc_blob_component *c; size_t n;
 			 cs_real threshold; struct sc_texture **textures;
 			 size_t ntextures; } blob;
+		/* julia_fractal: the slice slice . q = slice_dist (slice
+		 * unit) of a 4-D Julia set of q -> func(q) + c
+		 * (geom/julia_fractal.c) */
+		struct { cs_real c[4], slice[4], slice_dist, precision;
+			 int max_iteration; bool hypercomplex;
+			 enum sc_julia_func func; } julia;
 		struct { struct sc_object **children; size_t nchildren; } csg;
 	} u;
 	/* Object space -> WORLD, for every object including CSG children:
