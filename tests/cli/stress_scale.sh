@@ -37,6 +37,13 @@ cp "$TEST_TMP/one.exr" "$TEST_TMP/sphere.exr"
 # mrse 5e-17 against the sphere, 3e-8 and maxabs 6e-4 at scale 1e5)
 sweep scale.csc 1e-6 1e-3 -D Blob=1
 same one.exr sphere.exr mrse 1e-6
+# The sphere as a glass Julia set (c = 0, the unit ball to 1e-10): the
+# same image, caustic included, at every scale, but for rays that graze
+# it: a chord near one step (1 / precision) long is caught or stepped
+# over as a rounding falls, as in POV-Ray (measured: mrse <= 1.2e-5,
+# maxabs 0.021 between scales and against the sphere)
+sweep scale.csc 3e-5 0.05 -D Julia=1
+same one.exr sphere.exr mrse 3e-5
 # A glass height field (hf_scale.csc: a smooth dome cut by a box): rays
 # inside it reflect many times off facets whose shading normals jump
 # where a rounding moves a hit across an edge, so a few pixels of the

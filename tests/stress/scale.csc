@@ -1,6 +1,7 @@
 // The scale sweep's scene: a glass sphere on a checkered floor under a
 // point light, and the caustic the sphere focuses on the floor; with
-// -D Blob=1 the sphere is a blob of one component.  Every
+// -D Blob=1 the sphere is a blob of one component, with -D Julia=1 a
+// Julia set (c = 0: the unit ball).  Every
 // length is multiplied by S (-D S=...): the camera, the light, the
 // objects and the checker.  The light has no fade, so its irradiance
 // does not depend on distance and the image must not depend on S.
@@ -24,6 +25,10 @@ plane { y, 0
 // the same sphere as a blob: (1 - r^2 / 2)^2 = 0.25 at r = 1
 blob { threshold 0.25 sphere { 0, sqrt(2), 1 } scale S translate <0, 1, 0>*S
   material { Glass } }
+#elseif (defined(Julia))
+// the same sphere as a Julia set: c = 0 keeps the unit ball (to 1e-10)
+julia_fractal { <0, 0, 0, 0> quaternion sqr max_iteration 12 precision 50
+  scale S translate <0, 1, 0>*S material { Glass } }
 #else
 sphere { <0, 1, 0>*S, S material { Glass } }
 #end
