@@ -453,6 +453,14 @@ static void write_camera(struct pov *p)
 		struct xform none = xf_identity();
 		write_normal(p, c->normal, &none);
 	}
+	if (c->aperture > 0) {
+		line_num(p, "aperture", c->aperture);
+		line_vec(p, "focal_point", c->focal_point);
+		line(p, "blur_samples %d, %d", c->blur_samples_min,
+		     c->blur_samples);
+		line_num(p, "confidence", c->confidence);
+		line_num(p, "variance", c->variance);
+	}
 	close_block(p);
 }
 

@@ -148,6 +148,29 @@ static void angle(struct cursor *c, const struct item *it, void *obj)
 	r->g.angle = it;
 }
 
+/* blur_samples [MIN,] MAX: the samples per pixel of focal blur */
+static void blur_samples(struct cursor *c, const struct item *it, void *obj)
+{
+	struct sc_camera *cam = &((struct camera_read *)obj)->ec.cam;
+	int n = cur_int(c, "blur_samples: a number expected");
+	int max = n;
+	if (cur_at_float(c)) {
+		cam->blur_samples_min = n;
+		max = cur_int(c, "blur_samples: a number expected");
+	}
+	if (n < 1 || max < n)
+		ev_error_item(c->E, it, "camera: blur_samples must be at least "
+			      "1, and the maximum no less than the minimum");
+	cam->blur_samples = max;
+}
+
+static void aperture(struct cursor *c, const struct item *it, void *obj)
+{
+	if (((struct camera_read *)obj)->ec.cam.aperture < 0)
+		ev_error_item(c->E, it, "camera: the aperture must not be "
+			      "negative");
+}
+
 /* the type is read before the loop (camera_type) */
 static void type_not_first(struct cursor *c, const struct item *it, void *obj)
 {
@@ -195,6 +218,16 @@ static const struct sch_param camera_rows[] = {
 	  .pov = "Angles" },
 	{ KW_NORMAL, SCH_BLOCK, SCH_NO_FIELD, .after = camera_normal,
 	  .dflt = "none", .pov = "Camera Ray Perturbation" },
+	{ KW_APERTURE, SCH_FLOAT, CAM(cam.aperture), .after = aperture,
+	  .dflt = "0", .pov = "Focal Blur" },
+	{ KW_FOCAL_POINT, SCH_VECTOR, CAM(cam.focal_point),
+	  .dflt = "<0, 0, 1>", .pov = "Focal Blur" },
+	{ KW_BLUR_SAMPLES, SCH_CUSTOM, SCH_NO_FIELD, .after = blur_samples,
+	  .dflt = "4, 12", .pov = "Focal Blur" },
+	{ KW_CONFIDENCE, SCH_FLOAT, CAM(cam.confidence), .dflt = "0.9",
+	  .pov = "Focal Blur" },
+	{ KW_VARIANCE, SCH_FLOAT, CAM(cam.variance), .dflt = "1/128",
+	  .pov = "Focal Blur" },
 };
 const struct sch_block sch_camera = {
 	.name = "camera", .kw = KW_CAMERA, .parent = KW__COUNT,

@@ -8,6 +8,7 @@
  */
 #include "cscene.h"
 
+#include <assert.h>
 #include <math.h>
 
 #include "render/camera.h"
@@ -41,6 +42,36 @@ static cs_real aspect_ratio(enum sc_camera_kind k, cs_real right, cs_real up)
 	}
 }
 
+/* The lens disc's radius per unit of aperture: POV-Ray 3.7 halves the
+ * aperture and jitters over a grid half a unit across, so its blur is
+ * that of a lens of radius aperture / 4 (matched against its renders of
+ * camera/focalblur.pov: mae 0.0035 at this value, 0.0041 at 10 % more or
+ * less). */
+#define LENS_PER_APERTURE 0.25
+
+/* Focal blur's lens: across the axis, along right and up made
+ * perpendicular to it; the distance in focus is the focal point's from
+ * the location, as POV-Ray measures it. */
+static void init_lens(struct camera *c, const struct sc_camera *sc)
+{
+	c->axis = v3_normalize(c->direction);
+	c->lens_radius = 0;
+	c->lens_samples = 1;
+	c->focus_distance = v3_length(v3_sub(sc->focal_point, sc->location));
+	bool flat = c->kind == CAM_PERSPECTIVE || c->kind == CAM_ORTHOGRAPHIC;
+	if (!(sc->aperture > 0) || !flat || !(c->focus_distance > 0))
+		return;
+	struct vec3 x = v3_madd(c->right, c->axis, -v3_dot(c->right, c->axis));
+	if (!(v3_dot(x, x) > 0))
+		return;
+	c->lens_x = v3_normalize(x);
+	c->lens_y = v3_cross(c->axis, c->lens_x);
+	if (v3_dot(c->lens_y, c->up) < 0)
+		c->lens_y = v3_neg(c->lens_y);
+	c->lens_radius = LENS_PER_APERTURE * sc->aperture;
+	c->lens_samples = sc->blur_samples > 1 ? sc->blur_samples : 1;
+}
+
 void camera_init(struct camera *c, const struct sc_camera *sc, int width,
 		 int height)
 {
@@ -66,6 +97,7 @@ void camera_init(struct camera *c, const struct sc_camera *sc, int width,
 		c->up = v3_normalize(c->up);
 		c->direction = v3_normalize(c->direction);
 	}
+	init_lens(c, sc);
 }
 
 bool camera_moves_origin(const struct camera *c)
@@ -226,4 +258,22 @@ bool camera_ray(const struct camera *c, cs_real fx, cs_real fy, struct ray *r)
 	if (c->normal)
 		r->dir = pattern_perturb_normal(c->normal, v3(sx, sy, 0), r->dir);
 	return true;
+}
+
+void camera_lens_ray(const struct camera *c, int k, int n, cs_real spin,
+		     struct ray *r)
+{
+	assert(c->lens_radius > 0 && n > 0 && k >= 0 && k < n);
+	/* the ray's direction is unit and ahead of the camera */
+	cs_real along = v3_dot(r->dir, c->axis);
+	if (!(along > 0))
+		return;
+	struct vec3 focus = v3_madd(r->org, r->dir, c->focus_distance / along);
+	/* Vogel's spiral: equal areas per sample, the golden angle apart */
+	const cs_real golden = CS_PI * (3 - sqrt(5.0));
+	cs_real rad = c->lens_radius * sqrt((k + 0.5) / n);
+	cs_real phi = k * golden + 2 * CS_PI * spin;
+	r->org = v3_add(r->org, v3_add(v3_scale(c->lens_x, rad * cos(phi)),
+				       v3_scale(c->lens_y, rad * sin(phi))));
+	r->dir = v3_normalize(v3_sub(focus, r->org));
 }

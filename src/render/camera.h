@@ -25,6 +25,12 @@ struct camera {
 	cs_real angle_rad, h_angle_rad, v_angle_rad;
 	cs_real right_len, up_len, aspect;
 	const struct sc_normal *normal;	/* the camera's, or NULL */
+	/* focal blur: the lens's radius (0: none), its unit axes, the
+	 * distance of the plane in focus along the unit axis, and the lens
+	 * samples a camera sample takes */
+	cs_real lens_radius, focus_distance;
+	struct vec3 lens_x, lens_y, axis;
+	int lens_samples;
 };
 
 /* POV-Ray 3.7 uses right and up as they are: a scene that leaves right at
@@ -40,6 +46,16 @@ void camera_init(struct camera *c, const struct sc_camera *sc, int width,
  * sees nothing there (outside a fisheye's circle), which POV-Ray leaves
  * black. */
 bool camera_ray(const struct camera *c, cs_real fx, cs_real fy, struct ray *r);
+/* Focal blur (POV-Ray's JitterCameraRay): ray r of camera_ray moved to
+ * lens sample k of n, a Vogel spiral over the disc turned by spin (a
+ * fraction of a turn), and aimed where it met the plane in focus, at
+ * focus_distance along the camera's axis, so that points there stay
+ * sharp and a point at depth D spreads over a circle of radius
+ * lens_radius |1/focus_distance - 1/D| on the image plane at depth 1
+ * (lens_radius: a quarter of the aperture, as POV-Ray's blur is).
+ * Perspective and orthographic cameras only (others: lens_samples 1). */
+void camera_lens_ray(const struct camera *c, int k, int n, cs_real spin,
+		     struct ray *r);
 /* Whether rays start off the location (orthographic, cylinder 3 and 4),
  * so that each one's medium must be found where it starts. */
 bool camera_moves_origin(const struct camera *c);

@@ -120,6 +120,26 @@ bool render_stop_requested(void)
 
 /* ------------------------------------------------------------ samples */
 
+/* Focal blur: the camera ray r through every lens sample, averaged; the
+ * spiral turned by a number of the sample's own. */
+static struct col3 lens_samples(struct worker *w, const struct ray *r,
+				struct sampler smp)
+{
+	struct job *job = w->job;
+	int n = job->cam.lens_samples;
+	cs_real spin = sampler_next(&smp);
+	struct col3 sum = { 0, 0, 0 };
+	for (int k = 0; k < n; k++) {
+		struct ray rk = *r;
+		camera_lens_ray(&job->cam, k, n, spin, &rk);
+		struct trace_media m = job->camera_media;
+		if (job->ts->any_interior)
+			trace_media_at(job->ts, rk.org, &m);
+		sum = col3_add(sum, trace_camera_ray(&w->tracer, &rk, &m, &smp));
+	}
+	return col3_scale(sum, 1.0 / n);
+}
+
 /* One camera sample through film position (fx, fy). */
 static struct col3 sample_at(struct worker *w, cs_real fx, cs_real fy,
 			     struct sampler smp)
@@ -128,6 +148,8 @@ static struct col3 sample_at(struct worker *w, cs_real fx, cs_real fy,
 	struct ray r;
 	if (!camera_ray(&job->cam, fx, fy, &r))
 		return (struct col3){ 0, 0, 0 };
+	if (job->cam.lens_samples > 1)
+		return lens_samples(w, &r, smp);
 	struct trace_media m = job->camera_media;
 	/* orthographic rays start all over the film plane */
 	if (camera_moves_origin(&job->cam) && job->ts->any_interior)

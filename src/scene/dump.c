@@ -474,6 +474,10 @@ static void dump_camera(struct out *o, const struct sc_scene *s)
 		line(o, "angle %s", f1(c->angle));
 	if (c->normal)
 		dump_normal(o, c->normal);
+	if (c->aperture > 0)
+		line(o, "aperture %s focal_point %s blur_samples %d, %d",
+		     f1(c->aperture), v3s(c->focal_point),
+		     c->blur_samples_min, c->blur_samples);
 	o->indent--;
 }
 

@@ -86,6 +86,11 @@ struct sc_camera sc_camera_default(void)
 	c.angle = 90;
 	c.h_angle = 360;
 	c.v_angle = 180;
+	c.focal_point = v3(0, 0, 1);
+	c.blur_samples_min = 4;
+	c.blur_samples = 12;
+	c.confidence = 0.9;
+	c.variance = 1.0 / 128;
 	return c;
 }
 

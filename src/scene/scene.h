@@ -417,6 +417,13 @@ struct sc_camera {
 	/* normal { }: perturbs each ray's direction, the pattern taken at
 	 * the ray's screen point <sx, sy, 0> (render/camera.h); NULL: none */
 	const struct sc_normal *normal;
+	/* focal blur (render/camera.h): the lens's diameter (0: none),
+	 * the point in focus, the samples per pixel, and POV-Ray's
+	 * confidence and variance */
+	cs_real aperture;
+	struct vec3 focal_point;
+	int blur_samples_min, blur_samples;
+	cs_real confidence, variance;
 	struct cs_span span;
 };
 
