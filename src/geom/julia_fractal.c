@@ -25,7 +25,6 @@
  */
 #include "cscene.h"
 
-#include <complex.h>
 #include <math.h>
 
 #include "geom/geom.h"
@@ -238,39 +237,75 @@ static void quat_step(const struct sc_object *o, cs_real q[4])
 		q[i] = t[i] + JUL(o)->c[i];
 }
 
-typedef double complex cplx;
+/* A complex number: half of a hypercomplex one in the duplex form
+ * (written out, not complex.h: its CMPLX is missing under clang). */
+struct cplx {
+	cs_real re, im;
+};
 
-static void to_duplex(const cs_real q[4], cplx *a, cplx *b)
+static struct cplx cx(cs_real re, cs_real im)
 {
-	*a = CMPLX(q[0] - q[3], q[1] + q[2]);
-	*b = CMPLX(q[0] + q[3], q[1] - q[2]);
+	return (struct cplx){ re, im };
 }
 
-static cplx hfunc(const struct sc_object *o, cplx z)
+static struct cplx cx_add(struct cplx a, struct cplx b)
+{
+	return cx(a.re + b.re, a.im + b.im);
+}
+
+static struct cplx cx_mul(struct cplx a, struct cplx b)
+{
+	return cx(a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re);
+}
+
+/* 1 / a; an infinity for 0, which escapes */
+static struct cplx cx_recip(struct cplx a)
+{
+	cs_real m = a.re * a.re + a.im * a.im;
+	return cx(a.re / m, -a.im / m);
+}
+
+static cs_real cx_norm2(struct cplx a)
+{
+	return a.re * a.re + a.im * a.im;
+}
+
+static void to_duplex(const cs_real q[4], struct cplx *a, struct cplx *b)
+{
+	*a = cx(q[0] - q[3], q[1] + q[2]);
+	*b = cx(q[0] + q[3], q[1] - q[2]);
+}
+
+static struct cplx hfunc(const struct sc_object *o, struct cplx z)
 {
 	switch (JUL(o)->func) {
-	case JULIA_SQR: return z * z;
-	case JULIA_CUBE: return z * z * z;
-	case JULIA_RECIPROCAL: return 1 / z;
+	case JULIA_SQR: return cx_mul(z, z);
+	case JULIA_CUBE: return cx_mul(cx_mul(z, z), z);
+	case JULIA_RECIPROCAL: return cx_recip(z);
 	}
 	return z;
 }
 
-static cplx hderiv(const struct sc_object *o, cplx z)
+static struct cplx hderiv(const struct sc_object *o, struct cplx z)
 {
 	switch (JUL(o)->func) {
-	case JULIA_SQR: return 2 * z;
-	case JULIA_CUBE: return 3 * z * z;
-	case JULIA_RECIPROCAL: return -1 / (z * z);
+	case JULIA_SQR: return cx(2 * z.re, 2 * z.im);
+	case JULIA_CUBE: {
+		struct cplx z2 = cx_mul(z, z);
+		return cx(3 * z2.re, 3 * z2.im);
 	}
-	return 1;
+	case JULIA_RECIPROCAL: {
+		struct cplx r = cx_recip(cx_mul(z, z));
+		return cx(-r.re, -r.im);
+	}
+	}
+	return cx(1, 0);
 }
 
 /* Half the duplex norm: the 4-D norm of the hypercomplex number. */
-static cs_real duplex_norm2(cplx a, cplx b)
+static cs_real duplex_norm2(struct cplx a, struct cplx b)
 {
-	return 0.5 * (creal(a) * creal(a) + cimag(a) * cimag(a) +
-		      creal(b) * creal(b) + cimag(b) * cimag(b));
+	return 0.5 * (cx_norm2(a) + cx_norm2(b));
 }
 
 /* Whether p is in the set; *dist (may be NULL): how far a step from p
@@ -283,15 +318,15 @@ static bool in_set(const struct julia_data *d, struct vec3 p, cs_real *dist)
 	if (dist)
 		*dist = 0;
 	if (JUL(o)->hypercomplex) {
-		cplx a, b, ca, cb;
+		struct cplx a, b, ca, cb;
 		to_duplex(q, &a, &b);
 		to_duplex(JUL(o)->c, &ca, &cb);
 		for (int i = 0; i < JUL(o)->max_iteration; i++) {
 			cs_real n2 = duplex_norm2(a, b);
 			if (!(n2 <= d->exit2))
 				return false;
-			a = hfunc(o, a) + ca;
-			b = hfunc(o, b) + cb;
+			a = cx_add(hfunc(o, a), ca);
+			b = cx_add(hfunc(o, b), cb);
 		}
 		return true;
 	}
@@ -347,20 +382,24 @@ static struct vec3 gradient(const struct sc_object *o, struct vec3 p)
 	int n = JUL(o)->max_iteration;
 	cs_real g[3];
 	if (JUL(o)->hypercomplex) {
-		cplx a, b, ca, cb, da[3], db[3];
+		struct cplx a, b, ca, cb, da[3], db[3];
 		to_duplex(q, &a, &b);
 		to_duplex(JUL(o)->c, &ca, &cb);
 		for (int j = 0; j < 3; j++)
 			to_duplex(jac[j], &da[j], &db[j]);
 		for (int i = 0; i < n; i++) {
-			cplx fa = hderiv(o, a), fb = hderiv(o, b);
-			for (int j = 0; j < 3; j++)
-				da[j] *= fa, db[j] *= fb;
-			a = hfunc(o, a) + ca;
-			b = hfunc(o, b) + cb;
+			struct cplx fa = hderiv(o, a), fb = hderiv(o, b);
+			for (int j = 0; j < 3; j++) {
+				da[j] = cx_mul(da[j], fa);
+				db[j] = cx_mul(db[j], fb);
+			}
+			a = cx_add(hfunc(o, a), ca);
+			b = cx_add(hfunc(o, b), cb);
 		}
+		/* Re(conj(a) da) + Re(conj(b) db) */
 		for (int j = 0; j < 3; j++)
-			g[j] = creal(conj(a) * da[j]) + creal(conj(b) * db[j]);
+			g[j] = a.re * da[j].re + a.im * da[j].im +
+			       b.re * db[j].re + b.im * db[j].im;
 	} else {
 		for (int i = 0; i < n; i++) {
 			cs_real qq[4];
