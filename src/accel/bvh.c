@@ -504,6 +504,7 @@ struct flat_src {
 	const struct bvh_tri *tris;
 	size_t ntris;
 	const uint32_t *box_ids;
+	const struct bvh_sphere *spheres;	/* by box, or NULL */
 };
 
 static void clear_slot(struct bvh_node *w, int k)
@@ -547,6 +548,16 @@ static int gather(const struct bin_node *nodes, const struct bin_node *b,
 	return n;
 }
 
+static void set_sphere(struct bvh_sphere_block *sb, uint32_t k,
+		       const struct bvh_sphere *sp)
+{
+	assert(sp->radius >= 0);
+	sb->c[0][k] = sp->centre.x;
+	sb->c[1][k] = sp->centre.y;
+	sb->c[2][k] = sp->centre.z;
+	sb->radius[k] = sp->radius;
+}
+
 /* The items of binary leaf l into new consecutive blocks, packed;
  * returns the first one's index and sets *mixed when some item is not a
  * plain triangle that casts shadows. */
@@ -557,8 +568,12 @@ static uint32_t make_blocks(struct bvh *b, const struct flat_src *src,
 	uint32_t first = (uint32_t)b->nblocks;
 	uint32_t nblk = (l->count + BVH_BLOCK - 1) / BVH_BLOCK;
 	for (uint32_t j = 0; j < nblk; j++) {
+		struct bvh_sphere_block *sb = b->spheres ?
+			&b->spheres[b->nblocks] : NULL;
 		struct bvh_block *blk = &b->blocks[b->nblocks++];
 		memset(blk, 0, sizeof *blk);
+		if (sb)
+			memset(sb, 0, sizeof *sb);
 		for (uint32_t k = 0; k < BVH_BLOCK; k++) {
 			uint32_t at = j * BVH_BLOCK + k;
 			blk->id[k] = BVH_EMPTY;
@@ -572,6 +587,8 @@ static uint32_t make_blocks(struct bvh *b, const struct flat_src *src,
 					blk->v[0][a][k] = it->lo[a];
 					blk->v[1][a][k] = it->hi[a];
 				}
+				if (sb)
+					set_sphere(sb, k, &src->spheres[i - src->ntris]);
 				*mixed = true;
 				continue;
 			}
@@ -641,6 +658,9 @@ static void flatten_tree(struct bvh *b, const struct flat_src *src,
 	if (nblk > b->nitems + 1)
 		nblk = b->nitems + 1;	/* a block holds one item at least */
 	b->blocks = alloc_aligned(nblk, sizeof *b->blocks, &b->blocks_alloc);
+	if (src->spheres)
+		b->spheres = alloc_aligned(nblk, sizeof *b->spheres,
+					   &b->spheres_alloc);
 	b->nnodes = 1;
 	for (int k = 0; k < BVH_WIDTH; k++)
 		clear_slot(&b->nodes[0], k);
@@ -660,6 +680,22 @@ struct bvh *bvh_build(const struct bvh_tri *tris, size_t ntris,
 		      const struct aabb *boxes, const uint32_t *box_ids,
 		      size_t nboxes)
 {
+	return bvh_build_spheres(tris, ntris, boxes, box_ids, NULL, nboxes);
+}
+
+/* Whether some box is a sphere. */
+static bool any_sphere(const struct bvh_sphere *spheres, size_t n)
+{
+	for (size_t i = 0; spheres && i < n; i++)
+		if (spheres[i].radius > 0)
+			return true;
+	return false;
+}
+
+struct bvh *bvh_build_spheres(const struct bvh_tri *tris, size_t ntris,
+			      const struct aabb *boxes, const uint32_t *box_ids,
+			      const struct bvh_sphere *spheres, size_t nboxes)
+{
 	struct bvh *b = cs_calloc(1, sizeof *b);
 	size_t n = ntris + nboxes;
 	b->nitems = n;
@@ -671,7 +707,8 @@ struct bvh *bvh_build(const struct bvh_tri *tris, size_t ntris,
 	struct bin_node *nodes = cs_malloc(sizeof *nodes * 2 * (n ? n : 1));
 	if (n > 0)
 		b->nbinary = build_binary(nodes, items, (uint32_t)n, &b->depth);
-	struct flat_src src = { nodes, items, tris, ntris, box_ids };
+	struct flat_src src = { nodes, items, tris, ntris, box_ids,
+				any_sphere(spheres, nboxes) ? spheres : NULL };
 	flatten_tree(b, &src, b->nbinary);
 	cs_free(nodes);
 	cs_free(items);
@@ -684,12 +721,14 @@ void bvh_free(struct bvh *b)
 		return;
 	cs_free(b->nodes_alloc);
 	cs_free(b->blocks_alloc);
+	cs_free(b->spheres_alloc);
 	cs_free(b);
 }
 
 size_t bvh_bytes(const struct bvh *b)
 {
-	return b->nnodes * sizeof *b->nodes + b->nblocks * sizeof *b->blocks;
+	return b->nnodes * sizeof *b->nodes + b->nblocks * sizeof *b->blocks +
+	       (b->spheres ? b->nblocks * sizeof *b->spheres : 0);
 }
 
 void bvh_item(const struct bvh *b, uint32_t item, struct bvh_tri *out)

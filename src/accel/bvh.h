@@ -62,16 +62,34 @@ struct bvh_block {
 	float v[3][3][BVH_BLOCK];	/* [corner][axis][lane] */
 };
 
+/* A sphere the BVH intersects itself (bvh_build_spheres): an item given
+ * as a box whose lane the leaf tests in double, four at a time, by the
+ * same operations as geom/sphere.c, so with the same results to the bit;
+ * the callback is never asked about it.  radius 0: an ordinary item. */
+struct bvh_sphere {
+	struct vec3 centre;
+	cs_real radius;
+};
+
+/* The spheres of a leaf block, by lane (SoA); radius 0 where the lane
+ * holds no sphere. */
+struct bvh_sphere_block {
+	double c[3][BVH_BLOCK];
+	double radius[BVH_BLOCK];
+};
+
 /* The fields are read-only outside bvh.c (tests check the invariants). */
 struct bvh {
 	struct bvh_node *nodes;	/* the root is nodes[0] */
 	size_t nnodes;
 	struct bvh_block *blocks;	/* the leaves */
 	size_t nblocks;
+	struct bvh_sphere_block *spheres;	/* by block; NULL: none */
 	size_t nitems;		/* items given (lanes in use) */
 	int depth;		/* deepest leaf of the binary tree */
 	size_t nbinary;		/* nodes of the binary tree it came from */
-	void *nodes_alloc, *blocks_alloc;	/* what the arrays are aligned in */
+	void *nodes_alloc, *blocks_alloc, *spheres_alloc;	/* what the
+						 * arrays are aligned in */
 };
 
 /* A ray prepared once for traversal: a float copy with rounded-outward
@@ -90,6 +108,8 @@ struct bvh_ray {
 	cs_real sx, sy, sz, ox, oy, oz;
 };
 
+/* A hit on a sphere item is found without the callback (u = v = 0): the
+ * caller makes what else it needs of it. */
 struct bvh_hit {
 	cs_real t;
 	cs_real u, v;		/* barycentrics of corners v1 and v2 */
@@ -107,6 +127,11 @@ typedef bool (*bvh_other_fn)(void *ctx, uint32_t id, struct bvh_ray *r);
 struct bvh *bvh_build(const struct bvh_tri *tris, size_t ntris,
 		      const struct aabb *boxes, const uint32_t *box_ids,
 		      size_t nboxes);
+/* The same, box i being the sphere spheres[i] where its radius is not 0
+ * (spheres may be NULL). */
+struct bvh *bvh_build_spheres(const struct bvh_tri *tris, size_t ntris,
+			      const struct aabb *boxes, const uint32_t *box_ids,
+			      const struct bvh_sphere *spheres, size_t nboxes);
 void bvh_free(struct bvh *b);
 size_t bvh_bytes(const struct bvh *b);
 

@@ -235,6 +235,19 @@ typedef unsigned block_test_fn(const struct bvh_block *blk,
 			       const struct bvh_ray *r, unsigned lanes,
 			       struct block_result *out, unsigned *edge);
 
+/* What a sphere test returns: the sphere lanes of those asked, and each
+ * one's roots t0 <= t1 (valid in the lanes the test returns). */
+struct sphere_result {
+	double t0[BVH_BLOCK], t1[BVH_BLOCK];
+	unsigned spheres;
+};
+
+/* The signature of a sphere test: the lanes (of those asked) that hold a
+ * sphere whose surface the ray's line meets. */
+typedef unsigned sphere_test_fn(const struct bvh_sphere_block *sb,
+				const struct bvh_ray *r, unsigned lanes,
+				struct sphere_result *out);
+
 /* Offsets of the node's slab planes for this ray, and the constants the
  * SSE box test keeps in registers. */
 struct box_ray {
@@ -364,6 +377,65 @@ block_hits_sse(const struct bvh_block *blk, const struct bvh_ray *r,
 }
 #undef CORNER2
 
+/* The roots of lanes g, g + 1 of a sphere block, by geom/sphere.c's
+ * sphere_roots (Haines et al., RTG ch. 7) operation for operation, so
+ * that a sphere item hits where the shape does, to the bit: f = o - c,
+ * b = -f.d, l = f + d b/a, discr = a (r^2 - l.l), q = b + sign(b)
+ * sqrt(discr), roots q/a and c/q (0 when q is 0). */
+static inline __attribute__((always_inline)) unsigned
+sphere_pair_sse(const struct bvh_sphere_block *sb, const struct bvh_ray *r,
+		int g, double a, struct sphere_result *out)
+{
+	const __m128d zero = _mm_setzero_pd(), sign = _mm_set1_pd(-0.0);
+	const __m128d dx = _mm_set1_pd(r->dir.x), dy = _mm_set1_pd(r->dir.y);
+	const __m128d dz = _mm_set1_pd(r->dir.z), va = _mm_set1_pd(a);
+	__m128d rad = _mm_loadu_pd(&sb->radius[g]);
+	__m128d fx = _mm_sub_pd(_mm_set1_pd(r->org.x), _mm_loadu_pd(&sb->c[0][g]));
+	__m128d fy = _mm_sub_pd(_mm_set1_pd(r->org.y), _mm_loadu_pd(&sb->c[1][g]));
+	__m128d fz = _mm_sub_pd(_mm_set1_pd(r->org.z), _mm_loadu_pd(&sb->c[2][g]));
+	__m128d b = _mm_xor_pd(sign, _mm_add_pd(_mm_add_pd(_mm_mul_pd(fx, dx),
+							   _mm_mul_pd(fy, dy)),
+						_mm_mul_pd(fz, dz)));
+	__m128d s = _mm_div_pd(b, va);
+	__m128d lx = _mm_add_pd(fx, _mm_mul_pd(dx, s));
+	__m128d ly = _mm_add_pd(fy, _mm_mul_pd(dy, s));
+	__m128d lz = _mm_add_pd(fz, _mm_mul_pd(dz, s));
+	__m128d ll = _mm_add_pd(_mm_add_pd(_mm_mul_pd(lx, lx), _mm_mul_pd(ly, ly)),
+				_mm_mul_pd(lz, lz));
+	__m128d r2 = _mm_mul_pd(rad, rad);
+	__m128d discr = _mm_mul_pd(va, _mm_sub_pd(r2, ll));
+	unsigned met = (unsigned)_mm_movemask_pd(_mm_cmpnlt_pd(discr, zero));
+	__m128d q = _mm_add_pd(b, _mm_or_pd(_mm_andnot_pd(sign, _mm_sqrt_pd(discr)),
+					    _mm_and_pd(sign, b)));
+	__m128d ff = _mm_add_pd(_mm_add_pd(_mm_mul_pd(fx, fx), _mm_mul_pd(fy, fy)),
+				_mm_mul_pd(fz, fz));
+	__m128d c = _mm_sub_pd(ff, r2);
+	__m128d ta = _mm_div_pd(q, va);
+	__m128d tb = _mm_and_pd(_mm_cmpneq_pd(q, zero), _mm_div_pd(c, q));
+	_mm_storeu_pd(&out->t0[g], _mm_min_pd(ta, tb));
+	_mm_storeu_pd(&out->t1[g], _mm_max_pd(ta, tb));
+	return met << g;
+}
+
+static inline __attribute__((always_inline)) unsigned
+sphere_hits_sse(const struct bvh_sphere_block *sb, const struct bvh_ray *r,
+		unsigned lanes, struct sphere_result *out)
+{
+	unsigned spheres = 0;
+	for (int k = 0; k < BVH_BLOCK; k++)
+		spheres |= (unsigned)(sb->radius[k] > 0) << k;
+	out->spheres = spheres &= lanes;
+	struct vec3 d = r->dir;
+	double a = d.x * d.x + d.y * d.y + d.z * d.z;
+	if (!spheres || !(a > 0))
+		return 0;
+	unsigned met = 0;
+	for (int g = 0; g < BVH_BLOCK; g += 2)
+		if (spheres >> g & 3)
+			met |= sphere_pair_sse(sb, r, g, a, out);
+	return met & spheres;
+}
+
 #else
 
 static inline __attribute__((always_inline)) unsigned
@@ -395,6 +467,37 @@ block_hits_sse(const struct bvh_block *blk, const struct bvh_ray *r,
 	(void)blk, (void)r, (void)out;
 	*edge = lanes;
 	return 0;
+}
+
+/* Without SIMD, the same operations one lane at a time. */
+static inline __attribute__((always_inline)) unsigned
+sphere_hits_sse(const struct bvh_sphere_block *sb, const struct bvh_ray *r,
+		unsigned lanes, struct sphere_result *out)
+{
+	struct vec3 d = r->dir;
+	double a = d.x * d.x + d.y * d.y + d.z * d.z;
+	unsigned met = 0;
+	out->spheres = 0;
+	for (int k = 0; k < BVH_BLOCK; k++) {
+		if (!(lanes >> k & 1) || !(sb->radius[k] > 0))
+			continue;
+		out->spheres |= 1u << k;
+		struct vec3 f = v3(r->org.x - sb->c[0][k], r->org.y - sb->c[1][k],
+				   r->org.z - sb->c[2][k]);
+		double rad = sb->radius[k];
+		double b = -v3_dot(f, d);
+		struct vec3 l = v3_madd(f, d, b / a);
+		double discr = a * (rad * rad - v3_dot(l, l));
+		if (!(a > 0) || discr < 0)
+			continue;
+		double q = b + copysign(sqrt(discr), b);
+		double c = v3_dot(f, f) - rad * rad;
+		double ta = q / a, tb = q != 0 ? c / q : 0;
+		out->t0[k] = ta < tb ? ta : tb;
+		out->t1[k] = ta < tb ? tb : ta;
+		met |= 1u << k;
+	}
+	return met;
 }
 #endif
 
@@ -482,6 +585,54 @@ block_hits_avx2(const struct bvh_block *blk, const struct bvh_ray *r,
 	return h & lanes;
 }
 #undef CORNER4
+
+/* sphere_pair_sse's operations on all four lanes. */
+__attribute__((target("avx2"), always_inline)) static inline unsigned
+sphere_hits_avx2(const struct bvh_sphere_block *sb, const struct bvh_ray *r,
+		 unsigned lanes, struct sphere_result *out)
+{
+	const __m256d zero = _mm256_setzero_pd(), sign = _mm256_set1_pd(-0.0);
+	__m256d rad = _mm256_load_pd(sb->radius);
+	unsigned spheres = lanes &
+		(unsigned)_mm256_movemask_pd(_mm256_cmp_pd(rad, zero, _CMP_GT_OQ));
+	out->spheres = spheres;
+	struct vec3 d = r->dir;
+	double a = d.x * d.x + d.y * d.y + d.z * d.z;
+	if (!spheres || !(a > 0))
+		return 0;
+	const __m256d dx = _mm256_set1_pd(d.x), dy = _mm256_set1_pd(d.y);
+	const __m256d dz = _mm256_set1_pd(d.z), va = _mm256_set1_pd(a);
+	__m256d fx = _mm256_sub_pd(_mm256_set1_pd(r->org.x), _mm256_load_pd(sb->c[0]));
+	__m256d fy = _mm256_sub_pd(_mm256_set1_pd(r->org.y), _mm256_load_pd(sb->c[1]));
+	__m256d fz = _mm256_sub_pd(_mm256_set1_pd(r->org.z), _mm256_load_pd(sb->c[2]));
+	__m256d b = _mm256_xor_pd(sign, _mm256_add_pd(_mm256_add_pd(
+		_mm256_mul_pd(fx, dx), _mm256_mul_pd(fy, dy)), _mm256_mul_pd(fz, dz)));
+	__m256d s = _mm256_div_pd(b, va);
+	__m256d lx = _mm256_add_pd(fx, _mm256_mul_pd(dx, s));
+	__m256d ly = _mm256_add_pd(fy, _mm256_mul_pd(dy, s));
+	__m256d lz = _mm256_add_pd(fz, _mm256_mul_pd(dz, s));
+	__m256d ll = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(lx, lx),
+						 _mm256_mul_pd(ly, ly)),
+				   _mm256_mul_pd(lz, lz));
+	__m256d r2 = _mm256_mul_pd(rad, rad);
+	__m256d discr = _mm256_mul_pd(va, _mm256_sub_pd(r2, ll));
+	unsigned met = (unsigned)_mm256_movemask_pd(
+		_mm256_cmp_pd(discr, zero, _CMP_NLT_UQ)) & spheres;
+	if (!met)
+		return 0;
+	__m256d q = _mm256_add_pd(b, _mm256_or_pd(
+		_mm256_andnot_pd(sign, _mm256_sqrt_pd(discr)), _mm256_and_pd(sign, b)));
+	__m256d ff = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(fx, fx),
+						 _mm256_mul_pd(fy, fy)),
+				   _mm256_mul_pd(fz, fz));
+	__m256d c = _mm256_sub_pd(ff, r2);
+	__m256d ta = _mm256_div_pd(q, va);
+	__m256d tb = _mm256_and_pd(_mm256_cmp_pd(q, zero, _CMP_NEQ_UQ),
+				   _mm256_div_pd(c, q));
+	_mm256_storeu_pd(out->t0, _mm256_min_pd(ta, tb));
+	_mm256_storeu_pd(out->t1, _mm256_max_pd(ta, tb));
+	return met;
+}
 #endif
 
 /* ------------------------------------------------------- traversal */
@@ -606,11 +757,46 @@ static inline void block_kinds(const struct bvh_block *blk, uint32_t lanes,
 	}
 }
 
-/* The closest hit in one block of a leaf; true when it got closer. */
+/* The root of sphere lane k that r takes in (tmin, tmax), as
+ * geom/sphere.c picks it: the near one, else the far one (the ray starts
+ * inside); false when neither is in the range. */
+static inline bool sphere_root(const struct sphere_result *sr, int k,
+			       const struct bvh_ray *r, cs_real *t)
+{
+	if (sr->t0[k] > r->tmin && sr->t0[k] < r->tmax)
+		*t = sr->t0[k];
+	else if (sr->t1[k] > r->tmin && sr->t1[k] < r->tmax)
+		*t = sr->t1[k];
+	else
+		return false;
+	return true;
+}
+
+/* The others of a block that r's box test leaves, spheres among them
+ * tested here (their roots in *sr, the lanes with some in *met). */
+static inline __attribute__((always_inline)) unsigned
+other_lanes(const struct bvh *b, uint32_t block, const struct bvh_ray *r,
+	    unsigned others, sphere_test_fn *sphere_test,
+	    struct sphere_result *sr, unsigned *met)
+{
+	*met = 0;
+	sr->spheres = 0;
+	if (others)
+		others = other_box_hits(&b->blocks[block], r, others);
+	if (others && b->spheres)
+		*met = sphere_test(&b->spheres[block], r, others, sr);
+	return others;
+}
+
+/* The closest hit in one block of a leaf; true when it got closer.  The
+ * lanes go in order, each hit lowering tmax, spheres as the callback
+ * would take them, so that ties go as they did before spheres were
+ * tested here. */
 static inline __attribute__((always_inline)) bool
 block_closest(const struct bvh *b, uint32_t block, uint32_t lanes,
 	      bool mixed, struct bvh_ray *r, struct bvh_hit *h,
-	      bvh_other_fn other, void *ctx, block_test_fn *test)
+	      bvh_other_fn other, void *ctx, block_test_fn *test,
+	      sphere_test_fn *sphere_test)
 {
 	const struct bvh_block *blk = &b->blocks[block];
 	unsigned tris, others, edge;
@@ -631,15 +817,23 @@ block_closest(const struct bvh *b, uint32_t block, uint32_t lanes,
 		if (edge && edge_lanes(b, block, edge, r, h, false))
 			found = true;
 	}
-	if (others)
-		others = other_box_hits(blk, r, others);
+	struct sphere_result sr;
+	unsigned met;
+	others = other_lanes(b, block, r, others, sphere_test, &sr, &met);
 	for (unsigned m = others; m; m &= m - 1) {
 		int k = __builtin_ctz(m);
-		if (other(ctx, blk->id[k], r)) {
+		uint32_t item = block * BVH_BLOCK + (uint32_t)k;
+		if (sr.spheres >> k & 1) {
+			cs_real t;
+			if (met >> k & 1 && sphere_root(&sr, k, r, &t)) {
+				record(r, h, t, 0, 0, blk->id[k], item);
+				found = true;
+			}
+		} else if (other(ctx, blk->id[k], r)) {
 			h->t = r->tmax;
 			h->u = h->v = 0;
 			h->id = blk->id[k];
-			h->item = block * BVH_BLOCK + (uint32_t)k;
+			h->item = item;
 			found = true;
 		}
 	}
@@ -649,20 +843,20 @@ block_closest(const struct bvh *b, uint32_t block, uint32_t lanes,
 static inline __attribute__((always_inline)) bool
 leaf_closest(const struct bvh *b, uint32_t first, uint32_t count,
 	     struct bvh_ray *r, struct bvh_hit *h, bvh_other_fn other,
-	     void *ctx, block_test_fn *test)
+	     void *ctx, block_test_fn *test, sphere_test_fn *sphere_test)
 {
 	bool found = false, mixed = count & BVH_LEAF_MIXED;
 	count &= BVH_COUNT_MASK;
 	for (uint32_t j = 0; j * BVH_BLOCK < count; j++)
 		found |= block_closest(b, first + j, block_lanes(count, j), mixed,
-				       r, h, other, ctx, test);
+				       r, h, other, ctx, test, sphere_test);
 	return found;
 }
 
 static inline __attribute__((always_inline)) bool
 block_any(const struct bvh *b, uint32_t block, uint32_t lanes, bool mixed,
 	  struct bvh_ray *r, bvh_other_fn other, void *ctx,
-	  block_test_fn *test)
+	  block_test_fn *test, sphere_test_fn *sphere_test)
 {
 	const struct bvh_block *blk = &b->blocks[block];
 	unsigned tris, others, edge;
@@ -674,9 +868,15 @@ block_any(const struct bvh *b, uint32_t block, uint32_t lanes, bool mixed,
 		if (edge && edge_lanes(b, block, edge, r, NULL, true))
 			return true;
 	}
-	if (others)
-		others = other_box_hits(blk, r, others);
-	for (unsigned m = others; m; m &= m - 1)
+	struct sphere_result sr;
+	unsigned met;
+	others = other_lanes(b, block, r, others, sphere_test, &sr, &met);
+	for (unsigned m = met; m; m &= m - 1) {
+		cs_real t;
+		if (sphere_root(&sr, __builtin_ctz(m), r, &t))
+			return true;
+	}
+	for (unsigned m = others & ~sr.spheres; m; m &= m - 1)
 		if (other(ctx, blk->id[__builtin_ctz(m)], r))
 			return true;
 	return false;
@@ -686,13 +886,13 @@ block_any(const struct bvh *b, uint32_t block, uint32_t lanes, bool mixed,
 static inline __attribute__((always_inline)) bool
 leaf_any(const struct bvh *b, uint32_t first, uint32_t count,
 	 struct bvh_ray *r, bvh_other_fn other, void *ctx,
-	 block_test_fn *test, uint32_t *hit_block)
+	 block_test_fn *test, sphere_test_fn *sphere_test, uint32_t *hit_block)
 {
 	bool mixed = count & BVH_LEAF_MIXED;
 	count &= BVH_COUNT_MASK;
 	for (uint32_t j = 0; j * BVH_BLOCK < count; j++)
 		if (block_any(b, first + j, block_lanes(count, j), mixed, r, other,
-			      ctx, test)) {
+			      ctx, test, sphere_test)) {
 			*hit_block = first + j;
 			return true;
 		}
@@ -704,13 +904,14 @@ leaf_any(const struct bvh *b, uint32_t first, uint32_t count,
  * as the traversal's, so the answer is the same. */
 static inline __attribute__((always_inline)) bool
 cached_any(const struct bvh *b, uint32_t block, struct bvh_ray *r,
-	   bvh_other_fn other, void *ctx, block_test_fn *test)
+	   bvh_other_fn other, void *ctx, block_test_fn *test,
+	   sphere_test_fn *sphere_test)
 {
 	const struct bvh_block *blk = &b->blocks[block];
 	uint32_t lanes = 0;
 	while (lanes < BVH_BLOCK && blk->id[lanes] != BVH_EMPTY)
 		lanes++;
-	return block_any(b, block, lanes, true, r, other, ctx, test);
+	return block_any(b, block, lanes, true, r, other, ctx, test, sphere_test);
 }
 
 /* All the lines of a node at once, before its first line is even
@@ -814,7 +1015,7 @@ static inline bool push_any(const struct bvh *b, const struct bvh_node *n,
 static inline __attribute__((always_inline)) bool
 closest(const struct bvh *b, struct bvh_ray *r, struct bvh_hit *h,
 	bvh_other_fn other, void *ctx, node_test_fn *node_test,
-	block_test_fn *block_test)
+	block_test_fn *block_test, sphere_test_fn *sphere_test)
 {
 	struct box_ray w;
 	box_ray_init(&w, r);
@@ -831,7 +1032,7 @@ closest(const struct bvh *b, struct bvh_ray *r, struct bvh_hit *h,
 			if (push_children(b, n, mask, tnear, stack, &sp, &cur))
 				continue;
 		} else if (leaf_closest(b, cur.ref, cur.count, r, h, other, ctx,
-					block_test)) {
+					block_test, sphere_test)) {
 			found = true;
 			box_ray_update(&w);
 		}
@@ -847,9 +1048,11 @@ closest(const struct bvh *b, struct bvh_ray *r, struct bvh_hit *h,
  * light, tried first (BVH_EMPTY: none), and set to this ray's. */
 static inline __attribute__((always_inline)) bool
 any(const struct bvh *b, struct bvh_ray *r, bvh_other_fn other, void *ctx,
-    node_test_fn *node_test, block_test_fn *block_test, uint32_t *cache)
+    node_test_fn *node_test, block_test_fn *block_test,
+    sphere_test_fn *sphere_test, uint32_t *cache)
 {
-	if (*cache != BVH_EMPTY && cached_any(b, *cache, r, other, ctx, block_test))
+	if (*cache != BVH_EMPTY &&
+	    cached_any(b, *cache, r, other, ctx, block_test, sphere_test))
 		return true;
 	struct box_ray w;
 	box_ray_init(&w, r);
@@ -865,7 +1068,7 @@ any(const struct bvh *b, struct bvh_ray *r, bvh_other_fn other, void *ctx,
 			if (push_any(b, n, mask, stack, &sp, &cur))
 				continue;
 		} else if (leaf_any(b, cur.ref, cur.count, r, other, ctx,
-				    block_test, cache)) {
+				    block_test, sphere_test, cache)) {
 			return true;
 		}
 		if (sp == 0)
@@ -877,13 +1080,15 @@ any(const struct bvh *b, struct bvh_ray *r, bvh_other_fn other, void *ctx,
 static bool closest_sse(const struct bvh *b, struct bvh_ray *r,
 			struct bvh_hit *h, bvh_other_fn other, void *ctx)
 {
-	return closest(b, r, h, other, ctx, node_hits_sse, block_hits_sse);
+	return closest(b, r, h, other, ctx, node_hits_sse, block_hits_sse,
+		       sphere_hits_sse);
 }
 
 static bool any_sse(const struct bvh *b, struct bvh_ray *r,
 		    bvh_other_fn other, void *ctx, uint32_t *cache)
 {
-	return any(b, r, other, ctx, node_hits_sse, block_hits_sse, cache);
+	return any(b, r, other, ctx, node_hits_sse, block_hits_sse,
+		   sphere_hits_sse, cache);
 }
 
 #if HAVE_AVX2_PATH
@@ -891,14 +1096,16 @@ __attribute__((target("avx2"))) static bool
 closest_avx2(const struct bvh *b, struct bvh_ray *r, struct bvh_hit *h,
 	     bvh_other_fn other, void *ctx)
 {
-	return closest(b, r, h, other, ctx, node_hits_avx2, block_hits_avx2);
+	return closest(b, r, h, other, ctx, node_hits_avx2, block_hits_avx2,
+		       sphere_hits_avx2);
 }
 
 __attribute__((target("avx2"))) static bool
 any_avx2(const struct bvh *b, struct bvh_ray *r, bvh_other_fn other,
 	 void *ctx, uint32_t *cache)
 {
-	return any(b, r, other, ctx, node_hits_avx2, block_hits_avx2, cache);
+	return any(b, r, other, ctx, node_hits_avx2, block_hits_avx2,
+		   sphere_hits_avx2, cache);
 }
 
 #endif

@@ -313,15 +313,21 @@ static void build_bvh(struct world *w)
 {
 	struct aabb *boxes = cs_malloc(sizeof *boxes * (w->nbounded + 1));
 	uint32_t *ids = cs_malloc(sizeof *ids * (w->nbounded + 1));
+	struct bvh_sphere *spheres = cs_malloc(sizeof *spheres * (w->nbounded + 1));
 	assert(w->nbounded < BVH_ID_MASK);
 	for (size_t i = 0; i < w->nbounded; i++) {
 		shape_bounds(w->bounded[i], &boxes[i]);
 		ids[i] = (uint32_t)i | BVH_ITEM_OTHER |
 			 (w->bounded[i]->no_shadow ? BVH_NO_SHADOW : 0);
+		if (!shape_world_sphere(w->bounded[i], &spheres[i].centre,
+					&spheres[i].radius))
+			spheres[i].radius = 0;
 	}
-	w->bvh = bvh_build(w->tri_items, w->ntris, boxes, ids, w->nbounded);
+	w->bvh = bvh_build_spheres(w->tri_items, w->ntris, boxes, ids, spheres,
+				   w->nbounded);
 	cs_free(boxes);
 	cs_free(ids);
+	cs_free(spheres);
 	cs_free(w->tri_items);
 	w->tri_items = NULL;
 }
@@ -429,6 +435,7 @@ struct trace_ctx {
 	const struct world *w;
 	struct geom_hit gh;	/* the closest shape hit so far, unfinished */
 	const struct shape *shape;	/* the shape it is on */
+	uint32_t id;		/* its BVH id (spheres the BVH hits itself) */
 };
 
 static bool other_closest(void *ctx, uint32_t id, struct bvh_ray *r)
@@ -441,6 +448,7 @@ static bool other_closest(void *ctx, uint32_t id, struct bvh_ray *r)
 		return false;
 	c->gh = h;
 	c->shape = s;
+	c->id = id;
 	bvh_ray_set_tmax(r, h.t);
 	return true;
 }
@@ -452,6 +460,21 @@ static bool other_any(void *ctx, uint32_t id, struct bvh_ray *r)
 	struct geom_ray gr = { r->org, r->dir, r->tmin, r->tmax };
 	struct geom_hit h;
 	return shape_intersect_local(s, &gr, &h);
+}
+
+/* The hit the BVH found on sphere item id by itself, remade by the shape
+ * for the whole of the ray's range: the same root, as both take the
+ * nearer one in range and the BVH's range only shrank to it. */
+static void sphere_hit(const struct world *w, const struct ray *ray,
+		       uint32_t id, struct trace_ctx *c)
+{
+	const struct shape *s = w->bounded[id & BVH_ID_MASK];
+	struct geom_ray gr = { ray->org, ray->dir, ray->tmin, ray->tmax };
+	bool hit = shape_intersect_local(s, &gr, &c->gh);
+	assert(hit);
+	(void)hit;
+	c->shape = s;
+	c->id = id;
 }
 
 /* A flattened triangle's hit in world space, as shape_intersect gives;
@@ -507,11 +530,14 @@ bool world_intersect_nochart(const struct world *w, const struct ray *ray,
 {
 	struct trace_ctx c;	/* gh and shape are set with the first hit */
 	c.w = w;
+	c.id = BVH_EMPTY;
 	struct bvh_ray br;
 	struct bvh_hit bh;
 	bvh_ray_init(&br, ray->org, ray->dir, ray->tmin, ray->tmax);
 	bool found = bvh_intersect(w->bvh, &br, &bh, other_closest, &c);
 	bool on_triangle = found && !(bh.id & BVH_ITEM_OTHER);
+	if (found && !on_triangle && bh.id != c.id)
+		sphere_hit(w, ray, bh.id, &c);
 	cs_real extent = on_triangle ? triangle_hit(w, &bh, &c.gh) : 0;
 	struct geom_ray gr = { ray->org, ray->dir, ray->tmin,
 			       found ? bh.t : ray->tmax };

@@ -4,9 +4,11 @@
  */
 #include "cscene.h"
 
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -106,12 +108,24 @@ void cs_grow(void **array, size_t *cap, size_t need, size_t elem_size)
 	*cap = n;
 }
 
-/* Arena blocks are at least ARENA_BLOCK_BYTES so small nodes pack densely. */
+/* Arena blocks are at least ARENA_BLOCK_BYTES so small nodes pack densely.
+ * An arena past ARENA_HUGE_AFTER bytes of blocks (a scene of 10^5 objects)
+ * takes blocks of ARENA_HUGE_BYTES and asks for transparent huge pages in
+ * them: in 4 KiB pages its first writes are one page fault per page, 5 us
+ * each on a virtual machine, a third of the evaluation of such a scene.
+ * The blocks past the threshold waste at most a quarter of the arena. */
 #define ARENA_BLOCK_BYTES (64 * 1024)
+#define ARENA_HUGE_AFTER ((size_t)32 << 20)
+#define ARENA_HUGE_BYTES ((size_t)8 << 20)
+#define HUGE_PAGE_BYTES ((uintptr_t)2 << 20)
 
+/* A block fresh from calloc is zero past used, so arena_alloc need not
+ * clear what it hands out of it (calloc gets fresh pages zeroed from the
+ * kernel and clears only recycled heap memory); a spare, reused, is not. */
 struct arena_block {
 	struct arena_block *next;
 	size_t size, used;
+	bool zero;		/* the bytes past used are 0 */
 	max_align_t data[];
 };
 
@@ -183,19 +197,39 @@ void arena_reset(struct arena *a)
  * measure and goes behind the head, which keeps the rest of its room for
  * the small allocations that follow: put in front, a string of 100 KB
  * would leave a fresh 64 KiB block behind every time. */
+/* Huge pages for the whole 2 MiB pages of [p, p + n), untouched yet (a
+ * hint: nothing changes where the kernel has none). */
+static void advise_huge(void *p, size_t n)
+{
+#if defined(MADV_HUGEPAGE)
+	uintptr_t lo = ((uintptr_t)p + HUGE_PAGE_BYTES - 1) & ~(HUGE_PAGE_BYTES - 1);
+	uintptr_t hi = ((uintptr_t)p + n) & ~(HUGE_PAGE_BYTES - 1);
+	if (hi > lo)
+		madvise((void *)lo, hi - lo, MADV_HUGEPAGE);
+#else
+	(void)p, (void)n;
+#endif
+}
+
 static struct arena_block *new_block(struct arena *a, size_t size)
 {
-	size_t bsize = size > ARENA_BLOCK_BYTES ? size : ARENA_BLOCK_BYTES;
+	size_t normal = a->block_bytes >= ARENA_HUGE_AFTER ? ARENA_HUGE_BYTES :
+		ARENA_BLOCK_BYTES;
+	size_t bsize = size > normal ? size : normal;
 	struct arena_block *b = a->spare;
 	if (b && bsize == ARENA_BLOCK_BYTES) {
 		a->spare = b->next, a->nspare--;
+		b->zero = false;
 	} else {
-		b = cs_malloc(sizeof *b + bsize);
+		b = cs_calloc(1, sizeof *b + bsize);
 		a->block_bytes += sizeof *b + bsize;
+		b->zero = true;
+		if (bsize >= ARENA_HUGE_BYTES)
+			advise_huge(b->data, bsize);
 	}
 	b->size = bsize;
 	b->used = 0;
-	if (bsize > ARENA_BLOCK_BYTES && a->head) {
+	if (bsize > normal && a->head) {
 		b->next = a->head->next;
 		a->head->next = b;
 	} else {
@@ -205,7 +239,8 @@ static struct arena_block *new_block(struct arena *a, size_t size)
 	return b;
 }
 
-void *arena_alloc(struct arena *a, size_t size)
+/* size bytes, aligned, in a; *zero tells whether they are 0 already. */
+static void *take(struct arena *a, size_t size, bool *zero)
 {
 	size_t align = sizeof(max_align_t);
 	size = (size + align - 1) / align * align;
@@ -215,13 +250,23 @@ void *arena_alloc(struct arena *a, size_t size)
 	void *p = (char *)b->data + b->used;
 	b->used += size;
 	a->used_bytes += size;
-	memset(p, 0, size);
+	*zero = b->zero;
+	return p;
+}
+
+void *arena_alloc(struct arena *a, size_t size)
+{
+	bool zero;
+	void *p = take(a, size, &zero);
+	if (!zero)
+		memset(p, 0, size);
 	return p;
 }
 
 char *arena_strndup(struct arena *a, const char *s, size_t n)
 {
-	char *d = arena_alloc(a, n + 1);
+	bool zero;
+	char *d = take(a, n + 1, &zero);
 	memcpy(d, s, n);
 	d[n] = '\0';
 	return d;
@@ -234,7 +279,8 @@ char *arena_strdup(struct arena *a, const char *s)
 
 void *arena_memdup(struct arena *a, const void *p, size_t size)
 {
-	void *d = arena_alloc(a, size);
+	bool zero;
+	void *d = take(a, size, &zero);
 	if (size)
 		memcpy(d, p, size);
 	return d;

@@ -176,6 +176,11 @@ void shape_init_csg(struct shape *s, enum csg_op op,
  * accel/mesh_bvh.h gives one its own BVH. */
 bool shape_init_primitive(struct shape *s, const struct sc_object *obj,
 			  struct arena *arena);
+/* Whether s is a sphere in world space (no transform, not inverse), and
+ * then its centre and radius: the world BVH intersects those itself
+ * (accel/bvh.h), as sphere.c does. */
+bool shape_world_sphere(const struct shape *s, struct vec3 *centre,
+			cs_real *radius);
 /* Whether a box is small for its distance from the origin (its centre
  * more than 8 half sizes away): world-space float corners would quantise
  * what it holds, so the world keeps such a surface of faces apart. */

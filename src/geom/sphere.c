@@ -85,7 +85,9 @@ static bool sphere_init(struct shape *s, const struct sc_object *o,
 	return data(s)->radius > 0;
 }
 
-/* The two roots t0 <= t1 of |org + t dir - c| = r; false: the ray misses. */
+/* The two roots t0 <= t1 of |org + t dir - c| = r; false: the ray misses.
+ * accel/bvh_trace.c does the same operations four spheres at a time (a
+ * change here goes there too: tests/unit/t_bvh checks that they agree). */
 static bool sphere_roots(struct vec3 f, struct vec3 d, cs_real r, cs_real *t0,
 			 cs_real *t1)
 {
@@ -180,6 +182,16 @@ static const struct shape_ops sphere_shape = {
 	.bounds = sphere_bounds,
 	.world_bounds = sphere_world_bounds,
 };
+
+bool shape_world_sphere(const struct shape *s, struct vec3 *centre,
+			cs_real *radius)
+{
+	if (s->csg || s->ops != &sphere_shape || s->has_xf || s->inverse)
+		return false;
+	*centre = data(s)->centre;
+	*radius = data(s)->radius;
+	return true;
+}
 
 const struct sc_kind sphere_kind = {
 	.name = "sphere",

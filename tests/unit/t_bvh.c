@@ -6,6 +6,8 @@
  * child's bounds inside its parent's, every leaf's bounds around its items.
  * Boxes never cull a hit, even for rays from far away aimed at corners,
  * and each ray's box constants keep the bounds that guarantee it.
+ * Sphere items, which the leaves test themselves, hit where the sphere
+ * shape's test does, to the bit.
  * Both instances of the traversal (SSE2 and, where the processor has it,
  * AVX2) are checked, and their triangle block tests lane by lane against
  * the scalar watertight test, to the bit.
@@ -248,6 +250,118 @@ static void compare_with_brute_force(const struct bvh *b, struct balls *bs,
 		bvh_use_avx2(true);
 	}
 	assert_true(hits > 0);
+}
+
+/* geom/sphere.c's sphere_roots and choice of root, copied: the test the
+ * BVH's sphere items must repeat to the bit. */
+static bool sphere_exact(const struct ball *b, const struct bvh_ray *r,
+			 double *t)
+{
+	struct vec3 f = v3_sub(r->org, b->c), d = r->dir;
+	double a = v3_dot(d, d);
+	if (!(a > 0))
+		return false;
+	double h = -v3_dot(f, d);
+	struct vec3 l = v3_madd(f, d, h / a);
+	double discr = a * (b->r * b->r - v3_dot(l, l));
+	if (discr < 0)
+		return false;
+	double q = h + copysign(sqrt(discr), h);
+	double c = v3_dot(f, f) - b->r * b->r;
+	double ta = q / a, tb = q != 0 ? c / q : 0;
+	double t0 = fmin(ta, tb), t1 = fmax(ta, tb);
+	if (t0 > r->tmin && t0 < r->tmax)
+		*t = t0;
+	else if (t1 > r->tmin && t1 < r->tmax)
+		*t = t1;
+	else
+		return false;
+	return true;
+}
+
+static bool sphere_callback(void *ctx, uint32_t id, struct bvh_ray *r)
+{
+	struct balls *bs = ctx;
+	double t;
+	bs->calls++;
+	if (!sphere_exact(&bs->b[id & BVH_ID_MASK], r, &t))
+		return false;
+	bvh_ray_set_tmax(r, t);
+	return true;
+}
+
+/* Sphere items (bvh_build_spheres) against the same balls through the
+ * callback: the same hits, the same t to the bit, the same occlusion,
+ * with rays from outside, from inside and along the axes, on both
+ * traversals; every other ball stays a callback item, so that leaves mix
+ * the two, and the callback is asked only about those. */
+static void t_sphere_items(void **state)
+{
+	(void)state;
+	enum { N = 400 };
+	struct ball balls[N];
+	struct aabb boxes[N];
+	uint32_t ids[N];
+	struct bvh_sphere spheres[N];
+	for (int i = 0; i < N; i++) {
+		balls[i] = (struct ball){ rnd_point(10), rnd_in(0.05, 1.5) };
+		struct vec3 e = v3(balls[i].r, balls[i].r, balls[i].r);
+		boxes[i] = (struct aabb){ v3_sub(balls[i].c, e), v3_add(balls[i].c, e) };
+		ids[i] = (uint32_t)i | BVH_ITEM_OTHER;
+		spheres[i] = (struct bvh_sphere){ balls[i].c, i % 2 ? balls[i].r : 0 };
+	}
+	struct balls bs = { balls, N, 0 };
+	struct bvh *ref = bvh_build(NULL, 0, boxes, ids, N);
+	struct bvh *b = bvh_build_spheres(NULL, 0, boxes, ids, spheres, N);
+	assert_non_null(b->spheres);
+	check_invariants(b);
+	int hits = 0;
+	for (int i = 0; i < 20000; i++) {
+		struct vec3 org = i % 3 ? rnd_point(20) : balls[i % N].c;
+		struct vec3 d = v3_sub(rnd_point(10), org);
+		if (i % 5 == 0)
+			d = v3(0, i % 10 ? 0 : -2, i % 10 ? 3 : 0);
+		for (int avx = 0; avx < 2; avx++) {
+			bvh_use_avx2(avx);
+			struct bvh_ray r1, r2;
+			struct bvh_hit h1 = { 0 }, h2 = { 0 };
+			bvh_ray_init(&r1, org, d, 0, HUGE_VAL);
+			bvh_ray_init(&r2, org, d, 0, HUGE_VAL);
+			bool g1 = bvh_intersect(ref, &r1, &h1, sphere_callback, &bs);
+			bool g2 = bvh_intersect(b, &r2, &h2, sphere_callback, &bs);
+			assert_int_equal(g1, g2);
+			hits += g1;
+			if (g1) {
+				assert_true(h1.t == h2.t);
+				assert_int_equal(h1.id, h2.id);
+				assert_int_equal(h1.item, h2.item);
+			}
+			cs_real end = g1 ? 0.5 * h1.t : HUGE_VAL;
+			bvh_ray_init(&r1, org, d, 0, end);
+			bvh_ray_init(&r2, org, d, 0, end);
+			assert_int_equal(bvh_occluded(ref, &r1, sphere_callback, &bs),
+					 bvh_occluded(b, &r2, sphere_callback, &bs));
+		}
+	}
+	bvh_use_avx2(true);
+	assert_true(hits > 1000);
+	/* with every ball a sphere item, the callback is never asked */
+	for (int i = 0; i < N; i++)
+		spheres[i].radius = balls[i].r;
+	bvh_free(b);
+	b = bvh_build_spheres(NULL, 0, boxes, ids, spheres, N);
+	bs.calls = 0;
+	for (int i = 0; i < 1000; i++) {
+		struct bvh_ray r;
+		struct bvh_hit h;
+		bvh_ray_init(&r, rnd_point(20), rnd_point(1), 0, HUGE_VAL);
+		bvh_intersect(b, &r, &h, sphere_callback, &bs);
+		bvh_ray_init(&r, rnd_point(20), rnd_point(1), 0, HUGE_VAL);
+		bvh_occluded(b, &r, sphere_callback, &bs);
+	}
+	assert_int_equal(bs.calls, 0);
+	bvh_free(b);
+	bvh_free(ref);
 }
 
 static void run_soup(struct bvh_tri *tris, size_t n, struct balls *bs,
@@ -609,6 +723,7 @@ int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(t_random_soup),
+		cmocka_unit_test(t_sphere_items),
 		cmocka_unit_test(t_degenerate_soups),
 		cmocka_unit_test(t_empty_and_single),
 		cmocka_unit_test(t_conservative_boxes),
