@@ -113,9 +113,11 @@ void cs_grow(void **array, size_t *cap, size_t need, size_t elem_size)
  * takes blocks of ARENA_HUGE_BYTES and asks for transparent huge pages in
  * them: in 4 KiB pages its first writes are one page fault per page, 5 us
  * each on a virtual machine, a third of the evaluation of such a scene.
- * The blocks past the threshold waste at most a quarter of the arena. */
+ * The blocks past the threshold waste at most an eighth of the arena, and
+ * --memory-limit (which counts blocks) then runs out 8 MiB at a time; a
+ * limit of 64 MiB or less is still met where the 64 KiB blocks meet it. */
 #define ARENA_BLOCK_BYTES (64 * 1024)
-#define ARENA_HUGE_AFTER ((size_t)32 << 20)
+#define ARENA_HUGE_AFTER ((size_t)64 << 20)
 #define ARENA_HUGE_BYTES ((size_t)8 << 20)
 #define HUGE_PAGE_BYTES ((uintptr_t)2 << 20)
 
