@@ -47,6 +47,14 @@ static double now(void)
 	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* Wall time, for the builds on two threads. */
+static double wall(void)
+{
+	struct timespec ts;
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 static uint64_t rng_state = 0x853c49e6748fea9bull;
 
 static double rnd(void)
@@ -137,6 +145,9 @@ static struct rays primary_rays(void)
 }
 
 /* ---------------------------------------------------------- cscene */
+
+static struct bvh *cscene_build(const struct terrain *t);
+static RTCScene embree_build(RTCDevice dev, const struct terrain *t);
 
 static struct bvh *cscene_build(const struct terrain *t)
 {
@@ -402,6 +413,29 @@ static void report_trace(const char *what, double sec_a, double sec_b,
 	       g.max_rel_dt);
 }
 
+/* Both builds again on two threads, in wall time (the one line not on
+ * one thread: on a loaded machine it says little).  cscene's tree is the
+ * one-thread tree whatever the threads. */
+static void build_on_two(const struct terrain *tr)
+{
+	bvh_build_threads(2);
+	double t0 = wall();
+	struct bvh *b = cscene_build(tr);
+	double build_a = wall() - t0;
+	bvh_build_threads(1);
+	RTCDevice dev = rtcNewDevice("threads=2");
+	t0 = wall();
+	RTCScene scene = embree_build(dev, tr);
+	double build_b = wall() - t0;
+	double mta = (double)tr->ntris / build_a * 1e-6;
+	double mtb = (double)tr->ntris / build_b * 1e-6;
+	printf("%-18s cscene %7.2f Mtris/s   embree %7.2f Mtris/s   ratio %.2f"
+	       "  (wall time)\n", "build, 2 threads", mta, mtb, mta / mtb);
+	rtcReleaseScene(scene);
+	rtcReleaseDevice(dev);
+	bvh_free(b);
+}
+
 int main(int argc, char **argv)
 {
 	/* atoi("--help") was a grid of 0: a mesh of no triangles, and the
@@ -437,6 +471,7 @@ int main(int argc, char **argv)
 	       "  (cscene %zu nodes, depth %d, %.1f MB; embree %.1f MB)\n",
 	       "build", mta, mtb, mta / mtb, b->nnodes, b->depth,
 	       (double)bvh_bytes(b) / 1e6, (double)embree_bytes / 1e6);
+	build_on_two(&tr);
 
 	double *ta = cs_malloc(sizeof *ta * NRAYS), *tb = cs_malloc(sizeof *tb * NRAYS);
 	uint32_t *pa = cs_malloc(sizeof *pa * NRAYS), *pb = cs_malloc(sizeof *pb * NRAYS);

@@ -11,11 +11,15 @@
  * consecutive blocks.  Items are partitioned in place, so the final item
  * order is leaf order.  A range with no usable split (all centroids in one
  * point) is halved by count, as is every node below MAX_DEPTH, which keeps
- * the traversal stack bounded.
+ * the traversal stack bounded.  On several threads (bvh_build_threads) the
+ * top of the tree is built first and its subtrees side by side; a range's
+ * split depends on its items alone, so the tree is the same.
  *
  * The binary tree (32-byte nodes) is then flattened BVH_WIDTH-wide: a node
  * takes its children, and opens the child with the largest box again until
  * it has BVH_WIDTH of them (the usual collapse of a binary SAH tree).
+ * Sphere items get their centre and radius in a block array beside the
+ * leaf blocks (bvh_build_spheres).
  * Traversal is in bvh_trace.c.
  */
 #include "cscene.h"
@@ -31,6 +35,7 @@
 
 #include "accel/bvh.h"
 #include "base/alloc.h"
+#include "base/parallel.h"
 
 #define BIN_COUNT 16
 /* A wide node visit costs about two leaf blocks (measured): with it SAH
@@ -452,46 +457,153 @@ static void set_box(struct bin_node *nd, const struct fbox *b)
 		nd->lo[a] = b->lo[a], nd->hi[a] = b->hi[a];
 }
 
-/* The binary tree over items[0, n) into nodes; returns its node count. */
-static size_t build_binary(struct bin_node *nodes, struct build_item *items,
-			   uint32_t n, int *depth)
+/* One builder of (part of) the binary tree: where its nodes go, the next
+ * free one, and the deepest leaf it made. */
+struct builder {
+	struct bin_node *nodes;
+	struct build_item *items;
+	size_t next;
+	int depth;
+};
+
+/* Tasks put off for later (build_binary's subtrees). */
+struct task_list {
+	struct build_task *v;
+	size_t n, cap;
+};
+
+/* Runs the tasks on stack[0, sp) and those they make, depth first: each
+ * becomes a leaf or two new tasks whose nodes are the next two.  A task
+ * of fewer than defer items (0: none) is not run but appended to out. */
+static void run_tasks(struct builder *bd, struct build_task *stack, size_t sp,
+		      uint32_t defer, struct task_list *out)
 {
-	struct build_task *stack = cs_malloc(sizeof *stack * 2 * STACK_SIZE);
-	size_t sp = 0, next = 1;
-	struct build_task root = { .node = 0, .begin = 0, .end = n };
-	bounds_of(items, 0, n, &root.box, &root.cent);
-	stack[sp++] = root;
-	*depth = 0;
 	while (sp > 0) {
 		struct build_task t = stack[--sp];
-		struct bin_node *nd = &nodes[t.node];
+		if (defer && t.end - t.begin < defer) {
+			CS_GROW(out->v, out->cap, out->n + 1);
+			out->v[out->n++] = t;
+			continue;
+		}
+		struct bin_node *nd = &bd->nodes[t.node];
 		set_box(nd, &t.box);
-		if (t.depth > *depth)
-			*depth = t.depth;
+		if (t.depth > bd->depth)
+			bd->depth = t.depth;
 		struct fbox side[2][2];
-		uint32_t mid = choose_split(items, &t, side);
+		uint32_t mid = choose_split(bd->items, &t, side);
 		if (mid == t.end || mid == t.begin) {
-			assert(leaf_holds_items(&t.box, items, t.begin, t.end));
+			assert(leaf_holds_items(&t.box, bd->items, t.begin, t.end));
 			nd->first = t.begin;
 			nd->count = t.end - t.begin;
 			continue;
 		}
-		nd->first = (uint32_t)next;
+		uint32_t next = (uint32_t)bd->next;
+		nd->first = next;
 		nd->count = 0;
-		struct build_task l = { .node = (uint32_t)next, .begin = t.begin,
+		struct build_task l = { .node = next, .begin = t.begin,
 					.end = mid, .depth = t.depth + 1 };
-		struct build_task r = { .node = (uint32_t)next + 1, .begin = mid,
+		struct build_task r = { .node = next + 1, .begin = mid,
 					.end = t.end, .depth = t.depth + 1 };
 		l.box = side[0][0], l.cent = side[0][1];
 		r.box = side[1][0], r.cent = side[1][1];
 		assert(fbox_holds(&t.box, l.box.lo, l.box.hi) &&
 		       fbox_holds(&t.box, r.box.lo, r.box.hi));
+		assert(sp + 2 <= 2 * STACK_SIZE);
 		stack[sp++] = r;
 		stack[sp++] = l;
-		next += 2;
+		bd->next += 2;
 	}
+}
+
+/* The subtrees parallel_build hands out: their tasks, and where each one's
+ * nodes start (a subtree of n items has at most 2 n - 2 below its root). */
+struct subtrees {
+	struct bin_node *nodes;
+	struct build_item *items;
+	const struct build_task *tasks;
+	const size_t *base;
+	size_t *made;		/* nodes each made */
+	int *depth;
+};
+
+static void subtree_job(void *ctx, size_t job, int worker)
+{
+	(void)worker;
+	struct subtrees *st = ctx;
+	struct build_task *stack = cs_malloc(sizeof *stack * 2 * STACK_SIZE);
+	struct builder bd = { st->nodes, st->items, st->base[job], 0 };
+	stack[0] = st->tasks[job];
+	run_tasks(&bd, stack, 1, 0, NULL);
+	st->made[job] = bd.next - st->base[job];
+	st->depth[job] = bd.depth;
 	cs_free(stack);
-	return next;
+}
+
+/* Threads for bvh_build (bvh_build_threads). */
+static int build_threads = 1;
+
+void bvh_build_threads(int threads)
+{
+	build_threads = threads > 1 ? threads : 1;
+}
+
+/* A subtree is handed to a thread when it has fewer items than the
+ * whole over SUBTREES_PER_THREAD times the threads (enough subtrees that
+ * uneven ones even out), and not fewer than SUBTREE_MIN. */
+#define SUBTREES_PER_THREAD 8
+#define SUBTREE_MIN 4096u
+
+/* The binary tree over items[0, n) into *nodes (2 n of them, grown when
+ * the subtrees' room needs more); returns its node count.  The top of the
+ * tree is built first, then its subtrees side by side, each in nodes of
+ * its own; a task's split depends on its items alone, so the tree is the
+ * one a single thread builds, whatever the threads (only the nodes'
+ * numbers differ, which the flattening does not keep). */
+static size_t build_binary(struct bin_node **nodes, struct build_item *items,
+			   uint32_t n, int *depth)
+{
+	struct build_task *stack = cs_malloc(sizeof *stack * 2 * STACK_SIZE);
+	struct build_task root = { .node = 0, .begin = 0, .end = n };
+	bounds_of(items, 0, n, &root.box, &root.cent);
+	stack[0] = root;
+	struct builder bd = { *nodes, items, 1, 0 };
+	uint32_t defer = n / ((uint32_t)build_threads * SUBTREES_PER_THREAD);
+	if (build_threads == 1 || defer < SUBTREE_MIN) {
+		run_tasks(&bd, stack, 1, 0, NULL);
+		cs_free(stack);
+		*depth = bd.depth;
+		return bd.next;
+	}
+	struct task_list subs = { NULL, 0, 0 };
+	run_tasks(&bd, stack, 1, defer, &subs);
+	cs_free(stack);
+	const struct build_task *sub = subs.v;
+	size_t nsub = subs.n;
+	size_t *base = cs_malloc(sizeof *base * (nsub + 1));
+	size_t *made = cs_malloc(sizeof *made * (nsub + 1));
+	int *depths = cs_malloc(sizeof *depths * (nsub + 1));
+	size_t room = bd.next;
+	for (size_t i = 0; i < nsub; i++) {
+		base[i] = room;
+		room += 2 * (size_t)(sub[i].end - sub[i].begin);
+	}
+	if (room > 2 * (size_t)n)
+		*nodes = cs_realloc(*nodes, sizeof **nodes * room);
+	struct subtrees st = { *nodes, items, sub, base, made, depths };
+	struct parallel par = { .threads = build_threads };
+	parallel_for(&par, nsub, subtree_job, &st);
+	size_t total = bd.next;
+	*depth = bd.depth;
+	for (size_t i = 0; i < nsub; i++) {
+		total += made[i];
+		if (depths[i] > *depth)
+			*depth = depths[i];
+	}
+	cs_free(base);
+	cs_free(made);
+	cs_free(depths);
+	cs_free(subs.v);
+	return total;
 }
 
 /* ------------------------------------------------------ flattening */
@@ -706,7 +818,7 @@ struct bvh *bvh_build_spheres(const struct bvh_tri *tris, size_t ntris,
 		item_from_box(&items[ntris + i], &boxes[i], (uint32_t)(ntris + i));
 	struct bin_node *nodes = cs_malloc(sizeof *nodes * 2 * (n ? n : 1));
 	if (n > 0)
-		b->nbinary = build_binary(nodes, items, (uint32_t)n, &b->depth);
+		b->nbinary = build_binary(&nodes, items, (uint32_t)n, &b->depth);
 	struct flat_src src = { nodes, items, tris, ntris, box_ids,
 				any_sphere(spheres, nboxes) ? spheres : NULL };
 	flatten_tree(b, &src, b->nbinary);

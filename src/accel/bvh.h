@@ -132,6 +132,9 @@ struct bvh *bvh_build(const struct bvh_tri *tris, size_t ntris,
 struct bvh *bvh_build_spheres(const struct bvh_tri *tris, size_t ntris,
 			      const struct aabb *boxes, const uint32_t *box_ids,
 			      const struct bvh_sphere *spheres, size_t nboxes);
+/* How many threads bvh_build may use (default 1); the tree is the same
+ * for any number.  Not to be changed while a build runs. */
+void bvh_build_threads(int threads);
 void bvh_free(struct bvh *b);
 size_t bvh_bytes(const struct bvh *b);
 

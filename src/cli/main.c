@@ -17,6 +17,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "accel/bvh.h"
 #include "accel/world.h"
 #include "base/afile.h"
 #include "base/alloc.h"
@@ -190,6 +191,7 @@ static int render_and_write(const struct cli_options *o, const struct sc_scene *
 	}
 	struct world_stats ws;
 	memset(&ws, 0, sizeof ws);
+	bvh_build_threads(o->render.threads);
 	struct world *w = world_build(scene, &ws);
 	struct film film;
 	if (!film_init(&film, o->render.width, o->render.height)) {
