@@ -6,6 +6,7 @@
  * child's bounds inside its parent's, every leaf's bounds around its items.
  * Boxes never cull a hit, even for rays from far away aimed at corners,
  * and each ray's box constants keep the bounds that guarantee it.
+ * A tree built on several threads is the one built on one, byte for byte.
  * Sphere items, which the leaves test themselves, hit where the sphere
  * shape's test does, to the bit.
  * Both instances of the traversal (SSE2 and, where the processor has it,
@@ -403,6 +404,37 @@ static void t_random_soup(void **state)
 	cs_free(t);
 }
 
+/* The tree is the same whatever the threads that build it: the nodes and
+ * the blocks of a large soup built on 1, 2 and 3 threads, byte for byte. */
+static void t_parallel_build_same(void **state)
+{
+	(void)state;
+	size_t n = 200000;
+	struct bvh_tri *t = cs_malloc(sizeof *t * n);
+	for (size_t i = 0; i < n; i++) {
+		struct vec3 c = rnd_point(100);
+		make_tri(&t[i], v3_add(c, rnd_point(1)), v3_add(c, rnd_point(1)),
+			 v3_add(c, rnd_point(1)), (uint32_t)i);
+	}
+	struct bvh *one = bvh_build(t, n, NULL, NULL, 0);
+	for (int threads = 2; threads <= 3; threads++) {
+		bvh_build_threads(threads);
+		struct bvh *b = bvh_build(t, n, NULL, NULL, 0);
+		assert_int_equal(b->nnodes, one->nnodes);
+		assert_int_equal(b->nblocks, one->nblocks);
+		assert_int_equal(b->nbinary, one->nbinary);
+		assert_int_equal(b->depth, one->depth);
+		assert_memory_equal(b->nodes, one->nodes, sizeof *b->nodes * b->nnodes);
+		assert_memory_equal(b->blocks, one->blocks,
+				    sizeof *b->blocks * b->nblocks);
+		check_invariants(b);
+		bvh_free(b);
+	}
+	bvh_build_threads(1);
+	bvh_free(one);
+	cs_free(t);
+}
+
 static void t_degenerate_soups(void **state)
 {
 	(void)state;
@@ -724,6 +756,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(t_random_soup),
 		cmocka_unit_test(t_sphere_items),
+		cmocka_unit_test(t_parallel_build_same),
 		cmocka_unit_test(t_degenerate_soups),
 		cmocka_unit_test(t_empty_and_single),
 		cmocka_unit_test(t_conservative_boxes),
