@@ -755,6 +755,7 @@ static size_t flatten(struct bvh *b, const struct flat_src *src,
 static void *alloc_aligned(size_t n, size_t size, void **alloc)
 {
 	*alloc = cs_malloc(n * size + 64);
+	cs_advise_huge(*alloc, n * size + 64);
 	uintptr_t p = ((uintptr_t)*alloc + 63) & ~(uintptr_t)63;
 	return (void *)p;
 }
@@ -812,11 +813,13 @@ struct bvh *bvh_build_spheres(const struct bvh_tri *tris, size_t ntris,
 	size_t n = ntris + nboxes;
 	b->nitems = n;
 	struct build_item *items = cs_malloc(sizeof *items * (n ? n : 1));
+	cs_advise_huge(items, sizeof *items * n);
 	for (size_t i = 0; i < ntris; i++)
 		item_from_tri(&items[i], &tris[i], (uint32_t)i);
 	for (size_t i = 0; i < nboxes; i++)
 		item_from_box(&items[ntris + i], &boxes[i], (uint32_t)(ntris + i));
 	struct bin_node *nodes = cs_malloc(sizeof *nodes * 2 * (n ? n : 1));
+	cs_advise_huge(nodes, sizeof *nodes * 2 * n);
 	if (n > 0)
 		b->nbinary = build_binary(&nodes, items, (uint32_t)n, &b->depth);
 	struct flat_src src = { nodes, items, tris, ntris, box_ids,

@@ -199,9 +199,7 @@ void arena_reset(struct arena *a)
  * measure and goes behind the head, which keeps the rest of its room for
  * the small allocations that follow: put in front, a string of 100 KB
  * would leave a fresh 64 KiB block behind every time. */
-/* Huge pages for the whole 2 MiB pages of [p, p + n), untouched yet (a
- * hint: nothing changes where the kernel has none). */
-static void advise_huge(void *p, size_t n)
+void cs_advise_huge(void *p, size_t n)
 {
 #if defined(MADV_HUGEPAGE)
 	uintptr_t lo = ((uintptr_t)p + HUGE_PAGE_BYTES - 1) & ~(HUGE_PAGE_BYTES - 1);
@@ -227,7 +225,7 @@ static struct arena_block *new_block(struct arena *a, size_t size)
 		a->block_bytes += sizeof *b + bsize;
 		b->zero = true;
 		if (bsize >= ARENA_HUGE_BYTES)
-			advise_huge(b->data, bsize);
+			cs_advise_huge(b->data, bsize);
 	}
 	b->size = bsize;
 	b->used = 0;

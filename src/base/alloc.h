@@ -20,6 +20,11 @@ void *cs_calloc(size_t n, size_t size);
 void cs_free(void *p);
 char *cs_strdup(const char *s);
 
+/* Asks for transparent huge pages in the whole 2 MiB pages of [p, p + n)
+ * (a hint; best before the memory is first written): a large array then
+ * costs a page fault per 2 MiB instead of per 4 KiB. */
+void cs_advise_huge(void *p, size_t n);
+
 /* Grow *array (of *cap elements of elem_size) so that it holds at least need. */
 void cs_grow(void **array, size_t *cap, size_t need, size_t elem_size);
 #define CS_GROW(arr, cap, need) \
