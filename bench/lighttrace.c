@@ -19,16 +19,22 @@
  * diffuse * opacity * pigment * E (photons collect on), box-filtered over
  * each pixel as the eye pass's jittered samples, linear RGB as the film.
  * So the image holds the caustic term of the pixels that see a receiver
- * directly; pixels that see it through glass or a mirror get nothing.
- * Casters' bounds aim the particles (cones for point lights, discs for
- * beams); every direction that can reach a caster is sampled.
+ * directly; pixels that see it through glass or a mirror get nothing,
+ * unless --ppm adds their caustics by progressive photon mapping (its
+ * section below), the particles of P passes (--passes, 64) gathered at
+ * each pass's camera paths through the casters, within a radius that
+ * starts at S pixel footprints (--radius, 0.5) and shrinks.  Casters'
+ * bounds aim the particles (cones for point lights, discs for beams; a
+ * caster without bounds, such as the plane of an intersection, has its
+ * object's); every direction that can reach a caster is sampled.
  *
  * Out: OUT.exr (N particles), OUT.n2.exr and OUT.n4.exr (the first N/2
  * and N/4 of the same particles, for the convergence: N/2 against N is an
  * estimate of N's own error); alpha is the share of the pixel (4x4
  * samples) whose camera ray meets a receiver first.  With --base B.exr
  * --fallback F.exr each image is the reference instead: B (cscene with an
- * empty caustic map) plus the caustic term where alpha is 1, F elsewhere.
+ * empty caustic map) plus the caustic term where alpha is 1, F elsewhere;
+ * with --ppm and --base, B plus the caustic term everywhere.
  * --direct also splats particles whose first hit is a receiver (then the
  * image is the eye pass's direct light, for validation).  --probe
  * X0,Y0,X1,Y1 prints the mean of the pixels x0 <= x < x1, y0 <= y < y1
@@ -36,8 +42,9 @@
  *
  *   lighttrace [-W w] [-H h] [-n particles] [-j threads] [-s seed]
  *              [-I dir]... [-D NAME=VALUE]... [--direct]
+ *              [--ppm [--passes P] [--radius S]]
  *              [--probe X0,Y0,X1,Y1 [--compare C.exr]]
- *              [--base B.exr --fallback F.exr] -o OUT.exr SCENE
+ *              [--base B.exr [--fallback F.exr]] -o OUT.exr SCENE
  *
  * Exit status: 0 done, 1 scene error, 2 usage or I/O error.
  */
@@ -97,11 +104,17 @@ struct casters {
 	bool dispersive;	/* some interior's index varies */
 };
 
-static void add_caster(struct casters *c, const struct sc_object *o)
+/* Caster o, a part of the scene's object top: bounded by its own bounds,
+ * or by top's where o has none (the plane of a pool's water, an
+ * intersection with a box). */
+static void add_caster(struct casters *c, const struct sc_object *o,
+		       const struct sc_object *top)
 {
 	CS_GROW(c->obj, c->cap, c->n + 1);
 	c->obj[c->n++] = o;
 	struct aabb b = sc_object_bounds(o);
+	if (!sc_bounds_finite(b))
+		b = sc_object_bounds(top);
 	if (sc_bounds_finite(b))
 		c->box = aabb_union(c->box, b);
 	else
@@ -109,18 +122,19 @@ static void add_caster(struct casters *c, const struct sc_object *o)
 }
 
 static void collect_casters(struct casters *c, const struct sc_object *o,
-			    bool targets_only, bool inherited)
+			    const struct sc_object *top, bool targets_only,
+			    bool inherited)
 {
 	bool target = inherited || o->photons.target;
 	if (o->interior && optics_is_dispersive(o->interior))
 		c->dispersive = true;
 	if (sc_is_csg(o)) {
 		for (size_t i = 0; i < o->u.csg.nchildren; i++)
-			collect_casters(c, o->u.csg.children[i], targets_only, target);
+			collect_casters(c, o->u.csg.children[i], top, targets_only, target);
 		return;
 	}
 	if (targets_only ? target : sc_is_specular(o))
-		add_caster(c, o);
+		add_caster(c, o, top);
 }
 
 static int compare_ptr(const void *a, const void *b)
@@ -138,7 +152,7 @@ static void find_casters(const struct sc_scene *s, struct casters *c)
 	for (size_t i = 0; i < s->nobjects; i++)
 		targets |= sc_any_photon_target(s->objects[i]);
 	for (size_t i = 0; i < s->nobjects; i++)
-		collect_casters(c, s->objects[i], targets, false);
+		collect_casters(c, s->objects[i], s->objects[i], targets, false);
 	if (c->n)
 		qsort(c->obj, c->n, sizeof *c->obj, compare_ptr);
 }
@@ -362,6 +376,8 @@ static bool eye_project(const struct eye *e, const struct world *w,
 
 /* ------------------------------------------------------------- tracing */
 
+struct ppm;
+
 struct lt_run {
 	const struct sc_scene *scene;
 	const struct world *world;
@@ -372,8 +388,10 @@ struct lt_run {
 	bool direct, spectral;
 	int max_depth;
 	uint64_t seed;
-	size_t nchunks;
+	size_t nchunks, end;	/* all chunks; the end of this pass's */
 	atomic_size_t next;
+	struct ppm *ppm;	/* NULL: no photon mapping */
+	int pass, passes;
 };
 
 struct particle {
@@ -387,6 +405,9 @@ struct worker {
 	struct lt_run *run;
 	pthread_t thread;
 	double *acc[STAGES];	/* width * height * 3 */
+	double *phi;		/* per slot: the pass's power (photon mapping) */
+	uint32_t *count;	/* per slot: the pass's particles */
+	size_t slot_lo, slot_hi;	/* the slots whose camera paths it traces */
 	uint64_t shot, to_casters, splats;
 };
 
@@ -550,6 +571,437 @@ static void splat(struct worker *wk, const struct hit *h, const double power[3],
 	wk->splats++;
 }
 
+/* ------------------------------------------- photon mapping (SPPM) */
+
+/*
+ * Caustics seen through casters (a pool's floor under its water, a table
+ * through a glass), where no particle can be connected to the camera:
+ * stochastic progressive photon mapping (Hachisuka and Jensen 2009, after
+ * Hachisuka, Ogaki and Jensen 2008, "Progressive photon mapping").  Each
+ * pixel has PPM_SIDE^2 slots.  Every pass traces each slot's camera
+ * sample anew (fresh jitter) through the casters by the eye pass's rules
+ * (trace.c shade(): reflection by the finish, Fresnel where it says so,
+ * the filter times 1 - reflection under conserve_energy, total internal
+ * reflection unfiltered, one wavelength past a dispersive surface, fade,
+ * max_trace_level, adc_bailout), choosing by Russian roulette where the
+ * eye pass follows both branches, to the first receiver; the pass's
+ * particles ending within the slot's radius there, on the side the camera
+ * sees, add their power; then the radius shrinks so that a share
+ * PPM_ALPHA of the new particles is kept, which makes the estimate
+ * consistent.  Camera samples whose first hit is a receiver are the
+ * direct connection's: each pixel gets both terms, and the two cover
+ * disjoint sets of camera paths.  The radius starts at a share of the
+ * pixel's footprint along the camera path.
+ */
+#define PPM_SIDE 4		/* slots per pixel side */
+#define PPM_ALPHA 0.7		/* Hachisuka et al.'s alpha */
+#define PPM_NORMAL_COS 0.9	/* a particle's surface must face as the slot's */
+#define PPM_MAX_EVENTS 64	/* specular events of a camera path */
+
+struct ppm_point {		/* a slot's receiver point in one pass */
+	struct vec3 p, ng;	/* ng: the side the camera path meets */
+	const struct sc_object *obj;
+	double eye[3];		/* RGB throughput up to any split, kd*opacity */
+	double after;		/* the throughput past a split (1: none) */
+	double pig[3];
+	cs_real lambda_nm;	/* 0: RGB */
+	double length;		/* of the camera path */
+	bool valid;
+};
+
+struct ppm_slot {
+	double r2, n, tau[3];	/* Hachisuka et al.'s R^2, N, tau */
+	double flux[3];		/* tau without the camera's factors */
+};
+
+struct ppm {
+	size_t nslots;
+	struct ppm_slot *slot;
+	struct ppm_point *pt;
+	double radius_share, pixel_angle;
+	double cell;		/* grid cell side: twice the largest radius */
+	size_t mask;		/* buckets - 1 */
+	uint32_t *start, *items;
+	size_t cap_items;
+	struct particle camera_media;	/* the media around the camera */
+};
+
+struct eye_path {
+	struct ray ray;
+	struct particle media;	/* the media stack (its power unused) */
+	double eye[3], after, weight, length;
+	double lambda_u;	/* in [0, 1): the wavelength of a split */
+	int level;
+};
+
+static void eye_scale(struct eye_path *e, struct col3 c)
+{
+	if (e->ray.lambda_nm == 0) {
+		e->eye[0] *= c.r;
+		e->eye[1] *= c.g;
+		e->eye[2] *= c.b;
+	} else {
+		e->after *= c.r;	/* in a wavelength's mode r = g = b */
+	}
+}
+
+static struct col3 colour_in_mode(cs_real lambda_nm, double r, double g, double b)
+{
+	if (lambda_nm == 0)
+		return col3(r, g, b);
+	cs_real rgb[3] = { r, g, b };
+	return col3_splat(spec_rgb_to_value(rgb, lambda_nm));
+}
+
+static struct vec3 mirror(struct vec3 d, struct vec3 n)
+{
+	return v3_madd(d, n, -2 * v3_dot(d, n));
+}
+
+/* trace.c reflect_dir: mirrored about the perturbed normal, fixed with the
+ * raw normal and then the geometric one when a bump sends it under. */
+static struct vec3 eye_reflect_dir(struct vec3 d, struct vec3 n, struct vec3 raw,
+				   struct vec3 ng)
+{
+	struct vec3 r = mirror(d, n);
+	if (v3_dot(r, raw) < 0)
+		r = v3_dot(r, n) < 0 ? mirror(d, raw)
+				     : v3_madd(r, raw, -2 * v3_dot(r, raw));
+	if (v3_dot(r, ng) <= 0)
+		r = mirror(d, ng);
+	return v3_normalize(r);
+}
+
+static bool eye_refract_at(struct vec3 d, struct vec3 n, struct vec3 ng,
+			   double n1, double n2, struct vec3 *dir)
+{
+	if (v3_dot(d, n) > 0)
+		n = v3_neg(n);
+	return optics_refract(d, n, n1, n2, dir) && v3_dot(*dir, ng) < 0;
+}
+
+/* The eye pass's choice at caster h for camera path e (trace.c shade()),
+ * one branch by Russian roulette; false: the path ends (absorbed, or
+ * past max_trace_level or adc_bailout). */
+static bool eye_scatter(const struct lt_run *run, struct eye_path *e,
+			const struct hit *h, struct rng *g)
+{
+	const struct sc_texture *tex = texture_of(h);
+	const struct sc_finish *fin = tex->finish;
+	struct vec3 d = e->ray.dir;
+	bool entering = v3_dot(d, h->ng) < 0;
+	struct vec3 ng = entering ? h->ng : v3_neg(h->ng);
+	struct vec3 raw = v3_dot(h->ns, d) > 0 ? v3_neg(h->ns) : h->ns;
+	struct vec3 n = tex->normal ? pattern_perturb_normal(tex->normal, h->p, raw) : raw;
+	cs_real lambda = e->ray.lambda_nm;
+	struct rgbft pig = tex->pigment ? pattern_pigment(tex->pigment, h->p)
+					: (struct rgbft){ 0, 0, 0, 0, 0 };
+	struct particle next = e->media;
+	const struct sc_interior *from = top_medium(&e->media), *to = from;
+	if (h->interior && entering) {
+		to = h->interior;
+		enter_medium(&next, h->interior);
+	} else if (h->interior) {
+		from = h->interior;
+		leave_medium(&next, h->interior);
+		to = top_medium(&next);
+	}
+	/* reflection, trace.c reflectivity() */
+	struct col3 rmin = colour_in_mode(lambda, fin->reflection_min.r,
+					  fin->reflection_min.g, fin->reflection_min.b);
+	struct col3 rmax = colour_in_mode(lambda, fin->reflection_max.r,
+					  fin->reflection_max.g, fin->reflection_max.b);
+	struct col3 reflec = col3(0, 0, 0);
+	cs_real wf = 0, cos_i = -v3_dot(d, n);
+	if (!(col3_is_black(rmin, 0) && col3_is_black(rmax, 0))) {
+		cs_real fres = fin->reflection_fresnel && h->interior ?
+			optics_fresnel(fmax(fabs(cos_i), 1e-9), ior_of(from, lambda),
+				       ior_of(to, lambda)) : 0;
+		reflec = shade_reflectivity(fin, rmin, rmax, cos_i, fres, &wf);
+		if (fin->reflection_metallic)
+			reflec = shade_metallic_reflection(reflec, cos_i,
+				colour_in_mode(lambda, pig.r, pig.g, pig.b));
+	}
+	struct col3 fil = col3_add(col3_scale(colour_in_mode(lambda, pig.r, pig.g, pig.b),
+					      pig.f), col3_splat(pig.t));
+	if (fin->conserve_energy)
+		fil = col3_mul(fil, col3(fmin(1, 1 - reflec.r), fmin(1, 1 - reflec.g),
+					 fmin(1, 1 - reflec.b)));
+	bool can_pass = fmin(1.0, fabs(col3_grey(fil))) > run->scene->global.adc_bailout;
+	/* the transmitted direction, at a sampled wavelength past a
+	 * dispersive surface seen in RGB (trace.c split) */
+	cs_real lambda_t = lambda;
+	if (can_pass && h->interior && lambda == 0 && run->spectral &&
+	    ((from && optics_is_dispersive(from)) || (to && optics_is_dispersive(to))))
+		lambda_t = SPEC_LAMBDA_MIN_NM +
+			   (SPEC_LAMBDA_MAX_NM - SPEC_LAMBDA_MIN_NM) * e->lambda_u;
+	struct vec3 tdir = d;
+	bool bends = false, tir = false;
+	if (can_pass && h->interior) {
+		double n1 = ior_of(from, lambda_t), n2 = ior_of(to, lambda_t);
+		bends = fabs(n1 / n2 - 1) >= 1e-10;
+		if (bends && !eye_refract_at(d, n, ng, n1, n2, &tdir) &&
+		    !eye_refract_at(d, raw, ng, n1, n2, &tdir) &&
+		    !eye_refract_at(d, ng, ng, n1, n2, &tdir))
+			tir = true;
+	}
+	double pr = tir || col3_is_black(reflec, 0) ? 0 : fmax(0, col3_grey(reflec));
+	double pt = can_pass ? fmax(0, col3_grey(fil)) : 0;
+	bool transmit = !tir && rng_next(g) * (pr + pt) < pt;
+	if (!tir && !(pr + pt > 0))
+		return false;
+	if (tir || !transmit) {
+		/* totally reflected light is not filtered, nor re-weighted */
+		if (tir) {
+			e->weight *= col3_max_abs(fil);
+			e->ray.lambda_nm = lambda_t;
+		} else {
+			eye_scale(e, col3_scale(reflec, (pr + pt) / pr));
+			e->weight *= wf;
+		}
+		e->ray.dir = eye_reflect_dir(d, n, raw, ng);
+		e->level++;
+	} else {
+		eye_scale(e, col3_scale(fil, (pr + pt) / pt));
+		e->weight *= col3_max_abs(fil);
+		e->ray.lambda_nm = lambda_t;
+		e->media = next;
+		e->ray.dir = tdir;
+		e->level += bends;
+	}
+	e->ray.org = world_hit_origin(h, e->ray.dir);
+	e->ray.tmin = 0;
+	e->ray.tmax = INFINITY;
+	return e->level < run->scene->global.max_trace_level &&
+	       e->weight >= run->scene->global.adc_bailout;
+}
+
+static void eye_fade(struct eye_path *e, double dist)
+{
+	const struct sc_interior *in = top_medium(&e->media);
+	if (!shade_has_fade(in))
+		return;
+	struct col3 fc = colour_in_mode(e->ray.lambda_nm, in->fade_colour.r,
+					in->fade_colour.g, in->fade_colour.b);
+	eye_scale(e, shade_fade(in, fc, dist));
+}
+
+/* Slot pt's camera sample through pixel (fx, fy): true when it meets a
+ * receiver after at least one caster. */
+static bool eye_trace(const struct lt_run *run, double fx, double fy,
+		      double lambda_u, const struct particle *start,
+		      struct rng *g, struct ppm_point *pt)
+{
+	struct eye_path e = { .media = *start, .eye = { 1, 1, 1 }, .after = 1,
+			      .weight = 1, .lambda_u = lambda_u };
+	if (!camera_ray(&run->eye.cam, fx, fy, &e.ray))
+		return false;
+	e.ray.dir = v3_normalize(e.ray.dir);
+	e.ray.lambda_nm = 0;
+	struct hit h;
+	if (!eye_hit(run->world, e.ray, &h) || !is_caster(run->casters, h.obj))
+		return false;
+	for (int i = 0; i < PPM_MAX_EVENTS; i++) {
+		e.length += h.t;
+		eye_fade(&e, h.t);
+		if (!is_caster(run->casters, h.obj)) {
+			if (!is_receiver(run->casters, &h) || !h.obj->photons.collect)
+				return false;
+			const struct sc_texture *tex = texture_of(&h);
+			struct rgbft pig = pattern_pigment(tex->pigment, h.p);
+			double kd = tex->finish->diffuse * (1 - pig.f - pig.t);
+			*pt = (struct ppm_point){ .p = h.p, .obj = h.obj,
+				.ng = v3_dot(e.ray.dir, h.ng) < 0 ? h.ng : v3_neg(h.ng),
+				.eye = { e.eye[0] * kd, e.eye[1] * kd, e.eye[2] * kd },
+				.after = e.after, .pig = { pig.r, pig.g, pig.b },
+				.lambda_nm = e.ray.lambda_nm, .length = e.length,
+				.valid = true };
+			return true;
+		}
+		if (!eye_scatter(run, &e, &h, g) || !world_intersect(run->world, &e.ray, &h))
+			return false;
+	}
+	return false;
+}
+
+/* The slots' points of this pass in a hash grid of cells twice the
+ * largest radius: a point is filed under every cell its ball meets (at
+ * most 8), a particle looks in its own cell only. */
+static uint64_t ppm_cell_hash(int64_t x, int64_t y, int64_t z)
+{
+	return hash_fmix64((uint64_t)x * 0x9e3779b97f4a7c15ULL ^
+			   (uint64_t)y * 0xc2b2ae3d27d4eb4fULL ^ (uint64_t)z);
+}
+
+static void ppm_cell_of(const struct ppm *m, struct vec3 p, int64_t c[3])
+{
+	c[0] = (int64_t)floor(p.x / m->cell);
+	c[1] = (int64_t)floor(p.y / m->cell);
+	c[2] = (int64_t)floor(p.z / m->cell);
+}
+
+/* Counts (fill false) or files (fill true) slot i under the buckets of
+ * the cells its ball meets. */
+static void ppm_file(struct ppm *m, size_t i, bool fill)
+{
+	const struct ppm_point *q = &m->pt[i];
+	double r = sqrt(m->slot[i].r2);
+	int64_t lo[3], hi[3];
+	ppm_cell_of(m, v3_sub(q->p, v3(r, r, r)), lo);
+	ppm_cell_of(m, v3_add(q->p, v3(r, r, r)), hi);
+	for (int64_t x = lo[0]; x <= hi[0]; x++)
+		for (int64_t y = lo[1]; y <= hi[1]; y++)
+			for (int64_t z = lo[2]; z <= hi[2]; z++) {
+				size_t b = ppm_cell_hash(x, y, z) & m->mask;
+				if (fill)
+					m->items[--m->start[b]] = (uint32_t)i;
+				else
+					m->start[b]++;
+			}
+}
+
+static void ppm_build_grid(struct ppm *m)
+{
+	double rmax = 0;
+	size_t nvalid = 0;
+	for (size_t i = 0; i < m->nslots; i++)
+		if (m->pt[i].valid) {
+			rmax = fmax(rmax, m->slot[i].r2);
+			nvalid++;
+		}
+	m->cell = 2 * sqrt(rmax);
+	size_t buckets = 1;
+	while (buckets < 4 * nvalid)
+		buckets *= 2;
+	cs_free(m->start);
+	m->start = cs_calloc(buckets + 1, sizeof *m->start);
+	m->mask = buckets - 1;
+	if (!(m->cell > 0))
+		return;
+	for (size_t i = 0; i < m->nslots; i++)
+		if (m->pt[i].valid)
+			ppm_file(m, i, false);
+	for (size_t b = 0; b < buckets; b++)
+		m->start[b + 1] += m->start[b];
+	CS_GROW(m->items, m->cap_items, m->start[buckets]);
+	for (size_t i = 0; i < m->nslots; i++)
+		if (m->pt[i].valid)
+			ppm_file(m, i, true);
+	/* start[b] is now bucket b's first item, start[b + 1] its end */
+}
+
+/* A particle of power ending at receiver h going along dir: its power to
+ * the slots whose ball holds it, on the surface side they see. */
+static void ppm_gather(const struct ppm *m, const struct hit *h, struct vec3 dir,
+		       const double power[3], double *phi, uint32_t *count)
+{
+	if (!(m->cell > 0))
+		return;
+	int64_t c[3];
+	ppm_cell_of(m, h->p, c);
+	size_t b = ppm_cell_hash(c[0], c[1], c[2]) & m->mask;
+	for (uint32_t k = m->start[b]; k < m->start[b + 1]; k++) {
+		uint32_t i = m->items[k];
+		const struct ppm_point *q = &m->pt[i];
+		if (q->obj != h->obj || v3_dot(dir, q->ng) >= 0 ||
+		    fabs(v3_dot(h->ng, q->ng)) < PPM_NORMAL_COS)
+			continue;
+		struct vec3 dp = v3_sub(h->p, q->p);
+		if (v3_dot(dp, dp) >= m->slot[i].r2)
+			continue;
+		for (int j = 0; j < 3; j++)
+			phi[3 * i + j] += power[j];
+		count[i]++;
+	}
+}
+
+/* Smits' map (spec_rgb_to_value) is linear in the colour only among
+ * colours whose channels are in the same order: value = lo (1 - sec) +
+ * mid (sec - prim) + hi prim.  The eye pass applies it to the converged
+ * irradiance; a pass's few particles (each the colour of its own
+ * wavelength) would be ordered at random, so the map is applied to them
+ * with the order of the slot's irradiance so far: linear in the
+ * particles, and the eye pass's map in the limit. */
+static double value_ordered(const double phi[3], const double order[3],
+			    cs_real lambda_nm)
+{
+	int lo = 0, hi = 0;
+	for (int c = 1; c < 3; c++) {
+		if (order[c] < order[lo])
+			lo = c;
+		if (order[c] > order[hi])
+			hi = c;
+	}
+	if (lo == hi)
+		hi = lo == 2 ? 0 : 2;
+	int mid = 3 - lo - hi;
+	cs_real unit_hi[3] = { 0, 0, 0 }, but_lo[3] = { 1, 1, 1 };
+	unit_hi[hi] = 1;
+	but_lo[lo] = 0;
+	double prim = spec_rgb_to_value(unit_hi, lambda_nm);
+	double sec = spec_rgb_to_value(but_lo, lambda_nm);
+	return phi[lo] * (1 - sec) + phi[mid] * (sec - prim) + phi[hi] * prim;
+}
+
+/* What the camera sees of the power phi at point q: the eye pass's
+ * caustic term diffuse * opacity * pigment * E in q's mode, back to RGB
+ * through the wavelength's weights where the path was split; order is
+ * the slot's irradiance so far. */
+static void ppm_seen(const struct ppm_point *q, const double phi[3],
+		     const double order[3], double out[3])
+{
+	if (q->lambda_nm == 0) {
+		for (int k = 0; k < 3; k++)
+			out[k] = q->eye[k] * q->pig[k] * phi[k];
+		return;
+	}
+	cs_real w[3], pig[3] = { q->pig[0], q->pig[1], q->pig[2] };
+	spec_rgb_weight(q->lambda_nm, w);
+	double v = q->after * spec_rgb_to_value(pig, q->lambda_nm) *
+		   value_ordered(phi, order, q->lambda_nm);
+	for (int k = 0; k < 3; k++)
+		out[k] = q->eye[k] * w[k] * v;
+}
+
+/* The end of a pass: each slot that caught M particles of total power
+ * phi keeps N + alpha M of them, its radius shrinking to match
+ * (Hachisuka et al. 2008, eqs. 7 and 11). */
+static void ppm_update(struct ppm *m, const double *phi, const uint32_t *count)
+{
+	for (size_t i = 0; i < m->nslots; i++) {
+		struct ppm_slot *s = &m->slot[i];
+		if (!m->pt[i].valid || count[i] == 0)
+			continue;
+		double seen[3], flux[3];
+		for (int k = 0; k < 3; k++)
+			flux[k] = s->flux[k] + phi[3 * i + k];
+		ppm_seen(&m->pt[i], phi + 3 * i, flux, seen);
+		double kept = s->n + PPM_ALPHA * count[i];
+		double shrink = kept / (s->n + count[i]);
+		s->r2 *= shrink;
+		for (int k = 0; k < 3; k++) {
+			s->tau[k] = (s->tau[k] + seen[k]) * shrink;
+			s->flux[k] = flux[k] * shrink;
+		}
+		s->n = kept;
+	}
+}
+
+/* The image of the slots after `particles` particles: tau / (pi R^2
+ * particles), averaged over each pixel's slots, added to img. */
+static void ppm_image(const struct ppm *m, double particles, double *img)
+{
+	const int per_pixel = PPM_SIDE * PPM_SIDE;
+	for (size_t i = 0; i < m->nslots; i++) {
+		const struct ppm_slot *s = &m->slot[i];
+		if (!(s->r2 > 0))
+			continue;
+		size_t px = i / per_pixel;
+		for (int k = 0; k < 3; k++)
+			img[3 * px + k] += s->tau[k] / (PI * s->r2 * particles * per_pixel);
+	}
+}
+
 static void trace_particle(struct worker *wk, const struct lt_light *L,
 			   double weight, struct rng *g, double *acc)
 {
@@ -589,8 +1041,11 @@ static void trace_particle(struct worker *wk, const struct lt_light *L,
 		fade(&p, h.t, p.power);
 		if (is_caster(run->casters, h.obj))
 			continue;
-		if (is_receiver(run->casters, &h))
-			splat(wk, &h, p.power, acc);
+		if (!is_receiver(run->casters, &h))
+			return;
+		splat(wk, &h, p.power, acc);
+		if (run->ppm && h.obj->photons.collect)
+			ppm_gather(run->ppm, &h, p.ray.dir, p.power, wk->phi, wk->count);
 		return;
 	}
 }
@@ -607,7 +1062,7 @@ static void *worker_main(void *arg)
 	struct lt_run *run = wk->run;
 	while (run->nlights) {
 		size_t c = atomic_fetch_add(&run->next, 1);
-		if (c >= run->nchunks)
+		if (c >= run->end)
 			return NULL;
 		struct rng g = { sampler_hash3(run->seed, c, 0x6c74) };
 		double *acc = wk->acc[stage_of(run, c)];
@@ -663,17 +1118,19 @@ static bool load_same_size(const char *path, int w, int h, struct film *f)
 /* The image of sum over count particles: the caustic term, or with a base
  * and a fallback the composed reference. */
 static void fill_film(struct film *f, const double *sum, double count,
-		      const float *cov, const struct film *base,
-		      const struct film *fallback)
+		      const double *mapped, const float *cov,
+		      const struct film *base, const struct film *fallback)
 {
 	for (int i = 0; i < f->width * f->height; i++) {
 		float *o = f->rgba + 4 * i;
 		for (int k = 0; k < 3; k++)
-			o[k] = (float)(sum[3 * i + k] / count);
+			o[k] = (float)(sum[3 * i + k] / count +
+				       (mapped ? mapped[3 * i + k] : 0));
 		o[3] = cov[i];
 		if (!base)
 			continue;
-		bool direct = cov[i] == 1;
+		/* with photon mapping every camera path has its caustic term */
+		bool direct = !fallback || cov[i] == 1;
 		for (int k = 0; k < 3; k++)
 			o[k] = direct ? base->rgba[4 * i + k] + o[k]
 				      : fallback->rgba[4 * i + k];
@@ -706,14 +1163,16 @@ static void print_probe(const char *what, const struct film *f, const int r[4])
 }
 
 static bool write_images(const struct lt_run *run, double *const *stage,
-			 const float *cov, const struct outputs *o)
+			 double *const *mapped, const float *cov,
+			 const struct outputs *o)
 {
 	struct film base, fallback, f;
 	bool compose = o->base != NULL, ok = true;
+	bool has_fallback = compose && o->fallback;
 	int w = run->eye.width, h = run->eye.height;
 	if (compose && !load_same_size(o->base, w, h, &base))
 		return false;
-	if (compose && !load_same_size(o->fallback, w, h, &fallback)) {
+	if (has_fallback && !load_same_size(o->fallback, w, h, &fallback)) {
 		film_fini(&base);
 		return false;
 	}
@@ -725,8 +1184,9 @@ static bool write_images(const struct lt_run *run, double *const *stage,
 	for (int s = 0; s < STAGES; s++) {
 		for (size_t i = 0; i < npx; i++)
 			sum[i] += stage[s][i];
-		fill_film(&f, sum, per_stage * (s == 2 ? 4 : s + 1), cov,
-			  compose ? &base : NULL, compose ? &fallback : NULL);
+		fill_film(&f, sum, per_stage * (s == 2 ? 4 : s + 1),
+			  mapped ? mapped[s] : NULL, cov, compose ? &base : NULL,
+			  has_fallback ? &fallback : NULL);
 		char *path = stage_path(o->path, tags[s]);
 		struct image_write_options wo = { 8, false, IMG_REC2020 };
 		ok &= image_write(&f, path, &wo);
@@ -741,10 +1201,10 @@ static bool write_images(const struct lt_run *run, double *const *stage,
 	}
 	cs_free(sum);
 	film_fini(&f);
-	if (compose) {
+	if (compose)
 		film_fini(&base);
+	if (has_fallback)
 		film_fini(&fallback);
-	}
 	return ok;
 }
 
@@ -754,7 +1214,9 @@ struct args {
 	int width, height, threads;
 	double particles;
 	uint64_t seed;
-	bool direct;
+	bool direct, ppm;
+	int passes;
+	double radius_share;
 	const char *scene;
 	const char *include[32];
 	size_t ninclude;
@@ -767,8 +1229,9 @@ static void usage(void)
 {
 	fputs("usage: lighttrace [-W w] [-H h] [-n particles] [-j threads] [-s seed]\n"
 	      "                  [-I dir]... [-D NAME=VALUE]... [--direct]\n"
+	      "                  [--ppm [--passes P] [--radius S]]\n"
 	      "                  [--probe X0,Y0,X1,Y1 [--compare C.exr]]\n"
-	      "                  [--base B.exr --fallback F.exr] -o OUT.exr SCENE\n",
+	      "                  [--base B.exr [--fallback F.exr]] -o OUT.exr SCENE\n",
 	      stderr);
 	exit(2);
 }
@@ -781,10 +1244,13 @@ static void parse_args(int argc, char **argv, struct args *a)
 		{ "base", required_argument, NULL, 'b' },
 		{ "fallback", required_argument, NULL, 'f' },
 		{ "compare", required_argument, NULL, 'c' },
+		{ "ppm", no_argument, NULL, 'm' },
+		{ "passes", required_argument, NULL, 'P' },
+		{ "radius", required_argument, NULL, 'r' },
 		{ NULL, 0, NULL, 0 },
 	};
 	*a = (struct args){ .width = 96, .height = 72, .threads = 2,
-			    .particles = 1e6 };
+			    .particles = 1e6, .passes = 64, .radius_share = 0.5 };
 	int c;
 	while ((c = getopt_long(argc, argv, "W:H:n:j:s:I:D:o:", longs, NULL)) != -1) {
 		switch (c) {
@@ -798,6 +1264,9 @@ static void parse_args(int argc, char **argv, struct args *a)
 		case 'b': a->out.base = optarg; break;
 		case 'f': a->out.fallback = optarg; break;
 		case 'c': a->out.compare = optarg; break;
+		case 'm': a->ppm = true; break;
+		case 'P': a->passes = atoi(optarg); break;
+		case 'r': a->radius_share = atof(optarg); break;
 		case 'p':
 			a->out.has_probe = sscanf(optarg, "%d,%d,%d,%d", &a->out.probe[0],
 				&a->out.probe[1], &a->out.probe[2], &a->out.probe[3]) == 4;
@@ -822,8 +1291,11 @@ static void parse_args(int argc, char **argv, struct args *a)
 	}
 	if (optind != argc - 1 || !a->out.path || a->width < 1 || a->height < 1 ||
 	    a->threads < 1 || a->threads > MAX_THREADS || !(a->particles >= 1) ||
-	    !a->out.base != !a->out.fallback)
+	    (a->out.fallback && !a->out.base) || (a->out.base && !a->out.fallback && !a->ppm) ||
+	    a->passes < 4 || a->passes % 4 || !(a->radius_share > 0))
 		usage();
+	if (!a->ppm)
+		a->passes = 4;	/* the stages N/4, N/2, N */
 	a->scene = argv[optind];
 #ifdef CSCENE_SRCDIR
 	a->include[a->ninclude++] = CSCENE_SRCDIR "/stdlib";
@@ -855,21 +1327,102 @@ static double now_seconds(void)
 	return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static void run_workers(struct lt_run *run, struct worker *wk, int threads)
+/* Runs fn on every worker, wk[0] on this thread. */
+static void in_parallel(struct worker *wk, int threads, void *(*fn)(void *))
 {
-	size_t npx = (size_t)run->eye.width * run->eye.height * 3;
-	for (int t = 0; t < threads; t++) {
-		wk[t] = (struct worker){ .run = run };
-		for (int s = 0; s < STAGES; s++)
-			wk[t].acc[s] = cs_calloc(npx, sizeof(double));
-	}
 	for (int t = 1; t < threads; t++)
-		if (pthread_create(&wk[t].thread, NULL, worker_main, &wk[t]) != 0)
+		if (pthread_create(&wk[t].thread, NULL, fn, &wk[t]) != 0) {
 			wk[t].thread = 0;
-	worker_main(&wk[0]);
+			fn(&wk[t]);
+		}
+	fn(&wk[0]);
 	for (int t = 1; t < threads; t++)
 		if (wk[t].thread)
 			pthread_join(wk[t].thread, NULL);
+}
+
+/* A pass's camera paths of the worker's slots, each with its own jitter. */
+static void *eye_main(void *arg)
+{
+	struct worker *wk = arg;
+	const struct lt_run *run = wk->run;
+	struct ppm *m = run->ppm;
+	const int per_pixel = PPM_SIDE * PPM_SIDE;
+	for (size_t i = wk->slot_lo; i < wk->slot_hi; i++) {
+		struct rng g = { sampler_hash3(run->seed, i, 0x70706d00u + (uint64_t)run->pass) };
+		size_t px = i / per_pixel;
+		int sub = (int)(i % per_pixel);
+		double fx = (double)(px % (size_t)run->eye.width) +
+			    (sub % PPM_SIDE + rng_next(&g)) / PPM_SIDE;
+		double fy = (double)(px / (size_t)run->eye.width) +
+			    (sub / PPM_SIDE + rng_next(&g)) / PPM_SIDE;
+		/* a split's wavelength stratified over the passes, each slot
+		 * starting at its own offset (as the eye pass stratifies) */
+		struct rng slot_rng = { sampler_hash3(run->seed, i, 0x6c616d62u) };
+		double u = rng_next(&slot_rng) + (run->pass + rng_next(&g)) / run->passes;
+		struct ppm_point *q = &m->pt[i];
+		q->valid = eye_trace(run, fx, fy, u - floor(u), &m->camera_media, &g, q);
+		if (q->valid && m->slot[i].r2 == 0) {
+			double r = m->radius_share * q->length * m->pixel_angle;
+			m->slot[i].r2 = r * r;
+		}
+	}
+	return NULL;
+}
+
+/* The photon map's end of a pass: the workers' catches summed into
+ * wk[0]'s, the slots updated, the catches cleared. */
+static void end_pass(struct lt_run *run, struct worker *wk, int threads)
+{
+	size_t n = run->ppm->nslots;
+	for (int t = 1; t < threads; t++) {
+		for (size_t i = 0; i < 3 * n; i++)
+			wk[0].phi[i] += wk[t].phi[i];
+		for (size_t i = 0; i < n; i++)
+			wk[0].count[i] += wk[t].count[i];
+		memset(wk[t].phi, 0, 3 * n * sizeof *wk[t].phi);
+		memset(wk[t].count, 0, n * sizeof *wk[t].count);
+	}
+	ppm_update(run->ppm, wk[0].phi, wk[0].count);
+	memset(wk[0].phi, 0, 3 * n * sizeof *wk[0].phi);
+	memset(wk[0].count, 0, n * sizeof *wk[0].count);
+}
+
+/* The particles in `passes` passes (the photon map's slots traced and
+ * updated around each); mapped[s] gets the photon map's image after
+ * the stage s (N/4, N/2, N). */
+static void run_workers(struct lt_run *run, struct worker *wk, int threads,
+			int passes, double *const *mapped)
+{
+	size_t npx = (size_t)run->eye.width * run->eye.height * 3;
+	size_t nslots = run->ppm ? run->ppm->nslots : 0;
+	for (int t = 0; t < threads; t++) {
+		wk[t] = (struct worker){ .run = run, .slot_lo = nslots * t / threads,
+					 .slot_hi = nslots * (t + 1) / threads };
+		for (int s = 0; s < STAGES; s++)
+			wk[t].acc[s] = cs_calloc(npx, sizeof(double));
+		if (run->ppm) {
+			wk[t].phi = cs_calloc(3 * nslots, sizeof *wk[t].phi);
+			wk[t].count = cs_calloc(nslots, sizeof *wk[t].count);
+		}
+	}
+	size_t per_pass = run->nchunks / (size_t)passes;
+	run->passes = passes;
+	for (int k = 0, stage = 0; k < passes; k++) {
+		run->pass = k;
+		if (run->ppm) {
+			in_parallel(wk, threads, eye_main);
+			ppm_build_grid(run->ppm);
+		}
+		atomic_store(&run->next, (size_t)k * per_pass);
+		run->end = (size_t)(k + 1) * per_pass;
+		in_parallel(wk, threads, worker_main);
+		if (!run->ppm)
+			continue;
+		end_pass(run, wk, threads);
+		if (4 * (k + 1) == passes || 2 * (k + 1) == passes || k + 1 == passes)
+			ppm_image(run->ppm, (double)run->end * CHUNK, mapped[stage++]);
+	}
 	for (int t = 1; t < threads; t++) {
 		for (int s = 0; s < STAGES; s++) {
 			for (size_t i = 0; i < npx; i++)
@@ -880,6 +1433,48 @@ static void run_workers(struct lt_run *run, struct worker *wk, int threads)
 		wk[0].to_casters += wk[t].to_casters;
 		wk[0].splats += wk[t].splats;
 	}
+	for (int t = 0; t < threads; t++) {
+		cs_free(wk[t].phi);
+		cs_free(wk[t].count);
+	}
+}
+
+/* The photon map's slots, and the media the camera's paths start in. */
+static void ppm_init(struct ppm *m, const struct lt_run *run, double radius_share)
+{
+	const struct eye *e = &run->eye;
+	*m = (struct ppm){ .nslots = (size_t)e->width * e->height * PPM_SIDE * PPM_SIDE,
+			   .radius_share = radius_share };
+	m->slot = cs_calloc(m->nslots, sizeof *m->slot);
+	m->pt = cs_calloc(m->nslots, sizeof *m->pt);
+	/* a pixel's angle at the film's centre */
+	m->pixel_angle = v3_length(e->cam.right) / e->width / v3_length(e->cam.direction);
+	const struct sc_object *in[MAX_MEDIA];
+	size_t k = world_solids_containing(run->world, e->cam.location, in, MAX_MEDIA);
+	for (size_t j = 0; j < k && j < MAX_MEDIA; j++)
+		if (in[j]->interior)
+			m->camera_media.media[m->camera_media.nmedia++] = in[j]->interior;
+}
+
+static void ppm_fini(struct ppm *m)
+{
+	cs_free(m->slot);
+	cs_free(m->pt);
+	cs_free(m->start);
+	cs_free(m->items);
+}
+
+/* The mean radius (world units) of the slots that have one. */
+static double ppm_mean_radius(const struct ppm *m)
+{
+	double sum = 0;
+	size_t n = 0;
+	for (size_t i = 0; i < m->nslots; i++)
+		if (m->slot[i].r2 > 0) {
+			sum += sqrt(m->slot[i].r2);
+			n++;
+		}
+	return n ? sum / (double)n : 0;
 }
 
 int main(int argc, char **argv)
@@ -901,10 +1496,18 @@ int main(int argc, char **argv)
 	run.nlights = prepare_lights(&scene, w, &cast, a.direct,
 				     (struct lt_light **)&run.lights);
 	eye_init(&run.eye, &scene, a.width, a.height);
-	run.nchunks = 4 * (size_t)ceil(a.particles / (4.0 * CHUNK));
+	run.nchunks = (size_t)a.passes * (size_t)ceil(a.particles / (a.passes * (double)CHUNK));
 	atomic_init(&run.next, 0);
+	struct ppm ppm;
+	double *mapped[STAGES] = { NULL, NULL, NULL };
+	if (a.ppm) {
+		ppm_init(&ppm, &run, a.radius_share);
+		run.ppm = &ppm;
+		for (int s = 0; s < STAGES; s++)
+			mapped[s] = cs_calloc((size_t)a.width * a.height * 3, sizeof(double));
+	}
 	struct worker wk[MAX_THREADS];
-	run_workers(&run, wk, a.threads);
+	run_workers(&run, wk, a.threads, a.passes, mapped);
 	float *cov = cs_malloc((size_t)a.width * a.height * sizeof *cov);
 	coverage(&run, cov);
 	printf("lighttrace: %zu particles from %d lights, %llu to casters, "
@@ -912,7 +1515,14 @@ int main(int argc, char **argv)
 	       run.nchunks * CHUNK, run.nlights, (unsigned long long)wk[0].to_casters,
 	       (unsigned long long)wk[0].splats, run.spectral ? "spectral" : "RGB",
 	       now_seconds() - t0);
-	bool ok = write_images(&run, wk[0].acc, cov, &a.out);
+	if (a.ppm)
+		printf("lighttrace: photon map of %zu slots, %d passes, mean radius "
+		       "%.3g\n", ppm.nslots, a.passes, ppm_mean_radius(&ppm));
+	bool ok = write_images(&run, wk[0].acc, a.ppm ? mapped : NULL, cov, &a.out);
+	for (int s = 0; s < STAGES; s++)
+		cs_free(mapped[s]);
+	if (a.ppm)
+		ppm_fini(&ppm);
 	for (int s = 0; s < STAGES; s++)
 		cs_free(wk[0].acc[s]);
 	cs_free(cov);

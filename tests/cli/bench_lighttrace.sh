@@ -10,7 +10,13 @@
 #    the floor in its shadow gets (1 - R)/(1 + R) of the beam (R the
 #    unpolarised Fresnel reflectance at 30 degrees, internal reflections
 #    summed), i.e. 0.6 cos 30 (1 - R)/(1 + R) in the image, within 1.5 %;
-#    the directly lit floor gets no caustic.
+#    the directly lit floor gets no caustic;
+#  - the photon map (--ppm) of a floor under flat water (n = 1.33, a box
+#    whose top is the surface) under the same beam, seen from above
+#    through the water: 0.6 cos 30 (1 - R(30)) (1 - R(c)) in the image
+#    (R(c) the camera's Fresnel reflectance, c its angle at the image's
+#    centre), within 1.5 %; with the dispersive "water" of glass.inc, the
+#    same in grey within 2 %.
 . "$(dirname "$0")/lib.sh"
 lt=$(dirname "$CSCENE")/bench/lighttrace	# built by make test-programs
 [ -x "$lt" ] || { echo "$lt is not built"; exit 1; }
@@ -66,4 +72,31 @@ within "$a" "$expect" 0.015 || fail "slab: the floor in its shadow $a, expected 
 	2>"$TEST_TMP/stderr" || die "lighttrace failed on the slab"
 awk -v a="$(probe probe.txt image)" 'BEGIN { exit !(a == 0) }' ||
 	fail "slab: the directly lit floor has caustic light $(probe probe.txt image)"
+cat >water.csc <<'EOF'
+#version 3.7;
+#include "glass.inc"
+global_settings { assumed_gamma 1 }
+camera { location <0, 4, -0.8> look_at <0, 0, 0> angle 30 }
+light_source { <-1.732, 3, 0> color rgb 1 parallel point_at <0, 0, 0> }
+plane { y, 0 pigment { rgb 1 } finish { ambient 0 diffuse 0.6 } }
+box { <-3, -0.5, -3>, <3, 1, 3>
+  pigment { rgbf 1 }
+  finish { ambient 0 diffuse 0 reflection { 0 1 fresnel on } conserve_energy }
+  #ifdef (Dispersive) interior { glass "water" } #else interior { ior 1.33 } #end
+  photons { target refraction on reflection on }
+}
+EOF
+expect=$(awk 'BEGIN { pi = atan2(0, -1); n = 1.33
+	for (i = 0; i < 2; i++) { c = cos(i ? atan2(0.8, 4) : pi / 6); s = sqrt(1 - c * c) / n
+		ct = sqrt(1 - s * s); rs = (c - n * ct) / (c + n * ct); rp = (n * c - ct) / (n * c + ct)
+		t[i] = 1 - (rs * rs + rp * rp) / 2 }
+	print 0.6 * cos(pi / 6) * t[0] * t[1] }')
+"$lt" -W 48 -H 36 -n 4e6 --ppm --passes 16 --probe 8,6,40,30 -o water.exr water.csc >probe.txt \
+	2>"$TEST_TMP/stderr" || die "lighttrace failed on the water"
+a=$(probe probe.txt image)
+within "$a" "$expect" 0.015 || fail "water: the floor under it $a, expected $expect"
+"$lt" -W 48 -H 36 -n 4e6 --ppm --passes 16 -D Dispersive=1 --probe 8,6,40,30 -o water.exr \
+	water.csc >probe.txt 2>"$TEST_TMP/stderr" || die "lighttrace failed on the dispersive water"
+a=$(awk '$1 == "probe" && $2 == "image" { print ($5 + $6 + $7) / 3 }' probe.txt)
+within "$a" "$expect" 0.02 || fail "dispersive water: the floor under it $a (grey), expected $expect"
 exit 0
