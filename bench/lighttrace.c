@@ -21,9 +21,10 @@
  * So the image holds the caustic term of the pixels that see a receiver
  * directly; pixels that see it through glass or a mirror get nothing,
  * unless --ppm adds their caustics by progressive photon mapping (its
- * section below), the particles of P passes (--passes, 64) gathered at
- * each pass's camera paths through the casters, within a radius that
- * starts at S pixel footprints (--radius, 0.5) and shrinks.  Casters'
+ * section below), the particles of P passes (--passes, a power of 2, 64)
+ * gathered at each pass's camera paths through the casters, within a
+ * radius that starts at S pixel footprints (--radius, 0.5) and shrinks.
+ * Casters'
  * bounds aim the particles (cones for point lights, discs for beams; a
  * caster without bounds, such as the plane of an intersection, has its
  * object's); every direction that can reach a caster is sampled.
@@ -771,7 +772,7 @@ static bool eye_scatter(const struct lt_run *run, struct eye_path *e,
 	}
 	e->ray.org = world_hit_origin(h, e->ray.dir);
 	e->ray.tmin = 0;
-	e->ray.tmax = INFINITY;
+	e->ray.tmax = HUGE_VAL;
 	return e->level < run->scene->global.max_trace_level &&
 	       e->weight >= run->scene->global.adc_bailout;
 }
@@ -1292,7 +1293,7 @@ static void parse_args(int argc, char **argv, struct args *a)
 	if (optind != argc - 1 || !a->out.path || a->width < 1 || a->height < 1 ||
 	    a->threads < 1 || a->threads > MAX_THREADS || !(a->particles >= 1) ||
 	    (a->out.fallback && !a->out.base) || (a->out.base && !a->out.fallback && !a->ppm) ||
-	    a->passes < 4 || a->passes % 4 || !(a->radius_share > 0))
+	    a->passes < 4 || (a->passes & (a->passes - 1)) || !(a->radius_share > 0))
 		usage();
 	if (!a->ppm)
 		a->passes = 4;	/* the stages N/4, N/2, N */
@@ -1341,6 +1342,16 @@ static void in_parallel(struct worker *wk, int threads, void *(*fn)(void *))
 			pthread_join(wk[t].thread, NULL);
 }
 
+/* Van der Corput's radical inverse of k in base 2, in [0, 1). */
+static double radical_inverse(int k)
+{
+	double x = 0, digit = 0.5;
+	for (; k > 0; k >>= 1, digit *= 0.5)
+		if (k & 1)
+			x += digit;
+	return x;
+}
+
 /* A pass's camera paths of the worker's slots, each with its own jitter. */
 static void *eye_main(void *arg)
 {
@@ -1356,10 +1367,12 @@ static void *eye_main(void *arg)
 			    (sub % PPM_SIDE + rng_next(&g)) / PPM_SIDE;
 		double fy = (double)(px / (size_t)run->eye.width) +
 			    (sub / PPM_SIDE + rng_next(&g)) / PPM_SIDE;
-		/* a split's wavelength stratified over the passes, each slot
-		 * starting at its own offset (as the eye pass stratifies) */
+		/* a split's wavelength stratified over the passes in
+		 * radical-inverse order (so that the first N/4 and N/2 are
+		 * stratified too), each slot at its own offset */
 		struct rng slot_rng = { sampler_hash3(run->seed, i, 0x6c616d62u) };
-		double u = rng_next(&slot_rng) + (run->pass + rng_next(&g)) / run->passes;
+		double u = rng_next(&slot_rng) + radical_inverse(run->pass) +
+			   rng_next(&g) / run->passes;
 		struct ppm_point *q = &m->pt[i];
 		q->valid = eye_trace(run, fx, fy, u - floor(u), &m->camera_media, &g, q);
 		if (q->valid && m->slot[i].r2 == 0) {
