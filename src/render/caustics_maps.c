@@ -98,7 +98,8 @@ static int32_t band_of(int32_t y)
 }
 
 /* Kernel bounds, and the weight sums of kernels that reach over more
- * than one band (the others are summed as they are deposited). */
+ * than one band (the others are summed as they are deposited): a tent's
+ * is its integral, a gaussian's is weighed. */
 static void bound_chunk(void *ctx, size_t j, int worker)
 {
 	struct chart_work *cw = ctx;
@@ -111,7 +112,11 @@ static void bound_chunk(void *ctx, size_t j, int worker)
 		if (!b->ok)
 			continue;
 		*b = (struct bounds){ k.x0, k.y0, k.x1, k.y1, 0, true };
-		if (band_of(k.y0) != band_of(k.y1)) {
+		if (band_of(k.y0) == band_of(k.y1))
+			continue;
+		if (k.tent) {
+			b->norm = splat_tent_integral(&k);
+		} else {
 			splat_weigh(&k, k.y0, k.y1 + 1, sw);
 			b->norm = sw->sum;
 		}

@@ -99,6 +99,25 @@ static double cross2(const double a[2], const double b[2])
 	return a[0] * b[1] - a[1] * b[0];
 }
 
+/* |a| of a fan's half-axis: without hypot's care for overflow, which
+ * costs the splat pass a tenth of its time and is not needed for
+ * half-axes (splat_tent_init refuses fans whose square overflows). */
+static double length2d(const double a[2])
+{
+	return sqrt(a[0] * a[0] + a[1] * a[1]);
+}
+
+/* fmin and fmax without their libm calls (no NaN reaches them here) */
+static double min2(double a, double b)
+{
+	return a < b ? a : b;
+}
+
+static double max2(double a, double b)
+{
+	return a > b ? a : b;
+}
+
 /* Lengthens the fan's half-axes along one grid axis (their own
  * directions, so the fan does not shear) where the tent is thinner than
  * SPLAT_TENT_MIN_WIDTH across the other axis's half-axes; false when it
@@ -106,7 +125,7 @@ static double cross2(const double a[2], const double b[2])
  * resolution, which a gaussian of the least sigma renders), or when
  * widening by more than half would make a half-axis longer than 4
  * widths. */
-static bool widen_fan(double f[4][2], double *unwidened)
+static bool widen_fan(double f[4][2])
 {
 	const double w = SPLAT_TENT_MIN_WIDTH;
 	double across[2] = { HUGE_VAL, HUGE_VAL };	/* of the u, v half-axes */
@@ -115,13 +134,11 @@ static bool widen_fan(double f[4][2], double *unwidened)
 		double det = fabs(cross2(a, b));
 		/* a is a u half-axis in quadrants 0 and 2 */
 		const double *u = q % 2 ? b : a, *v = q % 2 ? a : b;
-		across[0] = fmin(across[0], det / hypot(v[0], v[1]));
-		across[1] = fmin(across[1], det / hypot(u[0], u[1]));
+		across[0] = min2(across[0], det / length2d(v));
+		across[1] = min2(across[1], det / length2d(u));
 	}
 	if (across[0] < w && across[1] < w)
 		return false;	/* a point at this resolution */
-	*unwidened = fmin(across[0] >= w ? across[0] : HUGE_VAL,
-			  across[1] >= w ? across[1] : HUGE_VAL);
 	for (int axis = 0; axis < 2; axis++) {
 		if (across[axis] >= w)
 			continue;
@@ -133,7 +150,7 @@ static bool widen_fan(double f[4][2], double *unwidened)
 			f[i][1] *= g;
 			/* thin for its axes' near-parallel, not short: a
 			 * fold's neighbourhood */
-			if (g > 1.5 && !(hypot(f[i][0], f[i][1]) <= 4 * w))
+			if (g > 1.5 && !(length2d(f[i]) <= 4 * w))
 				return false;
 		}
 	}
@@ -147,168 +164,241 @@ bool splat_tent_init(struct splat_kernel *k, double cx, double cy,
 	for (int i = 0; i < 4; i++) {
 		f[i][0] = fan[i][0];
 		f[i][1] = fan[i][1];
-		reach = fmax(reach, hypot(f[i][0], f[i][1]));
+		double len = length2d(f[i]);
+		if (!isfinite(len))
+			return false;
+		reach = max2(reach, len);
 	}
-	if (!isfinite(reach))
-		return false;
 	if (reach > SPLAT_TENT_MAX_REACH / 2)
 		for (int i = 0; i < 4; i++)
 			for (int j = 0; j < 2; j++)
 				f[i][j] *= SPLAT_TENT_MAX_REACH / 2 / reach;
-	double narrow_sampled;
-	if (!widen_fan(f, &narrow_sampled))
+	if (!widen_fan(f))
 		return false;
 	for (int i = 0; i < 4; i++)	/* a widened fan of nearly parallel axes */
-		if (!(hypot(f[i][0], f[i][1]) <= SPLAT_TENT_MAX_REACH / 2))
+		if (!(length2d(f[i]) <= SPLAT_TENT_MAX_REACH / 2))
 			return false;
 	memset(k, 0, sizeof *k);
 	k->tent = true;
 	k->cx = cx;
 	k->cy = cy;
-	double lo[2] = { 0, 0 }, hi[2] = { 0, 0 }, turn = 0, narrow = HUGE_VAL;
+	memcpy(k->fan, f, sizeof f);
+	double lo[2] = { 0, 0 }, hi[2] = { 0, 0 }, turn = 0;
 	for (int q = 0; q < 4; q++) {
 		const double *a = f[tent_quadrant[q][0]], *b = f[tent_quadrant[q][1]];
 		double det = cross2(a, b);
-		double height = fabs(det) / fmax(hypot(a[0], a[1]), hypot(b[0], b[1]));
+		double height = fabs(det) / max2(length2d(a), length2d(b));
 		if (!(height >= 0.999 * SPLAT_TENT_MIN_WIDTH) ||
 		    (q > 0 && (det > 0) != (turn > 0)))
 			return false;
 		turn = det;
-		narrow = fmin(narrow, height);
-		double *m = k->qinv[q];
-		m[0] = b[1] / det;
-		m[1] = -b[0] / det;
-		m[2] = -a[1] / det;
-		m[3] = a[0] / det;
+		k->qarea[q] = fabs(det);
 		for (int j = 0; j < 2; j++) {
-			lo[j] = fmin(lo[j], fmin(fmin(a[j], b[j]), a[j] + b[j]));
-			hi[j] = fmax(hi[j], fmax(fmax(a[j], b[j]), a[j] + b[j]));
+			lo[j] = min2(lo[j], min2(min2(a[j], b[j]), a[j] + b[j]));
+			hi[j] = max2(hi[j], max2(max2(a[j], b[j]), a[j] + b[j]));
 		}
 	}
 	if (!(fabs(cx) + hi[0] - lo[0] < SPLAT_COORD_LIMIT &&
 	      fabs(cy) + hi[1] - lo[1] < SPLAT_COORD_LIMIT))
 		return false;
-	/* a widened axis needs no samples between texel centres: its
-	 * neighbours, closer than a texel, overlap it and average the
-	 * sampling out */
-	narrow = fmax(narrow, narrow_sampled);
-	k->sub = narrow >= SPLAT_TENT_SAMPLED ? 1 :
-		 (int)fmin(6, ceil(SPLAT_TENT_SAMPLING / narrow));
-	for (int q = 0; q < 4; q++) {
-		const double *m = k->qinv[q];
-		k->texel_reach = fmax(k->texel_reach, 0.5 * fmax(fabs(m[0]) + fabs(m[1]),
-							  fabs(m[2]) + fabs(m[3])));
-	}
-	/* with sub > 1, texels the tent only partly covers weigh too */
-	double m = k->sub > 1 ? 0.5 : 0;
-	k->x0 = (int32_t)ceil(cx + lo[0] - 0.5 - m);
-	k->x1 = (int32_t)floor(cx + hi[0] - 0.5 + m);
-	k->y0 = (int32_t)ceil(cy + lo[1] - 0.5 - m);
-	k->y1 = (int32_t)floor(cy + hi[1] - 0.5 + m);
+	/* texel x covers [x, x + 1): every texel the support overlaps */
+	k->x0 = (int32_t)floor(cx + lo[0]);
+	k->x1 = (int32_t)ceil(cx + hi[0]) - 1;
+	k->y0 = (int32_t)floor(cy + lo[1]);
+	k->y1 = (int32_t)ceil(cy + hi[1]) - 1;
 	return true;
 }
 
-/* The tent's weight at offset (dx, dy) from its centre: in the quadrant
- * whose coordinates s, t of the offset are both >= 0, (1 - s)(1 - t). */
-static double tent_weight(const struct splat_kernel *k, double dx, double dy)
+/*
+ * Exact texel integrals of a tent.  In quadrant q, with u = 1 - s and
+ * v = 1 - t, the hat is u v, and its integral over a region is the
+ * quadrant's area (the Jacobian) times the moment of u v over the
+ * region's image in (u, v).  A row of texels is the band dy0 <= dy <= dy0
+ * + 1; each quadrant's part of it is a convex polygon Q, and G(X), the
+ * integral over Q left of dx = X, is a sum over Q's edges.  Texel x's
+ * weight is the sum over quadrants of G(x + 1) - G(x): one such sum per
+ * column boundary a quadrant crosses, no clipping per texel.
+ */
+
+/* A polygon vertex: offset dx, dy from the tent's centre and the hat's
+ * u, v there (affine in dx, dy, so clipping interpolates them exactly). */
+struct tent_vertex {
+	double d[2], u, v;
+};
+
+/* A quadrant's parallelogram clipped to a band and a half-plane: at most
+ * 4 + 2 + 1 vertices. */
+#define TENT_POLY_MAX 8
+
+/* Clips polygon p (n vertices) to d[axis] >= bound (below = false) or
+ * d[axis] <= bound (below = true), into out; returns its vertex count
+ * (Sutherland and Hodgman 1974, one side). */
+static int clip_axis(const struct tent_vertex *p, int n, int axis,
+		     double bound, bool below, struct tent_vertex *out)
 {
-	for (int q = 0; q < 4; q++) {
-		const double *m = k->qinv[q];
-		double s = m[0] * dx + m[1] * dy, t = m[2] * dx + m[3] * dy;
-		if (s >= 0 && t >= 0)
-			return s < 1 && t < 1 ? (1 - s) * (1 - t) : 0;
+	int m = 0;
+	for (int i = 0, j = n - 1; i < n; j = i++) {
+		const struct tent_vertex *a = &p[j], *b = &p[i];
+		double da = below ? bound - a->d[axis] : a->d[axis] - bound;
+		double db = below ? bound - b->d[axis] : b->d[axis] - bound;
+		if ((da < 0) != (db < 0)) {
+			double r = da / (da - db);
+			struct tent_vertex *o = &out[m++];
+			o->d[0] = a->d[0] + r * (b->d[0] - a->d[0]);
+			o->d[1] = a->d[1] + r * (b->d[1] - a->d[1]);
+			o->d[axis] = bound;
+			o->u = a->u + r * (b->u - a->u);
+			o->v = a->v + r * (b->v - a->v);
+		}
+		if (db >= 0)
+			out[m++] = *b;
 	}
-	return 0;
+	assert(m <= TENT_POLY_MAX);
+	return m;
 }
 
-/* The tent's weight of the texel at offset (dx, dy): the mean over its
- * sub x sub points. */
-static double tent_texel(const struct splat_kernel *k, double dx, double dy)
+/* Green's theorem turns the integral of u v over a polygon into a sum
+ * over its edges p -> q of c (2 u_p v_p + u_p v_q + u_q v_p + 2 u_q v_q)
+ * / 24, c = u_p v_q - u_q v_p (Steger 1996, "On the calculation of
+ * arbitrary moments of polygons"): the edge's term, times 24. */
+static double edge_term(const struct tent_vertex *p, const struct tent_vertex *q)
 {
-	if (k->sub == 1)
-		return tent_weight(k, dx, dy);
-	/* beyond the far edges of the centre's quadrant by more than the
-	 * texel's reach in its coordinates: nothing of the texel is inside
-	 * (near a half-axis, the quadrant beside shares that coordinate) */
-	for (int q = 0; q < 4; q++) {
-		const double *m = k->qinv[q];
-		double s = m[0] * dx + m[1] * dy, t = m[2] * dx + m[3] * dy;
-		if (s >= 0 && t >= 0) {
-			if (s >= 1 + k->texel_reach || t >= 1 + k->texel_reach)
-				return 0;
-			break;
-		}
-	}
-	double sum = 0, step = 1.0 / k->sub, o = 0.5 * step - 0.5;
-	for (int j = 0; j < k->sub; j++)
-		for (int i = 0; i < k->sub; i++)
-			sum += tent_weight(k, dx + o + i * step, dy + o + j * step);
-	return sum * step * step;
+	double c = p->u * q->v - q->u * p->v;
+	return c * (2 * p->u * p->v + p->u * q->v + q->u * p->v + 2 * q->u * q->v);
 }
 
-/* The offsets dx at which the row at offset dy crosses the tent's
- * quadrants: [*lo, *hi] (lo > hi: none).  Each quadrant is the
- * parallelogram 0 <= s, t <= 1 with s, t linear in dx. */
-static void tent_row_span(const struct splat_kernel *k, double dy,
-			  double *lo, double *hi)
+/* The point of edge p -> q at d[0] = x (p, q on either side of it). */
+static struct tent_vertex at_x(const struct tent_vertex *p,
+			       const struct tent_vertex *q, double x)
 {
-	*lo = HUGE_VAL;
-	*hi = -HUGE_VAL;
-	for (int q = 0; q < 4; q++) {
-		const double *m = k->qinv[q];
-		double a = -HUGE_VAL, b = HUGE_VAL;
-		for (int r = 0; r < 4; r += 2) {
-			double slope = m[r], at0 = m[r + 1] * dy;	/* s or t */
-			if (slope == 0) {
-				if (at0 < 0 || at0 > 1)
-					a = HUGE_VAL;
-				continue;
-			}
-			double e0 = -at0 / slope, e1 = (1 - at0) / slope;
-			double el = e0 < e1 ? e0 : e1, eh = e0 < e1 ? e1 : e0;
-			a = a > el ? a : el;
-			b = b < eh ? b : eh;
-		}
-		if (a <= b) {
-			*lo = *lo < a ? *lo : a;
-			*hi = *hi > b ? *hi : b;
+	double r = (x - p->d[0]) / (q->d[0] - p->d[0]);
+	return (struct tent_vertex){ { x, p->d[1] + r * (q->d[1] - p->d[1]) },
+				     p->u + r * (q->u - p->u),
+				     p->v + r * (q->v - p->v) };
+}
+
+/*
+ * The integral of u v over the part of convex polygon Q (n vertices,
+ * either turning; term[i] the edge term of Q[i] -> Q[i + 1]) left of
+ * d[0] = x: the terms of the edges left of x, the left parts of the edges
+ * it cuts, and the chord along x from where Q leaves that side to where
+ * it comes back.
+ */
+static double moment_left_of(const struct tent_vertex *Q, const double *term,
+			     int n, double x)
+{
+	double sum = 0;
+	struct tent_vertex out = Q[0], in = Q[0];
+	for (int i = 0; i < n; i++) {
+		const struct tent_vertex *p = &Q[i], *q = &Q[i + 1 < n ? i + 1 : 0];
+		bool p_left = p->d[0] <= x, q_left = q->d[0] <= x;
+		if (p_left && q_left) {
+			sum += term[i];
+		} else if (p_left) {
+			out = at_x(p, q, x);
+			sum += edge_term(p, &out);
+		} else if (q_left) {
+			in = at_x(p, q, x);
+			sum += edge_term(&in, q);
 		}
 	}
+	sum += edge_term(&out, &in);
+	return fabs(sum) / 24;
+}
+
+/* Quadrant q's part of the band dy0 <= dy <= dy1: into Q, its vertex
+ * count returned (0: none). */
+static int quadrant_band(const struct splat_kernel *k, int q, double dy0,
+			 double dy1, struct tent_vertex *Q)
+{
+	const double *a = k->fan[tent_quadrant[q][0]];
+	const double *b = k->fan[tent_quadrant[q][1]];
+	/* s = 1 at a's end, t = 1 at b's */
+	const struct tent_vertex v[4] = {
+		{ { 0, 0 }, 1, 1 },
+		{ { a[0], a[1] }, 0, 1 },
+		{ { a[0] + b[0], a[1] + b[1] }, 0, 0 },
+		{ { b[0], b[1] }, 1, 0 },
+	};
+	double lo = v[0].d[1], hi = lo;
+	for (int i = 1; i < 4; i++) {
+		lo = v[i].d[1] < lo ? v[i].d[1] : lo;
+		hi = v[i].d[1] > hi ? v[i].d[1] : hi;
+	}
+	if (hi <= dy0 || lo >= dy1)
+		return 0;
+	struct tent_vertex t[TENT_POLY_MAX];
+	int n = 4;
+	memcpy(t, v, sizeof v);
+	if (lo < dy0)
+		n = clip_axis(v, 4, 1, dy0, false, t);
+	if (hi > dy1) {
+		n = clip_axis(t, n, 1, dy1, true, Q);
+	} else {
+		memcpy(Q, t, (size_t)n * sizeof *t);
+	}
+	return n >= 3 ? n : 0;
 }
 
 /* Row y's tent weights, packed into w from the first texel of weight > 0
- * to the last: [*xa, *xb]; false when none.  Only texels the row's span
- * reaches are weighed (with sub > 1, the spans a texel's height covers,
- * widened by half a texel). */
+ * to the last: [*xa, *xb]; false when none.  w must hold the kernel's
+ * x1 - x0 + 1 texels. */
 static bool tent_row(const struct splat_kernel *k, int32_t y, double *w,
 		     int32_t *xa, int32_t *xb)
 {
-	double dy = y + 0.5 - k->cy, lo, hi;
-	tent_row_span(k, dy, &lo, &hi);
-	if (k->sub > 1) {
-		double l2, h2;
-		for (int e = -1; e <= 1; e += 2) {
-			tent_row_span(k, dy + 0.5 * e, &l2, &h2);
-			lo = lo < l2 ? lo : l2;
-			hi = hi > h2 ? hi : h2;
+	double dy0 = y - k->cy;
+	struct tent_vertex Q[4][TENT_POLY_MAX];
+	int n[4];
+	double xlo[4], xhi[4], lo = HUGE_VAL, hi = -HUGE_VAL;
+	for (int q = 0; q < 4; q++) {
+		n[q] = quadrant_band(k, q, dy0, dy0 + 1, Q[q]);
+		xlo[q] = HUGE_VAL;
+		xhi[q] = -HUGE_VAL;
+		for (int i = 0; i < n[q]; i++) {
+			double x = Q[q][i].d[0];
+			xlo[q] = x < xlo[q] ? x : xlo[q];
+			xhi[q] = x > xhi[q] ? x : xhi[q];
 		}
-		lo -= 0.5;
-		hi += 0.5;
+		lo = xlo[q] < lo ? xlo[q] : lo;
+		hi = xhi[q] > hi ? xhi[q] : hi;
 	}
-	if (!(lo <= hi))
+	if (!(lo < hi))
 		return false;
-	double fa = ceil(k->cx + lo - 0.5), fb = floor(k->cx + hi - 0.5);
+	/* texel x covers dx in [x - cx, x + 1 - cx) */
+	double fa = floor(k->cx + lo), fb = ceil(k->cx + hi) - 1;
 	int32_t xs = fa > k->x0 ? (int32_t)fa : k->x0;
 	int32_t xe = fb < k->x1 ? (int32_t)fb : k->x1;
+	if (xs > xe)
+		return false;
+	memset(w, 0, (size_t)(xe - xs + 1) * sizeof *w);
+	for (int q = 0; q < 4; q++) {
+		if (!n[q])
+			continue;
+		double term[TENT_POLY_MAX], total = 0, left = 0, area = k->qarea[q];
+		for (int i = 0; i < n[q]; i++) {
+			term[i] = edge_term(&Q[q][i], &Q[q][i + 1 < n[q] ? i + 1 : 0]);
+			total += term[i];
+		}
+		total = fabs(total) / 24;
+		int32_t x = (int32_t)floor(k->cx + xlo[q]);
+		x = x > xs ? x : xs;
+		for (; x <= xe; x++) {
+			double X = x + 1 - k->cx, g = total;
+			if (X < xhi[q])
+				g = moment_left_of(Q[q], term, n[q], X);
+			/* rounding may make g - left a hair negative */
+			w[x - xs] += area * (g > left ? g - left : 0);
+			left = g;
+			if (X >= xhi[q])
+				break;
+		}
+	}
 	int32_t a = xe + 1, b = xs - 1;
-	for (int32_t x = xs; x <= xe; x++) {
-		double v = tent_texel(k, x + 0.5 - k->cx, dy);
-		if (v > 0) {
+	for (int32_t x = xs; x <= xe; x++)
+		if (w[x - xs] > 0) {
 			a = a > x ? x : a;
 			b = x;
 		}
-		w[x - xs] = v;
-	}
 	if (a > b)
 		return false;
 	memmove(w, w + (a - xs), (size_t)(b - a + 1) * sizeof *w);
@@ -327,9 +417,13 @@ static double mahalanobis2(const struct splat_kernel *k, double dx, double dy)
  * the plainly truncated one ripples by 1 %. */
 double splat_weight(const struct splat_kernel *k, int32_t x, int32_t y)
 {
-	if (k->tent)
-		return x < k->x0 || x > k->x1 || y < k->y0 || y > k->y1 ? 0 :
-		       tent_texel(k, x + 0.5 - k->cx, y + 0.5 - k->cy);
+	if (k->tent) {
+		double w[SPLAT_ROW_MAX];
+		int32_t xa, xb;
+		assert(k->x1 - k->x0 < SPLAT_ROW_MAX);
+		return y >= k->y0 && y <= k->y1 && tent_row(k, y, w, &xa, &xb) &&
+		       x >= xa && x <= xb ? w[x - xa] : 0;
+	}
 	const double c2 = SPLAT_CUTOFF * SPLAT_CUTOFF;
 	double q = mahalanobis2(k, x + 0.5 - k->cx, y + 0.5 - k->cy);
 	return q < c2 ? exp(-0.5 * q) - exp(-0.5 * c2) : 0;
@@ -443,6 +537,12 @@ double splat_weight_sum(const struct splat_kernel *k)
 	double sum = s.sum;
 	splat_weights_fini(&s);
 	return sum;
+}
+
+double splat_tent_integral(const struct splat_kernel *k)
+{
+	assert(k->tent);
+	return 0.25 * (k->qarea[0] + k->qarea[1] + k->qarea[2] + k->qarea[3]);
 }
 
 /* Adds scaled * w[i] to texels xa .. xb of row y, a tile row at a time. */

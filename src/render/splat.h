@@ -1,16 +1,18 @@
 /*
  * splat: the kernels the light pass deposits power with.  Two kinds, both
- * in texel units and sampled at texel centres:
+ * in texel units:
  *
  * Gaussian (paper 3.2.2, w = exp(-r^2 / 2 sigma^2)): anisotropic, its
  * covariance taken from the ray's footprint, truncated at SPLAT_CUTOFF
- * standard deviations (Mahalanobis distance).
+ * standard deviations (Mahalanobis distance), sampled at texel centres.
  *
  * Tent: the bilinear hat of the ray grid, mapped onto the chart through
  * the ray's four neighbours.  Its fan is the four half-axes from the
  * ray's hit to its neighbours' hits (+u, -u, +v, -v); in the quadrant
  * between half-axes a and b a point c + s a + t b (s, t in [0, 1]) weighs
- * (1 - s)(1 - t).  The kernel ends exactly at the neighbours, so where
+ * (1 - s)(1 - t), and a texel's weight is the hat's exact integral over
+ * it (each quadrant's part a clipped polygon's moment, splat.c): no
+ * sampling, so a tent of any width or position sums to its integral.  The kernel ends exactly at the neighbours, so where
  * the wavefront's spacing changes fast (toward the horizon each ray's
  * cell is several times its inner neighbour's) a wide ray cannot lay its
  * power over its narrower neighbours' ground, as a gaussian reaching 2.1
@@ -38,11 +40,10 @@
 struct splat_kernel {
 	bool tent;
 	double cx, cy;		/* centre in texel units */
-	/* tent: per quadrant (+u+v, -u+v, -u-v, +u-v) the inverse of the
-	 * matrix of its two half-axes, and the signs s, t must have */
-	double qinv[4][4];
-	int sub;		/* tent samples per texel side */
-	double texel_reach;	/* of half a texel, in quadrant coordinates */
+	/* tent: the area |det| (texels^2) of each quadrant (+u+v, -u+v,
+	 * -u-v, +u-v) and the fan's half-axes +u, -u, +v, -v after widening */
+	double qarea[4];
+	double fan[4][2];
 	double ia, ib, ic;	/* inverse covariance: q = ia dx^2 + 2 ib dx dy + ic dy^2 */
 	double curve;		/* exp(-ia), for the weights' recurrence */
 	double cov[3];		/* the clamped covariance xx, xy, yy */
@@ -58,17 +59,8 @@ bool splat_kernel_init(struct splat_kernel *k, double cx, double cy,
 		       const double cov[3], double sigma_min, double sigma_max);
 
 /* Smallest tent width, in texels, that splat_tent_init accepts after
- * widening: a narrower tent could fall between texel centres. */
+ * widening. */
 #define SPLAT_TENT_MIN_WIDTH 1.0
-/* A tent's narrowest quadrant height, in texels, times its samples per
- * texel side is at least this: a tent sampled only at texel centres sums
- * to its integral within about 1 / (pi width)^2, which for the narrow
- * tents of a chart's finest level is percents; averaging over sub x sub
- * points of each texel brings it under one percent. */
-#define SPLAT_TENT_SAMPLING 6.0
-/* Tents at least this wide (texels) are sampled at texel centres only:
- * 1 / (pi width)^2 is then under 0.7 %. */
-#define SPLAT_TENT_SAMPLED 4.0
 /* Largest tent extent, in texels from its centre: larger fans are shrunk
  * (only kernels far beyond the pyramid's coarsest level are). */
 #define SPLAT_TENT_MAX_REACH 150.0
@@ -83,8 +75,9 @@ bool splat_kernel_init(struct splat_kernel *k, double cx, double cy,
 bool splat_tent_init(struct splat_kernel *k, double cx, double cy,
 		     const double fan[4][2]);
 
-/* The unnormalised weight of texel (x, y): for a tent its hat value; for
- * a gaussian, at squared Mahalanobis distance
+/* The unnormalised weight of texel (x, y): for a tent the hat's integral
+ * over the texel (texel units, a quadrant's peak 1); for a gaussian, at
+ * squared Mahalanobis distance
  * q from the centre, exp(-q/2) - exp(-cutoff^2/2) inside the cutoff, else
  * 0.  (Sums and deposits evaluate it by a recurrence along each row that
  * agrees with this to about 1e-13.) */
@@ -116,6 +109,11 @@ void splat_weigh(const struct splat_kernel *k, int32_t y_lo, int32_t y_hi,
 
 /* Sum of splat_weight over every texel the kernel touches (> 0). */
 double splat_weight_sum(const struct splat_kernel *k);
+
+/* A tent's integral, the sum of its quadrants' areas / 4: its weight sum
+ * to rounding (its texels' weights integrate it exactly), known without
+ * weighing it. */
+double splat_tent_integral(const struct splat_kernel *k);
 
 /* Adds power * weight / norm to each texel whose weight s holds, in map
  * m, whose tiles must be reserved; norm is the kernel's weight sum. */

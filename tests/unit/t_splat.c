@@ -3,7 +3,9 @@
  * power equals the carried power (any size, shape, position, sign); the
  * gaussian's second moments equal the truncated gaussian's analytic ones;
  * a lattice of kernels at the light pass's spacing sums to a flat field,
- * and tents do so too where the spacing grows from ray to ray; folded or
+ * and tents do so too where the spacing grows from ray to ray, exactly
+ * (their texels hold the hat's integral: checked against numeric
+ * integration, and their sum against the tent's integral); folded or
  * sub-texel fans are left to gaussians.
  */
 #include "cscene.h"
@@ -37,7 +39,8 @@ static void deposit(struct imap *m, const struct splat_kernel *k,
 	/* in two parts, as a kernel over two tile rows is deposited */
 	struct splat_weights w = { 0 };
 	int32_t mid = k->y0 + (k->y1 - k->y0) / 2;
-	double norm = splat_weight_sum(k);
+	/* a tent's norm is its integral, as the light pass takes it */
+	double norm = k->tent ? splat_tent_integral(k) : splat_weight_sum(k);
 	splat_weigh(k, INT32_MIN, mid, &w);
 	splat_deposit(&w, norm, p, m);
 	splat_weigh(k, mid, INT32_MAX, &w);
@@ -233,7 +236,8 @@ static void t_tent_normalisation_exact(void **state)
  * Rays whose spacing grows by a quarter from each to the next (a
  * wavefront running toward the horizon), unit irradiance: each carries
  * its cell's power, the cell reaching halfway to its neighbours.  Tents
- * reach exactly to the neighbours and sum to a field flat within 1 %;
+ * reach exactly to the neighbours and, integrated over each texel, sum
+ * to a flat field to float precision;
  * gaussians of sigma 0.7 spacing (the central spacing, centred on the
  * cell) reach 2.1 spacings, the wider rays' power over their narrower
  * neighbours', and miss by several percent.
@@ -285,8 +289,102 @@ static void t_tents_flat_where_spacing_grows(void **state)
 	print_message("# spacing growing 25 %% a ray: tents %.4f .. %.4f, ", lo, hi);
 	double gauss = growing_lattice(false, &lo, &hi);
 	print_message("gaussians %.4f .. %.4f\n", lo, hi);
-	assert_true(tent < 0.01);
-	assert_true(gauss > 3 * tent);
+	assert_true(tent < 1e-6);	/* the maps' float precision */
+	assert_true(gauss > 0.01);
+}
+
+/* The tent's value at offset (dx, dy) from its centre, from its fan
+ * alone: in the quadrant between half-axes a and b where (dx, dy) =
+ * s a + t b with s, t >= 0, (1 - s)(1 - t) for s, t < 1. */
+static double hat_at(const struct splat_kernel *k, double dx, double dy)
+{
+	static const int quad[4][2] = { { 0, 2 }, { 2, 1 }, { 1, 3 }, { 3, 0 } };
+	for (int q = 0; q < 4; q++) {
+		const double *a = k->fan[quad[q][0]], *b = k->fan[quad[q][1]];
+		double det = a[0] * b[1] - a[1] * b[0];
+		double s = (dx * b[1] - dy * b[0]) / det;
+		double t = (a[0] * dy - a[1] * dx) / det;
+		if (s >= 0 && t >= 0)
+			return s < 1 && t < 1 ? (1 - s) * (1 - t) : 0;
+	}
+	return 0;
+}
+
+/* The midpoint rule over texel (x, y) on an n x n grid. */
+static double hat_texel_numeric(const struct splat_kernel *k, int32_t x,
+				int32_t y, int n)
+{
+	double sum = 0, h = 1.0 / n;
+	for (int j = 0; j < n; j++)
+		for (int i = 0; i < n; i++)
+			sum += hat_at(k, x + (i + 0.5) * h - k->cx,
+				      y + (j + 0.5) * h - k->cy);
+	return sum * h * h;
+}
+
+/* Each texel's weight is the hat's integral over it (midpoint rule on
+ * 160 x 160 points: its error on the hat's kinks is about 1e-4 of a
+ * texel's weight), for wide, narrow, widened and sheared tents at any
+ * position; the weights sum to the tent's integral to rounding, and
+ * nothing lies outside the kernel's bounds. */
+static void t_tent_texels_are_integrals(void **state)
+{
+	(void)state;
+	for (int i = 0; i < 40; i++) {
+		struct splat_kernel k;
+		double f[4][2], len[4];
+		for (int j = 0; j < 4; j++)
+			len[j] = i % 4 == 0 ? 1 + 0.4 * rnd() :
+				 i % 4 == 1 ? 0.05 + 0.3 * rnd() :
+				 1 + 6 * rnd();
+		if (i % 4 == 1) {	/* thin across v only: widened */
+			len[0] = 3 + rnd();
+			len[1] = 2 + rnd();
+		}
+		make_fan(f, len, 2 * M_PI * rnd(), 0.4 * (rnd() - 0.5));
+		double cx = 20 * rnd() - 10, cy = 20 * rnd() - 10;
+		assert_true(splat_tent_init(&k, cx, cy, f));
+		double sum = 0, worst = 0;
+		for (int32_t y = k.y0 - 1; y <= k.y1 + 1; y++)
+			for (int32_t x = k.x0 - 1; x <= k.x1 + 1; x++) {
+				double w = splat_weight(&k, x, y);
+				double num = hat_texel_numeric(&k, x, y, 160);
+				worst = fmax(worst, fabs(w - num));
+				sum += w;
+			}
+		double total = splat_tent_integral(&k);
+		assert_true(worst < 2e-4 * fmax(1, total / 4));
+		assert_true(fabs(sum - total) < 1e-12 * total);
+		assert_true(fabs(splat_weight_sum(&k) - total) < 1e-12 * total);
+	}
+}
+
+/* Tents on a sheared, rotated lattice of rays, each carrying its cell's
+ * power, sum to a flat field in every texel, to float precision: the
+ * hats are a partition of unity and each texel holds their integral (at
+ * texel centres only they ripple by a percent). */
+static void t_tent_lattice_exactly_flat(void **state)
+{
+	(void)state;
+	const double e1[2] = { 2.3, 0.4 }, e2[2] = { -0.5, 1.9 };
+	double cell = e1[0] * e2[1] - e1[1] * e2[0], p[3] = { cell, cell, cell };
+	struct imap *m = imap_new(1);
+	for (int j = -20; j <= 20; j++)
+		for (int i = -20; i <= 20; i++) {
+			double f[4][2] = { { e1[0], e1[1] }, { -e1[0], -e1[1] },
+					   { e2[0], e2[1] }, { -e2[0], -e2[1] } };
+			struct splat_kernel k;
+			assert_true(splat_tent_init(&k, 0.37 + i * e1[0] + j * e2[0],
+						    0.81 + i * e1[1] + j * e2[1], f));
+			deposit(m, &k, p);
+		}
+	double worst = 0;
+	for (int y = -15; y < 15; y++)
+		for (int x = -15; x < 15; x++)
+			worst = fmax(worst, fabs(imap_texel(m, x, y)[0] - 1));
+	print_message("# sheared lattice of tents: flat within %.2g\n", worst);
+	assert_true(worst < 1e-6);
+	imap_free(m);
 }
 
 static void t_tent_refuses_folds_and_points(void **state)
@@ -326,6 +424,8 @@ int main(void)
 		cmocka_unit_test(t_tent_normalisation_exact),
 		cmocka_unit_test(t_tents_flat_where_spacing_grows),
 		cmocka_unit_test(t_tent_refuses_folds_and_points),
+		cmocka_unit_test(t_tent_texels_are_integrals),
+		cmocka_unit_test(t_tent_lattice_exactly_flat),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
