@@ -278,8 +278,8 @@ static struct tent_vertex at_x(const struct tent_vertex *p,
 }
 
 /*
- * The integral of u v over the part of convex polygon Q (n vertices,
- * either turning; term[i] the edge term of Q[i] -> Q[i + 1]) left of
+ * 24 times the integral of u v over the part of convex polygon Q (n
+ * vertices, either turning; term[i] the edge term of Q[i] -> Q[i + 1]) left of
  * d[0] = x: the terms of the edges left of x, the left parts of the edges
  * it cuts, and the chord along x from where Q leaves that side to where
  * it comes back.
@@ -303,7 +303,7 @@ static double moment_left_of(const struct tent_vertex *Q, const double *term,
 		}
 	}
 	sum += edge_term(&out, &in);
-	return fabs(sum) / 24;
+	return fabs(sum);
 }
 
 /* Quadrant q's part of the band dy0 <= dy <= dy1: into Q, its vertex
@@ -374,12 +374,13 @@ static bool tent_row(const struct splat_kernel *k, int32_t y, double *w,
 	for (int q = 0; q < 4; q++) {
 		if (!n[q])
 			continue;
-		double term[TENT_POLY_MAX], total = 0, left = 0, area = k->qarea[q];
+		/* moments times 24, the 24 folded into the area */
+		double term[TENT_POLY_MAX], total = 0, left = 0, area = k->qarea[q] / 24;
 		for (int i = 0; i < n[q]; i++) {
 			term[i] = edge_term(&Q[q][i], &Q[q][i + 1 < n[q] ? i + 1 : 0]);
 			total += term[i];
 		}
-		total = fabs(total) / 24;
+		total = fabs(total);
 		int32_t x = (int32_t)floor(k->cx + xlo[q]);
 		x = x > xs ? x : xs;
 		for (; x <= xe; x++) {
