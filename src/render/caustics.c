@@ -68,7 +68,8 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 	struct vg_view scaled;
 	if (view) {	/* texels in the casters' unit: scale-covariant maps */
 		scaled = *view;
-		scaled.unit = caustics_view_unit(&c, view);
+		vg_view_near(&scaled, &c);
+		scaled.unit = caustics_view_unit(&c, &scaled);
 	}
 	struct pass P = { .scene = scene, .w = w, .casters = &c,
 			  .view = view ? &scaled : NULL };
@@ -117,6 +118,7 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 		stopped = render_stop_requested();
 		if (!stopped)
 			caustics_maps_add(mb, res, n, threads);
+		stopped = stopped || render_stop_requested();	/* maps cut short */
 		for (size_t j = 0; j < n; j++)
 			lp_result_fini(&res[j]);
 	}

@@ -20,6 +20,7 @@
 #include "base/table.h"
 #include "render/caustics_pass.h"
 #include "render/imap.h"
+#include "render/render.h"
 #include "render/splat.h"
 #include "render/viewgrid.h"
 #include "render/wavefront.h"
@@ -248,8 +249,10 @@ static void choose_texel(struct chart_work *cw, const struct sc_caustics *cs)
 /* The map level of a splat (texel unit 2^level): the coarsest whose
  * texels are no more than half its geometric-mean sigma, and fine enough
  * that its longer axis stays within SIGMA_MAX_TEXELS, but none finer
- * than floor.  Levels are not capped above (but for overflow): a ray to
- * the horizon costs its few texels at its own level. */
+ * than floor.  Levels are not capped above (but for overflow, counted
+ * from the chart's unit: from a floor far below it, a cap would hold
+ * large splats at tiny texels): a ray to the horizon costs its few
+ * texels at its own level. */
 static int splat_level(const struct lp_splat *sp, double unit, int floor)
 {
 	double a = (double)sp->cov[0], b = (double)sp->cov[1],
@@ -257,23 +260,27 @@ static int splat_level(const struct lp_splat *sp, double unit, int floor)
 	double d = 0.5 * (a - c);
 	double s_long = sqrt(fmax(0, 0.5 * (a + c) + sqrt(d * d + b * b)));
 	double s_mean = sqrt((double)sp->area);
-	int level = floor;
-	for (double t = ldexp(unit, floor); level < floor + MAP_LEVEL_SPAN &&
+	int level = floor, top = (floor > 0 ? floor : 0) + MAP_LEVEL_SPAN;
+	for (double t = ldexp(unit, floor); level < top &&
 	     (s_mean > 2 * t || s_long > SIGMA_MAX_TEXELS * t); t *= 2)
 		level++;
 	return level;
 }
 
-/* Rasterises cw's splats into cw->map. */
+/* Rasterises cw's splats into cw->map, or stops part way after a stop
+ * request (render_stop_requested). */
 static void build_level(struct chart_work *cw, int threads)
 {
 	threads = threads < 1 ? 1 : threads > MAX_THREADS ? MAX_THREADS : threads;
 	cw->bounds = cs_malloc((cw->n ? cw->n : 1) * sizeof *cw->bounds);
 	cw->weights = cs_calloc((size_t)threads, sizeof *cw->weights);
 	size_t nchunks = (cw->n + SPLAT_CHUNK - 1) / SPLAT_CHUNK;
-	caustics_run_jobs(threads, nchunks, false, bound_chunk, cw);
-	bin_rows(cw);
-	caustics_run_jobs(threads, cw->nrows, false, deposit_row, cw);
+	/* a stop leaves bounds unset: the map is not made (no image follows) */
+	caustics_run_jobs(threads, nchunks, true, bound_chunk, cw);
+	if (!render_stop_requested()) {
+		bin_rows(cw);
+		caustics_run_jobs(threads, cw->nrows, true, deposit_row, cw);
+	}
 	for (int i = 0; i < threads; i++)
 		splat_weights_fini(&cw->weights[i]);
 	cs_free(cw->weights);
@@ -334,7 +341,7 @@ static void add_splats(struct map_build *mb, struct chart *ch,
 		hi = level[i] > hi ? level[i] : hi;
 	}
 	const struct lp_splat **sel = cs_malloc((n ? n : 1) * sizeof *sel);
-	for (int L = lo; n && L <= hi; L++) {
+	for (int L = lo; n && L <= hi && !render_stop_requested(); L++) {
 		size_t k = 0;
 		for (size_t i = 0; i < n; i++)
 			if (level[i] == L)
@@ -444,7 +451,7 @@ void caustics_maps_add(struct map_build *mb, const struct lp_result *res,
 			bin_order[bin_fill[c]++] = &res[j].bins[i];
 		}
 	}
-	for (size_t c = 0; c < nc; c++)
+	for (size_t c = 0; c < nc && !render_stop_requested(); c++)
 		if (start[c + 1] > start[c])
 			add_splats(mb, &m->charts[c], order + start[c],
 				   start[c + 1] - start[c], threads);

@@ -11,6 +11,7 @@
 #include "base/hash.h"
 #include "base/table.h"
 #include "render/viewgrid.h"
+#include "scene/query.h"
 
 /* Texel coordinates beyond this are refused: they must fit int32. */
 #define COORD_LIMIT 1.0e9
@@ -31,6 +32,18 @@ void vg_view_init(struct vg_view *v, const struct sc_camera *cam, int width,
 	 * and no less off it (the image plane is flat) */
 	v->pixel = v->ortho ? side : d > 0 ? side / d : 0;
 	v->unit = 1;
+	v->near = 0;
+}
+
+void vg_view_near(struct vg_view *v, const struct casters *c)
+{
+	struct aabb b = aabb_empty();
+	for (size_t i = 0; i < c->nbounds; i++)
+		if (isfinite(c->bounds[i].radius))
+			b = aabb_union(b, aabb_around(c->bounds[i].centre,
+						 c->bounds[i].radius));
+	if (sc_bounds_finite(b))
+		v->near = VG_NEAR_PER_RADIUS * 0.5 * v3_length(v3_sub(b.hi, b.lo));
 }
 
 double vg_texel(const struct vg_view *v, int level)
@@ -45,7 +58,7 @@ double vg_pixel_at(const struct vg_view *v, struct vec3 p)
 	/* behind the camera nothing is seen: the distance still gives a
 	 * sensible grain */
 	double depth = fabs(v3_dot(v3_sub(p, v->location), v->axis));
-	return v->pixel * fmax(depth, 1e-300);
+	return v->pixel * fmax(fmax(depth, v->near), 1e-300);
 }
 
 int vg_level(const struct vg_view *v, struct vec3 p)

@@ -27,6 +27,7 @@
 
 #include "base/table.h"
 #include "base/vec.h"
+#include "render/casters.h"
 #include "scene/scene.h"
 
 /* View texel per pixel footprint, at most (the texel is this down to half
@@ -38,6 +39,12 @@
  * any grain, and a shadow's edge keeps half a pixel's sharpness. */
 #define VG_FOCUS 2.0
 #define VG_UNFOCUSED_FINER 1
+/* Depth below which the view's grain stops shrinking, per radius of the
+ * casters' bounds (vg_view_near): a camera on a receiver or inside a
+ * caster would otherwise ask for texels of no size there (and of 1e-300
+ * pixels at the casters' centre, the unit), which no splat fits and no
+ * map can hold. */
+#define VG_NEAR_PER_RADIUS 0.125
 /* Levels outside [VG_LEVEL_MIN, VG_LEVEL_MAX] are clamped to them. */
 #define VG_LEVEL_MIN (-60)
 #define VG_LEVEL_MAX 60
@@ -53,11 +60,16 @@ struct vg_view {
 	 * with, so that a scene scaled by any factor gets the same maps,
 	 * scaled, and a texel there is exactly VG_PIXEL_FRACTION pixels */
 	double unit;
+	double near;	/* least depth a footprint is taken at (0: none) */
 };
 
 /* The view of camera cam on a width x height film (unit 1). */
 void vg_view_init(struct vg_view *v, const struct sc_camera *cam, int width,
 		  int height);
+
+/* Sets v's least depth from the casters' bounds: VG_NEAR_PER_RADIUS
+ * times the radius of their union's box (none without bounds). */
+void vg_view_near(struct vg_view *v, const struct casters *c);
 
 /* The pixel footprint across the view ray at world point p. */
 double vg_pixel_at(const struct vg_view *v, struct vec3 p);
