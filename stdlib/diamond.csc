@@ -31,11 +31,12 @@ global_settings {
 
 camera {
   location <0, 3.8, -7.5>
-  look_at <0, 0.85, -0.7>
-  angle 36
+  look_at <0, 1.05, 0>
+  angle 30
 }
 
-// a small, bright source behind and above the stone: fire needs a point
+// a small, bright source behind and above the stone: its light leaves
+// through the pavilion and throws coloured spots on the cloth in front
 light_source {
   <1.5, 7, 5>
   color rgb 1.5
@@ -46,12 +47,37 @@ light_source {
   tightness 0
 }
 
-// a dim fill from the camera side, so the cloth is not black
-light_source {
-  <-4, 5, -6>
-  color rgb 0.15
-  photons { refraction off reflection off }   // the spotlight alone casts
+// Fire needs small, bright sources on a dark ground: light that enters the
+// crown, is split by the stone and comes back out through the crown reaches
+// the camera in colours only where the stone sees a bright point next to
+// darkness.  A dome of small lamps (bright balls, as a studio's spots or
+// a chandelier's bulbs look from the stone) stands around and above the
+// camera, and the studio is black between them.  They light nothing: the
+// spotlight alone lights the cloth and throws the caustics.
+#declare Lamp_Distance = 9;
+#declare Lamp_Ball = sphere { 0, 0.4
+  pigment { rgb 1 }
+  finish { ambient 0 diffuse 0 emission 3 }
+  no_shadow
 }
+#declare I = 0;
+#while (I < 30)
+  #declare J = 0;
+  #while (J < 10)
+    #declare Azimuth = I * 12 + 6 * mod(J, 2);
+    #declare Elevation = 6 + J * 8;
+    // none behind the stone low enough to stand in the picture
+    #if (Elevation > 40 | abs(Azimuth - 180) > 60)
+      object {
+        Lamp_Ball
+        translate vrotate(<0, 0, -Lamp_Distance>, <Elevation, Azimuth, 0>)
+                  + <0, 0.8, 0>
+      }
+    #end
+    #declare J = J + 1;
+  #end
+  #declare I = I + 1;
+#end
 
 #declare Stone = object {
   Tolkowsky_Brilliant()
@@ -73,9 +99,9 @@ object {
 // the cloth
 plane {
   y, 0
-  pigment { rgb 0.35 }
+  pigment { rgb 0.1 }
   finish { ambient 0 diffuse 0.9 }
 }
 
-// a grey studio behind, for the crown to mirror
-background { rgb 0.3 }
+// a black studio: the crown mirrors darkness between the lamps
+background { rgb 0 }

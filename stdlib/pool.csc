@@ -67,7 +67,7 @@ global_settings {
 // the sun: parallel light, high in the sky
 light_source {
   <-25, 100, -40>
-  color rgb 1.25
+  color rgb 1.4
   parallel
   point_at <0, 0, 0>
 }
@@ -77,7 +77,7 @@ background { rgb <0.45, 0.65, 0.95> }
 // ------------------------------------------------------------------ objects
 #declare Tiles = texture {
   pigment {
-    brick rgb <0.35, 0.42, 0.45>, rgb <0.72, 0.86, 0.92>
+    brick rgb <0.3, 0.34, 0.36>, rgb <0.86, 0.88, 0.88>
     brick_size <Tile, Tile, Tile>
     mortar 0.012
   }
@@ -112,6 +112,18 @@ intersection {
     finish { ambient 0 diffuse 0 reflection { 0 1 fresnel on } conserve_energy }
     normal { Water_Waves(8, 0.9, 0.25, 0.2, 20) }
   }
-  interior { glass "water" }
+  // Water absorbs red most (Pope and Fry 1997: about 0.35 per metre at
+  // 650 nm, 0.05 at 550, 0.01 at 450); a pool's plaster and the sky make
+  // it look stronger.  Exponential fade (fade_power over 1000: POV-Ray's
+  // Beer-Lambert) with a unit of one metre, in both passes: the sunlight
+  // reaching the floor and the view back up through the water both take
+  // on the tint, so the white tiles look aqua under the deep water and the
+  // caustic net turns cyan.
+  interior {
+    glass "water"
+    fade_distance 1
+    fade_power 1001
+    fade_colour <0.5, 0.86, 0.95>
+  }
   photons { target refraction on reflection on }
 }

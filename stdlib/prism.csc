@@ -32,11 +32,13 @@
 #declare Prism_N = 1.635;            // n_d of glass 635577
 #declare Prism_Side = 1.2;
 #declare Prism_Height = 1.0;
+#declare Incidence = 42;             // degrees to the entry face's normal
 #declare Beam_Height = 0.5;          // height of the slit's middle
+#declare Beam_Drop = 3.5;            // degrees the beam falls to the floor
 #declare Slit_Width = 0.04;
 #declare Slit_Height = 0.7;
-#declare Wall_Distance = 10;         // from the prism to the back wall
-#declare Exit_Angle = 20;            // the beam's angle to the wall's normal
+#declare Wall_Distance = 7;          // from the prism to the back wall
+#declare Exit_Angle = 40;            // the beam's angle to the wall's normal
 #declare Light_Distance = 6;         // from the beam's light to the prism
 
 global_settings {
@@ -52,19 +54,31 @@ global_settings {
 
 // ---------------------------------------------------- the prism's geometry
 // In the prism's own frame (shapes.inc) the base lies on z = 0, the apex
-// points to +z and the minimum-deviation ray runs along +x at a height
-// Ray_Z above the base.  It comes in turned by D/2 towards +z and leaves
-// turned by D/2 towards -z.  The frame is turned about y so that the ray
-// leaves at Exit_Angle to the wall's normal, towards -x; meeting the wall
-// obliquely stretches the spectrum by 1 / cos(Exit_Angle).
-#declare D = Prism_Min_Deviation(Prism_N, 60);
+// points to +z and the entry face's inward normal points along <cos -30, 0,
+// sin -30>.  The beam comes in at Incidence to that normal, turned by
+// Incidence - 30 degrees from +x towards +z, and leaves deviated by D
+// (Snell's law at both faces).  A photographer turns the prism away from
+// minimum deviation (Incidence 54.85), towards grazing exit: the fan
+// widens as dD/dn = sin 60 / (cos r1 cos i2) grows, from 1.74 radians at
+// minimum deviation to 3.4 at Incidence 42 (exit 73 degrees), so the
+// spectrum is twice as wide for the same throw.  The frame is turned about
+// y so that the beam leaves at Exit_Angle to the wall's normal, towards
+// -x; meeting the wall obliquely stretches the spectrum by
+// 1 / cos(Exit_Angle).  The beam falls by Beam_Drop degrees: the slit's
+// sheet of light meets the floor along a line from the prism to the wall,
+// each wavelength's sheet its own line, so the spectrum fans out across
+// the floor and climbs the wall's foot.
+#declare R1 = degrees(asin(sin(radians(Incidence)) / Prism_N));
+#declare D = Incidence + degrees(asin(Prism_N * sin(radians(60 - R1)))) - 60;
 #declare Tip = Prism_Side * cos(radians(30));
 #declare Half_Base = Prism_Side * sin(radians(30));
-#declare Ray_Z = 0.35 * Tip;
+#declare Ray_Z = 0.45 * Tip;
 #declare Face_X = Half_Base * (1 - Ray_Z / Tip);  // where that ray meets a face
-#declare Turn = -(90 + D / 2) - Exit_Angle;
+#declare Exit_Heading = Incidence - 30 - D;       // degrees from +x, in the frame
+#declare Turn = -(90 - Exit_Heading) - Exit_Angle;
 #macro To_World(P) (vrotate(P, y * Turn)) #end
-#declare Dir_In = To_World(<cos(radians(D / 2)), 0, sin(radians(D / 2))>);
+#declare Dir_Flat = To_World(<cos(radians(Incidence - 30)), 0, sin(radians(Incidence - 30))>);
+#declare Dir_In = vnormalize(Dir_Flat - y * tan(radians(Beam_Drop)));
 #declare Entry = To_World(<-Face_X, Beam_Height, Ray_Z>);
 #declare Beam_From = Entry - Light_Distance * Dir_In;
 #declare Card_At = Entry - 0.8 * Dir_In;
@@ -72,15 +86,15 @@ global_settings {
 
 // ------------------------------------------------------------ camera, light
 camera {
-  location <-0.3, 2.4, -9.5>
-  look_at <-1.2, 0.6, 3>
-  angle 28
+  location <-1.2, 3.2, -7.5>
+  look_at <-2.1, 0.3, 3>
+  angle 48
 }
 
 // the beam: a cylinder of white light, narrowed to a slit by a black card
 light_source {
   Beam_From
-  color rgb 4
+  color rgb 20
   cylinder
   point_at Entry
   radius 0.36        // just covers the slit
@@ -88,11 +102,28 @@ light_source {
   tightness 0
 }
 
-// the room's lamp, above and behind the camera
+// the room's lamp, above and behind the camera: dim, so the spectrum
+// stands out
 light_source {
   <2, 5, -7>
-  color rgb 0.35
+  color rgb 0.2
   photons { refraction off reflection off }   // the beam alone casts
+}
+
+// a pin spot on the sphere, high on the left and a little behind it: the
+// sphere focuses it to a bright caustic on the floor at its foot, towards
+// the camera (a ball lens of n 1.635 focuses nR / 2(n - 1) = 1.29 R from
+// its centre).  Far and narrow, so the sphere fills little of its sky and
+// its share of the light pass stays small next to the beam's.
+#declare Ball_At = <-3.3, 0.55, -2>;
+light_source {
+  Ball_At + 18 * vnormalize(<-0.4, 0.85, 0.35>)
+  color rgb 0.8
+  spotlight
+  point_at Ball_At
+  radius 2.5
+  falloff 3.5
+  tightness 0
 }
 
 // ------------------------------------------------------------------ objects
@@ -113,7 +144,7 @@ object {
 }
 
 sphere {
-  <-1.6, 0.55, -1.3>, 0.55
+  Ball_At, 0.55
   material { Flint }
   photons { target refraction on reflection on }
 }
@@ -121,8 +152,8 @@ sphere {
 // the slit card, square to the beam
 difference {
   box { <-0.45, 0, -0.01>, <0.45, 1, 0.01> }
-  box { <-Slit_Width / 2, Beam_Height - Slit_Height / 2, -1>,
-        <Slit_Width / 2, Beam_Height + Slit_Height / 2, 1> }
+  box { <-Slit_Width / 2, Card_At.y - Slit_Height / 2, -1>,
+        <Slit_Width / 2, Card_At.y + Slit_Height / 2, 1> }
   pigment { rgb 0.03 }
   finish { ambient 0 diffuse 0.5 }
   rotate y * Card_Turn
@@ -132,7 +163,7 @@ difference {
 // floor: square tiles
 plane {
   y, 0
-  pigment { checker rgb 0.75 rgb 0.2 scale 0.5 }
+  pigment { checker rgb 0.75 rgb 0.4 scale 0.5 }
   finish { ambient 0 diffuse 0.8 }
 }
 
