@@ -269,9 +269,13 @@ static void split_light(struct pass *P, const struct sc_light *l)
 			*p = *l;
 			if (m1 * m2 == 1)
 				continue;
-			/* POV-Ray's grid spans the axes corner to corner */
-			double u = m1 > 1 ? i * (l->area_size1 - 1.0) / (m1 - 1) : 0;
-			double v = m2 > 1 ? j * (l->area_size2 - 1.0) / (m2 - 1) : 0;
+			/* POV-Ray's grid spans the axes corner to corner;
+			 * with jitter its points fill the cells around them */
+			cs_real u = m1 > 1 ? i * (l->area_size1 - 1.0) / (m1 - 1) : 0;
+			cs_real v = m2 > 1 ? j * (l->area_size2 - 1.0) / (m2 - 1) : 0;
+			if (l->jitter)
+				light_area_jittered(l, i, j, m1, m2,
+					(unsigned)(l - P->scene->lights), &u, &v);
 			struct vec3 o = light_area_offset(&shape, a1, a2, u, v);
 			p->location = v3_add(l->location, o);
 			p->point_at = v3_add(l->point_at, o);	/* spots aim parallel */

@@ -2,12 +2,15 @@
  * light: light directions, attenuation and area-light sample positions with
  * POV-Ray 3.7's formulas (lighting/point.cpp Attenuate_Light, render/trace.cpp
  * ComputeOneWhiteLightRay and the area-light grid of
- * TraceAreaLightSubsetShadowRay).  Spotlight radius and falloff are angles in
+ * TraceAreaLightSubsetShadowRay), and the light pass's jittered points
+ * (Kensler's correlated multi-jittered sampling).  Spotlight radius and falloff are angles in
  * degrees in the scene; cylinder radius and falloff are distances.
  */
 #include "cscene.h"
 
+#include <assert.h>
 #include <math.h>
+#include <stdint.h>
 
 #include "render/light.h"
 
@@ -156,4 +159,67 @@ struct vec3 light_area_offset(const struct light *l, struct vec3 axis1,
 		jv *= scale;
 	}
 	return v3_add(v3_scale(axis1, ju), v3_scale(axis2, jv));
+}
+
+/* Kensler, "Correlated Multi-Jittered Sampling", Pixar Technical Memo
+ * 13-01 (2013), listing 3: element i of a pseudo-random permutation of
+ * 0 .. l - 1 chosen by p (a hash walked in cycles below l). */
+static uint32_t cmj_permute(uint32_t i, uint32_t l, uint32_t p)
+{
+	uint32_t w = l - 1;
+	w |= w >> 1;
+	w |= w >> 2;
+	w |= w >> 4;
+	w |= w >> 8;
+	w |= w >> 16;
+	do {
+		i ^= p;
+		i *= 0xe170893d;
+		i ^= p >> 16;
+		i ^= (i & w) >> 4;
+		i ^= p >> 8;
+		i *= 0x0929eb3f;
+		i ^= p >> 23;
+		i ^= (i & w) >> 1;
+		i *= 1 | p >> 27;
+		i *= 0x6935fa69;
+		i ^= (i & w) >> 11;
+		i *= 0x74dcb303;
+		i ^= (i & w) >> 2;
+		i *= 0x9e501cc3;
+		i ^= (i & w) >> 2;
+		i *= 0xc860a3df;
+		i &= w;
+		i ^= i >> 5;
+	} while (i >= l);
+	return (i + p) % l;
+}
+
+/* The memo's listing 4: a hash of i and p in [0, 1). */
+static double cmj_random(uint32_t i, uint32_t p)
+{
+	i ^= p;
+	i ^= i >> 17;
+	i ^= i >> 10;
+	i *= 0xb36534e5;
+	i ^= i >> 12;
+	i ^= i >> 21;
+	i *= 0x93fc4795;
+	i ^= 0xdf6e307f;
+	i ^= i >> 17;
+	i *= 1 | p >> 18;
+	return i * (1.0 / 4294967296.0);
+}
+
+void light_area_jittered(const struct sc_light *l, int i, int j, int m1,
+			 int m2, unsigned seed, cs_real *u, cs_real *v)
+{
+	assert(i >= 0 && i < m1 && j >= 0 && j < m2);
+	uint32_t s = (uint32_t)(j * m1 + i), p = seed;
+	uint32_t sx = cmj_permute((uint32_t)i, (uint32_t)m1, p * 0xa511e9b3);
+	uint32_t sy = cmj_permute((uint32_t)j, (uint32_t)m2, p * 0x63d83595);
+	double x = (i + (sy + cmj_random(s, p * 0xa399d265)) / m2) / m1;
+	double y = (j + (sx + cmj_random(s, p * 0x711ad6a5)) / m1) / m2;
+	*u = x * l->area_size1 - 0.5;
+	*v = y * l->area_size2 - 0.5;
 }

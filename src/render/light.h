@@ -53,4 +53,15 @@ void light_area_axes(const struct light *l, struct vec3 dir, struct vec3 *axis1,
 struct vec3 light_area_offset(const struct light *l, struct vec3 axis1,
 			      struct vec3 axis2, cs_real u, cs_real v);
 
+/* Grid coordinates (*u, *v) for light_area_offset of point (i, j) of m1 x
+ * m2 points standing for the light's size1 x size2 grid with jitter: the
+ * eye pass's jittered grid spreads its points evenly over u in [-1/2,
+ * size1 - 1/2), and these m1 m2 points do too, in Kensler's correlated
+ * multi-jittered pattern, seeded by seed: one in each of the m1 x m2
+ * cells, and one in each of the m1 m2 columns and rows, so a penumbra is
+ * m1 m2 small steps along either axis, not a regular grid's m1 big ones.
+ * The same arguments give the same points. */
+void light_area_jittered(const struct sc_light *l, int i, int j, int m1,
+			 int m2, unsigned seed, cs_real *u, cs_real *v);
+
 #endif

@@ -708,6 +708,94 @@ static void t_area_light_blurs_the_focus(void **state)
 	assert_true(fabs(ta - tp) < 0.01 * tp);
 }
 
+
+/* The negative shadow of a mirror board 1 above the floor under an 8 x 8
+ * area light 9 above it, along x across the board's edge at x = 0 (z = 0,
+ * the board long in z), normalised to 0 in the open and 1 in the umbra:
+ * profile[k] at x = -0.75 + k * AREA_STEP.  jitter as the light says. */
+#define AREA_SAMPLES 76
+#define AREA_STEP 0.02
+static void area_penumbra(bool jitter, int threads, double profile[AREA_SAMPLES])
+{
+	struct tscene t;
+	tscene_init(&t);
+	t.s.global.caustics.density = 3e5;
+	t.s.global.caustics.shadow_rays_negative = true;
+	add_floor(&t, 0);
+	add_box(&t, v3(-2, 1, -1), v3(0, 1.1, 1), 0)->photons.target = true;
+	t.pig[1].colour = (struct rgbft){ 1, 1, 1, 0, 0 };
+	t.fin[1].reflection_min = t.fin[1].reflection_max =
+		(struct rgbft){ 1, 1, 1, 0, 0 };
+	set_light(&t, LIGHT_POINT, v3(0, 10, 0), v3(0, 0, 0), 1);
+	t.light.area_axis1 = v3(8, 0, 0);
+	t.light.area_axis2 = v3(0, 0, 8);
+	t.light.area_size1 = t.light.area_size2 = 5;
+	t.light.jitter = jitter;
+	struct run r;
+	run_pass(&r, &t, threads);
+	cs_real e[3], open_e, umbra;
+	floor_irradiance(r.m, r.w, 1.2, 0, e);
+	open_e = e[0];
+	floor_irradiance(r.m, r.w, -1.2, 0, e);
+	umbra = e[0];
+	assert_true(umbra < -0.005);
+	for (int k = 0; k < AREA_SAMPLES; k++) {
+		floor_irradiance(r.m, r.w, -0.75 + k * AREA_STEP, 0, e);
+		profile[k] = (e[0] - open_e) / (umbra - open_e);
+	}
+	run_free(&r);
+}
+
+/* How far a profile strays from a straight ramp where it is between 0.1
+ * and 0.9: the largest residual of the least-squares line there.  A
+ * penumbra of a few big steps, each blurred by the splats, alternates
+ * plateaus and ramps about that line; an even spread of points follows
+ * it. */
+static double ramp_residual(const double profile[AREA_SAMPLES])
+{
+	double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+	for (int k = 0; k < AREA_SAMPLES; k++)
+		if (profile[k] > 0.1 && profile[k] < 0.9) {
+			n++, sx += k, sy += profile[k];
+			sxx += (double)k * k, sxy += k * profile[k];
+		}
+	assert_true(n > 10);
+	double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+	double at0 = (sy - slope * sx) / n, worst = 0;
+	for (int k = 0; k < AREA_SAMPLES; k++)
+		if (profile[k] > 0.1 && profile[k] < 0.9)
+			worst = fmax(worst, fabs(profile[k] - at0 - slope * k));
+	return worst;
+}
+
+/* An area light with jitter casts its light-pass penumbra from points
+ * spread in Kensler's multi-jittered pattern: across the edge the
+ * regular 5 x 5 grid's shadow is 5 steps of 1/5 (at 1/9 of the light's
+ * spacing of 2, 0.22 apart), the jittered one 25 small ones, which
+ * follow the straight ramp of an evenly lit square; the penumbra holds the same
+ * shadow (the mean over the window, which holds both penumbras, is the
+ * mean place of the points, the centre); and the points are the same on
+ * any number of threads. */
+static void t_area_light_jitter_smooths_penumbra(void **state)
+{
+	(void)state;
+	double grid[AREA_SAMPLES], jit[AREA_SAMPLES], jit1[AREA_SAMPLES];
+	area_penumbra(false, 2, grid);
+	area_penumbra(true, 2, jit);
+	area_penumbra(true, 1, jit1);
+	double mg = 0, mj = 0;
+	for (int k = 0; k < AREA_SAMPLES; k++) {
+		mg += grid[k] / AREA_SAMPLES;
+		mj += jit[k] / AREA_SAMPLES;
+		assert_true(jit[k] == jit1[k]);
+	}
+	double rg = ramp_residual(grid), rj = ramp_residual(jit);
+	print_message("# penumbra: off a straight ramp by %.3f (grid), %.3f "
+		      "(jitter); mean %.4f, %.4f\n", rg, rj, mg, mj);
+	assert_true(rg > 0.04);
+	assert_true(rj < 0.5 * rg);
+	assert_true(fabs(mj - mg) < 0.02 * mg);
+}
 /* Flat water (a box of n = 1.33) under a parallel light 30 degrees off
  * the vertical: the floor under it is lit uniformly with
  * E = cos(30) (1 - R)/(1 + R), R the Fresnel reflectance at 30 degrees. */
@@ -1220,6 +1308,7 @@ int main(void)
 		cmocka_unit_test(t_spacing_mult_scales_density),
 		cmocka_unit_test(t_ball_lens_focus),
 		cmocka_unit_test(t_area_light_blurs_the_focus),
+		cmocka_unit_test(t_area_light_jitter_smooths_penumbra),
 		cmocka_unit_test(t_flat_water_uniform),
 		cmocka_unit_test(t_threads_do_not_matter),
 		cmocka_unit_test(t_pass_through_matches_direct),
