@@ -126,3 +126,39 @@ check_focus() {
 	awk -v s="$share" 'BEGIN { exit !(s >= 0.002) }' ||
 		die "no focused light on the table (share $share)"
 }
+
+# check_colourful IMAGE PERCENT ARGS...: at least PERCENT of the pixels
+# are clearly coloured (tests/tools/colourful: HSV saturation over 0.3,
+# value over 0.25, as shown); ARGS go to the tool (a box, --layer...).
+check_colourful() {
+	local img=$1 need=$2 tool
+	shift 2
+	tool=$(dirname "$IMGDIFF")/colourful
+	[ -x "$tool" ] || die "no $tool"
+	"$tool" --min "$need" "$@" "$img" || die "under $need % clearly coloured pixels in $img"
+}
+
+# check_fan IMAGE SPAN: the prism's spectrum, in the caustics layer of an
+# EXR rendered with --aov caustics (without the glass's own fringes), left
+# of the prism (the left 70 % of the picture), spreads over SPAN of the
+# picture's width at least: from the wall's foot across the floor.
+check_fan() {
+	local tool
+	tool=$(dirname "$IMGDIFF")/colourful
+	[ -x "$tool" ] || die "no $tool"
+	"$tool" --layer caustics --min-span "$2" "$1" 0 0.7 0 1 ||
+		die "the spectrum spans under $2 of the width"
+}
+
+# check_tint IMAGE U0 U1 V0 V1 RATIO: the water absorbs red: in the box
+# the mean blue is at least RATIO times the mean red (the tiles are
+# white).
+check_tint() {
+	local ratio
+	ratio=$(pixels "$1" | awk -v u0="$2" -v u1="$3" -v v0="$4" -v v1="$5" '
+		$1 >= u0 && $1 < u1 && $2 >= v0 && $2 < v1 { r += $3; b += $5 }
+		END { printf "%.3f", (r > 0 ? b / r : 0) }')
+	echo "blue over red in the water: $ratio"
+	awk -v a="$ratio" -v b="$6" 'BEGIN { exit !(a >= b) }' ||
+		die "the water is not tinted (blue over red $ratio, want $6)"
+}

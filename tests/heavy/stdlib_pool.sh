@@ -6,6 +6,7 @@
 . "$(dirname "$0")/../cli/stdlib_lib.bash"
 render_scene high 320 240 pool.exr pool.csc
 check_contrast pool.exr 0.3125 0.6875 0.29 0.583 floor
+check_tint pool.exr 0.3125 0.6875 0.29 0.583 1.4
 render_scene high 320 240 below.exr -D view=below pool.csc
 check_sky below.exr
 check_contrast below.exr 0 1 0.79 1 floor
