@@ -1,5 +1,6 @@
 // pool.csc: the paper's swimming pool (Collins, colour plates 1 and 2,
-// after Watt 1990).  A tiled pool under the sun; the water's surface is a
+// after Watt 1990).  A pool of white tiles under the sun, its water
+// tinted aqua by absorption (in both passes); the water's surface is a
 // single plane whose normal is a sum of overlapping cosine waves (Max
 // 1981; waves.inc), so the light pass traces a smooth surface and throws a
 // sharp caustic network on the floor and the walls, with no tessellation

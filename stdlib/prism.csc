@@ -2,27 +2,28 @@
 // prism and a sphere of silicate flint glass (glass number 635577) stand on
 // a checkered floor in front of a white wall.  A beam of white light from a
 // cylinder light, narrowed by a black card to a vertical slit, enters one
-// face of the prism at the angle of minimum deviation and leaves dispersed,
-// throwing a spectrum on the wall (upper left of the picture): red,
-// deviated least, on the left, violet on the right.  The floor seen
-// through the prism and the sphere shows colour fringes.  A dim lamp over
-// the camera lights the room; it casts no caustics, so that the beam alone
-// sets the light pass's ray budget.
+// face of the prism and leaves dispersed.  Lit as a photographer would
+// show it: the prism is turned away from minimum deviation towards grazing
+// exit, where the fan is twice as wide, and the beam falls gently, so that
+// the spectrum fans out from the prism across the floor and climbs the
+// wall's foot (left of the picture): red, deviated least, nearest the
+// camera, violet furthest.  A pin spot on the sphere throws its focus on
+// the floor at its foot.  The floor seen through the prism and the sphere
+// shows colour fringes.  A dim lamp over the camera lights the room and
+// casts no caustics.
 //
 //   cscene prism.csc                      medium quality, 320x240
 //   cscene -D quality=draft -W 320 -H 240 --no-aa prism.csc
 //   cscene -D quality=high -W 1280 -H 960 prism.csc
 //
-// The geometry follows from Snell's law: for n_d = 1.635 the minimum
-// deviation of a 60 degree prism is 2 asin(n sin 30) - 60 = 49.7 degrees,
-// and the ray inside the prism runs parallel to its base.  The fan from
-// 400 to 700 nm is about 2.4 degrees wide (glass 635577 has V_d = 57.7, so
-// n(400) - n(700) is about 0.024, and at minimum deviation dD/dn =
-// 2 sin 30 / cos 54.85 = 1.74 radians, a degree per 0.01).  The wall
-// stands Wall_Distance beyond the prism, so the spectrum is about
-// Wall_Distance / 24 long there (a little longer, as the beam meets the
-// wall at Exit_Angle).  Seen from the camera it spans about 2 degrees of
-// its 28: some 20 pixels at 320x240, 40 at 640x480.
+// The geometry follows from Snell's law (below).  Glass 635577 has V_d =
+// 57.7, so n(400) - n(700) is about 0.024; at minimum deviation (49.7
+// degrees for n_d 1.635) that makes a fan of 2.0 degrees from 420 to 680
+// nm, at Incidence 42 (exit 73 degrees) 4.1 degrees.  The wall meets the
+// beam at Exit_Angle, which stretches the spectrum there by
+// 1 / cos(Exit_Angle); on the floor each wavelength is a line from where
+// the slit's lowest rays land (0.15 / tan(Beam_Drop) from the prism) to
+// the wall.
 
 #version 3.7;
 #include "quality.inc"

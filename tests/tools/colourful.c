@@ -1,8 +1,9 @@
 /*
  * colourful: the share of an image's pixels that are clearly coloured, as
  * the eye sees them: HSV saturation above --sat (0.3) and value above
- * --val (0.25), both of the sRGB-encoded colour, the one a PNG holds and a
- * viewer shows.  It measures a showcase scene's fire (issue 16: a diamond
+ * --val (0.25), both of the sRGB-encoded colour a PNG holds and a viewer
+ * shows (an EXR's colours are first mapped into the gamut as the PNG
+ * writer maps them, so either file of one render gives one answer).  It measures a showcase scene's fire (issue 16: a diamond
  * lit for fire has about 3 % such pixels).  The box U0 U1 V0 V1 (fractions
  * of the width and height, v down; default the whole picture) limits the
  * count, so the measure holds at any size.  Prints the share in percent
@@ -21,6 +22,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "image/colourspace.h"
 #include "image/film.h"
 
 static int usage(void)
@@ -48,11 +50,12 @@ static double column_span(const long *hist, int width, long hits)
 	return (double)(hi - lo + 1) / width;
 }
 
-/* Whether the linear colour rgb, encoded as sRGB and clipped to [0, 1],
+/* Whether the linear colour px, mapped into the sRGB gamut and encoded,
  * has HSV saturation above sat_min and value above val_min. */
-static bool is_colourful(const float *rgb, double sat_min, double val_min)
+static bool is_colourful(const float *px, double sat_min, double val_min)
 {
-	double hi = 0, lo = 1;
+	double rgb[3] = { px[0], px[1], px[2] }, hi = 0, lo = 1;
+	cspace_map_to_srgb(rgb);
 	for (int c = 0; c < 3; c++) {
 		double v = image_srgb_encode(rgb[c]);
 		v = v < 0 ? 0 : v > 1 ? 1 : v;
