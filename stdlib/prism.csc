@@ -6,11 +6,10 @@
 // show it: the prism is turned away from minimum deviation towards grazing
 // exit, where the fan is twice as wide, and the beam falls gently, so that
 // the spectrum fans out from the prism across the floor and climbs the
-// wall's foot (left of the picture): red, deviated least, nearest the
-// camera, violet furthest.  A pin spot on the sphere throws its focus on
-// the floor at its foot.  The floor seen through the prism and the sphere
-// shows colour fringes.  A dim lamp over the camera lights the room and
-// casts no caustics.
+// wall's foot (left of the picture), red, deviated least, on the left.  A
+// pin spot on the sphere throws its focus on the floor at its foot.  The
+// floor seen through the prism and the sphere shows colour fringes.  A dim
+// lamp over the camera lights the room and casts no caustics.
 //
 //   cscene prism.csc                      medium quality, 320x240
 //   cscene -D quality=draft -W 320 -H 240 --no-aa prism.csc
@@ -61,8 +60,8 @@ global_settings {
 // (Snell's law at both faces).  A photographer turns the prism away from
 // minimum deviation (Incidence 54.85), towards grazing exit: the fan
 // widens as dD/dn = sin 60 / (cos r1 cos i2) grows, from 1.74 radians at
-// minimum deviation to 3.4 at Incidence 42 (exit 73 degrees), so the
-// spectrum is twice as wide for the same throw.  The frame is turned about
+// minimum deviation to 3.3 at Incidence 42 (exit 73 degrees), so the
+// spectrum is about twice as wide for the same throw.  The frame is turned about
 // y so that the beam leaves at Exit_Angle to the wall's normal, towards
 // -x; meeting the wall obliquely stretches the spectrum by
 // 1 / cos(Exit_Angle).  The beam falls by Beam_Drop degrees: the slit's
