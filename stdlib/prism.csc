@@ -94,7 +94,7 @@ camera {
 // the beam: a cylinder of white light, narrowed to a slit by a black card
 light_source {
   Beam_From
-  color rgb 20
+  color rgb 12
   cylinder
   point_at Entry
   radius 0.36        // just covers the slit
