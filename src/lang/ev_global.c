@@ -4,7 +4,7 @@
  * tuning knobs have no counterpart and are reported as ignored.  cscene's
  * own settings:
  *     caustics { [on|off] density D max_depth N max_rays M min_power P
- *                fixed_kernel R negative_shadows BOOL }
+ *                fixed_kernel R negative_shadows BOOL view_density BOOL }
  *     spectral_samples N
  */
 #include "cscene.h"
@@ -93,6 +93,7 @@ static const struct sch_param caustics_rows[] = {
 	{ KW_MIN_POWER, SCH_FLOAT, CAU(min_power), .dflt = "1e-4" },
 	{ KW_NEGATIVE_SHADOWS, SCH_BOOL, CAU(shadow_rays_negative),
 	  .dflt = "on" },
+	{ KW_VIEW_DENSITY, SCH_BOOL, CAU(view_density), .dflt = "on" },
 	{ KW_FIXED_KERNEL, SCH_FLOAT, CAU(fixed_radius), .before = fixed_kernel,
 	  .dflt = "off", .expect = "a radius expected" },
 };

@@ -14,6 +14,7 @@
 #include "base/alloc.h"
 #include "render/casters.h"
 #include "render/caustics_pass.h"
+#include "render/importance.h"
 #include "render/itembuf.h"
 #include "render/light.h"
 #include "render/viewgrid.h"
@@ -131,15 +132,25 @@ static double raw_cells_per_pixel(const struct itembuf *ib, double density)
 	return sqrt(density * 2 * CS_PI / 3) / ib->res_u;
 }
 
+/* Ray cells per item buffer pixel side at density, no more than the
+ * view asks for (view_cells; HUGE_VAL: no view), at least one. */
+static double cells_asked(const struct itembuf *ib, double density,
+			  double view_cells)
+{
+	return ceil(fmax(fmin(raw_cells_per_pixel(ib, density), view_cells), 1));
+}
+
 /* The ray grid: cells per item buffer pixel from the density, at least
  * one, and at most what the light's budget of ray traces (cells times
  * wavefronts) allows; true when the budget cut it. */
-static bool choose_grid(struct lp_light *L, double density, double budget)
+static bool choose_grid(struct lp_light *L, double density,
+			double view_cells, double budget)
 {
 	const struct itembuf *ib = L->ib;
 	double pixel = ib->beam ? ib->width / ib->res_u : 2.0 / ib->res_u;
-	double cap = floor(sqrt(budget / L->nwaves / (double)ib->nmarked));
-	double s = ceil(fmax(raw_cells_per_pixel(ib, density), 1));
+	double cap = floor(sqrt(budget / L->nwaves /
+				(double)(ib->nmarked ? ib->nmarked : 1)));
+	double s = cells_asked(ib, density, view_cells);
 	bool capped = s > cap && cap >= 1;
 	s = capped ? cap : s;
 	L->cells_per_pixel = (int)s;
@@ -148,9 +159,10 @@ static bool choose_grid(struct lp_light *L, double density, double budget)
 }
 
 /* Ray traces light L asks for at density. */
-static double traces_asked(const struct lp_light *L, double density)
+static double traces_asked(const struct lp_light *L, double density,
+			   double view_cells)
 {
-	double s = ceil(fmax(raw_cells_per_pixel(L->ib, density), 1));
+	double s = cells_asked(L->ib, density, view_cells);
 	return s * s * (double)L->ib->nmarked * L->nwaves;
 }
 
@@ -382,19 +394,25 @@ static void share_budget(const struct pass *P, const double *asked,
 void caustics_setup_grids(struct pass *P, struct caustics_stats *st)
 {
 	const struct sc_caustics *cs = &P->scene->global.caustics;
-	double *density = cs_malloc(P->nlights * 3 * sizeof *density);
+	double *density = cs_malloc(P->nlights * 4 * sizeof *density);
 	double *asked = density + P->nlights, *budget = asked + P->nlights;
+	double *view_cells = budget + P->nlights;
+	struct imp_map *im = P->view && cs->view_density ?
+		imp_build(P->scene, P->w, P->view, cs->max_depth) : NULL;
 	for (size_t i = 0; i < P->nlights; i++) {
 		struct lp_light *L = &P->lights[i];
 		choose_waves(L, P->scene, P->casters->dispersive);
 		coarsen_buffer(P, L, light_density(cs, L, P->nlights));
 		density[i] = light_density(cs, L, P->nlights);
-		asked[i] = traces_asked(L, density[i]);
+		view_cells[i] = im ? caustics_view_cells(P, L, im) : HUGE_VAL;
+		asked[i] = traces_asked(L, density[i], view_cells[i]);
 	}
+	imp_free(im);
 	share_budget(P, asked, budget);
 	for (size_t i = 0; i < P->nlights; i++) {
 		struct lp_light *L = &P->lights[i];
-		st->capped |= choose_grid(L, density[i], budget[i]);
+		st->capped |= choose_grid(L, density[i], view_cells[i],
+					  budget[i]);
 		light_media(P->w, L);
 		struct lp_block *blocks;
 		size_t nb = lp_blocks(L, &blocks);

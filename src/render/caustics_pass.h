@@ -90,6 +90,13 @@ void caustics_scale_lights(struct pass *P, double ref);
 /* The unit of the view texels for these casters. */
 double caustics_view_unit(const struct casters *c, const struct vg_view *view);
 
+/* caustics_view.c.  Unmarks the pixels of L's item buffer whose light the
+ * eye's importance map im never sees (importance.h) and returns the ray
+ * cells per pixel side the seen ones ask for at most (0: none is seen). */
+struct imp_map;
+double caustics_view_cells(const struct pass *P, struct lp_light *L,
+			   const struct imp_map *im);
+
 /* caustics_trace.c.  fn on the threads (at most MAX_THREADS and njobs). */
 void caustics_run_jobs(int threads, size_t njobs, bool stoppable,
 		       parallel_fn *fn, void *ctx);

@@ -343,3 +343,16 @@ struct itembuf *itembuf_beam(const struct itembuf_probe *probe,
 	ib->caster_distance = ib->probe_hits ? dist_sum / ib->probe_hits : 0;
 	return ib;
 }
+
+/* ------------------------------------------------------------------ keep */
+
+void itembuf_keep(struct itembuf *ib, const uint8_t *keep)
+{
+	size_t n = (size_t)ib->nfaces * ib->res_u * ib->res_v;
+	for (size_t i = 0; i < n; i++)
+		ib->mark[i] = keep[i] ? ib->mark[i] : 0;
+	finish_marks(ib);
+	double px = beam_pixel(ib);
+	ib->marked_measure = ib->beam ? ib->nmarked * px * px
+				      : cube_marked_solid_angle(ib);
+}

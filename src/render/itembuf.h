@@ -69,6 +69,10 @@ struct itembuf *itembuf_beam(const struct itembuf_probe *probe,
 
 void itembuf_free(struct itembuf *ib);
 
+/* Keeps the marks of the pixels where keep (laid out as mark) is nonzero
+ * and clears the others, counting and measuring the marks anew. */
+void itembuf_keep(struct itembuf *ib, const uint8_t *keep);
+
 bool itembuf_is_marked(const struct itembuf *ib, int face, int x, int y);
 
 /* Cube geometry: the (not unit) direction of face point (a, b), and back

@@ -33,6 +33,7 @@ static struct sc_global global_default(void)
 	g.caustics.max_rays = 4e6;
 	g.caustics.min_power = 1e-4;
 	g.caustics.shadow_rays_negative = true;
+	g.caustics.view_density = true;
 	g.caustics.enabled = true;
 	return g;
 }

@@ -450,6 +450,7 @@ struct sc_caustics {
 	bool fixed_kernel;	/* fixed-radius splats (comparison) */
 	cs_real fixed_radius;
 	bool shadow_rays_negative;	/* paper's negative-power shadows */
+	bool view_density;	/* rays only as dense as the view needs */
 	bool enabled;		/* false only when caustics { off } */
 };
 

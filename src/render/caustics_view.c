@@ -1,0 +1,223 @@
+/*
+ * caustics_view.c: fitting a light's ray grid to what the camera sees
+ * (issue 22).  Every marked pixel of the light's item buffer is probed
+ * with VIEW_PROBES^2 rays through the casters' specular chains
+ * (importance.h) and, with negative shadows, along the unbent path; each
+ * landing asks the eye's importance map for the spacing the image needs
+ * there.  A pixel none of whose landings is seen is unmarked, but for a
+ * one-pixel ring around the seen ones, whose rays are their edge rays'
+ * grid neighbours (the adaptive kernel needs them).  The cells per pixel
+ * side the light then needs are the most that any seen pixel asks: the
+ * length its landing spans on the receiver over the spacing asked there.
+ * Where a probe's neighbours took other paths, the span is the one the
+ * light's own spread gives, unfocused.
+ */
+#include "cscene.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "base/alloc.h"
+#include "render/casters.h"
+#include "render/caustics_pass.h"
+#include "render/importance.h"
+#include "render/itembuf.h"
+#include "render/pattern.h"
+
+/* Probe rays per item buffer pixel side. */
+#define VIEW_PROBES 2
+/* Receiver landings kept per probe (one per path of its chain). */
+#define MAX_LANDINGS 8
+/* Hits of casters an unbent shadow path skips before it gives up. */
+#define MAX_SKIPS 64
+/* An oblique landing stretches the unfocused span no further. */
+#define MIN_COS 0.02
+/* Pixels kept around the seen ones: their rays are the edge rays' grid
+ * neighbours. */
+#define RING 1
+
+struct landing {
+	uint64_t sig;
+	struct vec3 p;
+	double need;		/* spacing asked there; 0: unseen */
+	double span0;		/* the unfocused span of a pixel side */
+};
+
+struct probe {
+	struct landing l[MAX_LANDINGS];
+	int n;
+};
+
+struct walk {
+	const struct imp_map *im;
+	struct probe *pr;
+	double side;		/* pixel side: angle (cube) or length (beam) */
+	bool beam;
+};
+
+static bool is_caster(const void *ctx, const struct sc_object *o)
+{
+	return casters_id(ctx, o) >= 0;
+}
+
+static void add_landing(struct walk *wk, const struct hit *h, struct vec3 dir,
+			double length, uint64_t sig)
+{
+	if (wk->pr->n == MAX_LANDINGS)
+		return;
+	struct landing *l = &wk->pr->l[wk->pr->n++];
+	double cos_r = fabs(v3_dot(v3_normalize(dir), h->ng));
+	l->sig = sig ^ ((uint64_t)h->prim_id << 32 | h->face);
+	l->p = h->p;
+	l->need = imp_spacing_at(wk->im, h->p);
+	l->span0 = wk->side * (wk->beam ? 1 : length) /
+		   sqrt(fmax(cos_r, MIN_COS));
+}
+
+static void land(void *ctx, const struct hit *h, struct vec3 dir,
+		 double length, int depth, uint64_t sig)
+{
+	(void)depth;
+	add_landing(ctx, h, dir, length, sig);
+}
+
+/* The shadow ray's landing (wavefront.c's shadow_ray): past the casters
+ * along the unbent ray, on the first receiver. */
+static void shadow_landing(const struct pass *P, struct walk *wk,
+			   struct ray r)
+{
+	struct hit h;
+	bool first = true;
+	for (int i = 0; i < MAX_SKIPS; i++) {
+		if (!world_intersect_nochart(P->w, &r, &h))
+			return;
+		bool caster = casters_id(P->casters, h.obj) >= 0;
+		if (first && !caster)
+			return;	/* no caster in the way: no shadow */
+		first = false;
+		if (!caster) {
+			const struct sc_texture *t = h.texture && h.texture->pattern ?
+				pattern_texture_at(h.texture, h.p) : h.texture;
+			if (t && t->finish && t->finish->diffuse > 0)
+				add_landing(wk, &h, r.dir, h.t, 1);
+			return;
+		}
+		r.org = world_hit_origin(&h, r.dir);
+		r.tmin = 0;
+		r.tmax = HUGE_VAL;
+	}
+}
+
+static struct ray probe_ray(const struct lp_light *L, int f, double x,
+			    double y)
+{
+	const struct itembuf *ib = L->ib;
+	struct ray r = { .tmin = 0, .tmax = HUGE_VAL };
+	if (ib->beam) {
+		double px = ib->width / ib->res_u;
+		r.org = v3_add(ib->org, v3_add(v3_scale(ib->axis_u, x * px),
+					       v3_scale(ib->axis_v, y * px)));
+		r.dir = ib->dir;
+	} else {
+		double d = 2.0 / ib->res_u;
+		r.org = L->light->location;
+		r.dir = v3_normalize(itembuf_face_dir(f, -1 + x * d,
+						      -1 + y * d));
+	}
+	return r;
+}
+
+/* The cells per side pixel (f, x, y) asks for; negative: nothing of it
+ * is seen. */
+static double pixel_cells(const struct pass *P, const struct lp_light *L,
+			  const struct imp_map *im, int f, int x, int y)
+{
+	const struct itembuf *ib = L->ib;
+	double d = 2.0 / ib->res_u, a = -1 + x * d, b = -1 + y * d;
+	struct probe pr[VIEW_PROBES][VIEW_PROBES];
+	struct walk wk = { .im = im, .beam = ib->beam,
+		.side = ib->beam ? ib->width / ib->res_u :
+			sqrt(itembuf_solid_angle(a, a + d, b, b + d)) };
+	struct imp_chain chain = { .w = P->w,
+		.max_depth = P->scene->global.caustics.max_depth,
+		.reflect = L->reflect, .refract = L->refract,
+		.is_caster = is_caster, .ctx = P->casters,
+		.receive = land, .rctx = &wk };
+	bool shadows = P->scene->global.caustics.shadow_rays_negative &&
+		       L->refract;
+	for (int j = 0; j < VIEW_PROBES; j++)
+		for (int i = 0; i < VIEW_PROBES; i++) {
+			struct ray r = probe_ray(L, f, x + (i + 0.5) / VIEW_PROBES,
+						 y + (j + 0.5) / VIEW_PROBES);
+			wk.pr = &pr[j][i];
+			wk.pr->n = 0;
+			imp_follow(&chain, r, 1);
+			if (shadows)
+				shadow_landing(P, &wk, r);
+		}
+	double cells = -1;
+	for (int j = 0; j < VIEW_PROBES; j++)
+		for (int i = 0; i < VIEW_PROBES; i++)
+			for (int k = 0; k < pr[j][i].n; k++) {
+				const struct landing *l = &pr[j][i].l[k];
+				if (!(l->need > 0))
+					continue;
+				double span = 0;
+				const struct probe *nb[2] = {
+					&pr[j][(i + 1) % VIEW_PROBES],
+					&pr[(j + 1) % VIEW_PROBES][i] };
+				for (int n = 0; n < 2; n++)
+					for (int m = 0; m < nb[n]->n; m++)
+						if (nb[n]->l[m].sig == l->sig)
+							span = fmax(span, VIEW_PROBES *
+								v3_length(v3_sub(nb[n]->l[m].p, l->p)));
+				if (!(span > 0))
+					span = l->span0;
+				cells = fmax(cells, fmax(span / l->need, 0));
+			}
+	return cells;
+}
+
+/* Keeps the seen pixels of face f and their ring (seen: 1 per pixel). */
+static void keep_ring(const struct itembuf *ib, int f, const uint8_t *seen,
+		      uint8_t *keep)
+{
+	int w = ib->res_u, h = ib->res_v;
+	for (int y = 0; y < h; y++)
+		for (int x = 0; x < w; x++) {
+			if (!seen[(size_t)y * w + x])
+				continue;
+			for (int dy = -RING; dy <= RING; dy++)
+				for (int dx = -RING; dx <= RING; dx++) {
+					int u = x + dx, v = y + dy;
+					if (u >= 0 && v >= 0 && u < w && v < h)
+						keep[((size_t)f * h + v) * w + u] = 1;
+				}
+		}
+}
+
+double caustics_view_cells(const struct pass *P, struct lp_light *L,
+			   const struct imp_map *im)
+{
+	struct itembuf *ib = (struct itembuf *)L->ib;
+	size_t face = (size_t)ib->res_u * ib->res_v;
+	uint8_t *keep = cs_calloc(face * ib->nfaces, 1);
+	uint8_t *seen = cs_malloc(face);
+	double cells = 0;
+	for (int f = 0; f < ib->nfaces; f++) {
+		memset(seen, 0, face);
+		for (int y = 0; y < ib->res_v; y++)
+			for (int x = 0; x < ib->res_u; x++) {
+				if (!itembuf_is_marked(ib, f, x, y))
+					continue;
+				double c = pixel_cells(P, L, im, f, x, y);
+				seen[(size_t)y * ib->res_u + x] = c >= 0;
+				cells = fmax(cells, c);
+			}
+		keep_ring(ib, f, seen, keep);
+	}
+	itembuf_keep(ib, keep);
+	cs_free(seen);
+	cs_free(keep);
+	return cells;
+}
