@@ -9,12 +9,17 @@
 //                  the light tracer's caustics are added to)
 //   Max_Rays       the light pass's ray budget, caustics { max_rays } (the
 //                  scene's or cscene's default when not set)
+//   View_Density   caustics { view_density }: 0 (the bench's default)
+//                  shoots the density uniformly, so that a sweep's points
+//                  and references differ in density alone; 1 lets the view
+//                  drop and thin the rays (issue 22)
 // A scene includes this file, then calls Bench_Settings(its own density).
 #ifndef (Density_Scale) #declare Density_Scale = 1; #end
 #ifndef (Spectral) #declare Spectral = 6; #end
 #ifndef (Kernel) #declare Kernel = 0; #end
 #ifndef (Caustics) #declare Caustics = 1; #end
 #ifndef (Deposit) #declare Deposit = 1; #end
+#ifndef (View_Density) #declare View_Density = 0; #end
 
 #macro Bench_Settings(Density)
   global_settings {
@@ -26,6 +31,7 @@
       #if (Kernel > 0) fixed_kernel Kernel #end
       #if (Deposit = 0) min_power 2 negative_shadows off #end
       #ifdef (Max_Rays) max_rays Max_Rays #end
+      view_density View_Density
     }
   }
 #end
