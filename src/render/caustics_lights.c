@@ -405,6 +405,13 @@ void caustics_setup_grids(struct pass *P, struct caustics_stats *st)
 		coarsen_buffer(P, L, light_density(cs, L, P->nlights));
 		density[i] = light_density(cs, L, P->nlights);
 		view_cells[i] = im ? caustics_view_cells(P, L, im) : HUGE_VAL;
+		/* a dispersed ray's splat spreads over its band of wavelengths,
+		 * and the band's profile needs the grid finer than the pixels
+		 * (the stdlib prism at two rays per footprint side: 9 times
+		 * the error of its density's); such lights drop what is unseen
+		 * only */
+		if (L->nwaves > 1)
+			view_cells[i] = HUGE_VAL;
 		asked[i] = traces_asked(L, density[i], view_cells[i]);
 	}
 	imp_free(im);

@@ -22,6 +22,7 @@
 #include "render/caustics_pass.h"
 #include "render/importance.h"
 #include "render/itembuf.h"
+#include "render/light.h"
 #include "render/pattern.h"
 
 /* Probe rays per item buffer pixel side. */
@@ -127,8 +128,33 @@ static struct ray probe_ray(const struct lp_light *L, int f, double x,
 	return r;
 }
 
+/* What a probe ray meets first, and whether the light reaches it there
+ * (a spotlight's cone, a cylinder's radius). */
+struct first {
+	const struct sc_object *obj;
+	bool lit;
+};
+
+static struct first first_of(const struct pass *P, const struct lp_light *L,
+			     struct ray r)
+{
+	struct hit h;
+	struct first f = { NULL, false };
+	if (!world_intersect_nochart(P->w, &r, &h))
+		return f;
+	struct vec3 dir;
+	cs_real dist;
+	light_toward(&L->shape, v3(0, 0, 0), h.p, &dir, &dist);
+	f.obj = h.obj;
+	f.lit = light_attenuation(&L->shape, h.p, dir, dist) > 0;
+	return f;
+}
+
 /* The cells per side pixel (f, x, y) asks for; negative: nothing of it
- * is seen. */
+ * is seen.  A pixel whose probes meet different objects first or leave
+ * the light's beam holds an edge of the light's own (a caster's
+ * silhouette, a slit, a spotlight's cone) that only the cells resolve:
+ * seen, it asks for all the density (HUGE_VAL). */
 static double pixel_cells(const struct pass *P, const struct lp_light *L,
 			  const struct imp_map *im, int f, int x, int y)
 {
@@ -144,11 +170,16 @@ static double pixel_cells(const struct pass *P, const struct lp_light *L,
 		.is_caster = is_caster, .ctx = P->casters,
 		.receive = land, .rctx = &wk };
 	bool shadows = P->scene->global.caustics.shadow_rays_negative &&
-		       L->refract;
+		       L->refract, edge = false;
+	struct first first0 = { NULL, false };
 	for (int j = 0; j < VIEW_PROBES; j++)
 		for (int i = 0; i < VIEW_PROBES; i++) {
 			struct ray r = probe_ray(L, f, x + (i + 0.5) / VIEW_PROBES,
 						 y + (j + 0.5) / VIEW_PROBES);
+			struct first fi = first_of(P, L, r);
+			if (i + j == 0)
+				first0 = fi;
+			edge |= fi.obj != first0.obj || fi.lit != first0.lit;
 			wk.pr = &pr[j][i];
 			wk.pr->n = 0;
 			imp_follow(&chain, r, 1);
@@ -162,6 +193,8 @@ static double pixel_cells(const struct pass *P, const struct lp_light *L,
 				const struct landing *l = &pr[j][i].l[k];
 				if (!(l->need > 0))
 					continue;
+				if (edge)
+					return HUGE_VAL;
 				double span = 0;
 				const struct probe *nb[2] = {
 					&pr[j][(i + 1) % VIEW_PROBES],
