@@ -91,13 +91,18 @@ static void bend(const struct imp_chain *c, struct branch *stack, int *n,
 	double eta_i = entering ? 1 : ior, eta_t = entering ? ior : 1;
 	struct rgbft pig = tex ? pattern_pigment(tex->pigment, h->p)
 			       : (struct rgbft){ 0 };
-	double trans = pig.f + pig.t;
-	double refl = tex && tex->finish ?
-		fmax(tex->finish->reflection_max.r,
-		     fmax(tex->finish->reflection_max.g,
-			  tex->finish->reflection_max.b)) : 0;
+	double trans = pig.f + pig.t, fres = optics_fresnel(cos_i, eta_i, eta_t);
+	double refl = 0;
+	if (tex && tex->finish) {	/* wavefront.c's finish_reflectance */
+		const struct sc_finish *fi = tex->finish;
+		double lo = fmax(fi->reflection_min.r, fmax(fi->reflection_min.g,
+							    fi->reflection_min.b));
+		double hi = fmax(fi->reflection_max.r, fmax(fi->reflection_max.g,
+							    fi->reflection_max.b));
+		refl = fi->reflection_fresnel ? lo + (hi - lo) * fres : hi;
+	}
 	if (trans > 0 && eta_i != eta_t)
-		refl = optics_fresnel(cos_i, eta_i, eta_t);
+		refl = fres;
 	if (c->reflect && refl > 0)
 		push(stack, n, b, h, optics_reflect(d, nrm), refl, 1);
 	struct vec3 t;

@@ -6,7 +6,7 @@
 #version 3.7;
 #ifndef (Away) #declare Away = 0; #end
 #ifndef (View) #declare View = 1; #end
-global_settings { assumed_gamma 1 photons { spacing 0.004 }
+global_settings { assumed_gamma 1 photons { spacing 0.008 }
   caustics { view_density View } }
 camera { orthographic location <30 * Away, 10, 0> direction -y
   right -3 * x up 3 * z }
