@@ -35,6 +35,9 @@ static void print_light_pass(FILE *f, const struct caustics_stats *s)
 		(unsigned long long)s->rays_to_casters, 100 * useful,
 		100 * s->sphere_fraction_sampled,
 		s->capped ? " (density cut to the ray budget)" : "");
+	if (s->view_pixels)
+		fprintf(f, "  view: %zu of %zu item buffer pixels seen or next "
+			"to seen\n", s->view_kept, s->view_pixels);
 	fprintf(f, "  splats %llu (%llu within a view texel, as %llu bins) in "
 		"%zu maps, map memory %.2f MiB sparse, "
 		"%.2f MiB dense (each level over its tiles' bounds)\n",

@@ -118,6 +118,9 @@ struct caustics_stats {
 	size_t ncasters;
 	int waves;		/* wavefronts per light (spectral samples) */
 	bool capped;		/* the density asked for more than the budget */
+	/* item buffer pixels probed against the view's importance, and
+	 * those kept (seen, or next to seen; caustics { view_density }) */
+	size_t view_pixels, view_kept;
 	double trace_seconds, splat_seconds;	/* wall */
 	double trace_cpu_seconds, splat_cpu_seconds;	/* all threads */
 };

@@ -404,7 +404,8 @@ void caustics_setup_grids(struct pass *P, struct caustics_stats *st)
 		choose_waves(L, P->scene, P->casters->dispersive);
 		coarsen_buffer(P, L, light_density(cs, L, P->nlights));
 		density[i] = light_density(cs, L, P->nlights);
-		view_cells[i] = im ? caustics_view_cells(P, L, im) : HUGE_VAL;
+		view_cells[i] = im ? caustics_view_cells(P, L, im, st) :
+				    HUGE_VAL;
 		/* a dispersed ray's splat spreads over its band of wavelengths,
 		 * and the band's profile needs the grid finer than the pixels
 		 * (the stdlib prism at two rays per footprint side: 9 times

@@ -95,7 +95,7 @@ double caustics_view_unit(const struct casters *c, const struct vg_view *view);
  * cells per pixel side the seen ones ask for at most (0: none is seen). */
 struct imp_map;
 double caustics_view_cells(const struct pass *P, struct lp_light *L,
-			   const struct imp_map *im);
+			   const struct imp_map *im, struct caustics_stats *st);
 
 /* caustics_trace.c.  fn on the threads (at most MAX_THREADS and njobs). */
 void caustics_run_jobs(int threads, size_t njobs, bool stoppable,

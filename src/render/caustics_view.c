@@ -230,7 +230,7 @@ static void keep_ring(const struct itembuf *ib, int f, const uint8_t *seen,
 }
 
 double caustics_view_cells(const struct pass *P, struct lp_light *L,
-			   const struct imp_map *im)
+			   const struct imp_map *im, struct caustics_stats *st)
 {
 	struct itembuf *ib = (struct itembuf *)L->ib;
 	size_t face = (size_t)ib->res_u * ib->res_v;
@@ -249,7 +249,9 @@ double caustics_view_cells(const struct pass *P, struct lp_light *L,
 			}
 		keep_ring(ib, f, seen, keep);
 	}
+	st->view_pixels += ib->nmarked;
 	itembuf_keep(ib, keep);
+	st->view_kept += ib->nmarked;
 	cs_free(seen);
 	cs_free(keep);
 	return cells;
