@@ -9,7 +9,6 @@
 #include "cscene.h"
 
 #include <math.h>
-#include <string.h>
 
 #include "base/alloc.h"
 #include "base/hash.h"
