@@ -56,7 +56,7 @@ struct bm_store {
 
 static struct vec3 get(const float a[3])
 {
-	return v3(a[0], a[1], a[2]);
+	return v3((cs_real)a[0], (cs_real)a[1], (cs_real)a[2]);
 }
 
 static double axes_sigma(const float ax[3][3])
@@ -70,9 +70,9 @@ static double axes_sigma(const float ax[3][3])
 static struct aabb beam_box(const struct bm_beam *b)
 {
 	struct vec3 p0 = get(b->org);
-	struct vec3 p1 = v3_madd(p0, get(b->dir), b->len);
-	double r0 = SPLAT_CUTOFF * fmax(axes_sigma(b->axis0), b->min_sigma[0]);
-	double r1 = SPLAT_CUTOFF * fmax(axes_sigma(b->axis1), b->min_sigma[1]);
+	struct vec3 p1 = v3_madd(p0, get(b->dir), (cs_real)b->len);
+	double r0 = SPLAT_CUTOFF * fmax(axes_sigma(b->axis0), (double)b->min_sigma[0]);
+	double r1 = SPLAT_CUTOFF * fmax(axes_sigma(b->axis1), (double)b->min_sigma[1]);
 	return aabb_union(aabb_around(p0, r0), aabb_around(p1, r1));
 }
 
