@@ -1,5 +1,5 @@
 # Under mpirun (issue 17): two ranks write the same bytes as one process
-# (the stdlib scenes: the light pass's blocks and the eye pass's tiles
+# (stdlib scenes: the light pass's blocks and the eye pass's tiles
 # shared), more frames than ranks go to the ranks
 # in turn with the same files as one process writes, --stats says how the
 # rays fell to the ranks, and a Ctrl-C to mpirun leaves no image.  Skipped
@@ -16,7 +16,9 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 mpi() { mpirun --oversubscribe -n 2 "$CSCENE" "$@"; }
 
-for s in pool prism diamond crystal; do
+# (pool and prism: a caster under a plane of water and a dispersive one;
+# the diamond and crystal share their code paths and would double the time)
+for s in pool prism; do
 	"$CSCENE" -q -j 1 -D quality=draft -W 64 -H 48 -o one.png "$here/stdlib/$s.csc" ||
 		die "$s: one process failed"
 	mpi -q -j 1 -D quality=draft -W 64 -H 48 -o two.png "$here/stdlib/$s.csc" \

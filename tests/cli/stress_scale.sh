@@ -20,7 +20,7 @@ sweep() {
 		fail "the caustic is missing from $scene: the test would prove nothing"
 	p1=$(light_power one.exr "power sent")
 	is_finite "$p1" || fail "$scene: power sent at scale 1 is '$p1'"
-	for s in 1e-4 1e-2 1e3 1e5; do
+	for s in ${scales:-1e-4 1e-2 1e3 1e5}; do
 		render "s$s.exr" "$scene" "${size[@]}" -D S="$s" "${defs[@]}"
 		same "s$s.exr" one.exr mrse "$2"
 		same "s$s.exr" one.exr maxabs "$3"
@@ -42,7 +42,8 @@ same one.exr sphere.exr mrse 1e-6
 # it: a chord near one step (1 / precision) long is caught or stepped
 # over as a rounding falls, as in POV-Ray (measured: mrse <= 1.2e-5,
 # maxabs 0.021 between scales and against the sphere)
-sweep scale.csc 3e-5 0.05 -D Julia=1
+# (the two extreme scales only: its stepping makes it the slowest kind)
+scales="1e-4 1e5" sweep scale.csc 3e-5 0.05 -D Julia=1
 same one.exr sphere.exr mrse 3e-5
 # A glass height field (hf_scale.csc: a smooth dome cut by a box): rays
 # inside it reflect many times off facets whose shading normals jump
