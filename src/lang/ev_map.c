@@ -98,6 +98,23 @@ static void settle_normal_entries(struct ev *E, struct sc_pattern *pat,
 		v[i] = transformed_entry(E, v[i], &pat->xf);
 }
 
+/* The next [ ... ] entry of a map c holding n entries so far, as a cursor
+ * ec over its items; false at the map's end. */
+static bool next_entry(struct cursor *c, size_t n, const char *name,
+		       struct cursor *ec)
+{
+	const struct item *it = cur_next(c);
+	if (!it)
+		return false;
+	if (it->kind != IT_BRACKET)
+		cur_unexpected(c, it);
+	if (n == MAX_BLEND_ENTRIES)
+		ev_error_item(c->E, it, "%s: more than %d entries", name,
+			      MAX_BLEND_ENTRIES);
+	cur_init(ec, c->E, it, name);
+	return true;
+}
+
 /* PIGMENT_MAP { [VALUE BODY] ... } (or normal_map, texture_map) */
 void ev_blend_map(struct cursor *pc, const struct item *blk,
 		  struct sc_pattern *pat, enum ev_blend_kind owner)
@@ -113,14 +130,7 @@ void ev_blend_map(struct cursor *pc, const struct item *blk,
 	struct sc_blend_entry *v = ARENA_ARRAY(E->perm, struct sc_blend_entry,
 					       MAX_BLEND_ENTRIES);
 	size_t n = 0;
-	for (const struct item *it; (it = cur_next(&c));) {
-		if (it->kind != IT_BRACKET)
-			cur_unexpected(&c, it);
-		if (n == MAX_BLEND_ENTRIES)
-			ev_error_item(E, it, "%s: more than %d entries", name,
-				      MAX_BLEND_ENTRIES);
-		struct cursor ec;
-		cur_init(&ec, E, it, name);
+	for (struct cursor ec; next_entry(&c, n, name, &ec);) {
 		memset(&v[n], 0, sizeof v[n]);
 		/* average's weights may be left out: 1 (POV-Ray) */
 		v[n].value = pat->kind == PAT_AVERAGE && !cur_at_float(&ec)
@@ -186,14 +196,7 @@ void ev_slope_map(struct cursor *pc, const struct item *blk,
 	struct sc_slope_entry *v = ARENA_ARRAY(E->perm, struct sc_slope_entry,
 					       MAX_BLEND_ENTRIES);
 	size_t n = 0;
-	for (const struct item *it; (it = cur_next(&c));) {
-		if (it->kind != IT_BRACKET)
-			cur_unexpected(&c, it);
-		if (n == MAX_BLEND_ENTRIES)
-			ev_error_item(E, it, "slope_map: more than %d entries",
-				      MAX_BLEND_ENTRIES);
-		struct cursor ec;
-		cur_init(&ec, E, it, "slope_map");
+	for (struct cursor ec; next_entry(&c, n, "slope_map", &ec);) {
 		v[n].value = cur_float(&ec, "value expected");
 		struct vec2 hs = cur_uv(&ec, "<height, slope> expected after "
 					"the value");
