@@ -619,8 +619,9 @@ void ev_call_macro(struct ev *E, const struct ast *call, const struct ast *m,
 			 m->str);
 	E->depth--;
 	E->frame = saved;
-	/* each passed entry becomes the value to copy out, or no ident */
-	struct ev_passed *p = E->passed + base;
+	/* each passed entry becomes the value to copy out, or no ident
+	 * (passed stays NULL while no macro with parameters has run) */
+	struct ev_passed *p = nparams ? E->passed + base : NULL;
 	for (uint32_t i = 0; i < nparams; i++)
 		if (p[i].ident && !assigned_parameter(E, m, i, &p[i].val, &p[i].val))
 			p[i].ident = NULL;

@@ -278,8 +278,10 @@ static bool internal_call(struct fnc *c, const struct ast *n)
 		ev_error(c->E, n->span, c->E->frame, "internal: one number "
 			 "expected");
 	double id = ev_float(c->E, n->list->v[0], "internal");
-	const struct fn_internal *in = fn_internal_at((int)id);
-	if (!in || id != (int)id)
+	/* the range first: a double past int's is no int to convert */
+	const struct fn_internal *in = id >= 0 && id <= 1e6 && id == (int)id
+		? fn_internal_at((int)id) : NULL;
+	if (!in)
 		ev_error(c->E, n->span, c->E->frame, "internal(%g) names no "
 			 "internal function", id);
 	if (!in->fn)

@@ -1,0 +1,2 @@
+#macro Two() 1 2 #end
+#declare A = Two();
