@@ -115,6 +115,13 @@ void stats_print(FILE *f, const struct render_stats *s)
 			s->spectral_samples, s->spectral_rays);
 	else
 		fprintf(f, "spectral: off (no dispersive interior), RGB rays\n");
+	if (s->radiosity.on)
+		fprintf(f, "radiosity: %d pretrace passes, %" PRIu64 " points, "
+			"%.3f s; %" PRIu64 " cached gathers; %" PRIu64
+			" lookups, %" PRIu64 " gathers in all\n",
+			s->radiosity.passes, s->radiosity.pretrace_points,
+			s->radiosity.pretrace_seconds, s->radiosity.records,
+			s->radiosity.lookups, s->radiosity.gathers);
 	if (s->nonfinite_samples)
 		fprintf(f, "warning: %" PRIu64 " samples were NaN or Inf (black)\n",
 			s->nonfinite_samples);

@@ -30,6 +30,8 @@
 #include "render/camera.h"
 #include "render/eye_share.h"
 #include "render/progress.h"
+#include "render/radiosity.h"
+#include "render/radiosity_pretrace.h"
 #include "render/render.h"
 #include "render/trace.h"
 #include "render/viewgrid.h"
@@ -452,6 +454,7 @@ static void render_tile(struct worker *w, int tile)
 	int x0 = tile % job->tiles_x * TILE_SIZE, y0 = tile / job->tiles_x * TILE_SIZE;
 	int x1 = x0 + TILE_SIZE < job->width ? x0 + TILE_SIZE : job->width;
 	int y1 = y0 + TILE_SIZE < job->height ? y0 + TILE_SIZE : job->height;
+	tracer_begin_tile(&w->tracer);
 	if (job->adaptive)
 		tile_adaptive(w, x0, y0, x1, y1);
 	else
@@ -538,6 +541,10 @@ static void add_counts(struct render_stats *s, const struct worker *w)
 	s->spectral_rays += c->spectral;
 	s->nonfinite_samples += c->nonfinite;
 	s->pixels_supersampled += w->supersampled;
+	if (w->tracer.rad) {
+		s->radiosity.lookups += w->tracer.rad->lookups;
+		s->radiosity.gathers += w->tracer.rad->gathers;
+	}
 }
 
 /* The tiles of the other ranks into rank 0's film, and the counts of the
@@ -613,6 +620,20 @@ static bool eye_pass(struct job *job, int nthreads, bool show,
 	return done == total;
 }
 
+/* The radiosity pretrace for the beauty and each light layer asked for
+ * (their caches are apart: radiosity.h). */
+static void pretrace(const struct job *job, int nthreads,
+		     struct radiosity_stats *stats)
+{
+	unsigned terms[1 + AOV_COUNT] = { TRACE_TERM_ALL };
+	int n = 1;
+	for (int k = 0; k < AOV_COUNT; k++)
+		if (job->layer[k] && aov_table[k].term)
+			terms[n++] = aov_table[k].term;
+	radiosity_pretrace(job->ts, &job->cam, &job->camera_media, job->width,
+			   job->height, job->seed, nthreads, terms, n, stats);
+}
+
 static bool scene_may_need_light_pass(const struct sc_scene *scene)
 {
 	return scene->global.caustics.enabled && scene->nlights > 0;
@@ -651,6 +672,8 @@ bool render_scene(const struct sc_scene *scene, const struct world *w,
 	stats->pixels = (uint64_t)film->width * (uint64_t)film->height;
 	/* the CLI turns progress on for a terminal unless told to be quiet */
 	bool show = o->progress;
+	if (ts.rad_cache && !atomic_load(&stop_requested))
+		pretrace(&job, nthreads, &stats->radiosity);
 	double t0 = clock_now();
 	bool complete = eye_pass(&job, nthreads, show, stats);
 	stats->eye_seconds = clock_now() - t0;

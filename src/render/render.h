@@ -11,6 +11,7 @@
 #include "accel/world.h"
 #include "image/film.h"
 #include "render/caustics.h"
+#include "render/radiosity.h"
 #include "scene/scene.h"
 
 struct render_options {
@@ -45,6 +46,7 @@ struct render_stats {
 	bool light_pass;	/* caustics_build ran (caustics.skipped: for
 				 * nothing) */
 	struct caustics_stats caustics;
+	struct radiosity_stats radiosity;
 	/* ranks of the cluster (base/cluster.h) that shared the eye pass,
 	 * and the eye pass's rays of each of the first RENDER_RANK_STATS;
 	 * the counts above are the cluster's */

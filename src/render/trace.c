@@ -18,6 +18,7 @@
  */
 #include "cscene.h"
 
+#include <assert.h>
 #include <math.h>
 #include <string.h>
 
@@ -421,7 +422,9 @@ static struct col3 one_light(struct tracer *t, const struct ray *r,
 	if (!s->obj->double_illuminate && cos_nl < LIGHT_EPSILON)
 		return black;
 	if (!l->sc->shadowless) {
-		lc = l->is_area ? area_shadow(t, r, s, l, dir, lc)
+		/* radiosity rays see area lights as points (POV-Ray 3.7) */
+		bool area = l->is_area && t->radiosity_depth == 0;
+		lc = area ? area_shadow(t, r, s, l, dir, lc)
 				: col3_mul(lc, shadow_ray(t, r->lambda_nm, s, l,
 							  dir, dist));
 		if (col3_is_black(lc, eps))
@@ -467,12 +470,17 @@ struct gather {
 	cs_real lambda_nm;
 };
 
-static struct col3 gather_ray(void *ctx, struct vec3 dir, cs_real weight)
+static struct col3 gather_ray(void *ctx, struct vec3 dir, cs_real weight,
+			      cs_real *dist)
 {
 	const struct gather *g = ctx;
 	struct ray q = { world_hit_origin(g->s->hit, dir), dir, 0,
 			 (cs_real)INFINITY, g->lambda_nm };
-	return trace_ray(g->t, &q, g->m, weight, g->level, RAY_RADIOSITY);
+	g->t->hit_dist = (cs_real)INFINITY;	/* if it stops at once */
+	struct col3 c = trace_ray(g->t, &q, g->m, weight, g->level,
+				  RAY_RADIOSITY);
+	*dist = g->t->hit_dist;
+	return c;
 }
 
 /* POV-Ray 3.7's radiosity term at s: pigment * diffuse * opacity times
@@ -484,16 +492,18 @@ static struct col3 radiosity_light(struct tracer *t, const struct ray *r,
 				   int level)
 {
 	const struct sc_radiosity *rs = &t->ts->scene->global.radiosity;
-	int n = radiosity_rays(rs, t->radiosity_depth);
 	struct col3 albedo = col3_scale(s->pigment, s->fin->diffuse * s->opacity);
 	cs_real w = weight * fabs(col3_grey(albedo));
-	if (n == 0 || !(w > t->ts->bailout))
+	if (!radiosity_applies(rs, t->radiosity_depth) || !(w > t->ts->bailout))
 		return black;
 	struct gather g = { t, s, m, level, r->lambda_nm };
 	struct radiosity_tracer T = { gather_ray, &g };
+	struct radiosity_point pt = { s->p, rs->normal ? s->n : s->raw,
+				      t->radiosity_depth, w };
+	if (t->rad)
+		t->rad->slot = trace_terms_slot(t->terms);
 	t->radiosity_depth++;
-	struct col3 e = radiosity_gather(rs, rs->normal ? s->n : s->raw, n, w,
-					 t->smp, &T);
+	struct col3 e = radiosity_ambient(rs, t->rad, &pt, t->smp, &T);
 	t->radiosity_depth--;
 	return col3_mul(albedo, e);
 }
@@ -928,7 +938,9 @@ static struct col3 trace_ray(struct tracer *t, const struct ray *r,
 	} else {
 		c = black;
 	}
-	if (ts->has_media)
+	/* radiosity rays see media only under media on (POV-Ray) */
+	if (ts->has_media && (t->radiosity_depth == 0 ||
+			      ts->scene->global.radiosity.media))
 		c = through_media(t, r, m, c, dist);
 	if (m->n == 0 && ts->scene->nfogs > 0)
 		c = through_fog(ts->scene, r, c, dist, t->terms);
@@ -938,6 +950,7 @@ static struct col3 trace_ray(struct tracer *t, const struct ray *r,
 					   dist));
 	}
 	t->depth--;
+	t->hit_dist = dist;
 	return c;
 }
 
@@ -1075,6 +1088,11 @@ void trace_scene_init(struct trace_scene *ts, const struct sc_scene *scene,
 	/* a light with media_attenuation is dimmed by fog too */
 	ts->has_media = media_in_scene(scene);
 	ts->radiosity = scene->global.radiosity.enabled;
+	if (ts->radiosity) {
+		ts->rad_cache = cs_malloc(RADIOSITY_SLOTS * sizeof *ts->rad_cache);
+		for (int k = 0; k < RADIOSITY_SLOTS; k++)
+			rcache_init(&ts->rad_cache[k]);
+	}
 	for (size_t i = 0; i < scene->nlights && scene->nfogs; i++)
 		ts->has_media |= scene->lights[i].media_attenuation;
 	ts->negative_shadows = maps && caustics_negative_shadows(maps);
@@ -1092,6 +1110,10 @@ void trace_scene_fini(struct trace_scene *ts)
 {
 	cs_free(ts->lights);
 	cs_free(ts->stratum_weight);
+	for (int k = 0; ts->rad_cache && k < RADIOSITY_SLOTS; k++)
+		rcache_fini(&ts->rad_cache[k]);
+	cs_free(ts->rad_cache);
+	ts->rad_cache = NULL;
 	ts->lights = NULL;
 	ts->stratum_weight = NULL;
 }
@@ -1107,6 +1129,25 @@ void tracer_init(struct tracer *t, const struct trace_scene *ts)
 	t->occluder = cs_malloc((ts->nlights + 1) * sizeof *t->occluder);
 	for (size_t i = 0; i <= ts->nlights; i++)
 		t->occluder[i] = WORLD_NO_OCCLUDER;
+	if (ts->rad_cache) {
+		t->rad = cs_malloc(sizeof *t->rad);
+		radiosity_state_init(t->rad, ts->rad_cache,
+				     ts->scene->camera.location, true);
+	}
+}
+
+int trace_terms_slot(unsigned terms)
+{
+	assert(terms == TRACE_TERM_ALL || (terms && !(terms & (terms - 1))));
+	_Static_assert(TRACE_TERM_ALL == 15 && RADIOSITY_SLOTS == 5,
+		       "four single terms and their sum");
+	return terms == TRACE_TERM_ALL ? 0 : 1 + __builtin_ctz(terms);
+}
+
+void tracer_begin_tile(struct tracer *t)
+{
+	if (t->rad)
+		radiosity_begin_tile(t->rad);
 }
 
 void tracer_fini(struct tracer *t)
@@ -1114,6 +1155,10 @@ void tracer_fini(struct tracer *t)
 	cs_free(t->area_vis);
 	cs_free(t->area_stamp);
 	cs_free(t->occluder);
+	if (t->rad)
+		radiosity_state_fini(t->rad);
+	cs_free(t->rad);
+	t->rad = NULL;
 	t->area_vis = NULL;
 	t->area_stamp = NULL;
 	t->occluder = NULL;

@@ -24,6 +24,9 @@
 #include "render/sampler.h"
 #include "scene/scene.h"
 
+struct rcache;
+struct radiosity_state;
+
 /* The interiors a ray is inside, innermost last (POV-Ray's ray interior
  * list).  Deeper nesting than this is not tracked. */
 #define TRACE_MAX_MEDIA 16
@@ -56,6 +59,10 @@ struct trace_scene {
 	bool any_interior;	/* some object has an interior */
 	bool has_media;		/* some interior or the atmosphere has media */
 	bool radiosity;		/* global_settings { radiosity { } } */
+	/* the radiosity records of finished passes (radiosity.h), one cache
+	 * per slot of trace_terms_slot, filled between passes only; NULL
+	 * without radiosity */
+	struct rcache *rad_cache;
 	struct sc_finish default_finish;
 };
 
@@ -69,6 +76,10 @@ enum {
 	TRACE_TERM_BACKGROUND = 8,	/* the sky where a ray leaves */
 	TRACE_TERM_ALL = 15
 };
+
+/* The radiosity cache slot of a sum of terms: 0 for TRACE_TERM_ALL, then
+ * one for each single term. */
+int trace_terms_slot(unsigned terms);
 
 struct tracer {
 	const struct trace_scene *ts;
@@ -87,6 +98,8 @@ struct tracer {
 	 * their light there and no negative beam takes it away */
 	bool media_shadow;
 	uint32_t *occluder;		/* by light: world_occluded_cached's */
+	struct radiosity_state *rad;	/* NULL without radiosity */
+	cs_real hit_dist;		/* trace_ray's last first hit */
 };
 
 /* Prepares the shared state; maps may be NULL.  Lives until
@@ -97,6 +110,9 @@ void trace_scene_fini(struct trace_scene *ts);
 
 void tracer_init(struct tracer *t, const struct trace_scene *ts);
 void tracer_fini(struct tracer *t);
+/* Called as the tracer starts a tile: radiosity records it made for the
+ * last tile are not seen any more (radiosity.h). */
+void tracer_begin_tile(struct tracer *t);
 
 /* The interiors containing point p, as a camera ray starting there is
  * inside them. */
