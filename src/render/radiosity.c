@@ -103,14 +103,13 @@ static struct col3 clamp_sample(const struct sc_radiosity *rs, struct col3 c)
 	return m > rs->max_sample ? col3_scale(c, rs->max_sample / m) : c;
 }
 
-/* A fresh gather at pt into rec (all but its reach); returns whether it
- * is fit to keep. */
+/* A fresh gather of nrays rays at pt into rec (all but its reach);
+ * returns whether it is fit to keep. */
 static bool gather(const struct sc_radiosity *rs,
-		   const struct radiosity_point *pt, struct sampler *smp,
-		   const struct radiosity_tracer *T, cs_real max_dist,
-		   struct rcache_record *rec)
+		   const struct radiosity_point *pt, int nrays,
+		   struct sampler *smp, const struct radiosity_tracer *T,
+		   cs_real max_dist, struct rcache_record *rec)
 {
-	int nrays = rays_at(rs, pt->depth);
 	struct vec3 n = pt->n, t, b;
 	frame(n, &t, &b);
 	struct col3 sum = { 0, 0, 0 };
@@ -191,7 +190,8 @@ static struct col3 gather_and_keep(const struct sc_radiosity *rs,
 	cs_real min_dist = scale * rs->minimum_reuse;
 	cs_real max_dist = scale * rs->maximum_reuse;
 	struct rcache_record rec;
-	bool keep = gather(rs, pt, smp, T, max_dist, &rec);
+	bool keep = gather(rs, pt, rays_at(rs, pt->depth), smp, T, max_dist,
+			   &rec);
 	st->gathers++;
 	rec.mean_dist = fmin(fmax(rec.mean_dist, min_dist), max_dist);
 	rec.nearest_dist = fmin(rec.nearest_dist, rec.mean_dist);
@@ -212,8 +212,12 @@ struct col3 radiosity_ambient(const struct sc_radiosity *rs,
 {
 	assert(radiosity_applies(rs, pt->depth));
 	if (!st) {
+		/* uncached, the bounces below the first take one ray each, so
+		 * that the cost grows with recursion_limit and not as a power
+		 * of it */
 		struct rcache_record rec;
-		gather(rs, pt, smp, T, 0, &rec);
+		gather(rs, pt, pt->depth == 0 ? rays_at(rs, 0) : 1, smp, T, 0,
+		       &rec);
 		return adjusted(rs, rec.radiance);
 	}
 	st->lookups++;

@@ -83,7 +83,8 @@ struct radiosity_point {
 /* POV-Ray's ambient colour from radiosity at pt: the mean radiance over
  * the hemisphere (E / pi), from the cache or gathered (each ray clamped
  * by max_sample), desaturated by gray_threshold, times brightness.  st
- * NULL: always gathered, nothing cached. */
+ * NULL: always gathered, nothing cached, with one ray below the top (for
+ * rays of one wavelength, whose values are not the cache's RGB). */
 struct col3 radiosity_ambient(const struct sc_radiosity *rs,
 			      struct radiosity_state *st,
 			      const struct radiosity_point *pt,

@@ -500,10 +500,12 @@ static struct col3 radiosity_light(struct tracer *t, const struct ray *r,
 	struct radiosity_tracer T = { gather_ray, &g };
 	struct radiosity_point pt = { s->p, rs->normal ? s->n : s->raw,
 				      t->radiosity_depth, w };
-	if (t->rad)
-		t->rad->slot = trace_terms_slot(t->terms);
+	/* the cache holds RGB: a ray of one wavelength gathers afresh */
+	struct radiosity_state *st = r->lambda_nm == 0 ? t->rad : NULL;
+	if (st)
+		st->slot = trace_terms_slot(t->terms);
 	t->radiosity_depth++;
-	struct col3 e = radiosity_ambient(rs, t->rad, &pt, t->smp, &T);
+	struct col3 e = radiosity_ambient(rs, st, &pt, t->smp, &T);
 	t->radiosity_depth--;
 	return col3_mul(albedo, e);
 }
