@@ -21,7 +21,7 @@ pov_match glow 48 36 0.01
 ex=/usr/share/doc/povray/examples/radiosity
 [ -d "$ex" ] || exit 77
 cp "$ex/cornell.pov" "$ex/radiosity2.pov" "$TEST_TMP/"
-pov_match cornell 32 24 0.02
+pov_match cornell 32 24 0.01
 pov_match radiosity2 48 36 0.02
 (cd "$TEST_TMP" && "$CSCENE" -q -W 48 -H 36 --export-pov exported.pov glow.pov) ||
 	die "export of the radiosity scene failed"
