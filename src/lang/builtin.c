@@ -547,8 +547,8 @@ static struct value fn_rand(struct ev *E, const struct ast *call,
 	return value_float((double)r / 4294967295.0);
 }
 
-/* vturbulence(lambda, omega, octaves, P): on cscene's noise, so with
- * POV-Ray's scale and look but not its values */
+/* vturbulence(lambda, omega, octaves, P): the turbulence warp's
+ * displacement, POV-Ray's values (render/noise.h) */
 static struct value fn_vturbulence(struct ev *E, const struct ast *call,
 				   const struct value *args, int nargs)
 {

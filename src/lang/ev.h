@@ -130,7 +130,7 @@ struct ev {
 	bool glass_inc_tried;
 	bool crand_warned;	/* crand is ignored; said once */
 	bool layers_warned;	/* layers shaded with the top's finish; once */
-	bool noise_warned;	/* noise_generator has no effect; said once */
+	int noise_generator;	/* global_settings'; 0: POV-Ray's 2 */
 	/* trace(): the last object traced and its tracer (ev_trace.c) */
 	const struct ev_object *trace_obj;
 	struct sc_tracer *tracer;
@@ -400,8 +400,8 @@ struct sc_texture *ev_texture_layered(struct ev *E,
 /* Warns (once, at) when a lower layer of t is lit differently from the top
  * (its own finish or normal), which the renderer does not do; called for
  * the textures objects of the scene wear. */
-/* global_settings' noise_generator N: reads and checks N and says once
- * that cscene has one noise (obj unused). */
+/* global_settings' noise_generator N, for f_noise3d and the patterns
+ * made after it (obj unused). */
 void ev_noise_generator(struct cursor *c, const struct item *it, void *obj);
 /* global_settings' number_of_waves N, for the waves and ripples patterns
  * made after it (obj unused). */

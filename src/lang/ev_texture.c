@@ -22,6 +22,7 @@
 #include "lang/ev.h"
 #include "lang/ev_image.h"
 #include "lang/schema.h"
+#include "scene/fn.h"
 
 #define MAX_MAP_ENTRIES 256	/* POV-Ray's limit for a colour_map */
 
@@ -247,6 +248,8 @@ void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
 		struct vec3 g = cur_vector(c, "gradient: direction expected");
 		pat->gradient = v3_normalize(g);
 	}
+	if (c->E->noise_generator)
+		pat->noise_generator = c->E->noise_generator;
 	if (k == PAT_WAVES || k == PAT_RIPPLES)
 		pat->number_of_waves = c->E->number_of_waves ?
 				       c->E->number_of_waves : 10;
@@ -407,18 +410,18 @@ static void check_noise_generator(struct cursor *c, const struct item *it,
 	if (n < 1 || n > 3)
 		ev_error_item(c->E, it, "noise_generator: 1, 2 or 3 expected, "
 			      "not %d", n);
-	if (!c->E->noise_warned)
-		ev_warning(c->E, it->span, "noise_generator: cscene has one "
-			   "noise of its own for POV-Ray's generators 1, 2 and "
-			   "3 (said once)");
-	c->E->noise_warned = true;
 }
 
+/* Patterns made after this take it as their default (POV-Ray reads the
+ * scene's at render time: the same for a global_settings that comes
+ * first, as it does in POV-Ray's examples), and so does f_noise3d. */
 void ev_noise_generator(struct cursor *c, const struct item *it, void *obj)
 {
 	(void)obj;
-	check_noise_generator(c, it, (int)cur_float(c, "noise_generator: 1, 2 "
-						    "or 3 expected"));
+	int n = (int)cur_float(c, "noise_generator: 1, 2 or 3 expected");
+	check_noise_generator(c, it, n);
+	c->E->noise_generator = n;
+	fn_set_noise_generator(n);
 }
 
 void ev_number_of_waves(struct cursor *c, const struct item *it, void *obj)

@@ -22,7 +22,8 @@ static cs_real turbulent_width(const struct sc_fog *f, struct vec3 mid,
 	struct vec3 p = v3(mid.x * f->turbulence.x, mid.y * f->turbulence.y,
 			   mid.z * f->turbulence.z);
 	cs_real k = exp(-width / f->distance);
-	cs_real turb = noise_turbulence(p, f->octaves, f->omega, f->lambda);
+	cs_real turb = noise_turbulence(p, f->octaves, f->omega, f->lambda,
+					NOISE_DEFAULT);
 	return width * (1 - k * fmin(1, turb * f->turb_depth));
 }
 

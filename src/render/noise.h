@@ -1,10 +1,10 @@
 /*
- * noise: the solid noise behind POV-Ray's bozo, granite, bumps, turbulence
- * and friends.  A lattice noise in the style of POV-Ray's (Perlin's 1985
- * noise with a random value and a random gradient at every lattice point,
- * smoothly blended), not bit-compatible with POV-Ray's tables but with the
- * same feature size (about one unit), mean 0.5 and spread.  Pure functions:
- * no tables, no state, safe on every thread.
+ * noise: POV-Ray 3.7's solid noise, value for value: the lattice noise
+ * behind bozo, granite, bumps, wrinkles, turbulence and f_noise3d, in
+ * POV-Ray's three generators (noise_generator 1, 2 and 3), its vector
+ * noise DNoise and the fractal sums built on them.  The tables are built
+ * once, on first use, by POV-Ray's own rules; after that every function
+ * here is pure and safe on every thread.
  */
 #ifndef CSCENE_NOISE_H
 #define CSCENE_NOISE_H
@@ -13,23 +13,32 @@
 
 #include "base/vec.h"
 
-/* Scalar noise in [0, 1], mean 0.5 (POV-Ray's Noise()). */
-cs_real noise_value(struct vec3 p);
+/* POV-Ray's noise_generator values: 1 its original noise (values
+ * bunched near 0.5), 2 the same rescaled to fill [0, 1] (the default), 3
+ * Perlin's improved-style gradient noise. */
+enum {
+	NOISE_ORIGINAL = 1,
+	NOISE_RANGE_CORRECTED = 2,
+	NOISE_PERLIN = 3,
+	NOISE_DEFAULT = NOISE_RANGE_CORRECTED
+};
 
-/* The exact gradient of noise_value (where it is not clamped). */
-struct vec3 noise_gradient(struct vec3 p);
+/* Scalar noise in [0, 1] at p from the given generator (POV-Ray's
+ * Noise(); any generator other than 2 and 3 behaves as 1, as there). */
+cs_real noise_value(struct vec3 p, int generator);
 
-/* Vector noise, each component zero-mean with POV-Ray's DNoise() spread:
- * the noise's gradient rescaled, so bumps made from it are a true height
- * field. */
+/* Vector noise (POV-Ray's DNoise(), which has one generator only): each
+ * component an unclamped lattice sum with mean near 0 and spread 0.26. */
 struct vec3 noise_dnoise(struct vec3 p);
 
-/* POV-Ray's fractal sum of noise over octaves: frequency grows by lambda
- * and weight by omega each octave (defaults 6, 0.5, 2). */
+/* POV-Ray's Turbulence(): a fractal sum of noise_value over octaves,
+ * frequency times lambda and weight times omega each octave (defaults 6,
+ * 0.5, 2). */
 cs_real noise_turbulence(struct vec3 p, int octaves, cs_real omega,
-			 cs_real lambda);
+			 cs_real lambda, int generator);
 
-/* The same sum over noise_dnoise: the displacement of a turbulence warp. */
+/* POV-Ray's DTurbulence(): the same sum over noise_dnoise, the
+ * displacement of a turbulence warp. */
 struct vec3 noise_dturbulence(struct vec3 p, int octaves, cs_real omega,
 			      cs_real lambda);
 

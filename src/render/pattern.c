@@ -4,9 +4,9 @@
  * Each pattern follows POV-Ray's definition (source/core/material/
  * pattern.cpp and normal.cpp of POV-Ray 3.7): the same formulas, defaults,
  * default colour maps, wave modifiers and normal perturbations, so a scene
- * looks as it does in POV-Ray.  The noise underneath (render/noise.c) is not
- * bit-compatible with POV-Ray's, so noise patterns (bozo, granite, bumps,
- * turbulence...) match in look and scale, not pixel for pixel.
+ * looks as it does in POV-Ray.  The noise underneath (render/noise.c) is
+ * POV-Ray's own, in the pattern's noise_generator, so noise patterns
+ * (bozo, granite, bumps, turbulence...) give POV-Ray's values too.
  *
  * A pattern lives in pattern space; its xf maps pattern space to world.
  * Turbulence warps the pattern-space point first, except for marble, wood
@@ -132,7 +132,8 @@ static bool has_turbulence(const struct sc_pattern *pat)
 
 static cs_real turbulence_at(const struct sc_pattern *pat, struct vec3 p)
 {
-	return noise_turbulence(p, pat->octaves, pat->omega, pat->lambda);
+	return noise_turbulence(p, pat->octaves, pat->omega, pat->lambda,
+				pat->noise_generator);
 }
 
 /* The turbulence warp: p displaced by vector turbulence, per axis. */
@@ -247,34 +248,45 @@ static cs_real wood(const struct sc_pattern *pat, struct vec3 p)
 	return sqrt(x * x + y * y);
 }
 
-/* Bands along z bent by turbulence weighted by agate_turb. */
+/* Bands along z bent by turbulence weighted by agate_turb (which POV-Ray
+ * keeps in single precision). */
 static cs_real agate(const struct sc_pattern *pat, struct vec3 p)
 {
-	cs_real turb = pat->agate_turb * turbulence_at(pat, p);
+	cs_real turb = (double)(float)pat->agate_turb * turbulence_at(pat, p);
 	cs_real v = 0.5 * (cycloidal(1.3 * turb + 1.1 * p.z) + 1);
 	return v < 0 ? 0 : pow(fmin(v, 1), 0.77);
 }
 
-/* 1/f sum of |noise| (POV-Ray's granite with its default generator). */
+/* 1/f sum of |noise| at 4 p: generator 1's noise about 0.5, the others'
+ * stretched to [-1, 1] and cut at 0.5 (POV-Ray's granite). */
 static cs_real granite(const struct sc_pattern *pat, struct vec3 p)
 {
-	(void)pat;
+	int gen = pat->noise_generator;
+	struct vec3 q = v3_scale(p, 4);
 	cs_real sum = 0, freq = 1;
 	for (int i = 0; i < GRANITE_OCTAVES; i++, freq *= 2) {
-		cs_real n = noise_value(v3_scale(p, 4 * freq));
-		sum += fmin(fabs(1 - 2 * n), 0.5) / freq;
+		cs_real n = noise_value(v3_scale(q, freq), gen);
+		sum += (gen == NOISE_ORIGINAL ? fabs(0.5 - n)
+					      : fmin(fabs(1 - 2 * n), 0.5)) / freq;
 	}
 	return sum;
 }
 
+/* An octave of wrinkles: generators 2 and 3 stretch their noise to
+ * 2n - 0.5, clamped to [0, 1]. */
+static cs_real wrinkle(struct vec3 p, int gen)
+{
+	cs_real n = noise_value(p, gen);
+	return gen > NOISE_ORIGINAL ? fmin(fmax(2 * n - 0.5, 0), 1) : n;
+}
+
 static cs_real wrinkles(const struct sc_pattern *pat, struct vec3 p)
 {
-	(void)pat;
-	cs_real value = fmin(fmax(2 * noise_value(p) - 0.5, 0), 1);
+	int gen = pat->noise_generator;
+	cs_real value = wrinkle(p, gen);
 	cs_real lambda = 2, omega = 0.5;
 	for (int i = 1; i < WRINKLES_OCTAVES; i++) {
-		cs_real n = 2 * noise_value(v3_scale(p, lambda)) - 0.5;
-		value += omega * fmin(fmax(n, 0), 1);
+		value += omega * wrinkle(v3_scale(p, lambda), gen);
 		lambda *= 2;
 		omega *= 0.5;
 	}
@@ -385,8 +397,7 @@ static cs_real no_value(const struct sc_pattern *pat, struct vec3 p)
 
 static cs_real noise_pattern(const struct sc_pattern *pat, struct vec3 p)
 {
-	(void)pat;
-	return noise_value(p);
+	return noise_value(p, pat->noise_generator);
 }
 
 static cs_real onion(const struct sc_pattern *pat, struct vec3 p)
@@ -397,8 +408,7 @@ static cs_real onion(const struct sc_pattern *pat, struct vec3 p)
 
 static cs_real dents(const struct sc_pattern *pat, struct vec3 p)
 {
-	(void)pat;
-	return pow(noise_value(p), 3);
+	return pow(noise_value(p, pat->noise_generator), 3);
 }
 
 #define ROW(name, fn) const struct pattern_kind name##_pattern = { .value = fn }
@@ -560,9 +570,9 @@ static struct vec3 slope_bump(const struct sc_pattern *pat, cs_real amount,
 	return d;
 }
 
-static struct vec3 dents_bump(cs_real amount, struct vec3 p)
+static struct vec3 dents_bump(cs_real amount, struct vec3 p, int gen)
 {
-	cs_real n = noise_value(p);
+	cs_real n = noise_value(p, gen);
 	return v3_scale(noise_dnoise(p), n * n * n * amount);
 }
 
@@ -603,7 +613,8 @@ static struct vec3 pattern_bump(const struct sc_normal *nrm, struct vec3 p)
 
 	switch (pat->kind) {
 	case PAT_BUMPS:		return v3_scale(noise_dnoise(q), amount);
-	case PAT_DENTS:		return dents_bump(amount, q);
+	case PAT_DENTS:		return dents_bump(amount, q,
+						  pat->noise_generator);
 	case PAT_WRINKLES:	return wrinkles_bump(amount, q);
 	case PAT_WAVES:		return source_bump(pat, amount, q, true);
 	case PAT_RIPPLES:	return source_bump(pat, amount, q, false);

@@ -29,9 +29,24 @@ void fn_pigment_at(const struct sc_pigment *pig, const double p[3],
 	out[4] = (double)(float)c.t;
 }
 
-double fn_noise_at(const double p[3])
+/* global_settings' noise_generator as the scene has set it so far, the
+ * one f_noise3d uses (POV-Ray reads its scene's at each call too).
+ * Written while a scene is read, before any rendering thread starts. */
+static int scene_noise_generator = NOISE_DEFAULT;
+
+void fn_set_noise_generator(int generator)
 {
-	return noise_value(v3(p[0], p[1], p[2]));
+	scene_noise_generator = generator;
+}
+
+int fn_scene_noise_generator(void)
+{
+	return scene_noise_generator;
+}
+
+double fn_noise_at(const double p[3], int generator)
+{
+	return noise_value(v3(p[0], p[1], p[2]), generator);
 }
 
 void fn_vturbulence_at(double lambda, double omega, int octaves,

@@ -164,7 +164,8 @@ struct col3 shade_irid(const struct sc_finish *f, struct rgbft wavelength,
 {
 	cs_real thickness = f->irid_thickness;
 	if (f->irid_turbulence != 0)
-		thickness *= 1 + (2 * noise_turbulence(p, IRID_OCTAVES, 0.5, 2)
+		thickness *= 1 + (2 * noise_turbulence(p, IRID_OCTAVES, 0.5, 2,
+						       NOISE_DEFAULT)
 				  - 1) * f->irid_turbulence;
 	cs_real phase = IRID_PHASE * thickness *
 			(fabs(v3_dot(n, l)) + fabs(v3_dot(n, d)));

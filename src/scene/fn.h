@@ -120,11 +120,16 @@ struct fn_internal {
 const struct fn_internal *fn_internal_at(int id);
 
 /* Defined in render/pattern_fn.c: pattern value, pigment colour and
- * POV-Ray's noise at the world point p. */
+ * POV-Ray's noise at the world point p (generator 1, 2 or 3; others act
+ * as 1, as in POV-Ray). */
 double fn_pattern_at(const struct sc_pattern *pat, const double p[3]);
 void fn_pigment_at(const struct sc_pigment *pig, const double p[3],
 		   double out[5]);
-double fn_noise_at(const double p[3]);
+double fn_noise_at(const double p[3], int generator);
+/* global_settings' noise_generator, the one f_noise3d uses: POV-Ray's 2
+ * until a scene sets one. */
+void fn_set_noise_generator(int generator);
+int fn_scene_noise_generator(void);
 /* POV-Ray's vturbulence(lambda, omega, octaves, p): the turbulence warp's
  * displacement at p, in out. */
 void fn_vturbulence_at(double lambda, double omega, int octaves,

@@ -42,7 +42,10 @@ static double f_th(const double *a) { return atan2(X, Z); }
 
 static double f_ph(const double *a) { return atan2(sqrt(X * X + Z * Z), Y); }
 
-static double f_noise3d(const double *a) { return fn_noise_at(a); }
+static double f_noise3d(const double *a)
+{
+	return fn_noise_at(a, fn_scene_noise_generator());
+}
 
 static double f_ellipsoid(const double *a)
 {
@@ -297,59 +300,117 @@ static double f_witch_of_agnesi(const double *a)
 
 /* ------------------------------------------------------------- fractals */
 
-/* The noise in [-1, 1] at p (POV-Ray's 2 Noise - 1). */
-static double signed_noise(const double p[3])
+/* The generator a fractal's last parameter names, as POV-Ray reads it:
+ * its low two bits (0 and 1 both give the original noise). */
+static int generator_of(double param)
 {
-	return 2 * fn_noise_at(p) - 1;
+	return (int)param & 3;
+}
+
+/* The noise in [-1, 1] at p (POV-Ray's 2 Noise - 1). */
+static double signed_noise(const double p[3], int generator)
+{
+	return 2 * fn_noise_at(p, generator) - 1;
+}
+
+/* f_noise_generator(x, y, z, generator): the noise of that generator. */
+static double f_noise_generator(const double *a)
+{
+	return fn_noise_at(a, generator_of(P(0)));
+}
+
+/* f_ridge(x, y, z, lambda, octaves, omega, offset, ridge, generator):
+ * POV-Ray's internal(58), a turbulence sum of |noise - ridge| rescaled by
+ * the ridge and offset, the fraction of octaves left over added in
+ * part, normalised by the total weight. */
+static double f_ridge(const double *a)
+{
+	double p[3] = { X, Y, Z }, q[3];
+	double lambda = P(0), omega = P(2), offset = P(3), ridge = P(4);
+	int gen = generator_of(P(5));
+	double octaves = fmin(P(1), 64);
+	int whole = (int)octaves;
+	double rscale = 1 / fmax(ridge, 1 - ridge);
+	double scale = 1 / fmax(offset, 1 - offset);
+	double value = fabs(fn_noise_at(p, gen) - ridge) * rscale - offset;
+	double total = 1, l = lambda, o = omega;
+
+	for (int i = 2; i <= whole; i++) {
+		for (int k = 0; k < 3; k++)
+			q[k] = p[k] * l;
+		value += o * (fabs(fn_noise_at(q, gen) - ridge) * rscale -
+			      offset);
+		total += o;
+		l *= lambda;
+		o *= omega;
+	}
+	double rest = octaves - whole;
+	if (rest != 0) {
+		for (int k = 0; k < 3; k++)
+			q[k] = p[k] * l;
+		value += o * (fabs(fn_noise_at(q, gen) - ridge) * rscale -
+			      offset) * rest;
+		total += o * rest;
+	}
+	return value * scale / total;
+}
+
+/* Octave i's ridge (offset - |noise|)^2 at p. */
+static double ridge_at(const double p[3], double offset, int gen)
+{
+	double signal = offset - fabs(signed_noise(p, gen));
+	return signal * signal;
 }
 
 /* f_ridged_mf(x, y, z, H, lacunarity, octaves, offset, gain, generator):
  * Musgrave's ridged multifractal (Texturing and Modeling, 2nd ed., ch.
- * 14), as POV-Ray's internal(59) builds it: each octave's ridge
- * (offset - |noise|)^2, weighted by the one before times gain (held in
- * [0, 1]) and by lacunarity^(-i H).  cscene's noise, not POV-Ray's. */
+ * 14), as POV-Ray's internal(59) builds it: each octave's ridge,
+ * weighted by the one before times gain (held in [0, 1]) and by
+ * frequency^-H. */
 static double f_ridged_mf(const double *a)
 {
 	double p[3] = { X, Y, Z }, h = P(0), lacunarity = P(1);
 	double offset = P(3), gain = P(4);
-	double signal = offset - fabs(signed_noise(p));
-	signal *= signal;
-	double result = signal;
+	int gen = generator_of(P(5));
+	double signal = ridge_at(p, offset, gen);
+	double result = signal, freq = 1;
 	for (int i = 1; i < P(2) && i < 64; i++) {
 		for (int k = 0; k < 3; k++)
 			p[k] *= lacunarity;
+		freq *= lacunarity;
 		double weight = fmin(1.0, fmax(0.0, signal * gain));
-		signal = offset - fabs(signed_noise(p));
-		signal *= signal * weight;
-		result += signal * pow(lacunarity, -i * h);
+		signal = ridge_at(p, offset, gen) * weight;
+		result += signal * pow(freq, -h);
 	}
 	return result;
 }
 
 /* f_hetero_mf(x, y, z, H, lacunarity, octaves, offset, T, generator):
  * Musgrave's hetero terrain (the same chapter), POV-Ray's internal(29):
- * each octave (noise + offset) lacunarity^(-i H) scaled by the sum so
- * far, the fraction of octaves left over added in part.  cscene's
- * noise. */
+ * each octave (noise + offset) lacunarity^(-i H), times the sum so far
+ * T times (T = 0 a plain 1/f sum), the fraction of octaves left over
+ * added in part. */
 static double f_hetero_mf(const double *a)
 {
-	double p[3] = { X, Y, Z }, h = P(0), lacunarity = P(1);
+	double p[3] = { X, Y, Z }, lacunarity = P(1);
 	double octaves = fmin(P(2), 64), offset = P(3);
-	double result = offset + signed_noise(p);
-	int i = 1;
-	for (; i < octaves; i++) {
+	int gen = generator_of(P(5)), times = (int)fmin(P(4), 64);
+	double step = pow(lacunarity, -P(0)), weight = step;
+	double result = signed_noise(p, gen) + offset;
+	for (int k = 0; k < 3; k++)
+		p[k] *= lacunarity;
+	for (int i = 1; i < octaves; i++) {
+		double increment = (signed_noise(p, gen) + offset) * weight;
+		for (int t = times; t > 0; t--)
+			increment *= result;
+		result += increment;
 		for (int k = 0; k < 3; k++)
 			p[k] *= lacunarity;
-		double increment = (signed_noise(p) + offset) *
-				   pow(lacunarity, -i * h);
-		result += increment * result;
+		weight *= step;
 	}
-	double remainder = octaves - floor(octaves);
-	if (remainder > 0) {
-		for (int k = 0; k < 3; k++)
-			p[k] *= lacunarity;
-		double increment = (signed_noise(p) + offset) *
-				   pow(lacunarity, -i * h);
+	double remainder = octaves - (int)octaves;
+	if (remainder != 0) {
+		double increment = (signed_noise(p, gen) + offset) * weight;
 		result += remainder * increment * result;
 	}
 	return result;
@@ -397,7 +458,7 @@ static const struct fn_internal internals[] = {
 	ROW(f_quartic_paraboloid, 4, f_quartic_paraboloid),
 	ROW(f_quartic_saddle, 4, f_quartic_saddle),
 	ROW(f_quartic_cylinder, 6, f_quartic_cylinder), ROW(f_r, 3, f_r),
-	NONE(f_ridge, 9), ROW(f_ridged_mf, 9, f_ridged_mf), ROW(f_rounded_box, 7, f_rounded_box),
+	ROW(f_ridge, 9, f_ridge), ROW(f_ridged_mf, 9, f_ridged_mf), ROW(f_rounded_box, 7, f_rounded_box),
 	ROW(f_sphere, 4, f_sphere), NONE(f_spikes, 8), NONE(f_spikes_2d, 7),
 	NONE(f_spiral, 9), ROW(f_steiners_roman, 4, f_steiners_roman),
 	ROW(f_strophoid, 7, f_strophoid), NONE(f_strophoid_2d, 10),
@@ -407,7 +468,7 @@ static const struct fn_internal internals[] = {
 	ROW(f_umbrella, 4, f_umbrella),
 	ROW(f_witch_of_agnesi, 5, f_witch_of_agnesi),
 	NONE(f_witch_of_agnesi_2d, 9), ROW(f_noise3d, 3, f_noise3d),
-	NONE(f_pattern, 3), NONE(f_noise_generator, 4),
+	NONE(f_pattern, 3), ROW(f_noise_generator, 4, f_noise_generator),
 };
 
 const struct fn_internal *fn_internal_at(int id)

@@ -168,8 +168,8 @@ struct sc_pattern {
 	/* waves, ripples: how many of POV-Ray's wave sources, 1..10 (its
 	 * global number_of_waves, default 10) */
 	int number_of_waves;
-	/* POV-Ray's noise_generator 1, 2 (the default) or 3; cscene's one
-	 * noise serves all three (render/noise.h) */
+	/* POV-Ray's noise_generator 1, 2 (the default) or 3 (render/noise.h);
+	 * global_settings' where the pattern names none */
 	int noise_generator;
 	struct vec3 crackle_form;	/* default <-1, 1, 0> */
 	cs_real crackle_metric;		/* default 2 */

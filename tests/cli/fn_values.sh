@@ -34,9 +34,6 @@ POV
 awk '/internals\[\] = \{/ { on = 1 } on' "$SRC" |
 	grep -o 'ROW(f_[a-z0-9_]*, [0-9]*' | sed 's/ROW(//; s/,//' |
 	while read -r name n; do
-		case $name in	# on cscene's own noise (eval/fn_fractals)
-		f_noise3d | f_ridged_mf | f_hetero_mf) continue ;;
-		esac
 		for p in "0.3,0.7,-0.4" "1.2,-0.5,0.9" "-0.8,0.25,0.6"; do
 			args=$p
 			i=3

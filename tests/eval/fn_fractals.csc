@@ -1,6 +1,6 @@
 // f_ridged_mf and f_hetero_mf (functions.inc's internal(59) and (29)),
-// Musgrave's multifractals over cscene's noise, so not POV-Ray's values:
-// checked by their laws instead.  With one octave the ridged one is the
+// Musgrave's multifractals, checked by their laws here (their values are
+// POV-Ray's: eval/noise_povray, cli/fn_values).  With one octave the ridged one is the
 // ridge (offset - |2 noise - 1|)^2 and the hetero one offset + 2 noise - 1;
 // a second octave of gain 0 adds nothing to the ridged one.
 #declare N = function { internal(76) }

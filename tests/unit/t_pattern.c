@@ -285,43 +285,78 @@ static void t_wave_modifiers(void **state)
 static void t_noise_range_and_mean(void **state)
 {
 	(void)state;
-	cs_real sum = 0;
-	int n = 20000;
-	for (int i = 0; i < n; i++) {
-		struct vec3 p = random_point(1000);
-		cs_real v = noise_value(p);
-		assert_true(v >= 0 && v <= 1);
-		assert_true(v == noise_value(p));	/* deterministic */
-		sum += v;
+	for (int gen = 1; gen <= 3; gen++) {
+		cs_real sum = 0;
+		int n = 20000;
+		for (int i = 0; i < n; i++) {
+			struct vec3 p = random_point(1000);
+			cs_real v = noise_value(p, gen);
+			assert_true(v >= 0 && v <= 1);
+			assert_true(v == noise_value(p, gen));
+			sum += v;
+		}
+		assert_true(fabs(sum / n - 0.5) < 0.03);
+		/* far out, at NaN and at lattice points it stays defined */
+		assert_true(noise_value(v3(1e18, -1e18, 3), gen) >= 0);
+		assert_true(noise_value(v3(NAN, INFINITY, 3), gen) >= 0);
+		assert_true(noise_value(v3(2, 3, 4), gen) <= 1);
+		struct vec3 d = noise_dnoise(v3(1e300, -1e18, NAN));
+		assert_true(isfinite(d.x) && isfinite(d.y) && isfinite(d.z));
 	}
-	assert_true(fabs(sum / n - 0.5) < 0.01);
-	/* far out and at lattice points it stays defined */
-	assert_true(noise_value(v3(1e18, -1e18, 3)) >= 0);
-	assert_true(noise_value(v3(2, 3, 4)) <= 1);
 }
 
-/* Small steps make small changes, and the gradient is the derivative. */
+/* POV-Ray 3.7's values, printed by its f_noise_generator(x, y, z, g) and
+ * vturbulence(2, 0.5, 6, p) with #debug str(..., 0, 6). */
+static void t_noise_is_povrays(void **state)
+{
+	(void)state;
+	static const struct {
+		struct vec3 p;
+		double n[3], turb[3];
+	} pov[] = {
+		{ { 0.3, 0.7, -0.4 }, { 0.348452, 0.441297, 0.639419 },
+		  { -0.009305, -0.155748, -0.104333 } },
+		{ { -7.3, 0.01, 12.9 }, { 0.112285, 0.325610, 0.567431 },
+		  { -0.552313, -0.395392, 0.482818 } },
+		{ { -0.5, -1, -1.5 }, { 0.791703, 0.658426, 0.523309 },
+		  { 0.452773, -0.000932, -0.142490 } },
+	};
+	for (size_t i = 0; i < sizeof pov / sizeof pov[0]; i++) {
+		for (int gen = 1; gen <= 3; gen++)
+			assert_true(fabs(noise_value(pov[i].p, gen) -
+					 pov[i].n[gen - 1]) < 6e-7);
+		struct vec3 t = noise_dturbulence(pov[i].p, 6, 0.5, 2);
+		assert_true(fabs(t.x - pov[i].turb[0]) < 6e-7);
+		assert_true(fabs(t.y - pov[i].turb[1]) < 6e-7);
+		assert_true(fabs(t.z - pov[i].turb[2]) < 6e-7);
+	}
+	/* POV-Ray's wave sources are its DNoise at <i, 0, 0>, normalised */
+	struct vec3 c = v3_normalize(noise_dnoise(v3(1, 0, 0)));
+	assert_true(v3_length(v3_sub(c, v3(-0.552573104, -0.246075339,
+					      -0.796310173))) < 1e-8);
+}
+
+/* Small steps make small changes, also across lattice planes, and the
+ * lattice repeats every 4096 units (POV-Ray's 12-bit hash). */
 static void t_noise_continuous(void **state)
 {
 	(void)state;
 	const cs_real h = 1e-6;
-	for (int i = 0; i < 2000; i++) {
-		struct vec3 p = random_point(20);
-		struct vec3 g = noise_gradient(p);
-		assert_true(fabs(noise_value(v3_add(p, v3(h, h, h))) -
-				 noise_value(p)) < 1e-4);
-		/* crossing a lattice plane exactly is smooth too */
-		struct vec3 q = v3(floor(p.x), p.y, p.z);
-		assert_true(fabs(noise_value(v3(q.x - h, q.y, q.z)) -
-				 noise_value(v3(q.x + h, q.y, q.z))) < 1e-4);
-		struct vec3 fd = v3(
-			noise_value(v3_add(p, v3(h, 0, 0))) -
-				noise_value(v3_sub(p, v3(h, 0, 0))),
-			noise_value(v3_add(p, v3(0, h, 0))) -
-				noise_value(v3_sub(p, v3(0, h, 0))),
-			noise_value(v3_add(p, v3(0, 0, h))) -
-				noise_value(v3_sub(p, v3(0, 0, h))));
-		assert_true(v3_length(v3_sub(v3_scale(fd, 0.5 / h), g)) < 1e-5);
+	for (int gen = 1; gen <= 3; gen++) {
+		for (int i = 0; i < 2000; i++) {
+			struct vec3 p = random_point(20);
+			assert_true(fabs(noise_value(v3_add(p, v3(h, h, h)), gen) -
+					 noise_value(p, gen)) < 1e-4);
+			struct vec3 q = v3(floor(p.x), p.y, p.z);
+			assert_true(fabs(noise_value(v3(q.x - h, q.y, q.z), gen) -
+					 noise_value(v3(q.x + h, q.y, q.z), gen))
+				    < 1e-4);
+		}
+	}
+	for (int i = 0; i < 200; i++) {
+		struct vec3 p = v3_scale(random_point(20), 0.25);
+		struct vec3 far = v3_add(p, v3(4096, -8192, 4096));
+		assert_true(fabs(noise_value(p, 2) - noise_value(far, 2)) < 1e-9);
 	}
 }
 
@@ -333,9 +368,11 @@ static void t_noise_feature_size(void **state)
 	int n = 20000;
 	for (int i = 0; i < n; i++) {
 		struct vec3 p = random_point(500);
-		cs_real a = noise_value(p) - 0.5;
-		near += a * (noise_value(v3_add(p, v3(0.1, 0, 0))) - 0.5);
-		far += a * (noise_value(v3_add(p, v3(0, 3.5, 0))) - 0.5);
+		cs_real a = noise_value(p, NOISE_DEFAULT) - 0.5;
+		near += a * (noise_value(v3_add(p, v3(0.1, 0, 0)),
+					 NOISE_DEFAULT) - 0.5);
+		far += a * (noise_value(v3_add(p, v3(0, 3.5, 0)),
+					NOISE_DEFAULT) - 0.5);
 		var += a * a;
 	}
 	assert_true(near / var > 0.8);
@@ -360,7 +397,7 @@ static void t_turbulence(void **state)
 		cs_real m = pattern_value(&marble_t, p);
 		assert_true(m >= 0 && m <= 1);
 		marble_changed += fabs(m - pattern_value(&marble, p)) > 1e-6;
-		cs_real t = noise_turbulence(p, 6, 0.5, 2);
+		cs_real t = noise_turbulence(p, 6, 0.5, 2, NOISE_DEFAULT);
 		assert_true(isfinite(t) && t > -1 && t < 3);
 	}
 	assert_true(changed > 950);
@@ -500,6 +537,7 @@ int main(void)
 		cmocka_unit_test(t_solid_and_lists),
 		cmocka_unit_test(t_wave_modifiers),
 		cmocka_unit_test(t_noise_range_and_mean),
+		cmocka_unit_test(t_noise_is_povrays),
 		cmocka_unit_test(t_noise_continuous),
 		cmocka_unit_test(t_noise_feature_size),
 		cmocka_unit_test(t_turbulence),
