@@ -50,32 +50,33 @@ incdemo/woods/woods1.pov		0.029
 incdemo/stones/benediti.pov		0.017
 incdemo/stones/pinkmarb.pov		0.009
 textures/patterns/slopemt_36.pov	0.026
+textures/patterns/agate.pov		0
+textures/patterns/bozo.pov		0
+textures/patterns/bumps.pov		0
+textures/patterns/dents.pov		0
+textures/patterns/granite.pov		0
+textures/patterns/pigment_pattern.pov	0.006
+textures/pigments/filtfun.pov		0.001
+textures/pigments/skies/stars.pov	0
+textures/pigments/warp1.pov		0
+incdemo/texture1.pov			0.005
+textures/noise_generator.pov		0
 "
 
 # scenes that render but differ, and why
 DIFFER="
-textures/patterns/agate.pov		noise: cscene's noise is not POV-Ray's
-textures/patterns/bozo.pov		noise: cscene's noise is not POV-Ray's
-textures/patterns/bumps.pov		noise: cscene's noise is not POV-Ray's
 textures/patterns/crackle1.pov		crackle: cscene's cell points are not POV-Ray's
 textures/patterns/crackle2.pov		crackle: cscene's cell points are not POV-Ray's
 textures/patterns/crackle_solid.pov	crackle: cscene's cell points are not POV-Ray's
-textures/patterns/dents.pov		noise: cscene's noise is not POV-Ray's
-textures/patterns/granite.pov		noise: cscene's noise is not POV-Ray's
-textures/patterns/pigment_pattern.pov	noise: bozo, wrinkles and leopard's turbulence
 textures/patterns/quilt2.pov		quilted as a normal: POV-Ray's own quilted() normal is not cscene's
 textures/pigments/crack1.pov		crackle: cscene's cell points are not POV-Ray's
-textures/pigments/filtfun.pov		noise: bozo
 textures/pigments/transmitfx.pov	text: glyph outlines
-textures/pigments/skies/stars.pov	noise: granite and bozo stars
 incdemo/woods/cedar.pov			no assumed_gamma: POV-Ray's gamma for old scenes
-incdemo/stones/stones1.pov		noise: granite, and layers lit by the top layer's finish
-incdemo/texture1.pov			noise, and layers lit by the top layer's finish
+incdemo/stones/stones1.pov		layers lit by the top layer's finish (mae 0.032)
 templates/Basic_Scenes/Squared_plane_XY_2D.pov	layers lit by the top layer's finish
 advanced/diffract.pov			irid: a thin film's rings differ from POV-Ray's (mae 0.094)
-textures/patterns/slopemt_37.pov	noise: the water's bumps, and the slope bands' edges (mae 0.044)
-textures/pigments/warp1.pov		noise: the turbulence warps' noise is cscene's (mae 0.099)
-textures/pigments/warp2.pov		noise: wood's turbulence (mae 0.070); the repeat warps match
+textures/patterns/slopemt_37.pov	the slope bands' edges (mae 0.034)
+textures/pigments/warp2.pov		the gamma macro's average of pigment functions (mae 0.056); wood and the repeat warps match to the pixel
 "
 
 # scenes cscene does not read yet: the feature they lack

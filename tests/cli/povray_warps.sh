@@ -2,10 +2,8 @@
 # warp { repeat | cylindrical | spherical | toroidal | planar } and a
 # turbulence warp after a transform render as POV-Ray 3.7's renders of the
 # same files, made here: the warps apply last written first, each after
-# the transforms written after it.  Patterns without noise match to the
-# pixel (mae 0 at 80 x 60); the turbulence warp, whose noise is cscene's
-# own and not POV-Ray's, within 0.15 (0.11 measured: the warp's place in
-# the chain is right, the noise's values are not POV-Ray's).
+# the transforms written after it.  All match to the pixel (mae 0 at
+# 80 x 60), the turbulence warp too: its noise is POV-Ray's.
 . "$(dirname "$0")/povray_match_lib.sh"
 have_povray || exit 77
 i=0
@@ -25,8 +23,6 @@ camera { location <0, 0, -4> look_at 0 }
 #default { finish { ambient 1 diffuse 0 } }
 sphere { 0, 1.3 pigment { $pat } rotate <20, 10, 0> }
 SCENE
-	tol=0.001
-	case $pat in *turbulence*) tol=0.15 ;; esac
-	povray_match "w$i" 80 60 $tol
+	povray_match "w$i" 80 60 0.001
 done
 exit 0
