@@ -10,7 +10,8 @@
  *
  * A pattern lives in pattern space; its xf maps pattern space to world.
  * Turbulence warps the pattern-space point first, except for marble, wood
- * and agate, which use it in their own formulas as POV-Ray does.  Every
+ * and agate, which use it in their own formulas as POV-Ray does (spiral1
+ * has both, as in POV-Ray 3.7).  Every
  * function here is pure: the only tables are static const data.
  */
 #include "cscene.h"
@@ -130,7 +131,7 @@ static bool has_turbulence(const struct sc_pattern *pat)
 	       pat->turbulence.z != 0;
 }
 
-static cs_real turbulence_at(const struct sc_pattern *pat, struct vec3 p)
+cs_real pattern_turbulence(const struct sc_pattern *pat, struct vec3 p)
 {
 	return noise_turbulence(p, pat->octaves, pat->omega, pat->lambda,
 				pat->noise_generator);
@@ -232,7 +233,7 @@ static cs_real marble(const struct sc_pattern *pat, struct vec3 p)
 {
 	if (!has_turbulence(pat))
 		return p.x;
-	return p.x + pat->turbulence.x * turbulence_at(pat, p);
+	return p.x + pat->turbulence.x * pattern_turbulence(pat, p);
 }
 
 /* Concentric cylinders about z, their radius wobbled by turbulence. */
@@ -252,7 +253,7 @@ static cs_real wood(const struct sc_pattern *pat, struct vec3 p)
  * keeps in single precision). */
 static cs_real agate(const struct sc_pattern *pat, struct vec3 p)
 {
-	cs_real turb = (double)(float)pat->agate_turb * turbulence_at(pat, p);
+	cs_real turb = (double)(float)pat->agate_turb * pattern_turbulence(pat, p);
 	cs_real v = 0.5 * (cycloidal(1.3 * turb + 1.1 * p.z) + 1);
 	return v < 0 ? 0 : pow(fmin(v, 1), 0.77);
 }

@@ -61,11 +61,15 @@ static cs_real turns(struct vec3 p, cs_real rad)
 
 /* spiral1's value: z plus the distance from the z axis plus arms times
  * the angle about z in turns, counted from -y (found from POV-Ray's
- * renders, to which it is exact). */
+ * renders, to which it is exact), plus turbulence as marble adds it.
+ * POV-Ray 3.7 also warps the point by the same turbulence first (its
+ * warp skips marble, wood and agate only), and so does cscene. */
 static cs_real spiral1(const struct sc_pattern *pat, struct vec3 p)
 {
 	cs_real rad = sqrt(p.x * p.x + p.y * p.y);
 	cs_real v = p.z + rad + pat->arms * turns(p, rad);
+	if (pat->turbulence.x != 0)
+		v += pat->turbulence.x * pattern_turbulence(pat, p);
 	return v - floor(v);
 }
 

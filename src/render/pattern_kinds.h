@@ -29,6 +29,11 @@ struct pattern_kind {
 
 const struct pattern_kind *pattern_kind_of(enum sc_pattern_kind k);
 
+/* POV-Ray's Turbulence() at p with the pattern's octaves, omega, lambda
+ * and noise_generator, for the patterns that put it in their formula
+ * (see pattern.c). */
+cs_real pattern_turbulence(const struct sc_pattern *pat, struct vec3 p);
+
 /* image_map, image_pattern and bump_map at pattern-space point p: see
  * pattern_image.c.  The bump is the unit normal n (pattern space) tilted
  * by the image's heights times amount. */
