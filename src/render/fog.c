@@ -9,6 +9,7 @@
 
 #include "render/fog.h"
 #include "render/noise.h"
+#include "scene/fn.h"
 
 /* POV-Ray's EPSILON */
 #define FOG_EPSILON 1e-10
@@ -22,8 +23,9 @@ static cs_real turbulent_width(const struct sc_fog *f, struct vec3 mid,
 	struct vec3 p = v3(mid.x * f->turbulence.x, mid.y * f->turbulence.y,
 			   mid.z * f->turbulence.z);
 	cs_real k = exp(-width / f->distance);
+	/* with the scene's noise_generator, as POV-Ray's fog */
 	cs_real turb = noise_turbulence(p, f->octaves, f->omega, f->lambda,
-					NOISE_DEFAULT);
+					fn_scene_noise_generator());
 	return width * (1 - k * fmin(1, turb * f->turb_depth));
 }
 
