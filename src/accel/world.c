@@ -462,17 +462,14 @@ static bool other_any(void *ctx, uint32_t id, struct bvh_ray *r)
 	return shape_intersect_local(s, &gr, &h);
 }
 
-/* The hit the BVH found on sphere item id by itself, remade by the shape
- * for the whole of the ray's range: the same root, as both take the
- * nearer one in range and the BVH's range only shrank to it. */
+/* The hit the BVH found on sphere item id by itself at t, made as the
+ * shape would for the whole of the ray's range: the same root, as both
+ * take the nearer one in range and the BVH's range only shrank to it. */
 static void sphere_hit(const struct world *w, const struct ray *ray,
-		       uint32_t id, struct trace_ctx *c)
+		       uint32_t id, cs_real t, struct trace_ctx *c)
 {
 	const struct shape *s = w->bounded[id & BVH_ID_MASK];
-	struct geom_ray gr = { ray->org, ray->dir, ray->tmin, ray->tmax };
-	bool hit = shape_intersect_local(s, &gr, &c->gh);
-	assert(hit);
-	(void)hit;
+	shape_world_sphere_hit(s, ray->org, ray->dir, t, &c->gh);
 	c->shape = s;
 	c->id = id;
 }
@@ -538,7 +535,7 @@ bool world_intersect_nochart(const struct world *w, const struct ray *ray,
 	bool found = bvh_intersect(w->bvh, &br, &bh, other_closest, &c);
 	bool on_triangle = found && !(bh.id & BVH_ITEM_OTHER);
 	if (found && !on_triangle && bh.id != c.id)
-		sphere_hit(w, ray, bh.id, &c);
+		sphere_hit(w, ray, bh.id, bh.t, &c);
 	cs_real extent = on_triangle ? triangle_hit(w, &bh, &c.gh) : 0;
 	struct geom_ray gr = { ray->org, ray->dir, ray->tmin,
 			       found ? bh.t : ray->tmax };

@@ -190,6 +190,11 @@ bool shape_init_primitive(struct shape *s, const struct sc_object *obj,
  * (accel/bvh.h), as sphere.c does. */
 bool shape_world_sphere(const struct shape *s, struct vec3 *centre,
 			cs_real *radius);
+/* The unfinished hit shape_intersect_local gives for such a sphere at
+ * root t of the ray (org, dir), made from the root the BVH found for it
+ * (the same operations, so the same bits) instead of solving again. */
+void shape_world_sphere_hit(const struct shape *s, struct vec3 org,
+			    struct vec3 dir, cs_real t, struct geom_hit *h);
 /* Whether a box is small for its distance from the origin (its centre
  * more than 8 half sizes away): world-space float corners would quantise
  * what it holds, so the world keeps such a surface of faces apart. */

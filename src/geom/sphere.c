@@ -205,6 +205,16 @@ bool shape_world_sphere(const struct shape *s, struct vec3 *centre,
 	return true;
 }
 
+void shape_world_sphere_hit(const struct shape *s, struct vec3 org,
+			    struct vec3 dir, cs_real t, struct geom_hit *h)
+{
+	h->ns = v3(0, 0, 0);
+	h->uv = (struct vec2){ 0, 0 };
+	h->t = t;
+	h->face = 0;
+	h->local = v3_madd(v3_sub(org, data(s)->centre), dir, t);
+}
+
 const struct sc_kind sphere_kind = {
 	.name = "sphere",
 	.kind = OBJ_SPHERE,

@@ -22,6 +22,7 @@
 #include "accel/world.h"
 #include "base/alloc.h"
 #include "base/xform.h"
+#include "geom/geom.h"
 #include "scene/scene.h"
 
 #define TEST_SEED 0x2545f4914f6cdd1dull
@@ -690,6 +691,57 @@ static void t_far_triangle_hits_as_at_origin(void **state)
 	}
 }
 
+/* Spheres the world BVH intersects itself give the hits the shape gives
+ * (geom's shape_intersect, the closest over all of them by brute force),
+ * to the bit: t, point, normals and object, for rays from outside and
+ * from inside the spheres. */
+static void t_bvh_spheres_hit_as_shapes(void **state)
+{
+	(void)state;
+	enum { NSPHERES = 300, NRAYS = 20000 };
+	struct scene_builder b;
+	scene_begin(&b);
+	struct sc_object *kids[NSPHERES];
+	struct shape *shapes = ARENA_ARRAY(&b.s.arena, struct shape, NSPHERES);
+	for (int i = 0; i < NSPHERES; i++)
+		kids[i] = add_sphere(&b, false, v3(rnd_in(-3, 3), rnd_in(-3, 3),
+						   rnd_in(-3, 3)),
+				     rnd_in(0.05, 0.5));
+	make_union(&b, kids, NSPHERES);
+	for (int i = 0; i < NSPHERES; i++)
+		assert_true(shape_init_primitive(&shapes[i], kids[i], &b.s.arena));
+	struct world *w = world_build(&b.s, NULL);
+	int hits = 0;
+	for (int k = 0; k < NRAYS; k++) {
+		struct ray r = { v3(rnd_in(-4, 4), rnd_in(-4, 4), rnd_in(-4, 4)),
+				 v3_scale(rnd_unit(), rnd_in(0.5, 2)), 0, INFINITY,
+				 0 };
+		struct geom_ray gr = { r.org, r.dir, r.tmin, r.tmax };
+		struct geom_hit best, g;
+		int at = -1;
+		for (int i = 0; i < NSPHERES; i++)
+			if (shape_intersect(&shapes[i], &gr, &g)) {
+				best = g;
+				gr.tmax = g.t;
+				at = i;
+			}
+		struct hit h;
+		bool found = world_intersect(w, &r, &h);
+		assert_int_equal(found, at >= 0);
+		if (!found)
+			continue;
+		hits++;
+		assert_true(h.obj == kids[at]);
+		assert_memory_equal(&h.t, &best.t, sizeof h.t);
+		assert_memory_equal(&h.p, &best.p, sizeof h.p);
+		assert_memory_equal(&h.ng, &best.n, sizeof h.ng);
+		assert_memory_equal(&h.ns, &best.ns, sizeof h.ns);
+	}
+	assert_true(hits > NRAYS / 4);
+	world_free(w);
+	arena_fini(&b.s.arena);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -702,6 +754,7 @@ int main(void)
 		cmocka_unit_test(t_watertight_icosphere),
 		cmocka_unit_test(t_far_mesh_hits_as_at_origin),
 		cmocka_unit_test(t_far_triangle_hits_as_at_origin),
+		cmocka_unit_test(t_bvh_spheres_hit_as_shapes),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
