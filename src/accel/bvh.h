@@ -100,8 +100,9 @@ struct bvh_ray {
 	/* boxes: per axis the reciprocal (for the far planes scaled up, see
 	 * bvh_trace.c), the byte offsets in a node of the near and the far
 	 * plane's row, and the float origin rounded so that the distance to
-	 * each is never overestimated (near) or underestimated (far) */
-	float rcp[3], rcp_far[3], near_org[3], far_org[3], ftmin, ftmax;
+	 * each is never overestimated (near) or underestimated (far); a
+	 * fourth lane each, unused, for bvh_ray_init's SIMD stores */
+	float rcp[4], rcp_far[4], near_org[4], far_org[4], ftmin, ftmax;
 	uint32_t near_off[3], far_off[3];
 	/* triangles: Woop's axis permutation, shear and permuted origin */
 	int kx, ky, kz;

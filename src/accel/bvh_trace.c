@@ -133,6 +133,94 @@ init_axis(struct bvh_ray *r, int a, cs_real o, cs_real d, cs_real *inv)
 	r->far_off[a] = row_offset(a, !neg);
 }
 
+#if defined(__SSE2__)
+/* nudge on four lanes, moving those whose mask is set. */
+static inline __m128 nudge4(__m128 f, __m128 move, int step)
+{
+	__m128i u = _mm_castps_si128(f);
+	__m128i sign = _mm_srai_epi32(u, 31);
+	__m128i away = _mm_sub_epi32(_mm_xor_si128(_mm_set1_epi32(step), sign),
+				     sign);
+	return _mm_castsi128_ps(_mm_add_epi32(u, _mm_and_si128(away,
+						_mm_castps_si128(move))));
+}
+
+/* Doubles xy and z (its low lane) as four floats x, y, z, 0. */
+static inline __m128 floats4(__m128d xy, __m128d z)
+{
+	return _mm_movelh_ps(_mm_cvtpd_ps(xy), _mm_cvtpd_ps(z));
+}
+
+/* The 64-bit masks of lanes x, y and z as four 32-bit ones. */
+static inline __m128 masks4(__m128d xy, __m128d z)
+{
+	return _mm_shuffle_ps(_mm_castpd_ps(xy), _mm_castpd_ps(z),
+			      _MM_SHUFFLE(2, 0, 2, 0));
+}
+
+/* init_axis for the three axes at once, the same operations lane by lane
+ * (so the same bits); inv gets the reciprocals. */
+static inline void init_axes(struct bvh_ray *r, struct vec3 o, struct vec3 d,
+			     double inv[4])
+{
+	const __m128d sign = _mm_set1_pd(-0.0), tiny = _mm_set1_pd(1e-30);
+	const __m128d one = _mm_set1_pd(1);
+	/* from the scalars (a wide load of what was stored narrow would
+	 * wait for the stores) */
+	__m128d dv[2] = { _mm_set_pd(d.y, d.x), _mm_set_sd(d.z) };
+	__m128d ov[2] = { _mm_set_pd(o.y, o.x), _mm_set_sd(o.z) };
+	__m128d iv[2], far[2], ob[2][2], fb[2];
+	for (int i = 0; i < 2; i++) {
+		__m128d small = _mm_cmplt_pd(_mm_andnot_pd(sign, dv[i]), tiny);
+		__m128d clamped = _mm_or_pd(_mm_and_pd(sign, dv[i]), tiny);
+		__m128d da = _mm_or_pd(_mm_and_pd(small, clamped),
+				       _mm_andnot_pd(small, dv[i]));
+		iv[i] = _mm_div_pd(one, da);
+		far[i] = _mm_mul_pd(iv[i], _mm_set1_pd((cs_real)ROBUST_SCALE));
+	}
+	_mm_storeu_pd(inv, iv[0]);
+	_mm_storeu_pd(inv + 2, iv[1]);
+	_mm_storeu_ps(r->rcp, floats4(iv[0], iv[1]));
+	/* away: one float further from zero where rounding came nearer */
+	__m128 ff = floats4(far[0], far[1]);
+	for (int i = 0; i < 2; i++)
+		fb[i] = _mm_cmplt_pd(_mm_andnot_pd(sign, _mm_cvtps_pd(
+			i ? _mm_movehl_ps(ff, ff) : ff)), _mm_andnot_pd(sign, far[i]));
+	_mm_storeu_ps(r->rcp_far, _mm_castsi128_ps(_mm_sub_epi32(
+		_mm_castps_si128(ff), _mm_castps_si128(masks4(fb[0], fb[1])))));
+	/* the origin rounded down (lo) and up (hi) */
+	__m128 f = floats4(ov[0], ov[1]);
+	for (int i = 0; i < 2; i++) {
+		__m128d back = _mm_cvtps_pd(i ? _mm_movehl_ps(f, f) : f);
+		ob[0][i] = _mm_cmpgt_pd(back, ov[i]);
+		ob[1][i] = _mm_cmplt_pd(back, ov[i]);
+	}
+	__m128 lo = nudge4(f, masks4(ob[0][0], ob[0][1]), -1);
+	__m128 hi = nudge4(f, masks4(ob[1][0], ob[1][1]), 1);
+	/* the sign of d is da's: the high halves' sign bits */
+	__m128 neg = _mm_castsi128_ps(_mm_srai_epi32(_mm_castps_si128(
+		_mm_shuffle_ps(_mm_castpd_ps(dv[0]), _mm_castpd_ps(dv[1]),
+			       _MM_SHUFFLE(3, 1, 3, 1))), 31));
+	_mm_storeu_ps(r->near_org, _mm_or_ps(_mm_and_ps(neg, lo),
+					     _mm_andnot_ps(neg, hi)));
+	_mm_storeu_ps(r->far_org, _mm_or_ps(_mm_and_ps(neg, hi),
+					    _mm_andnot_ps(neg, lo)));
+	int negs = _mm_movemask_ps(neg);
+	for (int a = 0; a < 3; a++) {
+		r->near_off[a] = row_offset(a, negs >> a & 1);
+		r->far_off[a] = row_offset(a, !(negs >> a & 1));
+	}
+}
+#else
+static inline void init_axes(struct bvh_ray *r, struct vec3 o, struct vec3 d,
+			     double inv[4])
+{
+	init_axis(r, 0, o.x, d.x, &inv[0]);
+	init_axis(r, 1, o.y, d.y, &inv[1]);
+	init_axis(r, 2, o.z, d.z, &inv[2]);
+}
+#endif
+
 /* A ray the float box tests cannot take (a coordinate beyond float's
  * range, a NaN, a direction whose reciprocal would round to 0) gives NaN
  * slab distances, which min/max turn into hits of every slot, the empty
@@ -157,10 +245,8 @@ void bvh_ray_init(struct bvh_ray *r, struct vec3 org, struct vec3 dir,
 	r->tmin = tmin;
 	r->ftmin = down(tmin);
 	bvh_ray_set_tmax(r, tmax);
-	cs_real inv[3];
-	init_axis(r, 0, org.x, dir.x, &inv[0]);
-	init_axis(r, 1, org.y, dir.y, &inv[1]);
-	init_axis(r, 2, org.z, dir.z, &inv[2]);
+	cs_real inv[4];
+	init_axes(r, org, dir, inv);
 	const cs_real d[3] = { dir.x, dir.y, dir.z }, o[3] = { org.x, org.y, org.z };
 	cs_real ax = fabs(d[0]), ay = fabs(d[1]), az = fabs(d[2]);
 	/* the axis of the largest component, in arithmetic (no branch) */
