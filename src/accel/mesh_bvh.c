@@ -145,6 +145,7 @@ static const struct shape_ops surface_shape = {
 	.bounds = mesh_bounds,
 	.face_hit = mesh_face_hit,
 	.face_texture = mesh_face_texture,
+	.uv = mesh_uv,
 };
 
 static const struct shape_ops solid_shape = {
@@ -153,6 +154,7 @@ static const struct shape_ops solid_shape = {
 	.bounds = mesh_bounds,
 	.face_hit = mesh_face_hit,
 	.face_texture = mesh_face_texture,
+	.uv = mesh_uv,
 };
 
 bool mesh_bvh_init(struct shape *s, const struct sc_object *o,

@@ -32,6 +32,8 @@ static const struct sc_kind_word mesh2_words[] = {
 	{ "texture_list", SC_WORD_BLOCK, "Mesh2" },
 	{ "face_indices", SC_WORD_BLOCK, "Mesh2" },
 	{ "normal_indices", SC_WORD_BLOCK, "Mesh2" },
+	{ "uv_vectors", SC_WORD_BLOCK, "Mesh2" },
+	{ "uv_indices", SC_WORD_BLOCK, "Mesh2" },
 	{ "inside_vector", SC_WORD_VECTOR, "Mesh2" },
 };
 
@@ -64,12 +66,21 @@ static void mesh_dump(struct sc_writer *w, const struct sc_object *o)
 		w->vec3(w, m->normals[i]);
 		w->end_line(w);
 	}
+	for (size_t i = 0; i < m->nuvs; i++) {
+		w->text(w, "uv ");
+		w->vec2(w, m->uvs[i]);
+		w->end_line(w);
+	}
 	for (size_t i = 0; i < m->nfaces; i++) {
 		sc_write(w, "f %u %u %u", m->faces[i][0], m->faces[i][1],
 			 m->faces[i][2]);
 		if (m->face_normals)
 			sc_write(w, " normals %u %u %u", m->face_normals[i][0],
 				 m->face_normals[i][1], m->face_normals[i][2]);
+		if (m->face_uvs)
+			sc_write(w, " uvs %" PRIu32 " %" PRIu32 " %" PRIu32,
+				 m->face_uvs[i][0], m->face_uvs[i][1],
+				 m->face_uvs[i][2]);
 		if (m->face_texture)
 			sc_write(w, " texture %d", (int)m->face_texture[i]);
 		w->end_line(w);
@@ -94,6 +105,49 @@ static void write_vectors(struct sc_writer *w, const char *word,
 	for (size_t i = 0; i < n; i++) {
 		w->vec3(w, v[i]);
 		w->text(w, i + 1 < n ? "," : "");
+		w->end_line(w);
+	}
+	w->nest(w, -1);
+	w->text(w, "}");
+	w->end_line(w);
+}
+
+/* uv_vectors, with an entry <0, 0> after the given ones for the faces
+ * without (write_uv_indices). */
+static void write_uv_vectors(struct sc_writer *w, const struct sc_mesh *m)
+{
+	sc_write(w, "uv_vectors {");
+	w->end_line(w);
+	w->nest(w, 1);
+	sc_write(w, "%zu,", m->nuvs + 1);
+	w->end_line(w);
+	for (size_t i = 0; i < m->nuvs; i++) {
+		w->vec2(w, m->uvs[i]);
+		w->text(w, ",");
+		w->end_line(w);
+	}
+	w->vec2(w, (struct vec2){ 0, 0 });
+	w->end_line(w);
+	w->nest(w, -1);
+	w->text(w, "}");
+	w->end_line(w);
+}
+
+/* uv_indices, one entry a face (which POV-Ray reads after face_indices). */
+static void write_uv_indices(struct sc_writer *w, const struct sc_mesh *m)
+{
+	sc_write(w, "uv_indices {");
+	w->end_line(w);
+	w->nest(w, 1);
+	sc_write(w, "%zu,", m->nfaces);
+	w->end_line(w);
+	for (size_t i = 0; i < m->nfaces; i++) {
+		uint32_t k[3];
+		for (int c = 0; c < 3; c++)
+			k[c] = m->face_uvs[i][c] < m->nuvs ? m->face_uvs[i][c]
+							   : (uint32_t)m->nuvs;
+		sc_write(w, "<%" PRIu32 ", %" PRIu32 ", %" PRIu32 ">%s", k[0],
+			 k[1], k[2], i + 1 < m->nfaces ? "," : "");
 		w->end_line(w);
 	}
 	w->nest(w, -1);
@@ -135,6 +189,8 @@ static void mesh_export(struct sc_writer *w, const struct sc_object *o)
 	write_vectors(w, "vertex_vectors", m->vertices, m->nvertices);
 	if (smooth)
 		write_vectors(w, "normal_vectors", m->normals, m->nnormals);
+	if (m->face_uvs)
+		write_uv_vectors(w, m);
 	if (m->ntextures > 0) {
 		w->text(w, "texture_list {");
 		w->end_line(w);
@@ -149,6 +205,8 @@ static void mesh_export(struct sc_writer *w, const struct sc_object *o)
 	}
 	write_indices(w, "face_indices", (const uint32_t(*)[3])m->faces,
 		      m->nfaces, m->ntextures > 0 ? m->face_texture : NULL);
+	if (m->face_uvs)
+		write_uv_indices(w, m);
 	if (smooth)
 		write_indices(w, "normal_indices",
 			      (const uint32_t(*)[3])(m->face_normals ?
@@ -296,6 +354,7 @@ const struct shape_ops mesh_faces_shape = {
 	.face = mesh_face,
 	.face_hit = mesh_face_hit,
 	.face_texture = mesh_face_texture,
+	.uv = mesh_uv,
 };
 
 /* mesh and mesh2 are one kind of object spelt two ways: the rows differ

@@ -49,5 +49,7 @@ void mesh_face_hit(const struct shape *s, size_t f, const struct vec3 v[3],
 const struct sc_texture *mesh_face_texture(const struct shape *s, size_t f);
 /* The box of the world-space corners. */
 struct aabb mesh_bounds(const struct shape *s);
+/* uv_mapping's coordinates of a finished hit (mesh_uv.c). */
+struct vec2 mesh_uv(const struct shape *s, const struct geom_hit *h);
 
 #endif

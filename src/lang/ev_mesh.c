@@ -56,8 +56,8 @@ static struct ev_streamed *streamed(struct ev *E)
 struct mesh_build {
 	struct ev *E;
 	struct sc_mesh *m;
-	size_t vcap, ncap, fcap, tcap;
-	bool any_smooth, any_texture;
+	size_t vcap, ncap, fcap, tcap, uvcap;
+	bool any_smooth, any_texture, any_uv;
 	struct table vertex_index;	/* a corner's index in m->vertices */
 	struct mesh_build *next_open;	/* open_meshes */
 };
@@ -148,9 +148,10 @@ static void *face_array(struct mesh_build *b, void *arr, size_t elem,
 	return v;
 }
 
-/* Appends a face; normal indices and texture may be absent (NULL, -1). */
+/* Appends a face; normal and uv indices and texture may be absent
+ * (NULL, NULL, -1). */
 static void add_face(struct mesh_build *b, const uint32_t v[3],
-		     const uint32_t *n, int32_t tex)
+		     const uint32_t *n, const uint32_t *uv, int32_t tex)
 {
 	struct sc_mesh *m = b->m;
 	size_t cap = b->fcap, i = m->nfaces++;
@@ -162,7 +163,14 @@ static void add_face(struct mesh_build *b, const uint32_t v[3],
 				     cap, n != NULL, i);
 	m->face_texture = face_array(b, m->face_texture, sizeof *m->face_texture,
 				     cap, tex >= 0, i);
+	m->face_uvs = face_array(b, m->face_uvs, sizeof *m->face_uvs, cap,
+				 uv != NULL, i);
 	memcpy(m->faces[i], v, sizeof m->faces[i]);
+	if (uv)
+		memcpy(m->face_uvs[i], uv, sizeof m->face_uvs[i]);
+	else if (m->face_uvs)
+		m->face_uvs[i][0] = m->face_uvs[i][1] = m->face_uvs[i][2] =
+			UINT32_MAX;
 	if (n)
 		memcpy(m->face_normals[i], n, sizeof m->face_normals[i]);
 	else if (m->face_normals)
@@ -172,6 +180,7 @@ static void add_face(struct mesh_build *b, const uint32_t v[3],
 		m->face_texture[i] = tex;
 	b->any_smooth |= n != NULL;
 	b->any_texture |= tex >= 0;
+	b->any_uv |= uv != NULL;
 }
 
 static size_t heap_bytes(const struct mesh_build *b)
@@ -179,7 +188,8 @@ static size_t heap_bytes(const struct mesh_build *b)
 	const struct sc_mesh *m = b->m;
 	size_t face = sizeof *m->faces +
 		      (m->face_normals ? sizeof *m->face_normals : 0) +
-		      (m->face_texture ? sizeof *m->face_texture : 0);
+		      (m->face_texture ? sizeof *m->face_texture : 0) +
+		      (m->face_uvs ? sizeof *m->face_uvs : 0);
 	return b->vcap * sizeof *m->vertices +
 	       b->vertex_index.cap * sizeof *b->vertex_index.slots +
 	       b->fcap * face;
@@ -196,10 +206,12 @@ static void heap_free(struct mesh_build *b)
 	cs_free(m->faces);
 	cs_free(m->face_normals);
 	cs_free(m->face_texture);
+	cs_free(m->face_uvs);
 	m->vertices = NULL;
 	m->faces = NULL;
 	m->face_normals = NULL;
 	m->face_texture = NULL;
+	m->face_uvs = NULL;
 	b->vcap = b->fcap = 0;
 }
 
@@ -221,6 +233,8 @@ static void heap_done(struct mesh_build *b)
 				     sizeof *m->face_normals);
 	kept.face_texture = to_arena(b, m->face_texture, m->nfaces,
 				     sizeof *m->face_texture);
+	kept.face_uvs = to_arena(b, m->face_uvs, m->nfaces,
+				 sizeof *m->face_uvs);
 	heap_free(b);
 	*m = kept;
 }
@@ -257,6 +271,27 @@ static void finish_mesh(struct mesh_build *b)
 	}
 	if (!b->any_texture)
 		m->face_texture = NULL;
+	if (!b->any_uv)
+		m->face_uvs = NULL;
+}
+
+/* uv_vectors <u, v>, <u, v>, <u, v> inside a mesh triangle, after its
+ * corners (Parse_Three_UVCoords): false if there are none. */
+static bool triangle_uvs(struct mesh_build *b, struct cursor *c,
+			 uint32_t uv[3])
+{
+	const struct item *it = cur_peek(c);
+	if (!it || it->kind != IT_KEYWORD || it->kw != KW_UV_VECTORS)
+		return false;
+	c->i++;
+	struct sc_mesh *m = b->m;
+	for (int k = 0; k < 3; k++) {
+		struct vec2 u = cur_uv(c, "uv vector expected");
+		ARENA_PUSH(b->E, m->uvs, m->nuvs, b->uvcap);
+		m->uvs[m->nuvs - 1] = u;
+		uv[k] = (uint32_t)(m->nuvs - 1);
+	}
+	return true;
 }
 
 /* texture { T } inside a mesh triangle. */
@@ -265,8 +300,6 @@ static int32_t triangle_texture(struct mesh_build *b, struct cursor *c)
 	if (cur_done(c))
 		return -1;
 	const struct item *it = cur_next(c);
-	if (it->kind == IT_KEYWORD && it->kw == KW_UV_VECTORS)
-		ev_unsupported(b->E, it->span, it->frame, "'uv_vectors'");
 	if (it->kind == IT_BLOCK && it->kw == KW_TEXTURE_LIST)
 		ev_unsupported(b->E, it->span, it->frame,
 			       "texture_list (three textures) in a mesh triangle");
@@ -296,7 +329,10 @@ static void mesh_triangle(struct mesh_build *b, const struct item *blk)
 				      "%s: the normal is zero", c.what);
 		n[i] = add_normal(b, v3_normalize(nv));
 	}
-	add_face(b, v, smooth ? n : NULL, triangle_texture(b, &c));
+	uint32_t uv[3];
+	bool has_uv = triangle_uvs(b, &c, uv);
+	add_face(b, v, smooth ? n : NULL, has_uv ? uv : NULL,
+		 triangle_texture(b, &c));
 }
 
 static void inside_vector(struct cursor *c, struct sc_mesh *m)
@@ -407,8 +443,8 @@ static void ev_mesh_params(struct cursor *c, struct ev_object *o)
 
 /* ----------------------------------------------------------------- mesh2 */
 
-/* A mesh2 section (vertex_vectors, normal_vectors, face_indices,
- * normal_indices) is read one item at a time, so that its entries can be
+/* A mesh2 section (vertex_vectors, normal_vectors, uv_vectors,
+ * face_indices, normal_indices, uv_indices) is read one item at a time, so that its entries can be
  * used up as its body emits them (a stream on the section's list) and a
  * mesh2 of 10^7 faces is never a list of items.  The stream takes only
  * items that read without an error; from the first other one on it keeps
@@ -447,12 +483,20 @@ static void *arena_grow(struct arena *a, void *arr, size_t n, size_t cap,
 	return v;
 }
 
+/* Sections of vectors (uv vectors are kept with z = 0), the others of
+ * index triples. */
+static bool is_vector_section(enum kw k)
+{
+	return k == KW_VERTEX_VECTORS || k == KW_NORMAL_VECTORS ||
+	       k == KW_UV_VECTORS;
+}
+
 static void section_grow(struct mesh2_section *st)
 {
 	if (st->i < st->cap)
 		return;
 	size_t c = st->cap ? st->cap * 2 : 16;
-	if (st->blk->kw == KW_VERTEX_VECTORS || st->blk->kw == KW_NORMAL_VECTORS)
+	if (is_vector_section(st->blk->kw))
 		st->vec = arena_grow(st->arena, st->vec, st->i, c, sizeof *st->vec);
 	else
 		st->idx = arena_grow(st->arena, st->idx, st->i, c, sizeof *st->idx);
@@ -521,7 +565,10 @@ static void section_item(struct mesh2_section *st, struct cursor *c)
 		ev_error_item(c->E, cur_peek(c), "%s: more than the %zu entries "
 			      "announced", c->what, st->n);
 	section_grow(st);
-	if (k == KW_VERTEX_VECTORS || k == KW_NORMAL_VECTORS) {
+	if (k == KW_UV_VECTORS) {
+		struct vec2 uv = cur_uv(c, "uv vector expected");
+		st->vec[st->i] = v3(uv.x, uv.y, 0);
+	} else if (k == KW_VERTEX_VECTORS || k == KW_NORMAL_VECTORS) {
 		struct vec3 v = cur_vector(c, "vector expected");
 		if (k == KW_NORMAL_VECTORS)
 			v = v3_length(v) > 0 ? v3_normalize(v) : v3(1, 0, 0);
@@ -559,6 +606,8 @@ static bool reads_cleanly(const struct mesh2_section *st, const struct item *it)
 		       v->u.f < (double)st->ntextures;
 	if (st->i == st->n)
 		return false;
+	if (k == KW_UV_VECTORS)
+		return fl || v->n == 2;
 	if (k == KW_VERTEX_VECTORS || k == KW_NORMAL_VECTORS)
 		return true;
 	for (int i = 0; i < 3; i++)
@@ -583,8 +632,8 @@ static bool section_take(struct ev *E, struct ev_stream *s,
 
 static bool is_section(enum kw k)
 {
-	return k == KW_VERTEX_VECTORS || k == KW_NORMAL_VECTORS ||
-	       k == KW_FACE_INDICES || k == KW_NORMAL_INDICES;
+	return is_vector_section(k) || k == KW_FACE_INDICES ||
+	       k == KW_NORMAL_INDICES || k == KW_UV_INDICES;
 }
 
 /* A mesh2 body runs between enter and leave. */
@@ -658,14 +707,15 @@ struct ev_stream *ev_stream_new(struct ev *E, const struct item *blk,
 }
 
 struct mesh2_parts {
-	struct vec3 *vertices, *normals;
-	size_t nvertices, nnormals;
+	struct vec3 *vertices, *normals, *uvs;
+	size_t nvertices, nnormals, nuvs;
 	struct sc_texture **textures;
 	size_t ntextures;
 	uint32_t (*faces)[3], (*normal_faces)[3];
 	int32_t *face_texture;
-	size_t nfaces, nnormal_faces;
-	const struct item *faces_blk, *normals_blk;
+	uint32_t (*uv_faces)[3];
+	size_t nfaces, nnormal_faces, nuv_faces;
+	const struct item *faces_blk, *normals_blk, *uvs_blk;
 };
 
 /* The rest of a section read (all of it, if it did not stream), with
@@ -749,6 +799,15 @@ static void normal_index_section(struct ev *E, const struct item *blk,
 	p->normals_blk = blk;
 }
 
+static void uv_index_section(struct ev *E, const struct item *blk,
+			     struct mesh2_parts *p)
+{
+	struct mesh2_section *st = section_finish(E, blk, 0);
+	p->uv_faces = section_copy(E, st->idx, st->n, sizeof *st->idx);
+	p->nuv_faces = st->n;
+	p->uvs_blk = blk;
+}
+
 /* One section of a mesh2, consumed from c; false when the next item is
  * not one (the object's modifiers begin). */
 static bool mesh2_section(struct cursor *c, struct mesh2_parts *p,
@@ -780,7 +839,11 @@ static bool mesh2_section(struct cursor *c, struct mesh2_parts *p,
 		normal_index_section(E, it, p);
 		break;
 	case KW_UV_VECTORS:
-		ev_unsupported(E, it->span, it->frame, "'uv_vectors'");
+		p->uvs = vector_section(E, it, &p->nuvs);
+		break;
+	case KW_UV_INDICES:
+		uv_index_section(E, it, p);
+		break;
 	default:
 		return false;
 	}
@@ -834,6 +897,34 @@ static void mesh2_normals(struct ev *E, struct cursor *c, struct mesh2_parts *p,
 	fill_flat_normals(&b);
 }
 
+/* mesh2 uv coordinates: uv_indices, one entry a face, or the face
+ * indices themselves when there are as many uv vectors as vertices, or
+ * <0, 0> everywhere when there are none or one (POV-Ray's rules). */
+static void mesh2_uvs(struct ev *E, struct cursor *c, struct mesh2_parts *p,
+		      struct sc_mesh *m)
+{
+	if (p->uv_faces) {
+		if (p->nuv_faces != p->nfaces)
+			ev_error_item(E, p->uvs_blk, "uv_indices: one entry a "
+				      "face expected (%zu faces, %zu entries)",
+				      p->nfaces, p->nuv_faces);
+		check_indices(E, p->uvs_blk, p->uv_faces, p->nuv_faces,
+			      p->nuvs, "uv vectors");
+	} else if (p->nuvs == p->nvertices) {
+		p->uv_faces = p->faces;
+	} else if (p->nuvs > 1) {
+		cur_missing(c, "uv_indices expected (there are not as many "
+			    "uv vectors as vertices)");
+	}
+	if (!p->uv_faces)
+		return;
+	m->uvs = ARENA_ARRAY(E->perm, struct vec2, p->nuvs);
+	for (size_t i = 0; i < p->nuvs; i++)
+		m->uvs[i] = (struct vec2){ p->uvs[i].x, p->uvs[i].y };
+	m->nuvs = p->nuvs;
+	m->face_uvs = p->uv_faces;
+}
+
 static void ev_mesh2_params(struct cursor *c, struct ev_object *o)
 {
 	struct mesh2_parts p;
@@ -860,6 +951,7 @@ static void ev_mesh2_params(struct cursor *c, struct ev_object *o)
 	if (!textured)
 		m->face_texture = NULL;
 	mesh2_normals(c->E, c, &p, m);
+	mesh2_uvs(c->E, c, &p, m);
 }
 
 void ev_stream_kind_params(struct cursor *c, struct ev_object *o, enum kw k)

@@ -333,6 +333,12 @@ struct sc_mesh {
 	struct sc_texture **textures;
 	size_t ntextures;
 	int32_t *face_texture;		/* -1: the object's texture; NULL: all -1 */
+	/* uv_mapping's coordinates at the corners (uv_vectors): indices
+	 * into uvs per face, UINT32_MAX (or face_uvs NULL) for <0, 0>, as
+	 * POV-Ray gives a face without them (geom/mesh_uv.c) */
+	struct vec2 *uvs;
+	size_t nuvs;
+	uint32_t (*face_uvs)[3];
 	bool has_inside_vector;		/* inside_vector given: mesh is a solid */
 	struct vec3 inside_vector;
 };
