@@ -954,11 +954,40 @@ static void ev_mesh2_params(struct cursor *c, struct ev_object *o)
 	mesh2_uvs(c->E, c, &p, m);
 }
 
+/* mesh { MESH_IDENT modifiers } and mesh2 { ... } (POV-Ray's
+ * Parse_Object_Id): a copy of the declared mesh, whose modifiers follow;
+ * false when the block does not start with an object identifier.  A mesh
+ * block's stream, which built nothing, is given up. */
+static bool mesh_from_identifier(struct cursor *c, struct ev_object *o,
+				 enum kw k)
+{
+	const struct item *it = cur_peek(c);
+	if (!it || it->kind != IT_VALUE || it->val.type != VT_OBJECT)
+		return false;
+	const struct ev_object *src = it->val.u.p;
+	if (src->o.kind != OBJ_MESH)
+		ev_error_item(c->E, it, "%s: a mesh identifier or the mesh's "
+			      "entries expected, found %s", c->what,
+			      ev_describe(c->E, it));
+	c->i++;
+	struct mesh_stream *ms = (struct mesh_stream *)c->l->stream;
+	if (k == KW_MESH && ms && !ms->finished) {
+		close_mesh(&ms->b);
+		ms->finished = true;
+	}
+	struct cs_span span = o->o.span;
+	*o = *src;
+	o->o.span = span;
+	return true;
+}
+
 void ev_stream_kind_params(struct cursor *c, struct ev_object *o, enum kw k)
 {
 	assert(k == KW_MESH || k == KW_MESH2 || k == KW_BLOB);
 	if (k == KW_BLOB)
 		ev_blob_params(c, o);
+	else if (mesh_from_identifier(c, o, k))
+		return;
 	else if (k == KW_MESH)
 		ev_mesh_params(c, o);
 	else
