@@ -39,7 +39,10 @@ bool sc_tracer_hit(const struct sc_tracer *t, struct vec3 org,
 	if (!(v3_dot(dir, dir) > 0) || !world_intersect_nochart(t->world, &r, &h))
 		return false;
 	*p = h.p;
-	*n = v3_dot(h.ng, dir) > 0 ? v3_scale(h.ng, -1) : h.ng;
+	/* the surface's own normal, as POV-Ray's trace gives it: outward
+	 * also where the ray starts inside (a lens the mesh_camera macros
+	 * trace from its centre) */
+	*n = v3_dot(h.ns, h.ns) > 0 ? h.ns : h.ng;
 	return true;
 }
 

@@ -428,11 +428,46 @@ static void write_background(struct pov *p)
 static void write_normal(struct pov *p, const struct sc_normal *n,
 			 const struct xform *tex_xf);
 
+static void write_object(struct pov *p, const struct sc_object *o,
+			 bool may_target, const struct vec3 *shift);
+
+/* mesh_camera's meshes as #declares before the camera: POV-Ray 3.7
+ * reads a mesh_camera's mesh2 { } as a mesh { }, so they are written
+ * mesh { NAME } there.  Their textures do not matter (the in_clip
+ * rule). */
+static void declare_camera_meshes(struct pov *p, const struct sc_mesh_camera *mc)
+{
+	bool was = p->in_clip;
+	p->in_clip = true;
+	for (size_t i = 0; i < mc->nmeshes; i++) {
+		line(p, "#declare Cscene_camera_mesh_%zu =", i);
+		write_object(p, mc->meshes[i], false, NULL);
+	}
+	p->in_clip = was;
+}
+
+static void write_mesh_camera(struct pov *p, const struct sc_mesh_camera *mc)
+{
+	open_block(p, "mesh_camera");
+	line(p, "%d %d %.17g", mc->rays_per_pixel, mc->distribution,
+	     mc->max_distance);
+	for (size_t i = 0; i < mc->nmeshes; i++)
+		line(p, "mesh { Cscene_camera_mesh_%zu }", i);
+	if (mc->smooth)
+		line(p, "smooth");
+	close_block(p);
+}
+
 static void write_camera(struct pov *p)
 {
 	const struct sc_camera *c = &p->scene->camera;
+	if (c->kind == CAM_MESH)
+		declare_camera_meshes(p, c->mesh);
 	open_block(p, "camera");
-	line(p, "%s", sc_camera_keyword(c->kind));
+	if (c->kind == CAM_MESH)
+		write_mesh_camera(p, c->mesh);
+	else
+		line(p, "%s", sc_camera_keyword(c->kind));
 	line_vec(p, "location", c->location);
 	line_vec(p, "direction", c->direction);
 	line_vec(p, "right", c->right);
@@ -446,7 +481,8 @@ static void write_camera(struct pov *p)
 		put(p, ", ");
 		put_num(p, c->v_angle);
 		put(p, "\n");
-	} else if (c->kind != CAM_PERSPECTIVE && c->kind != CAM_ORTHOGRAPHIC) {
+	} else if (c->kind != CAM_PERSPECTIVE && c->kind != CAM_ORTHOGRAPHIC &&
+		   c->kind != CAM_MESH) {
 		line_num(p, "angle", c->angle);
 	}
 	if (c->normal) {

@@ -504,6 +504,9 @@ struct sc_object *ev_object_bake_owned(struct ev *E, struct ev_object *o);
 
 /* -------------------------------------------------- camera, lights, global */
 const void *ev_camera(struct ev *E, const struct item *blk);
+/* mesh_camera { } (ev_mesh_camera.c); in the scene arena */
+const struct sc_mesh_camera *ev_mesh_camera(struct ev *E,
+					    const struct item *blk);
 void ev_set_camera(struct ev *E, const void *cam);
 /* A light as the script holds it: its looks_like object stays unbaked
  * until the light joins the scene. */

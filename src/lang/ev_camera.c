@@ -202,6 +202,8 @@ static const struct sch_param camera_rows[] = {
 	  .pov = "Cylindrical projection" },
 	{ KW_SPHERICAL, SCH_CUSTOM, SCH_NO_FIELD, .before = type_not_first,
 	  .pov = "Spherical projection" },
+	{ KW_MESH_CAMERA, SCH_BLOCK, SCH_NO_FIELD, .before = type_not_first,
+	  .pov = "Mesh projection" },
 	{ KW_LOCATION, SCH_VECTOR, CAM(cam.location), .dflt = "<0, 0, 0>",
 	  .pov = "Location and Look_At" },
 	{ KW_LOOK_AT, SCH_VECTOR, CAM(look_at), .after = look_at_given,
@@ -254,8 +256,15 @@ static bool projection_of(enum kw k, enum sc_camera_kind *out)
  * type 1 to 4 after it. */
 static void camera_type(struct cursor *c, struct sc_camera *cam)
 {
-	for (const struct item *it; (it = cur_peek(c)) && it->kind == IT_KEYWORD;) {
-		if (!projection_of(it->kw, &cam->kind))
+	for (const struct item *it; (it = cur_peek(c)) &&
+	     (it->kind == IT_KEYWORD || it->kind == IT_BLOCK);) {
+		if (it->kind == IT_BLOCK && it->kw == KW_MESH_CAMERA) {
+			c->i++;
+			cam->kind = CAM_MESH;
+			cam->mesh = ev_mesh_camera(c->E, it);
+			continue;
+		}
+		if (it->kind == IT_BLOCK || !projection_of(it->kw, &cam->kind))
 			return;
 		c->i++;
 		if (cam->kind == CAM_CYLINDER_1) {

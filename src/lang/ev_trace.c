@@ -1,7 +1,7 @@
 /*
  * ev_trace.c: POV-Ray's trace(Object, A, B [, N]): where the ray from A
  * along B first meets the object, <0, 0, 0> when it misses; N, an
- * identifier, is set to the surface's normal there (facing A), or to
+ * identifier, is set to the surface's normal there (outward, also seen from inside), or to
  * <0, 0, 0> on a miss.  The object is baked as the scene's are and traced
  * through scene/tracer.h; the tracer of the last object traced is kept,
  * since scripts trace one object in loops.

@@ -92,6 +92,10 @@ void camera_init(struct camera *c, const struct sc_camera *sc, int width,
 	c->up_len = v3_length(c->up);
 	c->aspect = aspect_ratio(c->kind, c->right_len, c->up_len);
 	c->normal = sc->normal;
+	c->mesh = c->kind == CAM_MESH ? sc->mesh : NULL;
+	if (c->kind == CAM_MESH && !c->mesh)
+		c->kind = CAM_PERSPECTIVE;	/* hand-built scenes only */
+	c->pixel_rays = c->mesh ? c->mesh->rays_per_pixel : 1;
 	if (is_normalised(c->kind)) {
 		c->right = v3_normalize(c->right);
 		c->up = v3_normalize(c->up);
@@ -103,7 +107,7 @@ void camera_init(struct camera *c, const struct sc_camera *sc, int width,
 bool camera_moves_origin(const struct camera *c)
 {
 	return c->kind == CAM_ORTHOGRAPHIC || c->kind == CAM_CYLINDER_3 ||
-	       c->kind == CAM_CYLINDER_4;
+	       c->kind == CAM_CYLINDER_4 || c->kind == CAM_MESH;
 }
 
 /* The ray at polar angle phi and angle theta off direction. */
@@ -242,6 +246,9 @@ bool camera_ray(const struct camera *c, cs_real fx, cs_real fy, struct ray *r)
 	r->tmin = 0;
 	r->tmax = (cs_real)INFINITY;
 	r->lambda_nm = 0;
+	/* the mesh camera's rays have no screen point for a normal */
+	if (c->kind == CAM_MESH)
+		return camera_mesh_ray(c, fx, fy, 0, r);
 	if (c->kind == CAM_ORTHOGRAPHIC) {
 		r->org = v3_add(c->location, v3_add(v3_scale(c->right, sx),
 						    v3_scale(c->up, sy)));

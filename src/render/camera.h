@@ -31,6 +31,10 @@ struct camera {
 	cs_real lens_radius, focus_distance;
 	struct vec3 lens_x, lens_y, axis;
 	int lens_samples;
+	/* mesh_camera (camera_mesh.c): its meshes, and the rays a pixel
+	 * takes (1 for the other projections) */
+	const struct sc_mesh_camera *mesh;
+	int pixel_rays;
 };
 
 /* POV-Ray 3.7 uses right and up as they are: a scene that leaves right at
@@ -55,6 +59,12 @@ bool camera_ray(const struct camera *c, cs_real fx, cs_real fy, struct ray *r);
  * (lens_radius: a quarter of the aperture, as POV-Ray's blur is).
  * Perspective and orthographic cameras only (others: lens_samples 1). */
 void camera_lens_ray(const struct camera *c, int k, int n, cs_real spin,
+		     struct ray *r);
+/* Ray k (0 .. pixel_rays - 1) of the mesh camera through film position
+ * (fx, fy); false: that ray is not shot, and the pixel averages the
+ * others (black if none), as POV-Ray's TracePixel does.  camera_ray is
+ * ray 0. */
+bool camera_mesh_ray(const struct camera *c, cs_real fx, cs_real fy, int k,
 		     struct ray *r);
 /* Whether rays start off the location (orthographic, cylinder 3 and 4),
  * so that each one's medium must be found where it starts. */

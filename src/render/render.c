@@ -140,12 +140,34 @@ static struct col3 lens_samples(struct worker *w, const struct ray *r,
 	return col3_scale(sum, 1.0 / n);
 }
 
+/* The mesh camera's rays of a pixel: the mean of those it shoots. */
+static struct col3 mesh_camera_rays(struct worker *w, cs_real fx, cs_real fy,
+				    struct sampler smp)
+{
+	struct job *job = w->job;
+	struct col3 sum = { 0, 0, 0 };
+	int shot = 0;
+	for (int k = 0; k < job->cam.pixel_rays; k++) {
+		struct ray r = { .tmin = 0, .tmax = (cs_real)INFINITY };
+		if (!camera_mesh_ray(&job->cam, fx, fy, k, &r))
+			continue;
+		struct trace_media m = job->camera_media;
+		if (job->ts->any_interior)
+			trace_media_at(job->ts, r.org, &m);
+		sum = col3_add(sum, trace_camera_ray(&w->tracer, &r, &m, &smp));
+		shot++;
+	}
+	return shot ? col3_scale(sum, 1.0 / shot) : sum;
+}
+
 /* One camera sample through film position (fx, fy). */
 static struct col3 sample_at(struct worker *w, cs_real fx, cs_real fy,
 			     struct sampler smp)
 {
 	struct job *job = w->job;
 	struct ray r;
+	if (job->cam.pixel_rays > 1)
+		return mesh_camera_rays(w, fx, fy, smp);
 	if (!camera_ray(&job->cam, fx, fy, &r))
 		return (struct col3){ 0, 0, 0 };
 	if (job->cam.lens_samples > 1)

@@ -482,6 +482,10 @@ static void dump_camera(struct out *o, const struct sc_scene *s)
 	line(o, "sky %s", v3s(c->sky));
 	if (c->kind == CAM_SPHERICAL)
 		line(o, "angle %s, %s", f1(c->h_angle), f1(c->v_angle));
+	else if (c->kind == CAM_MESH)
+		line(o, "rays %d distribution %d meshes %zu%s",
+		     c->mesh->rays_per_pixel, c->mesh->distribution,
+		     c->mesh->nmeshes, c->mesh->smooth ? " smooth" : "");
 	else if (c->kind != CAM_PERSPECTIVE && c->kind != CAM_ORTHOGRAPHIC)
 		line(o, "angle %s", f1(c->angle));
 	if (c->normal)

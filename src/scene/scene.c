@@ -70,6 +70,7 @@ const char *sc_camera_keyword(enum sc_camera_kind k)
 	case CAM_CYLINDER_3: return "cylinder 3";
 	case CAM_CYLINDER_4: return "cylinder 4";
 	case CAM_SPHERICAL: return "spherical";
+	case CAM_MESH: return "mesh_camera";
 	}
 	return "perspective";
 }

@@ -440,7 +440,27 @@ struct sc_object {
 enum sc_camera_kind { CAM_PERSPECTIVE, CAM_ORTHOGRAPHIC, CAM_FISHEYE,
 		      CAM_ULTRA_WIDE_ANGLE, CAM_OMNIMAX, CAM_PANORAMIC,
 		      CAM_CYLINDER_1, CAM_CYLINDER_2, CAM_CYLINDER_3,
-		      CAM_CYLINDER_4, CAM_SPHERICAL };
+		      CAM_CYLINDER_4, CAM_SPHERICAL, CAM_MESH };
+
+/* mesh_camera (render/camera_mesh.c, read by lang/ev_mesh_camera.c):
+ * rays leave the faces of its meshes along their normals, POV-Ray 3.7's
+ * distribution 0 (pixel i: face i, ray k: mesh k), 1 (pixel i, ray k:
+ * face i + k * all faces of all meshes), 2 (the meshes side by side) or
+ * 3 (the face of meshes[0] at the pixel's uv, smooth: with the
+ * interpolated normal). */
+struct sc_mesh_camera {
+	const struct sc_object *const *meshes;	/* OBJ_MESH, own transforms */
+	size_t nmeshes;
+	const size_t *face_end;	/* faces of meshes 0..i together */
+	int rays_per_pixel, distribution;
+	cs_real max_distance;	/* read, as POV-Ray 3.7 does nothing with it */
+	bool smooth;
+	/* distribution 3: the faces of meshes[0] whose uv box meets cell
+	 * (i, j) of a grid x grid cover of [0, 1]^2, in face order: faces
+	 * cell_start[j * grid + i] .. cell_start[that + 1] of cell_faces */
+	int grid;
+	const uint32_t *cell_start, *cell_faces;
+};
 
 /* Final vectors after POV-Ray's rules (look_at, angle, sky, transforms).
  * A primary ray for image coordinates (sx, sy) in [-0.5, 0.5] (sy up) is
@@ -464,6 +484,7 @@ struct sc_camera {
 	struct vec3 focal_point;
 	int blur_samples_min, blur_samples;
 	cs_real confidence, variance;
+	const struct sc_mesh_camera *mesh;	/* CAM_MESH's; else NULL */
 	struct cs_span span;
 };
 

@@ -19,7 +19,7 @@ struct sc_tracer;
 /* A tracer of o (baked, in the scene arena, which must outlive it). */
 struct sc_tracer *sc_tracer_new(const struct sc_object *o);
 /* The first hit of the ray from org along dir (t > 0): its point and
- * unit normal (facing the ray's origin, as POV-Ray's trace gives it);
+ * unit normal (the surface's, outward, as POV-Ray's trace gives it);
  * false when it misses. */
 bool sc_tracer_hit(const struct sc_tracer *t, struct vec3 org,
 		   struct vec3 dir, struct vec3 *p, struct vec3 *n);

@@ -1,4 +1,5 @@
-// trace(Object, A, B [, N]): the first hit and its normal (facing A),
+// trace(Object, A, B [, N]): the first hit and its normal (the surface's,
+// outward: also from inside the sphere, last line),
 // <0, 0, 0> for both on a miss; a CSG, a scaled sphere and an isosurface.
 // The output is POV-Ray's (povray -D +W1 +H1 on this file prints it),
 // but for the isosurface's last line: cscene bisects to the exact hit
@@ -18,3 +19,5 @@
 #declare I = isosurface { function { sqrt(x*x + y*y + z*z) - 0.5 } contained_by { box { -1, 1 } } translate <0, 0, 3> }
 #declare P = trace(I, <0.1, 0, 0>, z, N);
 #debug concat(vstr(3, P, ",", 0, 5), " ", vstr(3, N, ",", 0, 5), "\n")
+#declare P = trace(sphere { 0, 2 }, 0, z, N);
+#debug concat(vstr(3, P, ",", 0, 6), " ", vstr(3, N, ",", 0, 6), "\n")
