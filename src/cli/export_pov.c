@@ -746,8 +746,9 @@ static void write_pigment_pattern(struct pov *p, const struct sc_pattern *pat)
 		write_list_colours(p, pat);
 	} else if (pat->kind == PAT_GRADIENT) {
 		line_vec(p, "gradient", pat->gradient);
-	} else if (pat->kind == PAT_SPIRAL1) {
-		line(p, "spiral1 %d", pat->arms);
+	} else if (pat->kind == PAT_SPIRAL1 || pat->kind == PAT_SPIRAL2) {
+		line(p, "%s %d", pat->kind == PAT_SPIRAL1 ? "spiral1" : "spiral2",
+		     pat->arms);
 	} else if (pat->kind == PAT_MANDEL) {
 		line(p, "mandel %d", pat->max_iterations);
 	} else if (pat->kind == PAT_SLOPE) {

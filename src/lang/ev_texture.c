@@ -263,7 +263,7 @@ void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
 						  NULL);
 	if (k == PAT_SLOPE)
 		slope_arguments(c, pat);
-	if (k == PAT_SPIRAL1) {
+	if (k == PAT_SPIRAL1 || k == PAT_SPIRAL2) {
 		/* POV-Ray's default wave for the spirals */
 		pat->wave_type = WAVE_TRIANGLE;
 		pat->arms = (int)cur_float(c, "the number of arms expected");

@@ -166,7 +166,7 @@ static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 		ADD(" number_of_waves %d", p->number_of_waves);
 	if (p->kind == PAT_MANDEL)
 		ADD(" max_iterations %d", p->max_iterations);
-	if (p->kind == PAT_SPIRAL1)
+	if (p->kind == PAT_SPIRAL1 || p->kind == PAT_SPIRAL2)
 		ADD(" arms %d", p->arms);
 	if (p->image)
 		ADD(" file \"%s\" %dx%d map_type %d interpolate %d%s",

@@ -60,6 +60,7 @@ enum {
 	K(BOXED, boxed, "Boxed", SC_PATF_WORD) \
 	K(QUILTED, quilted, "Quilted", SC_PATF_WORD) \
 	K(SPIRAL1, spiral1, "Spiral1", 0) \
+	K(SPIRAL2, spiral2, "Spiral2", 0) \
 	K(MANDEL, mandel, "Mandel", 0) \
 	K(AVERAGE, average, "Average", 0) \
 	K(PIGMENT_PATTERN, pigment_pattern, "Pigment Pattern", 0) \
