@@ -737,6 +737,35 @@ static void write_image(struct pov *p, const char *keyword,
 }
 
 /* The pattern's own words: its name and arguments. */
+/* mandel, julia and magnet with their words (ev_fractal.c's) */
+static void write_fractal(struct pov *p, const struct sc_pattern *pat)
+{
+	indent(p);
+	if (pat->kind == PAT_MAGNET)
+		put(p, "magnet %d %s ", pat->magnet_type,
+		    pat->magnet_julia ? "julia" : "mandel");
+	else
+		put(p, "%s ", pat->kind == PAT_MANDEL ? "mandel" : "julia");
+	if (pat->kind == PAT_JULIA || (pat->kind == PAT_MAGNET && pat->magnet_julia)) {
+		put(p, "<");
+		put_num(p, pat->julia_c.x);
+		put(p, ", ");
+		put_num(p, pat->julia_c.y);
+		put(p, ">, ");
+	}
+	put(p, "%d\n", pat->max_iterations);
+	if (pat->kind != PAT_MAGNET)
+		line(p, "exponent %d", pat->fractal_exponent);
+	indent(p);
+	put(p, "interior %d, ", pat->interior_type);
+	put_num(p, pat->interior_factor);
+	put(p, "\n");
+	indent(p);
+	put(p, "exterior %d, ", pat->exterior_type);
+	put_num(p, pat->exterior_factor);
+	put(p, "\n");
+}
+
 static void write_pigment_pattern(struct pov *p, const struct sc_pattern *pat)
 {
 	if (pat->kind == PAT_IMAGE_MAP || pat->kind == PAT_IMAGE_PATTERN) {
@@ -749,8 +778,9 @@ static void write_pigment_pattern(struct pov *p, const struct sc_pattern *pat)
 	} else if (pat->kind == PAT_SPIRAL1 || pat->kind == PAT_SPIRAL2) {
 		line(p, "%s %d", pat->kind == PAT_SPIRAL1 ? "spiral1" : "spiral2",
 		     pat->arms);
-	} else if (pat->kind == PAT_MANDEL) {
-		line(p, "mandel %d", pat->max_iterations);
+	} else if (pat->kind == PAT_MANDEL || pat->kind == PAT_JULIA ||
+		   pat->kind == PAT_MAGNET) {
+		write_fractal(p, pat);
 	} else if (pat->kind == PAT_SLOPE) {
 		indent(p);
 		put(p, "slope { ");

@@ -504,6 +504,11 @@ struct sc_object *ev_object_bake_owned(struct ev *E, struct ev_object *o);
 
 /* -------------------------------------------------- camera, lights, global */
 const void *ev_camera(struct ev *E, const struct item *blk);
+/* The fractal patterns' arguments after their keyword, and their
+ * exponent, interior and exterior modifiers (ev_fractal.c). */
+void ev_fractal_arguments(struct cursor *c, struct sc_pattern *pat);
+void ev_fractal_exponent(struct cursor *c, const struct item *it, void *obj);
+void ev_fractal_colouring(struct cursor *c, const struct item *it, void *obj);
 /* mesh_camera { } (ev_mesh_camera.c); in the scene arena */
 const struct sc_mesh_camera *ev_mesh_camera(struct ev *E,
 					    const struct item *blk);

@@ -250,14 +250,8 @@ void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
 	if (k == PAT_WAVES || k == PAT_RIPPLES)
 		pat->number_of_waves = c->E->number_of_waves ?
 				       c->E->number_of_waves : 10;
-	if (k == PAT_MANDEL) {
-		double n = cur_float(c, "mandel: the number of iterations "
-				     "expected");
-		if (!(n >= 1 && n <= 1e7))
-			ev_error_item(c->E, &c->l->v[c->i - 1],
-				      "mandel: 1 to 1e7 iterations expected");
-		pat->max_iterations = (int)n;
-	}
+	if (k == PAT_MANDEL || k == PAT_JULIA || k == PAT_MAGNET)
+		ev_fractal_arguments(c, pat);
 	if (k == PAT_PIGMENT_PATTERN)
 		pat->pigment_pattern = ev_pigment(c->E, &c->l->v[c->i - 1],
 						  NULL);
@@ -660,6 +654,12 @@ static const struct sch_param pattern_rows[] = {
 	  .dflt = "0", .pov = "Crackle Patterns" },
 	{ KW_SOLID, SCH_FLAG, PAT(crackle_solid), .before = need_crackle,
 	  .dflt = "off", .pov = "Crackle Patterns" },
+	{ KW_EXPONENT, SCH_CUSTOM, SCH_NO_FIELD, .after = ev_fractal_exponent,
+	  .dflt = "2", .pov = "Mandel" },
+	{ KW_INTERIOR, SCH_CUSTOM, SCH_NO_FIELD, .after = ev_fractal_colouring,
+	  .dflt = "0, 1", .pov = "Mandel" },
+	{ KW_EXTERIOR, SCH_CUSTOM, SCH_NO_FIELD, .after = ev_fractal_colouring,
+	  .dflt = "1, 1", .pov = "Mandel" },
 };
 const struct sch_block sch_pattern = {
 	.name = "pattern_modifier", .kw = KW__COUNT, .parent = KW__COUNT,

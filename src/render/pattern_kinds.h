@@ -29,6 +29,14 @@ struct pattern_kind {
 
 const struct pattern_kind *pattern_kind_of(enum sc_pattern_kind k);
 
+/* POV-Ray's colourings of a fractal's points (pattern_fractal.c): one
+ * that escaped after iters steps at z = a + ib, and one that stayed, at
+ * z with mindist2 the least |z|^2 of its orbit. */
+cs_real pattern_fractal_exterior(const struct sc_pattern *pat, int iters,
+				 cs_real a, cs_real b);
+cs_real pattern_fractal_interior(const struct sc_pattern *pat, cs_real a,
+				 cs_real b, cs_real mindist2);
+
 /* image_map, image_pattern and bump_map at pattern-space point p: see
  * pattern_image.c.  The bump is the unit normal n (pattern space) tilted
  * by the image's heights times amount. */

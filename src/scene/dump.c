@@ -164,8 +164,22 @@ static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 		ADD(" control0 %s control1 %s", f1(p->control0), f1(p->control1));
 	if (p->number_of_waves != d.number_of_waves)
 		ADD(" number_of_waves %d", p->number_of_waves);
-	if (p->kind == PAT_MANDEL)
+	if (p->kind == PAT_MANDEL || p->kind == PAT_JULIA ||
+	    p->kind == PAT_MAGNET)
 		ADD(" max_iterations %d", p->max_iterations);
+	if (p->fractal_exponent != d.fractal_exponent)
+		ADD(" exponent %d", p->fractal_exponent);
+	if (p->interior_type != d.interior_type ||
+	    p->interior_factor != d.interior_factor)
+		ADD(" interior %d, %s", p->interior_type, f1(p->interior_factor));
+	if (p->exterior_type != d.exterior_type ||
+	    p->exterior_factor != d.exterior_factor)
+		ADD(" exterior %d, %s", p->exterior_type, f1(p->exterior_factor));
+	if (p->kind == PAT_JULIA || (p->kind == PAT_MAGNET && p->magnet_julia))
+		ADD(" c <%s, %s>", f1(p->julia_c.x), f1(p->julia_c.y));
+	if (p->kind == PAT_MAGNET)
+		ADD(" magnet %d %s", p->magnet_type,
+		    p->magnet_julia ? "julia" : "mandel");
 	if (p->kind == PAT_SPIRAL1 || p->kind == PAT_SPIRAL2)
 		ADD(" arms %d", p->arms);
 	if (p->image)

@@ -62,6 +62,8 @@ enum {
 	K(SPIRAL1, spiral1, "Spiral1", 0) \
 	K(SPIRAL2, spiral2, "Spiral2", 0) \
 	K(MANDEL, mandel, "Mandel", 0) \
+	K(JULIA, julia, "Julia", 0) \
+	K(MAGNET, magnet, "Magnet", 0) \
 	K(AVERAGE, average, "Average", 0) \
 	K(PIGMENT_PATTERN, pigment_pattern, "Pigment Pattern", 0) \
 	I(FUNCTION, function, 0) \

@@ -162,6 +162,9 @@ struct sc_pattern sc_pattern_default(enum sc_pattern_kind kind)
 	p.number_of_waves = 10;
 	p.crackle_form = v3(-1, 1, 0);
 	p.crackle_metric = 2;
+	p.fractal_exponent = 2;
+	p.exterior_type = 1;
+	p.interior_factor = p.exterior_factor = 1;
 	p.xf = xf_identity();
 	switch (kind) {
 	case PAT_CHECKER:

@@ -164,7 +164,16 @@ struct sc_pattern {
 	cs_real agate_turb;		/* agate's turbulence weight, default 1 */
 	cs_real control0, control1;	/* quilted's, defaults 1, 1 */
 	int arms;			/* spiral1: number of arms */
-	int max_iterations;		/* mandel */
+	int max_iterations;		/* mandel, julia, magnet */
+	/* the fractals (render/pattern_fractal.c, pattern_magnet.c): the
+	 * exponent of z (mandel, julia; 2..33), magnet's formula 1 or 2 and
+	 * whether it is the julia form, julia's c, and POV-Ray's interior and
+	 * exterior colourings: types 0..6 and their factors */
+	int fractal_exponent, magnet_type;
+	bool magnet_julia;
+	struct vec2 julia_c;
+	int interior_type, exterior_type;
+	cs_real interior_factor, exterior_factor;
 	/* waves, ripples: how many of POV-Ray's wave sources, 1..10 (its
 	 * global number_of_waves, default 10) */
 	int number_of_waves;
