@@ -908,6 +908,8 @@ static void write_normal_pattern(struct pov *p, const struct sc_normal *n)
 	if (!sc_pattern_is_list(pat->kind))
 		write_waves(p, pat);
 	write_turbulence(p, pat);
+	if (n->accuracy > 0)
+		line_num(p, "accuracy", n->accuracy);
 }
 
 static void write_normal(struct pov *p, const struct sc_normal *n,

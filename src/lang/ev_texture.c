@@ -864,6 +864,14 @@ static void bump_size(struct cursor *c, const struct item *it, void *obj)
 	set_bump_amount(r->n, cur_float(c, "bump_size: a float expected"));
 }
 
+static void accuracy(struct cursor *c, const struct item *it, void *obj)
+{
+	struct normal_read *r = obj;
+	r->n->accuracy = cur_float(c, "accuracy: a float expected");
+	if (!(r->n->accuracy > 0))
+		ev_error_item(c->E, it, "normal: the accuracy must be more than 0");
+}
+
 static void normal_map(struct cursor *c, const struct item *it, void *obj)
 {
 	struct normal_read *r = obj;
@@ -901,6 +909,8 @@ static const struct sch_param normal_rows[] = {
 	  .after = normal_cosine_waves },
 	{ KW_BUMP_SIZE, SCH_CUSTOM, SCH_NO_FIELD, .after = bump_size,
 	  .dflt = "0.5 (cosine_waves 1)", .pov = "Bump_Size" },
+	{ KW_ACCURACY, SCH_CUSTOM, SCH_NO_FIELD, .after = accuracy,
+	  .dflt = "0.02", .pov = "Normal" },
 };
 const struct sch_block sch_normal = {
 	.name = "normal", .kw = KW_NORMAL, .parent = KW__COUNT,

@@ -548,14 +548,17 @@ struct rgbft pattern_pigment_on(const struct sc_pigment *pig, struct vec3 p,
  * patterns -(5 * 4/3 * 0.02) * amount * gradient), and grooves along the
  * edges of patterns with steps, as in POV-Ray. */
 static struct vec3 slope_bump(const struct sc_pattern *pat, cs_real amount,
-			      struct vec3 p)
+			      struct vec3 p, cs_real accuracy)
 {
 	struct vec3 d = v3(0, 0, 0);
+	/* accuracy moves the samples; POV-Ray scales the gain to match */
+	cs_real delta = accuracy > 0 ? accuracy : SLOPE_DELTA;
+	cs_real gain = SLOPE_GAIN * SLOPE_DELTA / delta;
 	for (int i = 0; i < 4; i++) {
-		cs_real v = value_at(pat, v3_madd(p, pyramid[i], SLOPE_DELTA));
+		cs_real v = value_at(pat, v3_madd(p, pyramid[i], delta));
 		if (pat->slope)
 			v = pattern_slope_height(pat, v);
-		d = v3_madd(d, pyramid[i], v * amount * SLOPE_GAIN);
+		d = v3_madd(d, pyramid[i], v * amount * gain);
 	}
 	return d;
 }
@@ -607,7 +610,7 @@ static struct vec3 pattern_bump(const struct sc_normal *nrm, struct vec3 p)
 	case PAT_WRINKLES:	return wrinkles_bump(amount, q);
 	case PAT_WAVES:		return source_bump(pat, amount, q, true);
 	case PAT_RIPPLES:	return source_bump(pat, amount, q, false);
-	default:		return slope_bump(pat, amount, q);
+	default:		return slope_bump(pat, amount, q, nrm->accuracy);
 	}
 }
 

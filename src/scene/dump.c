@@ -250,8 +250,10 @@ static void dump_pigment(struct out *o, const struct sc_pigment *p)
 
 static void dump_normal(struct out *o, const struct sc_normal *n)
 {
-	line(o, "normal %s amount %s bump_size %s", pattern_name(n->pattern.kind),
-	     f1(n->amount), f1(n->bump_size));
+	line(o, "normal %s amount %s bump_size %s%s%s",
+	     pattern_name(n->pattern.kind), f1(n->amount), f1(n->bump_size),
+	     n->accuracy > 0 ? " accuracy " : "",
+	     n->accuracy > 0 ? f1(n->accuracy) : "");
 	o->indent++;
 	pattern_modifiers(o, &n->pattern);
 	o->indent--;

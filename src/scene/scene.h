@@ -224,6 +224,9 @@ struct sc_normal {
 	struct sc_pattern pattern;
 	cs_real amount;		/* bump height, POV-Ray's default 0.5 for bumps */
 	cs_real bump_size;	/* bump_size: replaces amount, as in POV-Ray */
+	/* accuracy: the sampling distance of patterns without a normal of
+	 * their own (POV-Ray's Delta, default 0.02; 0 here means that) */
+	cs_real accuracy;
 };
 
 struct sc_finish {
