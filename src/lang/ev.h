@@ -509,6 +509,10 @@ const void *ev_camera(struct ev *E, const struct item *blk);
 void ev_fractal_arguments(struct cursor *c, struct sc_pattern *pat);
 void ev_fractal_exponent(struct cursor *c, const struct item *it, void *obj);
 void ev_fractal_colouring(struct cursor *c, const struct item *it, void *obj);
+/* density_file df3 "FILE" after its keyword, and the check of its
+ * interpolate (ev_density_file.c). */
+const struct sc_df3 *ev_density_file(struct cursor *c);
+void ev_need_density_file(struct cursor *c, const struct item *it, void *obj);
 /* mesh_camera { } (ev_mesh_camera.c); in the scene arena */
 const struct sc_mesh_camera *ev_mesh_camera(struct ev *E,
 					    const struct item *blk);

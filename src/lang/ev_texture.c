@@ -252,6 +252,8 @@ void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
 				       c->E->number_of_waves : 10;
 	if (k == PAT_MANDEL || k == PAT_JULIA || k == PAT_MAGNET)
 		ev_fractal_arguments(c, pat);
+	if (k == PAT_DENSITY_FILE)
+		pat->df3 = ev_density_file(c);
 	if (k == PAT_PIGMENT_PATTERN)
 		pat->pigment_pattern = ev_pigment(c->E, &c->l->v[c->i - 1],
 						  NULL);
@@ -654,6 +656,8 @@ static const struct sch_param pattern_rows[] = {
 	  .dflt = "0", .pov = "Crackle Patterns" },
 	{ KW_SOLID, SCH_FLAG, PAT(crackle_solid), .before = need_crackle,
 	  .dflt = "off", .pov = "Crackle Patterns" },
+	{ KW_INTERPOLATE, SCH_INT, PAT(df3_interpolate),
+	  .before = ev_need_density_file, .dflt = "0", .pov = "Density_File" },
 	{ KW_EXPONENT, SCH_CUSTOM, SCH_NO_FIELD, .after = ev_fractal_exponent,
 	  .dflt = "2", .pov = "Mandel" },
 	{ KW_INTERIOR, SCH_CUSTOM, SCH_NO_FIELD, .after = ev_fractal_colouring,

@@ -64,6 +64,7 @@ enum {
 	K(MANDEL, mandel, "Mandel", 0) \
 	K(JULIA, julia, "Julia", 0) \
 	K(MAGNET, magnet, "Magnet", 0) \
+	K(DENSITY_FILE, density_file, "Density_File", 0) \
 	K(AVERAGE, average, "Average", 0) \
 	K(PIGMENT_PATTERN, pigment_pattern, "Pigment Pattern", 0) \
 	I(FUNCTION, function, 0) \

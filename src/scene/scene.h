@@ -185,6 +185,10 @@ struct sc_pattern {
 	cs_real crackle_offset;		/* default 0 */
 	bool crackle_solid;
 	const struct sc_image *image;	/* PAT_IMAGE_MAP, PAT_IMAGE_PATTERN */
+	/* density_file df3 (render/pattern_density_file.c): the file's
+	 * voxels in 0..1, x fastest; interpolate 0 none, 1 trilinear */
+	const struct sc_df3 *df3;
+	int df3_interpolate;
 	struct sc_cosine_wave *waves;	/* PAT_COSINE_WAVES */
 	size_t nwaves;
 	/* a pigment_map, normal_map or texture_map, sorted by value, or a
@@ -218,6 +222,13 @@ struct sc_pigment {
 	struct sc_pattern pattern;	/* PAT_SOLID uses colour */
 	struct rgbft colour;
 	/* quick_color is parsed and ignored by POV-Ray's renderer too */
+};
+
+/* A df3 density file: sx * sy * sz values in 0..1, x fastest, then y. */
+struct sc_df3 {
+	const char *name;
+	int sx, sy, sz;
+	const float *values;
 };
 
 struct sc_normal {
