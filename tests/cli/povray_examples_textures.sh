@@ -17,6 +17,9 @@ includes=/usr/share/povray-3.7/include
 # scenes that match (mae measured at 80 x 60 when written)
 MATCH="
 textures/pigments/interp.pov		0.002
+textures/patterns/densfile.pov		0
+textures/patterns/fractals1.pov		0.001
+textures/patterns/spiral2.pov		0
 textures/patterns/brick.pov		0
 textures/patterns/fractals3.pov		0
 textures/patterns/gradient.pov		0.002
@@ -80,9 +83,6 @@ textures/pigments/warp2.pov		noise: wood's turbulence (mae 0.070); the repeat wa
 
 # scenes cscene does not read yet: the feature they lack
 FAIL="
-textures/patterns/densfile.pov		density_file
-textures/patterns/fractals1.pov		magnet, julia, interior, exterior
-textures/patterns/spiral2.pov		spiral2
 textures/patterns/tiling.pov		tiling
 textures/pigments/blkhole.pov		function
 textures/pigments/matmap.pov		material_map
