@@ -428,11 +428,46 @@ static void write_background(struct pov *p)
 static void write_normal(struct pov *p, const struct sc_normal *n,
 			 const struct xform *tex_xf);
 
+static void write_object(struct pov *p, const struct sc_object *o,
+			 bool may_target, const struct vec3 *shift);
+
+/* mesh_camera's meshes as #declares before the camera: POV-Ray 3.7
+ * reads a mesh_camera's mesh2 { } as a mesh { }, so they are written
+ * mesh { NAME } there.  Their textures do not matter (the in_clip
+ * rule). */
+static void declare_camera_meshes(struct pov *p, const struct sc_mesh_camera *mc)
+{
+	bool was = p->in_clip;
+	p->in_clip = true;
+	for (size_t i = 0; i < mc->nmeshes; i++) {
+		line(p, "#declare Cscene_camera_mesh_%zu =", i);
+		write_object(p, mc->meshes[i], false, NULL);
+	}
+	p->in_clip = was;
+}
+
+static void write_mesh_camera(struct pov *p, const struct sc_mesh_camera *mc)
+{
+	open_block(p, "mesh_camera");
+	line(p, "%d %d %.17g", mc->rays_per_pixel, mc->distribution,
+	     mc->max_distance);
+	for (size_t i = 0; i < mc->nmeshes; i++)
+		line(p, "mesh { Cscene_camera_mesh_%zu }", i);
+	if (mc->smooth)
+		line(p, "smooth");
+	close_block(p);
+}
+
 static void write_camera(struct pov *p)
 {
 	const struct sc_camera *c = &p->scene->camera;
+	if (c->kind == CAM_MESH)
+		declare_camera_meshes(p, c->mesh);
 	open_block(p, "camera");
-	line(p, "%s", sc_camera_keyword(c->kind));
+	if (c->kind == CAM_MESH)
+		write_mesh_camera(p, c->mesh);
+	else
+		line(p, "%s", sc_camera_keyword(c->kind));
 	line_vec(p, "location", c->location);
 	line_vec(p, "direction", c->direction);
 	line_vec(p, "right", c->right);
@@ -446,7 +481,8 @@ static void write_camera(struct pov *p)
 		put(p, ", ");
 		put_num(p, c->v_angle);
 		put(p, "\n");
-	} else if (c->kind != CAM_PERSPECTIVE && c->kind != CAM_ORTHOGRAPHIC) {
+	} else if (c->kind != CAM_PERSPECTIVE && c->kind != CAM_ORTHOGRAPHIC &&
+		   c->kind != CAM_MESH) {
 		line_num(p, "angle", c->angle);
 	}
 	if (c->normal) {
@@ -701,6 +737,35 @@ static void write_image(struct pov *p, const char *keyword,
 }
 
 /* The pattern's own words: its name and arguments. */
+/* mandel, julia and magnet with their words (ev_fractal.c's) */
+static void write_fractal(struct pov *p, const struct sc_pattern *pat)
+{
+	indent(p);
+	if (pat->kind == PAT_MAGNET)
+		put(p, "magnet %d %s ", pat->magnet_type,
+		    pat->magnet_julia ? "julia" : "mandel");
+	else
+		put(p, "%s ", pat->kind == PAT_MANDEL ? "mandel" : "julia");
+	if (pat->kind == PAT_JULIA || (pat->kind == PAT_MAGNET && pat->magnet_julia)) {
+		put(p, "<");
+		put_num(p, pat->julia_c.x);
+		put(p, ", ");
+		put_num(p, pat->julia_c.y);
+		put(p, ">, ");
+	}
+	put(p, "%d\n", pat->max_iterations);
+	if (pat->kind != PAT_MAGNET)
+		line(p, "exponent %d", pat->fractal_exponent);
+	indent(p);
+	put(p, "interior %d, ", pat->interior_type);
+	put_num(p, pat->interior_factor);
+	put(p, "\n");
+	indent(p);
+	put(p, "exterior %d, ", pat->exterior_type);
+	put_num(p, pat->exterior_factor);
+	put(p, "\n");
+}
+
 static void write_pigment_pattern(struct pov *p, const struct sc_pattern *pat)
 {
 	if (pat->kind == PAT_IMAGE_MAP || pat->kind == PAT_IMAGE_PATTERN) {
@@ -710,10 +775,12 @@ static void write_pigment_pattern(struct pov *p, const struct sc_pattern *pat)
 		write_list_colours(p, pat);
 	} else if (pat->kind == PAT_GRADIENT) {
 		line_vec(p, "gradient", pat->gradient);
-	} else if (pat->kind == PAT_SPIRAL1) {
-		line(p, "spiral1 %d", pat->arms);
-	} else if (pat->kind == PAT_MANDEL) {
-		line(p, "mandel %d", pat->max_iterations);
+	} else if (pat->kind == PAT_SPIRAL1 || pat->kind == PAT_SPIRAL2) {
+		line(p, "%s %d", pat->kind == PAT_SPIRAL1 ? "spiral1" : "spiral2",
+		     pat->arms);
+	} else if (pat->kind == PAT_MANDEL || pat->kind == PAT_JULIA ||
+		   pat->kind == PAT_MAGNET) {
+		write_fractal(p, pat);
 	} else if (pat->kind == PAT_SLOPE) {
 		indent(p);
 		put(p, "slope { ");
@@ -841,6 +908,8 @@ static void write_normal_pattern(struct pov *p, const struct sc_normal *n)
 	if (!sc_pattern_is_list(pat->kind))
 		write_waves(p, pat);
 	write_turbulence(p, pat);
+	if (n->accuracy > 0)
+		line_num(p, "accuracy", n->accuracy);
 }
 
 static void write_normal(struct pov *p, const struct sc_normal *n,

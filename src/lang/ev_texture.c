@@ -253,20 +253,16 @@ void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
 	if (k == PAT_WAVES || k == PAT_RIPPLES)
 		pat->number_of_waves = c->E->number_of_waves ?
 				       c->E->number_of_waves : 10;
-	if (k == PAT_MANDEL) {
-		double n = cur_float(c, "mandel: the number of iterations "
-				     "expected");
-		if (!(n >= 1 && n <= 1e7))
-			ev_error_item(c->E, &c->l->v[c->i - 1],
-				      "mandel: 1 to 1e7 iterations expected");
-		pat->max_iterations = (int)n;
-	}
+	if (k == PAT_MANDEL || k == PAT_JULIA || k == PAT_MAGNET)
+		ev_fractal_arguments(c, pat);
+	if (k == PAT_DENSITY_FILE)
+		pat->df3 = ev_density_file(c);
 	if (k == PAT_PIGMENT_PATTERN)
 		pat->pigment_pattern = ev_pigment(c->E, &c->l->v[c->i - 1],
 						  NULL);
 	if (k == PAT_SLOPE)
 		slope_arguments(c, pat);
-	if (k == PAT_SPIRAL1) {
+	if (k == PAT_SPIRAL1 || k == PAT_SPIRAL2) {
 		/* POV-Ray's default wave for the spirals */
 		pat->wave_type = WAVE_TRIANGLE;
 		pat->arms = (int)cur_float(c, "the number of arms expected");
@@ -663,6 +659,14 @@ static const struct sch_param pattern_rows[] = {
 	  .dflt = "0", .pov = "Crackle Patterns" },
 	{ KW_SOLID, SCH_FLAG, PAT(crackle_solid), .before = need_crackle,
 	  .dflt = "off", .pov = "Crackle Patterns" },
+	{ KW_INTERPOLATE, SCH_INT, PAT(df3_interpolate),
+	  .before = ev_need_density_file, .dflt = "0", .pov = "Density_File" },
+	{ KW_EXPONENT, SCH_CUSTOM, SCH_NO_FIELD, .after = ev_fractal_exponent,
+	  .dflt = "2", .pov = "Mandel" },
+	{ KW_INTERIOR, SCH_CUSTOM, SCH_NO_FIELD, .after = ev_fractal_colouring,
+	  .dflt = "0, 1", .pov = "Mandel" },
+	{ KW_EXTERIOR, SCH_CUSTOM, SCH_NO_FIELD, .after = ev_fractal_colouring,
+	  .dflt = "1, 1", .pov = "Mandel" },
 };
 const struct sch_block sch_pattern = {
 	.name = "pattern_modifier", .kw = KW__COUNT, .parent = KW__COUNT,
@@ -867,6 +871,14 @@ static void bump_size(struct cursor *c, const struct item *it, void *obj)
 	set_bump_amount(r->n, cur_float(c, "bump_size: a float expected"));
 }
 
+static void accuracy(struct cursor *c, const struct item *it, void *obj)
+{
+	struct normal_read *r = obj;
+	r->n->accuracy = cur_float(c, "accuracy: a float expected");
+	if (!(r->n->accuracy > 0))
+		ev_error_item(c->E, it, "normal: the accuracy must be more than 0");
+}
+
 static void normal_map(struct cursor *c, const struct item *it, void *obj)
 {
 	struct normal_read *r = obj;
@@ -904,6 +916,8 @@ static const struct sch_param normal_rows[] = {
 	  .after = normal_cosine_waves },
 	{ KW_BUMP_SIZE, SCH_CUSTOM, SCH_NO_FIELD, .after = bump_size,
 	  .dflt = "0.5 (cosine_waves 1)", .pov = "Bump_Size" },
+	{ KW_ACCURACY, SCH_CUSTOM, SCH_NO_FIELD, .after = accuracy,
+	  .dflt = "0.02", .pov = "Normal" },
 };
 const struct sch_block sch_normal = {
 	.name = "normal", .kw = KW_NORMAL, .parent = KW__COUNT,

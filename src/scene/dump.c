@@ -164,9 +164,23 @@ static void pattern_modifiers(struct out *o, const struct sc_pattern *p)
 		ADD(" control0 %s control1 %s", f1(p->control0), f1(p->control1));
 	if (p->number_of_waves != d.number_of_waves)
 		ADD(" number_of_waves %d", p->number_of_waves);
-	if (p->kind == PAT_MANDEL)
+	if (p->kind == PAT_MANDEL || p->kind == PAT_JULIA ||
+	    p->kind == PAT_MAGNET)
 		ADD(" max_iterations %d", p->max_iterations);
-	if (p->kind == PAT_SPIRAL1)
+	if (p->fractal_exponent != d.fractal_exponent)
+		ADD(" exponent %d", p->fractal_exponent);
+	if (p->interior_type != d.interior_type ||
+	    p->interior_factor != d.interior_factor)
+		ADD(" interior %d, %s", p->interior_type, f1(p->interior_factor));
+	if (p->exterior_type != d.exterior_type ||
+	    p->exterior_factor != d.exterior_factor)
+		ADD(" exterior %d, %s", p->exterior_type, f1(p->exterior_factor));
+	if (p->kind == PAT_JULIA || (p->kind == PAT_MAGNET && p->magnet_julia))
+		ADD(" c <%s, %s>", f1(p->julia_c.x), f1(p->julia_c.y));
+	if (p->kind == PAT_MAGNET)
+		ADD(" magnet %d %s", p->magnet_type,
+		    p->magnet_julia ? "julia" : "mandel");
+	if (p->kind == PAT_SPIRAL1 || p->kind == PAT_SPIRAL2)
 		ADD(" arms %d", p->arms);
 	if (p->image)
 		ADD(" file \"%s\" %dx%d map_type %d interpolate %d%s",
@@ -236,8 +250,10 @@ static void dump_pigment(struct out *o, const struct sc_pigment *p)
 
 static void dump_normal(struct out *o, const struct sc_normal *n)
 {
-	line(o, "normal %s amount %s bump_size %s", pattern_name(n->pattern.kind),
-	     f1(n->amount), f1(n->bump_size));
+	line(o, "normal %s amount %s bump_size %s%s%s",
+	     pattern_name(n->pattern.kind), f1(n->amount), f1(n->bump_size),
+	     n->accuracy > 0 ? " accuracy " : "",
+	     n->accuracy > 0 ? f1(n->accuracy) : "");
 	o->indent++;
 	pattern_modifiers(o, &n->pattern);
 	o->indent--;
@@ -482,6 +498,10 @@ static void dump_camera(struct out *o, const struct sc_scene *s)
 	line(o, "sky %s", v3s(c->sky));
 	if (c->kind == CAM_SPHERICAL)
 		line(o, "angle %s, %s", f1(c->h_angle), f1(c->v_angle));
+	else if (c->kind == CAM_MESH)
+		line(o, "rays %d distribution %d meshes %zu%s",
+		     c->mesh->rays_per_pixel, c->mesh->distribution,
+		     c->mesh->nmeshes, c->mesh->smooth ? " smooth" : "");
 	else if (c->kind != CAM_PERSPECTIVE && c->kind != CAM_ORTHOGRAPHIC)
 		line(o, "angle %s", f1(c->angle));
 	if (c->normal)

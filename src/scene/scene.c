@@ -70,6 +70,7 @@ const char *sc_camera_keyword(enum sc_camera_kind k)
 	case CAM_CYLINDER_3: return "cylinder 3";
 	case CAM_CYLINDER_4: return "cylinder 4";
 	case CAM_SPHERICAL: return "spherical";
+	case CAM_MESH: return "mesh_camera";
 	}
 	return "perspective";
 }
@@ -161,6 +162,9 @@ struct sc_pattern sc_pattern_default(enum sc_pattern_kind kind)
 	p.number_of_waves = 10;
 	p.crackle_form = v3(-1, 1, 0);
 	p.crackle_metric = 2;
+	p.fractal_exponent = 2;
+	p.exterior_type = 1;
+	p.interior_factor = p.exterior_factor = 1;
 	p.xf = xf_identity();
 	switch (kind) {
 	case PAT_CHECKER:

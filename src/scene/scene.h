@@ -164,7 +164,16 @@ struct sc_pattern {
 	cs_real agate_turb;		/* agate's turbulence weight, default 1 */
 	cs_real control0, control1;	/* quilted's, defaults 1, 1 */
 	int arms;			/* spiral1: number of arms */
-	int max_iterations;		/* mandel */
+	int max_iterations;		/* mandel, julia, magnet */
+	/* the fractals (render/pattern_fractal.c, pattern_magnet.c): the
+	 * exponent of z (mandel, julia; 2..33), magnet's formula 1 or 2 and
+	 * whether it is the julia form, julia's c, and POV-Ray's interior and
+	 * exterior colourings: types 0..6 and their factors */
+	int fractal_exponent, magnet_type;
+	bool magnet_julia;
+	struct vec2 julia_c;
+	int interior_type, exterior_type;
+	cs_real interior_factor, exterior_factor;
 	/* waves, ripples: how many of POV-Ray's wave sources, 1..10 (its
 	 * global number_of_waves, default 10) */
 	int number_of_waves;
@@ -176,6 +185,10 @@ struct sc_pattern {
 	cs_real crackle_offset;		/* default 0 */
 	bool crackle_solid;
 	const struct sc_image *image;	/* PAT_IMAGE_MAP, PAT_IMAGE_PATTERN */
+	/* density_file df3 (render/pattern_density_file.c): the file's
+	 * voxels in 0..1, x fastest; interpolate 0 none, 1 trilinear */
+	const struct sc_df3 *df3;
+	int df3_interpolate;
 	struct sc_cosine_wave *waves;	/* PAT_COSINE_WAVES */
 	size_t nwaves;
 	/* a pigment_map, normal_map or texture_map, sorted by value, or a
@@ -211,10 +224,20 @@ struct sc_pigment {
 	/* quick_color is parsed and ignored by POV-Ray's renderer too */
 };
 
+/* A df3 density file: sx * sy * sz values in 0..1, x fastest, then y. */
+struct sc_df3 {
+	const char *name;
+	int sx, sy, sz;
+	const float *values;
+};
+
 struct sc_normal {
 	struct sc_pattern pattern;
 	cs_real amount;		/* bump height, POV-Ray's default 0.5 for bumps */
 	cs_real bump_size;	/* bump_size: replaces amount, as in POV-Ray */
+	/* accuracy: the sampling distance of patterns without a normal of
+	 * their own (POV-Ray's Delta, default 0.02; 0 here means that) */
+	cs_real accuracy;
 };
 
 struct sc_finish {
@@ -333,6 +356,12 @@ struct sc_mesh {
 	struct sc_texture **textures;
 	size_t ntextures;
 	int32_t *face_texture;		/* -1: the object's texture; NULL: all -1 */
+	/* uv_mapping's coordinates at the corners (uv_vectors): indices
+	 * into uvs per face, UINT32_MAX (or face_uvs NULL) for <0, 0>, as
+	 * POV-Ray gives a face without them (geom/mesh_uv.c) */
+	struct vec2 *uvs;
+	size_t nuvs;
+	uint32_t (*face_uvs)[3];
 	bool has_inside_vector;		/* inside_vector given: mesh is a solid */
 	struct vec3 inside_vector;
 };
@@ -434,7 +463,27 @@ struct sc_object {
 enum sc_camera_kind { CAM_PERSPECTIVE, CAM_ORTHOGRAPHIC, CAM_FISHEYE,
 		      CAM_ULTRA_WIDE_ANGLE, CAM_OMNIMAX, CAM_PANORAMIC,
 		      CAM_CYLINDER_1, CAM_CYLINDER_2, CAM_CYLINDER_3,
-		      CAM_CYLINDER_4, CAM_SPHERICAL };
+		      CAM_CYLINDER_4, CAM_SPHERICAL, CAM_MESH };
+
+/* mesh_camera (render/camera_mesh.c, read by lang/ev_mesh_camera.c):
+ * rays leave the faces of its meshes along their normals, POV-Ray 3.7's
+ * distribution 0 (pixel i: face i, ray k: mesh k), 1 (pixel i, ray k:
+ * face i + k * all faces of all meshes), 2 (the meshes side by side) or
+ * 3 (the face of meshes[0] at the pixel's uv, smooth: with the
+ * interpolated normal). */
+struct sc_mesh_camera {
+	const struct sc_object *const *meshes;	/* OBJ_MESH, own transforms */
+	size_t nmeshes;
+	const size_t *face_end;	/* faces of meshes 0..i together */
+	int rays_per_pixel, distribution;
+	cs_real max_distance;	/* read, as POV-Ray 3.7 does nothing with it */
+	bool smooth;
+	/* distribution 3: the faces of meshes[0] whose uv box meets cell
+	 * (i, j) of a grid x grid cover of [0, 1]^2, in face order: faces
+	 * cell_start[j * grid + i] .. cell_start[that + 1] of cell_faces */
+	int grid;
+	const uint32_t *cell_start, *cell_faces;
+};
 
 /* Final vectors after POV-Ray's rules (look_at, angle, sky, transforms).
  * A primary ray for image coordinates (sx, sy) in [-0.5, 0.5] (sy up) is
@@ -458,6 +507,7 @@ struct sc_camera {
 	struct vec3 focal_point;
 	int blur_samples_min, blur_samples;
 	cs_real confidence, variance;
+	const struct sc_mesh_camera *mesh;	/* CAM_MESH's; else NULL */
 	struct cs_span span;
 };
 
