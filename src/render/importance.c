@@ -76,14 +76,21 @@ static void push(struct branch *stack, int *n, const struct branch *b,
 }
 
 /* The reflected and refracted branches at h, weighed by Fresnel at a
- * dielectric and by the finish's reflection elsewhere. */
+ * dielectric and by the finish's reflection elsewhere, bent about the
+ * normal the light pass bends about (wavefront.c interact: the texture's
+ * normal pattern, no branch turned into the surface): on the geometric
+ * normal a probe under a wave normal lands elsewhere than its light, which
+ * is then dropped where it is seen and kept where it is not. */
 static void bend(const struct imp_chain *c, struct branch *stack, int *n,
 		 const struct branch *b, const struct hit *h,
 		 const struct sc_texture *tex)
 {
-	struct vec3 d = b->ray.dir, nrm = h->ng;
-	bool entering = v3_dot(d, nrm) < 0;
-	if (!entering)
+	struct vec3 d = b->ray.dir;
+	struct vec3 nrm = tex && tex->normal
+		? pattern_perturb_normal(tex->normal, h->p, h->ns) : h->ns;
+	double side = v3_dot(d, h->ng);
+	bool entering = side < 0;
+	if (v3_dot(d, nrm) > 0)
 		nrm = v3_neg(nrm);
 	double cos_i = fmin(1, -v3_dot(d, nrm));
 	double ior = h->interior ? optics_ior_at(h->interior, 0) : 1;
@@ -102,10 +109,11 @@ static void bend(const struct imp_chain *c, struct branch *stack, int *n,
 	}
 	if (trans > 0 && eta_i != eta_t)
 		refl = fres;
-	if (c->reflect && refl > 0)
-		push(stack, n, b, h, optics_reflect(d, nrm), refl, 1);
-	struct vec3 t;
-	if (c->refract && trans > 0 && optics_refract(d, nrm, eta_i, eta_t, &t))
+	struct vec3 r = optics_reflect(d, nrm), t;
+	if (c->reflect && refl > 0 && v3_dot(r, h->ng) * side < 0)
+		push(stack, n, b, h, r, refl, 1);
+	if (c->refract && trans > 0 && optics_refract(d, nrm, eta_i, eta_t, &t) &&
+	    v3_dot(t, h->ng) * side > 0)
 		push(stack, n, b, h, t, (1 - refl) * fmin(trans, 1), 2);
 }
 

@@ -16,7 +16,23 @@
 #    through the water: 0.6 cos 30 (1 - R(30)) (1 - R(c)) in the image
 #    (R(c) the camera's Fresnel reflectance, c its angle at the image's
 #    centre), within 1.5 %; with the dispersive "water" of glass.inc, the
-#    same in grey within 2 %.
+#    same in grey within 2 %;
+#  - perturbed normals (issue 21: the pool's water is a plane with a wave
+#    normal): a slab n = 1.33 under a vertical beam whose top's normal is
+#    tilted 63.4 degrees (slope 2) by one long cosine wave at its steepest
+#    (a constant tilt over the image), its bottom flat.  The beam crosses
+#    every horizontal plane uniformly, so the floor gets T1 T2 of it
+#    (Fresnel at the tilted top and at the flat bottom; the top's mirror
+#    image of the vertical beam and the internal round trip, totally
+#    reflected at the top, would turn into the surface, which both passes
+#    forbid) whatever direction the tilt bends it to: seen from under the
+#    slab by the light tracer's camera connection and by cscene's light
+#    pass, and from above through the slab (the camera path's T1 T2 too)
+#    by the photon map and cscene's eye pass; tracer within 1.2 %, cscene
+#    within 0.3 % and, seen through the slab (T varies over the probe),
+#    0.8 %.  Ignoring the tilt is 6 and 13 % off; cscene's view fitting
+#    (importance.c) followed its probes on the geometric normal and got
+#    20 % too much through the slab.
 . "$(dirname "$0")/lib.sh"
 lt=$(dirname "$CSCENE")/bench/lighttrace	# built by make test-programs
 [ -x "$lt" ] || { echo "$lt is not built"; exit 1; }
@@ -99,4 +115,53 @@ within "$a" "$expect" 0.015 || fail "water: the floor under it $a, expected $exp
 	water.csc >probe.txt 2>"$TEST_TMP/stderr" || die "lighttrace failed on the dispersive water"
 a=$(awk '$1 == "probe" && $2 == "image" { print ($5 + $6 + $7) / 3 }' probe.txt)
 within "$a" "$expect" 0.02 || fail "dispersive water: the floor under it $a (grey), expected $expect"
+cat >tilt.csc <<'EOF'
+#version 3.7;
+global_settings { assumed_gamma 1 }
+#ifdef (Below) camera { location <0, 0.9, 0> look_at <0, 0, 0> sky <0, 0, 1> angle 90 }
+#else camera { location <0, 6, 0> look_at <0, 0, 0> sky <0, 0, 1> angle 16 } #end
+light_source { <0, 5, 0> color rgb 1 parallel point_at <0, 0, 0> }
+plane { y, 0 pigment { rgb 1 } finish { ambient 0 diffuse 0.6 } }
+#declare L = 400;	// h = L / pi cos(2 pi x / L + 90): slope 2 at x = 0
+#declare Water = texture { pigment { rgbf 1 }
+  finish { ambient 0 diffuse 0 reflection { 0 1 fresnel on } conserve_energy } }
+intersection {
+  box { <-4, 1, -4>, <4, 2, 4> texture { Water } }
+  plane { y, 1.2 texture { Water normal { cosine_waves { wave x, L / pi, L, 90 } } } }
+  interior { ior 1.33 }
+  photons { target refraction on reflection on }
+}
+EOF
+# the floor under the slab, then seen through it (times the camera's T1 T2)
+read -r below above <<<"$(awk 'function fres(c, n1, n2,   s, ct, rs, rp) {
+		s = sqrt(1 - c * c) * n1 / n2; if (s >= 1) return 1; ct = sqrt(1 - s * s)
+		rs = (n1 * c - n2 * ct) / (n1 * c + n2 * ct); rp = (n2 * c - n1 * ct) / (n2 * c + n1 * ct)
+		return (rs * rs + rp * rp) / 2 }
+	# d refracted (e = n1 / n2) or mirrored (e = 0) at unit normal n into
+	# X, Y; returns the cosine of incidence
+	function bend(dx, dy, nx, ny, e,   c, k) { c = -(dx * nx + dy * ny)
+		if (c < 0) { nx = -nx; ny = -ny; c = -c }
+		k = e ? e * c - sqrt(1 - e * e * (1 - c * c)) : 2 * c; e = e ? e : 1
+		X = e * dx + k * nx; Y = e * dy + k * ny; return c }
+	BEGIN { n = 1.33; tx = 2 / sqrt(5); ty = 1 / sqrt(5)
+		t1 = 1 - fres(bend(0, -1, tx, ty, 1 / n), 1, n); ax = X; ay = Y
+		t2 = 1 - fres(bend(ax, ay, 0, 1, n), n, 1)
+		r2 = fres(bend(ax, ay, 0, 1, 0), n, 1)
+		c = bend(X, Y, tx, ty, 0); r3 = Y < 0 ? fres(c, n, 1) : 0	# not up through the top
+		t4 = 1 - fres(bend(X, Y, 0, 1, n), n, 1)
+		e = 0.6 * (t1 * t2 + t1 * r2 * r3 * t4); print e, e * t1 * t2 }')"
+run -q -W 48 -H 36 --no-aa --samples 4 -D Below=1 -o tilt_cs.exr tilt.csc
+expect_status 0
+"$lt" -W 48 -H 36 -n 4e6 -D Below=1 --probe 8,6,40,30 --compare tilt_cs.exr -o tilt.exr tilt.csc \
+	>probe.txt 2>"$TEST_TMP/stderr" || die "lighttrace failed under the tilted slab"
+a=$(probe probe.txt image) b=$(probe probe.txt compare)
+within "$a" "$below" 0.012 || fail "tilted slab, floor under it: light tracer $a, expected $below"
+within "$b" "$below" 0.003 || fail "tilted slab, floor under it: cscene $b, expected $below"
+run -q -W 48 -H 36 --no-aa --samples 4 -o tilt_cs.exr tilt.csc
+expect_status 0
+"$lt" -W 48 -H 36 -n 4e6 --ppm --passes 16 --probe 8,6,40,30 --compare tilt_cs.exr -o tilt.exr \
+	tilt.csc >probe.txt 2>"$TEST_TMP/stderr" || die "lighttrace failed over the tilted slab"
+a=$(probe probe.txt image) b=$(probe probe.txt compare)
+within "$a" "$above" 0.012 || fail "tilted slab, floor through it: photon map $a, expected $above"
+within "$b" "$above" 0.008 || fail "tilted slab, floor through it: cscene $b, expected $above"
 exit 0
