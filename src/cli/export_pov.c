@@ -1330,12 +1330,32 @@ static void write_fog(struct pov *p, const struct sc_fog *f)
 	close_block(p);
 }
 
+static void write_rainbow(struct pov *p, const struct sc_rainbow *r)
+{
+	open_block(p, "rainbow");
+	line_num(p, "angle", r->angle);
+	line_num(p, "width", r->width);
+	line_num(p, "distance", r->distance);
+	line_num(p, "jitter", r->jitter);
+	line_vec(p, "direction", r->direction);
+	line_vec(p, "up", r->up);
+	if (r->arc_given) {
+		line_num(p, "arc_angle", r->arc_angle);
+		line_num(p, "falloff_angle", r->falloff_angle);
+	}
+	struct sc_pattern map = { .map = r->map, .nmap = r->nmap };
+	write_colour_map(p, &map);
+	close_block(p);
+}
+
 static void write_atmosphere(struct pov *p)
 {
 	if (p->scene->sky)
 		write_sky(p, p->scene->sky);
 	for (size_t i = 0; i < p->scene->nfogs; i++)
 		write_fog(p, &p->scene->fogs[i]);
+	for (size_t i = 0; i < p->scene->nrainbows; i++)
+		write_rainbow(p, &p->scene->rainbows[i]);
 	const struct xform id = xf_identity();
 	for (size_t i = 0; i < p->scene->nmedia; i++)
 		write_media(p, &p->scene->media[i], &id);
@@ -1374,8 +1394,10 @@ bool export_pov_print(FILE *f, const struct sc_scene *s,
 	    "evaluated scene as POV-Ray 3.7 SDL.\n"
 	    "// Render it at the size it was exported for: povray +W%d +H%d\n"
 	    "#version %s;\n\n", p.width, p.height,
-	    /* POV-Ray's gamma mode None needs a version below 3.7 */
-	    s->global.gamma_none ? "3.6" : "3.7");
+	    /* POV-Ray's gamma mode None needs a version below 3.7, and so
+	     * does its 3.6 way of stacking a sky_sphere's layers */
+	    s->global.gamma_none || (s->sky && s->version < 3.7) ? "3.6"
+								  : "3.7");
 	for (size_t i = 0; i < s->nobjects; i++)
 		if (uses_internal(s->objects[i])) {
 			put(&p, "#include \"functions.inc\"\n\n");

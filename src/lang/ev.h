@@ -523,5 +523,7 @@ void ev_sky_sphere(struct ev *E, const struct item *blk);
 /* The sky a sky_sphere block describes, in perm (#declare S = sky_sphere). */
 const struct sc_sky *ev_sky(struct ev *E, const struct item *blk);
 void ev_fog(struct ev *E, const struct item *blk);
+/* rainbow { } (ev_rainbow.c) */
+void ev_rainbow(struct ev *E, const struct item *blk);
 
 #endif

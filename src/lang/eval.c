@@ -168,6 +168,9 @@ static void top_level_block(struct ev *E, const struct item *it)
 	case KW_FOG:
 		ev_fog(E, it);
 		return;
+	case KW_RAINBOW:
+		ev_rainbow(E, it);
+		return;
 	case KW_MEDIA:
 		ev_atmosphere_media(E, it);
 		return;

@@ -25,8 +25,8 @@ static const struct sch_block *const blocks[] = {
 	&sch_reflection, &sch_irid, &sch_glass, &sch_cosine_waves, &sch_object_photons,
 	&sch_light_photons, &sch_global_photons, &sch_caustics,
 	&sch_transforms, &sch_transform, &sch_pattern, &sch_patterns,
-	&sch_default, &sch_union, &sch_sky_sphere, &sch_fog, &sch_media,
-	&sch_scattering, &sch_density, &sch_radiosity,
+	&sch_default, &sch_union, &sch_sky_sphere, &sch_fog, &sch_rainbow,
+	&sch_media, &sch_scattering, &sch_density, &sch_radiosity,
 };
 #define NBLOCKS (sizeof blocks / sizeof blocks[0])
 

@@ -98,7 +98,7 @@ extern const struct sch_block sch_cosine_waves, sch_default;
 extern const struct sch_block sch_interior, sch_glass, sch_material;
 extern const struct sch_block sch_light, sch_light_photons;
 extern const struct sch_block sch_camera;
-extern const struct sch_block sch_sky_sphere, sch_fog;
+extern const struct sch_block sch_sky_sphere, sch_fog, sch_rainbow;
 extern const struct sch_block sch_media, sch_scattering, sch_density;
 extern const struct sch_block sch_radiosity;
 extern const struct sch_block sch_global, sch_global_photons, sch_caustics;

@@ -25,6 +25,7 @@
 #include "render/fog.h"
 #include "render/media.h"
 #include "render/pattern.h"
+#include "render/rainbow.h"
 #include "render/render.h"
 #include "render/radiosity.h"
 #include "render/shade.h"
@@ -847,6 +848,17 @@ static inline bool find_hit(const struct tracer *t, const struct ray *r,
 	return false;
 }
 
+/* c seen through an atmospheric effect (fog.h's sum and att). */
+static struct col3 seen_through(const struct ray *r, struct col3 c,
+				struct fog_effect e, unsigned terms)
+{
+	struct col3 sum = in_mode(r, e.sum[0], e.sum[1], e.sum[2]);
+	struct col3 att = in_mode(r, e.att[0], e.att[1], e.att[2]);
+	if (!(terms & TRACE_TERM_EMISSION))
+		return col3_mul(att, c);
+	return col3_add(sum, col3_mul(att, c));
+}
+
 /* What the atmosphere's fogs make of c, seen along r for dist (INFINITY:
  * the sky) when the ray is in no medium (POV-Ray's hollow rays). */
 static struct col3 through_fog(const struct sc_scene *s, const struct ray *r,
@@ -854,13 +866,21 @@ static struct col3 through_fog(const struct sc_scene *s, const struct ray *r,
 {
 	cs_real len = v3_length(r->dir);
 	cs_real depth = isfinite(dist) ? dist * len : FOG_SKY_DEPTH;
-	struct fog_effect e = fog_along(s, r->org, v3_scale(r->dir, 1 / len),
-					depth);
-	struct col3 sum = in_mode(r, e.sum[0], e.sum[1], e.sum[2]);
-	struct col3 att = in_mode(r, e.att[0], e.att[1], e.att[2]);
-	if (!(terms & TRACE_TERM_EMISSION))
-		return col3_mul(att, c);
-	return col3_add(sum, col3_mul(att, c));
+	return seen_through(r, c, fog_along(s, r->org, v3_scale(r->dir, 1 / len),
+					    depth), terms);
+}
+
+/* The rainbows over c, seen along r as fogs are (POV-Ray: before them). */
+static struct col3 through_rainbows(struct tracer *t, const struct ray *r,
+				    struct col3 c, cs_real dist)
+{
+	cs_real len = v3_length(r->dir);
+	cs_real depth = isfinite(dist) ? dist * len : FOG_SKY_DEPTH;
+	struct fog_effect e;
+	if (!rainbow_along(t->ts->scene, v3_scale(r->dir, 1 / len), depth,
+			   t->smp, &e))
+		return c;
+	return seen_through(r, c, e, t->terms);
 }
 
 /* media.h's light at p in a medium: the light's centre, attenuated and
@@ -928,6 +948,8 @@ static struct col3 trace_ray(struct tracer *t, const struct ray *r,
 	} else {
 		c = black;
 	}
+	if (m->n == 0 && ts->scene->nrainbows > 0)
+		c = through_rainbows(t, r, c, dist);
 	if (ts->has_media)
 		c = through_media(t, r, m, c, dist);
 	if (m->n == 0 && ts->scene->nfogs > 0)

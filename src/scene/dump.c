@@ -560,8 +560,8 @@ static void dump_global(struct out *o, const struct sc_scene *s)
 		     k->photon_count);
 }
 
-/* The sky and the fogs, only when the scene has them (dumps of scenes
- * without stay as they were). */
+/* The sky, the fogs and the rainbows, only when the scene has them (dumps
+ * of scenes without stay as they were). */
 static void dump_atmosphere(struct out *o, const struct sc_scene *s)
 {
 	if (s->sky) {
@@ -587,6 +587,20 @@ static void dump_atmosphere(struct out *o, const struct sc_scene *s)
 			     "lambda %s", v3s(f->turbulence),
 			     f1(f->turb_depth), f->octaves, f1(f->omega),
 			     f1(f->lambda));
+		o->indent--;
+	}
+	for (size_t i = 0; i < s->nrainbows; i++) {
+		const struct sc_rainbow *r = &s->rainbows[i];
+		line(o, "rainbow angle %s width %s distance %s jitter %s",
+		     f1(r->angle), f1(r->width), f1(r->distance), f1(r->jitter));
+		o->indent++;
+		line(o, "direction %s up %s right %s", v3s(r->direction),
+		     v3s(r->up), v3s(r->right));
+		line(o, "arc_angle %s%s falloff_angle %s", f1(r->arc_angle),
+		     r->arc_given ? "" : " (default)", f1(r->falloff_angle));
+		for (size_t k = 0; k < r->nmap; k++)
+			line(o, "map %s %s", f1(r->map[k].value),
+			     cs(r->map[k].colour));
 		o->indent--;
 	}
 }

@@ -564,6 +564,23 @@ struct sc_fog {
 	struct vec3 up;		/* ground fog's up, unit; default y */
 };
 
+/* rainbow { ... } (render/rainbow.c): POV-Ray 3.7's, a colour_map laid
+ * in rings around the antisolar direction, over what rays outside solids
+ * see far away. */
+struct sc_rainbow {
+	cs_real angle, width;	/* degrees: the bow's middle and its width */
+	cs_real distance;	/* depth where 1/e of what is behind shows; 1e7 */
+	cs_real jitter;		/* noise on the map's index; default 0 */
+	struct vec3 direction;	/* the antisolar direction, unit */
+	struct vec3 up, right;	/* unit, perpendicular to direction */
+	cs_real arc_angle;	/* degrees of the arc; default 360 */
+	cs_real falloff_angle;	/* degrees where it begins to fade; default
+				 * arc_angle */
+	bool arc_given;		/* POV-Ray fades only an arc it was given */
+	struct sc_map_entry *map;	/* the colour_map, sorted */
+	size_t nmap;
+};
+
 struct sc_scene {
 	struct arena arena;	/* owns everything below */
 	struct sc_camera camera;
@@ -572,6 +589,8 @@ struct sc_scene {
 	const struct sc_sky *sky;	/* NULL: none */
 	struct sc_fog *fogs;	/* in scene order; all apply */
 	size_t nfogs;
+	struct sc_rainbow *rainbows;	/* in scene order; averaged */
+	size_t nrainbows;
 	struct sc_media *media;	/* the atmosphere's media, in scene order */
 	size_t nmedia;
 	struct sc_global global;
