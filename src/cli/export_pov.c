@@ -1293,6 +1293,11 @@ static void write_light(struct pov *p, const struct sc_light *l)
 		write_object(p, l->looks_like, false, &back);
 		close_block(p);
 	}
+	if (l->projected_through) {
+		open_block(p, "projected_through");
+		write_object(p, l->projected_through, false, NULL);
+		close_block(p);
+	}
 	close_block(p);
 }
 

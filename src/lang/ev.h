@@ -511,6 +511,8 @@ struct ev_light {
 	struct sc_light l;
 	const struct ev_object *looks_like;	/* NULL: none */
 	struct xform looks_like_xf;	/* applied to it since attached */
+	const struct ev_object *projected;	/* projected_through; NULL */
+	struct xform projected_xf;	/* applied to it since attached */
 };
 const struct ev_light *ev_light(struct ev *E, const struct item *blk);
 /* Adds l, moved by world (NULL: as it is), to the scene (ev_light.c). */

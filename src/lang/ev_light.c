@@ -4,8 +4,9 @@
  * radius, falloff and tightness defaults when named, point_at, radius,
  * falloff and tightness only where they mean something, area_light with
  * jitter, adaptive, circular and orient, fades, shadowless, photons {},
- * looks_like { OBJECT } (moved to the light, no shadow), and transforms,
- * which move the location, point_at, the area axes and looks_like.
+ * looks_like { OBJECT } (moved to the light, no shadow), projected_through
+ * { OBJECT }, and transforms, which move the location, point_at, the area
+ * axes and both objects.
  */
 #include "cscene.h"
 
@@ -23,6 +24,7 @@ static void move_light(struct ev_light *el, const struct xform *t)
 	l->area_axis1 = xf_dir(&t->fwd, l->area_axis1);
 	l->area_axis2 = xf_dir(&t->fwd, l->area_axis2);
 	el->looks_like_xf = xf_then(el->looks_like_xf, *t);
+	el->projected_xf = xf_then(el->projected_xf, *t);
 }
 
 static bool is_spot_or_cylinder(const struct sc_light *l)
@@ -88,25 +90,55 @@ static void photons_block(struct cursor *lc, const struct item *blk,
 	}
 }
 
+/* BLOCK { OBJECT [TRANSFORMS] }: the object of looks_like or
+ * projected_through; *mods gets the transforms after it (NULL: none
+ * taken). */
+static const struct ev_object *light_object(struct cursor *c,
+					    const struct item *blk,
+					    const char *what,
+					    struct xform *mods)
+{
+	struct cursor lc;
+	cur_init(&lc, c->E, blk, what);
+	const struct item *it = cur_next(&lc);
+	const struct ev_object *o = NULL;
+	if (!it)
+		cur_missing(&lc, "an object expected");
+	if (it->kind == IT_BLOCK && ev_is_object_keyword(it->kw))
+		o = ev_object(c->E, it);
+	else if (it->kind == IT_VALUE && it->val.type == VT_OBJECT)
+		o = it->val.u.p;
+	else
+		ev_error_item(c->E, it, "%s: an object expected, found %s",
+			      what, ev_describe(c->E, it));
+	struct xform t;
+	while (mods && (it = cur_next(&lc))) {
+		if (!ev_try_transform(&lc, it, &t))
+			cur_unexpected(&lc, it);
+		*mods = xf_then(*mods, t);
+	}
+	if (!cur_done(&lc))
+		cur_unexpected(&lc, cur_peek(&lc));
+	return o;
+}
+
 /* looks_like { OBJECT }: the object starts at the light's location. */
 static void looks_like(struct cursor *c, const struct item *blk, void *obj)
 {
 	struct ev_light *el = obj;
-	struct cursor lc;
-	cur_init(&lc, c->E, blk, "looks_like");
-	const struct item *it = cur_next(&lc);
-	if (!it)
-		cur_missing(&lc, "an object expected");
-	if (it->kind == IT_BLOCK && ev_is_object_keyword(it->kw))
-		el->looks_like = ev_object(c->E, it);
-	else if (it->kind == IT_VALUE && it->val.type == VT_OBJECT)
-		el->looks_like = it->val.u.p;
-	else
-		ev_error_item(c->E, it, "looks_like: an object expected, found %s",
-			      ev_describe(c->E, it));
-	if (!cur_done(&lc))
-		cur_unexpected(&lc, cur_peek(&lc));
+	el->looks_like = light_object(c, blk, "looks_like", NULL);
 	el->looks_like_xf = xf_translate(el->l.location);
+}
+
+/* projected_through { OBJECT [TRANSFORMS] }: where it is; the light's
+ * later transforms move it. */
+static void projected_through(struct cursor *c, const struct item *blk,
+			      void *obj)
+{
+	struct ev_light *el = obj;
+	el->projected_xf = xf_identity();
+	el->projected = light_object(c, blk, "projected_through",
+				     &el->projected_xf);
 }
 
 /* spotlight and cylinder bring their own radius, falloff and tightness */
@@ -181,6 +213,8 @@ static const struct sch_param light_rows[] = {
 	  .pov = "Photons" },
 	{ KW_LOOKS_LIKE, SCH_BLOCK, SCH_NO_FIELD, .after = looks_like,
 	  .pov = "Looks_like" },
+	{ KW_PROJECTED_THROUGH, SCH_BLOCK, SCH_NO_FIELD,
+	  .after = projected_through, .pov = "Projected_through" },
 };
 const struct sch_block sch_light = {
 	.name = "light_source", .kw = KW_LIGHT_SOURCE, .parent = KW__COUNT,
@@ -232,6 +266,7 @@ const struct ev_light *ev_light(struct ev *E, const struct item *blk)
 	el->l = sc_light_default();
 	el->l.span = blk->span;
 	el->looks_like_xf = xf_identity();
+	el->projected_xf = xf_identity();
 	el->l.location = cur_vector(&c, "location expected");
 	el->l.colour = cur_colour(&c, "colour expected after the location");
 	light_items(&c, el);
@@ -252,6 +287,13 @@ void ev_add_light(struct ev *E, const struct ev_light *el,
 		o->tex_after = xf_then(o->tex_after, moved.looks_like_xf);
 		o->o.no_shadow = true;
 		moved.l.looks_like = ev_object_bake(E, o);
+	}
+	if (moved.projected) {
+		struct ev_object *o = arena_memdup(E->perm, moved.projected,
+						   sizeof *o);
+		o->o.xf = xf_then(o->o.xf, moved.projected_xf);
+		o->tex_after = xf_then(o->tex_after, moved.projected_xf);
+		moved.l.projected_through = ev_object_bake(E, o);
 	}
 	struct sc_scene *s = E->scene;
 	size_t n = s->nlights;

@@ -18,6 +18,9 @@ struct light {
 	struct vec3 axis;	/* unit, location -> point_at */
 	cs_real cos_radius, cos_falloff;	/* spotlight cone, as cosines */
 	bool is_area;
+	/* projected_through's object (light_through.h); NULL: none, or
+	 * the light pass's lights */
+	struct light_through *through;
 };
 
 void light_prepare(struct light *l, const struct sc_light *sc);

@@ -23,6 +23,7 @@
 
 #include "base/alloc.h"
 #include "render/fog.h"
+#include "render/light_through.h"
 #include "render/media.h"
 #include "render/pattern.h"
 #include "render/rainbow.h"
@@ -284,6 +285,13 @@ static struct col3 shadow_from(struct tracer *t, struct vec3 org,
 			       struct vec3 dir, cs_real dist)
 {
 	t->count.shadow++;
+	if (l->through) {
+		dist = light_through_clip(l->through, org, dir, dist);
+		if (dist < 0)
+			return black;
+		if (l->sc->shadowless)
+			return col3_splat(1);
+	}
 	/* in front of a parallel light's plane nothing can be in the way */
 	if (!(dist > 0))
 		return col3_splat(1);
@@ -421,7 +429,7 @@ static struct col3 one_light(struct tracer *t, const struct ray *r,
 	cs_real cos_nl = v3_dot(s->n, dir);
 	if (!s->obj->double_illuminate && cos_nl < LIGHT_EPSILON)
 		return black;
-	if (!l->sc->shadowless) {
+	if (!l->sc->shadowless || l->through) {
 		lc = l->is_area ? area_shadow(t, r, s, l, dir, lc)
 				: col3_mul(lc, shadow_ray(t, r->lambda_nm, s, l,
 							  dir, dist));
@@ -1080,6 +1088,9 @@ void trace_scene_init(struct trace_scene *ts, const struct sc_scene *scene,
 			       sizeof *ts->lights);
 	for (size_t i = 0; i < scene->nlights; i++) {
 		light_prepare(&ts->lights[i], &scene->lights[i]);
+		if (scene->lights[i].projected_through)
+			ts->lights[i].through = light_through_build(
+				scene->lights[i].projected_through);
 		if (ts->lights[i].is_area) {
 			int npoints = scene->lights[i].area_size1 *
 				      scene->lights[i].area_size2;
@@ -1112,6 +1123,8 @@ void trace_scene_init(struct trace_scene *ts, const struct sc_scene *scene,
 
 void trace_scene_fini(struct trace_scene *ts)
 {
+	for (size_t i = 0; i < ts->nlights; i++)
+		light_through_free(ts->lights[i].through);
 	cs_free(ts->lights);
 	cs_free(ts->stratum_weight);
 	ts->lights = NULL;

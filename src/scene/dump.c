@@ -529,6 +529,12 @@ static void dump_light(struct out *o, const struct sc_light *l)
 		dump_object(o, l->looks_like);
 		o->indent--;
 	}
+	if (l->projected_through) {
+		line(o, "projected_through");
+		o->indent++;
+		dump_object(o, l->projected_through);
+		o->indent--;
+	}
 	o->indent--;
 }
 

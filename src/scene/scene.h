@@ -480,6 +480,7 @@ struct sc_light {
 	bool shadowless;
 	bool photons_refraction, photons_reflection;	/* light's photons {} */
 	struct sc_object *looks_like;	/* NULL */
+	struct sc_object *projected_through;	/* NULL */
 	/* media_attenuation (default off): media along the shadow ray dim
 	 * the light; media_interaction (default on): media scatter it */
 	bool media_attenuation, media_interaction;

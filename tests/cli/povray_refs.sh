@@ -19,11 +19,13 @@ includes=/usr/share/povray-3.7/include
 REFS="
 rainbow.pov			64 48 0.002
 sky36.pov			64 48 0.002
+projected.pov			64 48 0.002
 examples/interior/rainbow1.pov	80 60 0.01
 examples/interior/skysph2.pov	80 60 0.06
 examples/camera/panoramic.pov	80 60 0.005
 examples/objects/isosurfaces.pov	80 60 0.01
 examples/lights/arealit3.pov	80 60 0.005
+examples/lights/projected_through.pov	80 60 0.02
 "
 
 # where NAME runs, what it is called there, and its reference
@@ -67,10 +69,11 @@ while read -r name w h tol; do
 	fi
 done <<<"$REFS"
 
-# --export-pov writes the rainbows and the 3.6 sky back: POV-Ray, where
+# --export-pov writes the rainbows, the 3.6 sky and projected_through back:
+# POV-Ray, where
 # installed, renders the exports as the references
 if command -v povray >/dev/null 2>&1; then
-	for name in rainbow sky36; do
+	for name in rainbow sky36 projected; do
 		(cd "$TEST_TMP" && "$CSCENE" -q -W 64 -H 48 --export-pov back.pov \
 			"$refs/$name.pov" && povray +Iback.pov +W64 +H48 -A -D +FN \
 			+WT1 +Oback.png >/dev/null 2>&1) ||
