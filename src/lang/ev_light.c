@@ -274,27 +274,32 @@ const struct ev_light *ev_light(struct ev *E, const struct item *blk)
 	return el;
 }
 
+/* A light's object baked where the light's transforms moved it. */
+static struct sc_object *moved_object(struct ev *E,
+				      const struct ev_object *from,
+				      struct xform xf, bool no_shadow)
+{
+	struct ev_object *o = arena_memdup(E->perm, from, sizeof *o);
+	o->o.xf = xf_then(o->o.xf, xf);
+	o->tex_after = xf_then(o->tex_after, xf);
+	if (no_shadow)
+		o->o.no_shadow = true;
+	return ev_object_bake(E, o);
+}
+
 void ev_add_light(struct ev *E, const struct ev_light *el,
 		  const struct xform *world)
 {
 	struct ev_light moved = *el;
 	if (world)
 		move_light(&moved, world);
-	if (moved.looks_like) {
-		struct ev_object *o = arena_memdup(E->perm, moved.looks_like,
-						   sizeof *o);
-		o->o.xf = xf_then(o->o.xf, moved.looks_like_xf);
-		o->tex_after = xf_then(o->tex_after, moved.looks_like_xf);
-		o->o.no_shadow = true;
-		moved.l.looks_like = ev_object_bake(E, o);
-	}
-	if (moved.projected) {
-		struct ev_object *o = arena_memdup(E->perm, moved.projected,
-						   sizeof *o);
-		o->o.xf = xf_then(o->o.xf, moved.projected_xf);
-		o->tex_after = xf_then(o->tex_after, moved.projected_xf);
-		moved.l.projected_through = ev_object_bake(E, o);
-	}
+	if (moved.looks_like)
+		moved.l.looks_like = moved_object(E, moved.looks_like,
+						  moved.looks_like_xf, true);
+	if (moved.projected)
+		moved.l.projected_through = moved_object(E, moved.projected,
+							 moved.projected_xf,
+							 false);
 	struct sc_scene *s = E->scene;
 	size_t n = s->nlights;
 	if (n == 0 || (n >= 8 && (n & (n - 1)) == 0))
