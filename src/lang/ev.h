@@ -523,6 +523,8 @@ struct ev_light {
 	struct sc_light l;
 	const struct ev_object *looks_like;	/* NULL: none */
 	struct xform looks_like_xf;	/* applied to it since attached */
+	const struct ev_object *projected;	/* projected_through; NULL */
+	struct xform projected_xf;	/* applied to it since attached */
 };
 const struct ev_light *ev_light(struct ev *E, const struct item *blk);
 /* Adds l, moved by world (NULL: as it is), to the scene (ev_light.c). */
@@ -535,5 +537,7 @@ void ev_sky_sphere(struct ev *E, const struct item *blk);
 /* The sky a sky_sphere block describes, in perm (#declare S = sky_sphere). */
 const struct sc_sky *ev_sky(struct ev *E, const struct item *blk);
 void ev_fog(struct ev *E, const struct item *blk);
+/* rainbow { } (ev_rainbow.c) */
+void ev_rainbow(struct ev *E, const struct item *blk);
 
 #endif

@@ -24,8 +24,10 @@
 
 #include "base/alloc.h"
 #include "render/fog.h"
+#include "render/light_through.h"
 #include "render/media.h"
 #include "render/pattern.h"
+#include "render/rainbow.h"
 #include "render/render.h"
 #include "render/radiosity.h"
 #include "render/shade.h"
@@ -284,6 +286,13 @@ static struct col3 shadow_from(struct tracer *t, struct vec3 org,
 			       struct vec3 dir, cs_real dist)
 {
 	t->count.shadow++;
+	if (l->through) {
+		dist = light_through_clip(l->through, org, dir, dist);
+		if (dist < 0)
+			return black;
+		if (l->sc->shadowless)
+			return col3_splat(1);
+	}
 	/* in front of a parallel light's plane nothing can be in the way */
 	if (!(dist > 0))
 		return col3_splat(1);
@@ -421,7 +430,7 @@ static struct col3 one_light(struct tracer *t, const struct ray *r,
 	cs_real cos_nl = v3_dot(s->n, dir);
 	if (!s->obj->double_illuminate && cos_nl < LIGHT_EPSILON)
 		return black;
-	if (!l->sc->shadowless) {
+	if (!l->sc->shadowless || l->through) {
 		/* radiosity rays see area lights as points (POV-Ray 3.7) */
 		bool area = l->is_area && t->radiosity_depth == 0;
 		lc = area ? area_shadow(t, r, s, l, dir, lc)
@@ -859,6 +868,17 @@ static inline bool find_hit(const struct tracer *t, const struct ray *r,
 	return false;
 }
 
+/* c seen through an atmospheric effect (fog.h's sum and att). */
+static struct col3 seen_through(const struct ray *r, struct col3 c,
+				struct fog_effect e, unsigned terms)
+{
+	struct col3 sum = in_mode(r, e.sum[0], e.sum[1], e.sum[2]);
+	struct col3 att = in_mode(r, e.att[0], e.att[1], e.att[2]);
+	if (!(terms & TRACE_TERM_EMISSION))
+		return col3_mul(att, c);
+	return col3_add(sum, col3_mul(att, c));
+}
+
 /* What the atmosphere's fogs make of c, seen along r for dist (INFINITY:
  * the sky) when the ray is in no medium (POV-Ray's hollow rays). */
 static struct col3 through_fog(const struct sc_scene *s, const struct ray *r,
@@ -866,13 +886,21 @@ static struct col3 through_fog(const struct sc_scene *s, const struct ray *r,
 {
 	cs_real len = v3_length(r->dir);
 	cs_real depth = isfinite(dist) ? dist * len : FOG_SKY_DEPTH;
-	struct fog_effect e = fog_along(s, r->org, v3_scale(r->dir, 1 / len),
-					depth);
-	struct col3 sum = in_mode(r, e.sum[0], e.sum[1], e.sum[2]);
-	struct col3 att = in_mode(r, e.att[0], e.att[1], e.att[2]);
-	if (!(terms & TRACE_TERM_EMISSION))
-		return col3_mul(att, c);
-	return col3_add(sum, col3_mul(att, c));
+	return seen_through(r, c, fog_along(s, r->org, v3_scale(r->dir, 1 / len),
+					    depth), terms);
+}
+
+/* The rainbows over c, seen along r as fogs are (POV-Ray: before them). */
+static struct col3 through_rainbows(struct tracer *t, const struct ray *r,
+				    struct col3 c, cs_real dist)
+{
+	cs_real len = v3_length(r->dir);
+	cs_real depth = isfinite(dist) ? dist * len : FOG_SKY_DEPTH;
+	struct fog_effect e;
+	if (!rainbow_along(t->ts->scene, v3_scale(r->dir, 1 / len), depth,
+			   t->smp, &e))
+		return c;
+	return seen_through(r, c, e, t->terms);
 }
 
 /* media.h's light at p in a medium: the light's centre, attenuated and
@@ -940,6 +968,8 @@ static struct col3 trace_ray(struct tracer *t, const struct ray *r,
 	} else {
 		c = black;
 	}
+	if (m->n == 0 && ts->scene->nrainbows > 0)
+		c = through_rainbows(t, r, c, dist);
 	/* radiosity rays see media only under media on (POV-Ray) */
 	if (ts->has_media && (t->radiosity_depth == 0 ||
 			      ts->scene->global.radiosity.media))
@@ -1073,6 +1103,9 @@ void trace_scene_init(struct trace_scene *ts, const struct sc_scene *scene,
 			       sizeof *ts->lights);
 	for (size_t i = 0; i < scene->nlights; i++) {
 		light_prepare(&ts->lights[i], &scene->lights[i]);
+		if (scene->lights[i].projected_through)
+			ts->lights[i].through = light_through_build(
+				scene->lights[i].projected_through);
 		if (ts->lights[i].is_area) {
 			int npoints = scene->lights[i].area_size1 *
 				      scene->lights[i].area_size2;
@@ -1110,6 +1143,8 @@ void trace_scene_init(struct trace_scene *ts, const struct sc_scene *scene,
 
 void trace_scene_fini(struct trace_scene *ts)
 {
+	for (size_t i = 0; i < ts->nlights; i++)
+		light_through_free(ts->lights[i].through);
 	cs_free(ts->lights);
 	cs_free(ts->stratum_weight);
 	for (int k = 0; ts->rad_cache && k < RADIOSITY_SLOTS; k++)
