@@ -38,8 +38,10 @@
 
 static void free_pass(struct pass *P)
 {
-	for (size_t i = 0; i < P->nlights; i++)
+	for (size_t i = 0; i < P->nlights; i++) {
 		itembuf_free((struct itembuf *)P->lights[i].ib);
+		rg_free((struct rg_grid *)P->lights[i].grid);
+	}
 	cs_free(P->lights);
 	cs_free(P->points);
 	cs_free(P->jobs);

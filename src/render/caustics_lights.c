@@ -410,21 +410,20 @@ void caustics_setup_grids(struct pass *P, struct caustics_stats *st)
 		density[i] = light_density(cs, L, P->nlights);
 		view_cells[i] = im ? caustics_view_cells(P, L, im, st) :
 				    HUGE_VAL;
-		/* a dispersed ray's splat spreads over its band of wavelengths,
-		 * and the band's profile needs the grid finer than the pixels
-		 * (the stdlib prism at two rays per footprint side: 9 times
-		 * the error of its density's); such lights drop what is unseen
-		 * only */
-		if (L->nwaves > 1)
-			view_cells[i] = HUGE_VAL;
-		asked[i] = traces_asked(L, density[i], view_cells[i]);
+		asked[i] = L->view_want ? L->nwaves * caustics_view_rays(L,
+			fmax(raw_cells_per_pixel(L->ib, density[i]), 1)) :
+			traces_asked(L, density[i], view_cells[i]);
 	}
 	imp_free(im);
 	share_budget(P, asked, budget);
 	for (size_t i = 0; i < P->nlights; i++) {
 		struct lp_light *L = &P->lights[i];
-		st->capped |= choose_grid(L, density[i], view_cells[i],
-					  budget[i]);
+		/* with a view, each column and row of pixels as dense as
+		 * its seen pixels ask (raygrid.h) */
+		st->capped |= L->view_want ? caustics_view_grid(L,
+			fmax(raw_cells_per_pixel(L->ib, density[i]), 1),
+			budget[i] / L->nwaves) :
+			choose_grid(L, density[i], view_cells[i], budget[i]);
 		light_media(P->w, L);
 		struct lp_block *blocks;
 		size_t nb = lp_blocks(L, &blocks);

@@ -95,10 +95,17 @@ double caustics_view_unit(const struct casters *c, const struct vg_view *view);
 
 /* caustics_view.c.  Unmarks the pixels of L's item buffer whose light the
  * eye's importance map im never sees (importance.h) and returns the ray
- * cells per pixel side the seen ones ask for at most (0: none is seen). */
+ * cells per pixel side the seen ones ask for at most (0: none is seen;
+ * HUGE_VAL for a dispersed light, which is pruned only). */
 struct imp_map;
 double caustics_view_cells(const struct pass *P, struct lp_light *L,
 			   const struct imp_map *im, struct caustics_stats *st);
+/* What each seen pixel asks is left in L->view_want; from it, the rays of
+ * one wavefront of the grid whose pixels get what they ask, up to
+ * clip_max cells per side, and setting L's grid to the densest such grid
+ * of at most rays (freeing view_want): true when rays cut it. */
+double caustics_view_rays(const struct lp_light *L, double clip_max);
+bool caustics_view_grid(struct lp_light *L, double clip_max, double rays);
 
 /* caustics_trace.c.  fn on the threads (at most MAX_THREADS and njobs). */
 void caustics_run_jobs(int threads, size_t njobs, bool stoppable,

@@ -6,14 +6,17 @@
  * landing asks the eye's importance map for the spacing the image needs
  * there.  A pixel none of whose landings is seen is unmarked, but for a
  * one-pixel ring around the seen ones, whose rays are their edge rays'
- * grid neighbours (the adaptive kernel needs them).  The cells per pixel
- * side the light then needs are the most that any seen pixel asks: the
- * length its landing spans on the receiver over the spacing asked there.
- * Where a probe's neighbours took other paths, the span is the one the
- * light's own spread gives, unfocused.
+ * grid neighbours (the adaptive kernel needs them).  A seen pixel asks
+ * for the cells per side that the length its landing spans on the
+ * receiver along each grid axis needs at the spacing asked there; where a
+ * probe's neighbours took other paths, the span is the one the light's
+ * own spread gives, unfocused.  Each column and row of pixels then gets
+ * the most its seen pixels ask (a tensor grid, raygrid.h), so the rays
+ * are dense only where the image needs them.
  */
 #include "cscene.h"
 
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -24,6 +27,7 @@
 #include "render/itembuf.h"
 #include "render/light.h"
 #include "render/pattern.h"
+#include "render/raygrid.h"
 
 /* Probe rays per item buffer pixel side. */
 #define VIEW_PROBES 2
@@ -36,6 +40,9 @@
 /* Pixels kept around the seen ones: their rays are the edge rays' grid
  * neighbours. */
 #define RING 1
+/* What a seen pixel holding an edge of the light's own asks for: all
+ * the density, the edge's sharpness on the receiver being the cells'. */
+#define EDGE_CELLS HUGE_VAL
 
 struct landing {
 	uint64_t sig;
@@ -150,13 +157,14 @@ static struct first first_of(const struct pass *P, const struct lp_light *L,
 	return f;
 }
 
-/* The cells per side pixel (f, x, y) asks for; negative: nothing of it
- * is seen.  A pixel whose probes meet different objects first or leave
- * the light's beam holds an edge of the light's own (a caster's
- * silhouette, a slit, a spotlight's cone) that only the cells resolve:
- * seen, it asks for all the density (HUGE_VAL). */
-static double pixel_cells(const struct pass *P, const struct lp_light *L,
-			  const struct imp_map *im, int f, int x, int y)
+/* The cells per side pixel (f, x, y) asks for along u and v (cells[0],
+ * cells[1]); false: nothing of it is seen.  A pixel whose probes meet
+ * different objects first or leave the light's beam holds an edge of the
+ * light's own (a caster's silhouette, a slit, a spotlight's cone) that
+ * only the cells resolve: seen, it asks for all the density (HUGE_VAL). */
+static bool pixel_cells(const struct pass *P, const struct lp_light *L,
+			const struct imp_map *im, int f, int x, int y,
+			double cells[2])
 {
 	const struct itembuf *ib = L->ib;
 	double d = 2.0 / ib->res_u, a = -1 + x * d, b = -1 + y * d;
@@ -170,7 +178,7 @@ static double pixel_cells(const struct pass *P, const struct lp_light *L,
 		.is_caster = is_caster, .ctx = P->casters,
 		.receive = land, .rctx = &wk };
 	bool shadows = P->scene->global.caustics.shadow_rays_negative &&
-		       L->refract, edge = false;
+		       L->refract, edge = false, seen = false;
 	struct first first0 = { NULL, false };
 	for (int j = 0; j < VIEW_PROBES; j++)
 		for (int i = 0; i < VIEW_PROBES; i++) {
@@ -186,29 +194,33 @@ static double pixel_cells(const struct pass *P, const struct lp_light *L,
 			if (shadows)
 				shadow_landing(P, &wk, r);
 		}
-	double cells = -1;
+	cells[0] = cells[1] = 0;
 	for (int j = 0; j < VIEW_PROBES; j++)
 		for (int i = 0; i < VIEW_PROBES; i++)
 			for (int k = 0; k < pr[j][i].n; k++) {
 				const struct landing *l = &pr[j][i].l[k];
 				if (!(l->need > 0))
 					continue;
-				if (edge)
-					return HUGE_VAL;
-				double span = 0;
+				seen = true;
+				/* the probes at +1 along u and along v (wrapping
+				 * round: the same distance the other way) */
 				const struct probe *nb[2] = {
 					&pr[j][(i + 1) % VIEW_PROBES],
 					&pr[(j + 1) % VIEW_PROBES][i] };
-				for (int n = 0; n < 2; n++)
+				for (int n = 0; n < 2; n++) {
+					double span = 0;
 					for (int m = 0; m < nb[n]->n; m++)
 						if (nb[n]->l[m].sig == l->sig)
 							span = fmax(span, VIEW_PROBES *
 								v3_length(v3_sub(nb[n]->l[m].p, l->p)));
-				if (!(span > 0))
-					span = l->span0;
-				cells = fmax(cells, fmax(span / l->need, 0));
+					if (!(span > 0))
+						span = l->span0;
+					cells[n] = fmax(cells[n], span / l->need);
+				}
 			}
-	return cells;
+	if (edge)
+		cells[0] = cells[1] = EDGE_CELLS;
+	return seen;
 }
 
 /* Keeps the seen pixels of face f and their ring (seen: 1 per pixel). */
@@ -236,16 +248,23 @@ double caustics_view_cells(const struct pass *P, struct lp_light *L,
 	size_t face = (size_t)ib->res_u * ib->res_v;
 	uint8_t *keep = cs_calloc(face * ib->nfaces, 1);
 	uint8_t *seen = cs_malloc(face);
+	float *want = cs_malloc(2 * face * ib->nfaces * sizeof *want);
 	double cells = 0;
 	for (int f = 0; f < ib->nfaces; f++) {
 		memset(seen, 0, face);
 		for (int y = 0; y < ib->res_v; y++)
 			for (int x = 0; x < ib->res_u; x++) {
-				if (!itembuf_is_marked(ib, f, x, y))
+				size_t i = (size_t)y * ib->res_u + x;
+				float *w = &want[2 * (f * face + i)];
+				w[0] = w[1] = -1;
+				double c[2];
+				if (!itembuf_is_marked(ib, f, x, y) ||
+				    !pixel_cells(P, L, im, f, x, y, c))
 					continue;
-				double c = pixel_cells(P, L, im, f, x, y);
-				seen[(size_t)y * ib->res_u + x] = c >= 0;
-				cells = fmax(cells, c);
+				seen[i] = 1;
+				w[0] = (float)fmin(c[0], FLT_MAX);
+				w[1] = (float)fmin(c[1], FLT_MAX);
+				cells = fmax(cells, fmax(c[0], c[1]));
 			}
 		keep_ring(ib, f, seen, keep);
 	}
@@ -254,5 +273,50 @@ double caustics_view_cells(const struct pass *P, struct lp_light *L,
 	st->view_kept += ib->nmarked;
 	cs_free(seen);
 	cs_free(keep);
+	/* a dispersed ray's splat spreads over its band of wavelengths, and
+	 * the band's profile needs the grid finer than the pixels (the stdlib
+	 * prism at two rays per footprint side: 9 times the error of its
+	 * density's); such lights drop what is unseen only */
+	if (L->nwaves > 1) {
+		cs_free(want);
+		return HUGE_VAL;
+	}
+	cs_free(L->view_want);
+	L->view_want = want;
 	return cells;
+}
+
+/* The cells per pixel side of g when every column and row of it has the
+ * same (the uniform grid of that many is the same grid); 0: they vary. */
+static int uniform_cells(const struct rg_grid *g, const struct itembuf *ib)
+{
+	int k = g->max_cells;
+	for (int f = 0; f < g->nfaces; f++)
+		for (int a = 0; a < 2; a++)
+			if (g->axis[f][a].ncells != k * (a ? ib->res_v : ib->res_u))
+				return 0;
+	return k;
+}
+
+bool caustics_view_grid(struct lp_light *L, double clip_max, double rays)
+{
+	const struct itembuf *ib = L->ib;
+	double clip = rg_clip_for(ib, L->view_want, clip_max, rays);
+	struct rg_grid *g = rg_build(ib, L->view_want, clip);
+	cs_free(L->view_want);
+	L->view_want = NULL;
+	int k = uniform_cells(g, ib);
+	double pixel = ib->beam ? ib->width / ib->res_u : 2.0 / ib->res_u;
+	L->cells_per_pixel = k ? k : g->max_cells;
+	L->cell = pixel / L->cells_per_pixel;
+	if (k)
+		rg_free(g);
+	else
+		L->grid = g;
+	return clip < clip_max;
+}
+
+double caustics_view_rays(const struct lp_light *L, double clip_max)
+{
+	return rg_rays(L->ib, L->view_want, clip_max);
 }

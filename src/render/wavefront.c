@@ -90,30 +90,73 @@ static double attenuation_at(const struct lp_light *L, struct vec3 p)
 	return light_attenuation(&L->shape, p, dir, dist);
 }
 
-static int grid_width(const struct lp_light *L)
+static int grid_width(const struct lp_light *L, int face)
 {
-	return L->ib->res_u * L->cells_per_pixel;
+	return L->grid ? L->grid->axis[face][0].ncells
+		       : L->ib->res_u * L->cells_per_pixel;
 }
 
-static int grid_height(const struct lp_light *L)
+static int grid_height(const struct lp_light *L, int face)
 {
-	return L->ib->res_v * L->cells_per_pixel;
+	return L->grid ? L->grid->axis[face][1].ncells
+		       : L->ib->res_v * L->cells_per_pixel;
+}
+
+/* The item buffer pixel of cell x along axis a of face. */
+static int32_t cell_pixel(const struct lp_light *L, int face, int a,
+			  int32_t x)
+{
+	return L->grid ? L->grid->axis[face][a].pixel[x]
+		       : x / L->cells_per_pixel;
 }
 
 static bool cell_marked(const struct lp_light *L, int face, int32_t x,
 			int32_t y)
 {
-	return itembuf_is_marked(L->ib, face, x / L->cells_per_pixel,
-				 y / L->cells_per_pixel);
+	return itembuf_is_marked(L->ib, face, cell_pixel(L, face, 0, x),
+				 cell_pixel(L, face, 1, y));
+}
+
+/* Cell (x, y) of a varying grid (raygrid.h): its ray through the cell's
+ * centre carries the flux of its dual cell, so that the tents of rays
+ * of different spacings add up to one. */
+static struct cell_ray make_graded_ray(const struct lp_light *L, int face,
+				       int32_t x, int32_t y)
+{
+	const struct itembuf *ib = L->ib;
+	struct cell_ray c = { .beam = ib->beam };
+	double lo[2], hi[2], dlo[2], dhi[2];
+	rg_cell(L->grid, face, 0, x, &lo[0], &hi[0], &dlo[0], &dhi[0]);
+	rg_cell(L->grid, face, 1, y, &lo[1], &hi[1], &dlo[1], &dhi[1]);
+	if (c.beam) {
+		double px = ib->width / ib->res_u;
+		c.ray.org = v3_add(ib->org,
+			v3_add(v3_scale(ib->axis_u, 0.5 * (lo[0] + hi[0]) * px),
+			       v3_scale(ib->axis_v, 0.5 * (lo[1] + hi[1]) * px)));
+		c.ray.dir = ib->dir;
+		c.measure = (dhi[0] - dlo[0]) * (dhi[1] - dlo[1]) * px * px;
+		return c;
+	}
+	double d = 2.0 / ib->res_u;
+	c.ray.org = L->light->location;
+	c.ray.dir = v3_normalize(itembuf_face_dir(face,
+		-1 + 0.5 * (lo[0] + hi[0]) * d, -1 + 0.5 * (lo[1] + hi[1]) * d));
+	c.measure = itembuf_solid_angle(-1 + dlo[0] * d, -1 + dhi[0] * d,
+					-1 + dlo[1] * d, -1 + dhi[1] * d);
+	return c;
 }
 
 static struct cell_ray make_cell_ray(const struct lp_light *L, int face,
 				     int32_t x, int32_t y, cs_real lambda)
 {
 	struct cell_ray c = { .beam = L->ib->beam };
+	if (L->grid)
+		c = make_graded_ray(L, face, x, y);
 	c.ray.tmin = 0;
 	c.ray.tmax = HUGE_VAL;
 	c.ray.lambda_nm = lambda;
+	if (L->grid)
+		return c;
 	if (c.beam) {
 		const struct itembuf *ib = L->ib;
 		c.ray.org = v3_add(ib->org,
@@ -818,8 +861,9 @@ static struct region block_region(const struct lp_light *L,
 {
 	int32_t x0 = b->x0 > 0 ? b->x0 - 1 : 0, y0 = b->y0 > 0 ? b->y0 - 1 : 0;
 	int32_t x1 = b->x0 + LP_BLOCK + 1, y1 = b->y0 + LP_BLOCK + 1;
-	x1 = x1 > grid_width(L) ? grid_width(L) : x1;
-	y1 = y1 > grid_height(L) ? grid_height(L) : y1;
+	int32_t gw = grid_width(L, b->face), gh = grid_height(L, b->face);
+	x1 = x1 > gw ? gw : x1;
+	y1 = y1 > gh ? gh : y1;
 	return (struct region){ x0, y0, x1 - x0, y1 - y0 };
 }
 
@@ -865,21 +909,24 @@ size_t lp_blocks(const struct lp_light *L, struct lp_block **out)
 {
 	size_t n = 0, cap = 0;
 	struct lp_block *v = NULL;
-	int s = L->cells_per_pixel, gw = grid_width(L), gh = grid_height(L);
-	for (int f = 0; f < L->ib->nfaces; f++)
+	for (int f = 0; f < L->ib->nfaces; f++) {
+		int32_t gw = grid_width(L, f), gh = grid_height(L, f);
 		for (int32_t y0 = 0; y0 < gh; y0 += LP_BLOCK)
 			for (int32_t x0 = 0; x0 < gw; x0 += LP_BLOCK) {
 				int32_t x1 = (x0 + LP_BLOCK < gw ? x0 + LP_BLOCK : gw) - 1;
 				int32_t y1 = (y0 + LP_BLOCK < gh ? y0 + LP_BLOCK : gh) - 1;
+				int32_t px1 = cell_pixel(L, f, 0, x1);
+				int32_t py1 = cell_pixel(L, f, 1, y1);
 				bool any = false;
-				for (int32_t py = y0 / s; py <= y1 / s && !any; py++)
-					for (int32_t px = x0 / s; px <= x1 / s && !any; px++)
+				for (int32_t py = cell_pixel(L, f, 1, y0); py <= py1 && !any; py++)
+					for (int32_t px = cell_pixel(L, f, 0, x0); px <= px1 && !any; px++)
 						any = itembuf_is_marked(L->ib, f, px, py);
 				if (!any)
 					continue;
 				CS_GROW(v, cap, n + 1);
 				v[n++] = (struct lp_block){ f, x0, y0 };
 			}
+	}
 	*out = v;
 	return n;
 }

@@ -29,6 +29,7 @@
 #include "render/beams.h"
 #include "render/itembuf.h"
 #include "render/light.h"
+#include "render/raygrid.h"
 #include "render/viewgrid.h"
 #include "scene/scene.h"
 
@@ -74,6 +75,13 @@ struct lp_light {
 	const struct itembuf *ib;	/* cube or beam */
 	int cells_per_pixel;	/* ray cells per item buffer pixel side */
 	double cell;		/* cell side: face units (cube), length (beam) */
+	/* where the density varies across the light (raygrid.h), its
+	 * grid, which cells_per_pixel and cell then do not describe; NULL:
+	 * a uniform grid */
+	const struct rg_grid *grid;
+	/* what the seen pixels ask (rg_build's want), while the grid is
+	 * chosen; NULL: no view, or a light the view does not thin */
+	float *view_want;
 	/* The wavefronts: one per wavelength through dispersion (lambda
 	 * 0 = one RGB wavefront), each with its share of the light's power
 	 * as linear RGB; the shares add up to the light's colour. */
