@@ -56,15 +56,16 @@ double rg_clip_for(const struct itembuf *ib, const float *want,
 {
 	if (rg_rays(ib, want, clip_max) <= rays)
 		return clip_max;
-	double lo = 1, hi = clip_max;
-	while (hi - lo > 0.5) {	/* cell counts are whole */
-		double mid = 0.5 * (lo + hi);
+	/* cell counts are whole: the largest whole clip that keeps to rays */
+	double lo = 1, hi = ceil(clip_max);
+	while (hi - lo > 1) {
+		double mid = floor(0.5 * (lo + hi));
 		if (rg_rays(ib, want, mid) <= rays)
 			lo = mid;
 		else
 			hi = mid;
 	}
-	return floor(lo);
+	return lo;
 }
 
 struct rg_grid *rg_build(const struct itembuf *ib, const float *want,
