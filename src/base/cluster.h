@@ -42,6 +42,13 @@ void cluster_gather(const void *mine, size_t bytes, void **all, size_t *sizes);
 void cluster_allgather(const void *mine, size_t bytes, void **all,
 		       size_t *sizes);
 
+/* Every rank sends out[r] (out_sizes[r] bytes; NULL when 0) to rank r,
+ * itself included, and receives what each rank sent it into *in
+ * (cs_malloc'd, to cs_free), in rank order, with their sizes in
+ * in_sizes[rank]: a cluster of one gets its own bytes back. */
+void cluster_alltoall(void *const *out, const size_t *out_sizes, void **in,
+		      size_t *in_sizes);
+
 /* v[i] summed over the ranks, on every rank. */
 void cluster_sum(uint64_t *v, size_t n);
 

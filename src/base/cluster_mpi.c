@@ -185,6 +185,66 @@ void cluster_allgather(const void *mine, size_t bytes, void **all,
 	}
 }
 
+/* Posts the messages of n bytes at p to or from rank peer: at most
+ * GATHER_CHUNK each, so that no count overflows an int; none when n is 0
+ * (the peer counts the same messages from the same n). */
+static int post(char *p, size_t n, int peer, bool send, MPI_Request *req)
+{
+	int k = 0;
+	for (size_t done = 0; done < n; done += GATHER_CHUNK, k++) {
+		int c = (int)(n - done < GATHER_CHUNK ? n - done : GATHER_CHUNK);
+		if (send)
+			MPI_Isend(p + done, c, MPI_BYTE, peer, 1, MPI_COMM_WORLD,
+				  &req[k]);
+		else
+			MPI_Irecv(p + done, c, MPI_BYTE, peer, 1, MPI_COMM_WORLD,
+				  &req[k]);
+	}
+	return k;
+}
+
+static size_t messages(size_t n)
+{
+	return (n + GATHER_CHUNK - 1) / GATHER_CHUNK;
+}
+
+/* Rank by rank around the ring (to rank + s, from rank - s), so that no
+ * rank waits on more than two partners at a time. */
+void cluster_alltoall(void *const *out, const size_t *out_sizes, void **in,
+		      size_t *in_sizes)
+{
+	uint64_t *counts = cs_malloc(2 * (size_t)size * sizeof *counts);
+	uint64_t *got = counts + size;
+	for (int r = 0; r < size; r++)
+		counts[r] = out_sizes[r];
+	if (joined)
+		MPI_Alltoall(counts, 1, MPI_UINT64_T, got, 1, MPI_UINT64_T,
+			     MPI_COMM_WORLD);
+	else
+		got[0] = counts[0];
+	size_t total = 0;
+	size_t *at = cs_malloc((size_t)size * sizeof *at);
+	for (int r = 0; r < size; r++) {
+		at[r] = total;
+		total += in_sizes[r] = (size_t)got[r];
+	}
+	char *p = cs_malloc(total ? total : 1);
+	if (out_sizes[rank])
+		memcpy(p + at[rank], out[rank], out_sizes[rank]);
+	for (int s = 1; s < size; s++) {
+		int to = (rank + s) % size, from = (rank - s + size) % size;
+		size_t nreq = messages(out_sizes[to]) + messages(in_sizes[from]);
+		MPI_Request *req = cs_malloc((nreq ? nreq : 1) * sizeof *req);
+		int k = post(p + at[from], in_sizes[from], from, false, req);
+		k += post(out[to], out_sizes[to], to, true, req + k);
+		MPI_Waitall(k, req, MPI_STATUSES_IGNORE);
+		cs_free(req);
+	}
+	*in = p;
+	cs_free(at);
+	cs_free(counts);
+}
+
 void cluster_sum(uint64_t *v, size_t n)
 {
 	if (joined)

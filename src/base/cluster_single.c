@@ -57,7 +57,8 @@ void cluster_counter_close(struct cluster_counter *c)
 void cluster_gather(const void *mine, size_t bytes, void **all, size_t *sizes)
 {
 	*all = cs_malloc(bytes ? bytes : 1);
-	memcpy(*all, mine, bytes);
+	if (bytes)	/* mine may be NULL then */
+		memcpy(*all, mine, bytes);
 	sizes[0] = bytes;
 }
 
@@ -65,6 +66,12 @@ void cluster_allgather(const void *mine, size_t bytes, void **all,
 		       size_t *sizes)
 {
 	cluster_gather(mine, bytes, all, sizes);
+}
+
+void cluster_alltoall(void *const *out, const size_t *out_sizes, void **in,
+		      size_t *in_sizes)
+{
+	cluster_gather(out[0], out_sizes[0], in, in_sizes);
 }
 
 void cluster_sum(uint64_t *v, size_t n)

@@ -113,7 +113,7 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 	for (size_t j0 = 0; j0 < P.njobs && !stopped; j0 += batch) {
 		size_t n = P.njobs - j0 < batch ? P.njobs - j0 : batch;
 		double b0 = clock_now(), bc0 = clock_cpu_now();
-		caustics_share_trace(&P, threads, j0, n, res, ref, st);
+		caustics_share_trace(&P, mb, threads, j0, n, res, ref, st);
 		trace += clock_now() - b0;
 		trace_cpu += clock_cpu_now() - bc0;
 		/* after a Ctrl-C: no image follows */
@@ -127,6 +127,7 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 	cs_free(res);
 	if (P.bar)
 		progress_finish(P.bar, atomic_load(&P.jobs_done));
+	caustics_share_maps(mb, st);
 	caustics_maps_end(mb);
 	m->beams = bm_store_build(&P.beams, ref);
 	free_pass(&P);

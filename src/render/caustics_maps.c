@@ -11,6 +11,7 @@
  */
 #include "cscene.h"
 
+#include <assert.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -54,6 +55,9 @@ struct chart_work {
 	uint32_t *row_start;	/* nrows + 1 offsets into row_splats */
 	uint32_t *row_splats;
 	struct splat_weights *weights;	/* one per worker */
+	/* under mpirun, the bands this rank builds (caustics_maps_band_owner) */
+	uint64_t key;
+	int rank, ranks;
 };
 
 static bool make_kernel(const struct chart_work *cw, const struct lp_splat *sp,
@@ -98,6 +102,22 @@ static int32_t band_of(int32_t y)
 	return floor_div(y, BAND);
 }
 
+int caustics_maps_band_owner(uint64_t key, double texel, int32_t band,
+			     int ranks)
+{
+	uint64_t bits;
+	memcpy(&bits, &texel, sizeof bits);
+	uint64_t first = hash_mix64(key ^ hash_mix64(bits));
+	return (int)((first + (uint64_t)(int64_t)band) % (uint64_t)ranks);
+}
+
+static bool owns(const struct chart_work *cw, int32_t band)
+{
+	return cw->ranks <= 1 ||
+	       caustics_maps_band_owner(cw->key, cw->texel, band, cw->ranks) ==
+	       cw->rank;
+}
+
 /* Kernel bounds, and the weight sums of kernels that reach over more
  * than one band (the others are summed as they are deposited): a tent's
  * is its integral, a gaussian's is weighed. */
@@ -124,24 +144,48 @@ static void bound_chunk(void *ctx, size_t j, int worker)
 	}
 }
 
-/* Reserves the tiles of every kernel (neighbouring rays' kernels mostly
- * share their tiles: a rectangle already reserved is skipped) and bins
- * kernels by band, each band's list in deposit order. */
+/* Reserves the tiles of texels [x0, x1] x [y0, y1] unless those of the
+ * last reservation hold them (neighbouring rays' kernels mostly share
+ * their tiles). */
+static void reserve(struct chart_work *cw, int32_t last[4], int32_t x0,
+		    int32_t y0, int32_t x1, int32_t y1)
+{
+	const int32_t d = IMAP_TILE;
+	int32_t t[4] = { floor_div(x0, d), floor_div(y0, d), floor_div(x1, d),
+			 floor_div(y1, d) };
+	if (t[0] < last[0] || t[1] < last[1] || t[2] > last[2] ||
+	    t[3] > last[3]) {
+		imap_reserve(cw->map, x0, y0, x1, y1);
+		memcpy(last, t, sizeof t);
+	}
+}
+
+/* Reserves the tiles of every kernel in the bands this rank builds (a
+ * band is whole tile rows) and bins kernels by band, each band's list in
+ * deposit order; a kernel reaching no band of the rank's counts as not
+ * ok. */
 static void bin_rows(struct chart_work *cw)
 {
 	int32_t lo = INT32_MAX, hi = INT32_MIN;
 	int32_t last[4] = { 1, 1, 0, 0 };	/* tiles of the last reservation */
 	for (size_t i = 0; i < cw->n; i++) {
-		const struct bounds *b = &cw->bounds[i];
+		struct bounds *b = &cw->bounds[i];
 		if (!b->ok)
 			continue;
-		const int32_t d = IMAP_TILE;
-		int32_t t[4] = { floor_div(b->x0, d), floor_div(b->y0, d),
-				 floor_div(b->x1, d), floor_div(b->y1, d) };
-		if (t[0] < last[0] || t[1] < last[1] || t[2] > last[2] ||
-		    t[3] > last[3]) {
-			imap_reserve(cw->map, b->x0, b->y0, b->x1, b->y1);
-			memcpy(last, t, sizeof last);
+		if (cw->ranks <= 1) {
+			reserve(cw, last, b->x0, b->y0, b->x1, b->y1);
+		} else {
+			bool any = false;
+			for (int32_t r = band_of(b->y0); r <= band_of(b->y1); r++)
+				if (owns(cw, r)) {
+					any = true;
+					reserve(cw, last, b->x0,
+						b->y0 > r * BAND ? b->y0 : r * BAND,
+						b->x1, b->y1 < (r + 1) * BAND - 1 ?
+						b->y1 : (r + 1) * BAND - 1);
+				}
+			if (!(b->ok = any))
+				continue;
 		}
 		lo = band_of(b->y0) < lo ? band_of(b->y0) : lo;
 		hi = band_of(b->y1) > hi ? band_of(b->y1) : hi;
@@ -153,7 +197,7 @@ static void bin_rows(struct chart_work *cw)
 		if (cw->bounds[i].ok)
 			for (int32_t r = band_of(cw->bounds[i].y0);
 			     r <= band_of(cw->bounds[i].y1); r++)
-				cw->row_start[r - lo + 1]++;
+				cw->row_start[r - lo + 1] += owns(cw, r);
 	for (size_t r = 0; r < cw->nrows; r++)
 		cw->row_start[r + 1] += cw->row_start[r];
 	cw->row_splats = cs_malloc((cw->row_start[cw->nrows] + 1) *
@@ -164,7 +208,8 @@ static void bin_rows(struct chart_work *cw)
 		if (cw->bounds[i].ok)
 			for (int32_t r = band_of(cw->bounds[i].y0);
 			     r <= band_of(cw->bounds[i].y1); r++)
-				cw->row_splats[fill[r - lo]++] = (uint32_t)i;
+				if (owns(cw, r))
+					cw->row_splats[fill[r - lo]++] = (uint32_t)i;
 	cs_free(fill);
 }
 
@@ -215,6 +260,26 @@ static float select_kth(float *v, size_t n, size_t k)
 	return v[lo];
 }
 
+/* choose_texel's texel from the n splats' areas (reordered) and the
+ * least and greatest of their u and v. */
+static void texel_of(struct chart_work *cw, const struct sc_caustics *cs,
+		     float *areas, size_t n, double ulo, double uhi)
+{
+	const double k2 = LP_SIGMA_PER_SPACING * LP_SIGMA_PER_SPACING;
+	double median = n ? (double)select_kth(areas, n, n / 2) / k2 : 0;
+	double spacing = median > 0 ? sqrt(median) : (uhi - ulo) / 4096;
+	if (!(spacing > 0))
+		spacing = 1e-3;
+	cw->texel = TEXEL_PER_SPACING * spacing;
+	cw->sigma_fixed = 0;
+	if (cs->fixed_kernel) {
+		double sigma = cs->fixed_radius > 0 ?
+			       cs->fixed_radius / SPLAT_CUTOFF : spacing;
+		cw->texel = sigma / 2;
+		cw->sigma_fixed = 2;
+	}
+}
+
 /* The texel of a chart's level 0 from the median footprint of its
  * splats (paper: resolution follows the wavefront), so that a regular
  * wavefront's splats are two texels apart; fixed kernels get two texels
@@ -229,21 +294,8 @@ static void choose_texel(struct chart_work *cw, const struct sc_caustics *cs)
 		ulo = fmin(ulo, fmin(cw->splats[i]->u, cw->splats[i]->v));
 		uhi = fmax(uhi, fmax(cw->splats[i]->u, cw->splats[i]->v));
 	}
-	const double k2 = LP_SIGMA_PER_SPACING * LP_SIGMA_PER_SPACING;
-	double median = cw->n ? (double)select_kth(areas, cw->n, cw->n / 2) / k2
-			      : 0;
+	texel_of(cw, cs, areas, cw->n, ulo, uhi);
 	cs_free(areas);
-	double spacing = median > 0 ? sqrt(median) : (uhi - ulo) / 4096;
-	if (!(spacing > 0))
-		spacing = 1e-3;
-	cw->texel = TEXEL_PER_SPACING * spacing;
-	cw->sigma_fixed = 0;
-	if (cs->fixed_kernel) {
-		double sigma = cs->fixed_radius > 0 ?
-			       cs->fixed_radius / SPLAT_CUTOFF : spacing;
-		cw->texel = sigma / 2;
-		cw->sigma_fixed = 2;
-	}
 }
 
 /* The map level of a splat (texel unit 2^level): the coarsest whose
@@ -314,12 +366,26 @@ static int floor_level(double unit, double side)
 	return (int)ceil(r - 1e-6);
 }
 
+/* The map level of splat sp on chart ch, whose unit is set. */
+static int level_of(const struct map_build *mb, const struct chart *ch,
+		    const struct lp_splat *sp)
+{
+	assert(ch->unit_set);
+	/* with a view, half the view texel: rays that fit in it were
+	 * binned (wavefront.c), and a finer map of the others holds
+	 * detail no pixel shows, at a cost growing with the rays */
+	int floor = mb->view ? floor_level(ch->unit, 0.5 * vg_texel(mb->view,
+					   sp->view_level)) : 0;
+	return ch->sigma_fixed > 0 ? 0 : splat_level(sp, ch->unit, floor);
+}
+
 /* Adds chart ch's n splats (in deposit order) to its maps, a level at a
  * time; the chart's first splats set its unit. */
 static void add_splats(struct map_build *mb, struct chart *ch,
 		       const struct lp_splat **splats, size_t n, int threads)
 {
-	struct chart_work cw = { .splats = splats, .n = n };
+	struct chart_work cw = { .splats = splats, .n = n, .key = ch->key,
+				 .rank = mb->rank, .ranks = mb->ranks };
 	if (!ch->unit_set) {
 		choose_texel(&cw, mb->cs);
 		ch->unit = cw.texel;
@@ -330,13 +396,7 @@ static void add_splats(struct map_build *mb, struct chart *ch,
 	int *level = cs_malloc((n ? n : 1) * sizeof *level);
 	int lo = INT32_MAX, hi = INT32_MIN;
 	for (size_t i = 0; i < n; i++) {
-		/* with a view, half the view texel: rays that fit in it were
-		 * binned (wavefront.c), and a finer map of the others holds
-		 * detail no pixel shows, at a cost growing with the rays */
-		int floor = mb->view ? floor_level(ch->unit, 0.5 * vg_texel(mb->view,
-						   splats[i]->view_level)) : 0;
-		level[i] = ch->sigma_fixed > 0 ? 0 :
-			   splat_level(splats[i], ch->unit, floor);
+		level[i] = level_of(mb, ch, splats[i]);
 		lo = level[i] < lo ? level[i] : lo;
 		hi = level[i] > hi ? level[i] : hi;
 	}
@@ -390,6 +450,7 @@ struct map_build *caustics_maps_begin(struct caustic_maps *m,
 	mb->m = m;
 	mb->cs = cs;
 	mb->view = view;
+	mb->ranks = 1;
 	table_init(&mb->index);
 	return mb;
 }
@@ -407,6 +468,60 @@ static uint32_t chart_index(struct map_build *mb, uint64_t key)
 	memset(&m->charts[m->ncharts], 0, sizeof m->charts[0]);
 	m->charts[m->ncharts].key = key;
 	return (uint32_t)m->ncharts++;
+}
+
+bool caustics_maps_has_unit(struct map_build *mb, uint64_t key)
+{
+	uint32_t c = chart_index(mb, key);	/* may move the charts */
+	return mb->m->charts[c].unit_set;
+}
+
+void caustics_maps_set_unit(struct map_build *mb, uint64_t key, float *areas,
+			    size_t n, double ulo, double uhi)
+{
+	uint32_t c = chart_index(mb, key);
+	struct chart *ch = &mb->m->charts[c];
+	assert(!ch->unit_set);
+	struct chart_work cw = { 0 };
+	texel_of(&cw, mb->cs, areas, n, ulo, uhi);
+	ch->unit = cw.texel;
+	ch->sigma_fixed = cw.sigma_fixed;
+	ch->unit_set = true;
+}
+
+struct imap *caustics_maps_map(struct map_build *mb, uint64_t key,
+			       double texel)
+{
+	uint32_t c = chart_index(mb, key);
+	return level_map(&mb->m->charts[c], texel);
+}
+
+bool caustics_maps_splat_bands(const struct map_build *mb,
+			       const struct lp_splat *sp, double *texel,
+			       int32_t *band0, int32_t *band1)
+{
+	uint32_t c = table_find(&mb->index, hash_mix64(sp->chart), NULL, NULL);
+	assert(c != TABLE_NONE);
+	const struct chart *ch = &mb->m->charts[c];
+	struct chart_work cw = { .sigma_fixed = ch->sigma_fixed };
+	cw.texel = *texel = ldexp(ch->unit, level_of(mb, ch, sp));
+	struct splat_kernel k;
+	if (!make_kernel(&cw, sp, &k))
+		return false;
+	*band0 = band_of(k.y0);
+	*band1 = band_of(k.y1);
+	return true;
+}
+
+double caustics_maps_bin_texel(const struct map_build *mb,
+			       const struct vg_bin *b)
+{
+	return vg_texel(mb->view, b->level);
+}
+
+int32_t caustics_maps_band(int32_t y)
+{
+	return band_of(y);
 }
 
 /* Groups the batch's splats and bins by chart (job order kept within

@@ -116,16 +116,22 @@ void caustics_trace_jobs(struct pass *P, int threads, size_t j0, size_t n,
 void caustics_count_jobs(struct pass *P, struct lp_result *res, size_t n,
 			 double ref, struct caustics_stats *st);
 
-/* caustics_share.c.  caustics_trace_jobs over the ranks of a cluster:
- * every rank gets every job's result (a cluster of one traces them all,
- * and so does every rank where beams may be made: they point into the
- * rank's own scene).
+/* caustics_share.c.  caustics_trace_jobs over the ranks of a cluster.
+ * Each rank builds some bands of the maps (caustics_maps_band_owner):
+ * res then holds, per job, the splats and bins that reach this rank's
+ * bands, and mb the units and maps, in one process's order, of the
+ * charts they land on.  A cluster of one traces them all, and so does
+ * every rank where beams may be made (they point into the rank's own
+ * scene): then every rank gets every job's result and builds all bands.
  * The rank of each job's tracer adds its rays to st->rank_rays. */
-void caustics_share_trace(struct pass *P, int threads, size_t j0, size_t n,
-			  struct lp_result *res, double ref,
-			  struct caustics_stats *st);
+struct map_build;
+void caustics_share_trace(struct pass *P, struct map_build *mb, int threads,
+			  size_t j0, size_t n, struct lp_result *res,
+			  double ref, struct caustics_stats *st);
 /* Whether a stop was requested on any rank (collective). */
 bool caustics_share_stopped(void);
+/* Every rank's finished bands to every rank, after the last batch. */
+void caustics_share_maps(struct map_build *mb, struct caustics_stats *st);
 
 /* caustics_maps.c.  The maps made from batches of jobs' splats and bins
  * (each batch's in job order: the maps do not depend on the threads nor,
@@ -138,12 +144,38 @@ struct map_build {
 	const struct vg_view *view;
 	struct table index;	/* chart key -> index in m->charts */
 	size_t cap_charts;
+	/* the bands built here: those of rank among ranks (1: all) */
+	int rank, ranks;
 };
 struct map_build *caustics_maps_begin(struct caustic_maps *m,
 				      const struct sc_caustics *cs,
 				      const struct vg_view *view);
 void caustics_maps_add(struct map_build *mb, const struct lp_result *res,
 		       size_t njobs, int threads);
+/* Under mpirun (caustics_share.c): which of ranks builds band `band`
+ * (caustics_maps_band of a texel row) of chart key's map of that texel
+ * side; mb's rank and ranks restrict building to the rank's bands. */
+int caustics_maps_band_owner(uint64_t key, double texel, int32_t band,
+			     int ranks);
+int32_t caustics_maps_band(int32_t y);
+/* Whether chart key has its unit (the chart is made if new); setting it
+ * from the areas (reordered) and the least and greatest u and v of the
+ * splats of the first batch that reaches it, as caustics_maps_add does. */
+bool caustics_maps_has_unit(struct map_build *mb, uint64_t key);
+void caustics_maps_set_unit(struct map_build *mb, uint64_t key, float *areas,
+			    size_t n, double ulo, double uhi);
+/* Chart key's map of this texel side, made if missing: making them in
+ * one process's order keeps the order its irradiance sums them in. */
+struct imap *caustics_maps_map(struct map_build *mb, uint64_t key,
+			       double texel);
+/* The texel side of sp's map, on a chart with its unit, and the bands
+ * its kernel reaches (false: none, the kernel is dropped); a view bin's
+ * texel side.  Thread-safe: no chart is made. */
+bool caustics_maps_splat_bands(const struct map_build *mb,
+			       const struct lp_splat *sp, double *texel,
+			       int32_t *band0, int32_t *band1);
+double caustics_maps_bin_texel(const struct map_build *mb,
+			       const struct vg_bin *b);
 /* Sorts the charts for reading, and frees mb. */
 void caustics_maps_end(struct map_build *mb);
 void caustics_map_stats(const struct caustic_maps *m,

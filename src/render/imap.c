@@ -24,7 +24,8 @@ struct tile {
 struct imap {
 	double texel, inv_texel;
 	struct tile *tiles;
-	size_t ntiles, cap_tiles;
+	int32_t (*coords)[2];	/* of each tile: its tile x and y */
+	size_t ntiles, cap_tiles, cap_coords;
 	struct table index;	/* tile_hash -> index into tiles */
 	int32_t tx_lo, ty_lo, tx_hi, ty_hi;	/* bounds of the tiles */
 };
@@ -56,6 +57,7 @@ void imap_free(struct imap *m)
 	if (!m)
 		return;
 	cs_free(m->tiles);
+	cs_free(m->coords);
 	table_fini(&m->index);
 	cs_free(m);
 }
@@ -65,26 +67,53 @@ double imap_texel_size(const struct imap *m)
 	return m->texel;
 }
 
-static void add_tile(struct imap *m, int32_t tx, int32_t ty)
+/* Tile (tx, ty), made (zeroed) if missing; *made says which. */
+static struct tile *add_tile(struct imap *m, int32_t tx, int32_t ty,
+			     bool *made)
 {
-	if (table_insert(&m->index, tile_hash(tx, ty), NULL, NULL,
-			 (uint32_t)m->ntiles) != TABLE_NONE)
-		return;
+	uint32_t i = table_insert(&m->index, tile_hash(tx, ty), NULL, NULL,
+				  (uint32_t)m->ntiles);
+	*made = i == TABLE_NONE;
+	if (!*made)
+		return &m->tiles[i];
 	CS_GROW(m->tiles, m->cap_tiles, m->ntiles + 1);
+	CS_GROW(m->coords, m->cap_coords, m->ntiles + 1);
 	memset(&m->tiles[m->ntiles], 0, sizeof m->tiles[0]);
+	m->coords[m->ntiles][0] = tx;
+	m->coords[m->ntiles][1] = ty;
 	m->ntiles++;
 	if (tx < m->tx_lo) m->tx_lo = tx;
 	if (tx > m->tx_hi) m->tx_hi = tx;
 	if (ty < m->ty_lo) m->ty_lo = ty;
 	if (ty > m->ty_hi) m->ty_hi = ty;
+	return &m->tiles[m->ntiles - 1];
 }
 
 void imap_reserve(struct imap *m, int32_t x0, int32_t y0, int32_t x1,
 		  int32_t y1)
 {
 	for (int32_t ty = tile_of(y0); ty <= tile_of(y1); ty++)
-		for (int32_t tx = tile_of(x0); tx <= tile_of(x1); tx++)
-			add_tile(m, tx, ty);
+		for (int32_t tx = tile_of(x0); tx <= tile_of(x1); tx++) {
+			bool made;
+			add_tile(m, tx, ty, &made);
+		}
+}
+
+const float *imap_tile(const struct imap *m, size_t i, int32_t *tx,
+		       int32_t *ty)
+{
+	assert(i < m->ntiles);
+	*tx = m->coords[i][0];
+	*ty = m->coords[i][1];
+	return m->tiles[i].rgb;
+}
+
+void imap_put_tile(struct imap *m, int32_t tx, int32_t ty, const float *rgb)
+{
+	bool made;
+	struct tile *t = add_tile(m, tx, ty, &made);
+	assert(made);
+	memcpy(t->rgb, rgb, sizeof t->rgb);
 }
 
 static struct tile *tile_at(const struct imap *m, int32_t tx, int32_t ty)
@@ -171,7 +200,7 @@ void imap_bounds(const struct imap *m, double lo[2], double hi[2])
 
 size_t imap_bytes(const struct imap *m)
 {
-	return sizeof *m + m->ntiles * sizeof(struct tile) +
+	return sizeof *m + m->ntiles * (sizeof(struct tile) + sizeof *m->coords) +
 	       m->index.cap * sizeof *m->index.slots;
 }
 

@@ -46,6 +46,14 @@ void imap_irradiance(const struct imap *m, double u, double v,
 void imap_total_power(const struct imap *m, double rgb[3]);
 
 size_t imap_ntiles(const struct imap *m);
+/* Tile i's coordinates (texel x / IMAP_TILE, y / IMAP_TILE) and its
+ * IMAP_TILE^2 RGB floats, rows of texels one after another, for i <
+ * imap_ntiles (tiles in the order reserved). */
+const float *imap_tile(const struct imap *m, size_t i, int32_t *tx,
+		       int32_t *ty);
+/* Reserves tile (tx, ty), which must be missing, and copies rgb into it
+ * (another process's finished tile, caustics_share.c). */
+void imap_put_tile(struct imap *m, int32_t tx, int32_t ty, const float *rgb);
 /* Chart rectangle covered by its tiles (lo > hi when it has none). */
 void imap_bounds(const struct imap *m, double lo[2], double hi[2]);
 /* Bytes the sparse map holds (tiles and index) and bytes a dense map over
