@@ -86,8 +86,8 @@ void stats_print(FILE *f, const struct render_stats *s)
 		if (s->caustics.ranks > 1) {
 			print_shares(f, "light", s->caustics.ranks,
 				     s->caustics.rank_rays, CAUSTICS_RANK_STATS);
-			fprintf(f, "  %.1f MiB of splats sent to their bands' "
-				"ranks, %.1f MiB of maps to every rank\n",
+			fprintf(f, "  %.1f MiB of splats and beams sent to "
+				"other ranks, %.1f MiB of maps to every rank\n",
 				(double)s->caustics.shared_bytes / (1 << 20),
 				(double)s->caustics.shared_map_bytes / (1 << 20));
 		}

@@ -139,4 +139,23 @@ void bm_gather(const struct bm_store *s, const struct sc_interior *chart,
 	       struct vec3 org, struct vec3 dir, cs_real depth,
 	       bm_visit_fn *fn, void *ctx);
 
+/* ------------------------------------------- beams as bytes (mpirun) */
+
+/* A beam's medium is an interior of the rank's own scene: between ranks
+ * it travels as its number among the scene's interiors, numbered in
+ * scene order (objects depth first, CSG children and clips too), which
+ * is the same on every rank that read the same scene. */
+struct bm_names;
+struct bm_names *bm_names_new(const struct sc_scene *s);
+void bm_names_free(struct bm_names *nm);
+
+/* The bytes bm_list_write writes for l's beams. */
+size_t bm_list_bytes(const struct bm_list *l);
+void bm_list_write(const struct bm_list *l, const struct bm_names *nm,
+		   void *out);
+/* Appends to l the n beams written at in; returns the end of their
+ * bytes. */
+const void *bm_list_read(struct bm_list *l, const struct bm_names *nm,
+			 const void *in, size_t n);
+
 #endif

@@ -8,6 +8,7 @@
  * it along a line at distance d from its axis, and integrating the
  * gaussian along that line leaves the 1D gaussian of variance n^T C n
  * (n the unit common normal of beam and ray) at d, over sin theta.
+ * Under mpirun the beams travel between ranks as bytes (bm_list_write).
  */
 #include "cscene.h"
 
@@ -16,6 +17,8 @@
 #include <string.h>
 
 #include "base/alloc.h"
+#include "base/hash.h"
+#include "base/table.h"
 #include "render/beams.h"
 #include "render/caustics_pass.h"
 #include "render/splat.h"
@@ -311,4 +314,96 @@ void bm_gather(const struct bm_store *s, const struct sc_interior *chart,
 		stack[n++] = nd->first + 1;
 		stack[n++] = nd->first;
 	}
+}
+
+/* ------------------------------------------------------ beams as bytes */
+
+struct bm_names {
+	const struct sc_interior **v;	/* number i + 1: v[i]; 0: none */
+	size_t n, cap;
+	struct table index;	/* hash_mix64 of the address -> i */
+};
+
+static uint64_t address_hash(const struct sc_interior *in)
+{
+	return hash_mix64((uint64_t)(uintptr_t)in);
+}
+
+static void name_object(struct bm_names *nm, const struct sc_object *o)
+{
+	if (o->interior &&
+	    table_insert(&nm->index, address_hash(o->interior), NULL, NULL,
+			 (uint32_t)nm->n) == TABLE_NONE) {
+		CS_GROW(nm->v, nm->cap, nm->n + 1);
+		nm->v[nm->n++] = o->interior;
+	}
+	if (o->kind >= OBJ_UNION)
+		for (size_t i = 0; i < o->u.csg.nchildren; i++)
+			name_object(nm, o->u.csg.children[i]);
+	if (o->clip)
+		name_object(nm, o->clip);
+}
+
+struct bm_names *bm_names_new(const struct sc_scene *s)
+{
+	struct bm_names *nm = cs_calloc(1, sizeof *nm);
+	table_init(&nm->index);
+	for (size_t i = 0; i < s->nobjects; i++)
+		name_object(nm, s->objects[i]);
+	return nm;
+}
+
+void bm_names_free(struct bm_names *nm)
+{
+	if (!nm)
+		return;
+	cs_free(nm->v);
+	table_fini(&nm->index);
+	cs_free(nm);
+}
+
+/* A beam as bytes: its medium's number, then the beam with no pointer. */
+struct beam_bytes {
+	uint64_t medium;
+	struct bm_beam b;
+};
+
+size_t bm_list_bytes(const struct bm_list *l)
+{
+	return l->n * sizeof(struct beam_bytes);
+}
+
+void bm_list_write(const struct bm_list *l, const struct bm_names *nm,
+		   void *out)
+{
+	char *at = out;
+	for (size_t i = 0; i < l->n; i++) {
+		struct beam_bytes x = { 0, l->v[i] };
+		x.b.chart = NULL;
+		if (l->v[i].chart) {
+			uint32_t k = table_find(&nm->index,
+						address_hash(l->v[i].chart),
+						NULL, NULL);
+			assert(k != TABLE_NONE);	/* every medium is named */
+			x.medium = (uint64_t)k + 1;
+		}
+		memcpy(at, &x, sizeof x);
+		at += sizeof x;
+	}
+}
+
+const void *bm_list_read(struct bm_list *l, const struct bm_names *nm,
+			 const void *in, size_t n)
+{
+	const char *at = in;
+	CS_GROW(l->v, l->cap, l->n + n);
+	for (size_t i = 0; i < n; i++) {
+		struct beam_bytes x;
+		memcpy(&x, at, sizeof x);
+		at += sizeof x;
+		assert(x.medium <= nm->n);
+		x.b.chart = x.medium ? nm->v[x.medium - 1] : NULL;
+		l->v[l->n++] = x.b;
+	}
+	return at;
 }

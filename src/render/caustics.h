@@ -130,9 +130,9 @@ struct caustics_stats {
 	 * each of the first CAUSTICS_RANK_STATS shot */
 	int ranks;
 	uint64_t rank_rays[CAUSTICS_RANK_STATS];
-	/* the splats and bins each rank sent to the owners of their bands,
-	 * and the finished maps each sent to every other rank, summed over
-	 * the ranks */
+	/* the splats and bins each rank sent to the owners of their bands
+	 * (and the beams, to all), and the finished maps each sent to every
+	 * other rank, summed over the ranks */
 	uint64_t shared_bytes, shared_map_bytes;
 };
 

@@ -120,10 +120,9 @@ void caustics_count_jobs(struct pass *P, struct lp_result *res, size_t n,
  * Each rank builds some bands of the maps (caustics_maps_band_owner):
  * res then holds, per job, the splats and bins that reach this rank's
  * bands, and mb the units and maps, in one process's order, of the
- * charts they land on.  A cluster of one traces them all, and so does
- * every rank where beams may be made (they point into the rank's own
- * scene): then every rank gets every job's result and builds all bands.
- * The rank of each job's tracer adds its rays to st->rank_rays. */
+ * charts they land on, and P's beams gain every rank's, in job order.
+ * A cluster of one traces them all.  The rank of each job's tracer adds
+ * its rays to st->rank_rays. */
 struct map_build;
 void caustics_share_trace(struct pass *P, struct map_build *mb, int threads,
 			  size_t j0, size_t n, struct lp_result *res,

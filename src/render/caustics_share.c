@@ -8,7 +8,9 @@
  * to the ranks that own a band it reaches, which deposit it there in job
  * order, as one process does.  After the last batch every rank sends its
  * finished bands to every rank, so each holds all the maps for its share
- * of the eye pass, texel for texel one process's.
+ * of the eye pass, texel for texel one process's.  The beams a chunk
+ * makes go to every rank whole, their media named by number
+ * (bm_list_write), and join the pass's in job order.
  *
  * What a splat's bands are follows from its chart's unit, which one
  * process takes from the chart's first batch of splats: the ranks first
@@ -467,6 +469,49 @@ static void route(struct map_build *mb, int threads, struct lp_result *res,
 	cs_free(s.seen);
 }
 
+/* ---- the beams, to every rank ---- */
+
+/* A chunk's beams: its number and count, then the beams (bm_list_write). */
+struct chunk_beams {
+	uint64_t chunk, n;
+};
+
+static void put_beams(struct bytes *b, uint64_t chunk, const struct bm_list *l,
+		      const struct bm_names *nm)
+{
+	struct chunk_beams h = { chunk, l->n };
+	put(b, &h, sizeof h);
+	size_t k = bm_list_bytes(l);
+	cs_grow((void **)&b->p, &b->cap, b->n + k + 1, 1);
+	bm_list_write(l, nm, b->p + b->n);
+	b->n += k;
+}
+
+/* Every rank's chunks' beams (mine) onto P's, in job order, so that
+ * every rank holds all of them for the eye pass as one process does. */
+static void share_beams(struct pass *P, const struct bytes *mine, size_t n,
+			const struct bm_names *nm, uint64_t *sent)
+{
+	void *all;
+	size_t *sizes, total = 0;
+	allgather(mine, &all, &sizes, sent);
+	for (int r = 0; r < cluster_size(); r++)
+		total += sizes[r];
+	size_t nchunks = (n + CHUNK - 1) / CHUNK;
+	struct bm_list *each = cs_calloc(nchunks + 1, sizeof *each);
+	for (const char *at = all; at < (const char *)all + total;) {
+		struct chunk_beams h;
+		at = take(at, &h, sizeof h);
+		assert(h.chunk < nchunks && !each[h.chunk].n);
+		at = bm_list_read(&each[h.chunk], nm, at, h.n);
+	}
+	for (size_t c = 0; c < nchunks; c++)
+		bm_list_append(&P->beams, &each[c]);
+	cs_free(each);
+	cs_free(all);
+	cs_free(sizes);
+}
+
 /* ---- the pass ---- */
 
 static uint64_t rays_of(const struct lp_result *res, size_t k)
@@ -483,9 +528,7 @@ void caustics_share_trace(struct pass *P, struct map_build *mb, int threads,
 {
 	int ranks = cluster_size(), rank = cluster_rank();
 	st->ranks = ranks;
-	/* a beam names its medium by the rank's own interior */
-	bool beams = bm_scene_has_media(P->scene) || P->scene->nfogs;
-	if (ranks == 1 || beams) {
+	if (ranks == 1) {
 		caustics_trace_jobs(P, threads, j0, n, res, ref, st);
 		if (rank < CAUSTICS_RANK_STATS)
 			st->rank_rays[rank] += rays_of(res, n);
@@ -499,6 +542,11 @@ void caustics_share_trace(struct pass *P, struct map_build *mb, int threads,
 	size_t done = atomic_load(&P->jobs_done) + n;
 	struct caustics_stats part = { 0 };
 	size_t *mine = cs_malloc((n + 1) * sizeof *mine), nmine = 0;
+	/* the beams a chunk makes go to every rank */
+	struct bm_names *names = bm_scene_has_media(P->scene) || P->scene->nfogs ?
+				 bm_names_new(P->scene) : NULL;
+	struct bm_list held = P->beams;
+	struct bytes beams = { 0 };
 	struct cluster_counter *counter = cluster_counter_open();
 	for (;;) {
 		uint64_t chunk = cluster_counter_next(counter);
@@ -506,11 +554,20 @@ void caustics_share_trace(struct pass *P, struct map_build *mb, int threads,
 			break;
 		size_t k0 = (size_t)chunk * CHUNK;
 		size_t k = n - k0 < CHUNK ? n - k0 : CHUNK;
+		P->beams = (struct bm_list){ 0 };
 		caustics_trace_jobs(P, threads, j0 + k0, k, res + k0, ref, &part);
 		for (size_t j = k0; j < k0 + k; j++)
 			mine[nmine++] = j;
+		if (names)
+			put_beams(&beams, chunk, &P->beams, names);
+		bm_list_fini(&P->beams);
 	}
 	cluster_counter_close(counter);
+	P->beams = held;
+	if (names)
+		share_beams(P, &beams, n, names, &st->shared_bytes);
+	cs_free(beams.p);
+	bm_names_free(names);
 	add_counts(st, &part);
 	st->waves = P->nlights ? P->lights[0].nwaves : 0;
 	route(mb, threads, res, n, mine, nmine, &st->shared_bytes);

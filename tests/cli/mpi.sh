@@ -41,6 +41,27 @@ mpi --stats -j 1 -D quality=draft -W 64 -H 48 -o two.png "$here/stdlib/prism.csc
 # the light pass's blocks are shared too: each rank shot some of its rays
 grep -q '^ranks: 2 shared the light pass; rays by rank: [1-9][0-9.]* % [1-9][0-9.]* %$' stderr ||
 	die "--stats does not show both ranks tracing the light pass"
+# ... and the maps: the splats went to their bands' ranks, which sent
+# their finished bands on
+grep -Eq "^  [0-9.]+ MiB of splats and beams sent to other ranks, ([1-9][0-9]*\.[0-9]|0\.[1-9]) MiB of maps to every rank$" stderr ||
+	die "--stats does not show the ranks sharing the maps"
+
+# beams (volumetric caustics) travel with their media named by number:
+# a glass ball in haze, its beams traced by both ranks
+cat >haze.csc <<'SCENE'
+global_settings { assumed_gamma 1 photons { spacing 0.025 } caustics { max_depth 2 } }
+camera { location <0, -1.5, -5> look_at <0, -1.5, 0> }
+light_source { <0, 10, 0> color rgb 1 parallel point_at <0, 0, 0> }
+sphere { 0, 1 pigment { rgbf 1 } finish { ambient 0 diffuse 0 } interior { ior 1.5 } }
+box { <-3, -3.1, -3>, <3, -3, 3> pigment { rgb 1 } }
+media { scattering { 1, 0.01 } }
+SCENE
+"$CSCENE" -q -j 1 -W 24 -H 18 -o one.exr haze.csc || die "haze: one process failed"
+mpi --stats -q -j 1 -W 24 -H 18 -o two.exr haze.csc >stdout 2>stderr ||
+	die "haze: mpirun failed"
+grep -q '^ranks: 2 shared the light pass; rays by rank: [1-9][0-9.]* % [1-9][0-9.]* %$' stderr ||
+	die "haze: both ranks did not trace the light pass"
+cmp -s one.exr two.exr || die "haze: two ranks wrote other bytes than one process"
 
 # --aov's layers come back from the ranks with the beauty's tiles
 "$CSCENE" -q -j 1 -W 48 -H 36 -D quality=draft --aov direct,caustics,emission,background,Z,N,albedo,object_id -o one.exr "$here/stdlib/prism.csc" ||
