@@ -14,17 +14,21 @@ cd "$TEST_TMP" || exit 1
 # at MPI_Finalize are not cscene's leaks.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+# a waiting rank yields its core (the suite runs another test beside this)
+export OMPI_MCA_mpi_yield_when_idle=1
 mpi() { mpirun --oversubscribe -n 2 "$CSCENE" "$@"; }
 
 # (pool and prism: a caster under a plane of water and a dispersive one;
-# the diamond and crystal share their code paths and would double the time)
+# the diamond and crystal share their code paths and would double the time;
+# the prism's --stats are read below)
 for s in pool prism; do
 	"$CSCENE" -q -j 1 -D quality=draft -W 64 -H 48 -o one.png "$here/stdlib/$s.csc" ||
 		die "$s: one process failed"
-	mpi -q -j 1 -D quality=draft -W 64 -H 48 -o two.png "$here/stdlib/$s.csc" \
+	mpi --stats -j 1 -D quality=draft -W 64 -H 48 -o two.png "$here/stdlib/$s.csc" \
 		>stdout 2>stderr || die "$s: mpirun failed"
 	cmp -s one.png two.png || die "$s: two ranks wrote other bytes than one process"
 done
+mv stderr prism.stats
 
 # fixed kernels: the whole pass is one batch; an EXR keeps every bit
 sed 's/caustics {/caustics { fixed_kernel 0.02/' "$here/tests/analytic/caustics_lens.csc" >fixed.csc
@@ -33,17 +37,15 @@ mpi -q -j 1 -D Spacing=0.02 -W 32 -H 32 -o two.exr fixed.csc >stdout 2>stderr ||
 	die "fixed: mpirun failed"
 cmp -s one.exr two.exr || die "fixed kernels: two ranks wrote other bytes than one process"
 
-mpi --stats -j 1 -D quality=draft -W 64 -H 48 -o two.png "$here/stdlib/prism.csc" \
-	>stdout 2>stderr || die "mpirun --stats failed"
-[ "$(grep -c '^ranks: 2 shared the eye pass; rays by rank: [0-9.]* % [0-9.]* %$' stderr)" = 1 ] ||
+[ "$(grep -c '^ranks: 2 shared the eye pass; rays by rank: [0-9.]* % [0-9.]* %$' prism.stats)" = 1 ] ||
 	die "--stats does not print the ranks' shares once"
-[ "$(grep -c '^eye pass:' stderr)" = 1 ] || die "--stats printed by every rank"
+[ "$(grep -c '^eye pass:' prism.stats)" = 1 ] || die "--stats printed by every rank"
 # the light pass's blocks are shared too: each rank shot some of its rays
-grep -q '^ranks: 2 shared the light pass; rays by rank: [1-9][0-9.]* % [1-9][0-9.]* %$' stderr ||
+grep -q '^ranks: 2 shared the light pass; rays by rank: [1-9][0-9.]* % [1-9][0-9.]* %$' prism.stats ||
 	die "--stats does not show both ranks tracing the light pass"
 # ... and the maps: the splats went to their bands' ranks, which sent
 # their finished bands on
-grep -Eq "^  [0-9.]+ MiB of splats and beams sent to other ranks, ([1-9][0-9]*\.[0-9]|0\.[1-9]) MiB of maps to every rank$" stderr ||
+grep -Eq "^  [0-9.]+ MiB of splats and beams sent to other ranks, ([1-9][0-9]*\.[0-9]|0\.[1-9]) MiB of maps to every rank$" prism.stats ||
 	die "--stats does not show the ranks sharing the maps"
 
 # beams (volumetric caustics) travel with their media named by number:
