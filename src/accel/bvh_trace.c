@@ -80,6 +80,15 @@ void bvh_ray_set_tmax(struct bvh_ray *r, cs_real tmax)
 	r->ftmax = up(tmax);
 }
 
+/* Byte offset in a node of row a of the lo (hi false) or hi planes. */
+static uint32_t row_offset(int a, bool hi)
+{
+	size_t row = hi ? offsetof(struct bvh_node, hi) :
+		offsetof(struct bvh_node, lo);
+	return (uint32_t)(row + sizeof(float[BVH_WIDTH]) * (size_t)a);
+}
+
+#if !defined(__SSE2__)	/* the scalar ray set-up; init_axes below does it in lanes */
 /* x rounded to a float not nearer zero. */
 static float away(double x)
 {
@@ -100,14 +109,6 @@ static float pick(bool c, float a, float b)
 	ua = (ua & m) | (ub & ~m);
 	memcpy(&a, &ua, sizeof a);
 	return a;
-}
-
-/* Byte offset in a node of row a of the lo (hi false) or hi planes. */
-static uint32_t row_offset(int a, bool hi)
-{
-	size_t row = hi ? offsetof(struct bvh_node, hi) :
-		offsetof(struct bvh_node, lo);
-	return (uint32_t)(row + sizeof(float[BVH_WIDTH]) * (size_t)a);
 }
 
 /* The box part of the ray for axis a: reciprocal, rounded origins and
@@ -132,6 +133,7 @@ init_axis(struct bvh_ray *r, int a, cs_real o, cs_real d, cs_real *inv)
 	r->near_off[a] = row_offset(a, neg);
 	r->far_off[a] = row_offset(a, !neg);
 }
+#endif
 
 #if defined(__SSE2__)
 /* nudge on four lanes, moving those whose mask is set. */
