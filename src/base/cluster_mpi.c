@@ -150,7 +150,8 @@ void cluster_gather(const void *mine, size_t bytes, void **all, size_t *sizes)
 	for (int r = 0; r < size; r++)
 		total += sizes[r] = (size_t)counts[r];
 	char *out = cs_malloc(total ? total : 1);
-	memcpy(out, mine, bytes);
+	if (bytes)	/* mine may be NULL when it holds nothing */
+		memcpy(out, mine, bytes);
 	size_t at = bytes;
 	for (int r = 1; r < size; r++) {
 		receive_bytes(out + at, sizes[r], r);

@@ -31,7 +31,7 @@ static int cell_of(cs_real t, int grid)
 static void face_cells(const struct sc_mesh *m, size_t f, int grid, int lo[2],
 		       int hi[2])
 {
-	cs_real u0 = INFINITY, v0 = INFINITY, u1 = -INFINITY, v1 = -INFINITY;
+	cs_real u0 = HUGE_VAL, v0 = HUGE_VAL, u1 = -HUGE_VAL, v1 = -HUGE_VAL;
 	for (int k = 0; k < 3; k++) {
 		uint32_t i = m->face_uvs ? m->face_uvs[f][k] : UINT32_MAX;
 		struct vec2 uv = i < m->nuvs ? m->uvs[i] : (struct vec2){ 0, 0 };

@@ -262,8 +262,8 @@ double caustics_view_cells(const struct pass *P, struct lp_light *L,
 				    !pixel_cells(P, L, im, f, x, y, c))
 					continue;
 				seen[i] = 1;
-				w[0] = (float)fmin(c[0], FLT_MAX);
-				w[1] = (float)fmin(c[1], FLT_MAX);
+				w[0] = (float)fmin(c[0], (double)FLT_MAX);
+				w[1] = (float)fmin(c[1], (double)FLT_MAX);
 				cells = fmax(cells, fmax(c[0], c[1]));
 			}
 		keep_ring(ib, f, seen, keep);

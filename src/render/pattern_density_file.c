@@ -13,7 +13,7 @@
 
 static cs_real voxel(const struct sc_df3 *d, int x, int y, int z)
 {
-	return d->values[((size_t)z * (size_t)d->sy + (size_t)y) * (size_t)d->sx +
+	return (cs_real)d->values[((size_t)z * (size_t)d->sy + (size_t)y) * (size_t)d->sx +
 			 (size_t)x];
 }
 

@@ -21,7 +21,7 @@ static void axis_counts(const struct itembuf *ib, const float *want,
 		k[i] = 1;
 	for (int y = 0; y < h; y++)
 		for (int x = 0; x < w; x++) {
-			double c = want[2 * (((size_t)f * h + y) * w + x) + a];
+			double c = (double)want[2 * (((size_t)f * h + y) * w + x) + a];
 			if (!(c > 1))
 				continue;
 			int cells = (int)ceil(fmin(c, clip));
