@@ -140,9 +140,10 @@ static double cells_asked(const struct itembuf *ib, double density,
 	return ceil(fmax(fmin(raw_cells_per_pixel(ib, density), view_cells), 1));
 }
 
-/* The ray grid: cells per item buffer pixel from the density, at least
- * one, and at most what the light's budget of ray traces (cells times
- * wavefronts) allows; true when the budget cut it. */
+/* The ray grid: cells per item buffer pixel from the density, at most
+ * what the light's budget of ray traces (cells times wavefronts) allows,
+ * and at least one (a budget below one cell a pixel gets that coarsest
+ * grid, not the density's); true when the budget cut it. */
 static bool choose_grid(struct lp_light *L, double density,
 			double view_cells, double budget)
 {
@@ -151,8 +152,8 @@ static bool choose_grid(struct lp_light *L, double density,
 	double cap = floor(sqrt(budget / L->nwaves /
 				(double)(ib->nmarked ? ib->nmarked : 1)));
 	double s = cells_asked(ib, density, view_cells);
-	bool capped = s > cap && cap >= 1;
-	s = capped ? cap : s;
+	bool capped = s > cap;
+	s = capped ? fmax(cap, 1) : s;
 	L->cells_per_pixel = (int)s;
 	L->cell = pixel / s;
 	return capped;
