@@ -119,8 +119,8 @@ static void make_scene(struct bscene *b, double depth, double spacing,
 	memset(b, 0, sizeof *b);
 	b->s.global.spectral_samples = 1;
 	b->s.global.caustics = (struct sc_caustics){
-		.max_depth = 10, .min_power = 1e-4, .enabled = true,
-		.photon_spacing = spacing, .fixed_kernel = fixed_radius > 0,
+		.max_depth = 10, .min_power = 1e-4, .max_rays = 4e6,
+		.enabled = true, .photon_spacing = spacing, .fixed_kernel = fixed_radius > 0,
 		.fixed_radius = fixed_radius };
 	b->s.lights = &b->light;
 	b->s.nlights = 1;

@@ -290,7 +290,8 @@ static void tscene_init(struct tscene *t)
 	memset(t, 0, sizeof *t);
 	t->s.global.spectral_samples = 6;
 	t->s.global.caustics = (struct sc_caustics){
-		.max_depth = 10, .min_power = 1e-4, .enabled = true };
+		.max_depth = 10, .min_power = 1e-4, .max_rays = 4e6,
+		.enabled = true };
 	t->s.lights = &t->light;
 	t->s.nlights = 1;
 	t->s.objects = t->objp;
