@@ -286,6 +286,16 @@ void *arena_memdup(struct arena *a, const void *p, size_t size)
 	return d;
 }
 
+void *arena_append(struct arena *a, const void *v, size_t n, const void *item,
+		   size_t size)
+{
+	char *grown = arena_alloc(a, n * size + size);
+	if (n)
+		memcpy(grown, v, n * size);
+	memcpy(grown + n * size, item, size);
+	return grown;
+}
+
 size_t cs_peak_rss_bytes(void)
 {
 	struct rusage ru;

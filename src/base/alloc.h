@@ -53,6 +53,10 @@ void *arena_alloc(struct arena *a, size_t size);
 char *arena_strdup(struct arena *a, const char *s);
 char *arena_strndup(struct arena *a, const char *s, size_t n);
 void *arena_memdup(struct arena *a, const void *p, size_t size);
+/* A copy of the n items of size bytes at v with item after them: a list
+ * that grows one at a time in an arena, which cannot grow in place. */
+void *arena_append(struct arena *a, const void *v, size_t n, const void *item,
+		   size_t size);
 #define ARENA_NEW(a, type) ((type *)arena_alloc((a), sizeof(type)))
 #define ARENA_ARRAY(a, type, n) ((type *)arena_alloc((a), sizeof(type) * (n)))
 

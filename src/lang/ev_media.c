@@ -269,12 +269,7 @@ struct sc_media *ev_media(struct ev *E, const struct item *blk)
 static void append(struct ev *E, const struct sc_media **v, size_t *n,
 		   const struct sc_media *m)
 {
-	struct sc_media *grown = ARENA_ARRAY(E->perm, struct sc_media, *n + 1);
-	if (*n)
-		memcpy(grown, *v, *n * sizeof *grown);
-	grown[*n] = *m;
-	*v = grown;
-	(*n)++;
+	*v = arena_append(E->perm, *v, (*n)++, m, sizeof *m);
 }
 
 void ev_interior_media(struct cursor *c, const struct item *it, void *obj)

@@ -110,11 +110,6 @@ void ev_rainbow(struct ev *E, const struct item *blk)
 	}
 	rainbow_frame(E, blk, &r, falloff_given);
 	struct sc_scene *s = E->scene;
-	size_t n = s->nrainbows;
-	struct sc_rainbow *v = ARENA_ARRAY(E->perm, struct sc_rainbow, n + 1);
-	for (size_t i = 0; i < n; i++)
-		v[i] = s->rainbows[i];
-	v[n] = r;
-	s->rainbows = v;
-	s->nrainbows = n + 1;
+	s->rainbows = arena_append(E->perm, s->rainbows, s->nrainbows++, &r,
+				   sizeof r);
 }

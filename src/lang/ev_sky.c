@@ -165,11 +165,5 @@ void ev_fog(struct ev *E, const struct item *blk)
 		ev_error_item(E, blk, "fog: fog_alt of a ground fog must not "
 			      "be 0");
 	struct sc_scene *s = E->scene;
-	size_t n = s->nfogs;
-	struct sc_fog *fogs = ARENA_ARRAY(E->perm, struct sc_fog, n + 1);
-	for (size_t i = 0; i < n; i++)
-		fogs[i] = s->fogs[i];
-	fogs[n] = f;
-	s->fogs = fogs;
-	s->nfogs = n + 1;
+	s->fogs = arena_append(E->perm, s->fogs, s->nfogs++, &f, sizeof f);
 }
