@@ -63,11 +63,13 @@ echo '#declare N = 0; #include "one.inc" #debug str(N, 0, 0)' >e.csc
 CSCENE_PATH="::" run --check e.csc
 expect_status 0; expect_stderr "1"
 
-# 10^5 includes of one small file
-{ echo '#declare N = 0;'; for i in $(seq 100000); do echo '#include "one.inc"'; done
+# 10^4 includes of one small file with 64 file descriptors: an include
+# that kept its file open would run out after ~60 (10^5 cost 40 s under ASan
+# and proved no more)
+{ echo '#declare N = 0;'; for i in $(seq 10000); do echo '#include "one.inc"'; done
   echo '#debug concat(str(N, 0, 0), "\n")'; } >many.csc
-run --check many.csc
-expect_status 0; expect_stderr "100000"
+(ulimit -n 64; "$CSCENE" --check many.csc) 2>"$TEST_TMP/stderr"; status=$?
+expect_status 0; expect_stderr "10000"
 
 # few file descriptors: a chain of 30 includes opens one at a time
 for i in $(seq 30); do echo "#include \"c$((i + 1)).inc\"" >c$i.inc; done
