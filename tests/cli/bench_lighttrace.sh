@@ -43,6 +43,13 @@ probe() {	# PROBE_OUTPUT WHICH: the red mean of "probe WHICH ..."
 	awk -v w="$2" '$1 == "probe" && $2 == w { print $5 }' "$1"
 }
 
+# In the sanitizer pass the tracer shoots a twentieth of its particles and
+# its own tolerances are left to the plain pass (they need its counts);
+# cscene's images and their checks are the same in both passes.
+if sanitized; then part=20; else part=1; fi
+n() { awk -v n="$1" -v p="$part" 'BEGIN { print n / p }'; }
+tracer_within() { sanitized || within "$@"; }
+
 cd "$TEST_TMP" || exit 1
 cat >floor.csc <<'EOF'
 #version 3.7;
@@ -55,14 +62,14 @@ EOF
 run -q -W 48 -H 36 --no-aa --samples 4 -o eye.exr floor.csc
 expect_status 0
 for region in 0,15,48,36 0,0,24,18; do
-	"$lt" -W 48 -H 36 -n 2e6 --direct --probe "$region" --compare eye.exr \
+	"$lt" -W 48 -H 36 -n "$(n 2e6)" --direct --probe "$region" --compare eye.exr \
 		-o floor.exr floor.csc >probe.txt 2>"$TEST_TMP/stderr" || die "lighttrace failed on the floor"
 	a=$(probe probe.txt image) b=$(probe probe.txt compare)
-	within "$a" "$b" 0.01 || fail "floor, pixels $region: light tracer $a, eye pass $b"
+	tracer_within "$a" "$b" 0.01 || fail "floor, pixels $region: light tracer $a, eye pass $b"
 done
 noise=$("$IMGDIFF" --metric mse --tol 1e9 floor.n2.exr floor.exr | awk '{ print $4 }')
 diff=$("$IMGDIFF" --metric mse --tol 1e9 floor.exr eye.exr | awk '{ print $4 }')
-awk -v d="$diff" -v n="$noise" 'BEGIN { exit !(d < 2 * n) }' ||
+sanitized || awk -v d="$diff" -v n="$noise" 'BEGIN { exit !(d < 2 * n) }' ||
 	fail "floor: mse against the eye pass $diff, the tracer's own noise $noise"
 
 cat >slab.csc <<'EOF'
@@ -77,14 +84,14 @@ box { <-0.6, 2, -0.6>, <0.6, 2.2, 0.6>
   photons { target refraction on reflection on }
 }
 EOF
-"$lt" -W 64 -H 48 -n 2e6 --probe 26,22,38,28 -o slab.exr slab.csc >probe.txt \
+"$lt" -W 64 -H 48 -n "$(n 2e6)" --probe 26,22,38,28 -o slab.exr slab.csc >probe.txt \
 	2>"$TEST_TMP/stderr" || die "lighttrace failed on the slab"
 a=$(probe probe.txt image)
 expect=$(awk 'BEGIN { pi = atan2(0, -1); c = cos(pi / 6); n = 1.5; s = 0.5 / n
 	ct = sqrt(1 - s * s); rs = (c - n * ct) / (c + n * ct); rp = (n * c - ct) / (n * c + ct)
 	r = (rs * rs + rp * rp) / 2; print 0.6 * c * (1 - r) / (1 + r) }')
-within "$a" "$expect" 0.015 || fail "slab: the floor in its shadow $a, expected $expect"
-"$lt" -W 64 -H 48 -n 2e5 --probe 0,0,64,8 -o lit.exr slab.csc >probe.txt \
+tracer_within "$a" "$expect" 0.015 || fail "slab: the floor in its shadow $a, expected $expect"
+"$lt" -W 64 -H 48 -n "$(n 2e5)" --probe 0,0,64,8 -o lit.exr slab.csc >probe.txt \
 	2>"$TEST_TMP/stderr" || die "lighttrace failed on the slab"
 awk -v a="$(probe probe.txt image)" 'BEGIN { exit !(a == 0) }' ||
 	fail "slab: the directly lit floor has caustic light $(probe probe.txt image)"
@@ -107,14 +114,14 @@ expect=$(awk 'BEGIN { pi = atan2(0, -1); n = 1.33
 		ct = sqrt(1 - s * s); rs = (c - n * ct) / (c + n * ct); rp = (n * c - ct) / (n * c + ct)
 		t[i] = 1 - (rs * rs + rp * rp) / 2 }
 	print 0.6 * cos(pi / 6) * t[0] * t[1] }')
-"$lt" -W 48 -H 36 -n 4e6 --ppm --passes 16 --probe 8,6,40,30 -o water.exr water.csc >probe.txt \
+"$lt" -W 48 -H 36 -n "$(n 4e6)" --ppm --passes 16 --probe 8,6,40,30 -o water.exr water.csc >probe.txt \
 	2>"$TEST_TMP/stderr" || die "lighttrace failed on the water"
 a=$(probe probe.txt image)
-within "$a" "$expect" 0.015 || fail "water: the floor under it $a, expected $expect"
-"$lt" -W 48 -H 36 -n 4e6 --ppm --passes 16 -D Dispersive=1 --probe 8,6,40,30 -o water.exr \
+tracer_within "$a" "$expect" 0.015 || fail "water: the floor under it $a, expected $expect"
+"$lt" -W 48 -H 36 -n "$(n 4e6)" --ppm --passes 16 -D Dispersive=1 --probe 8,6,40,30 -o water.exr \
 	water.csc >probe.txt 2>"$TEST_TMP/stderr" || die "lighttrace failed on the dispersive water"
 a=$(awk '$1 == "probe" && $2 == "image" { print ($5 + $6 + $7) / 3 }' probe.txt)
-within "$a" "$expect" 0.02 || fail "dispersive water: the floor under it $a (grey), expected $expect"
+tracer_within "$a" "$expect" 0.02 || fail "dispersive water: the floor under it $a (grey), expected $expect"
 cat >tilt.csc <<'EOF'
 #version 3.7;
 global_settings { assumed_gamma 1 }
@@ -152,16 +159,16 @@ read -r below above <<<"$(awk 'function fres(c, n1, n2,   s, ct, rs, rp) {
 		e = 0.6 * (t1 * t2 + t1 * r2 * r3 * t4); print e, e * t1 * t2 }')"
 run -q -W 48 -H 36 --no-aa --samples 4 -D Below=1 -o tilt_cs.exr tilt.csc
 expect_status 0
-"$lt" -W 48 -H 36 -n 4e6 -D Below=1 --probe 8,6,40,30 --compare tilt_cs.exr -o tilt.exr tilt.csc \
+"$lt" -W 48 -H 36 -n "$(n 4e6)" -D Below=1 --probe 8,6,40,30 --compare tilt_cs.exr -o tilt.exr tilt.csc \
 	>probe.txt 2>"$TEST_TMP/stderr" || die "lighttrace failed under the tilted slab"
 a=$(probe probe.txt image) b=$(probe probe.txt compare)
-within "$a" "$below" 0.012 || fail "tilted slab, floor under it: light tracer $a, expected $below"
+tracer_within "$a" "$below" 0.012 || fail "tilted slab, floor under it: light tracer $a, expected $below"
 within "$b" "$below" 0.003 || fail "tilted slab, floor under it: cscene $b, expected $below"
 run -q -W 48 -H 36 --no-aa --samples 4 -o tilt_cs.exr tilt.csc
 expect_status 0
-"$lt" -W 48 -H 36 -n 4e6 --ppm --passes 16 --probe 8,6,40,30 --compare tilt_cs.exr -o tilt.exr \
+"$lt" -W 48 -H 36 -n "$(n 4e6)" --ppm --passes 16 --probe 8,6,40,30 --compare tilt_cs.exr -o tilt.exr \
 	tilt.csc >probe.txt 2>"$TEST_TMP/stderr" || die "lighttrace failed over the tilted slab"
 a=$(probe probe.txt image) b=$(probe probe.txt compare)
-within "$a" "$above" 0.012 || fail "tilted slab, floor through it: photon map $a, expected $above"
+tracer_within "$a" "$above" 0.012 || fail "tilted slab, floor through it: photon map $a, expected $above"
 within "$b" "$above" 0.008 || fail "tilted slab, floor through it: cscene $b, expected $above"
 exit 0

@@ -13,3 +13,5 @@ die() {
 expect_status() { [ "$status" -eq "$1" ] || die "exit status $status, expected $1"; }
 expect_stderr() { grep -qF -- "$1" "$TEST_TMP/stderr" || die "stderr lacks '$1'"; }
 expect_stdout() { grep -qF -- "$1" "$TEST_TMP/stdout" || die "stdout lacks '$1'"; }
+# In the sanitizer pass (make test-asan sets TEST_SANITIZED=1; tests/README)
+sanitized() { [ "${TEST_SANITIZED:-0}" = 1 ]; }

@@ -10,6 +10,9 @@
 # kinds of their own scenes: a glass height field (hf_scale.csc).
 . "$(dirname "$0")/../stress/lib.bash"
 size=(-W 64 -H 48 --no-aa)
+# the sanitizer pass (tests/README) sweeps the two extreme scales only
+all_scales="1e-4 1e-2 1e3 1e5"
+[ "${TEST_SANITIZED:-0}" = 1 ] && all_scales="1e-4 1e5"
 # sweep SCENE MRSE MAXABS [DEFINES]: the sweep above over one scene
 sweep() {
 	local scene=$1 p1 p s
@@ -20,7 +23,7 @@ sweep() {
 		fail "the caustic is missing from $scene: the test would prove nothing"
 	p1=$(light_power one.exr "power sent")
 	is_finite "$p1" || fail "$scene: power sent at scale 1 is '$p1'"
-	for s in ${scales:-1e-4 1e-2 1e3 1e5}; do
+	for s in ${scales:-$all_scales}; do
 		render "s$s.exr" "$scene" "${size[@]}" -D S="$s" "${defs[@]}"
 		same "s$s.exr" one.exr mrse "$2"
 		same "s$s.exr" one.exr maxabs "$3"
