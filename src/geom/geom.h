@@ -217,6 +217,14 @@ void shape_set_frame(struct shape *s, const struct xform *frame);
  * (for kinds solved about an axis). */
 struct xform geom_axis_frame(struct vec3 base, struct vec3 axis_unit);
 
+/* Roots t (ascending, at most four) of the ray (org, dir) with the torus
+ * of major radius R and minor r about the y axis through the origin, both
+ * branches of its quartic (a spindle torus's inner lemon too): torus.c's
+ * well-conditioned solve.  They do not depend on tmin and tmax, so asking
+ * again from a root skips it. */
+int geom_torus_roots(cs_real R, cs_real r, struct vec3 org, struct vec3 dir,
+		     cs_real *t);
+
 /* Woop, Benthin and Wald's watertight test (JCGT 2013) in double on the
  * corners a, b, c: t in (tmin, tmax) and barycentrics of b and c; every
  * face of every surface of faces goes through it (facet.c). */
@@ -271,8 +279,11 @@ bool csg_inside(const struct shape *s, struct vec3 p);
 bool csg_bounds(const struct shape *s, struct aabb *out);
 
 /* poly.c: roots of c[0] + c[1] x + ... + c[n] x^n in [lo, hi], ascending;
- * returns how many (at most n).  n <= POLY_MAX_DEGREE. */
+ * returns how many (at most n).  n <= POLY_ROOTS_MAX_DEGREE (a spline
+ * sphere_sweep's tangency polynomial is of degree 10); POLY_MAX_DEGREE is
+ * the highest order of a poly object. */
 #define POLY_MAX_DEGREE 6
+#define POLY_ROOTS_MAX_DEGREE 10
 int poly_roots(const cs_real *c, int n, cs_real lo, cs_real hi,
 	       cs_real *roots);
 cs_real poly_eval(const cs_real *c, int n, cs_real x);

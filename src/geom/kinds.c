@@ -19,7 +19,8 @@
 	X(prism) X(lathe) X(sor) \
 	X(poly) X(cubic) X(quartic) X(quadric) X(text) \
 	X(superellipsoid) X(isosurface) X(height_field) X(blob) \
-	X(bicubic_patch) X(julia_fractal)
+	X(bicubic_patch) X(julia_fractal) \
+	X(sphere_sweep) X(lemon) X(ovus)
 
 /* each defined in its own file, and named only here */
 #define DECLARE(name) extern const struct sc_kind name##_kind;

@@ -13,6 +13,7 @@
  */
 #include "cscene.h"
 
+#include <assert.h>
 #include <math.h>
 
 #include "geom/geom.h"
@@ -104,7 +105,9 @@ int poly_roots(const cs_real *c, int n, cs_real lo, cs_real hi,
 	if (n == 2)
 		return quadratic_roots(c, lo, hi, roots);
 
-	cs_real deriv[POLY_MAX_DEGREE] = { 0 }, crit[POLY_MAX_DEGREE + 1];
+	assert(n <= POLY_ROOTS_MAX_DEGREE);
+	cs_real deriv[POLY_ROOTS_MAX_DEGREE] = { 0 };
+	cs_real crit[POLY_ROOTS_MAX_DEGREE + 1];
 	for (int i = 0; i < n; i++)
 		deriv[i] = (i + 1) * c[i + 1];
 	int ncrit = poly_roots(deriv, n - 1, lo, hi, crit);

@@ -88,26 +88,23 @@ static bool torus_init(struct shape *s, const struct sc_object *o,
 	return data(s)->minor > 0;
 }
 
-/* Roots t (ascending) of the ray with the torus; at most four.  They do
- * not depend on tmin and tmax, so asking again from a root skips it. */
-static int torus_roots(const struct shape *s, const struct geom_ray *r,
-		       cs_real *t)
+int geom_torus_roots(cs_real R, cs_real rr, struct vec3 org, struct vec3 dir,
+		     cs_real *t)
 {
 	/* the bounding ball is a little larger than R + r, so that the
 	 * outer equator's roots are not at the ends of the interval */
-	cs_real R = data(s)->major, rr = data(s)->minor;
 	cs_real S = (R + rr) * (1 + 0x1p-20);
-	cs_real dlen = v3_length(r->dir);
-	if (!(dlen > 0))
+	cs_real dlen = v3_length(dir);
+	if (!(dlen > 0) || !(S > 0))
 		return 0;
-	struct vec3 u = v3_scale(r->dir, 1 / dlen);
-	cs_real b = v3_dot(r->org, u);
-	struct vec3 l = v3_madd(r->org, u, -b);
+	struct vec3 u = v3_scale(dir, 1 / dlen);
+	cs_real b = v3_dot(org, u);
+	struct vec3 l = v3_madd(org, u, -b);
 	cs_real discr = S * S - v3_dot(l, l);
 	if (discr < 0)
 		return 0;
 	cs_real half = sqrt(discr), s_in = -b - half;
-	struct vec3 P = v3_scale(v3_madd(r->org, u, s_in), 1 / S);
+	struct vec3 P = v3_scale(v3_madd(org, u, s_in), 1 / S);
 	cs_real Rn = R / S, rn = rr / S;
 	cs_real G = v3_dot(P, P) + Rn * Rn - rn * rn, H = v3_dot(P, u);
 	cs_real ax = u.x * u.x + u.z * u.z, bx = P.x * u.x + P.z * u.z;
@@ -130,7 +127,8 @@ static bool torus_intersect(const struct shape *s, const struct geom_ray *r,
 			    struct geom_hit *h)
 {
 	cs_real t[4];
-	int n = torus_roots(s, r, t), i = 0;
+	int n = geom_torus_roots(data(s)->major, data(s)->minor, r->org, r->dir,
+				 t), i = 0;
 	while (i < n && !(t[i] > r->tmin))
 		i++;
 	if (i == n || !(t[i] < r->tmax))

@@ -334,11 +334,15 @@ enum sc_object_kind {
 	OBJ_TORUS, OBJ_TRIANGLE, OBJ_POLYGON, OBJ_MESH, OBJ_PRISM, OBJ_LATHE,
 	OBJ_SOR, OBJ_POLY, OBJ_SUPERELLIPSOID, OBJ_ISOSURFACE, OBJ_HEIGHT_FIELD,
 	OBJ_BLOB, OBJ_JULIA,
+	OBJ_SPHERE_SWEEP, OBJ_LEMON, OBJ_OVUS,
 	OBJ_UNION, OBJ_MERGE, OBJ_INTERSECTION, OBJ_DIFFERENCE,
 };
 
 /* julia_fractal's iterated function (geom/julia_fractal.c) */
 enum sc_julia_func { JULIA_SQR, JULIA_CUBE, JULIA_RECIPROCAL };
+
+/* sphere_sweep's spline through its spheres (geom/sphere_sweep.c) */
+enum sc_sweep_spline { SWEEP_LINEAR, SWEEP_B_SPLINE, SWEEP_CUBIC };
 
 enum sc_spline_kind { SPLINE_LINEAR, SPLINE_QUADRATIC, SPLINE_CUBIC,
 		      SPLINE_BEZIER };
@@ -435,6 +439,16 @@ struct sc_object {
 		struct { cs_real c[4], slice[4], slice_dist, precision;
 			 int max_iteration; bool hypercomplex;
 			 enum sc_julia_func func; } julia;
+		/* sphere_sweep: the spheres (centre c[i], radius r[i]) swept
+		 * along a spline (geom/sphere_sweep.c) */
+		struct { enum sc_sweep_spline spline; struct vec3 *c;
+			 cs_real *r; size_t n; cs_real tolerance; } sphere_sweep;
+		/* lemon: an arc of radius inner revolved about base..apex,
+		 * capped by discs (geom/lemon.c) */
+		struct { struct vec3 base, apex; cs_real base_radius,
+			 apex_radius, inner; bool open; } lemon;
+		/* ovus: POV-Ray 3.7's egg (geom/ovus.c) */
+		struct { cs_real bottom, top; } ovus;
 		struct { struct sc_object **children; size_t nchildren; } csg;
 	} u;
 	/* Object space -> WORLD, for every object including CSG children:
