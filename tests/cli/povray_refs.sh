@@ -20,6 +20,7 @@ REFS="
 rainbow.pov			64 48 0.002
 sky36.pov			64 48 0.002
 projected.pov			64 48 0.002
+sweeps.pov			64 48 0.002
 examples/interior/rainbow1.pov	80 60 0.01
 examples/interior/skysph2.pov	80 60 0.06
 examples/camera/panoramic.pov	80 60 0.005
@@ -69,11 +70,12 @@ while read -r name w h tol; do
 	fi
 done <<<"$REFS"
 
-# --export-pov writes the rainbows, the 3.6 sky and projected_through back:
+# --export-pov writes the rainbows, the 3.6 sky, projected_through and the
+# sweeps back:
 # POV-Ray, where
 # installed, renders the exports as the references
 if command -v povray >/dev/null 2>&1; then
-	for name in rainbow sky36 projected; do
+	for name in rainbow sky36 projected sweeps; do
 		(cd "$TEST_TMP" && "$CSCENE" -q -W 64 -H 48 --export-pov back.pov \
 			"$refs/$name.pov" && povray +Iback.pov +W64 +H48 -A -D +FN \
 			+WT1 +Oback.png >/dev/null 2>&1) ||
