@@ -19,9 +19,9 @@
  * poly.c).  The pieces' intervals merged are the ray's inside of the
  * solid, and their ends its hits, each on one sphere S(u), whose centre
  * gives the normal.  POV-Ray finds the same roots but keeps its hits by
- * counting entries and exits, which can leave a spurious surface inside
- * a cubic sweep; the merge cannot.  Hits nearer than the tolerance along
- * the ray are ignored, as POV-Ray's depth tolerance does.
+ * counting entries and exits, which relies on them pairing up; the merge
+ * needs no such luck.  Hits nearer than the tolerance along the ray are
+ * ignored, as POV-Ray's depth tolerance does.
  *
  * The inside test is exact too: a point is inside when some S(u) holds
  * it, the least of |p - c(u)|^2 - r(u)^2 over u being negative.
