@@ -389,6 +389,62 @@ static void seg_ends(const struct seg_polys *q, cs_real u, cs_real *lo,
 	*lo = -b - h, *hi = -b + h;
 }
 
+/* The ranges of u where S(u) meets the line, cut at D's roots, in cut
+ * (0 and 1 included); returns how many cuts, 0 when S(u) never meets it. */
+static int meet_ranges(const struct seg_polys *q, cs_real *cut)
+{
+	int ncut = 0;
+	bool meets = false;
+	cut[ncut++] = 0;
+	ncut += poly_roots(q->d, q->nd, 0, 1, cut + 1);
+	cut[ncut++] = 1;
+	for (int c = 0; c + 1 < ncut && !meets; c++)
+		meets = cut[c + 1] > cut[c] &&
+			peval(q->d, q->nd, 0.5 * (cut[c] + cut[c + 1])) >= 0;
+	return meets ? ncut : 0;
+}
+
+/* Where an end of S(u)'s interval is stationary: the roots in [0, 1] of
+ * D'^2 - 4 b'^2 D (degree 4 deg - 2), in stat; returns how many. */
+static int stationary(const struct seg_polys *q, cs_real *stat)
+{
+	cs_real dd[2 * SWEEP_DEG], db[SWEEP_DEG], t1[4 * SWEEP_DEG],
+		t2[4 * SWEEP_DEG], tan[4 * SWEEP_DEG - 1];
+	pderiv(q->d, q->nd, dd);
+	pderiv(q->b, q->nb, db);
+	pmul(dd, q->nd - 1, dd, q->nd - 1, t1);
+	pmul(db, q->nb - 1, db, q->nb - 1, tan);
+	pmul(tan, 2 * q->nb - 2, q->d, q->nd, t2);
+	int n = 2 * q->nd - 2;
+	for (int j = 0; j <= n; j++)
+		tan[j] = t1[j] - 4 * t2[j];
+	return poly_roots(tan, n, 0, 1, stat);
+}
+
+/* The union of the intervals of S(u) for u in [a, b], where D >= 0: from
+ * the least lower end to the greatest upper one, at a, b or a stationary
+ * u between; false when it is empty. */
+static bool range_span(const struct seg_polys *q, cs_real a, cs_real b,
+		       const cs_real *stat, int nstat, struct sweep_span *sp)
+{
+	cs_real cand[4 * SWEEP_DEG];
+	int nc = 0;
+	cand[nc++] = a, cand[nc++] = b;
+	for (int k = 0; k < nstat; k++)
+		if (stat[k] > a && stat[k] < b)
+			cand[nc++] = stat[k];
+	sp->lo = HUGE_VAL, sp->hi = -HUGE_VAL;
+	for (int k = 0; k < nc; k++) {
+		cs_real lo, hi;
+		seg_ends(q, cand[k], &lo, &hi);
+		if (lo < sp->lo)
+			sp->lo = lo, sp->ulo = cand[k];
+		if (hi > sp->hi)
+			sp->hi = hi, sp->uhi = cand[k];
+	}
+	return sp->hi > sp->lo;
+}
+
 /* The spans of piece i of the ray (o, u), s measured from o. */
 static void seg_spans(const struct sweep_seg *g, size_t i, struct vec3 o,
 		      struct vec3 u, struct span_list *l)
@@ -401,43 +457,16 @@ static void seg_spans(const struct sweep_seg *g, size_t i, struct vec3 o,
 	cs_real s0 = v3_dot(v3_sub(mid, o), u);
 	struct seg_polys q;
 	seg_polys(g, v3_madd(o, u, s0), u, &q);
-	/* the stationary ends: roots of D'^2 - 4 b'^2 D */
-	cs_real dd[2 * SWEEP_DEG], db[SWEEP_DEG], t1[4 * SWEEP_DEG],
-		t2[4 * SWEEP_DEG], tan[4 * SWEEP_DEG - 1];
-	pderiv(q.d, q.nd, dd);
-	pderiv(q.b, q.nb, db);
-	pmul(dd, q.nd - 1, dd, q.nd - 1, t1);
-	pmul(db, q.nb - 1, db, q.nb - 1, tan);
-	pmul(tan, 2 * q.nb - 2, q.d, q.nd, t2);
-	int ntan = 4 * g->deg - 2;
-	for (int j = 0; j <= ntan; j++)
-		tan[j] = t1[j] - 4 * t2[j];
-	cs_real stat[4 * SWEEP_DEG - 2], cut[2 * SWEEP_DEG + 2];
-	int nstat = poly_roots(tan, ntan, 0, 1, stat);
-	int ncut = 0;
-	cut[ncut++] = 0;
-	ncut += poly_roots(q.d, q.nd, 0, 1, cut + 1);
-	cut[ncut++] = 1;
+	cs_real cut[2 * SWEEP_DEG + 2], stat[4 * SWEEP_DEG - 2];
+	int ncut = meet_ranges(&q, cut);
+	if (ncut == 0)
+		return;
+	int nstat = stationary(&q, stat);
 	for (int c = 0; c + 1 < ncut; c++) {
 		cs_real a = cut[c], b = cut[c + 1];
-		if (!(b > a) || peval(q.d, q.nd, 0.5 * (a + b)) < 0)
-			continue;
-		struct sweep_span sp = { HUGE_VAL, -HUGE_VAL, a, a, i, i };
-		cs_real cand[4 * SWEEP_DEG];
-		int nc = 0;
-		cand[nc++] = a, cand[nc++] = b;
-		for (int k = 0; k < nstat; k++)
-			if (stat[k] > a && stat[k] < b)
-				cand[nc++] = stat[k];
-		for (int k = 0; k < nc; k++) {
-			cs_real lo, hi;
-			seg_ends(&q, cand[k], &lo, &hi);
-			if (lo < sp.lo)
-				sp.lo = lo, sp.ulo = cand[k];
-			if (hi > sp.hi)
-				sp.hi = hi, sp.uhi = cand[k];
-		}
-		if (!(sp.hi > sp.lo))
+		struct sweep_span sp = { .seg_lo = i, .seg_hi = i };
+		if (!(b > a) || peval(q.d, q.nd, 0.5 * (a + b)) < 0 ||
+		    !range_span(&q, a, b, stat, nstat, &sp))
 			continue;
 		sp.lo += s0, sp.hi += s0;
 		spans_add(l, sp);
