@@ -519,8 +519,12 @@ static bool sweep_intersect(const struct shape *s, const struct geom_ray *r,
 	for (size_t i = 0; i < d->nseg; i++)
 		seg_spans(&d->seg[i], i, r->org, u, &l);
 	qsort(l.v, l.n, sizeof *l.v, span_order);
-	/* merged, the spans are the ray's inside; their ends its hits */
-	cs_real tmin = fmax(r->tmin, d->tolerance / len);
+	/* merged, the spans are the ray's inside; their ends its hits, but
+	 * for those nearer than the tolerance in world lengths (POV-Ray's
+	 * Depth_Tolerance) */
+	struct vec3 wdir = s->has_xf ? xf_dir(&s->xf.fwd, r->dir) : r->dir;
+	cs_real wlen = v3_length(wdir);
+	cs_real tmin = wlen > 0 ? fmax(r->tmin, d->tolerance / wlen) : r->tmin;
 	bool found = false;
 	for (size_t i = 0; i < l.n && !found;) {
 		struct sweep_span m = l.v[i++];

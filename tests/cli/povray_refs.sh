@@ -21,6 +21,7 @@ rainbow.pov			64 48 0.002
 sky36.pov			64 48 0.002
 projected.pov			64 48 0.002
 sweeps.pov			64 48 0.002
+sweep_tolerance.pov		64 48 0.002
 examples/interior/rainbow1.pov	80 60 0.01
 examples/interior/skysph2.pov	80 60 0.06
 examples/camera/panoramic.pov	80 60 0.005
@@ -75,7 +76,7 @@ done <<<"$REFS"
 # POV-Ray, where
 # installed, renders the exports as the references
 if command -v povray >/dev/null 2>&1; then
-	for name in rainbow sky36 projected sweeps; do
+	for name in rainbow sky36 projected sweeps sweep_tolerance; do
 		(cd "$TEST_TMP" && "$CSCENE" -q -W 64 -H 48 --export-pov back.pov \
 			"$refs/$name.pov" && povray +Iback.pov +W64 +H48 -A -D +FN \
 			+WT1 +Oback.png >/dev/null 2>&1) ||
