@@ -303,6 +303,11 @@ static int run(const struct cli_options *o)
 			mine = cluster_go_solo();
 		else if (cluster_rank() != 0)
 			diag_set_stream(quiet_stream());	/* rank 0 speaks for all */
+		/* consecutive frames of this process share a light pass
+		 * where nothing it reads changes (render/lp_reuse.h) */
+		struct cli_options each = *o;
+		if (anim_is_animation(&o->anim))
+			each.render.reuse = lp_reuse_new();
 		for (long f = first; status == 0 && f <= last; f++) {
 			if (cluster_size() == 1 && ranks > 1 && (f - first) % ranks != mine)
 				continue;
@@ -312,9 +317,10 @@ static int run(const struct cli_options *o)
 					   "no image written for it or later ones", f);
 				status = EXIT_USAGE;
 			} else {
-				status = run_frame(o, path, f);
+				status = run_frame(&each, path, f);
 			}
 		}
+		lp_reuse_free(each.render.reuse);
 	}
 	cs_free(path);
 	return status;

@@ -83,6 +83,10 @@ void stats_print(FILE *f, const struct render_stats *s)
 	if (s->light_pass) {
 		print_light_pass(f, &s->caustics);
 		fprintf(f, "light pass time: %.3f s\n", s->light_seconds);
+		if (s->light_reused)
+			fprintf(f, "light pass: the previous frame's maps "
+				"(nothing it reads changed; counts above are "
+				"theirs)\n");
 		if (s->caustics.ranks > 1) {
 			print_shares(f, "light", s->caustics.ranks,
 				     s->caustics.rank_rays, CAUSTICS_RANK_STATS);

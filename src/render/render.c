@@ -670,11 +670,19 @@ bool render_scene(const struct sc_scene *scene, const struct world *w,
 	int nthreads = o->threads > 0 ? o->threads : 1;
 	if (scene_may_need_light_pass(scene) && !atomic_load(&stop_requested)) {
 		double t0 = clock_now();
-		struct vg_view view;
-		vg_view_init(&view, &scene->camera, film->width, film->height);
-		maps = caustics_build_viewed(scene, w, &view, nthreads,
-					     o->progress ? stderr : NULL,
-					     &stats->caustics);
+		FILE *bar = o->progress ? stderr : NULL;
+		if (o->reuse) {
+			maps = lp_reuse_build(o->reuse, scene, w, film->width,
+					      film->height, nthreads, bar,
+					      &stats->caustics,
+					      &stats->light_reused);
+		} else {
+			struct vg_view view;
+			vg_view_init(&view, &scene->camera, film->width,
+				     film->height);
+			maps = caustics_build_viewed(scene, w, &view, nthreads,
+						     bar, &stats->caustics);
+		}
 		stats->light_seconds = clock_now() - t0;
 		stats->light_pass = true;
 	}
@@ -701,7 +709,8 @@ bool render_scene(const struct sc_scene *scene, const struct world *w,
 	stats->eye_seconds = clock_now() - t0;
 	aov_ids_fini(&job.ids);
 	trace_scene_fini(&ts);
-	caustics_free(maps);
+	if (!o->reuse)
+		caustics_free(maps);	/* else the reuse's, for the next frame */
 	atomic_store(&stop_requested, false);
 	return complete;
 }

@@ -11,6 +11,7 @@
 #include "accel/world.h"
 #include "image/film.h"
 #include "render/caustics.h"
+#include "render/lp_reuse.h"
 #include "render/radiosity.h"
 #include "scene/scene.h"
 
@@ -28,6 +29,8 @@ struct render_options {
 	bool aa_jitter;		/* jitter sub-pixel points, adaptive AA's and
 				 * --samples' strata (POV-Ray +J, default on);
 				 * off reproduces POV-Ray -J */
+	struct lp_reuse *reuse;	/* an animation's light passes, kept for the
+				 * next frame (render/lp_reuse.h); NULL: none */
 };
 
 #define RENDER_RANK_STATS 64
@@ -45,6 +48,7 @@ struct render_stats {
 	bool adaptive_aa;
 	bool light_pass;	/* caustics_build ran (caustics.skipped: for
 				 * nothing) */
+	bool light_reused;	/* its maps were the previous frame's */
 	struct caustics_stats caustics;
 	struct radiosity_stats radiosity;
 	/* ranks of the cluster (base/cluster.h) that shared the eye pass,

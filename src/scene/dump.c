@@ -21,10 +21,17 @@ struct out {
 
 /* ---------------------------------------------------------------- numbers */
 
+/* sc_scene_dump_exact's: every number as C99 hex floats, bit for bit */
+static bool exact;
+
 /* Residues of rounding (cos 90 degrees = 6e-17) print as 0, and so does
  * -0, so that dumps read the same on every libm. */
 static const char *num(char buf[32], double x)
 {
+	if (exact) {
+		snprintf(buf, 32, "%a", x);
+		return buf;
+	}
 	if (fabs(x) < 1e-12)
 		x = 0;
 	snprintf(buf, 32, "%.6g", x);
@@ -586,6 +593,23 @@ static void dump_global(struct out *o, const struct sc_scene *s)
 		     k->photon_count);
 }
 
+static void dump_fog(struct out *o, const struct sc_fog *f)
+{
+	line(o, "fog %s distance %s colour %s",
+	     f->kind == FOG_GROUND ? "ground" : "constant",
+	     f1(f->distance), cs(f->colour));
+	o->indent++;
+	if (f->kind == FOG_GROUND)
+		line(o, "offset %s alt %s up %s", f1(f->offset),
+		     f1(f->alt), v3s(f->up));
+	if (v3_max_abs(f->turbulence) > 0)
+		line(o, "turbulence %s depth %s octaves %d omega %s "
+		     "lambda %s", v3s(f->turbulence),
+		     f1(f->turb_depth), f->octaves, f1(f->omega),
+		     f1(f->lambda));
+	o->indent--;
+}
+
 /* The sky, the fogs and the rainbows, only when the scene has them (dumps
  * of scenes without stay as they were). */
 static void dump_atmosphere(struct out *o, const struct sc_scene *s)
@@ -599,22 +623,8 @@ static void dump_atmosphere(struct out *o, const struct sc_scene *s)
 			dump_pigment(o, s->sky->pigments[i]);
 		o->indent--;
 	}
-	for (size_t i = 0; i < s->nfogs; i++) {
-		const struct sc_fog *f = &s->fogs[i];
-		line(o, "fog %s distance %s colour %s",
-		     f->kind == FOG_GROUND ? "ground" : "constant",
-		     f1(f->distance), cs(f->colour));
-		o->indent++;
-		if (f->kind == FOG_GROUND)
-			line(o, "offset %s alt %s up %s", f1(f->offset),
-			     f1(f->alt), v3s(f->up));
-		if (v3_max_abs(f->turbulence) > 0)
-			line(o, "turbulence %s depth %s octaves %d omega %s "
-			     "lambda %s", v3s(f->turbulence),
-			     f1(f->turb_depth), f->octaves, f1(f->omega),
-			     f1(f->lambda));
-		o->indent--;
-	}
+	for (size_t i = 0; i < s->nfogs; i++)
+		dump_fog(o, &s->fogs[i]);
 	for (size_t i = 0; i < s->nrainbows; i++) {
 		const struct sc_rainbow *r = &s->rainbows[i];
 		line(o, "rainbow angle %s width %s distance %s jitter %s",
@@ -643,4 +653,19 @@ void sc_scene_dump(FILE *f, const struct sc_scene *s)
 	line(&o, "objects %zu", s->nobjects);
 	for (size_t i = 0; i < s->nobjects; i++)
 		dump_object(&o, s->objects[i]);
+}
+
+void sc_scene_dump_exact(FILE *f, const struct sc_scene *s, bool camera)
+{
+	struct out o = { f, 0 };
+	exact = true;
+	for (size_t i = 0; i < s->nfogs; i++)
+		dump_fog(&o, &s->fogs[i]);
+	if (camera)
+		dump_camera(&o, s);
+	for (size_t i = 0; i < s->nlights; i++)
+		dump_light(&o, &s->lights[i]);
+	for (size_t i = 0; i < s->nobjects; i++)
+		dump_object(&o, s->objects[i]);
+	exact = false;
 }

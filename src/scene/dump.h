@@ -16,4 +16,10 @@
 
 void sc_scene_dump(FILE *f, const struct sc_scene *s);
 
+/* The fogs, the camera (when camera is true), the lights and the objects
+ * as sc_scene_dump writes them, but with every number exact (%a) and
+ * without the globals, the sky or the rainbows: the text of the light
+ * pass's content hash (render/lp_reuse.c).  Not reentrant. */
+void sc_scene_dump_exact(FILE *f, const struct sc_scene *s, bool camera);
+
 #endif
