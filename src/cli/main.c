@@ -213,6 +213,20 @@ static int render_and_write(const struct cli_options *o, const struct sc_scene *
 	return status;
 }
 
+/* Whether a stop was asked for: here or, while the ranks of mpirun share
+ * frames, on any of them; then every rank takes the stop as its own.  A
+ * signal mpirun passes on reaches each rank at its own moment, and the
+ * ranks must go into a frame's collectives together or not at all.
+ * Collective (a copy for a cluster of one). */
+static bool stop_agreed(void)
+{
+	if (cluster_all(!diag_stop_requested()))
+		return false;
+	diag_request_stop();
+	render_request_stop();
+	return true;
+}
+
 /* Whether frame's run renders an image: --export-pov alone exports, and
  * with -o it renders too. */
 static bool renders_image(const struct cli_options *o)
@@ -262,6 +276,11 @@ static int run_frame(const struct cli_options *o, const char *path, long frame)
 	if (status == 0 && export && speaks &&
 	    !export_pov_write(&scene, export, &o->render))
 		status = EXIT_USAGE;
+	/* every rank evaluates; a stop during it on one stops all */
+	if (image && stop_agreed() && status == 0) {
+		diag_plain(DIAG_ERROR, "interrupted: no image written");
+		status = EXIT_USAGE;
+	}
 	if (status == 0 && image)
 		status = render_and_write(o, &scene, image);
 	sc_scene_fini(&scene);
@@ -312,7 +331,7 @@ static int run(const struct cli_options *o)
 			if (cluster_size() == 1 && ranks > 1 && (f - first) % ranks != mine)
 				continue;
 			/* a stop between two frames: the frames done stay */
-			if (diag_stop_requested()) {
+			if (stop_agreed()) {
 				diag_plain(DIAG_ERROR, "interrupted before frame %ld: "
 					   "no image written for it or later ones", f);
 				status = EXIT_USAGE;

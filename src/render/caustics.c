@@ -122,7 +122,8 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 		stopped = caustics_share_stopped();
 		if (!stopped)
 			caustics_maps_add(mb, res, n, threads);
-		stopped = stopped || render_stop_requested();	/* maps cut short */
+		/* maps cut short, on any rank: all leave after this batch */
+		stopped = stopped || caustics_share_stopped();
 		for (size_t j = 0; j < n; j++)
 			lp_result_fini(&res[j]);
 	}

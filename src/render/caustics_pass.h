@@ -134,7 +134,8 @@ struct map_build;
 void caustics_share_trace(struct pass *P, struct map_build *mb, int threads,
 			  size_t j0, size_t n, struct lp_result *res,
 			  double ref, struct caustics_stats *st);
-/* Whether a stop was requested on any rank (collective). */
+/* Whether a stop was requested on any rank; then every rank takes it as
+ * its own (render_request_stop).  Collective. */
 bool caustics_share_stopped(void);
 /* Every rank's finished bands to every rank, after the last batch. */
 void caustics_share_maps(struct map_build *mb, struct caustics_stats *st);

@@ -580,7 +580,10 @@ void caustics_share_trace(struct pass *P, struct map_build *mb, int threads,
 
 bool caustics_share_stopped(void)
 {
-	return !cluster_all(!render_stop_requested());
+	if (cluster_all(!render_stop_requested()))
+		return false;
+	render_request_stop();	/* the eye pass stops on every rank too */
+	return true;
 }
 
 /* A map's finished tiles: chart key, texel side, count, then each

@@ -656,6 +656,19 @@ static void pretrace(const struct job *job, int nthreads,
 			   job->height, job->seed, nthreads, terms, n, stats);
 }
 
+/* Whether any rank of the cluster was asked to stop; then every rank
+ * takes the stop as its own.  A signal mpirun passes on reaches each rank
+ * at its own moment, so each decision that leads into or out of the
+ * ranks' collectives (the light pass, the image's completeness) is taken
+ * here, by all ranks at once.  Collective. */
+static bool stop_agreed(void)
+{
+	if (cluster_all(!atomic_load(&stop_requested)))
+		return false;
+	atomic_store(&stop_requested, true);
+	return true;
+}
+
 static bool scene_may_need_light_pass(const struct sc_scene *scene)
 {
 	return scene->global.caustics.enabled && scene->nlights > 0;
@@ -668,7 +681,8 @@ bool render_scene(const struct sc_scene *scene, const struct world *w,
 	memset(stats, 0, sizeof *stats);
 	struct caustic_maps *maps = NULL;
 	int nthreads = o->threads > 0 ? o->threads : 1;
-	if (scene_may_need_light_pass(scene) && !atomic_load(&stop_requested)) {
+	bool stopped = stop_agreed();
+	if (scene_may_need_light_pass(scene) && !stopped) {
 		double t0 = clock_now();
 		FILE *bar = o->progress ? stderr : NULL;
 		if (o->reuse) {
@@ -707,6 +721,8 @@ bool render_scene(const struct sc_scene *scene, const struct world *w,
 	double t0 = clock_now();
 	bool complete = eye_pass(&job, nthreads, show, stats);
 	stats->eye_seconds = clock_now() - t0;
+	/* a rank stopped while the others drew its tiles: no image either */
+	complete = !stop_agreed() && complete;
 	aov_ids_fini(&job.ids);
 	trace_scene_fini(&ts);
 	if (!o->reuse)

@@ -2,7 +2,8 @@
 # (stdlib scenes: the light pass's blocks and the eye pass's tiles
 # shared), more frames than ranks go to the ranks
 # in turn with the same files as one process writes, --stats says how the
-# rays fell to the ranks, and a Ctrl-C to mpirun leaves no image.  Skipped
+# rays fell to the ranks, and a Ctrl-C to mpirun, or a stop of one rank
+# alone, leaves no image.  Skipped
 # when cscene was built without MPI or mpirun is missing (Debian:
 # libopenmpi-dev, openmpi-bin).
 . "$(dirname "$0")/lib.sh"
@@ -106,14 +107,24 @@ status=$?
 [ ! -e slow.png ] || die "an image was written after TERM"
 ls -a | grep -q '^\.slow\.png\.' && die "a temporary was left"
 
-# ... and in the light pass, which the ranks share batch by batch
-mpirun --oversubscribe -n 2 "$CSCENE" -D Spacing=0.0005 -D Max_Rays=1e9 -W 64 -H 64 \
-	-o lens.png "$here/tests/analytic/caustics_lens.csc" >stdout 2>stderr &
-pid=$!
-sleep 3
-kill -TERM $pid
-wait $pid
+# ... and a stop seen by one rank alone (a time limit on one node; mpirun
+# passes a signal on to each rank at its own moment) stops every rank at
+# the same collective, wherever it falls.  Here in the light pass, which
+# the ranks share batch by batch: before, one rank could leave it after a
+# batch's maps while the other went on into the next batch, and both hung;
+# or both left it, and the rank not stopped drew the whole image without
+# its caustics and wrote it.  Rank 1 stops itself a second after its
+# cscene has started.
+timeout 60 mpirun --oversubscribe -n 2 sh -c '
+	if [ "$OMPI_COMM_WORLD_RANK" = 1 ]; then
+		(while ! readlink /proc/$$/exe | grep -q cscene; do sleep 0.05; done
+		 sleep 1; kill -USR1 $$) &
+	fi
+	exec "$0" "$@"' "$CSCENE" -q -j 1 -D Spacing=0.0005 -D Max_Rays=1e9 -W 64 -H 64 \
+	-o lens.png "$here/tests/analytic/caustics_lens.csc" >stdout 2>stderr
 status=$?
-[ $status -ne 0 ] || die "mpirun exited 0 after TERM in the light pass"
-[ ! -e lens.png ] || die "an image was written after TERM in the light pass"
+[ $status -ne 124 ] || die "a stop on one rank hung the other"
+[ $status -ne 0 ] || die "mpirun exited 0 after one rank's stop"
+[ ! -e lens.png ] || die "an image was written after one rank's stop"
+grep -q "interrupted" stderr || die "no rank said it was interrupted"
 exit 0
