@@ -8,8 +8,10 @@
  * different texts a 2^-128 chance.
  *
  * Not reused, for now: maps that hold beams (media; bm_beam names its
- * medium by address, which is the previous frame's) and scenes with media
- * at all, whose blocks the dump does not write.  Reused maps are carried
+ * medium by address, which is the previous frame's), scenes with media at
+ * all, whose blocks the dump does not write, and mesh cameras.  Files the
+ * scene reads (image maps, height fields, fonts) count by their names: a
+ * file rewritten under the same name between two frames is not seen.  Reused maps are carried
  * over to the new frame's scene: their casters are found again in it (the
  * same scene order gives the same ids) and the lights they cover are the
  * new scene's lights of the same numbers; their charts are keyed by the
@@ -124,11 +126,12 @@ static void fnv1a(const char *text, size_t n, uint64_t hash[2])
 }
 
 /* The hash of what the light pass of s reads; false when it cannot tell
- * (media, or no memory for the text). */
+ * (media; a mesh camera, whose meshes the dump counts but does not write;
+ * no memory for the text). */
 static bool pass_hash(const struct sc_scene *s, int width, int height,
 		      uint64_t hash[2])
 {
-	if (scene_has_media(s))
+	if (scene_has_media(s) || s->camera.kind == CAM_MESH)
 		return false;
 	char *text = NULL;
 	size_t n = 0;
