@@ -114,10 +114,12 @@ ls -a | grep -q '^\.slow\.png\.' && die "a temporary was left"
 # batch's maps while the other went on into the next batch, and both hung;
 # or both left it, and the rank not stopped drew the whole image without
 # its caustics and wrote it.  Rank 1 stops itself a second after its
-# cscene has started.
+# cscene catches SIGUSR1 (bit 0x200 of /proc's SigCgt mask; before, the
+# signal would kill it).
 timeout 60 mpirun --oversubscribe -n 2 sh -c '
 	if [ "$OMPI_COMM_WORLD_RANK" = 1 ]; then
-		(while ! readlink /proc/$$/exe | grep -q cscene; do sleep 0.05; done
+		(until m=$(awk "/^SigCgt/ { print \$2 }" /proc/$$/status) &&
+		       [ $((0x${m#????????????} & 0x200)) -ne 0 ]; do sleep 0.05; done
 		 sleep 1; kill -USR1 $$) &
 	fi
 	exec "$0" "$@"' "$CSCENE" -q -j 1 -D Spacing=0.0005 -D Max_Rays=1e9 -W 64 -H 64 \
