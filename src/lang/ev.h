@@ -126,6 +126,7 @@ struct ev {
 	int recursion_limit;
 	size_t max_array;
 	struct sc_texture *default_texture;	/* #default; shared, never changed */
+	struct ev_interned *interned;	/* records shared by content (ev_intern.c) */
 	struct ev_glass *glasses;
 	bool glass_inc_tried;
 	bool crand_warned;	/* crand is ignored; said once */
@@ -165,6 +166,13 @@ _Noreturn void ev_unsupported(struct ev *E, struct cs_span span,
 /* Returns a scratch string describing it for messages: "'hollow'",
  * "float 2.5", "string \"abc\"", "a texture block"... */
 const char *ev_describe(struct ev *E, const struct item *it);
+
+/* ------------------------------------- shared records (ev_intern.c) */
+/* The scene arena's copy of the size bytes at rec: the one made by an
+ * earlier call with the same bytes, else a new one.  Only for records
+ * that are never changed once made. */
+const void *ev_intern(struct ev *E, const void *rec, size_t size);
+void ev_intern_fini(struct ev *E);
 
 /* ---------------------------------------------- items (ev_run.c) */
 struct item_list *ev_list_new(struct ev *E);
@@ -338,6 +346,8 @@ struct sc_texture *ev_texture(struct ev *E, const struct item *blk,
 			      const struct sc_texture *base);
 struct sc_pigment *ev_pigment(struct ev *E, const struct item *blk,
 			      const struct sc_pigment *base);
+/* Returns a finish in the scene arena, shared with every other finish of
+ * the same bytes (ev_intern): never change it. */
 struct sc_finish *ev_finish(struct ev *E, const struct item *blk,
 			    const struct sc_finish *base);
 struct sc_normal *ev_normal(struct ev *E, const struct item *blk,
@@ -449,13 +459,23 @@ struct ev_material *ev_material(struct ev *E, const struct item *blk,
 struct ev_object {
 	struct sc_object o;	/* kind, parameters, flags; o.xf: local */
 	const struct sc_texture *texture;	/* NULL: inherited or default */
-	struct xform tex_after;	/* applied to the object after its texture */
+	/* this node, when texture is its private copy, which a pigment,
+	 * finish or normal may change in place (own_texture); a copy of the
+	 * node (object { O }) still names O here, so it copies first */
+	const struct ev_object *texture_owner;
+	/* applied to the object after its texture, NULL for none (each
+	 * xform pointer here is in the scene arena, shared by copies of
+	 * the node and never changed: an object is mostly these) */
+	const struct xform *tex_after;
 	/* interior_texture, and the object's transforms after it; NULL */
 	const struct sc_texture *interior_texture;
-	struct xform itex_after;
+	const struct xform *itex_after;
 	struct sc_interior *interior;
 	const struct ev_object **children;	/* CSG */
 	size_t nchildren;
+	/* the CSG node whose block wrote this one, which alone holds it;
+	 * NULL when it was written anywhere else */
+	const struct ev_object *made_in;
 	const struct ev_light **lights;		/* light_source in a CSG */
 	size_t nlights;
 	bool hollow_set, refl_set, refr_set;
@@ -464,8 +484,14 @@ struct ev_object {
 	 * back the transforms the object had when it was clipped, which do
 	 * not move the clip (ev_clip.c) */
 	const struct ev_object *clip;
-	struct xform clip_undo;
+	const struct xform *clip_undo;
 };
+/* *xf, or the identity for NULL (ev_object's transforms) */
+static inline struct xform ev_xf_or_identity(const struct xform *xf)
+{
+	return xf ? *xf : xf_identity();
+}
+
 /* clipped_by { ... } on o (ev_clip.c) */
 void ev_clipped_by(struct ev *E, const struct item *blk, struct ev_object *o);
 

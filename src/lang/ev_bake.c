@@ -101,13 +101,21 @@ static void bake_face_textures(struct ev *E, struct sc_object *s,
 static struct sc_object *bake(struct ev *E, const struct ev_object *o,
 			      const struct inherit *in, struct sc_object *into);
 
+/* in_place: o is baked into its own storage, and so is every child its
+ * block wrote, which nothing else holds (bench/speed's 40 000 spheres
+ * would otherwise each leave a copy of 440 bytes behind). */
 static void bake_children(struct ev *E, struct sc_object *s,
-			  const struct ev_object *o, const struct inherit *c)
+			  const struct ev_object *o, const struct inherit *c,
+			  bool in_place)
 {
 	struct sc_object **v = ARENA_ARRAY(E->perm, struct sc_object *,
 					   o->nchildren ? o->nchildren : 1);
-	for (size_t i = 0; i < o->nchildren; i++)
-		v[i] = bake(E, o->children[i], c, NULL);
+	for (size_t i = 0; i < o->nchildren; i++) {
+		const struct ev_object *k = o->children[i];
+		struct sc_object *into = in_place && k->made_in == o
+			? &((struct ev_object *)k)->o : NULL;
+		v[i] = bake(E, k, c, into);
+	}
 	s->u.csg.children = v;
 	s->u.csg.nchildren = o->nchildren;
 	for (size_t i = 0; i < o->nlights; i++)
@@ -124,13 +132,15 @@ static struct sc_object *bake(struct ev *E, const struct ev_object *o,
 	struct xform world = xf_then(o->o.xf, in->world);
 	const struct sc_texture *tex = in->texture;
 	if (o->texture) {
-		struct xform tw = xf_then(o->tex_after, in->world);
+		struct xform tw = xf_then(ev_xf_or_identity(o->tex_after),
+					  in->world);
 		tex = bake_texture(E, o->texture, &tw);
 		ev_texture_check_layers(E, o->o.span, o->texture);
 	}
 	const struct sc_texture *itex = in->interior_texture;
 	if (o->interior_texture) {
-		struct xform tw = xf_then(o->itex_after, in->world);
+		struct xform tw = xf_then(ev_xf_or_identity(o->itex_after),
+					  in->world);
 		itex = bake_texture(E, o->interior_texture, &tw);
 	}
 	s->interior_texture = (struct sc_texture *)itex;
@@ -148,7 +158,7 @@ static struct sc_object *bake(struct ev *E, const struct ev_object *o,
 		c.interior_texture = itex;
 		s->xf = xf_identity();
 		s->has_xf = false;
-		bake_children(E, s, o, &c);
+		bake_children(E, s, o, &c, into != NULL);
 		break;
 	}
 	default:
@@ -158,7 +168,7 @@ static struct sc_object *bake(struct ev *E, const struct ev_object *o,
 	}
 	if (o->clip) {
 		struct inherit c = *in;
-		c.world = xf_then(o->clip_undo, world);
+		c.world = xf_then(*o->clip_undo, world);
 		s->clip = bake(E, o->clip, &c, NULL);
 	}
 	return s;

@@ -37,7 +37,6 @@ void ev_clipped_by(struct ev *E, const struct item *blk, struct ev_object *o)
 	clip->o.kind = OBJ_INTERSECTION;
 	clip->o.span = blk->span;
 	clip->o.xf = xf_identity();
-	clip->tex_after = xf_identity();
 	clip->o.photons.collect = true;
 	clip->o.photons.spacing_mult = 1;
 	const struct ev_object **children =
@@ -60,11 +59,12 @@ void ev_clipped_by(struct ev *E, const struct item *blk, struct ev_object *o)
 		struct ev_object *first = arena_memdup(E->perm, o->clip,
 						       sizeof *o->clip);
 		first->o.xf = xf_then(first->o.xf,
-				      xf_then(o->clip_undo, o->o.xf));
+				      xf_then(*o->clip_undo, o->o.xf));
 		first->o.has_xf = true;
 		both[0] = first;
 		clip = all;
 	}
 	o->clip = clip;
-	o->clip_undo = xf_inverse(o->o.xf);
+	struct xform undo = xf_inverse(o->o.xf);
+	o->clip_undo = arena_memdup(E->perm, &undo, sizeof undo);
 }

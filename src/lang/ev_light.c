@@ -281,7 +281,8 @@ static struct sc_object *moved_object(struct ev *E,
 {
 	struct ev_object *o = arena_memdup(E->perm, from, sizeof *o);
 	o->o.xf = xf_then(o->o.xf, xf);
-	o->tex_after = xf_then(o->tex_after, xf);
+	struct xform after = xf_then(ev_xf_or_identity(o->tex_after), xf);
+	o->tex_after = arena_memdup(E->perm, &after, sizeof after);
 	if (no_shadow)
 		o->o.no_shadow = true;
 	return ev_object_bake(E, o);

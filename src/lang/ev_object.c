@@ -66,8 +66,6 @@ static struct ev_object *new_object(struct ev *E, const struct item *blk)
 	o->o.kind = kind_of(blk->kw);
 	o->o.span = blk->span;
 	o->o.xf = xf_identity();
-	o->tex_after = xf_identity();
-	o->itex_after = xf_identity();
 	o->o.photons.collect = true;
 	o->o.photons.spacing_mult = 1;
 	return o;
@@ -75,12 +73,25 @@ static struct ev_object *new_object(struct ev *E, const struct item *blk)
 
 /* ------------------------------------------------------------- modifiers */
 
-static void apply_transform(struct ev_object *o, const struct xform *t)
+/* after, then t, as a new xform in the scene arena */
+static const struct xform *then_placed(struct ev *E, const struct xform *after,
+				       const struct xform *t)
+{
+	struct xform x = xf_then(ev_xf_or_identity(after), *t);
+	return arena_memdup(E->perm, &x, sizeof x);
+}
+
+static void apply_transform(struct ev *E, struct ev_object *o,
+			    const struct xform *t)
 {
 	o->o.xf = xf_then(o->o.xf, *t);
 	o->o.has_xf = !xf_is_identity(&o->o.xf);
-	o->tex_after = xf_then(o->tex_after, *t);
-	o->itex_after = xf_then(o->itex_after, *t);
+	/* what follows a texture matters only once there is one: attaching
+	 * one starts its transforms afresh */
+	if (o->texture)
+		o->tex_after = then_placed(E, o->tex_after, t);
+	if (o->interior_texture)
+		o->itex_after = then_placed(E, o->itex_after, t);
 }
 
 static struct sc_texture *own_texture(struct ev *E, struct ev_object *o);
@@ -94,7 +105,8 @@ static void set_texture(struct cursor *c, struct ev_object *o,
 	if (o->texture)
 		t = ev_texture_layered(c->E, t, own_texture(c->E, o));
 	o->texture = t;
-	o->tex_after = xf_identity();
+	o->texture_owner = NULL;
+	o->tex_after = NULL;
 }
 
 /* The object's texture as a private copy that a pigment, finish or
@@ -105,12 +117,15 @@ static struct sc_texture *own_texture(struct ev *E, struct ev_object *o)
 	struct sc_texture *t;
 	if (!o->texture)
 		t = arena_memdup(E->perm, E->default_texture, sizeof *t);
-	else if (!xf_is_identity(&o->tex_after))
-		t = ev_texture_transformed(E, o->texture, &o->tex_after);
+	else if (o->tex_after && !xf_is_identity(o->tex_after))
+		t = ev_texture_transformed(E, o->texture, o->tex_after);
+	else if (o->texture_owner == o)
+		return (struct sc_texture *)o->texture;
 	else
 		t = arena_memdup(E->perm, o->texture, sizeof *t);
 	o->texture = t;
-	o->tex_after = xf_identity();
+	o->texture_owner = o;
+	o->tex_after = NULL;
 	return t;
 }
 
@@ -176,8 +191,10 @@ static void pigment(struct cursor *c, const struct item *it, void *obj)
 	struct ev_object *o = obj;
 	struct sc_texture *t = own_texture(c->E, o);
 	t->pigment = ev_pigment(c->E, it, t->pigment);
-	if (o->uv_mapping)
+	if (o->uv_mapping) {
 		o->texture = ev_texture_uv(c->E, t);
+		o->texture_owner = NULL;
+	}
 }
 
 static void finish(struct cursor *c, const struct item *it, void *obj)
@@ -191,8 +208,10 @@ static void normal(struct cursor *c, const struct item *it, void *obj)
 	struct ev_object *o = obj;
 	struct sc_texture *t = own_texture(c->E, o);
 	t->normal = ev_normal(c->E, it, t->normal);
-	if (o->uv_mapping)
+	if (o->uv_mapping) {
 		o->texture = ev_texture_uv(c->E, t);
+		o->texture_owner = NULL;
+	}
 }
 
 /* uv_mapping: the textures given after it are evaluated at the uv
@@ -210,7 +229,7 @@ static void interior_texture(struct cursor *c, const struct item *it,
 {
 	struct ev_object *o = obj;
 	o->interior_texture = ev_texture(c->E, it, NULL);
-	o->itex_after = xf_identity();
+	o->itex_after = NULL;
 }
 
 static void interior(struct cursor *c, const struct item *it, void *obj)
@@ -300,7 +319,7 @@ bool ev_object_modifier(struct cursor *c, const struct item *it,
 {
 	struct xform t;
 	if (ev_try_transform(c, it, &t)) {
-		apply_transform(o, &t);
+		apply_transform(c->E, o, &t);
 		ev_check_xform(c->E, it, c->what, &o->o.xf);
 		return true;
 	}
@@ -558,9 +577,11 @@ static bool add_child(struct ev *E, struct ev_object *o, const struct item *it,
 {
 	const struct ev_object *child = NULL;
 	const struct ev_light *light = NULL;
-	if (it->kind == IT_BLOCK && ev_is_object_keyword(it->kw))
-		child = ev_object(E, it);
-	else if (it->kind == IT_VALUE && it->val.type == VT_OBJECT)
+	if (it->kind == IT_BLOCK && ev_is_object_keyword(it->kw)) {
+		struct ev_object *made = (struct ev_object *)ev_object(E, it);
+		made->made_in = o;
+		child = made;
+	} else if (it->kind == IT_VALUE && it->val.type == VT_OBJECT)
 		child = it->val.u.p;
 	else if (it->kind == IT_BLOCK && it->kw == KW_LIGHT_SOURCE)
 		light = ev_light(E, it);

@@ -1130,11 +1130,12 @@ struct sc_finish *ev_finish(struct ev *E, const struct item *blk,
 	const struct sc_finish *src = leading_value(&c, VT_FINISH);
 	if (!src)
 		src = base ? base : E->default_texture->finish;
-	struct sc_finish *f = arena_memdup(E->perm, src, sizeof *f);
+	struct sc_finish f;
+	memcpy(&f, src, sizeof f);	/* padding too, for ev_intern */
 	for (const struct item *it; (it = cur_next(&c));)
-		if (!sch_apply(&sch_finish, &c, it, f))
+		if (!sch_apply(&sch_finish, &c, it, &f))
 			cur_unexpected(&c, it);
-	return f;
+	return (struct sc_finish *)ev_intern(E, &f, sizeof f);
 }
 
 /* ----------------------------------------------------------------- texture */

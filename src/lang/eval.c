@@ -312,6 +312,7 @@ static void ev_fini(struct ev *E)
 	ev_files_close(E);
 	ev_trace_fini(E);
 	ev_access_fini(E);
+	ev_intern_fini(E);
 	scope_fini(&E->scope);
 	value_strings_fini(&E->strings);
 	arena_fini(&E->parse);
