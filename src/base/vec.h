@@ -18,6 +18,18 @@ struct vec3 {
 	cs_real x, y, z;
 };
 
+/* fmax and fmin as C99 and glibc define them, NaNs and the sign of zero
+ * included (x when the two are equal, the other one when one is NaN), but
+ * inline: the library calls cost more than the comparison they make. */
+static inline cs_real cs_fmax(cs_real x, cs_real y)
+{
+	return x >= y || isnan(y) ? x : y;
+}
+static inline cs_real cs_fmin(cs_real x, cs_real y)
+{
+	return x <= y || isnan(y) ? x : y;
+}
+
 static inline struct vec3 v3(cs_real x, cs_real y, cs_real z)
 {
 	return (struct vec3){ x, y, z };
@@ -68,15 +80,15 @@ static inline struct vec3 v3_normalize(struct vec3 a)
 }
 static inline cs_real v3_max_abs(struct vec3 a)
 {
-	return fmax(fabs(a.x), fmax(fabs(a.y), fabs(a.z)));
+	return cs_fmax(fabs(a.x), cs_fmax(fabs(a.y), fabs(a.z)));
 }
 static inline struct vec3 v3_min(struct vec3 a, struct vec3 b)
 {
-	return v3(fmin(a.x, b.x), fmin(a.y, b.y), fmin(a.z, b.z));
+	return v3(cs_fmin(a.x, b.x), cs_fmin(a.y, b.y), cs_fmin(a.z, b.z));
 }
 static inline struct vec3 v3_max(struct vec3 a, struct vec3 b)
 {
-	return v3(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z));
+	return v3(cs_fmax(a.x, b.x), cs_fmax(a.y, b.y), cs_fmax(a.z, b.z));
 }
 static inline cs_real v3_get(struct vec3 a, int axis)
 {

@@ -11,6 +11,8 @@
 
 #include <math.h>
 
+#include "base/vec.h"
+
 struct col3 {
 	cs_real r, g, b;
 };
@@ -52,7 +54,7 @@ static inline cs_real col3_grey(struct col3 a)
 }
 static inline cs_real col3_max_abs(struct col3 a)
 {
-	return fmax(fabs(a.r), fmax(fabs(a.g), fabs(a.b)));
+	return cs_fmax(fabs(a.r), cs_fmax(fabs(a.g), fabs(a.b)));
 }
 /* POV-Ray's colourDistance: the sum of the channel differences. */
 static inline cs_real col3_distance(struct col3 a, struct col3 b)

@@ -231,9 +231,9 @@ static struct col3 grid_sample(struct worker *w, int gx, int gy)
 
 static struct col3 gamma_encoded(struct col3 c)
 {
-	return col3(pow(fmax(c.r, 0.0), 1 / AA_GAMMA),
-		    pow(fmax(c.g, 0.0), 1 / AA_GAMMA),
-		    pow(fmax(c.b, 0.0), 1 / AA_GAMMA));
+	return col3(pow(cs_fmax(c.r, 0.0), 1 / AA_GAMMA),
+		    pow(cs_fmax(c.g, 0.0), 1 / AA_GAMMA),
+		    pow(cs_fmax(c.b, 0.0), 1 / AA_GAMMA));
 }
 
 static bool differ(const struct job *job, const struct aa_sample *a,

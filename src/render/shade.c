@@ -63,11 +63,11 @@ cs_real shade_specular(const struct sc_finish *f, struct vec3 d, struct vec3 n,
 
 cs_real shade_metallic_fresnel(cs_real cos_angle)
 {
-	cs_real c = fmax(-1.0, fmin(1.0, cos_angle));
+	cs_real c = cs_fmax(-1.0, cs_fmin(1.0, cos_angle));
 	cs_real x = fabs(acos(c)) / (CS_PI / 2);
 	/* x - 1.12 is never 0 for x in [0, 2] */
 	cs_real f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
-	return fmin(1.0, fmax(0.0, f));
+	return cs_fmin(1.0, cs_fmax(0.0, f));
 }
 
 struct col3 shade_highlight_colour(const struct sc_finish *f, cs_real cos_nl,
@@ -83,7 +83,7 @@ struct col3 shade_highlight_colour(const struct sc_finish *f, cs_real cos_nl,
 
 static cs_real max3(struct col3 c)
 {
-	return fmax(c.r, fmax(c.g, c.b));
+	return cs_fmax(c.r, cs_fmax(c.g, c.b));
 }
 
 static struct col3 lerp(struct col3 a, struct col3 b, cs_real t)
@@ -96,15 +96,15 @@ struct col3 shade_reflectivity(const struct sc_finish *f, struct col3 rmin,
 			       cs_real fresnel_r, cs_real *weight_factor)
 {
 	if (f->reflection_fresnel) {
-		cs_real r = fmin(1.0, fmax(0.0, fresnel_r));
+		cs_real r = cs_fmin(1.0, cs_fmax(0.0, fresnel_r));
 		struct col3 reflec = lerp(rmin, rmax, r);
 		*weight_factor = max3(reflec);
 		return reflec;
 	}
-	*weight_factor = fmax(max3(rmax), max3(rmin));
+	*weight_factor = cs_fmax(max3(rmax), max3(rmin));
 	cs_real base = 1 - cos_i;
 	cs_real frac = fabs(f->reflection_falloff - 1) > SHADE_EPSILON
-		? pow(fmax(base, 0.0), f->reflection_falloff) : base;
+		? pow(cs_fmax(base, 0.0), f->reflection_falloff) : base;
 	if (fabs(frac) < SHADE_EPSILON)
 		return rmin;
 	if (fabs(frac - 1) < SHADE_EPSILON)
@@ -181,10 +181,10 @@ void shade_layers(const struct sc_texture *tex, struct vec3 p,
 {
 	struct col3 sum = col3_splat(0), fil = col3_splat(1);
 	for (const struct sc_texture *l = tex;
-	     l && fmin(1.0, fabs(col3_grey(fil))) > bailout; l = l->below) {
+	     l && cs_fmin(1.0, fabs(col3_grey(fil))) > bailout; l = l->below) {
 		struct rgbft c = l->pattern ? pattern_texture_colour(l, p)
 					    : pattern_pigment(l->pigment, p);
-		cs_real opacity = 1 - fmin(1.0, c.f + c.t);
+		cs_real opacity = 1 - cs_fmin(1.0, c.f + c.t);
 		struct col3 rgb = col3(c.r, c.g, c.b);
 		sum = col3_add(sum, col3_scale(col3_mul(rgb, fil), opacity));
 		fil = col3_mul(fil, col3_add(col3_scale(rgb, c.f),

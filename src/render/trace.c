@@ -424,7 +424,8 @@ static struct col3 one_light(struct tracer *t, const struct ray *r,
 	/* Relative to the light's own brightness, so a light of colour 1e-30
 	 * still lights its scene (the image only scales). */
 	const struct rgbft *c = &l->sc->colour;
-	cs_real eps = LIGHT_EPSILON * fmax(fabs(c->r), fmax(fabs(c->g), fabs(c->b)));
+	cs_real eps = LIGHT_EPSILON * cs_fmax(fabs(c->r),
+					      cs_fmax(fabs(c->g), fabs(c->b)));
 	if (col3_is_black(lc, eps))
 		return black;
 	cs_real cos_nl = v3_dot(s->n, dir);
@@ -828,7 +829,7 @@ static struct col3 shade(struct tracer *t, const struct ray *r,
 	struct col3 reflec = reflectivity(r, &s, c, &rweight);
 	struct col3 fil = filter_colour(&s, reflec);
 	bool tir = false;
-	if (fmin(1.0, fabs(col3_grey(fil))) > t->ts->bailout) {
+	if (cs_fmin(1.0, fabs(col3_grey(fil))) > t->ts->bailout) {
 		struct col3 through = transmit(t, r, &s, m, c,
 					       weight * col3_max_abs(fil), level,
 					       kind, &tir);
