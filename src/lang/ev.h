@@ -513,6 +513,10 @@ void ev_blob_params(struct cursor *c, struct ev_object *o);
  * and every block made is shown to ev_stream_block_done (a count that
  * later sections' checks need). */
 bool ev_streams(const struct ev *E, enum kw k);
+/* The same for the CSG blocks, whose children stream (ev_object.c). */
+bool ev_csg_streams(const struct ev *E, enum kw k);
+struct ev_stream *ev_csg_stream_new(struct ev *E, const struct item *blk,
+				    struct arena *keep);
 struct ev_stream *ev_stream_new(struct ev *E, const struct item *blk,
 				struct arena *keep);
 void ev_stream_enter(struct ev *E, enum kw k);

@@ -664,7 +664,8 @@ static struct mesh2_open *mesh2_body(const struct ev *E)
 /* A mesh's body, and the sections of a mesh2's. */
 bool ev_streams(const struct ev *E, enum kw k)
 {
-	return k == KW_MESH || (is_section(k) && mesh2_body(E));
+	return k == KW_MESH || ev_csg_streams(E, k) ||
+	       (is_section(k) && mesh2_body(E));
 }
 
 /* A texture_list's count, when it reads cleanly (if not, reading it
@@ -702,6 +703,8 @@ static struct ev_stream *section_stream(struct ev *E, const struct item *blk,
 struct ev_stream *ev_stream_new(struct ev *E, const struct item *blk,
 				struct arena *keep)
 {
+	if (ev_csg_streams(E, blk->kw))
+		return ev_csg_stream_new(E, blk, keep);
 	return blk->kw == KW_MESH ? mesh_stream(E, keep)
 				  : section_stream(E, blk, keep);
 }

@@ -616,13 +616,14 @@ static bool add_child(struct ev *E, struct ev_object *o, const struct item *it,
 	return true;
 }
 
-/* union { OBJECT... MODIFIERS }: children first, as POV-Ray reads them. */
-static void csg_body(struct cursor *c, struct ev_object *o)
+/* union { OBJECT... MODIFIERS }: children first, as POV-Ray reads them;
+ * cap and lcap are the room in o's arrays of children and lights. */
+static void csg_body(struct cursor *c, struct ev_object *o, size_t *cap,
+		     size_t *lcap)
 {
-	size_t cap = 0, lcap = 0;
 	bool modified = false;
 	for (const struct item *it; (it = cur_next(c));) {
-		if (add_child(c->E, o, it, &cap, &lcap)) {
+		if (add_child(c->E, o, it, cap, lcap)) {
 			if (modified)
 				ev_error_item(c->E, it, "%s: objects must come "
 					      "before the modifiers", c->what);
@@ -632,6 +633,52 @@ static void csg_body(struct cursor *c, struct ev_object *o)
 			cur_unexpected(c, it);
 		modified = true;
 	}
+}
+
+/* A CSG block written where its item goes straight to the scene or to a
+ * #declare (nothing collects items: a CSG inside another is made whole
+ * and taken by the outer one's stream) has its children made into
+ * objects as its body emits them, so that their items are dropped as
+ * they go: 40 000 spheres in a union (bench/speed) held 136 MB of items
+ * at once.  The block's list keeps the rest, from the first item that is
+ * no child on, for csg_body; objects after it are still an error there.
+ * Only there: each streamed block sets aside the scratch it began in. */
+struct csg_stream {
+	struct ev_stream s;	/* first: the stream is the csg_stream */
+	struct ev_object *o;
+	size_t cap, lcap;	/* of o's children and lights */
+	bool made;		/* ev_object has finished o */
+};
+
+static bool is_csg_keyword(enum kw k)
+{
+	return k == KW_UNION || k == KW_MERGE || k == KW_INTERSECTION ||
+	       k == KW_DIFFERENCE;
+}
+
+bool ev_csg_streams(const struct ev *E, enum kw k)
+{
+	return E->collecting == 0 && is_csg_keyword(k);
+}
+
+static bool csg_take(struct ev *E, struct ev_stream *s, const struct item *it)
+{
+	struct csg_stream *cs = (struct csg_stream *)s;
+	if (s->closed || !add_child(E, cs->o, it, &cs->cap, &cs->lcap)) {
+		s->closed = true;
+		return false;
+	}
+	return true;
+}
+
+struct ev_stream *ev_csg_stream_new(struct ev *E, const struct item *blk,
+				    struct arena *keep)
+{
+	struct csg_stream *cs = ARENA_NEW(keep, struct csg_stream);
+	cs->s.take = csg_take;
+	cs->s.keep = keep;
+	cs->o = new_object(E, blk);
+	return &cs->s;
 }
 
 /* object { LIGHT MODIFIERS } (desk.pov's lamp): a light source is an
@@ -698,9 +745,18 @@ const struct ev_object *ev_object(struct ev *E, const struct item *blk)
 	if (blk->kw == KW_OBJECT) {
 		o = object_head(&c);
 	} else {
+		struct ev_stream *s = blk->list->stream;
+		if (is_csg_keyword(blk->kw) && s) {
+			struct csg_stream *cs = (struct csg_stream *)s;
+			assert(s->take == csg_take && !cs->made);
+			cs->made = true;
+			csg_body(&c, cs->o, &cs->cap, &cs->lcap);
+			return cs->o;
+		}
 		o = new_object(E, blk);
 		if (is_csg(o->o.kind)) {
-			csg_body(&c, o);
+			size_t cap = 0, lcap = 0;
+			csg_body(&c, o, &cap, &lcap);
 			return o;
 		}
 		primitive_params(&c, o, blk->kw);
