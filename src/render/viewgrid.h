@@ -13,6 +13,20 @@
  * Power is kept exactly; the map there is as fine as the pixels and no
  * finer, and a stack of a thousand sub-texel splats costs four bins.
  *
+ * The eye pass reads a map bilinearly, a tent as wide as its texel; put
+ * bilinearly into the texels around it, a point is a second tent on top
+ * of the first, and a sub-pixel focus came out over 3 x 3 pixels, its own
+ * with a third of its power, whatever the density (issue 19).  The
+ * pixel's own box is what the light tracer gives, but adaptive
+ * anti-aliasing needs the read-back to reach the pixel's corners, which
+ * it samples first and splits only where they differ.  So a focused point
+ * whose kernel fits a finer texel goes there, up to VG_FINER_MAX levels
+ * and no finer than a pixel over VG_SPREAD_MAX / VG_CORNER_REACH, and at
+ * the block's end each of those bins is spread by a tent of half-width
+ * VG_CORNER_REACH pixels sampled at its texels (vg_bins_finish): read
+ * back, a point is that tent blurred by the finer texel's two, which
+ * shrink with the rays' kernels (with the density) down to that floor.
+ *
  * A view texel side is unit * 2^k, k = vg_level at the point: the
  * largest such length not above VG_PIXEL_FRACTION times the geometric
  * mean side of the pixel footprint seen straight from the camera, across
@@ -45,6 +59,16 @@
  * pixels at the casters' centre, the unit), which no splat fits and no
  * map can hold. */
 #define VG_NEAR_PER_RADIUS 0.125
+/* Levels a focused point may go below its view texel's. */
+#define VG_FINER_MAX 3
+/* The spread's half-width in pixels: the half pixel each way from any
+ * point of a pixel to its nearest corner, so that the corner sees a
+ * focus anywhere but at the pixel's very centre (wider blurs a sub-pixel
+ * focus more: 0.75 left the stdlib prism's 8.8 of the light tracer's
+ * 11.3, 0.5 10.1). */
+#define VG_CORNER_REACH 0.5
+/* Its half-width in finer texels, at most: (2 n - 1)^2 bins a bin. */
+#define VG_SPREAD_MAX 6
 /* Levels outside [VG_LEVEL_MIN, VG_LEVEL_MAX] are clamped to them. */
 #define VG_LEVEL_MIN (-60)
 #define VG_LEVEL_MAX 60
@@ -84,22 +108,48 @@ struct vg_bin {
 	float power[3];
 };
 
+/* A point deposit finer than its view texel, before its spread
+ * (vg_bins_finish). */
+struct vg_fine {
+	struct vg_bin bin;	/* level: the finer texels' */
+	int32_t spread;		/* tent half-width, finer texels (1 ..) */
+};
+
 /* A block's bins, found through base/table (reset for each block; bins
  * keep the order of their first deposit).  Zeroed is empty. */
 struct vg_bins {
 	struct vg_bin *bins;
 	size_t n, cap;
 	struct table index;	/* bin -> its index in bins */
+	struct vg_fine *fine;	/* until vg_bins_finish */
+	size_t nfine, cap_fine;
+	struct table fine_index;
 };
 
 void vg_bins_reset(struct vg_bins *b);
 void vg_bins_fini(struct vg_bins *b);
 
+/* How many levels finer than its view texel `level` (0 to VG_FINER_MAX)
+ * a focused point at world point p of kernel reach `reach` goes: the most
+ * whose texel holds its kernel within half a side of its centre and keeps
+ * the spread within VG_SPREAD_MAX texels; *spread is then the spread's
+ * half-width in those texels (0 with none). */
+int vg_finer(const struct vg_view *v, struct vec3 p, int level, double reach,
+	     int *spread);
+
 /* Adds power at chart point (u, v) of chart, split bilinearly between the
- * four texel centres of level (texel side `side`) around it (texel (x, y)
- * has its centre at ((x + 0.5), (y + 0.5)) times the side).  False, adding nothing, where
- * the point lies beyond the range of texel coordinates. */
-bool vg_bins_add(struct vg_bins *b, uint64_t chart, int level, double side,
-		 double u, double v, const double power[3]);
+ * four texel centres around it of the level `finer` levels below `level`
+ * (texel side `side` / 2^finer; texel (x, y) has its centre at ((x + 0.5),
+ * (y + 0.5)) times that side), to be spread by `spread` of those texels
+ * (vg_finer; both 0 for none).  False, adding nothing, where the point
+ * lies beyond the range of texel coordinates. */
+bool vg_bins_add(struct vg_bins *b, uint64_t chart, int level, int finer,
+		 int spread, double side, double u, double v,
+		 const double power[3]);
+
+/* Spreads the block's finer deposits into its bins, each by its tent
+ * sampled at its own texels (the power kept); then b->bins are the
+ * block's result. */
+void vg_bins_finish(struct vg_bins *b);
 
 #endif

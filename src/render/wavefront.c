@@ -786,16 +786,22 @@ static int view_level(const struct vg_view *view, const struct rec *r,
 }
 
 /* A ray whose kernel lies within half its view texel (side, of level) of
- * its centre goes to the block's bins as a point (viewgrid.h); false: it
- * is a splat. */
+ * its centre goes to the block's bins as a point (viewgrid.h), a focused
+ * one to the finest texels that hold its kernel; false: it is a splat. */
 static bool add_point(struct lp_scratch *s, struct lp_result *out,
 		      const struct rec *r, const struct lp_hitpos *centre,
-		      const double cov[3], const double fan[4][2], int level,
-		      double side)
+		      const double cov[3], const double fan[4][2],
+		      const struct vg_view *view, int level, double side,
+		      bool focused)
 {
-	if (!(kernel_reach(cov, fan) <= 0.5 * side) ||
-	    !vg_bins_add(&s->bins, r->chart, level, side, centre->u, centre->v,
-			 r->power))
+	double reach = kernel_reach(cov, fan);
+	if (!(reach <= 0.5 * side))
+		return false;
+	int spread = 0;
+	int finer = focused ? vg_finer(view, r->pos.p, level, reach, &spread)
+			    : 0;
+	if (!vg_bins_add(&s->bins, r->chart, level, finer, spread, side,
+			 centre->u, centre->v, r->power))
 		return false;
 	out->points++;
 	for (int k = 0; k < 3; k++) {
@@ -840,7 +846,8 @@ static void splat_own_recs(struct lp_scratch *s, const struct region *g,
 		int level = view ? view_level(view, r, area) : 0;
 		double side = view ? vg_texel(view, level) : 0;
 		if (!view || !add_point(s, out, r, &centre, cov,
-					banded ? NULL : fan, level, side))
+					banded ? NULL : fan, view, level,
+					side, VG_FOCUS * area < r->a0))
 			add_splat(out, r, &centre, cov, banded ? NULL : fan,
 				  level);
 	}
@@ -892,6 +899,7 @@ void lp_trace_block(const struct lp_scene *S, const struct lp_light *L,
 	index_cells(s, (size_t)ncells * (size_t)L->nwaves);
 	vg_bins_reset(&s->bins);
 	splat_own_recs(s, &g, b, L->nwaves, S->view, out);
+	vg_bins_finish(&s->bins);
 	struct bm_region bg = { g.w, g.h, b->x0 - g.x0, b->y0 - g.y0,
 				b->x0 - g.x0 + LP_BLOCK, b->y0 - g.y0 + LP_BLOCK,
 				L->nwaves };
