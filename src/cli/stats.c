@@ -35,6 +35,10 @@ static void print_light_pass(FILE *f, const struct caustics_stats *s)
 		(unsigned long long)s->rays_to_casters, 100 * useful,
 		100 * s->sphere_fraction_sampled,
 		s->capped ? " (density cut to the ray budget)" : "");
+	fprintf(f, "  ray traces asked %.4g, planned %.4g (max_rays), in %zu "
+		"run%s holding at most %.2f MiB of splats\n", s->traces_asked,
+		s->traces_planned, s->runs, s->runs == 1 ? "" : "s",
+		(double)s->run_bytes / 1048576.0);
 	if (s->view_pixels)
 		fprintf(f, "  view: %zu of %zu item buffer pixels seen or next "
 			"to seen\n", s->view_kept, s->view_pixels);

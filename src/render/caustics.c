@@ -5,8 +5,9 @@
  * threads (caustics_trace.c; one block is wavefront.c's), under mpirun
  * on all ranks (caustics_share.c), and builds
  * sparse illumination maps per receiving chart from the splats
- * (caustics_maps.c, which reads them back for the eye pass too), a batch
- * of blocks at a time where the camera is known.  Given
+ * (caustics_maps.c, which reads them back for the eye pass too), a run
+ * of blocks at a time (caustics_passes.c), so that the splats held at
+ * once follow a budget and not the density.  Given
  * the camera (caustics_build_viewed), rays whose kernel fits in a
  * pixel-sized view texel arrive as per-block bins instead and go to the
  * chart's view maps (viewgrid.h), so no map is finer than the image can
@@ -30,11 +31,6 @@
 #include "render/render.h"
 #include "render/viewgrid.h"
 #include "render/wavefront.h"
-
-/* Jobs traced before their splats go to the maps, with a view: some
- * 0.25 M rays, enough to keep the threads busy, few enough that a
- * batch's splats are small beside the maps. */
-#define TRACE_BATCH 256
 
 static void free_pass(struct pass *P)
 {
@@ -99,11 +95,14 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 			m->covering[m->ncovering++] = P.lights[i].source;
 	const struct sc_caustics *cs = &scene->global.caustics;
 	struct map_build *mb = caustics_maps_begin(m, cs, P.view);
-	/* with a view, each splat's map is its own: batches of jobs are
-	 * traced and splatted in turn, and only a batch's splats are held */
-	size_t batch = P.view && !cs->fixed_kernel ? TRACE_BATCH : P.njobs;
-	batch = batch ? batch : 1;
-	struct lp_result *res = cs_calloc(batch, sizeof *res);
+	/* runs of jobs are traced and splatted in turn, and only a run's
+	 * splats are held */
+	size_t *run;
+	st->runs = caustics_runs(&P, caustics_run_budget(&P), &run);
+	size_t most = 1;
+	for (size_t r = 0; r < st->runs; r++)
+		most = run[r + 1] - run[r] > most ? run[r + 1] - run[r] : most;
+	struct lp_result *res = cs_calloc(most, sizeof *res);
 	struct progress bar;
 	if (progress_out) {
 		progress_start(&bar, progress_out, "light pass", P.njobs);
@@ -112,12 +111,14 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 	atomic_init(&P.jobs_done, 0);
 	double trace = 0, trace_cpu = 0;
 	bool stopped = false;
-	for (size_t j0 = 0; j0 < P.njobs && !stopped; j0 += batch) {
-		size_t n = P.njobs - j0 < batch ? P.njobs - j0 : batch;
+	for (size_t r = 0; r < st->runs && !stopped; r++) {
+		size_t j0 = run[r], n = run[r + 1] - run[r];
 		double b0 = clock_now(), bc0 = clock_cpu_now();
 		caustics_share_trace(&P, mb, threads, j0, n, res, ref, st);
 		trace += clock_now() - b0;
 		trace_cpu += clock_cpu_now() - bc0;
+		size_t bytes = caustics_run_bytes(res, n);
+		st->run_bytes = bytes > st->run_bytes ? bytes : st->run_bytes;
 		/* after a Ctrl-C: no image follows */
 		stopped = caustics_share_stopped();
 		if (!stopped)
@@ -127,6 +128,7 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 			lp_result_fini(&res[j]);
 	}
 	cs_free(res);
+	cs_free(run);
 	if (P.bar)
 		progress_finish(P.bar, atomic_load(&P.jobs_done));
 	caustics_share_maps(mb, st);

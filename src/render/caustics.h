@@ -121,6 +121,10 @@ struct caustics_stats {
 	size_t ncasters;
 	int waves;		/* wavefronts per light (spectral samples) */
 	bool capped;		/* the density asked for more than the budget */
+	double traces_asked;	/* ray traces the density asks, all lights */
+	double traces_planned;	/* of them, those max_rays allows */
+	size_t runs;		/* of jobs traced and splatted in turn */
+	size_t run_bytes;	/* the most splats and bins one run held */
 	/* item buffer pixels probed against the view's importance, and
 	 * those kept (seen, or next to seen; caustics { view_density }) */
 	size_t view_pixels, view_kept;

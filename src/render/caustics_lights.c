@@ -368,8 +368,8 @@ static void coarsen_buffer(const struct pass *P, struct lp_light *L,
 
 /* The cap on the ray traces of the whole pass (cells times wavefronts over
  * all lights), caustics { max_rays }, whatever the density asks: the
- * default 4e6 is some 400 MB of splats and a few tens of seconds on 2
- * cores.  A scene's density suits its main light; a lamp seeing the same
+ * default 4e6 is a few tens of seconds on 2 cores (the memory follows
+ * the runs of caustics_passes.c, not max_rays).  A scene's density suits its main light; a lamp seeing the same
  * casters over a wide angle would ask for far more, and gets what the
  * others leave.  Shared by water-filling: lights asking less than an
  * equal share get what they ask, the rest split what remains. */
@@ -419,6 +419,8 @@ void caustics_setup_grids(struct pass *P, struct caustics_stats *st)
 	share_budget(P, asked, budget);
 	for (size_t i = 0; i < P->nlights; i++) {
 		struct lp_light *L = &P->lights[i];
+		st->traces_asked += asked[i];
+		st->traces_planned += fmin(asked[i], budget[i]);
 		/* with a view, each column and row of pixels as dense as
 		 * its seen pixels ask (raygrid.h) */
 		st->capped |= L->view_want ? caustics_view_grid(L,

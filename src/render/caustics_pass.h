@@ -123,6 +123,15 @@ void caustics_trace_jobs(struct pass *P, int threads, size_t j0, size_t n,
 void caustics_count_jobs(struct pass *P, struct lp_result *res, size_t n,
 			 double ref, struct caustics_stats *st);
 
+/* caustics_passes.c.  The ray traces one run of jobs may hold (the
+ * scene's pass_rays, or the pass's own budget), P's jobs cut into runs of
+ * at most budget (each run one job at least): *start (to cs_free) holds
+ * the returned count + 1 offsets into P->jobs; and the bytes of n traced
+ * jobs' splats and bins. */
+double caustics_run_budget(const struct pass *P);
+size_t caustics_runs(const struct pass *P, double budget, size_t **start);
+size_t caustics_run_bytes(const struct lp_result *res, size_t n);
+
 /* caustics_share.c.  caustics_trace_jobs over the ranks of a cluster.
  * Each rank builds some bands of the maps (caustics_maps_band_owner):
  * res then holds, per job, the splats and bins that reach this rank's

@@ -547,6 +547,7 @@ struct sc_caustics {
 	long photon_count;	/* from photons { count }; 0: unset */
 	int max_depth;		/* default 10 */
 	cs_real max_rays;	/* ray traces per pass (all lights); default 4e6 */
+	cs_real pass_rays;	/* ray traces held at once; 0: the pass's own */
 	cs_real min_power;	/* relative power threshold, default 1e-4 */
 	bool fixed_kernel;	/* fixed-radius splats (comparison) */
 	cs_real fixed_radius;

@@ -18,6 +18,7 @@
 #include "accel/world.h"
 #include "render/caustics.h"
 #include "render/itembuf.h"
+#include "render/viewgrid.h"
 #include "render/wavefront.h"
 #include "scene/scene.h"
 #include "spectral/optics.h"
@@ -853,6 +854,69 @@ static void t_threads_do_not_matter(void **state)
 	run_free(&b);
 }
 
+/* The light pass in runs of bounded memory (caustics_passes.c, issue 16),
+ * seen by a camera 5 above the floor (64 x 64 pixels): a pass_rays
+ * budget of a 40th of the pass's ray traces cuts it into ten runs or
+ * more, each holding under a quarter of the splats of the default runs,
+ * and gives their maps: the same rays and kernels, deposited in the same
+ * order, the same power.  Only where each chart's ladder of power-of-two
+ * texel sides lies may differ, as the first run to reach a chart sets
+ * its unit from its splats' median footprint: a kernel is then
+ * rasterised on texels up to twice as coarse or fine (its weights
+ * normalised, so its power is kept), which moves a map's value by a
+ * fraction of the kernel's curvature over a texel: 0.2 % of the peak
+ * here, 1 % allowed.  Runs do not depend on the threads. */
+static void t_runs_match_one_run(void **state)
+{
+	(void)state;
+	struct tscene t;
+	tscene_init(&t);
+	t.s.global.caustics.photon_spacing = 0.005;
+	add_floor(&t, 0);
+	add_ball(&t, v3(0, 1.2, 0), 0.7, 1.5);
+	set_light(&t, LIGHT_POINT, v3(1, 6, 0.5), v3(0, 0, 0), 1);
+	struct sc_camera *c = &t.s.camera;
+	*c = (struct sc_camera){ .kind = CAM_PERSPECTIVE, .location = v3(0, 5, 0),
+		.direction = v3(0, -1, 0), .right = v3(1, 0, 0),
+		.up = v3(0, 0, 1), .sky = v3(0, 1, 0), .right_given = true };
+	struct vg_view view;
+	vg_view_init(&view, c, 64, 64);
+	struct run one, many, many3;
+	struct world_stats ws;
+	struct run *runs[3] = { &one, &many, &many3 };
+	for (int k = 0; k < 3; k++) {
+		if (k == 1)
+			t.s.global.caustics.pass_rays = one.st.traces_planned / 40;
+		runs[k]->w = world_build(&t.s, &ws);
+		runs[k]->m = caustics_build_viewed(&t.s, runs[k]->w, &view,
+						   k == 2 ? 3 : 1, NULL,
+						   &runs[k]->st);
+	}
+	assert_true(one.st.traces_planned == one.st.traces_asked);
+	assert_true(many.st.runs >= 10 && many.st.runs > 4 * one.st.runs);
+	assert_true(many.st.run_bytes < one.st.run_bytes / 4);
+	assert_true(many.st.splats == one.st.splats && one.st.splats > 1000);
+	assert_true(fabs(many.st.power_deposited - one.st.power_deposited) <
+		    1e-5 * one.st.power_deposited);
+	double peak = 0, worst = 0;
+	for (int i = 0; i < 1600; i++) {
+		cs_real e1[3], em[3], e3[3];
+		double x = -1 + (i % 40) / 20.0, z = -1 + (i / 40) / 20.0;
+		floor_irradiance(one.m, one.w, x, z, e1);
+		floor_irradiance(many.m, many.w, x, z, em);
+		floor_irradiance(many3.m, many3.w, x, z, e3);
+		assert_true(memcmp(em, e3, sizeof em) == 0);
+		peak = fmax(peak, e1[1]);
+		worst = fmax(worst, fabs(em[1] - e1[1]));
+	}
+	print_message("# runs %zu and %zu, most splat bytes %zu and %zu; worst "
+		      "difference %.4g of peak %.4g\n", one.st.runs, many.st.runs,
+		      one.st.run_bytes, many.st.run_bytes, worst, peak);
+	assert_true(peak > 1 && worst < 0.01 * peak);
+	for (int k = 0; k < 3; k++)
+		run_free(runs[k]);
+}
+
 /* A pass-through caster (ior 1, transmit 1, photons target) gives the
  * direct irradiance: exactly C cos under a parallel light, and
  * C cos (D/d)^2 under a point light (caustics.h). */
@@ -1312,6 +1376,7 @@ int main(void)
 		cmocka_unit_test(t_area_light_jitter_smooths_penumbra),
 		cmocka_unit_test(t_flat_water_uniform),
 		cmocka_unit_test(t_threads_do_not_matter),
+		cmocka_unit_test(t_runs_match_one_run),
 		cmocka_unit_test(t_pass_through_matches_direct),
 		cmocka_unit_test(t_spotlight_cone),
 		cmocka_unit_test(t_negative_shadow),
