@@ -21,6 +21,7 @@ global_settings {
     density 4e5 * Quality_Caustic_Scale
     max_depth Quality_Caustic_Depth
     min_power Quality_Min_Power
+    max_rays Quality_Max_Rays
   }
 }
 

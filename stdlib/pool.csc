@@ -45,6 +45,7 @@ global_settings {
     density 1.6e8 * Quality_Caustic_Scale
     max_depth Quality_Caustic_Depth
     min_power Quality_Min_Power
+    max_rays Quality_Max_Rays
   }
 }
 

@@ -11,6 +11,7 @@
 //       density My_Density * Quality_Caustic_Scale
 //       max_depth Quality_Caustic_Depth
 //       min_power Quality_Min_Power
+//       max_rays Quality_Max_Rays
 //     }
 //   }
 //
@@ -25,6 +26,11 @@
 //                             which a light-pass ray ends: 1e-2, 1e-3, 3e-4
 //                             (a reflection off glass keeps 4%: draft
 //                             keeps one reflection per path, medium two)
+//   Quality_Max_Rays          caustics max_rays, the ray traces the light
+//                             pass may take at most (its memory follows
+//                             runs of its own, not this): 4e6, 2e7, 1e8,
+//                             above what the stdlib scenes ask (prism
+//                             2.3e6, 1.4e7, 6.9e7), a cap for absurd asks
 //   Quality_Spectral_Samples  wavelengths per dispersive split: 4, 6 (the
 //                             paper's choice), 10
 //   Quality_Trace_Level       eye-pass max_trace_level: 8, 12, 16
@@ -49,18 +55,21 @@
   #declare Quality_Caustic_Scale = 0.25;
   #declare Quality_Caustic_Depth = 8;
   #declare Quality_Min_Power = 1e-2;
+  #declare Quality_Max_Rays = 4e6;
   #declare Quality_Spectral_Samples = 4;
   #declare Quality_Trace_Level = 8;
 #elseif (strcmp(quality, "medium") = 0)
   #declare Quality_Caustic_Scale = 1;
   #declare Quality_Caustic_Depth = 12;
   #declare Quality_Min_Power = 1e-3;
+  #declare Quality_Max_Rays = 2e7;
   #declare Quality_Spectral_Samples = 6;
   #declare Quality_Trace_Level = 12;
 #elseif (strcmp(quality, "high") = 0)
   #declare Quality_Caustic_Scale = 3;
   #declare Quality_Caustic_Depth = 16;
   #declare Quality_Min_Power = 3e-4;
+  #declare Quality_Max_Rays = 1e8;
   #declare Quality_Spectral_Samples = 10;
   #declare Quality_Trace_Level = 16;
 #else
