@@ -65,6 +65,9 @@ static bool box_init(struct shape *s, const struct sc_object *o,
 	return true;
 }
 
+/* Entry or exit distances this close (relative) are an edge's tie. */
+#define BOX_TIE 1e-12
+
 struct slab_hits {
 	cs_real t0, t1;		/* entry and exit */
 	int f0, f1;		/* their faces */
@@ -92,9 +95,12 @@ static bool box_slabs(struct vec3 lo, struct vec3 hi, const struct geom_ray *r,
 			ta = tb, tb = t;
 			fa = 2 * a + 1, fb = 2 * a;
 		}
-		if (ta > sh->t0)
+		/* a ray through an edge leaves by the first axis's face, not
+		 * by whichever a rounding favours: a scaled scene must keep
+		 * its paths */
+		if (sh->f0 < 0 || ta > sh->t0 + BOX_TIE * fabs(sh->t0))
 			sh->t0 = ta, sh->f0 = fa;
-		if (tb < sh->t1)
+		if (sh->f1 < 0 || tb < sh->t1 - BOX_TIE * fabs(sh->t1))
 			sh->t1 = tb, sh->f1 = fb;
 	}
 	return sh->t0 <= sh->t1;

@@ -66,8 +66,12 @@ int vg_level(const struct vg_view *v, struct vec3 p)
 	double pixel = vg_pixel_at(v, p) * VG_PIXEL_FRACTION / v->unit;
 	if (!(pixel > 0) || !isfinite(pixel))
 		return pixel > 0 ? VG_LEVEL_MAX : VG_LEVEL_MIN;
-	int k = ilogb(pixel);	/* unit 2^k <= pixel < unit 2^(k + 1) */
-	return k < VG_LEVEL_MIN ? VG_LEVEL_MIN : k > VG_LEVEL_MAX ? VG_LEVEL_MAX : k;
+	/* unit 2^k <= pixel < unit 2^(k + 1), ties moved off exact powers of
+	 * two: every point at the casters' depth (a plane: pixel is the unit)
+	 * would get either level as a rounding falls, and a scaled scene must
+	 * get the same levels (caustics_maps.c floor_level) */
+	double k = floor(log2(pixel) + 1e-6);
+	return k < VG_LEVEL_MIN ? VG_LEVEL_MIN : k > VG_LEVEL_MAX ? VG_LEVEL_MAX : (int)k;
 }
 
 static uint64_t bin_hash(const struct vg_bin *k)
