@@ -281,13 +281,6 @@ double caustics_view_cells(const struct pass *P, struct lp_light *L,
 		cs_free(want);
 		return HUGE_VAL;
 	}
-	/* point lights keep one density for now: graded, the glass sphere
-	 * of tests/cli/stress_scale renders differently at scale 1e3 (mrse
-	 * 1.2e-5 against scale 1, for the same cells), not yet understood */
-	if (!ib->beam) {
-		cs_free(want);
-		return cells;
-	}
 	cs_free(L->view_want);
 	L->view_want = want;
 	return cells;

@@ -1,0 +1,16 @@
+// Issue 22's slab (tests/analytic/caustics_slab_view.csc) under a point
+// light: the floor under the glass slab is seen near and far, so a ray
+// grid graded by what each item buffer column and row of the light asks
+// (raygrid.h) shoots fewer rays than one as dense as the nearest floor
+// asks.  caustics_view_point.ref.exr is this scene shot uniformly
+// (-D View_Density=0: 3.5 M rays, the ray budget's) at 64 x 48, --no-aa.
+#version 3.7;
+#ifndef (View_Density) #declare View_Density = 1; #end
+global_settings { assumed_gamma 1 photons { spacing 0.04 }
+  caustics { view_density View_Density } }
+camera { location <0, 4, -6> look_at <0, 0, 0> angle 50 }
+light_source { <0, 30, 0> color rgb 1 }
+plane { y, 0 pigment { rgb 1 } finish { ambient 0 diffuse 0.6 } }
+box { <-10, 8, -20>, <10, 9, 20>
+  pigment { rgbf 1 } finish { ambient 0 diffuse 0 }
+  interior { ior 1.5 } }

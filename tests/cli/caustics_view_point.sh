@@ -1,0 +1,21 @@
+# Issue 22: a point light's ray grid is graded by what the image asks
+# (raygrid.h), as parallel and cylinder lights' are.  The slab of
+# caustics_view_point.csc shot 88 200 rays with the view when a point
+# light kept one density, 67 676 graded (the uniform reference: 3.5 M);
+# it must shoot fewer than 80 000 and stay within mae 0.0014 of the
+# reference (graded 1.07e-3; one density 1.66e-3; maxabs 0.25 either
+# way, at the slab's shadow edge).  Grading was off for point lights
+# because it made tests/cli/stress_scale differ by scale: a view level at
+# an exact power of two and a box edge's exit face fell to rounding.
+. "$(dirname "$0")/lib.sh"
+fail() { echo "$*"; exit 1; }
+here=$(dirname "$0")
+"$CSCENE" -q --stats --exr-float -j 1 -W 64 -H 48 --no-aa \
+	-o "$TEST_TMP/point.exr" "$here/caustics_view_point.csc" \
+	2>"$TEST_TMP/point.err" || fail "cscene failed: $(cat "$TEST_TMP/point.err")"
+rays=$(sed -n 's/^  rays shot \([0-9]*\),.*/\1/p' "$TEST_TMP/point.err")
+echo "rays shot: $rays"
+[ -n "$rays" ] && [ "$rays" -lt 80000 ] || fail "the slab took $rays rays, not fewer than 80 000"
+"$IMGDIFF" --metric mae --tol 0.0014 "$here/caustics_view_point.ref.exr" \
+	"$TEST_TMP/point.exr" || fail "the graded slab differs from the uniform one"
+exit 0
