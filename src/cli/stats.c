@@ -37,7 +37,8 @@ static void print_light_pass(FILE *f, const struct caustics_stats *s)
 		s->capped ? " (density cut to the ray budget)" : "");
 	if (s->view_pixels)
 		fprintf(f, "  view: %zu of %zu item buffer pixels seen or next "
-			"to seen\n", s->view_kept, s->view_pixels);
+			"to seen, asking at most %.4g cells a pixel side\n",
+			s->view_kept, s->view_pixels, s->view_most_cells);
 	fprintf(f, "  splats %llu (%llu within a view texel, as %llu bins) in "
 		"%zu maps, map memory %.2f MiB sparse, "
 		"%.2f MiB dense (each level over its tiles' bounds)\n",

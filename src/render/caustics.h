@@ -124,6 +124,7 @@ struct caustics_stats {
 	/* item buffer pixels probed against the view's importance, and
 	 * those kept (seen, or next to seen; caustics { view_density }) */
 	size_t view_pixels, view_kept;
+	double view_most_cells;	/* per pixel side, the most one of them asks */
 	double trace_seconds, splat_seconds;	/* wall */
 	double trace_cpu_seconds, splat_cpu_seconds;	/* all threads */
 	/* under mpirun: the ranks that shared the pass, and the rays that

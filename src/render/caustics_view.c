@@ -40,9 +40,21 @@
 /* Pixels kept around the seen ones: their rays are the edge rays' grid
  * neighbours. */
 #define RING 1
-/* What a seen pixel holding an edge of the light's own asks for: all
- * the density, the edge's sharpness on the receiver being the cells'. */
-#define EDGE_CELLS HUGE_VAL
+/* A landing's span counts as no more than SPREAD_MAX times the light's
+ * own unfocused one: rays diverging faster (along a fold, leaving a facet
+ * near grazing) light the receiver at most 1/SPREAD_MAX as brightly as
+ * the direct light along that axis, and the adaptive kernel widens their
+ * splats to fill it; resolving them to the pixel asked up to thousands of
+ * cells a side (the stdlib crystal: 1611 at 80x60). */
+#define SPREAD_MAX 8.0
+/* An edge of the light's own is as sharp on the receiver as the cells: a
+ * seen pixel holding one asks for cells EDGE_SHARPER times finer than its
+ * unfocused span needs at the spacing asked there, a fraction of the
+ * pixel (it asked for all the density before, so a light's full ask was
+ * unbounded).  At 2 the stdlib diamond under one wavelength shot 37 %
+ * fewer rays at twice the error, worse than a uniform grid of as many;
+ * at 8 its rays and error, and the prism's, are those of all the density. */
+#define EDGE_SHARPER 8.0
 
 struct landing {
 	uint64_t sig;
@@ -161,7 +173,8 @@ static struct first first_of(const struct pass *P, const struct lp_light *L,
  * cells[1]); false: nothing of it is seen.  A pixel whose probes meet
  * different objects first or leave the light's beam holds an edge of the
  * light's own (a caster's silhouette, a slit, a spotlight's cone) that
- * only the cells resolve: seen, it asks for all the density (HUGE_VAL). */
+ * only the cells resolve: seen, it asks for EDGE_SHARPER times its
+ * unfocused span's cells. */
 static bool pixel_cells(const struct pass *P, const struct lp_light *L,
 			const struct imp_map *im, int f, int x, int y,
 			double cells[2])
@@ -195,6 +208,7 @@ static bool pixel_cells(const struct pass *P, const struct lp_light *L,
 				shadow_landing(P, &wk, r);
 		}
 	cells[0] = cells[1] = 0;
+	double edge_cells = 0;
 	for (int j = 0; j < VIEW_PROBES; j++)
 		for (int i = 0; i < VIEW_PROBES; i++)
 			for (int k = 0; k < pr[j][i].n; k++) {
@@ -202,6 +216,8 @@ static bool pixel_cells(const struct pass *P, const struct lp_light *L,
 				if (!(l->need > 0))
 					continue;
 				seen = true;
+				edge_cells = fmax(edge_cells,
+						  EDGE_SHARPER * l->span0 / l->need);
 				/* the probes at +1 along u and along v (wrapping
 				 * round: the same distance the other way) */
 				const struct probe *nb[2] = {
@@ -215,11 +231,13 @@ static bool pixel_cells(const struct pass *P, const struct lp_light *L,
 								v3_length(v3_sub(nb[n]->l[m].p, l->p)));
 					if (!(span > 0))
 						span = l->span0;
+					span = fmin(span, SPREAD_MAX * l->span0);
 					cells[n] = fmax(cells[n], span / l->need);
 				}
 			}
 	if (edge)
-		cells[0] = cells[1] = EDGE_CELLS;
+		for (int n = 0; n < 2; n++)
+			cells[n] = fmax(cells[n], edge_cells);
 	return seen;
 }
 
@@ -268,6 +286,7 @@ double caustics_view_cells(const struct pass *P, struct lp_light *L,
 			}
 		keep_ring(ib, f, seen, keep);
 	}
+	st->view_most_cells = fmax(st->view_most_cells, cells);
 	st->view_pixels += ib->nmarked;
 	itembuf_keep(ib, keep);
 	st->view_kept += ib->nmarked;

@@ -7,6 +7,9 @@
 # way, at the slab's shadow edge).  Grading was off for point lights
 # because it made tests/cli/stress_scale differ by scale: a view level at
 # an exact power of two and a box edge's exit face fell to rounding.
+# The pixels holding the slab's edges asked for all the density (--stats:
+# at most inf cells a pixel side); they ask a bounded multiple of their
+# unfocused span's cells now (64.6), which must stay finite and below 200.
 . "$(dirname "$0")/lib.sh"
 fail() { echo "$*"; exit 1; }
 here=$(dirname "$0")
@@ -15,6 +18,9 @@ here=$(dirname "$0")
 	2>"$TEST_TMP/point.err" || fail "cscene failed: $(cat "$TEST_TMP/point.err")"
 rays=$(sed -n 's/^  rays shot \([0-9]*\),.*/\1/p' "$TEST_TMP/point.err")
 echo "rays shot: $rays"
+most=$(sed -n 's/.*asking at most \([^ ]*\) cells a pixel side.*/\1/p' "$TEST_TMP/point.err")
+awk -v m="$most" 'BEGIN { exit !(m + 0 > 0 && m + 0 < 200) }' ||
+	fail "the pixels ask at most '$most' cells a side, not below 200"
 [ -n "$rays" ] && [ "$rays" -lt 80000 ] || fail "the slab took $rays rays, not fewer than 80 000"
 "$IMGDIFF" --metric mae --tol 0.0014 "$here/caustics_view_point.ref.exr" \
 	"$TEST_TMP/point.exr" || fail "the graded slab differs from the uniform one"
