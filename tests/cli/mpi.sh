@@ -22,7 +22,12 @@ mpi() { mpirun --oversubscribe -n 2 "$CSCENE" "$@"; }
 # (pool and prism: a caster under a plane of water and a dispersive one;
 # the diamond and crystal share their code paths and would double the time;
 # the prism's --stats are read below)
-for s in pool prism; do
+# (the sanitizer pass, tests/README, runs the prism alone, whose --stats
+# are read, and the --aov layers below smaller: cli/mpi is the costliest
+# test there)
+stdlib_scenes="pool prism" aov_size=(-W 48 -H 36)
+sanitized && stdlib_scenes=prism aov_size=(-W 24 -H 18)
+for s in $stdlib_scenes; do
 	"$CSCENE" -q -j 1 -D quality=draft -W 64 -H 48 -o one.png "$here/stdlib/$s.csc" ||
 		die "$s: one process failed"
 	mpi --stats -j 1 -D quality=draft -W 64 -H 48 -o two.png "$here/stdlib/$s.csc" \
@@ -67,9 +72,9 @@ grep -q '^ranks: 2 shared the light pass; rays by rank: [1-9][0-9.]* % [1-9][0-9
 cmp -s one.exr two.exr || die "haze: two ranks wrote other bytes than one process"
 
 # --aov's layers come back from the ranks with the beauty's tiles
-"$CSCENE" -q -j 1 -W 48 -H 36 -D quality=draft --aov direct,caustics,emission,background,Z,N,albedo,object_id -o one.exr "$here/stdlib/prism.csc" ||
+"$CSCENE" -q -j 1 "${aov_size[@]}" -D quality=draft --aov direct,caustics,emission,background,Z,N,albedo,object_id -o one.exr "$here/stdlib/prism.csc" ||
 	die "--aov: one process failed"
-mpi -q -j 1 -W 48 -H 36 -D quality=draft --aov direct,caustics,emission,background,Z,N,albedo,object_id -o two.exr "$here/stdlib/prism.csc" \
+mpi -q -j 1 "${aov_size[@]}" -D quality=draft --aov direct,caustics,emission,background,Z,N,albedo,object_id -o two.exr "$here/stdlib/prism.csc" \
 	>stdout 2>stderr || die "--aov under mpirun failed"
 cmp -s one.exr two.exr || die "--aov: two ranks wrote other layers than one process"
 
