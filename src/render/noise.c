@@ -17,8 +17,10 @@
  */
 #include "cscene.h"
 
+#include <assert.h>
 #include <math.h>
 #include <pthread.h>
+#include <stdint.h>
 
 #include "render/noise.h"
 
@@ -104,6 +106,9 @@ static struct {
 	 * repeated so that no index needs a modulus */
 	int perm[2 * (SOLID_SIZE + 1)];
 	double gradient[2 * (SOLID_SIZE + 1)][3];
+	/* POV-Ray's pattern random numbers (gPatternRands), as many as a
+	 * hash and the two after it can reach */
+	double pattern_rand[HASH_SIZE + 2];
 } T;
 
 static pthread_once_t tables_once = PTHREAD_ONCE_INIT;
@@ -169,10 +174,41 @@ static void build_solid_tables(void)
 	}
 }
 
+/* gPatternRands: boost's uniform_real over [0, 1) of a Mersenne twister
+ * (MT19937, Matsumoto and Nishimura 1998) with its default seed 5489,
+ * each 32-bit output divided by 2^32. */
+static void build_pattern_rands(void)
+{
+	enum { N = 624, M = 397 };
+	uint32_t mt[N];
+	mt[0] = 5489u;
+	for (uint32_t i = 1; i < N; i++)
+		mt[i] = 1812433253u * (mt[i - 1] ^ (mt[i - 1] >> 30)) + i;
+	int next = N;
+	for (int k = 0; k < HASH_SIZE + 2; k++) {
+		if (next == N) {
+			for (int i = 0; i < N; i++) {
+				uint32_t y = (mt[i] & 0x80000000u) |
+					     (mt[(i + 1) % N] & 0x7fffffffu);
+				mt[i] = mt[(i + M) % N] ^ (y >> 1) ^
+					(y & 1 ? 0x9908b0dfu : 0);
+			}
+			next = 0;
+		}
+		uint32_t y = mt[next++];
+		y ^= y >> 11;
+		y ^= (y << 7) & 0x9d2c5680u;
+		y ^= (y << 15) & 0xefc60000u;
+		y ^= y >> 18;
+		T.pattern_rand[k] = (double)y / 4294967296.0;
+	}
+}
+
 static void build_tables(void)
 {
 	build_hash_table();
 	build_solid_tables();
+	build_pattern_rands();
 }
 
 static void need_tables(void)
@@ -343,6 +379,33 @@ cs_real noise_value(struct vec3 p, int generator)
 	if (generator == NOISE_RANGE_CORRECTED)
 		return clamp01((sum + RANGE_OFFSET) * RANGE_SCALE);
 	return clamp01(sum + 0.5);
+}
+
+/* POV-Ray's Hash3d: three lookups of the coordinates' low 12 bits. */
+static int hash3d(int64_t x, int64_t y, int64_t z)
+{
+	return T.hash[T.hash[T.hash[x & CELL_MASK] ^ (y & CELL_MASK)] ^
+		      (z & CELL_MASK)];
+}
+
+/* An integral coordinate as an int; far ones folded by the period, which
+ * the 12-bit hash does not see. */
+static int64_t lattice(double x)
+{
+	return (int64_t)tame(x);
+}
+
+int noise_hash3d(struct vec3 cube)
+{
+	need_tables();
+	return hash3d(lattice(cube.x), lattice(cube.y), lattice(cube.z));
+}
+
+cs_real noise_pattern_rand(int index)
+{
+	assert(index >= 0 && index < HASH_SIZE + 2);
+	need_tables();
+	return T.pattern_rand[index];
 }
 
 /* DNoise visits the corners in this order in POV-Ray; kept, so that the

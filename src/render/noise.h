@@ -42,4 +42,13 @@ cs_real noise_turbulence(struct vec3 p, int octaves, cs_real omega,
 struct vec3 noise_dturbulence(struct vec3 p, int octaves, cs_real omega,
 			      cs_real lambda);
 
+/* POV-Ray's Hash3d of a unit cube, given by its integral coordinates:
+ * 0..4095, period 4096 in each axis. */
+int noise_hash3d(struct vec3 cube);
+
+/* POV-Ray's table of pattern random numbers (gPatternRands) at index
+ * 0..4097, each in [0, 1): what cells and crackle draw at a cube's hash
+ * and the two after it. */
+cs_real noise_pattern_rand(int index);
+
 #endif

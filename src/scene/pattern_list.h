@@ -71,7 +71,8 @@ enum {
 	I(IMAGE_MAP, image_map, 0) \
 	I(IMAGE_PATTERN, image_pattern, 0) \
 	K(SLOPE, slope, "Slope", 0) \
-	K(AOI, aoi, "Aoi", SC_PATF_WORD)
+	K(AOI, aoi, "Aoi", SC_PATF_WORD) \
+	K(CELLS, cells, "Cells", SC_PATF_WORD)
 
 /* What every stage may ask of a pattern kind. */
 struct sc_pattern_info {
