@@ -2,7 +2,8 @@
  * tracer.c: scene/tracer.h's rays against one object, for trace() while
  * the scene is read: a world of that one object, built once per object
  * (the evaluator keeps the last one, as scripts trace one object many
- * times); inside() needs only the object's shape (accel/world.h).
+ * times); inside() needs only the object's shape (accel/world.h), which
+ * the object pattern builds once and keeps (sc_inside).
  */
 #include "cscene.h"
 
@@ -11,6 +12,7 @@
 
 #include "accel/world.h"
 #include "base/alloc.h"
+#include "geom/geom.h"
 #include "scene/tracer.h"
 
 struct sc_tracer {
@@ -49,6 +51,31 @@ bool sc_tracer_hit(const struct sc_tracer *t, struct vec3 org,
 bool sc_object_inside(const struct sc_object *o, struct vec3 p)
 {
 	return world_object_inside(o, p);
+}
+
+struct sc_inside {
+	struct world *world;
+	const struct shape *shape;	/* NULL: nothing is inside */
+};
+
+struct sc_inside *sc_inside_new(const struct sc_object *o)
+{
+	struct sc_inside *in = cs_malloc(sizeof *in);
+	in->world = world_build_shape(o, &in->shape);
+	return in;
+}
+
+bool sc_inside_test(const struct sc_inside *in, struct vec3 p)
+{
+	return in->shape && shape_inside(in->shape, p);
+}
+
+void sc_inside_free(struct sc_inside *in)
+{
+	if (!in)
+		return;
+	world_free(in->world);
+	cs_free(in);
 }
 
 void sc_tracer_free(struct sc_tracer *t)

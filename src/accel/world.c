@@ -418,12 +418,20 @@ void world_free(struct world *w)
 	cs_free(w);
 }
 
-bool world_object_inside(const struct sc_object *o, struct vec3 p)
+struct world *world_build_shape(const struct sc_object *o,
+				const struct shape **shape)
 {
 	struct world *w = cs_malloc(sizeof *w);
 	memset(w, 0, sizeof *w);
 	arena_init(&w->arena);
-	const struct shape *s = build_shape(w, o, false);
+	*shape = build_shape(w, o, false);
+	return w;
+}
+
+bool world_object_inside(const struct sc_object *o, struct vec3 p)
+{
+	const struct shape *s;
+	struct world *w = world_build_shape(o, &s);
 	bool in = s && shape_inside(s, p);
 	world_free(w);
 	return in;

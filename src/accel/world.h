@@ -99,6 +99,10 @@ size_t world_solids_containing(const struct world *w, struct vec3 p,
  * from a shape built for the question alone: POV-Ray's inside() while
  * the scene is read. */
 bool world_object_inside(const struct sc_object *o, struct vec3 p);
+/* The shape of o alone, in a world that holds it (world_free frees
+ * both); *shape NULL when nothing of o is left (an empty union). */
+struct world *world_build_shape(const struct sc_object *o,
+				const struct shape **shape);
 
 /* A ray origin just off the surface of hit h on the side that dir points
  * to, robust at every scene scale (Waechter & Binder, RTG ch. 6, adapted to

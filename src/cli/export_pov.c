@@ -698,6 +698,21 @@ static void write_list_colours(struct pov *p, const struct sc_pattern *pat)
 	write_brick_size(p, pat);
 }
 
+/* object { OBJECT colour, colour }: the object pattern's object as it
+ * stands in pattern space, outside's colour first. */
+static void write_object_pattern(struct pov *p, const struct sc_pattern *pat)
+{
+	open_block(p, "object");
+	write_object(p, pat->object, false, NULL);
+	indent(p);
+	put(p, "color ");
+	put_rgbft(p, pat->list[0]);
+	put(p, ", color ");
+	put_rgbft(p, pat->list[1]);
+	put(p, "\n");
+	close_block(p);
+}
+
 /* image_map, bump_map, image_pattern { FORMAT "FILE" modifiers }: the
  * file as the scene named it, what the block changed. */
 static void write_image(struct pov *p, const char *keyword,
@@ -771,6 +786,8 @@ static void write_pigment_pattern(struct pov *p, const struct sc_pattern *pat)
 	if (pat->kind == PAT_IMAGE_MAP || pat->kind == PAT_IMAGE_PATTERN) {
 		write_image(p, pat->kind == PAT_IMAGE_MAP ? "image_map"
 			    : "image_pattern", pat->image, 0);
+	} else if (pat->kind == PAT_OBJECT) {
+		write_object_pattern(p, pat);
 	} else if (sc_pattern_is_list(pat->kind)) {
 		write_list_colours(p, pat);
 	} else if (pat->kind == PAT_GRADIENT) {

@@ -23,6 +23,7 @@
 #include "lang/ev_image.h"
 #include "lang/schema.h"
 #include "scene/fn.h"
+#include "scene/tracer.h"
 
 #define MAX_MAP_ENTRIES 256	/* POV-Ray's limit for a colour_map */
 
@@ -155,9 +156,9 @@ const struct sch_block sch_patterns = {
 const struct sch_param *ev_pattern_keyword(const struct item *it)
 {
 	/* pigment_pattern { PIGMENT }: the one pattern written as a block */
-	/* and slope { ... }, its new form */
+	/* and slope { ... }, its new form, and object { ... } */
 	if (it->kind == IT_BLOCK && (it->kw == KW_PIGMENT_PATTERN ||
-				     it->kw == KW_SLOPE))
+				     it->kw == KW_SLOPE || it->kw == KW_OBJECT))
 		for (size_t i = 0; i < sch_patterns.nparams; i++)
 			if (sch_patterns.params[i].kw == it->kw)
 				return &sch_patterns.params[i];
@@ -226,6 +227,39 @@ static void slope_arguments(struct cursor *pc, struct sc_pattern *pat)
 		cur_unexpected(&c, cur_peek(&c));
 }
 
+/* object { OBJECT LIST_A, LIST_B }: POV-Ray's object pattern, 1 inside
+ * the object (which stays in pattern space) and 0 outside, its two
+ * colours, pigments, normals or textures inside the block (outside
+ * first).  The inside test is built once, and the scene frees it. */
+static void read_object_pattern(struct cursor *pc, struct sc_pattern *pat,
+			   enum ev_blend_kind owner)
+{
+	struct ev *E = pc->E;
+	struct cursor c;
+	cur_init(&c, E, &pc->l->v[pc->i - 1], "object");
+	const struct item *it = cur_next(&c);
+	const struct ev_object *o = NULL;
+	if (it && it->kind == IT_BLOCK && ev_is_object_keyword(it->kw))
+		o = ev_object(E, it);
+	else if (it && it->kind == IT_VALUE && it->val.type == VT_OBJECT)
+		o = it->val.u.p;
+	else if (it)
+		ev_error_item(E, it, "object: the pattern's object expected "
+			      "first");
+	else
+		cur_missing(&c, "an object expected");
+	pat->object = ev_object_bake(E, o);
+	struct sc_scene *s = E->scene;
+	CS_GROW(s->insides, s->cap_insides, s->ninsides + 1);
+	pat->inside = s->insides[s->ninsides++] = sc_inside_new(pat->object);
+	if (owner == EV_BLEND_PIGMENT)
+		list_colours(&c, pat);
+	else
+		ev_blend_list(&c, pat, owner);
+	if (!cur_done(&c))
+		cur_unexpected(&c, cur_peek(&c));
+}
+
 void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
 		    enum sc_pattern_kind k, enum ev_blend_kind owner)
 {
@@ -267,7 +301,9 @@ void ev_set_pattern(struct cursor *c, struct sc_pattern *pat,
 		pat->wave_type = WAVE_TRIANGLE;
 		pat->arms = (int)cur_float(c, "the number of arms expected");
 	}
-	if (sc_pattern_is_list(k) && owner == EV_BLEND_PIGMENT)
+	if (k == PAT_OBJECT)
+		read_object_pattern(c, pat, owner);
+	else if (sc_pattern_is_list(k) && owner == EV_BLEND_PIGMENT)
 		list_colours(c, pat);
 	else if (sc_pattern_is_list(k))
 		ev_blend_list(c, pat, owner);

@@ -72,7 +72,8 @@ enum {
 	I(IMAGE_PATTERN, image_pattern, 0) \
 	K(SLOPE, slope, "Slope", 0) \
 	K(AOI, aoi, "Aoi", SC_PATF_WORD) \
-	K(CELLS, cells, "Cells", SC_PATF_WORD)
+	K(CELLS, cells, "Cells", SC_PATF_WORD) \
+	K(OBJECT, object, "Object", SC_PATF_LIST2)
 
 /* What every stage may ask of a pattern kind. */
 struct sc_pattern_info {

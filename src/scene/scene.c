@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "scene/scene.h"
+#include "scene/tracer.h"
 
 static struct rgbft grey(cs_real v)
 {
@@ -50,6 +51,9 @@ void sc_scene_init(struct sc_scene *s)
 
 void sc_scene_fini(struct sc_scene *s)
 {
+	for (size_t i = 0; i < s->ninsides; i++)
+		sc_inside_free(s->insides[i]);
+	cs_free(s->insides);
 	cs_free(s->objects);
 	cs_free(s->lights);
 	arena_fini(&s->arena);
@@ -169,6 +173,7 @@ struct sc_pattern sc_pattern_default(enum sc_pattern_kind kind)
 	switch (kind) {
 	case PAT_CHECKER:
 	case PAT_HEXAGON:
+	case PAT_OBJECT:
 		p.list[0] = rgb(0, 0, 1);
 		p.list[1] = rgb(0, 1, 0);
 		p.list[2] = rgb(1, 0, 0);

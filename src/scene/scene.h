@@ -116,6 +116,7 @@ struct sc_cosine_wave {		/* height = amplitude*cos(k.p + phase) */
 };
 
 struct fn_program;
+struct sc_inside;		/* scene/tracer.h */
 
 /* A warp { } of a pattern (render/pattern_warp.c), in the order written;
  * the transforms written before it, since the warp before, are its inner
@@ -200,6 +201,10 @@ struct sc_pattern {
 	const struct sc_slope_entry *slope;	/* normals: slope_map; NULL */
 	/* pigment_pattern's pigment, in this pattern's space */
 	const struct sc_pigment *pigment_pattern;
+	/* the object pattern's object, in this pattern's space, and its
+	 * inside test (scene/tracer.h) */
+	const struct sc_object *object;
+	const struct sc_inside *inside;
 	size_t nslope;
 	/* pattern space -> world: everything that transformed the pattern,
 	 * its texture and its object, composed by the evaluator; with
@@ -649,6 +654,9 @@ struct sc_scene {
 	size_t nlights;
 	struct sc_object **objects;	/* top-level objects, in scene order */
 	size_t nobjects;
+	/* the object patterns' inside tests, which sc_scene_fini frees */
+	struct sc_inside **insides;
+	size_t ninsides, cap_insides;
 	cs_real clock;
 	cs_real version;		/* from #version; default 3.7 */
 	size_t nmacros_called, ntokens;	/* for --stats */
