@@ -87,15 +87,26 @@ const struct sc_pattern *ev_pattern_transformed(struct ev *E,
 	return p;
 }
 
-/* A normal's entries live in its pattern space: what moved the pattern
- * so far moves them too (later transforms reach both anyway). */
-static void settle_normal_entries(struct ev *E, struct sc_pattern *pat,
-				  struct sc_blend_entry *v, size_t n)
+/* Entries live in their pattern's space: POV-Ray evaluates them at the
+ * point the pattern's transforms and warps moved, those written before
+ * the map too.  So what moved the pattern so far (the transforms before
+ * each warp and after the last) moves them too; later transforms reach
+ * both anyway, and render/pattern_map.c hands them the warps' moves.
+ * Under uv_mapping only a normal's transforms after it, as before. */
+static void settle_entries(struct ev *E, struct sc_pattern *pat,
+			   struct sc_blend_entry *v, size_t n,
+			   enum ev_blend_kind owner)
 {
-	if (xf_is_identity(&pat->xf))
+	struct xform sofar = xf_identity();
+	if (pat->uv_mapping && owner != EV_BLEND_NORMAL)
+		return;
+	for (size_t i = 0; !pat->uv_mapping && i < pat->nwarps; i++)
+		sofar = xf_then(sofar, pat->warps[i].inner);
+	sofar = xf_then(sofar, pat->xf);
+	if (xf_is_identity(&sofar))
 		return;
 	for (size_t i = 0; i < n; i++)
-		v[i] = transformed_entry(E, v[i], &pat->xf);
+		v[i] = transformed_entry(E, v[i], &sofar);
 }
 
 /* The next [ ... ] entry of a map c holding n entries so far, as a cursor
@@ -140,8 +151,7 @@ void ev_blend_map(struct cursor *pc, const struct item *blk,
 	}
 	if (!n)
 		cur_missing(&c, "entries [value ...] expected");
-	if (owner == EV_BLEND_NORMAL)
-		settle_normal_entries(E, pat, v, n);
+	settle_entries(E, pat, v, n, owner);
 	pat->blend = v;
 	pat->nblend = n;
 	pat->blend_list = false;
@@ -179,8 +189,7 @@ void ev_blend_list(struct cursor *c, struct sc_pattern *pat,
 			v[i].texture = E->default_texture;
 		}
 	}
-	if (owner == EV_BLEND_NORMAL)
-		settle_normal_entries(E, pat, v, cells);
+	settle_entries(E, pat, v, cells, owner);
 	pat->blend = v;
 	pat->nblend = cells;
 	pat->blend_list = true;

@@ -147,6 +147,17 @@ static struct vec3 warp_point(const struct sc_pattern *pat, struct vec3 p)
 	return v3_add(p, v3_mul(d, pat->turbulence));
 }
 
+bool pattern_is_warped(const struct sc_pattern *pat)
+{
+	return pat->nwarps > 0 ||
+	       (has_turbulence(pat) && !has_own_turbulence(pat->kind));
+}
+
+struct vec3 pattern_warped_point(const struct sc_pattern *pat, struct vec3 p)
+{
+	return warp_point(pat, pattern_warps(pat, p));
+}
+
 /* --------------------------------------------------------- list patterns */
 
 static cs_real checker(const struct sc_pattern *pat, struct vec3 p)
@@ -468,7 +479,7 @@ static cs_real value_at(const struct sc_pattern *pat, struct vec3 p)
 
 cs_real pattern_value(const struct sc_pattern *pat, struct vec3 p)
 {
-	return value_at(pat, warp_point(pat, pattern_warps(pat, p)));
+	return value_at(pat, pattern_warped_point(pat, p));
 }
 
 cs_real pattern_value_on(const struct sc_pattern *pat, struct vec3 p,

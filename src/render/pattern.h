@@ -43,6 +43,11 @@ cs_real pattern_value_on(const struct sc_pattern *pat, struct vec3 p,
 /* Pattern-space point p through pat's warp { } blocks (pattern_warp.c),
  * the last written first; p itself when it has none. */
 struct vec3 pattern_warps(const struct sc_pattern *pat, struct vec3 p);
+/* Whether pat moves its points (warp { } blocks, or a turbulence its
+ * kind does not read itself), and pattern-space point p so moved: the
+ * point POV-Ray evaluates the pattern at (Warp_EPoint's). */
+bool pattern_is_warped(const struct sc_pattern *pat);
+struct vec3 pattern_warped_point(const struct sc_pattern *pat, struct vec3 p);
 
 /* The colour pat's colour_map gives value, or POV-Ray's default map for
  * the pattern kind when it has none (black to white for most). */

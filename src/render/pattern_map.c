@@ -60,6 +60,24 @@ static void blend_at(const struct sc_pattern *pat, struct vec3 p,
 	       lo, hi, w_hi);
 }
 
+/* The world point pat's entries are evaluated at.  POV-Ray hands them
+ * the point the pattern's warps moved (Compute_Pigment's TPoint), in the
+ * pattern's space; an entry's transforms, which the evaluator composed
+ * with all of the pattern's (lang/ev_map.c), start from world points, so
+ * the moved point goes back through those transforms, unwarped.  Without warps (and under
+ * uv_mapping, whose space is the uv plane) p itself. */
+static struct vec3 entry_point(const struct sc_pattern *pat, struct vec3 p,
+			       const struct pattern_surface *s)
+{
+	if (!pattern_is_warped(pat) || pat->uv_mapping)
+		return p;
+	struct vec3 q = pattern_warped_point(pat, pattern_space_point(pat, p,
+								      s));
+	for (size_t i = 0; i < pat->nwarps; i++)
+		q = xf_point(&pat->warps[i].inner.fwd, q);
+	return xf_point(&pat->xf.fwd, q);
+}
+
 /* average's weights sum; 0 would leave nothing to average by */
 static cs_real total_weight(const struct sc_pattern *pat)
 {
@@ -95,23 +113,24 @@ struct rgbft pattern_blend_pigment(const struct sc_pigment *pig,
 {
 	const struct sc_pattern *pat = &pig->pattern;
 	assert(pat->blend && pat->nblend > 0);
+	struct vec3 e = entry_point(pat, p, s);
 	if (pat->kind == PAT_AVERAGE) {
 		struct rgbft sum = { 0, 0, 0, 0, 0 };
 		cs_real total = total_weight(pat);
 		if (total == 0)
 			return sum;
 		for (size_t i = 0; i < pat->nblend; i++)
-			sum = madd(sum, entry_colour(&pat->blend[i], p, s),
+			sum = madd(sum, entry_colour(&pat->blend[i], e, s),
 				   pat->blend[i].value / total);
 		return sum;
 	}
 	size_t lo, hi;
 	cs_real w;
 	blend_at(pat, p, s, &lo, &hi, &w);
-	struct rgbft c = entry_colour(&pat->blend[hi], p, s);
+	struct rgbft c = entry_colour(&pat->blend[hi], e, s);
 	if (lo == hi)
 		return c;
-	return madd(scaled(c, w), entry_colour(&pat->blend[lo], p, s), 1 - w);
+	return madd(scaled(c, w), entry_colour(&pat->blend[lo], e, s), 1 - w);
 }
 
 /* -------------------------------------------------------------- normals */
@@ -128,20 +147,20 @@ struct vec3 pattern_blend_normal(const struct sc_normal *nrm, struct vec3 p,
 {
 	const struct sc_pattern *pat = &nrm->pattern;
 	assert(pat->blend && pat->nblend > 0);
-	struct vec3 out;
+	struct vec3 out, e = entry_point(pat, p, s);
 	if (pat->kind == PAT_AVERAGE) {
 		out = v3(0, 0, 0);
 		for (size_t i = 0; i < pat->nblend; i++)
-			out = v3_madd(out, entry_normal(&pat->blend[i], p, n, s),
+			out = v3_madd(out, entry_normal(&pat->blend[i], e, n, s),
 				      pat->blend[i].value);
 	} else {
 		size_t lo, hi;
 		cs_real w;
 		blend_at(pat, p, s, &lo, &hi, &w);
-		out = entry_normal(&pat->blend[hi], p, n, s);
+		out = entry_normal(&pat->blend[hi], e, n, s);
 		if (lo != hi)
 			out = v3_add(v3_scale(out, w),
-				     v3_scale(entry_normal(&pat->blend[lo], p,
+				     v3_scale(entry_normal(&pat->blend[lo], e,
 							   n, s), 1 - w));
 	}
 	cs_real len = v3_length(out);

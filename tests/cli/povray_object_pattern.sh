@@ -3,7 +3,7 @@
 # inside the block, outside first) renders as POV-Ray 3.7's renders of the
 # same files, made here: the default colours, two colours, pigments with
 # their own patterns, textures with their finishes and normals, a
-# difference, a transformed identifier in a transformed
+# difference, a transformed identifier in a transformed and warped
 # pigment, and text (advanced/object_pattern.pov's use).  mae 0 measured
 # at 80 x 60 for all but text (0.0065, its outlines); the export of the
 # second renders in POV-Ray as the scene does.
@@ -22,7 +22,7 @@ i=0
 for body in \
 	'plane { z, 0 pigment { object { sphere { 0, 1 } } } finish { ambient 1 diffuse 0 } }' \
 	'plane { z, 0 pigment { object { Hole rgb <1, 0.5, 0>, rgb 0.2 } scale 1.3 } finish { ambient 1 diffuse 0 } }' \
-	'plane { z, 0 pigment { object { Box pigment { checker rgb 1 rgb 0 scale 0.2 } pigment { gradient x } } rotate 20*z } }' \
+	'plane { z, 0 pigment { object { Box pigment { checker rgb 1 rgb 0 scale 0.2 } pigment { gradient x } } rotate 20*z warp { turbulence 0.2 } } }' \
 	'sphere { 0, 1.4 texture { object { Box texture { pigment { rgb <0.2, 0.4, 1> } finish { phong 1 } } texture { pigment { rgb 1 } normal { bumps 0.8 scale 0.1 } } } } }' \
 	'plane { z, 0 pigment { object { text { ttf "timrom.ttf" "Ab" 1, 0 translate -0.5*z scale 1.5 translate <-1, -0.5, 0> } rgb 0, rgb 1 } } finish { ambient 1 diffuse 0 } }'; do
 	i=$((i + 1))
