@@ -175,6 +175,9 @@ static void call(struct fnc *c, const struct ast *n, int comp)
 		return;
 	}
 	const struct fn_program *f = declared_function(c, n);
+	if (fn_is_colour(f) && comp < 0 && !f->pigment)
+		ev_error(c->E, n->span, c->E->frame, "'%s' gives a vector: "
+			 "take a component, as %s(...).x", n->str, n->str);
 	if (fn_is_colour(f) && comp < 0)
 		ev_error(c->E, n->span, c->E->frame, "'%s' gives a colour: "
 			 "take a component, as %s(...).red", n->str, n->str);
@@ -292,7 +295,8 @@ static bool internal_call(struct fnc *c, const struct ast *n)
 	return true;
 }
 
-/* function { pattern { ... } } and function { pigment { ... } } */
+/* function { pattern { ... } }, function { pigment { ... } },
+ * function { spline { ... } } and function { transform { ... } } */
 static struct fn_program *block_function(struct ev *E, const struct ast *b)
 {
 	struct fn_program *f = ARENA_NEW(E->perm, struct fn_program);
@@ -311,8 +315,15 @@ static struct fn_program *block_function(struct ev *E, const struct ast *b)
 			f->pattern = &p->pattern;
 		return f;
 	}
+	if (b->kw == KW_TRANSFORM) {
+		struct xform *xf = ARENA_NEW(E->perm, struct xform);
+		*xf = ev_transform_block(E, it);
+		f->transform = xf;
+		return f;
+	}
 	ev_error(E, b->span, E->frame, "function: an expression, a pattern, "
-		 "a pigment or a spline expected, found %s", ev_describe(E, it));
+		 "a pigment, a spline or a transform expected, found %s",
+		 ev_describe(E, it));
 }
 
 /* Whether a pattern or pigment block names a pattern cscene lacks
@@ -375,7 +386,8 @@ struct value ev_call_function(struct ev *E, const struct ast *call,
 	if (fn_is_colour(f)) {
 		double c[5];
 		fn_eval_colour(f, args, c);
-		return value_vector(f->spline ? f->spline->dims : 5, c);
+		return value_vector(f->spline ? f->spline->dims :
+				    f->transform ? 3 : 5, c);
 	}
 	return value_float(fn_eval(f, args));
 }

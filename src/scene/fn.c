@@ -179,6 +179,13 @@ void fn_eval_colour(const struct fn_program *f, const double *args,
 		fn_spline_at(f->spline, args[0], out);
 		return;
 	}
+	if (f->transform) {
+		struct vec3 q = xf_point(&f->transform->fwd,
+					 v3(args[0], args[1], args[2]));
+		out[0] = q.x, out[1] = q.y, out[2] = q.z;
+		out[3] = out[4] = 0;
+		return;
+	}
 	double v = fn_eval(f, args);
 	for (int i = 0; i < 5; i++)
 		out[i] = i < 3 ? v : 0;

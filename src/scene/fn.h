@@ -19,6 +19,7 @@
 
 #include <stdint.h>
 
+#include "base/xform.h"
 #include "scene/scene.h"
 
 enum fn_opcode {
@@ -65,6 +66,8 @@ struct fn_program {
 	const struct sc_pigment *pigment;
 	/* function { spline { } }: a vector of t */
 	const struct fn_spline *spline;
+	/* function { transform { } }: the point (x, y, z) transformed */
+	const struct xform *transform;
 };
 
 /* POV-Ray's spline { }: entries (t, value) sorted by t, each value a
@@ -89,7 +92,7 @@ void fn_eval_colour(const struct fn_program *f, const double *args,
 		    double out[5]);
 static inline bool fn_is_colour(const struct fn_program *f)
 {
-	return f->pigment != NULL || f->spline != NULL;
+	return f->pigment != NULL || f->spline != NULL || f->transform != NULL;
 }
 
 /* The builtin functions of function bodies: one argument (fn_math1) and
