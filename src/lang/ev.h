@@ -351,8 +351,10 @@ struct sc_normal *ev_normal_body(struct cursor *c,
 struct sc_texture *ev_texture_body(struct cursor *c,
 				   const struct sc_texture *base);
 struct sch_param;
-/* What a pattern's blend entries are: what owns the pattern. */
-enum ev_blend_kind { EV_BLEND_PIGMENT, EV_BLEND_NORMAL, EV_BLEND_TEXTURE };
+/* What a pattern's blend entries are: what owns the pattern (a
+ * density_map's entries are densities, pigments by another name). */
+enum ev_blend_kind { EV_BLEND_PIGMENT, EV_BLEND_NORMAL, EV_BLEND_TEXTURE,
+		     EV_BLEND_DENSITY };
 /* The pattern keyword it names (its row's value is the kind), or NULL. */
 const struct sch_param *ev_pattern_keyword(const struct item *it);
 /* A pattern keyword changes the type and what POV-Ray resets with it, and
@@ -418,6 +420,8 @@ void ev_radiosity_block(struct cursor *gc, const struct item *blk, void *obj);
 /* ----------------------------------------------- media (ev_media.c) */
 struct sc_media *ev_media(struct ev *E, const struct item *blk);
 struct sc_pigment *ev_density(struct ev *E, const struct item *blk);
+/* The same from the items at c: a density_map entry's body. */
+struct sc_pigment *ev_density_body(struct cursor *c);
 /* interior { media { } }: a row's hook, obj the sc_interior */
 void ev_interior_media(struct cursor *c, const struct item *it, void *obj);
 /* media { } at the top level: the atmosphere's */

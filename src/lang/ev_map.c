@@ -29,8 +29,9 @@
 #define MAX_BLEND_ENTRIES 256	/* POV-Ray's limit for a blend map */
 
 static const char *const map_names[] = { "pigment_map", "normal_map",
-					 "texture_map" };
-static const enum kw owner_kw[] = { KW_PIGMENT, KW_NORMAL, KW_TEXTURE };
+					 "texture_map", "density_map" };
+static const enum kw owner_kw[] = { KW_PIGMENT, KW_NORMAL, KW_TEXTURE,
+				    KW_DENSITY };
 
 /* The body after an entry's value, or a block of the owner's kind. */
 static void read_body(struct cursor *c, struct sc_blend_entry *e,
@@ -40,6 +41,7 @@ static void read_body(struct cursor *c, struct sc_blend_entry *e,
 	case EV_BLEND_PIGMENT: e->pigment = ev_pigment_body(c, NULL); break;
 	case EV_BLEND_NORMAL: e->normal = ev_normal_body(c, NULL); break;
 	case EV_BLEND_TEXTURE: e->texture = ev_texture_body(c, NULL); break;
+	case EV_BLEND_DENSITY: e->pigment = ev_density_body(c); break;
 	}
 }
 

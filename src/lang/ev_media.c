@@ -32,12 +32,32 @@ static const struct sc_map_entry grey_ramp[2] = {
 	{ 0, { 0, 0, 0, 0, 0 } }, { 1, { 1, 1, 1, 0, 0 } },
 };
 
+/* Whether a density_map's entries name densities ([V Density1]) rather
+ * than colours only: then it is a map of densities, as a pigment_map is
+ * of pigments. */
+static bool has_density_entries(const struct item *blk)
+{
+	for (size_t i = 0; blk->list && i < blk->list->n; i++) {
+		const struct item_list *e = blk->list->v[i].list;
+		for (size_t j = 0; e && j < e->n; j++) {
+			const struct item *it = &e->v[j];
+			if (it->kind == IT_VALUE && it->val.type == VT_DENSITY)
+				return true;
+		}
+	}
+	return false;
+}
+
 static void density_map(struct cursor *c, const struct item *it, void *obj)
 {
 	struct sc_pigment *p = obj;
 	if (p->pattern.kind == PAT_SOLID)
 		ev_error_item(c->E, it, "density: a density_map needs a "
 			      "pattern first");
+	if (has_density_entries(it)) {
+		ev_blend_map(c, it, &p->pattern, EV_BLEND_DENSITY);
+		return;
+	}
 	const struct ev_colour_map *m = ev_colour_map(c->E, it);
 	p->pattern.map = m->v;
 	p->pattern.nmap = m->n;
@@ -57,7 +77,13 @@ struct sc_pigment *ev_density(struct ev *E, const struct item *blk)
 {
 	struct cursor c;
 	cur_init(&c, E, blk, "density");
-	struct sc_pigment *p = ARENA_NEW(E->perm, struct sc_pigment);
+	return ev_density_body(&c);
+}
+
+struct sc_pigment *ev_density_body(struct cursor *pc)
+{
+	struct cursor c = *pc;
+	struct sc_pigment *p = ARENA_NEW(c.E->perm, struct sc_pigment);
 	const struct item *first = cur_peek(&c);
 	if (first && first->kind == IT_VALUE && first->val.type == VT_DENSITY) {
 		*p = *(const struct sc_pigment *)first->val.u.p;
@@ -69,7 +95,9 @@ struct sc_pigment *ev_density(struct ev *E, const struct item *blk)
 	for (const struct item *it; (it = cur_next(&c));)
 		if (!sch_apply(&sch_density, &c, it, p))
 			ev_pigment_item(&c, it, p);
-	if (p->pattern.kind != PAT_SOLID && !p->pattern.map) {
+	*pc = c;
+	if (p->pattern.kind != PAT_SOLID && !p->pattern.map &&
+	    !p->pattern.blend) {
 		p->pattern.map = (struct sc_map_entry *)grey_ramp;
 		p->pattern.nmap = 2;
 	}
@@ -223,7 +251,8 @@ static const struct sc_pigment **moved_densities(struct ev *E,
 						  n ? n : 1);
 	for (size_t i = 0; i < n; i++) {
 		struct sc_pigment *p = arena_memdup(E->perm, d[i], sizeof *p);
-		p->pattern.xf = xf_then(p->pattern.xf, *xf);
+		/* a density_map's densities move with it */
+		ev_pattern_transform(E, &p->pattern, xf);
 		v[i] = p;
 	}
 	return v;

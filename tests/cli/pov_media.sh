@@ -2,7 +2,8 @@
 # cone in scattering atmosphere (lit stretches, media_attenuation and
 # media_interaction off), a sphere of patterned density with Mie hazy
 # scattering, absorption and emission, Henyey-Greenstein by method 2 and
-# Rayleigh by method 1 lit from behind; POV-Ray's own media1, media4,
+# Rayleigh by method 1 lit from behind; a density_map of declared
+# densities; POV-Ray's own media1, media4,
 # hollow2 (media only where every interior around is hollow) and hollow3
 # examples; and the export of one, rendered by POV-Ray.
 . "$(dirname "$0")/pov_lib.sh"
@@ -29,6 +30,18 @@ sphere { <0, 1, 0>, 1 pigment { rgbt 1 } hollow
     density { spherical color_map { [0 rgb 0] [0.5 rgb 0.8] [1 rgb 1.5] } } } } }
 POV
 pov_match blob 64 48 0.005
+# a density_map of declared densities, as POV-Ray's media5 has
+scene dmap <<'POV'
+#version 3.7;
+camera { location <0, 0, -100> }
+plane { z, 50 pigment { checker rgb <1, 1, 0>, rgb 1 scale 20 } finish { ambient 0.2 diffuse 0.8 } hollow }
+#declare D1 = density { rgb 0.25 }
+#declare D2 = density { rgb 0.6 }
+sphere { 0, 2 pigment { rgbf 1 } finish { ambient 0 diffuse 0 } hollow scale 24
+  interior { media { emission 0.05 intervals 1 samples 5 method 3
+    density { gradient x density_map { [0.5 D1] [0.5 D2] } } } } }
+POV
+pov_match dmap 64 48 0.02
 scene back <<'POV'
 #version 3.7;
 camera { location <0, 1, -5> look_at <0, 1, 0> angle 50 }
