@@ -10,6 +10,7 @@
 #include "cscene.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "scene/fn.h"
@@ -71,6 +72,52 @@ static double f_superellipsoid(const double *a)
 	double s = pow(pow(fabs(X), 2 / e) + pow(fabs(Y), 2 / e), e / n) +
 		   pow(fabs(Z), 2 / n);
 	return 1 - pow(s, n / 2);
+}
+
+/* A helix's cross-section at (u, v) from its tube's centre: P5 = 1 a
+ * circle, otherwise the superellipse of exponent 2 / P5 (P5 = 2 a
+ * diamond, below 1 a rounded rectangle, 0 a square), turned by P6
+ * degrees first when it is no circle, as POV-Ray's helices have it. */
+static double helix_section(const double *a, double u, double v,
+			    bool turned)
+{
+	if (P(5) == 1)
+		return sqrt(u * u + v * v);
+	if (turned && P(6) != 0) {
+		double c = cos(P(6) * (CS_PI / 180)), s = sin(P(6) * (CS_PI / 180));
+		double t = u * c - v * s;
+		v = u * s + v * c;
+		u = t;
+	}
+	if (P(5) == 0)
+		return fmax(fabs(u), fabs(v));
+	double e = 2 / P(5);
+	return pow(pow(fabs(u), e) + pow(fabs(v), e), P(5) * 0.5);
+}
+
+/* POV-Ray's helix: P0 helices of frequency P1 about y, tube radius P2 on
+ * major radius P3, P4 the shape's stretch along the turn */
+static double f_helix1(const double *a)
+{
+	double x = X, z = Z, r = sqrt(x * x + z * z);
+	if (x == 0 && z == 0)
+		x = 0.000001;
+	double th = fmod(atan2(z, x) * P(0) + Y * P(1) * P(0), 2 * CS_PI);
+	if (th < 0)
+		th += 2 * CS_PI;
+	double v = (th - CS_PI) / P(4) / (P(1) * P(0));
+	double u = r - P(3);
+	return -P(2) + fmin(P(3) + r, helix_section(a, u, v, true));
+}
+
+/* POV-Ray's helix for a tube wider than its turn: the point turned with
+ * the helix at its height (P1 the frequency, P3 the major radius) */
+static double f_helix2(const double *a)
+{
+	double c = cos(Y * P(1)), s = sin(Y * P(1));
+	double x2 = X - P(3) * c, z2 = Z - P(3) * s;
+	return helix_section(a, x2 * c + z2 * s, -x2 * s + z2 * c, false) -
+	       P(2);
 }
 
 /* ---------------------------------------------------- algebraic surfaces */
@@ -435,7 +482,7 @@ static const struct fn_internal internals[] = {
 	ROW(f_folium_surface, 6, f_folium_surface),
 	NONE(f_folium_surface_2d, 9), ROW(f_glob, 4, f_glob),
 	ROW(f_heart, 4, f_heart), NONE(f_helical_torus, 13),
-	NONE(f_helix1, 10), NONE(f_helix2, 10), NONE(f_hex_x, 4),
+	ROW(f_helix1, 10, f_helix1), ROW(f_helix2, 10, f_helix2), NONE(f_hex_x, 4),
 	NONE(f_hex_y, 4), ROW(f_hetero_mf, 9, f_hetero_mf),
 	ROW(f_hunt_surface, 4, f_hunt_surface),
 	ROW(f_hyperbolic_torus, 6, f_hyperbolic_torus),
