@@ -270,6 +270,17 @@ bool csg_intersect(const struct shape *s, const struct geom_ray *r,
 bool csg_inside(const struct shape *s, struct vec3 p);
 bool csg_bounds(const struct shape *s, struct aabb *out);
 
+/* container.c: contained_by { box | sphere } (struct sc_container):
+ * read from the block's items (after its enter), written, its box,
+ * whether it holds p, and the ray's span [*t0, *t1] in it with its
+ * outward normals there (false: the ray misses it). */
+void container_read(struct sc_reader *r, struct sc_container *c);
+void container_write(struct sc_writer *w, const struct sc_container *c);
+struct aabb container_box(const struct sc_container *c);
+bool container_holds(const struct sc_container *c, struct vec3 p);
+bool container_span(const struct sc_container *c, const struct geom_ray *r,
+		    cs_real *t0, cs_real *t1, struct vec3 *n0, struct vec3 *n1);
+
 /* poly.c: roots of c[0] + c[1] x + ... + c[n] x^n in [lo, hi], ascending;
  * returns how many (at most n).  n <= POLY_MAX_DEGREE. */
 #define POLY_MAX_DEGREE 6

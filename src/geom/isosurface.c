@@ -44,31 +44,11 @@ static const struct iso_data *data(const struct shape *s)
 
 /* ---------------------------------------------------------- language */
 
-static void read_container(struct sc_reader *r, struct sc_object *o)
-{
-	if (r->enter(r, "box")) {
-		struct vec3 a = r->vector(r, "box: a corner expected");
-		struct vec3 b = r->vector(r, "box: the other corner expected");
-		ISO(o)->sphere = false;
-		ISO(o)->lo = v3_min(a, b);
-		ISO(o)->hi = v3_max(a, b);
-		r->leave(r);
-	} else if (r->enter(r, "sphere")) {
-		ISO(o)->sphere = true;
-		ISO(o)->centre = r->vector(r, "sphere: the centre expected");
-		ISO(o)->radius = r->real(r, "sphere: the radius expected");
-		r->leave(r);
-	} else {
-		size_t at = r->mark(r);
-		r->error_at(r, at, "contained_by: a box or a sphere expected");
-	}
-}
-
 /* One of the block's words; false when the next item is none. */
 static bool read_word(struct sc_reader *r, struct sc_object *o)
 {
 	if (r->enter(r, "contained_by")) {
-		read_container(r, o);
+		container_read(r, &ISO(o)->box);
 		r->leave(r);
 	} else if (r->word(r, "threshold")) {
 		ISO(o)->threshold = r->real(r, "threshold: a float expected");
@@ -113,14 +93,14 @@ static void iso_read(struct sc_reader *r, struct sc_object *o)
 			    "expected, this one takes %d", f->nparams);
 	memset(ISO(o), 0, sizeof *ISO(o));
 	ISO(o)->fn = f;
-	ISO(o)->lo = v3(-1, -1, -1);
-	ISO(o)->hi = v3(1, 1, 1);
+	ISO(o)->box.lo = v3(-1, -1, -1);
+	ISO(o)->box.hi = v3(1, 1, 1);
 	ISO(o)->accuracy = 0.001;
 	ISO(o)->max_gradient = 1.1;
 	ISO(o)->max_trace = 1;
 	while (read_word(r, o))
 		;
-	if (ISO(o)->sphere && !(ISO(o)->radius > 0))
+	if (ISO(o)->box.sphere && !(ISO(o)->box.radius > 0))
 		r->error_at(r, at, "isosurface: the container's radius must "
 			    "be positive");
 }
@@ -130,36 +110,10 @@ static void iso_open(struct sc_object *o)
 	ISO(o)->open = true;
 }
 
-static struct aabb container_box(const struct sc_object *o)
-{
-	if (!ISO(o)->sphere)
-		return (struct aabb){ ISO(o)->lo, ISO(o)->hi };
-	struct vec3 rr = v3(ISO(o)->radius, ISO(o)->radius, ISO(o)->radius);
-	return (struct aabb){ v3_sub(ISO(o)->centre, rr),
-			      v3_add(ISO(o)->centre, rr) };
-}
-
 static bool iso_extent(const struct sc_object *o, struct aabb *out)
 {
-	*out = container_box(o);
+	*out = container_box(&ISO(o)->box);
 	return true;
-}
-
-static void write_container(struct sc_writer *w, const struct sc_object *o)
-{
-	if (ISO(o)->sphere) {
-		w->text(w, "contained_by { sphere { ");
-		w->vec3(w, ISO(o)->centre);
-		w->text(w, ", ");
-		w->num(w, ISO(o)->radius);
-	} else {
-		w->text(w, "contained_by { box { ");
-		w->vec3(w, ISO(o)->lo);
-		w->text(w, ", ");
-		w->vec3(w, ISO(o)->hi);
-	}
-	w->text(w, " } }");
-	w->end_line(w);
 }
 
 static void write_numbers(struct sc_writer *w, const struct sc_object *o)
@@ -182,7 +136,7 @@ static void iso_dump(struct sc_writer *w, const struct sc_object *o)
 	w->text(w, "function ");
 	fn_write(w, ISO(o)->fn);
 	w->end_line(w);
-	write_container(w, o);
+	container_write(w, &ISO(o)->box);
 	write_numbers(w, o);
 }
 
@@ -195,7 +149,7 @@ static void iso_export(struct sc_writer *w, const struct sc_object *o)
 	fn_write(w, ISO(o)->fn);
 	w->text(w, " }");
 	w->end_line(w);
-	write_container(w, o);
+	container_write(w, &ISO(o)->box);
 	write_numbers(w, o);
 	if (ISO(o)->all_intersections)
 		w->text(w, "all_intersections");
@@ -219,64 +173,6 @@ static cs_real value(const struct sc_object *o, struct vec3 p)
 {
 	double a[FN_MAX_PARAMS] = { p.x, p.y, p.z };
 	return fn_eval(ISO(o)->fn, a) - ISO(o)->threshold;
-}
-
-static bool in_container(const struct sc_object *o, struct vec3 p)
-{
-	if (ISO(o)->sphere)
-		return v3_length(v3_sub(p, ISO(o)->centre)) <= ISO(o)->radius;
-	return p.x >= ISO(o)->lo.x && p.x <= ISO(o)->hi.x &&
-	       p.y >= ISO(o)->lo.y && p.y <= ISO(o)->hi.y &&
-	       p.z >= ISO(o)->lo.z && p.z <= ISO(o)->hi.z;
-}
-
-/* The ray's span [*t0, *t1] in the container, and the container's
- * outward normals there. */
-static bool container_span(const struct sc_object *o, const struct geom_ray *r,
-			   cs_real *t0, cs_real *t1, struct vec3 *n0,
-			   struct vec3 *n1)
-{
-	if (ISO(o)->sphere) {
-		struct vec3 oc = v3_sub(r->org, ISO(o)->centre);
-		cs_real a = v3_dot(r->dir, r->dir), b = v3_dot(oc, r->dir);
-		cs_real c = v3_dot(oc, oc) - ISO(o)->radius * ISO(o)->radius;
-		cs_real disc = b * b - a * c;
-		if (!(disc > 0) || !(a > 0))
-			return false;
-		cs_real q = sqrt(disc);
-		*t0 = (-b - q) / a, *t1 = (-b + q) / a;
-		*n0 = v3_madd(oc, r->dir, *t0);
-		*n1 = v3_madd(oc, r->dir, *t1);
-		return true;
-	}
-	const cs_real o3[3] = { r->org.x, r->org.y, r->org.z };
-	const cs_real d3[3] = { r->dir.x, r->dir.y, r->dir.z };
-	const cs_real lo[3] = { ISO(o)->lo.x, ISO(o)->lo.y, ISO(o)->lo.z };
-	const cs_real hi[3] = { ISO(o)->hi.x, ISO(o)->hi.y, ISO(o)->hi.z };
-	cs_real a = -HUGE_VAL, b = HUGE_VAL;
-	int ia = 0, ib = 0;
-	cs_real sa = 1, sb = 1;
-	for (int i = 0; i < 3; i++) {
-		if (d3[i] == 0) {
-			if (o3[i] < lo[i] || o3[i] > hi[i])
-				return false;
-			continue;
-		}
-		cs_real u = (lo[i] - o3[i]) / d3[i], v = (hi[i] - o3[i]) / d3[i];
-		cs_real near = fmin(u, v), far = fmax(u, v);
-		if (near > a)
-			a = near, ia = i, sa = d3[i] > 0 ? -1 : 1;
-		if (far < b)
-			b = far, ib = i, sb = d3[i] > 0 ? 1 : -1;
-	}
-	if (!(a < b))
-		return false;
-	*t0 = a, *t1 = b;
-	cs_real e0[3] = { 0, 0, 0 }, e1[3] = { 0, 0, 0 };
-	e0[ia] = sa, e1[ib] = sb;
-	*n0 = v3(e0[0], e0[1], e0[2]);
-	*n1 = v3(e1[0], e1[1], e1[2]);
-	return true;
 }
 
 /* The root in (a, b), where the value at a is fa and at b of the other
@@ -388,7 +284,7 @@ static bool iso_intersect(const struct shape *s, const struct geom_ray *r,
 	const struct sc_object *o = data(s)->o;
 	cs_real t0, t1, t;
 	struct vec3 n0, n1;
-	if (!container_span(o, r, &t0, &t1, &n0, &n1))
+	if (!container_span(&ISO(o)->box, r, &t0, &t1, &n0, &n1))
 		return false;
 	if (container_face(o, r, t0))
 		return hit_at(o, r, t0, FACE_CONTAINER, n0, h);
@@ -408,12 +304,12 @@ static struct vec2 iso_chart(const struct shape *s, const struct geom_hit *h)
 static bool iso_inside(const struct shape *s, struct vec3 p)
 {
 	const struct sc_object *o = data(s)->o;
-	return in_container(o, p) && value(o, p) < 0;
+	return container_holds(&ISO(o)->box, p) && value(o, p) < 0;
 }
 
 static struct aabb iso_bounds(const struct shape *s)
 {
-	return container_box(data(s)->o);
+	return container_box(&ISO(data(s)->o)->box);
 }
 
 static const struct shape_ops iso_shape = {

@@ -18,7 +18,7 @@
 	X(triangle) X(smooth_triangle) X(polygon) X(mesh) X(mesh2) \
 	X(prism) X(lathe) X(sor) \
 	X(poly) X(cubic) X(quartic) X(quadric) X(text) \
-	X(superellipsoid) X(isosurface) X(height_field) X(blob) \
+	X(superellipsoid) X(isosurface) X(parametric) X(height_field) X(blob) \
 	X(bicubic_patch) X(julia_fractal)
 
 /* each defined in its own file, and named only here */

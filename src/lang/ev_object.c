@@ -551,6 +551,17 @@ static void read_leave(struct sc_reader *r)
 	rd->depth--;
 }
 
+static bool read_opt_vector(struct sc_reader *r, struct vec3 *out)
+{
+	struct cursor *c = cursor_of(r);
+	const struct item *it = cur_peek(c);
+	if (!it || it->kind != IT_VALUE || it->val.type != VT_VECTOR ||
+	    it->val.n > 3)
+		return false;
+	*out = cur_vector(c, "a vector expected");
+	return true;
+}
+
 /* ------------------------------------------------------------ CSG, object */
 
 static bool add_child(struct ev *E, struct ev_object *o, const struct item *it,
@@ -663,7 +674,8 @@ static void primitive_params(struct cursor *c, struct ev_object *o, enum kw k)
 		{ read_vector, read_real, read_opt_real, read_unit, warn_last,
 		  read_uv, read_count, read_word, read_mark, error_at,
 		  warn_block, read_alloc, read_floats, read_string,
-		  read_file, read_function, read_enter, read_leave },
+		  read_file, read_function, read_enter, read_leave,
+		  read_opt_vector },
 		c, { { 0 } }, 0,
 	};
 	kind->read(&r.r, &o->o);

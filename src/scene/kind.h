@@ -80,6 +80,9 @@ struct sc_reader {
 	 * are left unread) */
 	bool (*enter)(struct sc_reader *r, const char *word);
 	void (*leave)(struct sc_reader *r);
+	/* whether the next item is a vector of up to three components;
+	 * then it is read into *out */
+	bool (*opt_vector)(struct sc_reader *r, struct vec3 *out);
 };
 
 /* Where a kind's dump and export hooks write (implemented by scene/dump.c

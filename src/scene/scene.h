@@ -332,7 +332,8 @@ struct sc_photons {
 enum sc_object_kind {
 	OBJ_SPHERE, OBJ_BOX, OBJ_PLANE, OBJ_CYLINDER, OBJ_CONE, OBJ_DISC,
 	OBJ_TORUS, OBJ_TRIANGLE, OBJ_POLYGON, OBJ_MESH, OBJ_PRISM, OBJ_LATHE,
-	OBJ_SOR, OBJ_POLY, OBJ_SUPERELLIPSOID, OBJ_ISOSURFACE, OBJ_HEIGHT_FIELD,
+	OBJ_SOR, OBJ_POLY, OBJ_SUPERELLIPSOID, OBJ_ISOSURFACE, OBJ_PARAMETRIC,
+	OBJ_HEIGHT_FIELD,
 	OBJ_BLOB, OBJ_JULIA,
 	OBJ_UNION, OBJ_MERGE, OBJ_INTERSECTION, OBJ_DIFFERENCE,
 };
@@ -369,6 +370,14 @@ struct sc_mesh {
 /* A blob's component (geom/blob.c): strength * (1 - r^2 / radius^2)^2
  * within radius of its centre, or of its axis from a to b (a cylinder,
  * with hemispheres on its ends), r measured in its own space. */
+/* contained_by { box { lo, hi } } or { sphere { centre, radius } } of an
+ * isosurface or a parametric (geom/container.c) */
+struct sc_container {
+	bool sphere;
+	struct vec3 lo, hi, centre;
+	cs_real radius;
+};
+
 struct sc_blob_component {
 	bool cylinder;
 	struct vec3 a, b;		/* the centre is a */
@@ -413,18 +422,28 @@ struct sc_object {
 		/* f(x, y, z) = threshold inside its container (a box
 		 * lo..hi, or a sphere about centre), inside where f is
 		 * below (geom/isosurface.c) */
-		struct { const struct fn_program *fn; bool sphere, open;
-			 struct vec3 lo, hi, centre; cs_real radius;
+		struct { const struct fn_program *fn; bool open;
+			 struct sc_container box;
 			 cs_real threshold, accuracy, max_gradient;
 			 int max_trace; bool all_intersections;
 			 bool evaluate; cs_real eval[3]; } iso;
+		/* parametric: the points (fn[0], fn[1], fn[2]) of (u, v) in
+		 * uv_lo..uv_hi within its container, a surface with no
+		 * inside; precompute's depth (0: none) and axes (bit i:
+		 * axis i) (geom/parametric.c) */
+		struct { const struct fn_program *fn[3];
+			 struct vec2 uv_lo, uv_hi; struct sc_container box;
+			 cs_real accuracy, max_gradient;
+			 int precompute_depth, precompute_axes; } parametric;
 		/* height_field: heights in 0..1 of a grid of width x height
 		 * points over the unit square of x-z, point (i, j) at
 		 * x = i / (width - 1), z = j / (height - 1), heights[j *
-		 * width + i] (geom/height_field.c); the image as written */
+		 * width + i] (geom/height_field.c); the image as written,
+		 * or the function fn it was made from (name NULL) */
 		struct { const char *name, *format; int width, height;
 			 const float *heights; cs_real water_level;
-			 bool smooth, gray16; } height_field;
+			 bool smooth, gray16;
+			 const struct fn_program *fn; } height_field;
 		/* blob: the surface where the components' sum is threshold */
 		struct { struct sc_blob_component *c; size_t n;
 			 cs_real threshold; struct sc_texture **textures;

@@ -63,8 +63,8 @@ static struct shape *make(double half, bool open, double threshold)
 	o->kind = OBJ_ISOSURFACE;
 	o->xf = xf_identity();
 	o->u.iso.fn = sphere_fn();
-	o->u.iso.lo = v3(-half, -half, -half);
-	o->u.iso.hi = v3(half, half, half);
+	o->u.iso.box.lo = v3(-half, -half, -half);
+	o->u.iso.box.hi = v3(half, half, half);
 	o->u.iso.accuracy = 0.001;
 	o->u.iso.max_gradient = 1.1;
 	o->u.iso.threshold = threshold;
