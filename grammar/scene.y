@@ -135,7 +135,7 @@ block:
 	  KEYWORD '{' items '}'			{ $$ = ast_block(P, @$, $1, $3); }
 	| IDENT '{' items '}'			{ $$ = ast_unknown_block(P, @1, $1); }
 	// height_field's image of a pigment, W by H pixels
-	| FUNCTION NUMBER ',' arith '{' items '}'
+	| FUNCTION NUMBER ',' arith '{' fbody '}'
 		{ $$ = ast_function_image(P, @$, ast_number(P, @2, $2), $4, $6); }
 	| FUNCTION '{' fbody '}'		{ $$ = ast_function(P, @$, NULL, $3); }
 	| FUNCTION '(' params ')' '{' fbody '}'	{ $$ = ast_function(P, @$, $3, $6); }

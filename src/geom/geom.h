@@ -281,6 +281,10 @@ bool container_holds(const struct sc_container *c, struct vec3 p);
 bool container_span(const struct sc_container *c, const struct geom_ray *r,
 		    cs_real *t0, cs_real *t1, struct vec3 *n0, struct vec3 *n1);
 
+/* height_fn.c: height_field { function W, H { F } }: when the next item
+ * is such a function, its heights and size into o, and true. */
+bool height_fn_read(struct sc_reader *r, struct sc_object *o);
+
 /* poly.c: roots of c[0] + c[1] x + ... + c[n] x^n in [lo, hi], ascending;
  * returns how many (at most n).  n <= POLY_MAX_DEGREE. */
 #define POLY_MAX_DEGREE 6

@@ -7,6 +7,7 @@
  * image's index (times 256, over 65535), a colour image's red as the high
  * byte and green as the low byte of 16 bits (or its gray with hf_gray_16).
  * The image's top row lies along z = 1, its left column along x = 0.
+ * height_fn.c makes the heights of function W, H { F } instead.
  *
  * A ray walks the cells its x-z shadow crosses in order (Amanatides and
  * Woo's grid traversal), first over blocks of HF_BLOCK x HF_BLOCK cells
@@ -25,6 +26,7 @@
 
 #include "geom/geom.h"
 #include "image/picture.h"
+#include "scene/fn.h"
 
 /* Cells on a side of a block of the coarse grid. */
 #define HF_BLOCK 8
@@ -53,7 +55,7 @@ static struct hf_data *data(const struct shape *s)
 static const char *const formats[] = { "png", "exr", "jpeg", "gif", "tga",
 				       "ppm", "pgm" };
 static const char *const other_formats[] = { "sys", "bmp", "tiff", "iff",
-					     "hdr", "function" };
+					     "hdr" };
 
 /* The height of pixel i of p (its samples as stored). */
 static float pixel_height(const struct picture *p, size_t i, bool gray16)
@@ -86,9 +88,31 @@ static const float *grid_heights(struct sc_reader *r, const struct picture *p,
 	return h;
 }
 
-/* [FORMAT] "FILE", then smooth, water_level and hf_gray_16 in any order. */
+/* smooth, water_level and hf_gray_16, in any order. */
+static void read_options(struct sc_reader *r, struct sc_object *o)
+{
+	for (;;) {
+		if (r->word(r, "smooth"))
+			o->u.height_field.smooth = true;
+		else if (r->word(r, "hf_gray_16") || r->word(r, "hf_grey_16"))
+			o->u.height_field.gray16 = r->opt_real(r, 1) > 0;
+		else if (r->word(r, "water_level"))
+			o->u.height_field.water_level =
+				r->real(r, "water_level: a float expected");
+		else
+			break;
+	}
+}
+
+/* function W, H { F } (height_fn.c) or [FORMAT] "FILE", then the
+ * options. */
 static void hf_read(struct sc_reader *r, struct sc_object *o)
 {
+	memset(&o->u.height_field, 0, sizeof o->u.height_field);
+	if (height_fn_read(r, o)) {
+		read_options(r, o);
+		return;
+	}
 	size_t at = r->mark(r);
 	for (size_t i = 0; i < sizeof other_formats / sizeof *other_formats; i++)
 		if (r->word(r, other_formats[i]))
@@ -107,18 +131,7 @@ static void hf_read(struct sc_reader *r, struct sc_object *o)
 			    "of '%s' from its name; write png, exr, jpeg, gif, "
 			    "tga, ppm or pgm before it", name);
 	const char *path = r->file(r, name, "image");
-	bool smooth = false, gray16 = false;
-	cs_real water = 0;
-	for (;;) {
-		if (r->word(r, "smooth"))
-			smooth = true;
-		else if (r->word(r, "hf_gray_16") || r->word(r, "hf_grey_16"))
-			gray16 = r->opt_real(r, 1) > 0;
-		else if (r->word(r, "water_level"))
-			water = r->real(r, "water_level: a float expected");
-		else
-			break;
-	}
+	read_options(r, o);
 	struct picture p;
 	char why[PICTURE_WHY_MAX];
 	if (!picture_read(path, f, &p, why))
@@ -136,10 +149,8 @@ static void hf_read(struct sc_reader *r, struct sc_object *o)
 	o->u.height_field.format = format ? format : formats[f];
 	o->u.height_field.width = p.width;
 	o->u.height_field.height = p.height;
-	o->u.height_field.heights = grid_heights(r, &p, gray16);
-	o->u.height_field.smooth = smooth;
-	o->u.height_field.gray16 = gray16;
-	o->u.height_field.water_level = water;
+	o->u.height_field.heights = grid_heights(r, &p,
+						 o->u.height_field.gray16);
 	picture_free(&p);
 }
 
@@ -167,8 +178,14 @@ static bool hf_extent(const struct sc_object *o, struct aabb *out)
 
 static void hf_dump(struct sc_writer *w, const struct sc_object *o)
 {
-	sc_write(w, "image \"%s\" %dx%d", o->u.height_field.name,
-		 o->u.height_field.width, o->u.height_field.height);
+	if (o->u.height_field.fn) {
+		sc_write(w, "function %dx%d ", o->u.height_field.width,
+			 o->u.height_field.height);
+		fn_write(w, o->u.height_field.fn);
+	} else {
+		sc_write(w, "image \"%s\" %dx%d", o->u.height_field.name,
+			 o->u.height_field.width, o->u.height_field.height);
+	}
 	w->end_line(w);
 	w->text(w, "water_level ");
 	w->num(w, o->u.height_field.water_level);
@@ -180,8 +197,15 @@ static void hf_dump(struct sc_writer *w, const struct sc_object *o)
 
 static void hf_export(struct sc_writer *w, const struct sc_object *o)
 {
-	sc_write(w, "height_field { %s \"%s\"", o->u.height_field.format,
-		 o->u.height_field.name);
+	if (o->u.height_field.fn) {
+		sc_write(w, "height_field { function %d, %d { ",
+			 o->u.height_field.width, o->u.height_field.height);
+		fn_write(w, o->u.height_field.fn);
+		w->text(w, " }");
+	} else {
+		sc_write(w, "height_field { %s \"%s\"",
+			 o->u.height_field.format, o->u.height_field.name);
+	}
 	w->end_line(w);
 	w->nest(w, 1);
 	if (o->u.height_field.smooth) {

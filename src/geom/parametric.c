@@ -214,10 +214,13 @@ static cs_real axis_of(struct vec3 p, int i)
 	return i == 0 ? p.x : i == 1 ? p.y : p.z;
 }
 
-/* A piece of the uv rectangle and its number in the halving tree (the
- * whole is 1; halves of s are 2s, the lower, and 2s + 1). */
+/* A piece of the uv rectangle, the surface's points at its corners
+ * (u0 v0, u0 v1, u1 v0, u1 v1: a half shares two with its parent) and its
+ * number in the halving tree (the whole is 1; halves of s are 2s, the
+ * lower, and 2s + 1). */
 struct patch {
 	cs_real u0, u1, v0, v1;
+	struct vec3 c[4];
 	int sector;
 };
 
@@ -236,10 +239,7 @@ static void segment_range(cs_real len, cs_real a, cs_real b, cs_real g,
 static void patch_range(const struct sc_object *o, const struct patch *q,
 			cs_real lo[3], cs_real hi[3])
 {
-	struct vec3 p00 = point_at(o, q->u0, q->v0);
-	struct vec3 p01 = point_at(o, q->u0, q->v1);
-	struct vec3 p10 = point_at(o, q->u1, q->v0);
-	struct vec3 p11 = point_at(o, q->u1, q->v1);
+	struct vec3 p00 = q->c[0], p01 = q->c[1], p10 = q->c[2], p11 = q->c[3];
 	cs_real g = PAR(o)->max_gradient;
 	for (int i = 0; i < 3; i++) {
 		cs_real l0, h0, l1, h1, junk;
@@ -253,17 +253,23 @@ static void patch_range(const struct sc_object *o, const struct patch *q,
 }
 
 /* The halves of q across its longer side (u on a tie), lower first. */
-static void split(const struct patch *q, struct patch *lower,
-		  struct patch *upper)
+static void split(const struct sc_object *o, const struct patch *q,
+		  struct patch *lower, struct patch *upper)
 {
 	*lower = *upper = *q;
 	int s = q->sector >= PAR_MAX_SECTOR / 2 ? PAR_MAX_SECTOR / 2 : q->sector;
 	lower->sector = 2 * s;
 	upper->sector = 2 * s + 1;
 	if (q->v1 - q->v0 > q->u1 - q->u0) {
-		lower->v1 = upper->v0 = 0.5 * (q->v0 + q->v1);
+		cs_real m = 0.5 * (q->v0 + q->v1);
+		lower->v1 = upper->v0 = m;
+		lower->c[1] = upper->c[0] = point_at(o, q->u0, m);
+		lower->c[3] = upper->c[2] = point_at(o, q->u1, m);
 	} else {
-		lower->u1 = upper->u0 = 0.5 * (q->u0 + q->u1);
+		cs_real m = 0.5 * (q->u0 + q->u1);
+		lower->u1 = upper->u0 = m;
+		lower->c[2] = upper->c[0] = point_at(o, m, q->v0);
+		lower->c[3] = upper->c[1] = point_at(o, m, q->v1);
 	}
 }
 
@@ -283,7 +289,7 @@ static void precompute(const struct sc_object *o, const struct patch *q,
 		return;
 	}
 	struct patch a, b;
-	split(q, &a, &b);
+	split(o, q, &a, &b);
 	precompute(o, &a, leaves, lo, hi);
 	precompute(o, &b, leaves, lo, hi);
 	for (int i = 0; i < 3; i++)
@@ -295,8 +301,12 @@ static void precompute(const struct sc_object *o, const struct patch *q,
 
 static struct patch whole(const struct sc_object *o)
 {
-	return (struct patch){ PAR(o)->uv_lo.x, PAR(o)->uv_hi.x,
-			       PAR(o)->uv_lo.y, PAR(o)->uv_hi.y, 1 };
+	cs_real u0 = PAR(o)->uv_lo.x, u1 = PAR(o)->uv_hi.x;
+	cs_real v0 = PAR(o)->uv_lo.y, v1 = PAR(o)->uv_hi.y;
+	return (struct patch){ u0, u1, v0, v1,
+			       { point_at(o, u0, v0), point_at(o, u0, v1),
+				 point_at(o, u1, v0), point_at(o, u1, v1) },
+			       1 };
 }
 
 /* The partial derivatives of the surface at (u, v), by central
@@ -481,7 +491,7 @@ static bool par_intersect(const struct shape *s, const struct geom_ray *r,
 			continue;
 		}
 		/* the upper half below, so the lower is looked at first */
-		split(&q, &st[n + 1], &st[n]);
+		split(o, &q, &st[n + 1], &st[n]);
 		n += 2;
 	}
 	if (!best.found)

@@ -300,16 +300,15 @@ struct ast *ast_block(struct cs_parser *P, struct cs_span span, enum kw kw,
 	return with_depth(P, n);
 }
 
-/* block -> FUNCTION NUMBER ',' arith '{' items '}': a function block of
- * op 1 whose first two items are the width and the height. */
+/* block -> FUNCTION NUMBER ',' arith '{' fbody '}': a function block of
+ * op 1 whose items are the width, the height and the function. */
 struct ast *ast_function_image(struct cs_parser *P, struct cs_span span,
 			       struct ast *width, struct ast *height,
-			       struct ast_list *items)
+			       struct ast *body)
 {
 	struct ast_list *l = ast_list_append(P, NULL, width);
 	ast_list_append(P, l, height);
-	for (uint32_t i = 0; i < items->n; i++)
-		ast_list_append(P, l, items->v[i]);
+	ast_list_append(P, l, ast_function(P, span, NULL, body));
 	struct ast *n = ast_block(P, span, KW_FUNCTION, l);
 	n->op = 1;
 	return n;

@@ -66,7 +66,7 @@ enum ast_kind {
 	/* ---------------------------------------------------------- items */
 	AST_BLOCK,	/* kw '{' list '}': kw is the keyword, list the items;
 			 * op 1: "function W, H { ... }" (height_field's
-			 * pigment image), W and H the first two items */
+			 * image of a function): W, H and the function */
 	AST_KEYWORD,	/* a bare keyword item such as 'hollow' or 'ambient'
 			 * (its argument, if any, is the next item): kw;
 			 * kw KW_DIR_* stands for a file directive (#fopen,

@@ -721,7 +721,7 @@ struct value ev_expr(struct ev *E, const struct ast *n)
 	case AST_COLOUR: return colour(E, n);
 	case AST_ARRAY: return array(E, n);
 	case AST_BLOCK:
-		/* op 1: height_field's image of a pigment, not a function */
+		/* op 1: height_field's image of a function, not a function */
 		if (n->kw == KW_FUNCTION && n->op != 1)
 			return ev_function(E, n);
 		return ev_block_value(E, ev_block_item(E, n));

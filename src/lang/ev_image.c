@@ -29,7 +29,7 @@
 static bool is_other_format(enum kw k)
 {
 	return k == KW_SYS || k == KW_BMP || k == KW_TIFF || k == KW_IFF ||
-	       k == KW_HDR || k == KW_FUNCTION;
+	       k == KW_HDR;
 }
 
 char *ev_find_beside(struct ev *E, const char *name, struct cs_span at)
@@ -75,11 +75,13 @@ void ev_image_file(struct cursor *c, struct picture *p, const char **name,
 	const struct item *it = cur_peek(c);
 	enum picture_format f = PIC_UNKNOWN;
 	*format = NULL;
+	if (it && it->kind == IT_BLOCK && it->kw == KW_FUNCTION)
+		ev_unsupported(E, it->span, it->frame, "an image made by a "
+			       "function");
 	if (it && it->kind == IT_KEYWORD) {
 		if (is_other_format(it->kw))
-			ev_unsupported(E, it->span, it->frame, it->kw == KW_FUNCTION
-				       ? "an image made by a function"
-				       : "this image format");
+			ev_unsupported(E, it->span, it->frame,
+				       "this image format");
 		f = picture_format_named(kw_name(it->kw));
 		if (f == PIC_UNKNOWN)
 			cur_unexpected(c, it);

@@ -675,7 +675,8 @@ static bool run_node(struct ev *E, const struct ast *n, struct item_list *out)
 		run_call(E, n, out);
 		return false;
 	case AST_BLOCK:
-		if (n->kw == KW_FUNCTION) {
+		/* op 1: function W, H { }, a block of three items */
+		if (n->kw == KW_FUNCTION && n->op != 1) {
 			it = make_item(E, IT_VALUE, n);
 			it.val = ev_function(E, n);
 			emit(E, out, &it);

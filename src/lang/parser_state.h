@@ -134,9 +134,11 @@ struct ast *ast_init(struct cs_parser *P, struct cs_span span,
 		     struct ast_list *elements);
 struct ast *ast_block(struct cs_parser *P, struct cs_span span, enum kw kw,
 		      struct ast_list *items);
+/* function W, H { body }: an AST_BLOCK of kw KW_FUNCTION, op 1, whose
+ * list holds W, H and the function { body } (ast_function). */
 struct ast *ast_function_image(struct cs_parser *P, struct cs_span span,
 			       struct ast *width, struct ast *height,
-			       struct ast_list *items);
+			       struct ast *body);
 struct ast *ast_keyword(struct cs_parser *P, struct cs_span span, enum kw kw);
 /* function [(params)] { body }: an AST_BLOCK of kw KW_FUNCTION whose list
  * holds the body alone and list2 the parameters (NULL: x, y, z). */

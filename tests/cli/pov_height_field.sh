@@ -3,6 +3,9 @@
 # (red and green as the high and low bytes) cut by a sphere, and a box
 # with the gray field taken out of it (the solid below the surface),
 # 96x72 without anti-aliasing; the export renders as the original does.
+# Height fields made from functions (function W, H { F }): an expression
+# with a comparison that calls a declared function, a pigment's gray
+# (smooth, water_level), and one taken out of a box, 64x48.
 . "$(dirname "$0")/pov_lib.sh"
 cd "$TEST_TMP" || exit 1
 convert -size 33x33 radial-gradient:white-black hfr.png || exit 77
@@ -34,6 +37,33 @@ povray +Iback.pov +W96 +H72 -D -GA +Oback.png >povray.log 2>&1 ||
 mae=$(compare -metric MAE back.png hf.pov.png null: 2>&1 | sed -n 's/.*(\(.*\)).*/\1/p')
 echo "export: mean absolute difference $mae"
 awk -v m="$mae" 'BEGIN { exit !(m <= 0.002) }' || die "the export renders differently"
+cat >hffn.pov <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <1.1, 2.4, -1.2> look_at <1.1, 0, 1> angle 60 }
+light_source { <-2, 5, -3> color rgb 1 }
+background { rgb <0.2, 0.3, 0.5> }
+#declare Hill = function { 0.6 * exp(-8 * ((x - 0.3) * (x - 0.3) + (y - 0.6) * (y - 0.6))) }
+height_field {
+  function 33, 25 { Hill(x, y, 0) + 0.2 * (x > 0.7) }
+  pigment { rgb <1, 0.7, 0.4> } }
+height_field {
+  function 30, 30 { pigment { gradient x color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] } scale 0.5 } }
+  smooth water_level 0.1 scale <1, 0.4, 1>
+  pigment { rgb <0.5, 1, 0.5> } translate x * 1.2 }
+difference {
+  box { <0, 0, 0>, <1, 0.4, 1> }
+  height_field { function 20, 20 { 0.5 * x * y } translate y * 0.1 }
+  pigment { rgb <0.5, 0.6, 1> } translate <0.6, 0, 1.2> }
+POV
+pov_match hffn 64 48 0.004
+"$CSCENE" -q --export-pov back.pov hffn.pov || die "export failed"
+grep -qF 'height_field { function 20, 20 { ((0.5 * x) * y) }' back.pov ||
+	die "the export has no function height_field: $(grep height_field back.pov)"
+printf 'height_field { function 1, 5 { x } }\n' >bad.pov
+run --check bad.pov
+expect_status 1
+expect_stderr "bad.pov:1:25: error: height_field: a function image needs 2 to 65536 pixels on a side, not 1"
 printf 'height_field { png "none.png" }\n' >bad.pov
 run --check bad.pov
 expect_status 1
