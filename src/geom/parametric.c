@@ -479,14 +479,16 @@ static bool par_intersect(const struct shape *s, const struct geom_ray *r,
 	struct patch st[PAR_STACK];
 	int n = 0;
 	st[n++] = whole(o);
-	cs_real acc = PAR(o)->accuracy;
+	/* the ray's spans as shape-space lengths: the same halving at any
+	 * scale (POV-Ray compares the world's t with accuracy) */
+	cs_real acc = PAR(o)->accuracy, speed = v3_length(r->dir);
 	while (n > 0) {
 		struct patch q = st[--n];
 		cs_real entry = lo_t, exit = best.t, tlen;
 		if (!patch_span(d, r, &q, &entry, &exit, &tlen))
 			continue;
 		cs_real len = fmax(q.u1 - q.u0, q.v1 - q.v0);
-		if (fmin(len, tlen) < acc || n + 2 > PAR_STACK) {
+		if (fmin(len, tlen * speed) < acc || n + 2 > PAR_STACK) {
 			leaf_hit(d, r, &q, entry, lo_t, &best);
 			continue;
 		}
