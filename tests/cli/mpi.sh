@@ -21,18 +21,20 @@ mpi() { mpirun --oversubscribe -n 2 "$CSCENE" "$@"; }
 
 # (pool and prism: a caster under a plane of water and a dispersive one;
 # the diamond and crystal share their code paths and would double the time;
-# the prism's --stats are read below)
-# (the sanitizer pass, tests/README, runs the prism alone, whose --stats
-# are read, and the --aov layers below smaller: cli/mpi is the costliest
-# test there)
-stdlib_scenes="pool prism" aov_size=(-W 48 -H 36)
-sanitized && stdlib_scenes=prism aov_size=(-W 24 -H 18)
+# the prism's --stats are read below, and it writes an EXR of every --aov
+# layer, which come back from the ranks with the beauty's tiles; the
+# sanitizer pass, tests/README, runs the prism alone: cli/mpi is the
+# costliest test there)
+stdlib_scenes="pool prism"
+sanitized && stdlib_scenes=prism
 for s in $stdlib_scenes; do
-	"$CSCENE" -q -j 1 -D quality=draft -W 64 -H 48 -o one.png "$here/stdlib/$s.csc" ||
-		die "$s: one process failed"
-	mpi --stats -j 1 -D quality=draft -W 64 -H 48 -o two.png "$here/stdlib/$s.csc" \
-		>stdout 2>stderr || die "$s: mpirun failed"
-	cmp -s one.png two.png || die "$s: two ranks wrote other bytes than one process"
+	out=$s.png layers=()
+	[ $s = prism ] && out=$s.exr layers=(--aov direct,caustics,emission,background,Z,N,albedo,object_id)
+	"$CSCENE" -q -j 1 -D quality=draft -W 64 -H 48 "${layers[@]}" -o "one.$out" \
+		"$here/stdlib/$s.csc" || die "$s: one process failed"
+	mpi --stats -j 1 -D quality=draft -W 64 -H 48 "${layers[@]}" -o "two.$out" \
+		"$here/stdlib/$s.csc" >stdout 2>stderr || die "$s: mpirun failed"
+	cmp -s "one.$out" "two.$out" || die "$s: two ranks wrote other bytes than one process"
 done
 mv stderr prism.stats
 
@@ -70,13 +72,6 @@ mpi --stats -q -j 1 -W 24 -H 18 -o two.exr haze.csc >stdout 2>stderr ||
 grep -q '^ranks: 2 shared the light pass; rays by rank: [1-9][0-9.]* % [1-9][0-9.]* %$' stderr ||
 	die "haze: both ranks did not trace the light pass"
 cmp -s one.exr two.exr || die "haze: two ranks wrote other bytes than one process"
-
-# --aov's layers come back from the ranks with the beauty's tiles
-"$CSCENE" -q -j 1 "${aov_size[@]}" -D quality=draft --aov direct,caustics,emission,background,Z,N,albedo,object_id -o one.exr "$here/stdlib/prism.csc" ||
-	die "--aov: one process failed"
-mpi -q -j 1 "${aov_size[@]}" -D quality=draft --aov direct,caustics,emission,background,Z,N,albedo,object_id -o two.exr "$here/stdlib/prism.csc" \
-	>stdout 2>stderr || die "--aov under mpirun failed"
-cmp -s one.exr two.exr || die "--aov: two ranks wrote other layers than one process"
 
 cat >anim.pov <<'SCENE'
 camera { location <0, 1, -4> look_at 0 }
