@@ -95,11 +95,12 @@ check() {
 		}'
 }
 
-# The sanitizer build renders each scene at 40x30 and checks only that it
-# renders without NaN: memory errors show at any size, the effects need the
-# plain build's pixels (at 160x120 the 15 scenes cost it 140 s under ASan).
+# The sanitizer pass (tests/README) renders each scene at 40x30 and checks
+# only that it renders without NaN: memory errors show at any size, the
+# effects need the plain build's pixels (at 160x120 the 15 scenes cost it
+# 140 s under ASan).
 size="160 120" effects=1
-case $CSCENE in *build-asan/*) size="40 30" effects=0 ;; esac
+sanitized && size="40 30" effects=0
 
 failed=0
 for scene in "$scenes"/*.csc; do
