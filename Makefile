@@ -108,8 +108,10 @@ check: test
 
 # The program built by clang with the house warnings as errors: the second
 # compiler catches what gcc lets through (-Wdouble-promotion above all).
+# clang's warnings come from its front end, so -O0 finds the same ones in
+# half the CPU time (27 s against 48 s).
 check-clang:
-	$(MAKE) --no-print-directory BUILD=build-clang CC=clang CFLAGS="-O2 -g -Werror" build-clang/cscene
+	$(MAKE) --no-print-directory BUILD=build-clang CC=clang CFLAGS="-O0 -Werror" build-clang/cscene
 
 # The same suite under AddressSanitizer and UndefinedBehaviorSanitizer.
 SAN = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
