@@ -239,6 +239,8 @@ lbracket:
 value:
 	  arith %prec ITEM
 	| block
+	// "#declare T2 = transform T": a transform's name needs no braces
+	| KEYWORD postfix %prec ITEM		{ $$ = ast_bare_block(P, @$, $1, $2); }
 	| IF cond items else_part END		{ $$ = ast_if(P, @$, $2, $3, $4); }
 	| IFDEF '(' name_ref ')' items else_part END
 		{ $$ = ast_ifdef(P, @$, false, $3, $5, $6); }

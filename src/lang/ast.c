@@ -300,6 +300,16 @@ struct ast *ast_block(struct cs_parser *P, struct cs_span span, enum kw kw,
 	return with_depth(P, n);
 }
 
+/* value -> KEYWORD postfix: "transform T" is "transform { T }", as POV-Ray
+ * reads it; no other block takes its one value without braces. */
+struct ast *ast_bare_block(struct cs_parser *P, struct cs_span span,
+			   enum kw kw, struct ast *value)
+{
+	if (kw != KW_TRANSFORM)
+		parse_error(P, span, "'{' expected after '%s'", kw_name(kw));
+	return ast_block(P, span, kw, ast_list_append(P, NULL, value));
+}
+
 /* block -> FUNCTION NUMBER ',' arith '{' fbody '}': a function block of
  * op 1 whose items are the width, the height and the function. */
 struct ast *ast_function_image(struct cs_parser *P, struct cs_span span,

@@ -134,6 +134,10 @@ struct ast *ast_init(struct cs_parser *P, struct cs_span span,
 		     struct ast_list *elements);
 struct ast *ast_block(struct cs_parser *P, struct cs_span span, enum kw kw,
 		      struct ast_list *items);
+/* value -> KEYWORD postfix: KW_TRANSFORM's block of one item (an error for
+ * any other keyword). */
+struct ast *ast_bare_block(struct cs_parser *P, struct cs_span span,
+			   enum kw kw, struct ast *value);
 /* function W, H { body }: an AST_BLOCK of kw KW_FUNCTION, op 1, whose
  * list holds W, H and the function { body } (ast_function). */
 struct ast *ast_function_image(struct cs_parser *P, struct cs_span span,

@@ -28,3 +28,11 @@
 #declare P = function { pattern { gradient x transform T } }
 #declare Q = function { pattern { gradient y transform { T inverse } scale 0.5 } }
 #debug concat("P ", str(P(1, 2, 3), 0, 6), " Q ", str(Q(-1, 0.3, 2), 0, 6), "\n")
+// "#declare T2 = transform T", the name without braces, as
+// transforms.inc's users write it; then in an object and a function
+#declare T2 = transform T
+#declare T3 = transform TI
+#debug concat("T2 ", vstr(3, vtransform(<1, 0.5, -2>, T2), ", ", 0, 6),
+	      " T3 ", vstr(3, vtransform(V, T3), ", ", 0, 6), "\n")
+#declare S = sphere { 0, 1 transform T2 }
+#debug concat("S ", vstr(3, max_extent(S), ", ", 0, 4), "\n")
