@@ -146,6 +146,7 @@ struct ev {
 		struct value val;		/* as passed in */
 	} *passed;
 	size_t npassed, passed_cap;
+	struct ev_split *splits;	/* macros that work on tokens (ev_split.c) */
 	jmp_buf fail;
 };
 
@@ -224,6 +225,11 @@ struct value ev_expr(struct ev *E, const struct ast *n);
 double ev_float(struct ev *E, const struct ast *n, const char *what);
 bool ev_truth(struct ev *E, const struct ast *n);
 /* Calls macro m with args, emitting its items to out (NULL: scene). */
+/* The body to run for a call of m, a macro that works on tokens (op 1),
+ * once the #if directives that split a bracket are decided; in the
+ * parse arena.  Called in the macro's scope. */
+const struct ast_list *ev_split_body(struct ev *E, const struct ast *call,
+				     const struct ast *m);
 void ev_call_macro(struct ev *E, const struct ast *call, const struct ast *m,
 		   struct item_list *out);
 /* Type error at n: "WHAT: float expected, found string". */

@@ -520,19 +520,6 @@ static void bind_arguments(struct ev *E, const struct ast *call,
 			 k == nparams ? nargs : k);
 }
 
-/* A macro whose body the parser skipped (ast_macro_tokens): the error,
- * then the syntax errors of its body. */
-static _Noreturn void tokens_macro(struct ev *E, const struct ast *call,
-				   const struct ast *m)
-{
-	diag_at(DIAG_ERROR, call->span, "macro '%s' works on tokens, which "
-		"cscene does not support: its body is no list of whole items "
-		"(a directive splits a block or a list)", m->str);
-	parse_report_range(&E->parse, m->a->span.src, m->a->span.start,
-			   m->a->span.end);
-	ev_fail(E);
-}
-
 /* POV-Ray passes an argument that is a lone identifier by reference: a
  * value the macro gave parameter i, or an array's elements, go back to
  * the caller's name when the call ends (copy in, copy out).  Taken from
@@ -565,8 +552,6 @@ static void copy_out(struct ev *E, const struct ast *ident, struct value v)
 void ev_call_macro(struct ev *E, const struct ast *call, const struct ast *m,
 		   struct item_list *out)
 {
-	if (m->op == 1)
-		tokens_macro(E, call, m);
 	uint32_t nparams = m->list2 ? m->list2->n : 0;
 	struct value few[8];
 	const struct ast *few_from[8];
@@ -613,7 +598,9 @@ void ev_call_macro(struct ev *E, const struct ast *call, const struct ast *m,
 	E->frame = f;
 	E->depth++;
 	E->scene->nmacros_called++;
-	if (ev_run(E, m->list, out))
+	const struct ast_list *body = m->op == 1 ? ev_split_body(E, call, m)
+						 : m->list;
+	if (ev_run(E, body, out))
 		ev_error(E, call->span, saved,
 			 "#break outside #switch, #while or #for in macro '%s'",
 			 m->str);

@@ -166,34 +166,44 @@ static void run_fclose(struct ev *E, const struct ast *n)
 
 /* ---------------------------------------------------------------- #write */
 
-static void write_item(struct ev *E, FILE *fp, const struct ast *a)
+static void write_item(struct ev *E, FILE *fp, const struct item *it)
 {
-	if (a->kind == AST_KEYWORD)
-		ev_unsupported(E, a->span, E->frame, "a binary #write item");
-	struct value v = ev_expr(E, a);
-	switch (v.type) {
+	if (it->kind == IT_KEYWORD)
+		ev_unsupported(E, it->span, it->frame, "a binary #write item");
+	const struct value *v = &it->val;
+	switch (it->kind == IT_VALUE ? v->type : VT_NONE) {
 	case VT_STRING:
-		fputs(v.u.s, fp);
+		fputs(v->u.s, fp);
 		break;
 	case VT_FLOAT:
-		fprintf(fp, "%g", v.u.f);
+		fprintf(fp, "%g", v->u.f);
 		break;
 	case VT_VECTOR:
-		for (int i = 0; i < v.n; i++)
-			fprintf(fp, "%c%g", i ? ',' : '<', v.u.v[i]);
+		for (int i = 0; i < v->n; i++)
+			fprintf(fp, "%c%g", i ? ',' : '<', v->u.v[i]);
 		fputs("> ", fp);	/* POV-Ray's blank after it */
 		break;
 	default:
-		ev_error(E, a->span, E->frame, "#write: a string, float or "
-			 "vector expected");
+		ev_error_item(E, it, "#write: a string, float or vector "
+			      "expected");
 	}
 }
 
+/* The items after the handle are run as items are, so that directives
+ * among them (shapes.inc's "#write(F, N, #while ... #end") leave theirs. */
 static void run_write(struct ev *E, const struct ast *n)
 {
 	struct ev_file *f = handle_of(E, n, "#write", true);
-	for (uint32_t i = 1; i < n->list->n; i++)
-		write_item(E, f->fp, n->list->v[i]);
+	struct ast_list rest = { n->list->v + 1, n->list->n - 1,
+				 n->list->n - 1 };
+	struct item_list *l = ev_list_new(E);
+	E->collecting++;
+	if (ev_run(E, &rest, l))
+		ev_error(E, n->span, E->frame,
+			 "#break outside #switch, #while or #for");
+	E->collecting--;
+	for (size_t i = 0; i < l->n; i++)
+		write_item(E, f->fp, &l->v[i]);
 	if (ferror(f->fp))
 		ev_error(E, n->span, E->frame, "#write: writing failed");
 }

@@ -501,8 +501,7 @@ static bool is_word_char(char c)
 	       (c >= '0' && c <= '9');
 }
 
-/* Past the string or comment starting at t[i], if one does. */
-static size_t skip_text(const char *t, size_t len, size_t i)
+size_t parse_skip_text(const char *t, size_t len, size_t i)
 {
 	if (t[i] == '"') {
 		for (i++; i < len && t[i] != '"'; i++)
@@ -534,8 +533,7 @@ static size_t skip_text(const char *t, size_t len, size_t i)
 	return i;
 }
 
-/* The directive word at t[i] == '#', or NULL; *wlen its length. */
-static const char *directive_word(const char *t, size_t len, size_t i,
+const char *parse_directive_word(const char *t, size_t len, size_t i,
 				  size_t *wlen)
 {
 	for (i++; i < len && (t[i] == ' ' || t[i] == '\t'); i++)
@@ -560,7 +558,7 @@ static bool find_macro_body(const char *t, size_t len, size_t from,
 {
 	size_t i = from;
 	while (i < len && t[i] != ')' && t[i] != '{' && t[i] != '#') {
-		size_t next = skip_text(t, len, i);
+		size_t next = parse_skip_text(t, len, i);
 		i = next != i ? next : i + 1;
 	}
 	if (i >= len || t[i] != ')')
@@ -568,13 +566,14 @@ static bool find_macro_body(const char *t, size_t len, size_t from,
 	*start = (uint32_t)(i + 1);
 	int depth = 1;
 	for (i++; i < len;) {
-		size_t next = skip_text(t, len, i);
+		size_t next = parse_skip_text(t, len, i);
 		if (next != i) {
 			i = next;
 			continue;
 		}
 		size_t n;
-		const char *w = t[i] == '#' ? directive_word(t, len, i, &n) : NULL;
+		const char *w = t[i] == '#' ? parse_directive_word(t, len, i, &n)
+					    : NULL;
 		if (w && (word_is(w, n, "if") || word_is(w, n, "ifdef") ||
 			  word_is(w, n, "ifndef") || word_is(w, n, "while") ||
 			  word_is(w, n, "for") || word_is(w, n, "switch") ||
@@ -609,6 +608,15 @@ int parse_report_range(struct arena *arena, const struct cs_source *src,
 {
 	struct cs_parser Q = { .arena = arena, .src = src };
 	return parse_range(&Q, start, end);
+}
+
+struct ast_list *parse_items_range(struct arena *arena,
+				   const struct cs_source *src, uint32_t start,
+				   uint32_t end, int *nerr)
+{
+	struct cs_parser Q = { .arena = arena, .src = src, .quiet = true };
+	*nerr = parse_range(&Q, start, end);
+	return Q.items ? Q.items : ast_list_new(&Q);
 }
 
 static bool inside_macro(const struct cs_lexstate *L)

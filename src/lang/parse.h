@@ -40,4 +40,18 @@ struct ast_list *parse_source(struct arena *arena,
 int parse_report_range(struct arena *arena, const struct cs_source *src,
 		       uint32_t start, uint32_t end);
 
+/* The same, quietly: the items, or a partial list and *nerr > 0.  For a
+ * macro body that works on tokens, once its #if directives that split a
+ * bracket are resolved (ev_split.c). */
+struct ast_list *parse_items_range(struct arena *arena,
+				   const struct cs_source *src, uint32_t start,
+				   uint32_t end, int *nerr);
+
+/* Text helpers for such bodies: past the string or comment starting at
+ * t[i], if one does (else i); the directive word after t[i] == '#' (blanks
+ * may come between), or NULL, its length in *wlen. */
+size_t parse_skip_text(const char *t, size_t len, size_t i);
+const char *parse_directive_word(const char *t, size_t len, size_t i,
+				 size_t *wlen);
+
 #endif
