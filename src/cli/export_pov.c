@@ -1473,6 +1473,16 @@ static bool uses_internal(const struct sc_object *o)
 	return false;
 }
 
+/* A light's looks_like object, which the scene draws among its objects
+ * and the export writes in its light. */
+static bool is_looks_like(const struct sc_scene *s, const struct sc_object *o)
+{
+	for (size_t i = 0; i < s->nlights; i++)
+		if (s->lights[i].looks_like == o)
+			return true;
+	return false;
+}
+
 bool export_pov_print(FILE *f, const struct sc_scene *s,
 		      const struct render_options *ro)
 {
@@ -1503,7 +1513,8 @@ bool export_pov_print(FILE *f, const struct sc_scene *s,
 		write_light(&p, &s->lights[i]);
 	put(&p, "\n");
 	for (size_t i = 0; i < s->nobjects; i++)
-		write_object(&p, s->objects[i], true, NULL);
+		if (!is_looks_like(s, s->objects[i]))
+			write_object(&p, s->objects[i], true, NULL);
 	return !ferror(f);
 }
 

@@ -567,7 +567,10 @@ struct ev_light {
 	struct xform projected_xf;	/* applied to it since attached */
 };
 const struct ev_light *ev_light(struct ev *E, const struct item *blk);
-/* Adds l, moved by world (NULL: as it is), to the scene (ev_light.c). */
+/* Adds a baked object to the scene's objects (eval.c). */
+void ev_add_object(struct ev *E, struct sc_object *o);
+/* Adds l, moved by world (NULL: as it is), to the scene, and its
+ * looks_like object to the objects (ev_light.c). */
 void ev_add_light(struct ev *E, const struct ev_light *l,
 		  const struct xform *world);
 void ev_global_settings(struct ev *E, const struct item *blk);

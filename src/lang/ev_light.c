@@ -122,12 +122,30 @@ static const struct ev_object *light_object(struct cursor *c,
 	return o;
 }
 
-/* looks_like { OBJECT }: the object starts at the light's location. */
+/* looks_like { OBJECT [MODIFIERS] }: read as object { OBJECT translate
+ * LOCATION MODIFIERS }, since POV-Ray moves the object to the light
+ * before it reads the modifiers after it (Parse_Light_Source). */
 static void looks_like(struct cursor *c, const struct item *blk, void *obj)
 {
 	struct ev_light *el = obj;
-	el->looks_like = light_object(c, blk, "looks_like", NULL);
-	el->looks_like_xf = xf_translate(el->l.location);
+	const struct item_list *in = blk->list;
+	struct item_list *l = ev_list_new(c->E);
+	for (size_t i = 0; i < in->n; i++) {
+		*ev_list_push(c->E, l) = in->v[i];
+		if (i > 0)
+			continue;
+		struct item t = { .kind = IT_KEYWORD, .kw = KW_TRANSLATE,
+				  .span = blk->span, .frame = blk->frame };
+		*ev_list_push(c->E, l) = t;
+		t.kind = IT_VALUE;
+		t.val = value_vec3(el->l.location);
+		*ev_list_push(c->E, l) = t;
+	}
+	struct item as_object = *blk;
+	as_object.kw = KW_OBJECT;
+	as_object.list = l;
+	el->looks_like = ev_object(c->E, &as_object);
+	el->looks_like_xf = xf_identity();
 }
 
 /* projected_through { OBJECT [TRANSFORMS] }: where it is; the light's
@@ -294,9 +312,12 @@ void ev_add_light(struct ev *E, const struct ev_light *el,
 	struct ev_light moved = *el;
 	if (world)
 		move_light(&moved, world);
-	if (moved.looks_like)
+	/* drawn as any object is, as POV-Ray draws it */
+	if (moved.looks_like) {
 		moved.l.looks_like = moved_object(E, moved.looks_like,
 						  moved.looks_like_xf, true);
+		ev_add_object(E, moved.l.looks_like);
+	}
 	if (moved.projected)
 		moved.l.projected_through = moved_object(E, moved.projected,
 							 moved.projected_xf,

@@ -129,7 +129,7 @@ char *eval_find_file(const struct eval_options *opt, const char *name)
 
 /* --------------------------------------------------------- the top level */
 
-static void add_object(struct ev *E, struct sc_object *o)
+void ev_add_object(struct ev *E, struct sc_object *o)
 {
 	struct sc_scene *s = E->scene;
 	size_t n = s->nobjects;
@@ -181,7 +181,7 @@ static void top_level_block(struct ev *E, const struct item *it)
 		if (!ev_is_object_keyword(it->kw))
 			top_level_error(E, it);
 		/* a fresh object: nothing else holds it */
-		add_object(E, ev_object_bake_owned(E, (struct ev_object *)
+		ev_add_object(E, ev_object_bake_owned(E, (struct ev_object *)
 							       ev_object(E, it)));
 	}
 }
@@ -191,7 +191,7 @@ void ev_scene_item(struct ev *E, const struct item *it)
 	if (it->kind == IT_BLOCK) {
 		top_level_block(E, it);
 	} else if (it->kind == IT_VALUE && it->val.type == VT_OBJECT) {
-		add_object(E, ev_object_bake(E, it->val.u.p));
+		ev_add_object(E, ev_object_bake(E, it->val.u.p));
 	} else if (it->kind == IT_VALUE && it->val.type == VT_LIGHT) {
 		ev_add_light(E, it->val.u.p, NULL);
 	} else {

@@ -1,7 +1,8 @@
 // light_source: point, spotlight (radius 30, falloff 45 unless given),
 // cylinder (0.75, 1), parallel, area lights, fades, shadowless, photons,
-// looks_like (moved to the light), transforms moving location, point_at
-// and the area axes, and a light inside a union moved with it.
+// looks_like (moved to the light, and drawn among the objects),
+// transforms moving location, point_at and the area axes, and a light
+// inside a union moved with it.
 light_source { <0, 10, 0> colour rgb 1 }
 light_source { <0, 10, 0>, rgb <1, 0.5, 0> spotlight point_at <0, 0, 0> tightness 10 }
 light_source { <0, 10, 0>, 1 spotlight radius 10 falloff 20 point_at y }
