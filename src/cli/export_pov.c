@@ -973,7 +973,16 @@ static void write_finish(struct pov *p, const struct sc_finish *f)
 	open_block(p, "finish");
 	line_colour(p, "ambient", f->ambient);
 	line_colour(p, "emission", f->emission);
-	line_num(p, "diffuse", f->diffuse);
+	if (f->diffuse_back != 0) {	/* POV-Ray's two-value form */
+		indent(p);
+		put(p, "diffuse ");
+		put_num(p, f->diffuse);
+		put(p, ", ");
+		put_num(p, f->diffuse_back);
+		put(p, "\n");
+	} else {
+		line_num(p, "diffuse", f->diffuse);
+	}
 	line_num(p, "brilliance", f->brilliance);
 	line_num(p, "phong", f->phong);
 	line_num(p, "phong_size", f->phong_size);

@@ -1124,11 +1124,23 @@ static void crand(struct cursor *c, const struct item *it, void *obj)
 	c->E->crand_warned = true;
 }
 
+/* diffuse A [, B]: B, POV-Ray 3.7's backside illumination, when a float
+ * follows (commas are no items). */
+static void diffuse_back(struct cursor *c, const struct item *it, void *obj)
+{
+	(void)it;
+	struct sc_finish *f = obj;
+	const struct item *next = cur_peek(c);
+	if (next && next->kind == IT_VALUE && next->val.type == VT_FLOAT)
+		f->diffuse_back = cur_float(c, "a float expected");
+}
+
 static const struct sch_param finish_rows[] = {
 	{ KW_AMBIENT, SCH_COLOUR, FIN(ambient), .dflt = "0.1", .pov = "Ambient" },
 	{ KW_EMISSION, SCH_COLOUR, FIN(emission), .dflt = "0",
 	  .pov = "Emission" },
-	{ KW_DIFFUSE, SCH_FLOAT, FIN(diffuse), .dflt = "0.6", .pov = "Diffuse" },
+	{ KW_DIFFUSE, SCH_FLOAT, FIN(diffuse), .after = diffuse_back,
+	  .dflt = "0.6", .pov = "Diffuse" },
 	{ KW_BRILLIANCE, SCH_FLOAT, FIN(brilliance), .dflt = "1",
 	  .pov = "Brilliance" },
 	{ KW_PHONG, SCH_FLOAT, FIN(phong), .dflt = "0",

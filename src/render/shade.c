@@ -17,14 +17,15 @@
 /* POV-Ray's EPSILON in the reflection falloff and fade tests */
 #define SHADE_EPSILON 1e-10
 
-cs_real shade_diffuse(const struct sc_finish *f, cs_real cos_nl,
+cs_real shade_diffuse(const struct sc_finish *f, bool backside, cs_real cos_nl,
 		      cs_real opacity)
 {
-	if (f->diffuse <= 0)
+	cs_real diffuse = backside ? f->diffuse_back : f->diffuse;
+	if (diffuse <= 0)
 		return 0;
 	cs_real c = fabs(cos_nl);
 	cs_real intensity = f->brilliance != 1 ? pow(c, f->brilliance) : c;
-	return intensity * f->diffuse * opacity;
+	return intensity * diffuse * opacity;
 }
 
 cs_real shade_phong(const struct sc_finish *f, struct vec3 d, struct vec3 n,

@@ -18,8 +18,9 @@
 
 /* Diffuse intensity: |n.l|^brilliance * diffuse * opacity (opacity is
  * 1 - filter - transmit of the pigment, POV-Ray 3.7's "att"); multiplies
- * pigment * light. */
-cs_real shade_diffuse(const struct sc_finish *f, cs_real cos_nl,
+ * pigment * light.  backside: the light is behind the surface, which
+ * diffuse_back lights. */
+cs_real shade_diffuse(const struct sc_finish *f, bool backside, cs_real cos_nl,
 		      cs_real opacity);
 
 /* Phong highlight intensity: phong * (r.l)^phong_size, r the mirrored d. */

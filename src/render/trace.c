@@ -412,7 +412,8 @@ static struct col3 area_shadow(struct tracer *t, const struct ray *r,
 
 /* One light's diffuse and highlights at s (POV-Ray's
  * ComputeOneDiffuseLight).  Shadowless lights light no highlights, as
- * POV-Ray's fill lights. */
+ * POV-Ray's fill lights; a light behind the surface lights it by
+ * diffuse_back alone. */
 static struct col3 one_light(struct tracer *t, const struct ray *r,
 			     const struct surface *s, const struct light *l)
 {
@@ -429,7 +430,8 @@ static struct col3 one_light(struct tracer *t, const struct ray *r,
 	if (col3_is_black(lc, eps))
 		return black;
 	cs_real cos_nl = v3_dot(s->n, dir);
-	if (!s->obj->double_illuminate && cos_nl < LIGHT_EPSILON)
+	bool backside = !s->obj->double_illuminate && cos_nl < LIGHT_EPSILON;
+	if (backside && s->fin->diffuse_back == 0)
 		return black;
 	if (!l->sc->shadowless || l->through) {
 		/* radiosity rays see area lights as points (POV-Ray 3.7) */
@@ -440,13 +442,13 @@ static struct col3 one_light(struct tracer *t, const struct ray *r,
 		if (col3_is_black(lc, eps))
 			return black;
 	}
-	cs_real kd = shade_diffuse(s->fin, cos_nl, s->opacity);
+	cs_real kd = shade_diffuse(s->fin, backside, cos_nl, s->opacity);
 	struct col3 out = col3_scale(col3_mul(s->pigment, lc), kd);
 	if (s->fin->irid > 0)
 		out = col3_mul(out, shade_irid(s->fin,
 			t->ts->scene->global.irid_wavelength, dir, s->d, s->n,
 			s->p));
-	if (l->sc->shadowless)
+	if (l->sc->shadowless || backside)
 		return out;
 	cs_real kh = shade_phong(s->fin, s->d, s->n, dir) +
 		     shade_specular(s->fin, s->d, s->n, dir);
@@ -495,14 +497,15 @@ static struct col3 gather_ray(void *ctx, struct vec3 dir, cs_real weight,
 
 /* POV-Ray 3.7's radiosity term at s: pigment * diffuse * opacity times
  * the light gathered over the hemisphere (radiosity.h), when it weighs
- * enough in the image. */
+ * enough in the image; back: the hemisphere behind, with diffuse_back. */
 static struct col3 radiosity_light(struct tracer *t, const struct ray *r,
 				   const struct surface *s,
 				   const struct trace_media *m, cs_real weight,
-				   int level)
+				   int level, bool back)
 {
 	const struct sc_radiosity *rs = &t->ts->scene->global.radiosity;
-	struct col3 albedo = col3_scale(s->pigment, s->fin->diffuse * s->opacity);
+	struct col3 albedo = col3_scale(s->pigment, s->opacity *
+		(back ? s->fin->diffuse_back : s->fin->diffuse));
 	cs_real w = weight * fabs(col3_grey(albedo));
 	if (!radiosity_applies(rs, t->radiosity_depth) || !(w > t->ts->bailout))
 		return black;
@@ -510,6 +513,8 @@ static struct col3 radiosity_light(struct tracer *t, const struct ray *r,
 	struct radiosity_tracer T = { gather_ray, &g };
 	struct radiosity_point pt = { s->p, rs->normal ? s->n : s->raw,
 				      t->radiosity_depth, w };
+	if (back)
+		pt.n = v3_neg(pt.n);
 	/* the cache holds RGB: a ray of one wavelength gathers afresh */
 	struct radiosity_state *st = r->lambda_nm == 0 ? t->rad : NULL;
 	if (st)
@@ -539,7 +544,8 @@ static struct col3 local_light(struct tracer *t, const struct ray *r,
 		? col3_scale(col3_mul(s->pigment, glow), s->opacity) : black;
 	/* every light is traced whatever is summed: area lights draw random
 	 * numbers that later rays of the sample depend on */
-	if (f->diffuse != 0 || f->phong != 0 || f->specular != 0)
+	if (f->diffuse != 0 || f->diffuse_back != 0 || f->phong != 0 ||
+	    f->specular != 0)
 		for (size_t i = 0; i < ts->nlights; i++) {
 			struct col3 d = one_light(t, r, s, &ts->lights[i]);
 			if (t->terms & TRACE_TERM_DIRECT)
@@ -550,7 +556,11 @@ static struct col3 local_light(struct tracer *t, const struct ray *r,
 		out = col3_add(out, caustic_light(t, r, s));
 	/* the gathered rays sum t->terms along their own paths */
 	if (ts->radiosity && f->diffuse != 0)
-		out = col3_add(out, radiosity_light(t, r, s, m, weight, level));
+		out = col3_add(out, radiosity_light(t, r, s, m, weight, level,
+						    false));
+	if (ts->radiosity && f->diffuse_back != 0)
+		out = col3_add(out, radiosity_light(t, r, s, m, weight, level,
+						    true));
 	return out;
 }
 

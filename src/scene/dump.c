@@ -278,6 +278,8 @@ static void dump_finish(struct out *o, const struct sc_finish *f)
 		ADD(" emission %s", cs(f->emission));
 	if (f->diffuse != d.diffuse)
 		ADD(" diffuse %s", f1(f->diffuse));
+	if (f->diffuse_back != d.diffuse_back)
+		ADD(" diffuse_back %s", f1(f->diffuse_back));
 	if (f->brilliance != d.brilliance)
 		ADD(" brilliance %s", f1(f->brilliance));
 	if (f->phong != d.phong || f->phong_size != d.phong_size)

@@ -249,6 +249,9 @@ struct sc_finish {
 	struct rgbft ambient;	/* default 0.1 */
 	struct rgbft emission;	/* default 0 */
 	cs_real diffuse;	/* default 0.6 */
+	/* diffuse A, B: B lights the side away from a light (POV-Ray 3.7's
+	 * backside illumination); default 0 */
+	cs_real diffuse_back;
 	cs_real brilliance;	/* default 1 */
 	cs_real phong, phong_size;	/* 0, 40 */
 	cs_real specular, roughness;	/* 0, 0.05 */

@@ -27,7 +27,7 @@ cylinder { 0, y, 0.3 open texture { pigment { marble turbulence 0.6 octaves 4 om
            translate -x }
 cone { 0, 0.4, y, 0.1 pigment { hexagon rgb 1, rgb 0.5, rgb <0, 0, 1> scale 0.1 }
        finish { ambient 0.2 diffuse 0.7 brilliance 1.5 } }
-disc { <1, 0.5, 0>, -z, 0.4, 0.1 pigment { brick rgb 0.5, rgb x brick_size 0.1 mortar 0.01 } }
+disc { <1, 0.5, 0>, -z, 0.4, 0.1 pigment { brick rgb 0.5, rgb x brick_size 0.1 mortar 0.01 } finish { diffuse 0.6, 0.3 } }
 torus { 0.4, 0.1 pigment { wood } normal { wrinkles 0.5 scale 0.1 } rotate 90*x translate <2, 0.5, 0> }
 triangle { <3, 0, 0>, <3.5, 0, 0>, <3, 0.5, 0> texture { T } }
 smooth_triangle { <3, 1, 0>, <0, 0, -1>, <3.5, 1, 0>, <0.1, 0, -1>, <3, 1.5, 0>, <0, 0.1, -1> texture { T } }
