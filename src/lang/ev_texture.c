@@ -582,6 +582,61 @@ static void mapping_warp(struct cursor *c, enum kw k, struct sc_warp *w)
 			return;
 }
 
+/* POV-Ray's Check_BH_Parameters, after each repeat and turbulence of a
+ * repeated black hole: on each repeated axis the centre is at least the
+ * radius, and the spacing holds centre, radius and turbulence (widened,
+ * with a warning, if not). */
+static void black_hole_fit(struct cursor *c, const struct item *at,
+			   struct sc_warp *w)
+{
+	if (!w->repeated)
+		return;
+	cs_real *centre = &w->centre.x, *spacing = &w->spacing.x;
+	const cs_real *moved = &w->turbulence.x;
+	for (int a = 0; a < 3; a++) {
+		if (spacing[a] <= 0)
+			continue;
+		if (centre[a] < w->radius)
+			centre[a] = w->radius;
+		cs_real need = centre[a] + w->radius + moved[a];
+		if (spacing[a] < need) {
+			spacing[a] = need;
+			ev_warning(c->E, at->span, "black_hole: repeat's %c too "
+				   "small; increased to %g", "xyz"[a], need);
+		}
+	}
+}
+
+/* black_hole CENTRE, RADIUS [strength F] [falloff F] [inverse] [type N]
+ * [repeat V] [turbulence V], with POV-Ray's defaults (strength 1,
+ * falloff 2); turbulence moves the copies of a repeated one only. */
+static void black_hole_warp(struct cursor *c, struct sc_warp *w)
+{
+	w->centre = cur_vector(c, "black_hole: the centre expected");
+	w->radius = cur_float(c, "black_hole: the radius expected");
+	w->strength = 1, w->falloff = 2;
+	for (const struct item *at = cur_peek(c);; at = cur_peek(c))
+		if (next_is(c, KW_STRENGTH)) {
+			w->strength = cur_float(c, "strength: a float expected");
+		} else if (next_is(c, KW_FALLOFF)) {
+			w->falloff = cur_float(c, "falloff: a float expected");
+		} else if (next_is(c, KW_INVERSE)) {
+			w->inverse = true;
+		} else if (next_is(c, KW_TYPE)) {
+			w->type = (int)cur_float(c, "type: a number expected");
+		} else if (next_is(c, KW_REPEAT)) {
+			w->spacing = cur_vector(c, "repeat: a vector expected");
+			w->repeated = true;
+			black_hole_fit(c, at, w);
+		} else if (next_is(c, KW_TURBULENCE)) {
+			w->turbulence = cur_vector(c, "turbulence: a vector "
+						   "expected");
+			black_hole_fit(c, at, w);
+		} else {
+			return;
+		}
+}
+
 /* warp { KIND ... }: POV-Ray's warps, kept in the order written with the
  * transforms written before each (sc_warp.inner); the pattern's xf then
  * holds only those after the last (render/pattern_warp.c). */
@@ -610,6 +665,7 @@ static void warp_block(struct cursor *pc, const struct item *blk, void *obj)
 	case KW_SPHERICAL:	w.kind = WARP_SPHERICAL; break;
 	case KW_TOROIDAL:	w.kind = WARP_TOROIDAL; break;
 	case KW_PLANAR:		w.kind = WARP_PLANAR; break;
+	case KW_BLACK_HOLE:	w.kind = WARP_BLACK_HOLE; break;
 	default:
 		ev_unsupported(E, first->span, first->frame, "this kind of "
 			       "warp");
@@ -618,6 +674,8 @@ static void warp_block(struct cursor *pc, const struct item *blk, void *obj)
 		turbulence_warp(&c, &w);
 	else if (w.kind == WARP_REPEAT)
 		repeat_warp(&c, first, &w);
+	else if (w.kind == WARP_BLACK_HOLE)
+		black_hole_warp(&c, &w);
 	else
 		mapping_warp(&c, first->kw, &w);
 	if (!cur_done(&c))

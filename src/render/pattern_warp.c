@@ -7,7 +7,8 @@
  * the mapping warps cylindrical, spherical and toroidal wrap space about
  * the y axis into the angle in turns (x), height or latitude (y) and the
  * distance (z), and planar flattens it onto z = offset; orientation other
- * than z turns the result as POV-Ray's formula does.  Pure functions.
+ * than z turns the result as POV-Ray's formula does; black_hole draws
+ * points near a centre toward it.  Pure functions.
  */
 #include "cscene.h"
 
@@ -95,6 +96,49 @@ static struct vec3 repeat(const struct sc_warp *w, struct vec3 p)
 	return v3_madd(v3(c[0], c[1], c[2]), w->offset, block);
 }
 
+/* POV-Ray's EPSILON, below which a black hole's repeat axis is none */
+#define BLACK_HOLE_EPSILON 1e-10
+
+/* black_hole: points within radius of the centre (of the copy in the
+ * point's block when repeated, moved by the turbulence's random amounts)
+ * are drawn toward it, by ((radius - d) / radius)^falloff * strength of
+ * their offset, at most all of it; pushed away when inverse.  The random
+ * numbers are POV-Ray's (WarpRands: the pattern random table) at the
+ * block's Hash3d. */
+static struct vec3 black_hole(const struct sc_warp *w, struct vec3 p)
+{
+	struct vec3 centre = w->centre;
+	if (w->repeated) {
+		const cs_real *pc = &p.x;
+		const cs_real *sp = &w->spacing.x;
+		cs_real block[3] = { 0, 0, 0 };
+		for (int a = 0; a < 3; a++)
+			if (sp[a] >= BLACK_HOLE_EPSILON)
+				block[a] = (int)floor(pc[a] / sp[a]);
+		if (w->turbulence.x != 0 || w->turbulence.y != 0 ||
+		    w->turbulence.z != 0) {
+			int seed = noise_hash3d(v3(block[0], block[1],
+						   block[2]));
+			centre.x += noise_pattern_rand(seed) * w->turbulence.x;
+			centre.y += noise_pattern_rand(seed + 1) *
+				    w->turbulence.y;
+			centre.z += noise_pattern_rand(seed + 2) *
+				    w->turbulence.z;
+		}
+		centre = v3_add(centre, v3(sp[0] * block[0], sp[1] * block[1],
+					   sp[2] * block[2]));
+	}
+	struct vec3 delta = v3_sub(p, centre);
+	cs_real len = v3_length(delta);
+	if (len >= w->radius || w->type != 0)
+		return p;
+	cs_real k = pow((w->radius - len) / w->radius, w->falloff) *
+		    w->strength;
+	if (k > 1)
+		k = 1;
+	return v3_madd(p, delta, w->inverse ? -k : k);
+}
+
 static struct vec3 warp_one(const struct sc_warp *w, struct vec3 p)
 {
 	switch (w->kind) {
@@ -108,6 +152,7 @@ static struct vec3 warp_one(const struct sc_warp *w, struct vec3 p)
 	case WARP_TOROIDAL:	return toroidal(w, p);
 	case WARP_PLANAR:
 		return orient(w->orientation, v3(p.x, p.y, w->dist_exp));
+	case WARP_BLACK_HOLE:	return black_hole(w, p);
 	}
 	return p;
 }

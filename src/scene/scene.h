@@ -123,7 +123,7 @@ struct sc_inside;		/* scene/tracer.h */
  * transform (the pattern's xf holds those after the last warp). */
 enum sc_warp_kind {
 	WARP_TURBULENCE, WARP_REPEAT, WARP_CYLINDRICAL, WARP_SPHERICAL,
-	WARP_TOROIDAL, WARP_PLANAR,
+	WARP_TOROIDAL, WARP_PLANAR, WARP_BLACK_HOLE,
 };
 
 struct sc_warp {
@@ -141,6 +141,13 @@ struct sc_warp {
 	 * toroidal warp's major_radius */
 	struct vec3 orientation;
 	cs_real dist_exp, major_radius;
+	/* black_hole: centre and radius, strength, falloff, inverse, type;
+	 * repeat's spacing per axis (0: none; repeated when any is not) and
+	 * the turbulence moving each copy (in turbulence) */
+	struct vec3 centre, spacing;
+	cs_real radius, strength, falloff;
+	bool inverse, repeated;
+	int type;
 };
 
 struct sc_pattern {
