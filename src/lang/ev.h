@@ -147,6 +147,7 @@ struct ev {
 	} *passed;
 	size_t npassed, passed_cap;
 	struct ev_split *splits;	/* macros that work on tokens (ev_split.c) */
+	int light_groups;	/* light_group blocks read: the last one's id */
 	jmp_buf fail;
 };
 

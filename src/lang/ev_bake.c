@@ -25,6 +25,8 @@ struct inherit {
 	bool hollow_set, hollow;
 	bool refl_set, refr_set;
 	struct sc_photons photons;
+	int light_group;		/* 0: none */
+	bool global_lights;
 };
 
 static const struct sc_texture *bake_texture(struct ev *E,
@@ -41,6 +43,11 @@ static void inherit_flags(struct sc_object *s, const struct ev_object *o,
 	s->no_image |= in->no_image;
 	s->no_reflection |= in->no_reflection;
 	s->double_illuminate |= in->double_illuminate;
+	/* the innermost light_group's lights light it */
+	if (!s->light_group) {
+		s->light_group = in->light_group;
+		s->global_lights = in->global_lights;
+	}
 	if (!o->hollow_set && in->hollow_set)
 		s->hollow = in->hollow;
 	struct sc_photons *p = &s->photons;
@@ -78,6 +85,8 @@ static struct inherit child_inherit(const struct sc_object *s,
 	c.refl_set = o->refl_set || in->refl_set;
 	c.refr_set = o->refr_set || in->refr_set;
 	c.photons = s->photons;
+	c.light_group = s->light_group;
+	c.global_lights = s->global_lights;
 	return c;
 }
 
@@ -118,8 +127,11 @@ static void bake_children(struct ev *E, struct sc_object *s,
 	}
 	s->u.csg.children = v;
 	s->u.csg.nchildren = o->nchildren;
-	for (size_t i = 0; i < o->nlights; i++)
+	for (size_t i = 0; i < o->nlights; i++) {
 		ev_add_light(E, o->lights[i], &c->world);
+		E->scene->lights[E->scene->nlights - 1].light_group =
+			c->light_group;
+	}
 }
 
 /* into: where to build the result (o's own storage when o is not shared),

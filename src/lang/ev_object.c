@@ -36,7 +36,7 @@ bool ev_is_object_keyword(enum kw k)
 {
 	switch (k) {
 	case KW_UNION: case KW_MERGE: case KW_INTERSECTION:
-	case KW_DIFFERENCE: case KW_OBJECT:
+	case KW_DIFFERENCE: case KW_OBJECT: case KW_LIGHT_GROUP:
 		return true;
 	default:
 		return primitive_of(k) != NULL;
@@ -46,7 +46,7 @@ bool ev_is_object_keyword(enum kw k)
 static enum sc_object_kind kind_of(enum kw k)
 {
 	switch (k) {
-	case KW_UNION: return OBJ_UNION;
+	case KW_UNION: case KW_LIGHT_GROUP: return OBJ_UNION;
 	case KW_MERGE: return OBJ_MERGE;
 	case KW_INTERSECTION: return OBJ_INTERSECTION;
 	case KW_DIFFERENCE: return OBJ_DIFFERENCE;
@@ -68,6 +68,9 @@ static struct ev_object *new_object(struct ev *E, const struct item *blk)
 	o->o.xf = xf_identity();
 	o->o.photons.collect = true;
 	o->o.photons.spacing_mult = 1;
+	/* a light_group is a union whose lights light only its objects */
+	if (blk->kw == KW_LIGHT_GROUP)
+		o->o.light_group = ++E->light_groups;
 	return o;
 }
 
@@ -345,6 +348,10 @@ static bool kind_keyword(struct cursor *c, const struct item *it,
 	bool hint = (it->kw == KW_STURM && k && k->sturm) ||
 		    (it->kw == KW_HIERARCHY && k && k->hierarchy) ||
 		    (it->kw == KW_SPLIT_UNION && s->kind == OBJ_UNION);
+	if (it->kw == KW_GLOBAL_LIGHTS && s->light_group) {
+		s->global_lights = cur_opt_bool(c);
+		return true;
+	}
 	if (hint)
 		cur_opt_bool(c);
 	return hint;
@@ -355,6 +362,8 @@ static bool kind_keyword(struct cursor *c, const struct item *it,
 static const struct sch_param union_rows[] = {
 	{ KW_SPLIT_UNION, SCH_BOOL, SCH_NO_FIELD, .dflt = "on",
 	  .pov = "Split_Union" },
+	{ KW_GLOBAL_LIGHTS, SCH_BOOL, SCH_NO_FIELD, .dflt = "off",
+	  .pov = "Light Groups" },
 };
 const struct sch_block sch_union = {
 	.name = "union", .kw = KW_UNION, .parent = KW__COUNT,
@@ -664,7 +673,7 @@ struct csg_stream {
 static bool is_csg_keyword(enum kw k)
 {
 	return k == KW_UNION || k == KW_MERGE || k == KW_INTERSECTION ||
-	       k == KW_DIFFERENCE;
+	       k == KW_DIFFERENCE || k == KW_LIGHT_GROUP;
 }
 
 bool ev_csg_streams(const struct ev *E, enum kw k)

@@ -458,6 +458,14 @@ static struct col3 one_light(struct tracer *t, const struct ray *r,
 	return out;
 }
 
+/* POV-Ray's light groups: a group's lights light only its objects, and
+ * the scene's other lights them only with global_lights. */
+static bool lights_object(const struct sc_light *l, const struct sc_object *o)
+{
+	return l->light_group ? l->light_group == o->light_group
+			      : !o->light_group || o->global_lights;
+}
+
 /* Light that reached s by specular paths, read from the caustic maps and
  * reflected like a light of that colour at normal incidence (brilliance
  * plays no part: the map has no direction). */
@@ -547,6 +555,8 @@ static struct col3 local_light(struct tracer *t, const struct ray *r,
 	if (f->diffuse != 0 || f->diffuse_back != 0 || f->phong != 0 ||
 	    f->specular != 0)
 		for (size_t i = 0; i < ts->nlights; i++) {
+			if (!lights_object(ts->lights[i].sc, s->obj))
+				continue;
 			struct col3 d = one_light(t, r, s, &ts->lights[i]);
 			if (t->terms & TRACE_TERM_DIRECT)
 				out = col3_add(out, d);

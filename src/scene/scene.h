@@ -500,6 +500,10 @@ struct sc_object {
 	bool inverse;			/* inside and outside swapped */
 	bool no_shadow, no_image, no_reflection, hollow;
 	bool double_illuminate;
+	/* light_group: the group (1, 2, ...) whose lights alone light it,
+	 * with the scene's other lights too when global_lights; 0: none */
+	int light_group;
+	bool global_lights;
 	/* clipped_by: of the surface only what is inside this (world
 	 * transforms like the object's) stays; NULL: none */
 	struct sc_object *clip;
@@ -565,6 +569,7 @@ enum sc_light_kind { LIGHT_POINT, LIGHT_SPOT, LIGHT_CYLINDER, LIGHT_PARALLEL };
 
 struct sc_light {
 	enum sc_light_kind kind;
+	int light_group;	/* lights only its light_group's objects; 0 */
 	struct vec3 location;
 	struct rgbft colour;
 	struct vec3 point_at;		/* default <0,0,1> */
