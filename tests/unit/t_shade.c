@@ -39,12 +39,17 @@ static void t_diffuse(void **state)
 {
 	(void)state;
 	struct sc_finish f = finish();
-	assert_near(shade_diffuse(&f, 0.5, 1), 0.3, 1e-15);
-	assert_near(shade_diffuse(&f, 0.5, 0.25), 0.075, 1e-15);
+	assert_near(shade_diffuse(&f, false, 0.5, 1), 0.3, 1e-15);
+	assert_near(shade_diffuse(&f, false, 0.5, 0.25), 0.075, 1e-15);
+	/* a light behind the surface: diffuse_back, 0 by default */
+	assert_near(shade_diffuse(&f, true, -0.5, 1), 0, 0);
+	f.diffuse_back = 0.2;
+	assert_near(shade_diffuse(&f, true, -0.5, 1), 0.1, 1e-15);
 	f.brilliance = 3;
-	assert_near(shade_diffuse(&f, 0.5, 1), 0.6 * 0.125, 1e-15);
+	assert_near(shade_diffuse(&f, false, 0.5, 1), 0.6 * 0.125, 1e-15);
+	assert_near(shade_diffuse(&f, true, -0.5, 1), 0.2 * 0.125, 1e-15);
 	f.diffuse = 0;
-	assert_near(shade_diffuse(&f, 1, 1), 0, 0);
+	assert_near(shade_diffuse(&f, false, 1, 1), 0, 0);
 }
 
 /* The eye ray comes down at 30 degrees from the normal y; its mirror
