@@ -973,7 +973,16 @@ static void write_finish(struct pov *p, const struct sc_finish *f)
 	open_block(p, "finish");
 	line_colour(p, "ambient", f->ambient);
 	line_colour(p, "emission", f->emission);
-	line_num(p, "diffuse", f->diffuse);
+	if (f->diffuse_back != 0) {	/* POV-Ray's two-value form */
+		indent(p);
+		put(p, "diffuse ");
+		put_num(p, f->diffuse);
+		put(p, ", ");
+		put_num(p, f->diffuse_back);
+		put(p, "\n");
+	} else {
+		line_num(p, "diffuse", f->diffuse);
+	}
 	line_num(p, "brilliance", f->brilliance);
 	line_num(p, "phong", f->phong);
 	line_num(p, "phong_size", f->phong_size);
@@ -1473,6 +1482,16 @@ static bool uses_internal(const struct sc_object *o)
 	return false;
 }
 
+/* A light's looks_like object, which the scene draws among its objects
+ * and the export writes in its light. */
+static bool is_looks_like(const struct sc_scene *s, const struct sc_object *o)
+{
+	for (size_t i = 0; i < s->nlights; i++)
+		if (s->lights[i].looks_like == o)
+			return true;
+	return false;
+}
+
 bool export_pov_print(FILE *f, const struct sc_scene *s,
 		      const struct render_options *ro)
 {
@@ -1503,7 +1522,8 @@ bool export_pov_print(FILE *f, const struct sc_scene *s,
 		write_light(&p, &s->lights[i]);
 	put(&p, "\n");
 	for (size_t i = 0; i < s->nobjects; i++)
-		write_object(&p, s->objects[i], true, NULL);
+		if (!is_looks_like(s, s->objects[i]))
+			write_object(&p, s->objects[i], true, NULL);
 	return !ferror(f);
 }
 

@@ -146,6 +146,8 @@ struct ev {
 		struct value val;		/* as passed in */
 	} *passed;
 	size_t npassed, passed_cap;
+	struct ev_split *splits;	/* macros that work on tokens (ev_split.c) */
+	int light_groups;	/* light_group blocks read: the last one's id */
 	jmp_buf fail;
 };
 
@@ -224,6 +226,11 @@ struct value ev_expr(struct ev *E, const struct ast *n);
 double ev_float(struct ev *E, const struct ast *n, const char *what);
 bool ev_truth(struct ev *E, const struct ast *n);
 /* Calls macro m with args, emitting its items to out (NULL: scene). */
+/* The body to run for a call of m, a macro that works on tokens (op 1),
+ * once the #if directives that split a bracket are decided; in the
+ * parse arena.  Called in the macro's scope. */
+const struct ast_list *ev_split_body(struct ev *E, const struct ast *call,
+				     const struct ast *m);
 void ev_call_macro(struct ev *E, const struct ast *call, const struct ast *m,
 		   struct item_list *out);
 /* Type error at n: "WHAT: float expected, found string". */
@@ -561,7 +568,10 @@ struct ev_light {
 	struct xform projected_xf;	/* applied to it since attached */
 };
 const struct ev_light *ev_light(struct ev *E, const struct item *blk);
-/* Adds l, moved by world (NULL: as it is), to the scene (ev_light.c). */
+/* Adds a baked object to the scene's objects (eval.c). */
+void ev_add_object(struct ev *E, struct sc_object *o);
+/* Adds l, moved by world (NULL: as it is), to the scene, and its
+ * looks_like object to the objects (ev_light.c). */
 void ev_add_light(struct ev *E, const struct ev_light *l,
 		  const struct xform *world);
 void ev_global_settings(struct ev *E, const struct item *blk);

@@ -123,7 +123,7 @@ struct sc_inside;		/* scene/tracer.h */
  * transform (the pattern's xf holds those after the last warp). */
 enum sc_warp_kind {
 	WARP_TURBULENCE, WARP_REPEAT, WARP_CYLINDRICAL, WARP_SPHERICAL,
-	WARP_TOROIDAL, WARP_PLANAR,
+	WARP_TOROIDAL, WARP_PLANAR, WARP_BLACK_HOLE,
 };
 
 struct sc_warp {
@@ -141,6 +141,13 @@ struct sc_warp {
 	 * toroidal warp's major_radius */
 	struct vec3 orientation;
 	cs_real dist_exp, major_radius;
+	/* black_hole: centre and radius, strength, falloff, inverse, type;
+	 * repeat's spacing per axis (0: none; repeated when any is not) and
+	 * the turbulence moving each copy (in turbulence) */
+	struct vec3 centre, spacing;
+	cs_real radius, strength, falloff;
+	bool inverse, repeated;
+	int type;
 };
 
 struct sc_pattern {
@@ -249,6 +256,9 @@ struct sc_finish {
 	struct rgbft ambient;	/* default 0.1 */
 	struct rgbft emission;	/* default 0 */
 	cs_real diffuse;	/* default 0.6 */
+	/* diffuse A, B: B lights the side away from a light (POV-Ray 3.7's
+	 * backside illumination); default 0 */
+	cs_real diffuse_back;
 	cs_real brilliance;	/* default 1 */
 	cs_real phong, phong_size;	/* 0, 40 */
 	cs_real specular, roughness;	/* 0, 0.05 */
@@ -490,6 +500,10 @@ struct sc_object {
 	bool inverse;			/* inside and outside swapped */
 	bool no_shadow, no_image, no_reflection, hollow;
 	bool double_illuminate;
+	/* light_group: the group (1, 2, ...) whose lights alone light it,
+	 * with the scene's other lights too when global_lights; 0: none */
+	int light_group;
+	bool global_lights;
 	/* clipped_by: of the surface only what is inside this (world
 	 * transforms like the object's) stays; NULL: none */
 	struct sc_object *clip;
@@ -555,6 +569,7 @@ enum sc_light_kind { LIGHT_POINT, LIGHT_SPOT, LIGHT_CYLINDER, LIGHT_PARALLEL };
 
 struct sc_light {
 	enum sc_light_kind kind;
+	int light_group;	/* lights only its light_group's objects; 0 */
 	struct vec3 location;
 	struct rgbft colour;
 	struct vec3 point_at;		/* default <0,0,1> */
