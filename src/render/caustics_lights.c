@@ -168,9 +168,10 @@ static double traces_asked(const struct lp_light *L, double density,
 }
 
 /* The wavefronts: one RGB one, or through dispersion one per stratified
- * wavelength carrying the light's spectrum there as RGB, the shares
- * rescaled per channel to add up to the light's colour exactly (so a
- * white light through non-dispersive glass stays exactly white). */
+ * wavelength carrying the light's spectrum over its stratum as RGB, the
+ * shares rescaled per channel to add up to the light's colour exactly (so
+ * a white light through non-dispersive glass stays exactly white;
+ * lp_spectral_parts). */
 static void choose_waves(struct lp_light *L, const struct sc_scene *scene,
 			 bool dispersive)
 {
@@ -179,28 +180,18 @@ static void choose_waves(struct lp_light *L, const struct sc_scene *scene,
 	int n = scene->global.spectral_samples;
 	n = !dispersive || n < 1 ? 1 : n > LP_MAX_WAVES ? LP_MAX_WAVES : n;
 	L->nwaves = n;
+	L->nsub = 0;
 	if (n == 1) {
 		L->lambda_nm[0] = 0;
 		for (int k = 0; k < 3; k++)
 			L->wave_rgb[0][k] = c[k];
 		return;
 	}
-	double u[LP_MAX_WAVES], sum[3] = { 0, 0, 0 };
+	double u[LP_MAX_WAVES];
 	for (int i = 0; i < n; i++)
 		u[i] = 0.5;
 	spec_stratified_wavelengths(n, u, L->lambda_nm);
-	for (int i = 0; i < n; i++) {
-		cs_real w[3];
-		spec_rgb_weight(L->lambda_nm[i], w);
-		double value = spec_rgb_to_value(c, L->lambda_nm[i]);
-		for (int k = 0; k < 3; k++) {
-			L->wave_rgb[i][k] = w[k] * value / n;
-			sum[k] += L->wave_rgb[i][k];
-		}
-	}
-	for (int k = 0; k < 3; k++)
-		for (int i = 0; i < n && fabs(sum[k]) > 1e-12; i++)
-			L->wave_rgb[i][k] *= c[k] / sum[k];
+	lp_spectral_parts(L, c);
 }
 
 static void light_media(const struct world *w, struct lp_light *L)

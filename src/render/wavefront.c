@@ -735,30 +735,6 @@ static void add_splat(struct lp_result *out, const struct rec *r,
 	}
 }
 
-/*
- * Through dispersion the wavefronts of neighbouring wavelengths form a
- * third axis of the ray grid: a ray stands for its band of wavelengths,
- * so its splat also spreads the way its landing point moves from one
- * wavelength to the next (with the same sigma per spacing as in space).
- * A prism's spectrum then comes out continuous rather than as one image
- * of the beam per wavelength.  Such a splat is a gaussian (a tent has no
- * third axis); false when there is no spread to add.
- */
-static bool add_spectral_spread(const struct lp_hitpos *c,
-				const struct rec *plus, const struct rec *minus,
-				double cov[3])
-{
-	double e[2];
-	if (!grid_axis(c, plus ? &plus->pos : NULL, minus ? &minus->pos : NULL,
-		       e))
-		return false;
-	const double k2 = LP_SIGMA_PER_SPACING * LP_SIGMA_PER_SPACING;
-	cov[0] += k2 * e[0] * e[0];
-	cov[1] += k2 * e[0] * e[1];
-	cov[2] += k2 * e[1] * e[1];
-	return true;
-}
-
 /* How far the ray's kernel reaches from its centre, in chart units: the
  * tent's to its farthest neighbour, a gaussian's to its cutoff. */
 static double kernel_reach(const double cov[3], const double fan[4][2])
@@ -812,8 +788,190 @@ static bool add_point(struct lp_scratch *s, struct lp_result *out,
 	return true;
 }
 
+/*
+ * Through dispersion the wavefronts of neighbouring wavelengths form a
+ * third axis of the ray grid: a ray stands for its stratum of
+ * wavelengths, and across the stratum its landing point moves toward its
+ * spectral neighbours'.  Where a wavelength lands is interpolated
+ * linearly in wavelength between the hits of the neighbouring traced
+ * wavelengths of the same cell (beyond the first and last traced ones,
+ * and toward a neighbour that took another path, the other side's step
+ * is mirrored); the stratum's parts (lp_spectral_parts) are laid along
+ * that path, each with its own colour, as kernels of the ray's own
+ * spatial footprint.  Six traced wavelengths so draw the spectrum of
+ * LP_SPECTRAL_PARTS, its width the beam's image swept along the
+ * dispersion, instead of six images each widened by a gaussian across
+ * the gap to the next (which spilled a third of a six-wavelength
+ * spectrum's width past its ends).
+ *
+ * The ray's power P is shared among its parts as the light's colour is
+ * (P = g W for the stratum's share W, up to the path's tint R = P - g W,
+ * which is spread evenly), so the parts add up to P exactly.  Parts whose
+ * path is shorter than the kernel are merged: a ray whose dispersion
+ * moves it less than its footprint is one kernel, as without dispersion.
+ */
+
+/* A spectral neighbour: the neighbouring wavelength's record on the same
+ * wavefront and sheet (both ways), or NULL. */
+static const struct rec *spectral_neighbour(const struct lp_scratch *s,
+					    const struct rec *r, int32_t cell)
+{
+	const struct rec *n = find_rec(s, r->sig, cell);
+	return n && same_sheet(&r->pos, &n->pos) && same_sheet(&n->pos, &r->pos)
+	       ? n : NULL;
+}
+
+/* The spatial kernel's standard deviation along unit direction d. */
+static double sigma_along(const double cov[3], const double d[2])
+{
+	return sqrt(fmax(0, cov[0] * d[0] * d[0] + 2 * cov[1] * d[0] * d[1] +
+			    cov[2] * d[1] * d[1]));
+}
+
+/* One ray's kernel: its spatial covariance and fan, the offset from its
+ * hit to its footprint's centre (for kernels that lose their fan), and
+ * its view level and texel side. */
+struct ray_kernel {
+	double cov[3], fan[4][2], shift[2];
+	int level;
+	double side;
+	bool focused;
+};
+
+/* Deposits r (at its own position and power) as one kernel: a point in
+ * the view's bins or a splat; without the fan a gaussian of covariance
+ * cov centred on the footprint. */
+static void deposit_kernel(struct lp_scratch *s, struct lp_result *out,
+			   const struct vg_view *view, const struct rec *r,
+			   const struct ray_kernel *k, const double cov[3],
+			   bool tent)
+{
+	struct lp_hitpos centre = r->pos;
+	if (!tent) {
+		centre.u += k->shift[0];
+		centre.v += k->shift[1];
+	}
+	const double (*fan)[2] = tent ? k->fan : NULL;
+	if (!view || !add_point(s, out, r, &centre, cov, fan, view, k->level,
+				k->side, k->focused))
+		add_splat(out, r, &centre, cov, fan, k->level);
+}
+
+/* The dispersed path of one ray: its hit at lambda, and how fast its
+ * landing point moves per nm above and below lambda, in the chart (u, v)
+ * and in the world (the points' derivatives toward the next traced
+ * wavelengths). */
+struct spectral_path {
+	struct lp_hitpos at;
+	double lambda_nm;
+	double up[2], down[2];
+	struct vec3 up_p, down_p;
+};
+
+/* The derivative from r's hit toward nb's, dlambda nm away (signed). */
+static void path_step(const struct rec *r, const struct rec *nb,
+		      double dlambda, double step[2], struct vec3 *step_p)
+{
+	step[0] = (nb->pos.u - r->pos.u) / dlambda;
+	step[1] = (nb->pos.v - r->pos.v) / dlambda;
+	*step_p = v3_scale(v3_sub(nb->pos.p, r->pos.p), 1 / dlambda);
+}
+
+/* Where wavelength lambda of the ray lands (chart and world). */
+static struct lp_hitpos path_at(const struct spectral_path *sp,
+				double lambda_nm)
+{
+	double dl = lambda_nm - sp->lambda_nm;
+	const double *e = dl >= 0 ? sp->up : sp->down;
+	struct vec3 ep = dl >= 0 ? sp->up_p : sp->down_p;
+	struct lp_hitpos h = sp->at;
+	h.u += dl * e[0];
+	h.v += dl * e[1];
+	h.p = v3_add(h.p, v3_scale(ep, dl));
+	return h;
+}
+
+/* Deposits ray r of wavefront `wave`, whose neighbours at the next
+ * traced wavelengths above and below are up and down (one at least), as
+ * its stratum's parts along its path (see above). */
+static void deposit_parts(struct lp_scratch *s, struct lp_result *out,
+			  const struct vg_view *view, const struct lp_light *L,
+			  int wave, const struct rec *r,
+			  const struct ray_kernel *k, const struct rec *up,
+			  const struct rec *down)
+{
+	struct spectral_path sp = { .at = r->pos, .lambda_nm = L->lambda_nm[wave] };
+	if (up)
+		path_step(r, up, L->lambda_nm[wave + 1] - sp.lambda_nm, sp.up,
+			  &sp.up_p);
+	if (down)
+		path_step(r, down, L->lambda_nm[wave - 1] - sp.lambda_nm,
+			  sp.down, &sp.down_p);
+	if (!up) {
+		memcpy(sp.up, sp.down, sizeof sp.up);
+		sp.up_p = sp.down_p;
+	}
+	if (!down) {
+		memcpy(sp.down, sp.up, sizeof sp.down);
+		sp.down_p = sp.up_p;
+	}
+	int m = L->nsub;
+	const double (*part)[3] = &L->sub_rgb[wave * m];
+	const double (*nm)[2] = &L->sub_nm[wave * m];
+	/* P = g W + R, W the stratum's share of the light's colour */
+	double W[3] = { 0, 0, 0 }, ww = 0, pw = 0, R[3];
+	for (int j = 0; j < m; j++)
+		for (int c = 0; c < 3; c++)
+			W[c] += part[j][c];
+	for (int c = 0; c < 3; c++) {
+		ww += W[c] * W[c];
+		pw += r->power[c] * W[c];
+	}
+	double g = ww > 0 ? pw / ww : 0;
+	for (int c = 0; c < 3; c++)
+		R[c] = r->power[c] - g * W[c];
+	/* as many groups of parts as the path is kernels long (or half view
+	 * texels, where kernels are the view's points) */
+	struct lp_hitpos a = path_at(&sp, nm[0][0]), b = path_at(&sp, nm[m - 1][1]);
+	double e[2] = { b.u - a.u, b.v - a.v }, len = hypot(e[0], e[1]);
+	double d[2] = { len > 0 ? e[0] / len : 1, len > 0 ? e[1] / len : 0 };
+	double step = fmax(sigma_along(k->cov, d), 0.5 * k->side);
+	double want = step > 0 ? ceil(len / step) : m;
+	int groups = !(want >= 1) ? 1 : want > m ? m : (int)want;
+	struct rec sub = *r;
+	for (int q = 0; q < groups; q++) {
+		int j0 = q * m / groups, j1 = (q + 1) * m / groups;
+		double lo = nm[j0][0], hi = nm[j1 - 1][1];
+		for (int c = 0; c < 3; c++) {
+			sub.power[c] = 0;
+			for (int j = j0; j < j1; j++)
+				sub.power[c] += g * part[j][c] + R[c] / m;
+		}
+		/* the group's mean landing point over its wavelengths */
+		struct lp_hitpos pa = path_at(&sp, lo), pb = path_at(&sp, hi);
+		double mid = fmin(fmax(sp.lambda_nm, lo), hi);
+		struct lp_hitpos pm = path_at(&sp, mid);
+		double fa = (mid - lo) / (hi - lo), fb = 1 - fa;
+		sub.pos.u = 0.5 * (fa * (pa.u + pm.u) + fb * (pm.u + pb.u));
+		sub.pos.v = 0.5 * (fa * (pa.v + pm.v) + fb * (pm.v + pb.v));
+		sub.pos.p = v3_scale(v3_add(v3_scale(v3_add(pa.p, pm.p), fa),
+					    v3_scale(v3_add(pm.p, pb.p), fb)), 0.5);
+		/* a group longer than the kernel widens it along its path */
+		double gu = pb.u - pa.u, gv = pb.v - pa.v;
+		double cov[3] = { k->cov[0], k->cov[1], k->cov[2] };
+		bool tent = hypot(gu, gv) <= step;
+		if (!tent) {
+			const double k2 = LP_SIGMA_PER_SPACING * LP_SIGMA_PER_SPACING;
+			cov[0] += k2 * gu * gu;
+			cov[1] += k2 * gu * gv;
+			cov[2] += k2 * gv * gv;
+		}
+		deposit_kernel(s, out, view, &sub, k, cov, tent);
+	}
+}
+
 static void splat_own_recs(struct lp_scratch *s, const struct region *g,
-			   const struct lp_block *b, int nwaves,
+			   const struct lp_block *b, const struct lp_light *L,
 			   const struct vg_view *view, struct lp_result *out)
 {
 	int32_t ncells = g->w * g->h;
@@ -834,22 +992,24 @@ static void splat_own_recs(struct lp_scratch *s, const struct region *g,
 		const struct lp_hitpos *nb[4];
 		for (int k = 0; k < 4; k++)
 			nb[k] = nr[k] ? &nr[k]->pos : NULL;
-		double cov[3], fan[4][2];
-		double area = lp_footprint(&r->pos, nb, r->a0, cov);
-		lp_fan(&r->pos, nb, r->a0, fan);
-		bool banded = add_spectral_spread(&r->pos,
-			wave + 1 < nwaves ? find_rec(s, r->sig, r->cell + ncells) : NULL,
-			wave > 0 ? find_rec(s, r->sig, r->cell - ncells) : NULL, cov);
+		struct ray_kernel k;
+		double area = lp_footprint(&r->pos, nb, r->a0, k.cov);
+		lp_fan(&r->pos, nb, r->a0, k.fan);
 		struct lp_hitpos centre = r->pos;
-		if (banded)
-			footprint_centre(&centre, nb);
-		int level = view ? view_level(view, r, area) : 0;
-		double side = view ? vg_texel(view, level) : 0;
-		if (!view || !add_point(s, out, r, &centre, cov,
-					banded ? NULL : fan, view, level,
-					side, VG_FOCUS * area < r->a0))
-			add_splat(out, r, &centre, cov, banded ? NULL : fan,
-				  level);
+		footprint_centre(&centre, nb);
+		k.shift[0] = centre.u - r->pos.u;
+		k.shift[1] = centre.v - r->pos.v;
+		k.level = view ? view_level(view, r, area) : 0;
+		k.side = view ? vg_texel(view, k.level) : 0;
+		k.focused = VG_FOCUS * area < r->a0;
+		const struct rec *up = wave + 1 < L->nwaves ?
+			spectral_neighbour(s, r, r->cell + ncells) : NULL;
+		const struct rec *down = wave > 0 ?
+			spectral_neighbour(s, r, r->cell - ncells) : NULL;
+		if ((up || down) && L->nsub > 0)
+			deposit_parts(s, out, view, L, wave, r, &k, up, down);
+		else
+			deposit_kernel(s, out, view, r, &k, k.cov, true);
 	}
 }
 
@@ -898,7 +1058,7 @@ void lp_trace_block(const struct lp_scene *S, const struct lp_light *L,
 			}
 	index_cells(s, (size_t)ncells * (size_t)L->nwaves);
 	vg_bins_reset(&s->bins);
-	splat_own_recs(s, &g, b, L->nwaves, S->view, out);
+	splat_own_recs(s, &g, b, L, S->view, out);
 	vg_bins_finish(&s->bins);
 	struct bm_region bg = { g.w, g.h, b->x0 - g.x0, b->y0 - g.y0,
 				b->x0 - g.x0 + LP_BLOCK, b->y0 - g.y0 + LP_BLOCK,

@@ -36,6 +36,10 @@
 #define LP_BLOCK 32
 #define LP_MAX_WAVES 32
 #define LP_MAX_MEDIA 8
+/* Parts of the spectrum the wavefronts' splats sweep at least (the
+ * picture of so many wavelengths from fewer traced), and at most. */
+#define LP_SPECTRAL_PARTS 32
+#define LP_MAX_PARTS 64
 /* Splat standard deviation per ray spacing on the receiver: 0.7 keeps the
  * sum of a regular wavefront's splats flat to 0.35 % (t_splat). */
 #define LP_SIGMA_PER_SPACING 0.7
@@ -88,6 +92,15 @@ struct lp_light {
 	int nwaves;
 	cs_real lambda_nm[LP_MAX_WAVES];
 	double wave_rgb[LP_MAX_WAVES][3];
+	/* Through dispersion (nwaves > 1) each wavefront stands for its
+	 * stratum of wavelengths, cut into nsub equal parts: part j of
+	 * wavefront i spans sub_nm[i * nsub + j][0 .. 1] and holds
+	 * sub_rgb[i * nsub + j] of the light's colour, the parts of a
+	 * stratum summing to wave_rgb[i] before caustics_scale_lights
+	 * (lp_spectral_parts; splats sweep them, wavefront.c) */
+	int nsub;
+	double sub_nm[LP_MAX_PARTS][2];
+	double sub_rgb[LP_MAX_PARTS][3];
 	/* interiors containing the light, innermost last */
 	const struct sc_interior *media[LP_MAX_MEDIA];
 	int nmedia;
@@ -173,6 +186,15 @@ struct lp_hitpos {
  * other charts.  A chart area is then stretch times smaller in the
  * world, so irradiance per chart area is divided by it. */
 double lp_chart_stretch(const struct hit *h);
+
+/* Sets L's wave_rgb and spectral parts (nsub, sub_nm, sub_rgb) for
+ * L->nwaves > 1 wavefronts at the stratified wavelengths L->lambda_nm
+ * (one per stratum) and the light's linear RGB colour: each part holds
+ * the integral over its wavelengths of the colour's spectrum times the
+ * sRGB weights, each wavefront the sum of its parts, rescaled per
+ * channel so that the wavefronts add up to colour exactly
+ * (wavefront_spectrum.c). */
+void lp_spectral_parts(struct lp_light *L, const cs_real colour[3]);
 
 /* The footprint of the ray landing at c, from its grid neighbours' hits on
  * the same wavefront: nb[0], nb[1] at cells +u, -u, nb[2], nb[3] at +v,
