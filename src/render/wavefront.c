@@ -930,12 +930,17 @@ static void deposit_parts(struct lp_scratch *s, struct lp_result *out,
 	double g = ww > 0 ? pw / ww : 0;
 	for (int c = 0; c < 3; c++)
 		R[c] = r->power[c] - g * W[c];
-	/* as many groups of parts as the path is kernels long (or half view
-	 * texels, where kernels are the view's points) */
+	/* as many groups of parts as the path is two kernel sigmas long (or
+	 * view texels, where kernels are the view's points): no finer colour
+	 * than the kernels resolve */
 	struct lp_hitpos a = path_at(&sp, nm[0][0]), b = path_at(&sp, nm[m - 1][1]);
 	double e[2] = { b.u - a.u, b.v - a.v }, len = hypot(e[0], e[1]);
 	double d[2] = { len > 0 ? e[0] / len : 1, len > 0 ? e[1] / len : 0 };
-	double step = fmax(sigma_along(k->cov, d), 0.5 * k->side);
+	double sigma = sigma_along(k->cov, d);
+	double step = fmax(2 * sigma, k->side);
+	/* kernels farther apart than the ray grid's own spacing are widened
+	 * along their group's path to keep the band flat (wavefront.h) */
+	double flat = fmax(sigma / LP_SIGMA_PER_SPACING, 0.5 * k->side);
 	double want = step > 0 ? ceil(len / step) : m;
 	int groups = !(want >= 1) ? 1 : want > m ? m : (int)want;
 	struct rec sub = *r;
@@ -956,10 +961,9 @@ static void deposit_parts(struct lp_scratch *s, struct lp_result *out,
 		sub.pos.v = 0.5 * (fa * (pa.v + pm.v) + fb * (pm.v + pb.v));
 		sub.pos.p = v3_scale(v3_add(v3_scale(v3_add(pa.p, pm.p), fa),
 					    v3_scale(v3_add(pm.p, pb.p), fb)), 0.5);
-		/* a group longer than the kernel widens it along its path */
 		double gu = pb.u - pa.u, gv = pb.v - pa.v;
 		double cov[3] = { k->cov[0], k->cov[1], k->cov[2] };
-		bool tent = hypot(gu, gv) <= step;
+		bool tent = hypot(gu, gv) <= flat;
 		if (!tent) {
 			const double k2 = LP_SIGMA_PER_SPACING * LP_SIGMA_PER_SPACING;
 			cov[0] += k2 * gu * gu;
