@@ -119,11 +119,12 @@ struct lp_block {
 #define LP_BACK_SIDE ((uint64_t)1 << 31)
 uint64_t lp_chart_key(const struct hit *h, struct vec3 dir);
 
-/* A ray's deposit, before rasterisation.  Chart units are world units.
- * It is a tent over its fan (splat.h) centred on the ray's hit, or,
- * where the fan is zero (a ray through dispersion stands for a band of
- * wavelengths and spreads across it too), a gaussian of covariance cov
- * centred on its footprint. */
+/* A ray's deposit, before rasterisation, or through dispersion one part
+ * of its spectrum's (wavefront.c).  Chart units are world units.  It is
+ * a tent over its fan (splat.h) centred on the ray's hit (or the part's
+ * landing point), or, where the fan is zero (a part of a spectrum
+ * widened along the path its wavelengths land on), a gaussian of
+ * covariance cov centred on its footprint. */
 struct lp_splat {
 	uint64_t chart;		/* lp_chart_key */
 	double u, v;		/* chart position */
