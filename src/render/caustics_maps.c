@@ -642,32 +642,42 @@ static void add_chart(const struct caustic_maps *m, uint64_t key,
 	}
 }
 
-/* Both sides (back_too) or the one a ray along dir meets. */
+/* Both sides (back_too) or the one a ray along dir meets; of it, the
+ * part from the sides' spread foci (viewgrid.h VG_FOCI_CHART). */
 static void irradiance(const struct caustic_maps *m, const struct hit *h,
-		       struct vec3 dir, bool back_too, cs_real rgb[3])
+		       struct vec3 dir, bool back_too, cs_real rgb[3],
+		       cs_real foci[3])
 {
 	rgb[0] = rgb[1] = rgb[2] = 0;
+	foci[0] = foci[1] = foci[2] = 0;
 	if (!m)
 		return;
 	uint64_t key = lp_chart_key(h, dir);
 	add_chart(m, key, h, rgb);
-	if (back_too)
+	add_chart(m, key | VG_FOCI_CHART, h, foci);
+	if (back_too) {
 		add_chart(m, key ^ LP_BACK_SIDE, h, rgb);
+		add_chart(m, (key ^ LP_BACK_SIDE) | VG_FOCI_CHART, h, foci);
+	}
 	/* per chart area to per world area, and back to absolute power */
 	double f = m->power_scale / lp_chart_stretch(h);
-	for (int k = 0; k < 3; k++)
-		rgb[k] *= f;
+	for (int k = 0; k < 3; k++) {
+		foci[k] *= f;
+		rgb[k] = rgb[k] * f + foci[k];
+	}
 }
 
 void caustics_irradiance(const struct caustic_maps *m, const struct hit *h,
 			 cs_real rgb[3])
 {
-	irradiance(m, h, h->ng, true, rgb);
+	cs_real foci[3];
+	irradiance(m, h, h->ng, true, rgb, foci);
 }
 
 void caustics_irradiance_facing(const struct caustic_maps *m,
 				const struct hit *h, struct vec3 dir,
-				cs_real rgb[3])
+				cs_real rgb[3], cs_real foci[3])
 {
-	irradiance(m, h, dir, false, rgb);
+	cs_real unused[3];
+	irradiance(m, h, dir, false, rgb, foci ? foci : unused);
 }

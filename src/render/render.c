@@ -74,9 +74,11 @@ struct job {
 };
 
 /* An adaptive sample and its colour gamma-encoded, which the corner
- * comparisons read several times. */
+ * comparisons read several times; focus: it is near a sub-pixel focus
+ * that matters (focus_matters). */
 struct aa_sample {
 	struct col3 c, e;
+	bool focus;
 };
 
 struct worker {
@@ -236,10 +238,27 @@ static struct col3 gamma_encoded(struct col3 c)
 		    pow(cs_fmax(c.b, 0.0), 1 / AA_GAMMA));
 }
 
+/* Whether the caustic light from sub-pixel foci that sample c saw, foci
+ * in the image's grey, changes it by the threshold or more: a focus
+ * inside a square of samples is seen at its corners only by the foot of
+ * its tent (viewgrid.h), alike at all four where it lies at the centre,
+ * so its peak, several times brighter, is integrated only if the square
+ * is split whatever its corners' differences. */
+static bool focus_matters(const struct job *job, struct col3 c, cs_real foci)
+{
+	if (!(foci > 0))
+		return false;
+	double grey = cs_fmax(col3_grey(c), 0.0);
+	return pow(grey, 1 / AA_GAMMA) - pow(cs_fmax(grey - foci, 0.0), 1 / AA_GAMMA)
+	       >= job->aa_threshold;
+}
+
 static bool differ(const struct job *job, const struct aa_sample *a,
 		   const struct aa_sample *b, const struct aa_sample *c,
 		   const struct aa_sample *d)
 {
+	if (a->focus || b->focus || c->focus || d->focus)
+		return true;
 	struct col3 e[4] = { a->e, b->e, c->e, d->e };
 	for (int i = 0; i < 4; i++)
 		for (int j = i + 1; j < 4; j++)
@@ -283,8 +302,10 @@ static const struct aa_sample *aa_at(struct worker *w,
 		have = &w->aa_have[by * stride + bx];
 	}
 	if (!*have) {
+		w->tracer.foci_light = 0;
 		c->c = grid_sample(w, px->x * g + bx, px->y * g + by);
 		c->e = gamma_encoded(c->c);
+		c->focus = focus_matters(w->job, c->c, w->tracer.foci_light);
 		*have = true;
 	}
 	return c;

@@ -458,17 +458,21 @@ static struct col3 one_light(struct tracer *t, const struct ray *r,
 
 /* Light that reached s by specular paths, read from the caustic maps and
  * reflected like a light of that colour at normal incidence (brilliance
- * plays no part: the map has no direction). */
-static struct col3 caustic_light(const struct tracer *t, const struct ray *r,
-				 const struct surface *s)
+ * plays no part: the map has no direction).  The part of it from foci
+ * finer than a pixel, times the ray's weight in the image, adds to
+ * t->foci_light. */
+static struct col3 caustic_light(struct tracer *t, const struct ray *r,
+				 const struct surface *s, cs_real weight)
 {
 	struct hit charted = *s->hit;
 	world_hit_chart(&charted);
-	cs_real e[3];
-	caustics_irradiance_facing(t->ts->maps, &charted, r->dir, e);
+	cs_real e[3], foci[3];
+	caustics_irradiance_facing(t->ts->maps, &charted, r->dir, e, foci);
+	cs_real k = s->fin->diffuse * s->opacity;
+	t->foci_light += weight * k * col3_grey(col3_mul(s->pigment,
+		in_mode(r, foci[0], foci[1], foci[2])));
 	struct col3 irradiance = in_mode(r, e[0], e[1], e[2]);
-	return col3_scale(col3_mul(s->pigment, irradiance),
-			  s->fin->diffuse * s->opacity);
+	return col3_scale(col3_mul(s->pigment, irradiance), k);
 }
 
 /* What one radiosity ray brings back to the point being shaded. */
@@ -547,7 +551,7 @@ static struct col3 local_light(struct tracer *t, const struct ray *r,
 		}
 	if (ts->maps && f->diffuse > 0 && s->obj->photons.collect &&
 	    (t->terms & TRACE_TERM_CAUSTICS))
-		out = col3_add(out, caustic_light(t, r, s));
+		out = col3_add(out, caustic_light(t, r, s, weight));
 	/* the gathered rays sum t->terms along their own paths */
 	if (ts->radiosity && f->diffuse != 0)
 		out = col3_add(out, radiosity_light(t, r, s, m, weight, level));

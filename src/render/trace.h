@@ -100,6 +100,11 @@ struct tracer {
 	uint32_t *occluder;		/* by light: world_occluded_cached's */
 	struct radiosity_state *rad;	/* NULL without radiosity */
 	cs_real hit_dist;		/* trace_ray's last first hit */
+	/* the caustic light from sub-pixel foci (caustics_irradiance_facing)
+	 * that this tracer's rays saw, in the image's grey: the caller
+	 * zeroes it and reads it around a sample (render.c's adaptive
+	 * anti-aliasing splits where it matters) */
+	cs_real foci_light;
 };
 
 /* Prepares the shared state; maps may be NULL.  Lives until

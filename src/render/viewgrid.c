@@ -180,6 +180,7 @@ bool vg_bins_add(struct vg_bins *b, uint64_t chart, int level, int finer,
 		 const double power[3])
 {
 	assert(finer >= 0 && level - finer >= VG_LEVEL_MIN);
+	assert(!(chart & VG_FOCI_CHART));
 	assert(spread >= 0 && spread <= VG_SPREAD_MAX && (spread > 0) == (finer > 0));
 	double inv = ldexp(1 / side, finer);
 	double fx = u * inv - 0.5, fy = v * inv - 0.5;
@@ -207,6 +208,7 @@ void vg_bins_finish(struct vg_bins *b)
 			for (int32_t dx = 1 - n; dx < n; dx++) {
 				double w = (n - abs(dx)) * (n - abs(dy)) / n4;
 				struct vg_bin k = f->bin;
+				k.chart |= VG_FOCI_CHART;
 				k.x += dx;
 				k.y += dy;
 				float *p = bin_power(b, &k);

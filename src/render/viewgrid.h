@@ -69,6 +69,12 @@
 #define VG_CORNER_REACH 0.5
 /* Its half-width in finer texels, at most: (2 n - 1)^2 bins a bin. */
 #define VG_SPREAD_MAX 6
+/* Set in the chart key of a spread focus's bins (vg_bins_finish): each
+ * receiver's foci have maps of their own, so the eye pass can tell a
+ * sample near a focus finer than the pixel, which its pixel's corners
+ * alone cannot integrate (render.c splits it).  Chart keys hold the
+ * primitive's index above bit 32, and indices stay under 2^31. */
+#define VG_FOCI_CHART ((uint64_t)1 << 63)
 /* Levels outside [VG_LEVEL_MIN, VG_LEVEL_MAX] are clamped to them. */
 #define VG_LEVEL_MIN (-60)
 #define VG_LEVEL_MAX 60
@@ -148,8 +154,8 @@ bool vg_bins_add(struct vg_bins *b, uint64_t chart, int level, int finer,
 		 const double power[3]);
 
 /* Spreads the block's finer deposits into its bins, each by its tent
- * sampled at its own texels (the power kept); then b->bins are the
- * block's result. */
+ * sampled at its own texels (the power kept), on its chart's foci chart
+ * (VG_FOCI_CHART); then b->bins are the block's result. */
 void vg_bins_finish(struct vg_bins *b);
 
 #endif

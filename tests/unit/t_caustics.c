@@ -461,8 +461,8 @@ static void t_sides_have_their_own_maps(void **state)
 		assert_true(world_intersect(r.w, &ray, &h));
 		assert_int_equal(h.prim_id, 0);
 		cs_real top[3], under[3], both[3];
-		caustics_irradiance_facing(r.m, &h, v3(0, -1, 0), top);
-		caustics_irradiance_facing(r.m, &h, v3(0, 1, 0), under);
+		caustics_irradiance_facing(r.m, &h, v3(0, -1, 0), top, NULL);
+		caustics_irradiance_facing(r.m, &h, v3(0, 1, 0), under, NULL);
 		caustics_irradiance(r.m, &h, both);
 		assert_true(fabs(top[1] - T) < 0.005 * T);
 		assert_true(under[1] == 0);
