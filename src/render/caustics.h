@@ -166,14 +166,15 @@ void caustics_free(struct caustic_maps *m);
  * eye ray's direction) meets, caustics_irradiance the sum of both (what
  * a surface seen from both sides would get; one map per surface gave
  * that to either side).  foci (NULL: not asked) gets the part of rgb
- * from foci finer than the view's pixels, spread by a tent that reaches
- * the pixel's corners (viewgrid.h): where it matters, a pixel's corners
- * see only that tent's foot, and must be split to integrate its peak. */
+ * from foci finer than the view's pixels (foci[0]) and the same foci's
+ * irradiance over their view texels around h (foci[1], not in rgb;
+ * viewgrid.h VG_REACH_CHART): where the two differ by what the image
+ * shows, h's pixel holds a focus that its corners cannot integrate. */
 void caustics_irradiance(const struct caustic_maps *m, const struct hit *h,
 			 cs_real rgb[3]);
 void caustics_irradiance_facing(const struct caustic_maps *m,
 				const struct hit *h, struct vec3 dir,
-				cs_real rgb[3], cs_real foci[3]);
+				cs_real rgb[3], cs_real foci[2][3]);
 
 /* Whether obj is a caustic caster of this light pass (false for m NULL). */
 bool caustics_is_caster(const struct caustic_maps *m,

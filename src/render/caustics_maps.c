@@ -602,7 +602,9 @@ void caustics_map_stats(const struct caustic_maps *m, struct caustics_stats *st)
 		for (size_t i = 0; i < ch->nmaps; i++) {
 			double tot[3];
 			imap_total_power(ch->maps[i], tot);
-			st->power_deposited += m->power_scale * mean3(tot);
+			/* a reach chart holds its foci's power again */
+			if (!(ch->key & VG_REACH_CHART))
+				st->power_deposited += m->power_scale * mean3(tot);
 			st->map_bytes += imap_bytes(ch->maps[i]);
 			st->dense_map_bytes += imap_dense_bytes(ch->maps[i]);
 		}
@@ -642,42 +644,46 @@ static void add_chart(const struct caustic_maps *m, uint64_t key,
 	}
 }
 
-/* Both sides (back_too) or the one a ray along dir meets; of it, the
- * part from the sides' spread foci (viewgrid.h VG_FOCI_CHART). */
+/* Both sides (back_too) or the one a ray along dir meets; with foci,
+ * the part from the sides' spread foci and their view texels' share
+ * (viewgrid.h VG_FOCI_CHART, VG_REACH_CHART). */
 static void irradiance(const struct caustic_maps *m, const struct hit *h,
 		       struct vec3 dir, bool back_too, cs_real rgb[3],
-		       cs_real foci[3])
+		       cs_real foci[2][3])
 {
+	cs_real sharp[3] = { 0, 0, 0 }, reach[3] = { 0, 0, 0 };
 	rgb[0] = rgb[1] = rgb[2] = 0;
-	foci[0] = foci[1] = foci[2] = 0;
+	if (foci)
+		memset(foci, 0, 2 * sizeof *foci);
 	if (!m)
 		return;
-	uint64_t key = lp_chart_key(h, dir);
-	add_chart(m, key, h, rgb);
-	add_chart(m, key | VG_FOCI_CHART, h, foci);
-	if (back_too) {
-		add_chart(m, key ^ LP_BACK_SIDE, h, rgb);
-		add_chart(m, (key ^ LP_BACK_SIDE) | VG_FOCI_CHART, h, foci);
+	uint64_t sides[2] = { lp_chart_key(h, dir), lp_chart_key(h, dir) ^ LP_BACK_SIDE };
+	for (int i = 0; i < (back_too ? 2 : 1); i++) {
+		add_chart(m, sides[i], h, rgb);
+		add_chart(m, sides[i] | VG_FOCI_CHART, h, sharp);
+		if (foci)
+			add_chart(m, sides[i] | VG_REACH_CHART, h, reach);
 	}
 	/* per chart area to per world area, and back to absolute power */
 	double f = m->power_scale / lp_chart_stretch(h);
 	for (int k = 0; k < 3; k++) {
-		foci[k] *= f;
-		rgb[k] = rgb[k] * f + foci[k];
+		rgb[k] = (rgb[k] + sharp[k]) * f;
+		if (foci) {
+			foci[0][k] = sharp[k] * f;
+			foci[1][k] = reach[k] * f;
+		}
 	}
 }
 
 void caustics_irradiance(const struct caustic_maps *m, const struct hit *h,
 			 cs_real rgb[3])
 {
-	cs_real foci[3];
-	irradiance(m, h, h->ng, true, rgb, foci);
+	irradiance(m, h, h->ng, true, rgb, NULL);
 }
 
 void caustics_irradiance_facing(const struct caustic_maps *m,
 				const struct hit *h, struct vec3 dir,
-				cs_real rgb[3], cs_real foci[3])
+				cs_real rgb[3], cs_real foci[2][3])
 {
-	cs_real unused[3];
-	irradiance(m, h, dir, false, rgb, foci ? foci : unused);
+	irradiance(m, h, dir, false, rgb, foci);
 }

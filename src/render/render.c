@@ -238,19 +238,22 @@ static struct col3 gamma_encoded(struct col3 c)
 		    pow(cs_fmax(c.b, 0.0), 1 / AA_GAMMA));
 }
 
-/* Whether the caustic light from sub-pixel foci that sample c saw, foci
- * in the image's grey, changes it by the threshold or more: a focus
- * inside a square of samples is seen at its corners only by the foot of
- * its tent (viewgrid.h), alike at all four where it lies at the centre,
- * so its peak, several times brighter, is integrated only if the square
- * is split whatever its corners' differences. */
-static bool focus_matters(const struct job *job, struct col3 c, cs_real foci)
+/* Whether sample c would change by the threshold or more if it saw the
+ * sub-pixel foci around it as their view texels' average, contrast more
+ * in the image's grey (trace.h foci_contrast): a focus inside a square
+ * of samples, alike at its four corners where it lies at the centre,
+ * reaches none of them with its tent (viewgrid.h), so its peak is
+ * integrated only if the square is split whatever its corners'
+ * differences; where the foci are as bright at the sample as around
+ * it, they are a smooth caustic that the corners see. */
+static bool focus_matters(const struct job *job, struct col3 c,
+			  cs_real contrast)
 {
-	if (!(foci > 0))
+	if (contrast == 0)
 		return false;
 	double grey = cs_fmax(col3_grey(c), 0.0);
-	return pow(grey, 1 / AA_GAMMA) - pow(cs_fmax(grey - foci, 0.0), 1 / AA_GAMMA)
-	       >= job->aa_threshold;
+	return fabs(pow(cs_fmax(grey + contrast, 0.0), 1 / AA_GAMMA) -
+		    pow(grey, 1 / AA_GAMMA)) >= job->aa_threshold;
 }
 
 static bool differ(const struct job *job, const struct aa_sample *a,
@@ -302,10 +305,10 @@ static const struct aa_sample *aa_at(struct worker *w,
 		have = &w->aa_have[by * stride + bx];
 	}
 	if (!*have) {
-		w->tracer.foci_light = 0;
+		w->tracer.foci_contrast = 0;
 		c->c = grid_sample(w, px->x * g + bx, px->y * g + by);
 		c->e = gamma_encoded(c->c);
-		c->focus = focus_matters(w->job, c->c, w->tracer.foci_light);
+		c->focus = focus_matters(w->job, c->c, w->tracer.foci_contrast);
 		*have = true;
 	}
 	return c;

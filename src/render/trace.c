@@ -458,19 +458,21 @@ static struct col3 one_light(struct tracer *t, const struct ray *r,
 
 /* Light that reached s by specular paths, read from the caustic maps and
  * reflected like a light of that colour at normal incidence (brilliance
- * plays no part: the map has no direction).  The part of it from foci
- * finer than a pixel, times the ray's weight in the image, adds to
- * t->foci_light. */
+ * plays no part: the map has no direction).  How much brighter the foci
+ * finer than a pixel are over their view texels than here, times the
+ * ray's weight in the image, adds to t->foci_contrast. */
 static struct col3 caustic_light(struct tracer *t, const struct ray *r,
 				 const struct surface *s, cs_real weight)
 {
 	struct hit charted = *s->hit;
 	world_hit_chart(&charted);
-	cs_real e[3], foci[3];
+	cs_real e[3], foci[2][3];
 	caustics_irradiance_facing(t->ts->maps, &charted, r->dir, e, foci);
 	cs_real k = s->fin->diffuse * s->opacity;
-	t->foci_light += weight * k * col3_grey(col3_mul(s->pigment,
-		in_mode(r, foci[0], foci[1], foci[2])));
+	struct col3 here = in_mode(r, foci[0][0], foci[0][1], foci[0][2]);
+	struct col3 around = in_mode(r, foci[1][0], foci[1][1], foci[1][2]);
+	t->foci_contrast += weight * k *
+		col3_grey(col3_mul(s->pigment, col3_add(around, col3_scale(here, -1))));
 	struct col3 irradiance = in_mode(r, e[0], e[1], e[2]);
 	return col3_scale(col3_mul(s->pigment, irradiance), k);
 }

@@ -100,11 +100,12 @@ struct tracer {
 	uint32_t *occluder;		/* by light: world_occluded_cached's */
 	struct radiosity_state *rad;	/* NULL without radiosity */
 	cs_real hit_dist;		/* trace_ray's last first hit */
-	/* the caustic light from sub-pixel foci (caustics_irradiance_facing)
-	 * that this tracer's rays saw, in the image's grey: the caller
+	/* by how much the caustic light of sub-pixel foci over their view
+	 * texels exceeds what this tracer's rays saw of them
+	 * (caustics_irradiance_facing), in the image's grey: the caller
 	 * zeroes it and reads it around a sample (render.c's adaptive
 	 * anti-aliasing splits where it matters) */
-	cs_real foci_light;
+	cs_real foci_contrast;
 };
 
 /* Prepares the shared state; maps may be NULL.  Lives until

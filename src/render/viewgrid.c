@@ -160,6 +160,20 @@ static void add_one(struct vg_bins *b, uint64_t chart, int32_t x, int32_t y,
 		p[c] += (float)(w * power[c]);
 }
 
+/* Power into the four texels of level l around texel coordinates (fx,
+ * fy) (centres at integers). */
+static void bilinear(struct vg_bins *b, uint64_t chart, int32_t l,
+		     int32_t spread, double fx, double fy, const double power[3])
+{
+	double x0 = floor(fx), y0 = floor(fy);
+	double wx = fx - x0, wy = fy - y0;
+	int32_t x = (int32_t)x0, y = (int32_t)y0;
+	add_one(b, chart, x, y, l, spread, (1 - wx) * (1 - wy), power);
+	add_one(b, chart, x + 1, y, l, spread, wx * (1 - wy), power);
+	add_one(b, chart, x, y + 1, l, spread, (1 - wx) * wy, power);
+	add_one(b, chart, x + 1, y + 1, l, spread, wx * wy, power);
+}
+
 int vg_finer(const struct vg_view *v, struct vec3 p, int level, double reach,
 	     int *spread)
 {
@@ -180,19 +194,16 @@ bool vg_bins_add(struct vg_bins *b, uint64_t chart, int level, int finer,
 		 const double power[3])
 {
 	assert(finer >= 0 && level - finer >= VG_LEVEL_MIN);
-	assert(!(chart & VG_FOCI_CHART));
+	assert(!(chart & (VG_FOCI_CHART | VG_REACH_CHART)));
 	assert(spread >= 0 && spread <= VG_SPREAD_MAX && (spread > 0) == (finer > 0));
 	double inv = ldexp(1 / side, finer);
 	double fx = u * inv - 0.5, fy = v * inv - 0.5;
 	if (!(fabs(fx) < COORD_LIMIT && fabs(fy) < COORD_LIMIT))
 		return false;
-	double x0 = floor(fx), y0 = floor(fy);
-	double wx = fx - x0, wy = fy - y0;
-	int32_t x = (int32_t)x0, y = (int32_t)y0, l = level - finer;
-	add_one(b, chart, x, y, l, spread, (1 - wx) * (1 - wy), power);
-	add_one(b, chart, x + 1, y, l, spread, wx * (1 - wy), power);
-	add_one(b, chart, x, y + 1, l, spread, (1 - wx) * wy, power);
-	add_one(b, chart, x + 1, y + 1, l, spread, wx * wy, power);
+	bilinear(b, chart, level - finer, spread, fx, fy, power);
+	if (finer)	/* its view texels' share, to compare */
+		bilinear(b, chart | VG_REACH_CHART, level, 0, u / side - 0.5,
+			 v / side - 0.5, power);
 	return true;
 }
 

@@ -63,18 +63,29 @@
 #define VG_FINER_MAX 3
 /* The spread's half-width in pixels: the half pixel each way from any
  * point of a pixel to its nearest corner, so that the corner sees a
- * focus anywhere but at the pixel's very centre (wider blurs a sub-pixel
- * focus more: 0.75 left the stdlib prism's 8.8 of the light tracer's
- * 11.3, 0.5 10.1). */
+ * focus anywhere but at the pixel's very centre, where VG_REACH_CHART's
+ * maps show it (wider blurs a sub-pixel focus more: 0.75 left the
+ * stdlib prism's 8.8 of the light tracer's 11.3, 0.5 10.1).  0.25, the
+ * default anti-aliasing's finest step, sharpened the bench's prism (48 x
+ * 36 at density x 0.25: focus 12.4 and its neighbour 0.62 of the light
+ * tracer's 11.3 and 0.55, against 10.7 and 1.28; caustic mrse 0.025
+ * against 0.039), but the ball lens's power at 300 x 300 under adaptive
+ * anti-aliasing then grew with the density (+0.35, +0.52 % within r =
+ * 0.25 at S = 0.008, 0.004): the corners of squares left whole overrate
+ * a sharper halo. */
 #define VG_CORNER_REACH 0.5
 /* Its half-width in finer texels, at most: (2 n - 1)^2 bins a bin. */
 #define VG_SPREAD_MAX 6
 /* Set in the chart key of a spread focus's bins (vg_bins_finish): each
- * receiver's foci have maps of their own, so the eye pass can tell a
- * sample near a focus finer than the pixel, which its pixel's corners
- * alone cannot integrate (render.c splits it).  Chart keys hold the
- * primitive's index above bit 32, and indices stay under 2^31. */
+ * receiver's foci have maps of their own, which the eye pass reads as
+ * part of the caustic.  VG_REACH_CHART's hold the same foci put
+ * bilinearly into their view texels, which it reads only to compare:
+ * where they differ from the sharp foci by what the image shows, a focus
+ * finer than the pixel lies within a view texel, which the pixel's
+ * corners cannot integrate (render.c splits there).  Chart keys hold the
+ * primitive's index above bit 32, and indices stay under 2^30. */
 #define VG_FOCI_CHART ((uint64_t)1 << 63)
+#define VG_REACH_CHART ((uint64_t)1 << 62)
 /* Levels outside [VG_LEVEL_MIN, VG_LEVEL_MAX] are clamped to them. */
 #define VG_LEVEL_MIN (-60)
 #define VG_LEVEL_MAX 60
@@ -147,8 +158,9 @@ int vg_finer(const struct vg_view *v, struct vec3 p, int level, double reach,
  * four texel centres around it of the level `finer` levels below `level`
  * (texel side `side` / 2^finer; texel (x, y) has its centre at ((x + 0.5),
  * (y + 0.5)) times that side), to be spread by `spread` of those texels
- * (vg_finer; both 0 for none).  False, adding nothing, where the point
- * lies beyond the range of texel coordinates. */
+ * (vg_finer; both 0 for none), and with finer, bilinearly into the view
+ * texels of chart | VG_REACH_CHART.  False, adding nothing, where the
+ * point lies beyond the range of texel coordinates. */
 bool vg_bins_add(struct vg_bins *b, uint64_t chart, int level, int finer,
 		 int spread, double side, double u, double v,
 		 const double power[3]);
