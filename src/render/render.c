@@ -74,9 +74,11 @@ struct job {
 };
 
 /* An adaptive sample and its colour gamma-encoded, which the corner
- * comparisons read several times. */
+ * comparisons read several times; focus: it is near a sub-pixel focus
+ * that matters (focus_matters). */
 struct aa_sample {
 	struct col3 c, e;
+	bool focus;
 };
 
 struct worker {
@@ -236,10 +238,30 @@ static struct col3 gamma_encoded(struct col3 c)
 		    pow(cs_fmax(c.b, 0.0), 1 / AA_GAMMA));
 }
 
+/* Whether sample c would change by the threshold or more if it saw the
+ * sub-pixel foci around it as their view texels' average, contrast more
+ * in the image's grey (trace.h foci_contrast): a focus inside a square
+ * of samples, alike at its four corners where it lies at the centre,
+ * reaches none of them with its tent (viewgrid.h), so its peak is
+ * integrated only if the square is split whatever its corners'
+ * differences; where the foci are as bright at the sample as around
+ * it, they are a smooth caustic that the corners see. */
+static bool focus_matters(const struct job *job, struct col3 c,
+			  cs_real contrast)
+{
+	if (contrast == 0)
+		return false;
+	double grey = cs_fmax(col3_grey(c), 0.0);
+	return fabs(pow(cs_fmax(grey + contrast, 0.0), 1 / AA_GAMMA) -
+		    pow(grey, 1 / AA_GAMMA)) >= job->aa_threshold;
+}
+
 static bool differ(const struct job *job, const struct aa_sample *a,
 		   const struct aa_sample *b, const struct aa_sample *c,
 		   const struct aa_sample *d)
 {
+	if (a->focus || b->focus || c->focus || d->focus)
+		return true;
 	struct col3 e[4] = { a->e, b->e, c->e, d->e };
 	for (int i = 0; i < 4; i++)
 		for (int j = i + 1; j < 4; j++)
@@ -283,8 +305,10 @@ static const struct aa_sample *aa_at(struct worker *w,
 		have = &w->aa_have[by * stride + bx];
 	}
 	if (!*have) {
+		w->tracer.foci_contrast = 0;
 		c->c = grid_sample(w, px->x * g + bx, px->y * g + by);
 		c->e = gamma_encoded(c->c);
+		c->focus = focus_matters(w->job, c->c, w->tracer.foci_contrast);
 		*have = true;
 	}
 	return c;

@@ -468,17 +468,23 @@ static bool lights_object(const struct sc_light *l, const struct sc_object *o)
 
 /* Light that reached s by specular paths, read from the caustic maps and
  * reflected like a light of that colour at normal incidence (brilliance
- * plays no part: the map has no direction). */
-static struct col3 caustic_light(const struct tracer *t, const struct ray *r,
-				 const struct surface *s)
+ * plays no part: the map has no direction).  How much brighter the foci
+ * finer than a pixel are over their view texels than here, times the
+ * ray's weight in the image, adds to t->foci_contrast. */
+static struct col3 caustic_light(struct tracer *t, const struct ray *r,
+				 const struct surface *s, cs_real weight)
 {
 	struct hit charted = *s->hit;
 	world_hit_chart(&charted);
-	cs_real e[3];
-	caustics_irradiance_facing(t->ts->maps, &charted, r->dir, e);
+	cs_real e[3], foci[2][3];
+	caustics_irradiance_facing(t->ts->maps, &charted, r->dir, e, foci);
+	cs_real k = s->fin->diffuse * s->opacity;
+	struct col3 here = in_mode(r, foci[0][0], foci[0][1], foci[0][2]);
+	struct col3 around = in_mode(r, foci[1][0], foci[1][1], foci[1][2]);
+	t->foci_contrast += weight * k *
+		col3_grey(col3_mul(s->pigment, col3_add(around, col3_scale(here, -1))));
 	struct col3 irradiance = in_mode(r, e[0], e[1], e[2]);
-	return col3_scale(col3_mul(s->pigment, irradiance),
-			  s->fin->diffuse * s->opacity);
+	return col3_scale(col3_mul(s->pigment, irradiance), k);
 }
 
 /* What one radiosity ray brings back to the point being shaded. */
@@ -563,7 +569,7 @@ static struct col3 local_light(struct tracer *t, const struct ray *r,
 		}
 	if (ts->maps && f->diffuse > 0 && s->obj->photons.collect &&
 	    (t->terms & TRACE_TERM_CAUSTICS))
-		out = col3_add(out, caustic_light(t, r, s));
+		out = col3_add(out, caustic_light(t, r, s, weight));
 	/* the gathered rays sum t->terms along their own paths */
 	if (ts->radiosity && f->diffuse != 0)
 		out = col3_add(out, radiosity_light(t, r, s, m, weight, level,
