@@ -17,6 +17,7 @@
 #include "render/importance.h"
 #include "render/itembuf.h"
 #include "render/light.h"
+#include "render/raygrid.h"
 #include "render/viewgrid.h"
 #include "render/wavefront.h"
 #include "scene/query.h"
@@ -396,12 +397,37 @@ static void share_budget(const struct pass *P, const double *asked,
 	cs_free(done);
 }
 
+/* A pixel's cells per side may reach VIEW_REACH times the density's. */
+#define VIEW_REACH 4.0
+
+/*
+ * The most cells per side a pixel of L gets with a view.  For a dispersed
+ * light what the seen pixels ask is the target and the density an upper
+ * bound on its rays, its uniform grid over the pixels kept: each pixel
+ * gets what it asks, clipped to the largest clip whose grid keeps to that
+ * bound and to VIEW_REACH times the density's cells (the stdlib prism at
+ * medium: its slit beam asks 30 cells against the density's 10, and gets
+ * them, mae 2.19e-4 -> 1.20e-4 against a uniform render at 4 times the
+ * density).  Other lights' pixels get no more than the density's cells:
+ * the slab of tests/cli/caustics_view_point, its edges given up to 4
+ * times those, shot 21 % more rays at twice the error (mae 1.07e-3 ->
+ * 2.26e-3, the far floor's tents noisier), not yet understood.
+ */
+static double view_clip(const struct lp_light *L, double density)
+{
+	double cells = ceil(fmax(raw_cells_per_pixel(L->ib, density), 1));
+	if (L->nwaves == 1)
+		return fmax(raw_cells_per_pixel(L->ib, density), 1);
+	return rg_clip_for(L->ib, L->view_want, VIEW_REACH * cells,
+			   cells * cells * (double)L->ib->nmarked);
+}
+
 void caustics_setup_grids(struct pass *P, struct caustics_stats *st)
 {
 	const struct sc_caustics *cs = &P->scene->global.caustics;
-	double *density = cs_malloc(P->nlights * 4 * sizeof *density);
+	double *density = cs_malloc(P->nlights * 5 * sizeof *density);
 	double *asked = density + P->nlights, *budget = asked + P->nlights;
-	double *view_cells = budget + P->nlights;
+	double *view_cells = budget + P->nlights, *clip = view_cells + P->nlights;
 	struct imp_map *im = P->view && cs->view_density ?
 		imp_build(P->scene, P->w, P->view, cs->max_depth) : NULL;
 	for (size_t i = 0; i < P->nlights; i++) {
@@ -411,9 +437,9 @@ void caustics_setup_grids(struct pass *P, struct caustics_stats *st)
 		density[i] = light_density(cs, L, P->nlights);
 		view_cells[i] = im ? caustics_view_cells(P, L, im, st) :
 				    HUGE_VAL;
+		clip[i] = L->view_want ? view_clip(L, density[i]) : 0;
 		asked[i] = L->view_want ? L->nwaves * caustics_view_rays(L,
-			fmax(raw_cells_per_pixel(L->ib, density[i]), 1)) :
-			traces_asked(L, density[i], view_cells[i]);
+			clip[i]) : traces_asked(L, density[i], view_cells[i]);
 	}
 	imp_free(im);
 	share_budget(P, asked, budget);
@@ -423,8 +449,7 @@ void caustics_setup_grids(struct pass *P, struct caustics_stats *st)
 		st->traces_planned += fmin(asked[i], budget[i]);
 		/* with a view, each column and row of pixels as dense as
 		 * its seen pixels ask (raygrid.h) */
-		st->capped |= L->view_want ? caustics_view_grid(L,
-			fmax(raw_cells_per_pixel(L->ib, density[i]), 1),
+		st->capped |= L->view_want ? caustics_view_grid(L, clip[i],
 			budget[i] / L->nwaves) :
 			choose_grid(L, density[i], view_cells[i], budget[i]);
 		light_media(P->w, L);

@@ -95,8 +95,7 @@ double caustics_view_unit(const struct casters *c, const struct vg_view *view);
 
 /* caustics_view.c.  Unmarks the pixels of L's item buffer whose light the
  * eye's importance map im never sees (importance.h) and returns the ray
- * cells per pixel side the seen ones ask for at most (0: none is seen;
- * HUGE_VAL for a dispersed light, which is pruned only). */
+ * cells per pixel side the seen ones ask for at most (0: none is seen). */
 struct imp_map;
 double caustics_view_cells(const struct pass *P, struct lp_light *L,
 			   const struct imp_map *im, struct caustics_stats *st);

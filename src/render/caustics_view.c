@@ -12,7 +12,9 @@
  * probe's neighbours took other paths, the span is the one the light's
  * own spread gives, unfocused.  Each column and row of pixels then gets
  * the most its seen pixels ask (a tensor grid, raygrid.h), so the rays
- * are dense only where the image needs them.
+ * are dense only where the image needs them.  A dispersed light's one
+ * grid serves all its wavefronts: its probes follow its extreme
+ * wavelengths too, and the pixel asks what the most demanding needs.
  */
 #include "cscene.h"
 
@@ -21,6 +23,7 @@
 #include <string.h>
 
 #include "base/alloc.h"
+#include "base/hash.h"
 #include "render/casters.h"
 #include "render/caustics_pass.h"
 #include "render/importance.h"
@@ -31,8 +34,14 @@
 
 /* Probe rays per item buffer pixel side. */
 #define VIEW_PROBES 2
-/* Receiver landings kept per probe (one per path of its chain). */
-#define MAX_LANDINGS 8
+/* Wavelengths a dispersed light's probes follow: the nominal index and
+ * the light's shortest and longest wavelengths, whose landings bound the
+ * others' (the grid is shared by all its wavefronts, so it is graded by
+ * the most demanding). */
+#define VIEW_WAVES 3
+/* Receiver landings kept per probe (one per path of its chain and
+ * wavelength). */
+#define MAX_LANDINGS (8 * VIEW_WAVES)
 /* Hits of casters an unbent shadow path skips before it gives up. */
 #define MAX_SKIPS 64
 /* An oblique landing stretches the unfocused span no further. */
@@ -55,6 +64,13 @@
  * fewer rays at twice the error, worse than a uniform grid of as many;
  * at 8 its rays and error, and the prism's, are those of all the density. */
 #define EDGE_SHARPER 8.0
+/* A dispersed wavefront's splats are gaussians (wavefront.c: a tent has
+ * no wavelength axis), which resolve less than the tents the asks are
+ * made for: such a light's landings ask DISPERSED_FINER times the cells.
+ * The stdlib prism at medium against a uniform render at 4 times its
+ * density: mae 1.35e-4 for its uniform grid, graded at 1, 2 and 3 times
+ * 2.33e-4, 1.56e-4, 1.20e-4 (its slit beam's streak needs them). */
+#define DISPERSED_FINER 3.0
 
 struct landing {
 	uint64_t sig;
@@ -71,6 +87,7 @@ struct probe {
 struct walk {
 	const struct imp_map *im;
 	struct probe *pr;
+	uint64_t wave;		/* the wavelength's index, in the signatures */
 	double side;		/* pixel side: angle (cube) or length (beam) */
 	bool beam;
 };
@@ -87,7 +104,8 @@ static void add_landing(struct walk *wk, const struct hit *h, struct vec3 dir,
 		return;
 	struct landing *l = &wk->pr->l[wk->pr->n++];
 	double cos_r = fabs(v3_dot(v3_normalize(dir), h->ng));
-	l->sig = sig ^ ((uint64_t)h->prim_id << 32 | h->face);
+	l->sig = sig ^ ((uint64_t)h->prim_id << 32 | h->face) ^
+		 wk->wave * HASH_GOLDEN64;
 	l->p = h->p;
 	l->need = imp_spacing_at(wk->im, h->p);
 	l->span0 = wk->side * (wk->beam ? 1 : length) /
@@ -190,8 +208,12 @@ static bool pixel_cells(const struct pass *P, const struct lp_light *L,
 		.reflect = L->reflect, .refract = L->refract,
 		.is_caster = is_caster, .ctx = P->casters,
 		.receive = land, .rctx = &wk };
+	double finer = L->nwaves > 1 ? DISPERSED_FINER : 1;
 	bool shadows = P->scene->global.caustics.shadow_rays_negative &&
 		       L->refract, edge = false, seen = false;
+	const cs_real waves[VIEW_WAVES] = { 0, L->lambda_nm[0],
+					    L->lambda_nm[L->nwaves - 1] };
+	int nwaves = L->nwaves > 1 ? VIEW_WAVES : 1;
 	struct first first0 = { NULL, false };
 	for (int j = 0; j < VIEW_PROBES; j++)
 		for (int i = 0; i < VIEW_PROBES; i++) {
@@ -203,7 +225,12 @@ static bool pixel_cells(const struct pass *P, const struct lp_light *L,
 			edge |= fi.obj != first0.obj || fi.lit != first0.lit;
 			wk.pr = &pr[j][i];
 			wk.pr->n = 0;
-			imp_follow(&chain, r, 1);
+			for (int k = 0; k < nwaves; k++) {
+				chain.lambda_nm = waves[k];
+				wk.wave = (uint64_t)k;
+				imp_follow(&chain, r, 1);
+			}
+			wk.wave = 0;
 			if (shadows)
 				shadow_landing(P, &wk, r);
 		}
@@ -232,7 +259,8 @@ static bool pixel_cells(const struct pass *P, const struct lp_light *L,
 					if (!(span > 0))
 						span = l->span0;
 					span = fmin(span, SPREAD_MAX * l->span0);
-					cells[n] = fmax(cells[n], span / l->need);
+					cells[n] = fmax(cells[n], finer * span /
+								  l->need);
 				}
 			}
 	if (edge)
@@ -292,14 +320,6 @@ double caustics_view_cells(const struct pass *P, struct lp_light *L,
 	st->view_kept += ib->nmarked;
 	cs_free(seen);
 	cs_free(keep);
-	/* a dispersed ray's splat spreads over its band of wavelengths, and
-	 * the band's profile needs the grid finer than the pixels (the stdlib
-	 * prism at two rays per footprint side: 9 times the error of its
-	 * density's); such lights drop what is unseen only */
-	if (L->nwaves > 1) {
-		cs_free(want);
-		return HUGE_VAL;
-	}
 	cs_free(L->view_want);
 	L->view_want = want;
 	return cells;

@@ -93,7 +93,7 @@ static void bend(const struct imp_chain *c, struct branch *stack, int *n,
 	if (v3_dot(d, nrm) > 0)
 		nrm = v3_neg(nrm);
 	double cos_i = fmin(1, -v3_dot(d, nrm));
-	double ior = h->interior ? optics_ior_at(h->interior, 0) : 1;
+	double ior = h->interior ? optics_ior_at(h->interior, c->lambda_nm) : 1;
 	double eta_i = entering ? 1 : ior, eta_t = entering ? ior : 1;
 	struct rgbft pig = tex ? pattern_pigment(tex->pigment, h->p)
 			       : (struct rgbft){ 0 };

@@ -33,6 +33,7 @@
 struct imp_chain {
 	const struct world *w;
 	int max_depth;		/* specular events at most */
+	cs_real lambda_nm;	/* the wavelength refracted; 0: the nominal index */
 	bool reflect, refract;	/* the events followed */
 	bool (*is_caster)(const void *ctx, const struct sc_object *o);
 	const void *ctx;
