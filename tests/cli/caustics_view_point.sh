@@ -24,4 +24,17 @@ awk -v m="$most" 'BEGIN { exit !(m + 0 > 0 && m + 0 < 200) }' ||
 [ -n "$rays" ] && [ "$rays" -lt 80000 ] || fail "the slab took $rays rays, not fewer than 80 000"
 "$IMGDIFF" --metric mae --tol 0.0014 "$here/caustics_view_point.ref.exr" \
 	"$TEST_TMP/point.exr" || fail "the graded slab differs from the uniform one"
+# Dispersed lights are graded too: the dispersive slab's one grid for its
+# three wavefronts shot 264 600 rays when it was only pruned (its grid as
+# dense as its density everywhere), 235 494 graded, for the same image
+# (mae 6.7e-5, the half-float reference's rounding).
+"$CSCENE" -q --stats --exr-float -j 1 -W 64 -H 48 --no-aa -D Disp=1 \
+	-o "$TEST_TMP/disp.exr" "$here/caustics_view_point.csc" \
+	2>"$TEST_TMP/disp.err" || fail "cscene failed: $(cat "$TEST_TMP/disp.err")"
+rays=$(sed -n 's/^  rays shot \([0-9]*\),.*/\1/p' "$TEST_TMP/disp.err")
+echo "dispersive rays shot: $rays"
+[ -n "$rays" ] && [ "$rays" -lt 250000 ] ||
+	fail "the dispersive slab took $rays rays, not fewer than 250 000"
+"$IMGDIFF" --metric mae --tol 2e-4 "$here/caustics_view_point_disp.ref.exr" \
+	"$TEST_TMP/disp.exr" || fail "the graded dispersive slab differs from the pruned one"
 exit 0
