@@ -177,9 +177,11 @@ plane {
   finish { ambient 0 diffuse 0.8 }
 }
 
-// back wall: matte white, to catch the spectrum
+// back wall: matte white, to catch the spectrum; hollow, as the camera is
+// in its half-space, where a solid that is not hollow hides the haze
 plane {
   z, Wall_Distance
   pigment { rgb 0.9 }
   finish { ambient 0 diffuse 0.9 }
+  hollow
 }

@@ -69,6 +69,8 @@ struct world {
 	size_t nunbounded, cap_unbounded;
 	struct shape **solids;		/* top-level shapes with an interior */
 	size_t nsolids, cap_solids;
+	struct shape **plain;		/* top-level non-hollow ones without */
+	size_t nplain, cap_plain;
 	struct shape **own_bvhs;	/* meshes to mesh_bvh_fini */
 	size_t nown, cap_own;
 	cs_real *extent;		/* by leaf id: see leaf_extent */
@@ -250,6 +252,9 @@ static void add_item(struct world *w, struct shape *s)
 	if (has_interior(s)) {
 		CS_GROW(w->solids, w->cap_solids, w->nsolids + 1);
 		w->solids[w->nsolids++] = s;
+	} else if (!s->obj->hollow) {
+		CS_GROW(w->plain, w->cap_plain, w->nplain + 1);
+		w->plain[w->nplain++] = s;
 	}
 }
 
@@ -412,6 +417,7 @@ void world_free(struct world *w)
 	cs_free(w->bounded);
 	cs_free(w->unbounded);
 	cs_free(w->solids);
+	cs_free(w->plain);
 	cs_free(w->own_bvhs);
 	cs_free(w->extent);
 	arena_fini(&w->arena);
@@ -696,6 +702,25 @@ size_t world_solids_containing(const struct world *w, struct vec3 p,
 		out[i] = found[i].obj;
 	if (found != local)
 		cs_free(found);
+	return n;
+}
+
+size_t world_plain_solids_containing(const struct world *w, struct vec3 p,
+				     const struct sc_object **out, size_t max)
+{
+	size_t n = 0;
+	for (size_t i = 0; i < w->nplain; i++) {
+		const struct shape *s = w->plain[i];
+		struct aabb b;
+		/* POV-Ray asks only objects whose bounds hold p (a disc's
+		 * inside is a half-space, its box is flat) */
+		if (shape_bounds(s, &b) &&
+		    !(p.x >= b.lo.x && p.x <= b.hi.x && p.y >= b.lo.y &&
+		      p.y <= b.hi.y && p.z >= b.lo.z && p.z <= b.hi.z))
+			continue;
+		if (shape_inside(s, p) && n++ < max)
+			out[n - 1] = s->obj;
+	}
 	return n;
 }
 

@@ -95,6 +95,12 @@ bool world_occluded_cached(const struct world *w, const struct ray *ray,
 size_t world_solids_containing(const struct world *w, struct vec3 p,
 			       const struct sc_object **out, size_t max);
 
+/* Number of the top-level objects without an interior and not hollow
+ * containing p, written to out[0..max): POV-Ray gives every object an
+ * interior, so a ray starting in one of these sees no media. */
+size_t world_plain_solids_containing(const struct world *w, struct vec3 p,
+				     const struct sc_object **out, size_t max);
+
 /* Whether world point p is inside o (its inside test, inverse applied),
  * from a shape built for the question alone: POV-Ray's inside() while
  * the scene is read. */

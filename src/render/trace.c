@@ -24,6 +24,7 @@
 
 #include "base/alloc.h"
 #include "render/fog.h"
+#include "render/hollow.h"
 #include "render/light_through.h"
 #include "render/media.h"
 #include "render/pattern.h"
@@ -830,7 +831,15 @@ static struct col3 shade(struct tracer *t, const struct ray *r,
 	struct col3 fil = filter_colour(&s, reflec);
 	bool tir = false;
 	if (cs_fmin(1.0, fabs(col3_grey(fil))) > t->ts->bailout) {
-		struct col3 through = transmit(t, r, &s, m, c,
+		/* past a plain solid's surface, in or out of it (hollow.h) */
+		struct trace_media plain;
+		const struct trace_media *mt = m;
+		if (!c && !h->obj->hollow &&
+		    (t->ts->has_media || t->ts->scene->nfogs)) {
+			hollow_cross(m, h, s.entering, &plain);
+			mt = &plain;
+		}
+		struct col3 through = transmit(t, r, &s, mt, c,
 					       weight * col3_max_abs(fil), level,
 					       kind, &tir);
 		/* totally reflected light is not filtered (POV-Ray) */
@@ -931,7 +940,7 @@ static struct col3 through_media(struct tracer *t, const struct ray *r,
 {
 	struct media_set ms;
 	media_gather(t->ts->scene, m->in, m->n, &ms);
-	if (ms.n == 0)
+	if (ms.n == 0 || m->nplain > 0)
 		return c;
 	cs_real len = v3_length(r->dir);
 	struct media_lights L = { media_light, t, t->ts->lights,
@@ -975,7 +984,7 @@ static struct col3 trace_ray(struct tracer *t, const struct ray *r,
 	if (ts->has_media && (t->radiosity_depth == 0 ||
 			      ts->scene->global.radiosity.media))
 		c = through_media(t, r, m, c, dist);
-	if (m->n == 0 && ts->scene->nfogs > 0)
+	if (m->n == 0 && m->nplain == 0 && ts->scene->nfogs > 0)
 		c = through_fog(ts->scene, r, c, dist, t->terms);
 	if (m->n > 0 && shade_has_fade(m->in[m->n - 1])) {
 		const struct sc_interior *in = m->in[m->n - 1];
@@ -1213,4 +1222,7 @@ void trace_media_at(const struct trace_scene *ts, struct vec3 p,
 	for (size_t i = 0; i < n; i++)
 		if (objs[i]->interior)
 			m->in[m->n++] = objs[i]->interior;
+	m->nplain = 0;
+	if (ts->has_media || ts->scene->nfogs)
+		hollow_start(ts->world, p, m);
 }

@@ -30,10 +30,16 @@ struct radiosity_state;
 /* The interiors a ray is inside, innermost last (POV-Ray's ray interior
  * list).  Deeper nesting than this is not tracked. */
 #define TRACE_MAX_MEDIA 16
+/* Non-hollow objects without interior a ray is in (render/hollow.h) */
+#define TRACE_MAX_PLAIN 4
 
 struct trace_media {
 	const struct sc_interior *in[TRACE_MAX_MEDIA];
 	int n;
+	/* in any of these, as POV-Ray's non-hollow interiors, the ray sees
+	 * no media and no fog */
+	const struct sc_object *plain[TRACE_MAX_PLAIN];
+	int nplain;
 };
 
 struct trace_counters {

@@ -17,5 +17,7 @@ difference {
 }
 sphere { 0, 1 pigment { rgbf 1 } finish { ambient 0 diffuse 0 }
 	interior { ior 1.5 } }
-plane { z, 1 pigment { rgb 0 } finish { ambient 0 diffuse 0 } }
+// hollow: the camera is in the plane's half-space, where (POV-Ray) a
+// solid that is not hollow shuts media off
+plane { z, 1 pigment { rgb 0 } finish { ambient 0 diffuse 0 } hollow }
 media { scattering { 1, 0.01 } }

@@ -20,5 +20,7 @@ difference {
 }
 box { <-0.15, 2, -0.15>, <0.15, 2.1, 0.15>
 	pigment { rgbt 1 } finish { ambient 0 diffuse 0 } photons { target } }
-plane { z, 1 pigment { rgb 0 } finish { ambient 0 diffuse 0 } }
+// hollow: the camera is in the plane's half-space, where (POV-Ray) a
+// solid that is not hollow shuts media off
+plane { z, 1 pigment { rgb 0 } finish { ambient 0 diffuse 0 } hollow }
 media { scattering { 1, 0.01 } }

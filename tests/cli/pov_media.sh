@@ -3,7 +3,8 @@
 # media_interaction off), a sphere of patterned density with Mie hazy
 # scattering, absorption and emission, Henyey-Greenstein by method 2 and
 # Rayleigh by method 1 lit from behind; a density_map of declared
-# densities; POV-Ray's own media1, media4,
+# densities; media and fog behind plain (not hollow) objects without
+# interior; POV-Ray's own media1, media4,
 # hollow2 (media only where every interior around is hollow) and hollow3
 # examples; and the export of one, rendered by POV-Ray.
 . "$(dirname "$0")/pov_lib.sh"
@@ -54,6 +55,27 @@ box { <-1.5, 0, -1>, <-0.5, 2, 1> pigment { rgbt 1 } hollow translate x*4
     intervals 3 } } }
 POV
 pov_match back 64 48 0.01
+# POV-Ray gives every object an interior, hollow only when told: the
+# camera in a plain transparent box, a transparent polygon and a
+# difference without interior shut media and fog off behind them until
+# the ray leaves them again (render/hollow.c)
+scene plain <<'POV'
+#version 3.7;
+camera { location <0, 0, -6> look_at <0, 0, 0> angle 70 }
+light_source { <3, 5, -6> rgb 1 }
+fog { distance 40 color rgb <0.3, 0.5, 1> }
+box { <-9, -9, -9>, <9, 9, -4> pigment { rgbt 1 } }
+polygon { 5, <-3, -3, -2>, <0, -3, -2>, <0, 3, -2>, <-3, 3, -2>, <-3, -3, -2>
+  pigment { rgbt 1 } }
+difference { box { <0.5, -3, -2.5>, <3, 0, 3> } sphere { <1.5, -1.5, -2.5>, 1.2 }
+  pigment { rgbt 1 } }
+#declare Glow = interior { media { emission 0.3 } }
+sphere { <-1.5, 0, 0>, 1.2 pigment { rgbt 1 } hollow interior { Glow } }
+sphere { <1.5, 1.5, 0>, 1.2 pigment { rgbt 1 } hollow interior { Glow } }
+sphere { <1.5, -1.5, 4>, 1.2 pigment { rgbt 1 } hollow interior { Glow } }
+plane { -z, -6 pigment { checker rgb 0.2 rgb 0.5 } }
+POV
+pov_match plain 64 48 0.01
 ex=/usr/share/doc/povray/examples/interior/media
 [ -d "$ex" ] || exit 77
 for n in media1 media4 hollow2 hollow3; do
