@@ -35,6 +35,11 @@
 #define MAX_LIT 16
 /* Below this a coefficient is no coefficient (POV-Ray's EPSILON) */
 #define MEDIA_EPSILON 1e-10
+/* The lights of a segment's end samples are looked for this far inside
+ * it, relative to the size of the numbers (the origin's distance from 0
+ * and the depth, this far at most) */
+#define SHADOW_NUDGE 1e-9
+#define SHADOW_NUDGE_REACH 1e3
 
 /* ------------------------------------------------------------ colours */
 
@@ -81,26 +86,39 @@ static bool interior_has_media(const struct sc_object *o)
 	return false;
 }
 
-bool media_in_scene(const struct sc_scene *s)
+bool media_in_interiors(const struct sc_scene *s)
 {
-	if (s->nmedia)
-		return true;
 	for (size_t i = 0; i < s->nobjects; i++)
 		if (interior_has_media(s->objects[i]))
 			return true;
 	return false;
 }
 
-void media_gather(const struct sc_scene *s, const struct sc_interior *const *in,
-		  int n, struct media_set *out)
+bool media_in_scene(const struct sc_scene *s)
+{
+	return s->nmedia || media_in_interiors(s);
+}
+
+/* media_gather without the atmosphere's; false: some interior is not
+ * hollow (out empty). */
+static bool gather_interiors(const struct sc_interior *const *in, int n,
+			     struct media_set *out)
 {
 	out->n = 0;
 	for (int k = 0; k < n; k++)
 		if (!in[k]->hollow)
-			return;
+			return false;
 	for (int k = 0; k < n; k++)
 		for (size_t i = 0; i < in[k]->nmedia && out->n < MEDIA_MAX; i++)
 			out->m[out->n++] = &in[k]->media[i];
+	return true;
+}
+
+void media_gather(const struct sc_scene *s, const struct sc_interior *const *in,
+		  int n, struct media_set *out)
+{
+	if (!gather_interiors(in, n, out))
+		return;
 	for (size_t i = 0; i < s->nmedia && out->n < MEDIA_MAX; i++)
 		out->m[out->n++] = &s->media[i];
 }
@@ -139,6 +157,8 @@ struct segment {
 	const struct media_lights *L;	/* NULL: a shadow ray */
 	struct sampler *smp;
 	bool scatters;			/* some medium scatters */
+	cs_real depth;			/* its length (0: a shadow ray's) */
+	cs_real nudge;			/* see SHADOW_NUDGE */
 };
 
 static struct col3 density_at(const struct sc_media *m, struct vec3 p,
@@ -194,7 +214,12 @@ static struct sample sample_at(const struct segment *g, cs_real s)
 	if (g->L && g->L->sum_emission)
 		r.kept = r.c;
 	if (g->L && g->scatters) {
-		struct col3 in = in_scattered(g, p, sc);
+		/* the lights of a sample at an end are seen from just inside:
+		 * there the surface that ends the segment would shadow its
+		 * own point (POV-Ray's shadow rays skip what is that near) */
+		cs_real lit_at = fmin(fmax(s, g->nudge), g->depth - g->nudge);
+		struct col3 in = in_scattered(g, v3_madd(g->org, g->dir, lit_at),
+					      sc);
 		r.c = col3_add(r.c, in);
 		if (g->L->sum_lights)
 			r.kept = col3_add(r.kept, in);
@@ -555,8 +580,10 @@ struct col3 media_along(const struct media_set *ms, struct vec3 org,
 		depth = MEDIA_FAR;
 	if (!(depth > 0))
 		return behind;
+	cs_real nudge = SHADOW_NUDGE * (v3_length(org) +
+					fmin(depth, SHADOW_NUDGE_REACH));
 	struct segment g = { ms, org, dir, lambda_nm, L, smp,
-			     set_scatters(ms) };
+			     set_scatters(ms), depth, fmin(nudge, 0.25 * depth) };
 	cs_real aa_threshold;
 	const struct sc_media *im = leading(ms, &aa_threshold);
 	struct interval iv[MAX_INTERVALS];
@@ -587,7 +614,7 @@ struct col3 media_depth(const struct media_set *ms, struct vec3 org,
 {
 	if (ms->n == 0 || !(b > a))
 		return col3_splat(0);
-	struct segment g = { ms, org, dir, lambda_nm, NULL, NULL, false };
+	struct segment g = { ms, org, dir, lambda_nm, NULL, NULL, false, 0, 0 };
 	cs_real aa;
 	const struct sc_media *im = leading(ms, &aa);
 	int n = set_is_constant(ms) ? 1 : im->intervals * im->samples_min;
@@ -652,7 +679,7 @@ static void toggle(const struct sc_interior **open, int *n,
 
 struct col3 media_shadow(const struct world *w, const struct sc_scene *s,
 			 struct vec3 org, struct vec3 dir, cs_real dist,
-			 cs_real lambda_nm)
+			 cs_real lambda_nm, bool atmosphere)
 {
 	struct crossing_rec x[MAX_CROSSINGS];
 	int nx = 0;
@@ -675,10 +702,13 @@ struct col3 media_shadow(const struct world *w, const struct sc_scene *s,
 	for (int i = 0; i <= nx; i++) {
 		cs_real to = i < nx ? x[i].t : dist;
 		struct media_set ms;
-		media_gather(s, open, nopen, &ms);
+		if (atmosphere)
+			media_gather(s, open, nopen, &ms);
+		else
+			gather_interiors(open, nopen, &ms);
 		od = col3_add(od, media_depth(&ms, org, dir, from, to,
 						lambda_nm));
-		if (nopen == 0 && s->nfogs && to > from)
+		if (atmosphere && nopen == 0 && s->nfogs && to > from)
 			od = col3_add(od, media_fog_depth(s, v3_madd(org, dir, from),
 						    dir, to - from, lambda_nm));
 		if (i < nx)

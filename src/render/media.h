@@ -48,6 +48,9 @@ struct media_lights {
  * called). */
 bool media_in_scene(const struct sc_scene *s);
 
+/* Whether some object's interior has media. */
+bool media_in_interiors(const struct sc_scene *s);
+
 /* The media a ray inside the interiors in[0..n) sees, as POV-Ray's
  * hollow rays: none when one of them is not hollow, else theirs (all of
  * them, as POV-Ray's ray interior list) and the atmosphere's. */
@@ -72,12 +75,15 @@ struct col3 media_fog_depth(const struct sc_scene *s, struct vec3 org,
 			    struct vec3 dir, cs_real len, cs_real lambda_nm);
 
 /* The fraction of light a shadow ray keeps from org along unit dir for
- * dist through the media of the scene's interiors and atmosphere:
- * interiors are told by the surfaces it crosses (an exit first met was
- * entered before org). */
+ * dist through the media of the scene's interiors, and with atmosphere
+ * of the atmosphere's media and fogs too: interiors are told by the
+ * surfaces it crosses (an exit first met was entered before org).
+ * POV-Ray dims every shadow ray by the interiors' media it passes (its
+ * ComputeShadowColour) and only a light with media_attenuation by the
+ * atmosphere's. */
 struct col3 media_shadow(const struct world *w, const struct sc_scene *s,
 			 struct vec3 org, struct vec3 dir, cs_real dist,
-			 cs_real lambda_nm);
+			 cs_real lambda_nm, bool atmosphere);
 
 /* POV-Ray's phase factor of kind k (1 for isotropic light) for the
  * cosine between the directions to the light and of the ray. */

@@ -305,10 +305,13 @@ static struct col3 shadow_from(struct tracer *t, struct vec3 org,
 			black : col3_splat(1);
 	else
 		vis = filtered_shadow(t, &q, l->sc);
-	if (t->ts->has_media && l->sc->media_attenuation &&
+	/* interiors' media dim every light, the atmosphere's and fog only
+	 * a light with media_attenuation (POV-Ray) */
+	bool atmosphere = l->sc->media_attenuation;
+	if (t->ts->has_media && (atmosphere || t->ts->interior_media) &&
 	    !col3_is_black(vis, 0))
 		vis = col3_mul(vis, media_shadow(t->ts->world, t->ts->scene, org,
-						 dir, dist, lambda_nm));
+						 dir, dist, lambda_nm, atmosphere));
 	return vis;
 }
 
@@ -1132,6 +1135,7 @@ void trace_scene_init(struct trace_scene *ts, const struct sc_scene *scene,
 	ts->any_interior = sc.interior;
 	/* a light with media_attenuation is dimmed by fog too */
 	ts->has_media = media_in_scene(scene);
+	ts->interior_media = media_in_interiors(scene);
 	ts->radiosity = scene->global.radiosity.enabled;
 	if (ts->radiosity) {
 		ts->rad_cache = cs_malloc(RADIOSITY_SLOTS * sizeof *ts->rad_cache);

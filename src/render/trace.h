@@ -64,6 +64,7 @@ struct trace_scene {
 	bool negative_shadows;	/* the light pass makes casters' shadows */
 	bool any_interior;	/* some object has an interior */
 	bool has_media;		/* some interior or the atmosphere has media */
+	bool interior_media;	/* some interior has media */
 	bool radiosity;		/* global_settings { radiosity { } } */
 	/* the radiosity records of finished passes (radiosity.h), one cache
 	 * per slot of trace_terms_slot, filled between passes only; NULL

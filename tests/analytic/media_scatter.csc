@@ -7,14 +7,23 @@
 // -D Phase=5 makes it Henyey-Greenstein of eccentricity 0.4, seen at 90
 // degrees to the light: the phase factor (1 - g^2) / (1 + g^2)^1.5
 // multiplies the answer.
+// -D Wall=1 ends the view rays on a black wall at z = 2 inside a longer
+// slab and turns media_attenuation off: the answer stays, as the light
+// is dimmed by an interior's media whatever media_attenuation says
+// (POV-Ray), and the samples on the wall, which the light grazes, are
+// not shadowed by the wall itself.
 #version 3.7;
 #ifndef (Phase) #declare Phase = 1; #end
+#ifndef (Wall) #declare Wall = 0; #end
 global_settings { assumed_gamma 1 }
 camera { orthographic location <0, 0, -5> look_at <0, 0, 10>
 	right x*0.001 up y*0.001 }
 light_source { <0, 10, 1> color rgb 1 parallel point_at <0, 0, 1>
-	media_attenuation on }
-box { <-1, -1, 0>, <1, 1, 2>
+	media_attenuation !Wall }
+#if (Wall)
+box { <-1, -1, 2>, <1, 1, 3> pigment { rgb 0 } finish { ambient 0 diffuse 0 } }
+#end
+box { <-1, -1, 0>, <1, 1, 2 + Wall>
 	pigment { rgbt 1 } finish { ambient 0 diffuse 0 } hollow
 	interior { media {
 		absorption 0.2
