@@ -24,6 +24,7 @@
 
 #include "base/alloc.h"
 #include "render/fog.h"
+#include "render/hollow.h"
 #include "render/light_through.h"
 #include "render/media.h"
 #include "render/pattern.h"
@@ -304,10 +305,13 @@ static struct col3 shadow_from(struct tracer *t, struct vec3 org,
 			black : col3_splat(1);
 	else
 		vis = filtered_shadow(t, &q, l->sc);
-	if (t->ts->has_media && l->sc->media_attenuation &&
+	/* interiors' media dim every light, the atmosphere's and fog only
+	 * a light with media_attenuation (POV-Ray) */
+	bool atmosphere = l->sc->media_attenuation;
+	if (t->ts->has_media && (atmosphere || t->ts->interior_media) &&
 	    !col3_is_black(vis, 0))
 		vis = col3_mul(vis, media_shadow(t->ts->world, t->ts->scene, org,
-						 dir, dist, lambda_nm));
+						 dir, dist, lambda_nm, atmosphere));
 	return vis;
 }
 
@@ -856,7 +860,15 @@ static struct col3 shade(struct tracer *t, const struct ray *r,
 	struct col3 fil = filter_colour(&s, reflec);
 	bool tir = false;
 	if (cs_fmin(1.0, fabs(col3_grey(fil))) > t->ts->bailout) {
-		struct col3 through = transmit(t, r, &s, m, c,
+		/* past a plain solid's surface, in or out of it (hollow.h) */
+		struct trace_media plain;
+		const struct trace_media *mt = m;
+		if (!c && !h->obj->hollow &&
+		    (t->ts->has_media || t->ts->scene->nfogs)) {
+			hollow_cross(m, h, s.entering, &plain);
+			mt = &plain;
+		}
+		struct col3 through = transmit(t, r, &s, mt, c,
 					       weight * col3_max_abs(fil), level,
 					       kind, &tir);
 		/* totally reflected light is not filtered (POV-Ray) */
@@ -957,7 +969,7 @@ static struct col3 through_media(struct tracer *t, const struct ray *r,
 {
 	struct media_set ms;
 	media_gather(t->ts->scene, m->in, m->n, &ms);
-	if (ms.n == 0)
+	if (ms.n == 0 || m->nplain > 0)
 		return c;
 	cs_real len = v3_length(r->dir);
 	struct media_lights L = { media_light, t, t->ts->lights,
@@ -1001,7 +1013,7 @@ static struct col3 trace_ray(struct tracer *t, const struct ray *r,
 	if (ts->has_media && (t->radiosity_depth == 0 ||
 			      ts->scene->global.radiosity.media))
 		c = through_media(t, r, m, c, dist);
-	if (m->n == 0 && ts->scene->nfogs > 0)
+	if (m->n == 0 && m->nplain == 0 && ts->scene->nfogs > 0)
 		c = through_fog(ts->scene, r, c, dist, t->terms);
 	if (m->n > 0 && shade_has_fade(m->in[m->n - 1])) {
 		const struct sc_interior *in = m->in[m->n - 1];
@@ -1149,6 +1161,7 @@ void trace_scene_init(struct trace_scene *ts, const struct sc_scene *scene,
 	ts->any_interior = sc.interior;
 	/* a light with media_attenuation is dimmed by fog too */
 	ts->has_media = media_in_scene(scene);
+	ts->interior_media = media_in_interiors(scene);
 	ts->radiosity = scene->global.radiosity.enabled;
 	if (ts->radiosity) {
 		ts->rad_cache = cs_malloc(RADIOSITY_SLOTS * sizeof *ts->rad_cache);
@@ -1239,4 +1252,7 @@ void trace_media_at(const struct trace_scene *ts, struct vec3 p,
 	for (size_t i = 0; i < n; i++)
 		if (objs[i]->interior)
 			m->in[m->n++] = objs[i]->interior;
+	m->nplain = 0;
+	if (ts->has_media || ts->scene->nfogs)
+		hollow_start(ts->world, p, m);
 }
