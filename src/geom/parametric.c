@@ -22,6 +22,17 @@
  * fails (a ray grazing the surface) keeps POV-Ray's entry.  precompute
  * keeps the boxes of the top DEPTH levels of halving for the axes named,
  * each the union of the boxes below it, as POV-Ray does.
+ *
+ * Unlike POV-Ray, which halves every ray's patches afresh, the top
+ * PAR_TREE_DEPTH levels are halved once, at init, into a tree whose boxes
+ * are the unions of those of its deepest level (precompute's, for every
+ * axis): a ray walks them without evaluating a function, and their boxes
+ * are tighter, so fewer patches below survive (where max_gradient holds,
+ * the same surface is found; where it does not, less of it is lost).  The
+ * ray takes the half whose box it meets first, and drops a box it meets
+ * no nearer than accuracy before the closest hit so far: what a glass or
+ * mirror parametric costs in the light pass, whose rays leave its surface
+ * or graze it, is about halved.
  */
 #include "cscene.h"
 
@@ -36,6 +47,8 @@
 #define PAR_STACK 64
 /* POV-Ray's cap on the sector numbers of the halving tree. */
 #define PAR_MAX_SECTOR 10000000
+/* Levels of halving every ray would take that are kept, built once. */
+#define PAR_TREE_DEPTH 12
 /* POV-Ray's deepest precompute. */
 #define PAR_MAX_PRECOMPUTE 20
 /* A direction component below this is parallel to its axis (POV-Ray's
@@ -48,8 +61,13 @@
 /* Samples on a side of the grid that measures the chart's scale. */
 #define PAR_CHART_GRID 8
 
+struct par_node;
+
 struct par_data {
 	const struct sc_object *o;
+	/* the top levels of halving, by sector: 1 .. tree_sectors - 1 */
+	const struct par_node *tree;
+	int tree_sectors;
 	/* precompute: per sector, each axis' range (NULL: not kept) */
 	const double *pre_lo[3], *pre_hi[3];
 	int pre_sectors;	/* sectors kept: 1 .. pre_sectors - 1 */
@@ -224,14 +242,22 @@ struct patch {
 	int sector;
 };
 
+/* A patch of the top levels and its box: at the deepest kept level that
+ * of its corners, above it the union of its halves' (tighter, as
+ * POV-Ray's precompute makes them). */
+struct par_node {
+	struct patch q;
+	cs_real lo[3], hi[3];
+};
+
 /* Bounds of a value over a segment of length len whose ends are a and b,
  * when it changes by at most g per unit (POV-Ray's Interval). */
 static void segment_range(cs_real len, cs_real a, cs_real b, cs_real g,
 			  cs_real *lo, cs_real *hi)
 {
-	cs_real ofs = fmax(0, (g * len - fabs(a - b)) / 2);
-	*lo = fmin(a, b) - ofs;
-	*hi = fmax(a, b) + ofs;
+	cs_real ofs = cs_fmax(0, (g * len - fabs(a - b)) / 2);
+	*lo = cs_fmin(a, b) - ofs;
+	*hi = cs_fmax(a, b) + ofs;
 }
 
 /* Each axis' bounds over patch q from its corners: along its two v edges,
@@ -299,6 +325,28 @@ static void precompute(const struct sc_object *o, const struct patch *q,
 		}
 }
 
+/* Fills node s (patch q) of the tree and those below it, to the level of
+ * sector `leaves`. */
+static void build_tree(const struct sc_object *o, const struct patch *q,
+		       int leaves, struct par_node *tree)
+{
+	int s = q->sector;
+	struct par_node *nd = &tree[s];
+	nd->q = *q;
+	if (s >= leaves) {
+		patch_range(o, q, nd->lo, nd->hi);
+		return;
+	}
+	struct patch a, b;
+	split(o, q, &a, &b);
+	build_tree(o, &a, leaves, tree);
+	build_tree(o, &b, leaves, tree);
+	for (int i = 0; i < 3; i++) {
+		nd->lo[i] = fmin(tree[2 * s].lo[i], tree[2 * s + 1].lo[i]);
+		nd->hi[i] = fmax(tree[2 * s].hi[i], tree[2 * s + 1].hi[i]);
+	}
+}
+
 static struct patch whole(const struct sc_object *o)
 {
 	cs_real u0 = PAR(o)->uv_lo.x, u1 = PAR(o)->uv_hi.x;
@@ -352,8 +400,15 @@ static bool par_init(struct shape *s, const struct sc_object *o,
 	cs_real size = fmax(v3_max_abs(b.lo), v3_max_abs(b.hi));
 	d->tol = 1e-10 * fmax(1, size);
 	chart_scale(o, &d->chart_u, &d->chart_v);
+	d->tree_sectors = 2 << PAR_TREE_DEPTH;
+	struct par_node *tree = ARENA_ARRAY(arena, struct par_node,
+					    (size_t)d->tree_sectors);
+	struct patch all = whole(o);
+	build_tree(o, &all, d->tree_sectors / 2, tree);
+	d->tree = tree;
+	/* the tree holds the boxes of a precompute no deeper than itself */
 	int depth = PAR(o)->precompute_depth;
-	if (depth && PAR(o)->precompute_axes) {
+	if (depth > PAR_TREE_DEPTH + 1 && PAR(o)->precompute_axes) {
 		d->pre_sectors = 1 << depth;
 		double *lo[3] = { NULL }, *hi[3] = { NULL };
 		for (int i = 0; i < 3; i++)
@@ -436,9 +491,14 @@ static bool patch_span(const struct par_data *d, const struct geom_ray *r,
 		       cs_real *tlen)
 {
 	cs_real lo[3], hi[3];
-	bool kept = q->sector < d->pre_sectors;
-	if (!kept || !d->pre_lo[0] || !d->pre_lo[1] || !d->pre_lo[2])
+	bool in_tree = q->sector < d->tree_sectors;
+	bool kept = !in_tree && q->sector < d->pre_sectors;
+	if (in_tree) {
+		memcpy(lo, d->tree[q->sector].lo, sizeof lo);
+		memcpy(hi, d->tree[q->sector].hi, sizeof hi);
+	} else if (!kept || !d->pre_lo[0] || !d->pre_lo[1] || !d->pre_lo[2]) {
 		patch_range(d->o, q, lo, hi);
+	}
 	for (int i = 0; kept && i < 3; i++)
 		if (d->pre_lo[i])
 			lo[i] = d->pre_lo[i][q->sector],
@@ -456,11 +516,31 @@ static bool patch_span(const struct par_data *d, const struct geom_ray *r,
 			cs_real tmp = a;
 			a = b, b = tmp;
 		}
-		*entry = fmax(*entry, a);
-		*exit = fmin(*exit, b);
-		*tlen = fmax(*tlen, b - a);
+		*entry = cs_fmax(*entry, a);
+		*exit = cs_fmin(*exit, b);
+		*tlen = cs_fmax(*tlen, b - a);
 	}
 	return *entry <= *exit;
+}
+
+/* A patch waiting on the stack, with the entry of the ray into its box
+ * and the longest span of the box's slabs along the ray. */
+struct par_item {
+	struct patch q;
+	cs_real entry, tlen;
+};
+
+/* Pushes patch q when the ray meets its box before the closest hit so
+ * far; returns the stack's new height. */
+static int push(const struct par_data *d, const struct geom_ray *r,
+		const struct patch *q, cs_real lo_t, cs_real best_t,
+		struct par_item *st, int n)
+{
+	cs_real entry = lo_t, exit = best_t, tlen;
+	if (!patch_span(d, r, q, &entry, &exit, &tlen))
+		return n;
+	st[n] = (struct par_item){ *q, entry, tlen };
+	return n + 1;
 }
 
 static bool par_intersect(const struct shape *s, const struct geom_ray *r,
@@ -476,25 +556,40 @@ static bool par_intersect(const struct shape *s, const struct geom_ray *r,
 	struct par_best best = { fmin(t1, r->tmax), 0, 0, v3(0, 0, 0), false };
 	if (!(lo_t < best.t))
 		return false;
-	struct patch st[PAR_STACK];
-	int n = 0;
-	st[n++] = whole(o);
+	struct par_item st[PAR_STACK];
+	int n = push(d, r, &d->tree[1].q, lo_t, best.t, st, 0);
 	/* the ray's spans as shape-space lengths: the same halving at any
 	 * scale (POV-Ray compares the world's t with accuracy) */
 	cs_real acc = PAR(o)->accuracy, speed = v3_length(r->dir);
 	while (n > 0) {
-		struct patch q = st[--n];
-		cs_real entry = lo_t, exit = best.t, tlen;
-		if (!patch_span(d, r, &q, &entry, &exit, &tlen))
+		const struct par_item *it = &st[--n];
+		/* behind a hit found since its push, or in front of it by
+		 * less than the accuracy asked */
+		if (!(it->entry <= best.t - (best.found ? acc / speed : 0)))
 			continue;
-		cs_real len = fmax(q.u1 - q.u0, q.v1 - q.v0);
-		if (fmin(len, tlen * speed) < acc || n + 2 > PAR_STACK) {
-			leaf_hit(d, r, &q, entry, lo_t, &best);
+		struct patch q = it->q;
+		cs_real len = cs_fmax(q.u1 - q.u0, q.v1 - q.v0);
+		if (cs_fmin(len, it->tlen * speed) < acc || n + 2 > PAR_STACK) {
+			leaf_hit(d, r, &q, it->entry, lo_t, &best);
 			continue;
 		}
-		/* the upper half below, so the lower is looked at first */
-		split(o, &q, &st[n + 1], &st[n]);
-		n += 2;
+		/* the half the ray meets first on top, so a hit found in it
+		 * drops the other's box when that lies beyond */
+		struct patch a, b;
+		if (2 * q.sector + 1 < d->tree_sectors) {
+			a = d->tree[2 * q.sector].q;
+			b = d->tree[2 * q.sector + 1].q;
+		} else {
+			split(o, &q, &a, &b);
+		}
+		int at = n;
+		n = push(d, r, &a, lo_t, best.t, st, n);
+		n = push(d, r, &b, lo_t, best.t, st, n);
+		if (n == at + 2 && st[at].entry < st[at + 1].entry) {
+			struct par_item tmp = st[at];
+			st[at] = st[at + 1];
+			st[at + 1] = tmp;
+		}
 	}
 	if (!best.found)
 		return false;
