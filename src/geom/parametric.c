@@ -60,6 +60,10 @@
 #define PAR_DIFF_STEP 1e-7
 /* Samples on a side of the grid that measures the chart's scale. */
 #define PAR_CHART_GRID 8
+/* Samples on a side of the grid that tells a closed surface's outside. */
+#define PAR_SIDE_GRID 32
+/* A vector area below this fraction of the area: a closed surface. */
+#define PAR_CLOSED 0.01
 
 struct par_node;
 
@@ -73,6 +77,7 @@ struct par_data {
 	int pre_sectors;	/* sectors kept: 1 .. pre_sectors - 1 */
 	cs_real chart_u, chart_v;	/* mean lengths of a unit of u, v */
 	cs_real tol;		/* Newton's tolerance in shape space */
+	bool flip;		/* the normal is pv x pu, not pu x pv */
 };
 _Static_assert(sizeof(struct par_data) <= SHAPE_DATA_BYTES, "room");
 
@@ -391,6 +396,38 @@ static void chart_scale(const struct sc_object *o, cs_real *su, cs_real *sv)
 	*sv = isfinite(lv) && lv > 0 ? lv / n : 1;
 }
 
+/* Whether pu x pv points into the surface: true when the surface is
+ * closed (the vector area, the sum of pu x pv over it, vanishes) and the
+ * flux of the position through it by pu x pv (three times the volume it
+ * encloses) is negative.  cscene tells a ray entering glass from leaving
+ * it by the normal, where POV-Ray counts the crossings, so a closed
+ * surface whose chart turns its normal inwards (a torus with u along the
+ * ring) would refract inside out; an open one has no outside to find. */
+static bool normal_inwards(const struct sc_object *o)
+{
+	struct patch q = whole(o);
+	struct aabb b = container_box(&PAR(o)->box);
+	struct vec3 c = v3_scale(v3_add(b.lo, b.hi), 0.5), area = v3(0, 0, 0);
+	cs_real flux = 0, flux_size = 0, area_size = 0;
+	for (int i = 0; i < PAR_SIDE_GRID; i++)
+		for (int j = 0; j < PAR_SIDE_GRID; j++) {
+			cs_real u = q.u0 + (q.u1 - q.u0) * (i + 0.5) /
+					   PAR_SIDE_GRID;
+			cs_real v = q.v0 + (q.v1 - q.v0) * (j + 0.5) /
+					   PAR_SIDE_GRID;
+			struct vec3 pu, pv;
+			partials(o, u, v, &pu, &pv);
+			struct vec3 n = v3_cross(pu, pv);
+			struct vec3 x = v3_sub(point_at(o, u, v), c);
+			area = v3_add(area, n);
+			area_size += v3_length(n);
+			flux += v3_dot(x, n);
+			flux_size += v3_length(x) * v3_length(n);
+		}
+	bool closed = v3_length(area) <= PAR_CLOSED * area_size;
+	return isfinite(flux) && closed && flux < -PAR_CLOSED * flux_size;
+}
+
 static bool par_init(struct shape *s, const struct sc_object *o,
 		     struct arena *arena)
 {
@@ -400,6 +437,7 @@ static bool par_init(struct shape *s, const struct sc_object *o,
 	cs_real size = fmax(v3_max_abs(b.lo), v3_max_abs(b.hi));
 	d->tol = 1e-10 * fmax(1, size);
 	chart_scale(o, &d->chart_u, &d->chart_v);
+	d->flip = normal_inwards(o);
 	d->tree_sectors = 2 << PAR_TREE_DEPTH;
 	struct par_node *tree = ARENA_ARRAY(arena, struct par_node,
 					    (size_t)d->tree_sectors);
@@ -601,12 +639,13 @@ static bool par_intersect(const struct shape *s, const struct geom_ray *r,
 }
 
 /* The normal: the cross product of the partial derivatives (POV-Ray's
- * orientation); the ray's reverse where they vanish. */
+ * orientation), turned outwards on a closed surface; the ray's reverse
+ * where they vanish. */
 static void par_finish(const struct shape *s, struct geom_hit *h)
 {
 	struct vec3 pu, pv;
 	partials(data(s)->o, h->local.x, h->local.y, &pu, &pv);
-	h->n = v3_cross(pu, pv);
+	h->n = data(s)->flip ? v3_cross(pv, pu) : v3_cross(pu, pv);
 	if (!(v3_dot(h->n, h->n) > 0) || !isfinite(v3_dot(h->n, h->n)))
 		h->n = v3(0, 1, 0);
 }
