@@ -22,6 +22,17 @@
  * fails (a ray grazing the surface) keeps POV-Ray's entry.  precompute
  * keeps the boxes of the top DEPTH levels of halving for the axes named,
  * each the union of the boxes below it, as POV-Ray does.
+ *
+ * Unlike POV-Ray, which halves every ray's patches afresh, the top
+ * PAR_TREE_DEPTH levels are halved once, at init, into a tree whose boxes
+ * are the unions of those of its deepest level (precompute's, for every
+ * axis): a ray walks them without evaluating a function, and their boxes
+ * are tighter, so fewer patches below survive (where max_gradient holds,
+ * the same surface is found; where it does not, less of it is lost).  The
+ * ray takes the half whose box it meets first, and drops a box it meets
+ * no nearer than accuracy before the closest hit so far: what a glass or
+ * mirror parametric costs in the light pass, whose rays leave its surface
+ * or graze it, is about halved.
  */
 #include "cscene.h"
 
@@ -36,6 +47,8 @@
 #define PAR_STACK 64
 /* POV-Ray's cap on the sector numbers of the halving tree. */
 #define PAR_MAX_SECTOR 10000000
+/* Levels of halving every ray would take that are kept, built once. */
+#define PAR_TREE_DEPTH 12
 /* POV-Ray's deepest precompute. */
 #define PAR_MAX_PRECOMPUTE 20
 /* A direction component below this is parallel to its axis (POV-Ray's
@@ -47,14 +60,24 @@
 #define PAR_DIFF_STEP 1e-7
 /* Samples on a side of the grid that measures the chart's scale. */
 #define PAR_CHART_GRID 8
+/* Samples on a side of the grid that tells a closed surface's outside. */
+#define PAR_SIDE_GRID 32
+/* A vector area below this fraction of the area: a closed surface. */
+#define PAR_CLOSED 0.01
+
+struct par_node;
 
 struct par_data {
 	const struct sc_object *o;
+	/* the top levels of halving, by sector: 1 .. tree_sectors - 1 */
+	const struct par_node *tree;
+	int tree_sectors;
 	/* precompute: per sector, each axis' range (NULL: not kept) */
 	const double *pre_lo[3], *pre_hi[3];
 	int pre_sectors;	/* sectors kept: 1 .. pre_sectors - 1 */
 	cs_real chart_u, chart_v;	/* mean lengths of a unit of u, v */
 	cs_real tol;		/* Newton's tolerance in shape space */
+	bool flip;		/* the normal is pv x pu, not pu x pv */
 };
 _Static_assert(sizeof(struct par_data) <= SHAPE_DATA_BYTES, "room");
 
@@ -224,14 +247,22 @@ struct patch {
 	int sector;
 };
 
+/* A patch of the top levels and its box: at the deepest kept level that
+ * of its corners, above it the union of its halves' (tighter, as
+ * POV-Ray's precompute makes them). */
+struct par_node {
+	struct patch q;
+	cs_real lo[3], hi[3];
+};
+
 /* Bounds of a value over a segment of length len whose ends are a and b,
  * when it changes by at most g per unit (POV-Ray's Interval). */
 static void segment_range(cs_real len, cs_real a, cs_real b, cs_real g,
 			  cs_real *lo, cs_real *hi)
 {
-	cs_real ofs = fmax(0, (g * len - fabs(a - b)) / 2);
-	*lo = fmin(a, b) - ofs;
-	*hi = fmax(a, b) + ofs;
+	cs_real ofs = cs_fmax(0, (g * len - fabs(a - b)) / 2);
+	*lo = cs_fmin(a, b) - ofs;
+	*hi = cs_fmax(a, b) + ofs;
 }
 
 /* Each axis' bounds over patch q from its corners: along its two v edges,
@@ -299,6 +330,28 @@ static void precompute(const struct sc_object *o, const struct patch *q,
 		}
 }
 
+/* Fills node s (patch q) of the tree and those below it, to the level of
+ * sector `leaves`. */
+static void build_tree(const struct sc_object *o, const struct patch *q,
+		       int leaves, struct par_node *tree)
+{
+	int s = q->sector;
+	struct par_node *nd = &tree[s];
+	nd->q = *q;
+	if (s >= leaves) {
+		patch_range(o, q, nd->lo, nd->hi);
+		return;
+	}
+	struct patch a, b;
+	split(o, q, &a, &b);
+	build_tree(o, &a, leaves, tree);
+	build_tree(o, &b, leaves, tree);
+	for (int i = 0; i < 3; i++) {
+		nd->lo[i] = fmin(tree[2 * s].lo[i], tree[2 * s + 1].lo[i]);
+		nd->hi[i] = fmax(tree[2 * s].hi[i], tree[2 * s + 1].hi[i]);
+	}
+}
+
 static struct patch whole(const struct sc_object *o)
 {
 	cs_real u0 = PAR(o)->uv_lo.x, u1 = PAR(o)->uv_hi.x;
@@ -343,6 +396,38 @@ static void chart_scale(const struct sc_object *o, cs_real *su, cs_real *sv)
 	*sv = isfinite(lv) && lv > 0 ? lv / n : 1;
 }
 
+/* Whether pu x pv points into the surface: true when the surface is
+ * closed (the vector area, the sum of pu x pv over it, vanishes) and the
+ * flux of the position through it by pu x pv (three times the volume it
+ * encloses) is negative.  cscene tells a ray entering glass from leaving
+ * it by the normal, where POV-Ray counts the crossings, so a closed
+ * surface whose chart turns its normal inwards (a torus with u along the
+ * ring) would refract inside out; an open one has no outside to find. */
+static bool normal_inwards(const struct sc_object *o)
+{
+	struct patch q = whole(o);
+	struct aabb b = container_box(&PAR(o)->box);
+	struct vec3 c = v3_scale(v3_add(b.lo, b.hi), 0.5), area = v3(0, 0, 0);
+	cs_real flux = 0, flux_size = 0, area_size = 0;
+	for (int i = 0; i < PAR_SIDE_GRID; i++)
+		for (int j = 0; j < PAR_SIDE_GRID; j++) {
+			cs_real u = q.u0 + (q.u1 - q.u0) * (i + 0.5) /
+					   PAR_SIDE_GRID;
+			cs_real v = q.v0 + (q.v1 - q.v0) * (j + 0.5) /
+					   PAR_SIDE_GRID;
+			struct vec3 pu, pv;
+			partials(o, u, v, &pu, &pv);
+			struct vec3 n = v3_cross(pu, pv);
+			struct vec3 x = v3_sub(point_at(o, u, v), c);
+			area = v3_add(area, n);
+			area_size += v3_length(n);
+			flux += v3_dot(x, n);
+			flux_size += v3_length(x) * v3_length(n);
+		}
+	bool closed = v3_length(area) <= PAR_CLOSED * area_size;
+	return isfinite(flux) && closed && flux < -PAR_CLOSED * flux_size;
+}
+
 static bool par_init(struct shape *s, const struct sc_object *o,
 		     struct arena *arena)
 {
@@ -352,8 +437,16 @@ static bool par_init(struct shape *s, const struct sc_object *o,
 	cs_real size = fmax(v3_max_abs(b.lo), v3_max_abs(b.hi));
 	d->tol = 1e-10 * fmax(1, size);
 	chart_scale(o, &d->chart_u, &d->chart_v);
+	d->flip = normal_inwards(o);
+	d->tree_sectors = 2 << PAR_TREE_DEPTH;
+	struct par_node *tree = ARENA_ARRAY(arena, struct par_node,
+					    (size_t)d->tree_sectors);
+	struct patch all = whole(o);
+	build_tree(o, &all, d->tree_sectors / 2, tree);
+	d->tree = tree;
+	/* the tree holds the boxes of a precompute no deeper than itself */
 	int depth = PAR(o)->precompute_depth;
-	if (depth && PAR(o)->precompute_axes) {
+	if (depth > PAR_TREE_DEPTH + 1 && PAR(o)->precompute_axes) {
 		d->pre_sectors = 1 << depth;
 		double *lo[3] = { NULL }, *hi[3] = { NULL };
 		for (int i = 0; i < 3; i++)
@@ -436,9 +529,14 @@ static bool patch_span(const struct par_data *d, const struct geom_ray *r,
 		       cs_real *tlen)
 {
 	cs_real lo[3], hi[3];
-	bool kept = q->sector < d->pre_sectors;
-	if (!kept || !d->pre_lo[0] || !d->pre_lo[1] || !d->pre_lo[2])
+	bool in_tree = q->sector < d->tree_sectors;
+	bool kept = !in_tree && q->sector < d->pre_sectors;
+	if (in_tree) {
+		memcpy(lo, d->tree[q->sector].lo, sizeof lo);
+		memcpy(hi, d->tree[q->sector].hi, sizeof hi);
+	} else if (!kept || !d->pre_lo[0] || !d->pre_lo[1] || !d->pre_lo[2]) {
 		patch_range(d->o, q, lo, hi);
+	}
 	for (int i = 0; kept && i < 3; i++)
 		if (d->pre_lo[i])
 			lo[i] = d->pre_lo[i][q->sector],
@@ -456,11 +554,31 @@ static bool patch_span(const struct par_data *d, const struct geom_ray *r,
 			cs_real tmp = a;
 			a = b, b = tmp;
 		}
-		*entry = fmax(*entry, a);
-		*exit = fmin(*exit, b);
-		*tlen = fmax(*tlen, b - a);
+		*entry = cs_fmax(*entry, a);
+		*exit = cs_fmin(*exit, b);
+		*tlen = cs_fmax(*tlen, b - a);
 	}
 	return *entry <= *exit;
+}
+
+/* A patch waiting on the stack, with the entry of the ray into its box
+ * and the longest span of the box's slabs along the ray. */
+struct par_item {
+	struct patch q;
+	cs_real entry, tlen;
+};
+
+/* Pushes patch q when the ray meets its box before the closest hit so
+ * far; returns the stack's new height. */
+static int push(const struct par_data *d, const struct geom_ray *r,
+		const struct patch *q, cs_real lo_t, cs_real best_t,
+		struct par_item *st, int n)
+{
+	cs_real entry = lo_t, exit = best_t, tlen;
+	if (!patch_span(d, r, q, &entry, &exit, &tlen))
+		return n;
+	st[n] = (struct par_item){ *q, entry, tlen };
+	return n + 1;
 }
 
 static bool par_intersect(const struct shape *s, const struct geom_ray *r,
@@ -476,25 +594,40 @@ static bool par_intersect(const struct shape *s, const struct geom_ray *r,
 	struct par_best best = { fmin(t1, r->tmax), 0, 0, v3(0, 0, 0), false };
 	if (!(lo_t < best.t))
 		return false;
-	struct patch st[PAR_STACK];
-	int n = 0;
-	st[n++] = whole(o);
+	struct par_item st[PAR_STACK];
+	int n = push(d, r, &d->tree[1].q, lo_t, best.t, st, 0);
 	/* the ray's spans as shape-space lengths: the same halving at any
 	 * scale (POV-Ray compares the world's t with accuracy) */
 	cs_real acc = PAR(o)->accuracy, speed = v3_length(r->dir);
 	while (n > 0) {
-		struct patch q = st[--n];
-		cs_real entry = lo_t, exit = best.t, tlen;
-		if (!patch_span(d, r, &q, &entry, &exit, &tlen))
+		const struct par_item *it = &st[--n];
+		/* behind a hit found since its push, or in front of it by
+		 * less than the accuracy asked */
+		if (!(it->entry <= best.t - (best.found ? acc / speed : 0)))
 			continue;
-		cs_real len = fmax(q.u1 - q.u0, q.v1 - q.v0);
-		if (fmin(len, tlen * speed) < acc || n + 2 > PAR_STACK) {
-			leaf_hit(d, r, &q, entry, lo_t, &best);
+		struct patch q = it->q;
+		cs_real len = cs_fmax(q.u1 - q.u0, q.v1 - q.v0);
+		if (cs_fmin(len, it->tlen * speed) < acc || n + 2 > PAR_STACK) {
+			leaf_hit(d, r, &q, it->entry, lo_t, &best);
 			continue;
 		}
-		/* the upper half below, so the lower is looked at first */
-		split(o, &q, &st[n + 1], &st[n]);
-		n += 2;
+		/* the half the ray meets first on top, so a hit found in it
+		 * drops the other's box when that lies beyond */
+		struct patch a, b;
+		if (2 * q.sector + 1 < d->tree_sectors) {
+			a = d->tree[2 * q.sector].q;
+			b = d->tree[2 * q.sector + 1].q;
+		} else {
+			split(o, &q, &a, &b);
+		}
+		int at = n;
+		n = push(d, r, &a, lo_t, best.t, st, n);
+		n = push(d, r, &b, lo_t, best.t, st, n);
+		if (n == at + 2 && st[at].entry < st[at + 1].entry) {
+			struct par_item tmp = st[at];
+			st[at] = st[at + 1];
+			st[at + 1] = tmp;
+		}
 	}
 	if (!best.found)
 		return false;
@@ -506,12 +639,13 @@ static bool par_intersect(const struct shape *s, const struct geom_ray *r,
 }
 
 /* The normal: the cross product of the partial derivatives (POV-Ray's
- * orientation); the ray's reverse where they vanish. */
+ * orientation), turned outwards on a closed surface; the ray's reverse
+ * where they vanish. */
 static void par_finish(const struct shape *s, struct geom_hit *h)
 {
 	struct vec3 pu, pv;
 	partials(data(s)->o, h->local.x, h->local.y, &pu, &pv);
-	h->n = v3_cross(pu, pv);
+	h->n = data(s)->flip ? v3_cross(pv, pu) : v3_cross(pu, pv);
 	if (!(v3_dot(h->n, h->n) > 0) || !isfinite(v3_dot(h->n, h->n)))
 		h->n = v3(0, 1, 0);
 }
