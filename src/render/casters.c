@@ -13,6 +13,7 @@
 #include "base/hash.h"
 #include "render/beams.h"
 #include "render/casters.h"
+#include "render/mesh_atlas.h"
 #include "scene/query.h"
 #include "spectral/optics.h"
 
@@ -181,6 +182,11 @@ static bool has_receiver(const struct casters *c, const struct sc_object *o)
 	return !tex || !tex->finish || tex->finish->diffuse > 0;
 }
 
+static bool is_caster(const void *ctx, const struct sc_object *o)
+{
+	return find(ctx, o) != TABLE_NONE;
+}
+
 void casters_find(const struct sc_scene *scene, struct casters *c)
 {
 	memset(c, 0, sizeof *c);
@@ -199,11 +205,14 @@ void casters_find(const struct sc_scene *scene, struct casters *c)
 		casters_fini(c);
 		memset(c, 0, sizeof *c);
 		table_init(&c->index);
+		return;
 	}
+	c->atlases = mesh_atlases_build(scene, is_caster, c);
 }
 
 void casters_fini(struct casters *c)
 {
+	mesh_atlases_free(c->atlases);
 	table_fini(&c->index);
 	cs_free(c->list);
 	cs_free(c->bounds);

@@ -35,6 +35,8 @@ struct casters {
 	size_t nbounds, cap_bounds, cap_bound_group;
 	double mult[CASTERS_MAX_GROUPS];
 	int ngroups;
+	/* the receiving meshes' charts (mesh_atlas.h); NULL: none */
+	struct mesh_atlases *atlases;
 };
 
 /* Whether leaf o is a caster in a scene without photons { target }: it

@@ -21,6 +21,7 @@
 #include "base/table.h"
 #include "render/caustics_pass.h"
 #include "render/imap.h"
+#include "render/mesh_atlas.h"
 #include "render/render.h"
 #include "render/splat.h"
 #include "render/viewgrid.h"
@@ -627,18 +628,18 @@ static const struct chart *find_chart(const struct caustic_maps *m,
 							   : NULL;
 }
 
-/* Adds the irradiance of chart key at h. */
-static void add_chart(const struct caustic_maps *m, uint64_t key,
-		      const struct hit *h, cs_real rgb[3])
+/* Adds f times the irradiance of chart key at chart point (u, v). */
+static void add_chart(const struct caustic_maps *m, uint64_t key, double u,
+		      double v, double f, cs_real rgb[3])
 {
 	const struct chart *ch = find_chart(m, key);
 	if (!ch)
 		return;
 	for (size_t i = 0; i < ch->nmaps; i++) {
 		cs_real e[3];
-		imap_irradiance(ch->maps[i], h->uv.x, h->uv.y, e);
+		imap_irradiance(ch->maps[i], u, v, e);
 		for (int k = 0; k < 3; k++)
-			rgb[k] += e[k];
+			rgb[k] += f * e[k];
 	}
 }
 
@@ -649,10 +650,29 @@ static void irradiance(const struct caustic_maps *m, const struct hit *h,
 	rgb[0] = rgb[1] = rgb[2] = 0;
 	if (!m)
 		return;
+	/* a mesh: its face's chart and the spill of the charts around
+	 * (mesh_atlas.h), each per its own chart area */
+	struct mesh_atlas_pos ap;
+	bool mesh = false;
+	for (int i = 0; i <= MESH_ATLAS_NEAR; i++) {
+		if (!mesh_atlas_at(m->casters.atlases, h, i, &ap)) {
+			if (i == 0)
+				break;
+			continue;
+		}
+		mesh = true;
+		uint64_t key = lp_atlas_chart_key(h, ap.chart, dir);
+		double f = m->power_scale / ap.stretch;
+		add_chart(m, key, ap.u, ap.v, f, rgb);
+		if (back_too)
+			add_chart(m, key ^ LP_BACK_SIDE, ap.u, ap.v, f, rgb);
+	}
+	if (mesh)
+		return;
 	uint64_t key = lp_chart_key(h, dir);
-	add_chart(m, key, h, rgb);
+	add_chart(m, key, h->uv.x, h->uv.y, 1, rgb);
 	if (back_too)
-		add_chart(m, key ^ LP_BACK_SIDE, h, rgb);
+		add_chart(m, key ^ LP_BACK_SIDE, h->uv.x, h->uv.y, 1, rgb);
 	/* per chart area to per world area, and back to absolute power */
 	double f = m->power_scale / lp_chart_stretch(h);
 	for (int k = 0; k < 3; k++)

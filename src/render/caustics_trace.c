@@ -81,7 +81,7 @@ void caustics_trace_jobs(struct pass *P, int threads, size_t j0, size_t n,
 		.max_depth = cs->max_depth > 0 ? cs->max_depth : 10,
 		.min_power = cs->min_power >= 0 ? cs->min_power : 1e-4,
 		.negative_shadows = cs->shadow_rays_negative,
-		.view = P->view,
+		.view = P->view, .atlases = P->casters->atlases,
 	};
 	struct bm_config beams = { P->scene };
 	if (bm_scene_has_media(P->scene) || P->scene->nfogs)

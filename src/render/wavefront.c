@@ -15,6 +15,7 @@
 #include "base/alloc.h"
 #include "base/hash.h"
 #include "render/wavefront.h"
+#include "render/mesh_atlas.h"
 #include "render/pattern.h"
 #include "render/splat.h"
 #include "scene/kind.h"
@@ -203,6 +204,13 @@ static uint64_t chart_key(const struct hit *h)
 uint64_t lp_chart_key(const struct hit *h, struct vec3 dir)
 {
 	return chart_key(h) | (v3_dot(dir, h->ng) > 0 ? LP_BACK_SIDE : 0);
+}
+
+uint64_t lp_atlas_chart_key(const struct hit *h, uint32_t chart,
+			    struct vec3 dir)
+{
+	return (uint64_t)h->prim_id << 32 | chart |
+	       (v3_dot(dir, h->ng) > 0 ? LP_BACK_SIDE : 0);
 }
 
 /* The identity of the specular surface hit: a smooth mesh is one surface
@@ -410,12 +418,20 @@ static void record(struct tracer *t, const struct hit *h, uint64_t sig,
 		   const double power[3], double length, struct vec3 dir)
 {
 	struct rec *r = new_rec(t->s);
+	struct mesh_atlas_pos ap;
 	r->chart = lp_chart_key(h, dir);
-	r->sig = sig_step(sig, r->chart, EV_RECEIVE);
-	r->cell = t->cell;
 	r->pos = (struct lp_hitpos){ h->uv.x, h->uv.y, h->p,
 				     lp_chart_stretch(h) };
 	memcpy(r->power, power, sizeof r->power);
+	if (mesh_atlas_at(t->S->atlases, h, 0, &ap)) {	/* a mesh's chart */
+		r->chart = lp_atlas_chart_key(h, ap.chart, dir);
+		r->pos = (struct lp_hitpos){ ap.u, ap.v, h->p, ap.stretch };
+		double shade = mesh_atlas_shading(h, dir) * ap.weight;
+		for (int k = 0; k < 3; k++)
+			r->power[k] *= shade;
+	}
+	r->sig = sig_step(sig, r->chart, EV_RECEIVE);
+	r->cell = t->cell;
 	double cos_r = fmax(fabs(v3_dot(dir, h->ng)), 1e-6);
 	double spread = t->cr->beam ? t->cr->measure
 				    : t->cr->measure * length * length;

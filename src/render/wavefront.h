@@ -40,6 +40,8 @@
  * sum of a regular wavefront's splats flat to 0.35 % (t_splat). */
 #define LP_SIGMA_PER_SPACING 0.7
 
+struct mesh_atlases;
+
 /* What the light pass needs to know of the scene beyond the world. */
 struct lp_scene {
 	const struct world *w;
@@ -57,6 +59,9 @@ struct lp_scene {
 	/* the scene's media (beams.h): stretches in media are dimmed and,
 	 * where they scatter, become beams; NULL: no media */
 	const struct bm_config *beams;
+	/* the receiving meshes' charts (mesh_atlas.h); NULL: each face
+	 * is its own */
+	const struct mesh_atlases *atlases;
 };
 
 /* One light's ray grids and spectral split. */
@@ -105,6 +110,10 @@ struct lp_block {
  * face indices stay under 2^31. */
 #define LP_BACK_SIDE ((uint64_t)1 << 31)
 uint64_t lp_chart_key(const struct hit *h, struct vec3 dir);
+/* The same for chart `chart` of the mesh atlas of h's object (chart
+ * numbers, as face numbers, stay under 2^31). */
+uint64_t lp_atlas_chart_key(const struct hit *h, uint32_t chart,
+			    struct vec3 dir);
 
 /* A ray's deposit, before rasterisation.  Chart units are world units.
  * It is a tent over its fan (splat.h) centred on the ray's hit, or,
