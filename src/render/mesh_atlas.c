@@ -32,7 +32,7 @@
 
 #define NO_CHART UINT32_MAX
 
-struct frame {
+struct mesh_atlas_frame {
 	struct vec3 o, a1, a2, n;	/* origin, chart axes, projection axis */
 };
 
@@ -40,7 +40,7 @@ struct mesh_atlas {
 	const struct sc_object *obj;
 	uint32_t *chart;	/* of each face */
 	uint32_t (*near)[MESH_ATLAS_NEAR];	/* NO_CHART-padded */
-	struct frame *frames;
+	struct mesh_atlas_frame *frames;
 	size_t nfaces, ncharts;
 };
 
@@ -135,18 +135,19 @@ static struct vec3 face_normal(const struct sc_object *o, size_t f)
 }
 
 /* A chart's frame: the plane through p across axis n. */
-static struct frame make_frame(struct vec3 p, struct vec3 n)
+static struct mesh_atlas_frame make_frame(struct vec3 p, struct vec3 n)
 {
 	struct vec3 h = fabs(n.x) < fabs(n.y) ?
 			(fabs(n.x) < fabs(n.z) ? v3(1, 0, 0) : v3(0, 0, 1)) :
 			(fabs(n.y) < fabs(n.z) ? v3(0, 1, 0) : v3(0, 0, 1));
 	struct vec3 a1 = v3_normalize(v3_cross(n, h));
-	return (struct frame){ p, a1, v3_cross(n, a1), n };
+	return (struct mesh_atlas_frame){ p, a1, v3_cross(n, a1), n };
 }
 
 /* Grows chart c from face seed over the untaken faces around it whose
- * normals stay in the cone; queue has room for every face. */
-static void grow(struct mesh_atlas *a, const struct sc_mesh *m,
+ * normals stay in the cone, and returns how many it took, listed in
+ * queue (room for every face). */
+static size_t grow(struct mesh_atlas *a, const struct sc_mesh *m,
 		 const uint32_t *canon, const uint32_t *start,
 		 const uint32_t *list, const struct vec3 *normal,
 		 uint32_t seed, uint32_t c, uint32_t *queue)
@@ -169,6 +170,33 @@ static void grow(struct mesh_atlas *a, const struct sc_mesh *m,
 			}
 		}
 	}
+	return tail;
+}
+
+/* The projection axis of the n faces of a chart grown around seed's
+ * normal: their mean normal where it is no further from any of them
+ * than the seed's is.  A chart grown from a face at its edge then looks
+ * at its faces from their middle, so its borders are less oblique: where
+ * two charts meet, each one's kernels reach over the other's faces at a
+ * scale that differs by the change of obliquity across the border (about
+ * tan(tilt) times the angle between neighbouring faces), which shows as
+ * a faint line. */
+static struct vec3 chart_axis(const struct vec3 *normal, const uint32_t *faces,
+			      size_t n, struct vec3 seed)
+{
+	struct vec3 sum = v3(0, 0, 0);
+	for (size_t i = 0; i < n; i++)
+		sum = v3_add(sum, normal[faces[i]]);
+	cs_real len = v3_length(sum);
+	if (!(len > 0))
+		return seed;
+	struct vec3 mean = v3_scale(sum, 1 / len);
+	cs_real worst_seed = 1, worst_mean = 1;
+	for (size_t i = 0; i < n; i++) {
+		worst_seed = fmin(worst_seed, v3_dot(normal[faces[i]], seed));
+		worst_mean = fmin(worst_mean, v3_dot(normal[faces[i]], mean));
+	}
+	return worst_mean >= worst_seed ? mean : seed;
 }
 
 /* Adds chart c to near, unless it is own or there already. */
@@ -239,9 +267,10 @@ static void build_atlas(struct mesh_atlas *a, const struct sc_object *o)
 		struct vec3 v[3];
 		mesh_face_corners(o, f, v);
 		CS_GROW(a->frames, cap, a->ncharts + 1);
-		a->frames[a->ncharts] = make_frame(v[0], n);
-		grow(a, m, canon, start, list, normal, (uint32_t)f,
-		     (uint32_t)a->ncharts, queue);
+		size_t nq = grow(a, m, canon, start, list, normal,
+				 (uint32_t)f, (uint32_t)a->ncharts, queue);
+		a->frames[a->ncharts] = make_frame(v[0],
+						   chart_axis(normal, queue, nq, n));
 		a->ncharts++;
 	}
 	find_near(a, m, canon, start, list);
@@ -320,7 +349,7 @@ bool mesh_atlas_at(const struct mesh_atlases *A, const struct hit *h, int i,
 	uint32_t c = i ? a->near[h->face][i - 1] : a->chart[h->face];
 	if (c == NO_CHART)
 		return false;
-	const struct frame *fr = &a->frames[c];
+	const struct mesh_atlas_frame *fr = &a->frames[c];
 	double cos_g = fabs(v3_dot(h->ng, fr->n));
 	if (i && cos_g < SPILL_COS)
 		return false;
@@ -329,13 +358,20 @@ bool mesh_atlas_at(const struct mesh_atlases *A, const struct hit *h, int i,
 	 * projected area, which does not, so that kernels over an edge
 	 * blur no step */
 	double cos_s = fmax(fabs(v3_dot(h->ns, fr->n)), SPILL_COS);
-	struct vec3 q = v3_sub(h->p, fr->o);
 	out->chart = c;
-	out->u = v3_dot(q, fr->a1);
-	out->v = v3_dot(q, fr->a2);
+	out->frame = fr;
+	mesh_atlas_project(fr, h->p, &out->u, &out->v);
 	out->stretch = 1 / cos_s;
 	out->weight = fmax(cos_g, SPILL_COS) / cos_s;
 	return true;
+}
+
+void mesh_atlas_project(const struct mesh_atlas_frame *fr, struct vec3 p,
+			double *u, double *v)
+{
+	struct vec3 q = v3_sub(p, fr->o);
+	*u = v3_dot(q, fr->a1);
+	*v = v3_dot(q, fr->a2);
 }
 
 /* The shading factor's bound: the faces' normals of a mesh that

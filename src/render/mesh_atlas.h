@@ -24,6 +24,9 @@
 
 /* Charts other than its own whose spill a face reads back. */
 #define MESH_ATLAS_NEAR 3
+/* A chart number no chart has: the whole mesh, of the wavefront's
+ * signatures (charts number less than the faces, under 2^31). */
+#define MESH_ATLAS_WHOLE UINT32_C(0x7fffffff)
 
 struct mesh_atlases;
 
@@ -42,14 +45,23 @@ void mesh_atlases_free(struct mesh_atlases *A);
  * the stretch to divide the maps' irradiance by (lp_chart_stretch's) and
  * the weight of the power deposited there (below).  False when h's
  * object has no atlas (A may be NULL) or there is no i-th chart. */
+struct mesh_atlas_frame;
 struct mesh_atlas_pos {
 	uint32_t chart;
+	const struct mesh_atlas_frame *frame;	/* the chart's projection */
 	double u, v;
 	double stretch;
 	double weight;
 };
 bool mesh_atlas_at(const struct mesh_atlases *A, const struct hit *h, int i,
 		   struct mesh_atlas_pos *out);
+
+/* The chart position of world point p in the chart of frame (a point
+ * near the chart's faces, as a ray's neighbour's hit on the next chart:
+ * the wavefront goes on over the border, so the kernels on both sides
+ * of it reach their real neighbours). */
+void mesh_atlas_project(const struct mesh_atlas_frame *frame, struct vec3 p,
+			double *u, double *v);
 
 /* The factor of the power arriving along dir at a mesh hit h that makes
  * its irradiance follow the interpolated normal as the eye pass's direct

@@ -8,6 +8,7 @@
  */
 #include "cscene.h"
 
+#include <assert.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -48,6 +49,9 @@ struct rec {
 	int32_t cell;		/* wave * region cells + index in the region */
 	uint64_t chart;
 	struct lp_hitpos pos;
+	/* a mesh's chart (mesh_atlas.h), where neighbours on its other
+	 * charts are projected; NULL: not a mesh */
+	const struct mesh_atlas_frame *frame;
 	double power[3];
 	double a0;		/* unperturbed footprint */
 	bool shadow;		/* of the negative wavefront */
@@ -423,14 +427,19 @@ static void record(struct tracer *t, const struct hit *h, uint64_t sig,
 	r->pos = (struct lp_hitpos){ h->uv.x, h->uv.y, h->p,
 				     lp_chart_stretch(h) };
 	memcpy(r->power, power, sizeof r->power);
+	r->frame = NULL;
+	r->sig = sig_step(sig, r->chart, EV_RECEIVE);
 	if (mesh_atlas_at(t->S->atlases, h, 0, &ap)) {	/* a mesh's chart */
 		r->chart = lp_atlas_chart_key(h, ap.chart, dir);
 		r->pos = (struct lp_hitpos){ ap.u, ap.v, h->p, ap.stretch };
+		r->frame = ap.frame;
 		double shade = mesh_atlas_shading(h, dir) * ap.weight;
 		for (int k = 0; k < 3; k++)
 			r->power[k] *= shade;
+		/* one wavefront over the mesh's charts */
+		r->sig = sig_step(sig, lp_atlas_chart_key(h, MESH_ATLAS_WHOLE,
+							  dir), EV_RECEIVE);
 	}
-	r->sig = sig_step(sig, r->chart, EV_RECEIVE);
 	r->cell = t->cell;
 	double cos_r = fmax(fabs(v3_dot(dir, h->ng)), 1e-6);
 	double spread = t->cr->beam ? t->cr->measure
@@ -828,6 +837,20 @@ static bool add_point(struct lp_scratch *s, struct lp_result *out,
 	return true;
 }
 
+/* Neighbour n of r in r's chart: n itself, or where n is on another
+ * chart of the same mesh, a copy in *room with its hit projected into
+ * r's chart. */
+static const struct rec *in_chart_of(const struct rec *r, const struct rec *n,
+				     struct rec *room)
+{
+	if (n->chart == r->chart)
+		return n;
+	assert(r->frame && n->frame);
+	*room = *n;
+	mesh_atlas_project(r->frame, n->pos.p, &room->pos.u, &room->pos.v);
+	return room;
+}
+
 static void splat_own_recs(struct lp_scratch *s, const struct region *g,
 			   const struct lp_block *b, int nwaves,
 			   const struct vg_view *view, struct lp_result *out)
@@ -848,14 +871,20 @@ static void splat_own_recs(struct lp_scratch *s, const struct region *g,
 			ly > 0 ? find_rec(s, r->sig, r->cell - g->w) : NULL,
 		};
 		const struct lp_hitpos *nb[4];
+		struct rec moved[6];
 		for (int k = 0; k < 4; k++)
-			nb[k] = nr[k] ? &nr[k]->pos : NULL;
+			nb[k] = nr[k] ? &in_chart_of(r, nr[k], &moved[k])->pos
+				      : NULL;
 		double cov[3], fan[4][2];
 		double area = lp_footprint(&r->pos, nb, r->a0, cov);
 		lp_fan(&r->pos, nb, r->a0, fan);
+		const struct rec *wp = wave + 1 < nwaves ?
+			find_rec(s, r->sig, r->cell + ncells) : NULL;
+		const struct rec *wm = wave > 0 ?
+			find_rec(s, r->sig, r->cell - ncells) : NULL;
 		bool banded = add_spectral_spread(&r->pos,
-			wave + 1 < nwaves ? find_rec(s, r->sig, r->cell + ncells) : NULL,
-			wave > 0 ? find_rec(s, r->sig, r->cell - ncells) : NULL, cov);
+			wp ? in_chart_of(r, wp, &moved[4]) : NULL,
+			wm ? in_chart_of(r, wm, &moved[5]) : NULL, cov);
 		struct lp_hitpos centre = r->pos;
 		if (banded)
 			footprint_centre(&centre, nb);
