@@ -21,6 +21,7 @@
 #include "base/table.h"
 #include "render/caustics_pass.h"
 #include "render/imap.h"
+#include "render/mesh_atlas.h"
 #include "render/render.h"
 #include "render/splat.h"
 #include "render/viewgrid.h"
@@ -629,18 +630,33 @@ static const struct chart *find_chart(const struct caustic_maps *m,
 							   : NULL;
 }
 
-/* Adds the irradiance of chart key at h. */
-static void add_chart(const struct caustic_maps *m, uint64_t key,
-		      const struct hit *h, cs_real rgb[3])
+/* Adds f times the irradiance of chart key at chart point (u, v). */
+static void add_chart(const struct caustic_maps *m, uint64_t key, double u,
+		      double v, double f, cs_real rgb[3])
 {
 	const struct chart *ch = find_chart(m, key);
 	if (!ch)
 		return;
 	for (size_t i = 0; i < ch->nmaps; i++) {
 		cs_real e[3];
-		imap_irradiance(ch->maps[i], h->uv.x, h->uv.y, e);
+		imap_irradiance(ch->maps[i], u, v, e);
 		for (int k = 0; k < 3; k++)
-			rgb[k] += e[k];
+			rgb[k] += f * e[k];
+	}
+}
+
+/* Chart key's side, or both sides: its caustic, its spread foci (sharp)
+ * and, if asked, their view texels' share (reach), each f times. */
+static void add_sides(const struct caustic_maps *m, uint64_t key,
+		      bool back_too, double u, double v, double f,
+		      cs_real rgb[3], cs_real sharp[3], cs_real *reach)
+{
+	for (int i = 0; i < (back_too ? 2 : 1); i++) {
+		uint64_t side = i ? key ^ LP_BACK_SIDE : key;
+		add_chart(m, side, u, v, f, rgb);
+		add_chart(m, side | VG_FOCI_CHART, u, v, f, sharp);
+		if (reach)
+			add_chart(m, side | VG_REACH_CHART, u, v, f, reach);
 	}
 }
 
@@ -657,15 +673,29 @@ static void irradiance(const struct caustic_maps *m, const struct hit *h,
 		memset(foci, 0, 2 * sizeof *foci);
 	if (!m)
 		return;
-	uint64_t sides[2] = { lp_chart_key(h, dir), lp_chart_key(h, dir) ^ LP_BACK_SIDE };
-	for (int i = 0; i < (back_too ? 2 : 1); i++) {
-		add_chart(m, sides[i], h, rgb);
-		add_chart(m, sides[i] | VG_FOCI_CHART, h, sharp);
-		if (foci)
-			add_chart(m, sides[i] | VG_REACH_CHART, h, reach);
+	/* a mesh: its face's chart and the spill of the charts around
+	 * (mesh_atlas.h), each per its own chart area */
+	struct mesh_atlas_pos ap;
+	bool mesh = false;
+	for (int i = 0; i <= MESH_ATLAS_NEAR; i++) {
+		if (!mesh_atlas_at(m->casters.atlases, h, i, &ap)) {
+			if (i == 0)
+				break;
+			continue;
+		}
+		mesh = true;
+		add_sides(m, lp_atlas_chart_key(h, ap.chart, dir), back_too,
+			  ap.u, ap.v, m->power_scale / ap.stretch, rgb, sharp,
+			  foci ? reach : NULL);
 	}
-	/* per chart area to per world area, and back to absolute power */
-	double f = m->power_scale / lp_chart_stretch(h);
+	/* else the hit's own chart, per chart area to per world area, and
+	 * back to absolute power */
+	double f = 1;
+	if (!mesh) {
+		add_sides(m, lp_chart_key(h, dir), back_too, h->uv.x, h->uv.y, 1,
+			  rgb, sharp, foci ? reach : NULL);
+		f = m->power_scale / lp_chart_stretch(h);
+	}
 	for (int k = 0; k < 3; k++) {
 		rgb[k] = (rgb[k] + sharp[k]) * f;
 		if (foci) {

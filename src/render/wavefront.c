@@ -8,6 +8,7 @@
  */
 #include "cscene.h"
 
+#include <assert.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +16,7 @@
 #include "base/alloc.h"
 #include "base/hash.h"
 #include "render/wavefront.h"
+#include "render/mesh_atlas.h"
 #include "render/pattern.h"
 #include "render/splat.h"
 #include "scene/kind.h"
@@ -47,6 +49,9 @@ struct rec {
 	int32_t cell;		/* wave * region cells + index in the region */
 	uint64_t chart;
 	struct lp_hitpos pos;
+	/* a mesh's chart (mesh_atlas.h), where neighbours on its other
+	 * charts are projected; NULL: not a mesh */
+	const struct mesh_atlas_frame *frame;
 	double power[3];
 	double a0;		/* unperturbed footprint */
 	bool shadow;		/* of the negative wavefront */
@@ -203,6 +208,13 @@ static uint64_t chart_key(const struct hit *h)
 uint64_t lp_chart_key(const struct hit *h, struct vec3 dir)
 {
 	return chart_key(h) | (v3_dot(dir, h->ng) > 0 ? LP_BACK_SIDE : 0);
+}
+
+uint64_t lp_atlas_chart_key(const struct hit *h, uint32_t chart,
+			    struct vec3 dir)
+{
+	return (uint64_t)h->prim_id << 32 | chart |
+	       (v3_dot(dir, h->ng) > 0 ? LP_BACK_SIDE : 0);
 }
 
 /* The identity of the specular surface hit: a smooth mesh is one surface
@@ -410,12 +422,25 @@ static void record(struct tracer *t, const struct hit *h, uint64_t sig,
 		   const double power[3], double length, struct vec3 dir)
 {
 	struct rec *r = new_rec(t->s);
+	struct mesh_atlas_pos ap;
 	r->chart = lp_chart_key(h, dir);
-	r->sig = sig_step(sig, r->chart, EV_RECEIVE);
-	r->cell = t->cell;
 	r->pos = (struct lp_hitpos){ h->uv.x, h->uv.y, h->p,
 				     lp_chart_stretch(h) };
 	memcpy(r->power, power, sizeof r->power);
+	r->frame = NULL;
+	r->sig = sig_step(sig, r->chart, EV_RECEIVE);
+	if (mesh_atlas_at(t->S->atlases, h, 0, &ap)) {	/* a mesh's chart */
+		r->chart = lp_atlas_chart_key(h, ap.chart, dir);
+		r->pos = (struct lp_hitpos){ ap.u, ap.v, h->p, ap.stretch };
+		r->frame = ap.frame;
+		double shade = mesh_atlas_shading(h, dir) * ap.weight;
+		for (int k = 0; k < 3; k++)
+			r->power[k] *= shade;
+		/* one wavefront over the mesh's charts */
+		r->sig = sig_step(sig, lp_atlas_chart_key(h, MESH_ATLAS_WHOLE,
+							  dir), EV_RECEIVE);
+	}
+	r->cell = t->cell;
 	double cos_r = fmax(fabs(v3_dot(dir, h->ng)), 1e-6);
 	double spread = t->cr->beam ? t->cr->measure
 				    : t->cr->measure * length * length;
@@ -788,6 +813,20 @@ static bool add_point(struct lp_scratch *s, struct lp_result *out,
 	return true;
 }
 
+/* Neighbour n of r in r's chart: n itself, or where n is on another
+ * chart of the same mesh, a copy in *room with its hit projected into
+ * r's chart. */
+static const struct rec *in_chart_of(const struct rec *r, const struct rec *n,
+				     struct rec *room)
+{
+	if (n->chart == r->chart)
+		return n;
+	assert(r->frame && n->frame);
+	*room = *n;
+	mesh_atlas_project(r->frame, n->pos.p, &room->pos.u, &room->pos.v);
+	return room;
+}
+
 /*
  * Through dispersion the wavefronts of neighbouring wavelengths form a
  * third axis of the ray grid: a ray stands for its stratum of
@@ -812,12 +851,17 @@ static bool add_point(struct lp_scratch *s, struct lp_result *out,
  */
 
 /* A spectral neighbour: the neighbouring wavelength's record on the same
- * wavefront and sheet (both ways), or NULL. */
+ * wavefront and sheet (both ways), in r's chart (in *room if moved), or
+ * NULL. */
 static const struct rec *spectral_neighbour(const struct lp_scratch *s,
-					    const struct rec *r, int32_t cell)
+					    const struct rec *r, int32_t cell,
+					    struct rec *room)
 {
 	const struct rec *n = find_rec(s, r->sig, cell);
-	return n && same_sheet(&r->pos, &n->pos) && same_sheet(&n->pos, &r->pos)
+	if (!n)
+		return NULL;
+	n = in_chart_of(r, n, room);
+	return same_sheet(&r->pos, &n->pos) && same_sheet(&n->pos, &r->pos)
 	       ? n : NULL;
 }
 
@@ -994,8 +1038,10 @@ static void splat_own_recs(struct lp_scratch *s, const struct region *g,
 			ly > 0 ? find_rec(s, r->sig, r->cell - g->w) : NULL,
 		};
 		const struct lp_hitpos *nb[4];
+		struct rec moved[6];
 		for (int k = 0; k < 4; k++)
-			nb[k] = nr[k] ? &nr[k]->pos : NULL;
+			nb[k] = nr[k] ? &in_chart_of(r, nr[k], &moved[k])->pos
+				      : NULL;
 		struct ray_kernel k;
 		double area = lp_footprint(&r->pos, nb, r->a0, k.cov);
 		lp_fan(&r->pos, nb, r->a0, k.fan);
@@ -1007,9 +1053,9 @@ static void splat_own_recs(struct lp_scratch *s, const struct region *g,
 		k.side = view ? vg_texel(view, k.level) : 0;
 		k.focused = VG_FOCUS * area < r->a0;
 		const struct rec *up = wave + 1 < L->nwaves ?
-			spectral_neighbour(s, r, r->cell + ncells) : NULL;
+			spectral_neighbour(s, r, r->cell + ncells, &moved[4]) : NULL;
 		const struct rec *down = wave > 0 ?
-			spectral_neighbour(s, r, r->cell - ncells) : NULL;
+			spectral_neighbour(s, r, r->cell - ncells, &moved[5]) : NULL;
 		if ((up || down) && L->nsub > 0)
 			deposit_parts(s, out, view, L, wave, r, &k, up, down);
 		else
