@@ -43,6 +43,11 @@ static void print_light_pass(FILE *f, const struct caustics_stats *s)
 		fprintf(f, "  view: %zu of %zu item buffer pixels seen or next "
 			"to seen, asking at most %.4g cells a pixel side\n",
 			s->view_kept, s->view_pixels, s->view_most_cells);
+	if (s->blocks_kept || s->kept_bytes)	/* an animation's */
+		fprintf(f, "  blocks %zu, of them %zu splatted again from the "
+			"last frame's rays (the camera moved), %.2f MiB of "
+			"rays kept for the next\n", s->blocks, s->blocks_kept,
+			(double)s->kept_bytes / 1048576.0);
 	fprintf(f, "  splats %llu (%llu within a view texel, as %llu bins) in "
 		"%zu maps, map memory %.2f MiB sparse, "
 		"%.2f MiB dense (each level over its tiles' bounds)\n",

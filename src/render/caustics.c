@@ -28,6 +28,7 @@
 #include "render/caustics_pass.h"
 #include "render/imap.h"
 #include "render/itembuf.h"
+#include "render/lp_keep.h"
 #include "render/render.h"
 #include "render/viewgrid.h"
 #include "render/wavefront.h"
@@ -56,6 +57,17 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 					   int threads, FILE *progress_out,
 					   struct caustics_stats *st)
 {
+	return caustics_build_kept(scene, w, view, threads, progress_out, NULL,
+				   st);
+}
+
+struct caustic_maps *caustics_build_kept(const struct sc_scene *scene,
+					 const struct world *w,
+					 const struct vg_view *view,
+					 int threads, FILE *progress_out,
+					 struct lp_keep *keep,
+					 struct caustics_stats *st)
+{
 	memset(st, 0, sizeof *st);
 	double t0 = clock_now(), c0 = clock_cpu_now();
 	st->nlights = scene->nlights;
@@ -72,7 +84,7 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 		scaled.unit = caustics_view_unit(&c, &scaled);
 	}
 	struct pass P = { .scene = scene, .w = w, .casters = &c,
-			  .view = view ? &scaled : NULL };
+			  .view = view ? &scaled : NULL, .keep = keep };
 	if (c.n)
 		caustics_setup_lights(&P, st);
 	if (!P.nlights) {
@@ -109,6 +121,9 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 		P.bar = &bar;
 	}
 	atomic_init(&P.jobs_done, 0);
+	st->blocks = P.njobs;
+	if (keep)
+		lp_keep_begin(keep, P.njobs);
 	double trace = 0, trace_cpu = 0;
 	bool stopped = false;
 	for (size_t r = 0; r < st->runs && !stopped; r++) {
@@ -130,6 +145,9 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 	}
 	cs_free(res);
 	cs_free(run);
+	if (keep)
+		lp_keep_end(keep, P.jobs, P.njobs, &st->blocks_kept,
+			    &st->kept_bytes);
 	if (P.bar)
 		progress_finish(P.bar, atomic_load(&P.jobs_done));
 	caustics_share_maps(mb, st);

@@ -128,6 +128,10 @@ struct caustics_stats {
 	/* item buffer pixels probed against the view's importance, and
 	 * those kept (seen, or next to seen; caustics { view_density }) */
 	size_t view_pixels, view_kept;
+	/* the jobs (blocks), and those splatted again from the last frame's
+	 * traced rays, and the bytes of traced rays kept for the next
+	 * (lp_keep.h) */
+	size_t blocks, blocks_kept, kept_bytes;
 	double view_most_cells;	/* per pixel side, the most one of them asks */
 	double trace_seconds, splat_seconds;	/* wall */
 	double trace_cpu_seconds, splat_cpu_seconds;	/* all threads */
@@ -157,6 +161,16 @@ struct caustic_maps *caustics_build_viewed(const struct sc_scene *scene,
 					   const struct vg_view *view,
 					   int threads, FILE *progress_out,
 					   struct caustics_stats *stats);
+/* The same, splatting again the blocks keep holds from the last pass
+ * where they fit, and keeping this pass's for the next (lp_keep.h; keep
+ * NULL: caustics_build_viewed). */
+struct lp_keep;
+struct caustic_maps *caustics_build_kept(const struct sc_scene *scene,
+					 const struct world *w,
+					 const struct vg_view *view,
+					 int threads, FILE *progress_out,
+					 struct lp_keep *keep,
+					 struct caustics_stats *stats);
 void caustics_free(struct caustic_maps *m);
 
 /* Irradiance in linear RGB arriving by specular paths at the diffuse

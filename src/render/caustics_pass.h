@@ -74,6 +74,8 @@ struct pass {
 	struct progress *bar;		/* NULL: no progress shown */
 	atomic_size_t jobs_done;	/* for the bar, over all batches */
 	struct bm_list beams;	/* the jobs', in job order */
+	struct lp_keep *keep;	/* the last frame's traced blocks (lp_keep.h);
+				 * NULL: none */
 };
 
 static inline double mean3(const double v[3])

@@ -11,6 +11,7 @@
 #include "render/beams.h"
 #include "render/casters.h"
 #include "render/caustics_pass.h"
+#include "render/lp_keep.h"
 #include "render/render.h"
 #include "render/wavefront.h"
 
@@ -52,8 +53,14 @@ struct trace_ctx {
 static void trace_job(void *ctx, size_t j, int worker)
 {
 	struct trace_ctx *t = ctx;
-	lp_trace_block(t->S, &t->lights[t->jobs[j].light], &t->jobs[j].block,
-		       t->scratch[worker], &t->results[j]);
+	const struct job *job = &t->jobs[j];
+	if (t->P->keep)
+		lp_keep_trace(t->P->keep, (size_t)(job - t->P->jobs), job, t->S,
+			      &t->lights[job->light], t->scratch[worker],
+			      &t->results[j]);
+	else
+		lp_trace_block(t->S, &t->lights[job->light], &job->block,
+			       t->scratch[worker], &t->results[j]);
 	atomic_fetch_add(&t->P->jobs_done, 1);
 }
 

@@ -26,11 +26,14 @@
 #include "base/alloc.h"
 #include "render/casters.h"
 #include "render/caustics_pass.h"
+#include "render/lp_keep.h"
 #include "render/lp_reuse.h"
 #include "scene/dump.h"
 
 struct lp_reuse {
 	uint64_t hash[2];
+	uint64_t traced[2];	/* the hash without the view, of keep's */
+	struct lp_keep *keep;	/* the last pass's traced blocks */
 	struct caustic_maps *maps;	/* the last call's (NULL: none) */
 	bool reusable;		/* maps, hash and covering are for the next */
 	size_t *covering;	/* the maps' covering lights by number */
@@ -39,7 +42,9 @@ struct lp_reuse {
 
 struct lp_reuse *lp_reuse_new(void)
 {
-	return cs_calloc(1, sizeof(struct lp_reuse));
+	struct lp_reuse *r = cs_calloc(1, sizeof(struct lp_reuse));
+	r->keep = lp_keep_new();
+	return r;
 }
 
 static void forget(struct lp_reuse *r)
@@ -56,6 +61,7 @@ void lp_reuse_free(struct lp_reuse *r)
 	if (!r)
 		return;
 	forget(r);
+	lp_keep_free(r->keep);
 	cs_free(r);
 }
 
@@ -92,8 +98,8 @@ static bool scene_has_media(const struct sc_scene *s)
  * for the noise of the casters' normals; the other globals, the
  * background and radiosity only the eye pass reads), the lights' media
  * flags, the view and the film. */
-static void put_numbers(FILE *f, const struct sc_scene *s, int width,
-			int height)
+static void put_numbers(FILE *f, const struct sc_scene *s, bool view,
+			int width, int height)
 {
 	const struct sc_global *g = &s->global;
 	const struct sc_caustics *k = &g->caustics;
@@ -106,6 +112,8 @@ static void put_numbers(FILE *f, const struct sc_scene *s, int width,
 		fprintf(f, "light %zu media %d %d\n", i,
 			s->lights[i].media_attenuation,
 			s->lights[i].media_interaction);
+	if (!view)
+		return;
 	struct vg_view v;
 	vg_view_init(&v, &s->camera, width, height);
 	fprintf(f, "view %d %a %a %a %a %a %a %a film %d %d\n", v.ortho,
@@ -125,11 +133,12 @@ static void fnv1a(const char *text, size_t n, uint64_t hash[2])
 	hash[1] = b;
 }
 
-/* The hash of what the light pass of s reads; false when it cannot tell
- * (media; a mesh camera, whose meshes the dump counts but does not write;
- * no memory for the text). */
-static bool pass_hash(const struct sc_scene *s, int width, int height,
-		      uint64_t hash[2])
+/* The hash of what the light pass of s reads, or (view false) of what it
+ * reads but the view; false when it cannot tell (media; a mesh camera,
+ * whose meshes the dump counts but does not write; no memory for the
+ * text). */
+static bool pass_hash(const struct sc_scene *s, bool view, int width,
+		      int height, uint64_t hash[2])
 {
 	if (scene_has_media(s) || s->camera.kind == CAM_MESH)
 		return false;
@@ -138,8 +147,8 @@ static bool pass_hash(const struct sc_scene *s, int width, int height,
 	FILE *f = open_memstream(&text, &n);
 	if (!f)
 		return false;
-	sc_scene_dump_exact(f, s, s->global.caustics.view_density);
-	put_numbers(f, s, width, height);
+	sc_scene_dump_exact(f, s, view && s->global.caustics.view_density);
+	put_numbers(f, s, view, width, height);
 	bool ok = fclose(f) == 0;
 	if (ok)
 		fnv1a(text, n, hash);
@@ -181,7 +190,7 @@ struct caustic_maps *lp_reuse_build(struct lp_reuse *r,
 				    struct caustics_stats *st, bool *reused)
 {
 	uint64_t hash[2] = { 0, 0 };
-	bool known = pass_hash(scene, width, height, hash);
+	bool known = pass_hash(scene, true, width, height, hash);
 	*reused = known && r->reusable && hash[0] == r->hash[0] &&
 		  hash[1] == r->hash[1];
 	if (*reused) {
@@ -190,10 +199,18 @@ struct caustic_maps *lp_reuse_build(struct lp_reuse *r,
 		return r->maps;
 	}
 	forget(r);
+	/* the view changed, or something else: the blocks traced under the
+	 * last view are kept where the rest is the same */
+	uint64_t traced[2] = { 0, 0 };
+	if (!pass_hash(scene, false, width, height, traced) ||
+	    traced[0] != r->traced[0] || traced[1] != r->traced[1])
+		lp_keep_clear(r->keep);
+	r->traced[0] = traced[0];
+	r->traced[1] = traced[1];
 	struct vg_view view;
 	vg_view_init(&view, &scene->camera, width, height);
-	r->maps = caustics_build_viewed(scene, w, &view, threads, progress_out,
-					st);
+	r->maps = caustics_build_kept(scene, w, &view, threads, progress_out,
+				      known ? r->keep : NULL, st);
 	if (r->maps && known && !r->maps->beams) {
 		keep(r, scene, st);
 		r->hash[0] = hash[0];

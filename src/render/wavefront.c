@@ -8,6 +8,7 @@
  */
 #include "cscene.h"
 
+#include <assert.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -874,13 +875,81 @@ static struct region block_region(const struct lp_light *L,
 	return (struct region){ x0, y0, x1 - x0, y1 - y0 };
 }
 
-void lp_trace_block(const struct lp_scene *S, const struct lp_light *L,
-		    const struct lp_block *b, struct lp_scratch *s,
-		    struct lp_result *out)
+/* The splats and bins of block b from the records of its region g in s
+ * (the block's traced rays): all that the view changes. */
+static void splat_block(const struct lp_scene *S, const struct lp_light *L,
+			const struct lp_block *b, const struct region *g,
+			struct lp_scratch *s, struct lp_result *out)
+{
+	index_cells(s, (size_t)g->w * (size_t)g->h * (size_t)L->nwaves);
+	vg_bins_reset(&s->bins);
+	splat_own_recs(s, g, b, L->nwaves, S->view, out);
+	vg_bins_finish(&s->bins);
+	struct bm_region bg = { g->w, g->h, b->x0 - g->x0, b->y0 - g->y0,
+				b->x0 - g->x0 + LP_BLOCK, b->y0 - g->y0 + LP_BLOCK,
+				L->nwaves };
+	bm_block(s->beams, &bg, &out->beams);
+	if (s->bins.n) {	/* kept at their size: the block's result */
+		size_t n = out->nbins + s->bins.n;
+		out->bins = cs_realloc(out->bins, n * sizeof *out->bins);
+		memcpy(out->bins + out->nbins, s->bins.bins,
+		       s->bins.n * sizeof *out->bins);
+		out->nbins = n;
+	}
+}
+
+/* A block's rays as traced, before their splats, and what the tracing
+ * read of its light that the view may change: the grid (uniform only)
+ * and the region's marked cells.  The rest (the scene, the light's
+ * waves) the keeper checks. */
+struct lp_traced {
+	struct lp_block block;
+	struct region g;
+	int cells_per_pixel, nwaves;
+	double cell;
+	uint8_t *marks;		/* per region cell: 1 marked */
+	struct rec *recs;
+	size_t nrecs;
+	uint64_t rays_shot, rays_to_casters;
+	double power_sent[3];
+};
+
+static struct lp_traced *keep_traced(const struct lp_light *L,
+				     const struct lp_block *b,
+				     const struct region *g,
+				     const struct lp_scratch *s,
+				     const struct lp_result *before,
+				     const struct lp_result *out)
+{
+	struct lp_traced *t = cs_calloc(1, sizeof *t);
+	t->block = *b;
+	t->g = *g;
+	t->cells_per_pixel = L->cells_per_pixel;
+	t->nwaves = L->nwaves;
+	t->cell = L->cell;
+	size_t n = (size_t)g->w * (size_t)g->h;
+	t->marks = cs_malloc(n ? n : 1);
+	for (size_t i = 0; i < n; i++)
+		t->marks[i] = cell_marked(L, b->face, g->x0 + (int32_t)i % g->w,
+					  g->y0 + (int32_t)i / g->w);
+	t->nrecs = s->nrecs;
+	t->recs = cs_malloc((s->nrecs ? s->nrecs : 1) * sizeof *t->recs);
+	memcpy(t->recs, s->recs, s->nrecs * sizeof *t->recs);
+	t->rays_shot = out->rays_shot - before->rays_shot;
+	t->rays_to_casters = out->rays_to_casters - before->rays_to_casters;
+	for (int k = 0; k < 3; k++)
+		t->power_sent[k] = out->power_sent[k] - before->power_sent[k];
+	return t;
+}
+
+void lp_trace_block_kept(const struct lp_scene *S, const struct lp_light *L,
+			 const struct lp_block *b, struct lp_scratch *s,
+			 struct lp_result *out, struct lp_traced **kept)
 {
 	struct region g = block_region(L, b);
 	int32_t ncells = g.w * g.h;
 	struct tracer t = { .S = S, .L = L, .s = s, .ncells = ncells };
+	struct lp_result before = *out;
 	s->nrecs = 0;
 	bm_scratch_reset(s->beams);
 	CS_GROW(s->first_hits, s->cap_first_hits, (size_t)ncells);
@@ -896,21 +965,70 @@ void lp_trace_block(const struct lp_scene *S, const struct lp_light *L,
 				t.cell = t.wave * ncells + ly * g.w + lx;
 				trace_cell(&t, b->face, x, y, own, out);
 			}
-	index_cells(s, (size_t)ncells * (size_t)L->nwaves);
-	vg_bins_reset(&s->bins);
-	splat_own_recs(s, &g, b, L->nwaves, S->view, out);
-	vg_bins_finish(&s->bins);
-	struct bm_region bg = { g.w, g.h, b->x0 - g.x0, b->y0 - g.y0,
-				b->x0 - g.x0 + LP_BLOCK, b->y0 - g.y0 + LP_BLOCK,
-				L->nwaves };
-	bm_block(s->beams, &bg, &out->beams);
-	if (s->bins.n) {	/* kept at their size: the block's result */
-		size_t n = out->nbins + s->bins.n;
-		out->bins = cs_realloc(out->bins, n * sizeof *out->bins);
-		memcpy(out->bins + out->nbins, s->bins.bins,
-		       s->bins.n * sizeof *out->bins);
-		out->nbins = n;
-	}
+	/* a graded grid follows the view, and beams name the frame's media:
+	 * neither is kept */
+	if (kept)
+		*kept = L->grid || S->beams ? NULL :
+			keep_traced(L, b, &g, s, &before, out);
+	splat_block(S, L, b, &g, s, out);
+}
+
+void lp_trace_block(const struct lp_scene *S, const struct lp_light *L,
+		    const struct lp_block *b, struct lp_scratch *s,
+		    struct lp_result *out)
+{
+	lp_trace_block_kept(S, L, b, s, out, NULL);
+}
+
+bool lp_traced_fits(const struct lp_traced *t, const struct lp_light *L,
+		    const struct lp_block *b)
+{
+	if (L->grid || t->block.face != b->face || t->block.x0 != b->x0 ||
+	    t->block.y0 != b->y0 || t->cells_per_pixel != L->cells_per_pixel ||
+	    t->cell != L->cell || t->nwaves != L->nwaves)
+		return false;
+	struct region g = block_region(L, b);
+	if (g.x0 != t->g.x0 || g.y0 != t->g.y0 || g.w != t->g.w ||
+	    g.h != t->g.h)
+		return false;
+	size_t n = (size_t)g.w * (size_t)g.h;
+	for (size_t i = 0; i < n; i++)
+		if (t->marks[i] != cell_marked(L, b->face,
+					       g.x0 + (int32_t)i % g.w,
+					       g.y0 + (int32_t)i / g.w))
+			return false;
+	return true;
+}
+
+void lp_splat_traced(const struct lp_scene *S, const struct lp_light *L,
+		     const struct lp_block *b, struct lp_scratch *s,
+		     const struct lp_traced *t, struct lp_result *out)
+{
+	assert(lp_traced_fits(t, L, b) && !S->beams);
+	CS_GROW(s->recs, s->cap_recs, t->nrecs);
+	memcpy(s->recs, t->recs, t->nrecs * sizeof *t->recs);
+	s->nrecs = t->nrecs;
+	bm_scratch_reset(s->beams);
+	out->rays_shot += t->rays_shot;
+	out->rays_to_casters += t->rays_to_casters;
+	for (int k = 0; k < 3; k++)
+		out->power_sent[k] += t->power_sent[k];
+	splat_block(S, L, b, &t->g, s, out);
+}
+
+size_t lp_traced_bytes(const struct lp_traced *t)
+{
+	return sizeof *t + (size_t)t->g.w * (size_t)t->g.h +
+	       t->nrecs * sizeof *t->recs;
+}
+
+void lp_traced_free(struct lp_traced *t)
+{
+	if (!t)
+		return;
+	cs_free(t->marks);
+	cs_free(t->recs);
+	cs_free(t);
 }
 
 size_t lp_blocks(const struct lp_light *L, struct lp_block **out)

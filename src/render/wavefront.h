@@ -160,6 +160,26 @@ void lp_trace_block(const struct lp_scene *S, const struct lp_light *L,
 		    struct lp_result *out);
 void lp_result_fini(struct lp_result *r);
 
+/* A block's rays as traced, before their splats: what a camera that
+ * moves leaves as it was (lp_keep.h).  lp_trace_block_kept is
+ * lp_trace_block, and sets *kept to the block's traced rays (NULL on a
+ * graded grid, which follows the view, or with beams).  Where
+ * lp_traced_fits (t traced block b of a light on the same grid over the
+ * same marked cells), lp_splat_traced gives out what lp_trace_block would
+ * of the same light under S's view, without tracing: the caller answers
+ * for the rest of the light (the same scene, waves and powers). */
+struct lp_traced;
+void lp_trace_block_kept(const struct lp_scene *S, const struct lp_light *L,
+			 const struct lp_block *b, struct lp_scratch *s,
+			 struct lp_result *out, struct lp_traced **kept);
+bool lp_traced_fits(const struct lp_traced *t, const struct lp_light *L,
+		    const struct lp_block *b);
+void lp_splat_traced(const struct lp_scene *S, const struct lp_light *L,
+		     const struct lp_block *b, struct lp_scratch *s,
+		     const struct lp_traced *t, struct lp_result *out);
+size_t lp_traced_bytes(const struct lp_traced *t);
+void lp_traced_free(struct lp_traced *t);
+
 /* Where a ray of the wavefront landed: chart position and world point,
  * and the chart's metric there (lp_chart_stretch). */
 struct lp_hitpos {
