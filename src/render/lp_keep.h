@@ -10,8 +10,11 @@
  * lp_traced) is splatted again under the new view instead of traced,
  * where the light is the same (the scene apart from its camera hashes the
  * same: lp_reuse.c) and the block fits (lp_traced_fits); the maps are then
- * the bytes a fresh pass makes.  Graded grids (raygrid.h), which follow
- * the view, are traced every frame.
+ * the bytes a fresh pass makes.  A graded grid (raygrid.h), which the
+ * view sets, fits where its cells over the block are the same: where
+ * the columns and rows up to there ask as many cells as before (the
+ * asks clip at the scene's density, so a light whose seen pixels all
+ * ask more than it has keeps its grid while the camera moves).
  *
  * Memory: the rays kept are some 112 bytes a receiver hit, more than the
  * maps; past LP_KEEP_BYTES a pass keeps no more blocks (those it traced

@@ -5,7 +5,9 @@
  * it all), then the numbers it reads besides (the globals it consults,
  * the view, the film's size).  Two 64-bit
  * FNV-1a lanes of different primes make an accidental match of two
- * different texts a 2^-128 chance.
+ * different texts a 2^-128 chance.  A second hash leaves out the camera,
+ * the view and the film: equal, the frame's pass splats again the blocks
+ * the last one traced (lp_keep.h).
  *
  * Not reused, for now: maps that hold beams (media; bm_beam names its
  * medium by address, which is the previous frame's), scenes with media at

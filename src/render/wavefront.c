@@ -899,20 +899,58 @@ static void splat_block(const struct lp_scene *S, const struct lp_light *L,
 }
 
 /* A block's rays as traced, before their splats, and what the tracing
- * read of its light that the view may change: the grid (uniform only)
- * and the region's marked cells.  The rest (the scene, the light's
- * waves) the keeper checks. */
+ * read of its light that the view may change: the grid over the block's
+ * region (grid_of) and the region's marked cells.  The rest (the scene,
+ * the light's waves) the keeper checks. */
 struct lp_traced {
 	struct lp_block block;
 	struct region g;
-	int cells_per_pixel, nwaves;
-	double cell;
+	int nwaves;
+	double *grid;		/* grid_of's */
+	size_t ngrid;
 	uint8_t *marks;		/* per region cell: 1 marked */
 	struct rec *recs;
 	size_t nrecs;
 	uint64_t rays_shot, rays_to_casters;
 	double power_sent[3];
 };
+
+/* What make_cell_ray reads of L's grid for the cells of region g of
+ * face: a uniform grid's cell; a graded one's cell edges (rg_cell's,
+ * one past each neighbour's), their pixels, and whether the region ends
+ * the axis (the last cell's dual is its own edge).  *n numbers. */
+static double *grid_of(const struct lp_light *L, int face,
+		       const struct region *g, size_t *n)
+{
+	if (!L->grid) {
+		double *d = cs_malloc(2 * sizeof *d);
+		d[0] = 0;
+		d[1] = L->cell;
+		*n = 2;
+		return d;
+	}
+	int32_t r0[2] = { g->x0, g->y0 }, rn[2] = { g->w, g->h };
+	size_t cap = 1;
+	for (int a = 0; a < 2; a++)
+		cap += 2 * (size_t)rn[a] + 4;
+	double *d = cs_malloc(cap * sizeof *d);
+	size_t k = 0;
+	d[k++] = 1;
+	for (int a = 0; a < 2; a++) {
+		const struct rg_axis *ax = &L->grid->axis[face][a];
+		int32_t e0 = r0[a] > 0 ? r0[a] - 1 : 0;
+		int32_t e1 = r0[a] + rn[a] + 1 < ax->ncells ?
+			     r0[a] + rn[a] + 1 : ax->ncells;
+		d[k++] = r0[a] + rn[a] == ax->ncells;
+		for (int32_t e = e0; e <= e1; e++)
+			d[k++] = ax->edge[e];
+		for (int32_t c = r0[a]; c < r0[a] + rn[a]; c++)
+			d[k++] = ax->pixel[c];
+	}
+	assert(k <= cap);
+	*n = k;
+	return d;
+}
 
 static struct lp_traced *keep_traced(const struct lp_light *L,
 				     const struct lp_block *b,
@@ -924,9 +962,8 @@ static struct lp_traced *keep_traced(const struct lp_light *L,
 	struct lp_traced *t = cs_calloc(1, sizeof *t);
 	t->block = *b;
 	t->g = *g;
-	t->cells_per_pixel = L->cells_per_pixel;
 	t->nwaves = L->nwaves;
-	t->cell = L->cell;
+	t->grid = grid_of(L, b->face, g, &t->ngrid);
 	size_t n = (size_t)g->w * (size_t)g->h;
 	t->marks = cs_malloc(n ? n : 1);
 	for (size_t i = 0; i < n; i++)
@@ -965,11 +1002,9 @@ void lp_trace_block_kept(const struct lp_scene *S, const struct lp_light *L,
 				t.cell = t.wave * ncells + ly * g.w + lx;
 				trace_cell(&t, b->face, x, y, own, out);
 			}
-	/* a graded grid follows the view, and beams name the frame's media:
-	 * neither is kept */
+	/* beams name the frame's media: they are not kept */
 	if (kept)
-		*kept = L->grid || S->beams ? NULL :
-			keep_traced(L, b, &g, s, &before, out);
+		*kept = S->beams ? NULL : keep_traced(L, b, &g, s, &before, out);
 	splat_block(S, L, b, &g, s, out);
 }
 
@@ -983,13 +1018,19 @@ void lp_trace_block(const struct lp_scene *S, const struct lp_light *L,
 bool lp_traced_fits(const struct lp_traced *t, const struct lp_light *L,
 		    const struct lp_block *b)
 {
-	if (L->grid || t->block.face != b->face || t->block.x0 != b->x0 ||
-	    t->block.y0 != b->y0 || t->cells_per_pixel != L->cells_per_pixel ||
-	    t->cell != L->cell || t->nwaves != L->nwaves)
+	if (t->block.face != b->face || t->block.x0 != b->x0 ||
+	    t->block.y0 != b->y0 || t->nwaves != L->nwaves)
 		return false;
 	struct region g = block_region(L, b);
 	if (g.x0 != t->g.x0 || g.y0 != t->g.y0 || g.w != t->g.w ||
 	    g.h != t->g.h)
+		return false;
+	size_t ngrid;
+	double *grid = grid_of(L, b->face, &g, &ngrid);
+	bool same = ngrid == t->ngrid &&
+		    !memcmp(grid, t->grid, ngrid * sizeof *grid);
+	cs_free(grid);
+	if (!same)
 		return false;
 	size_t n = (size_t)g.w * (size_t)g.h;
 	for (size_t i = 0; i < n; i++)
@@ -1019,7 +1060,7 @@ void lp_splat_traced(const struct lp_scene *S, const struct lp_light *L,
 size_t lp_traced_bytes(const struct lp_traced *t)
 {
 	return sizeof *t + (size_t)t->g.w * (size_t)t->g.h +
-	       t->nrecs * sizeof *t->recs;
+	       t->ngrid * sizeof *t->grid + t->nrecs * sizeof *t->recs;
 }
 
 void lp_traced_free(struct lp_traced *t)
@@ -1027,6 +1068,7 @@ void lp_traced_free(struct lp_traced *t)
 	if (!t)
 		return;
 	cs_free(t->marks);
+	cs_free(t->grid);
 	cs_free(t->recs);
 	cs_free(t);
 }

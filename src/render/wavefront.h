@@ -162,10 +162,10 @@ void lp_result_fini(struct lp_result *r);
 
 /* A block's rays as traced, before their splats: what a camera that
  * moves leaves as it was (lp_keep.h).  lp_trace_block_kept is
- * lp_trace_block, and sets *kept to the block's traced rays (NULL on a
- * graded grid, which follows the view, or with beams).  Where
- * lp_traced_fits (t traced block b of a light on the same grid over the
- * same marked cells), lp_splat_traced gives out what lp_trace_block would
+ * lp_trace_block, and sets *kept to the block's traced rays (NULL with
+ * beams).  Where lp_traced_fits (t traced block b of a light whose grid
+ * is the same over the block's cells, and so are its marked cells),
+ * lp_splat_traced gives out what lp_trace_block would
  * of the same light under S's view, without tracing: the caller answers
  * for the rest of the light (the same scene, waves and powers). */
 struct lp_traced;
