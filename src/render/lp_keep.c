@@ -3,7 +3,7 @@
  * (lp_keep.h).  The last pass's are sorted by light and block, found by
  * bisection; one found moves to the pass under way, so that each job
  * writes its own entries only and the threads need no lock (the bytes
- * kept are counted atomically).
+ * held, the last pass's and this one's, are counted atomically).
  */
 #include "cscene.h"
 
@@ -22,10 +22,10 @@ struct kept {
 
 struct lp_keep {
 	struct kept *last;	/* the last pass's, sorted (cmp_kept) */
-	size_t nlast;
+	size_t nlast, last_bytes;
 	struct lp_traced **now;	/* the pass under way's, by job */
 	size_t nnow;
-	atomic_size_t bytes, found;
+	atomic_size_t held, found;	/* bytes of last's and now's */
 };
 
 struct lp_keep *lp_keep_new(void)
@@ -40,6 +40,7 @@ static void free_last(struct lp_keep *k)
 	cs_free(k->last);
 	k->last = NULL;
 	k->nlast = 0;
+	k->last_bytes = 0;
 }
 
 void lp_keep_clear(struct lp_keep *k)
@@ -81,7 +82,7 @@ void lp_keep_begin(struct lp_keep *k, size_t njobs)
 	cs_free(k->now);
 	k->now = cs_calloc(njobs ? njobs : 1, sizeof *k->now);
 	k->nnow = njobs;
-	atomic_init(&k->bytes, 0);
+	atomic_init(&k->held, k->last_bytes);
 	atomic_init(&k->found, 0);
 }
 
@@ -111,18 +112,21 @@ void lp_keep_trace(struct lp_keep *k, size_t j, const struct job *job,
 		lp_splat_traced(S, L, &job->block, s, t, out);
 		atomic_fetch_add(&k->found, 1);
 	} else {
-		bool room = atomic_load(&k->bytes) < LP_KEEP_BYTES;
+		bool room = atomic_load(&k->held) < LP_KEEP_BYTES;
 		lp_trace_block_kept(S, L, &job->block, s, out,
 				    room ? &k->now[j] : NULL);
+		if (k->now[j])
+			atomic_fetch_add(&k->held, lp_traced_bytes(k->now[j]));
 	}
-	if (k->now[j])
-		atomic_fetch_add(&k->bytes, lp_traced_bytes(k->now[j]));
 }
 
 void lp_keep_end(struct lp_keep *k, const struct job *jobs, size_t njobs,
 		 size_t *found, size_t *bytes)
 {
 	assert(njobs == k->nnow);
+	size_t held = atomic_load(&k->held);
+	for (size_t i = 0; i < k->nlast; i++)	/* the ones not taken */
+		held -= k->last[i].t ? lp_traced_bytes(k->last[i].t) : 0;
 	free_last(k);
 	k->last = cs_malloc((njobs ? njobs : 1) * sizeof *k->last);
 	for (size_t j = 0; j < njobs; j++)
@@ -133,6 +137,7 @@ void lp_keep_end(struct lp_keep *k, const struct job *jobs, size_t njobs,
 	cs_free(k->now);
 	k->now = NULL;
 	k->nnow = 0;
+	k->last_bytes = held;
 	*found = atomic_load(&k->found);
-	*bytes = atomic_load(&k->bytes);
+	*bytes = held;
 }

@@ -17,8 +17,9 @@
  * ask more than it has keeps its grid while the camera moves).
  *
  * Memory: the rays kept are some 112 bytes a receiver hit, more than the
- * maps; past LP_KEEP_BYTES a pass keeps no more blocks (those it traced
- * then are traced again next frame).
+ * maps.  Once the blocks held (the last pass's not yet taken, and this
+ * one's) reach LP_KEEP_BYTES, a pass keeps no more (those it traces then
+ * are traced again next frame).
  */
 #ifndef CSCENE_LP_KEEP_H
 #define CSCENE_LP_KEEP_H

@@ -11,7 +11,8 @@
  *
  * Not reused, for now: maps that hold beams (media; bm_beam names its
  * medium by address, which is the previous frame's), scenes with media at
- * all, whose blocks the dump does not write, and mesh cameras.  Files the
+ * all, whose blocks the dump does not write, and mesh cameras' maps (their
+ * traced blocks are kept: the second hash has no camera).  Files the
  * scene reads (image maps, height fields, fonts) count by their names: a
  * file rewritten under the same name between two frames is not seen.  Reused maps are carried
  * over to the new frame's scene: their casters are found again in it (the
@@ -136,13 +137,13 @@ static void fnv1a(const char *text, size_t n, uint64_t hash[2])
 }
 
 /* The hash of what the light pass of s reads, or (view false) of what it
- * reads but the view; false when it cannot tell (media; a mesh camera,
- * whose meshes the dump counts but does not write; no memory for the
- * text). */
+ * reads but the view; false when it cannot tell (media; with the view, a
+ * mesh camera, whose meshes the dump counts but does not write; no
+ * memory for the text). */
 static bool pass_hash(const struct sc_scene *s, bool view, int width,
 		      int height, uint64_t hash[2])
 {
-	if (scene_has_media(s) || s->camera.kind == CAM_MESH)
+	if (scene_has_media(s) || (view && s->camera.kind == CAM_MESH))
 		return false;
 	char *text = NULL;
 	size_t n = 0;
@@ -204,15 +205,15 @@ struct caustic_maps *lp_reuse_build(struct lp_reuse *r,
 	/* the view changed, or something else: the blocks traced under the
 	 * last view are kept where the rest is the same */
 	uint64_t traced[2] = { 0, 0 };
-	if (!pass_hash(scene, false, width, height, traced) ||
-	    traced[0] != r->traced[0] || traced[1] != r->traced[1])
+	bool keeps = pass_hash(scene, false, width, height, traced);
+	if (!keeps || traced[0] != r->traced[0] || traced[1] != r->traced[1])
 		lp_keep_clear(r->keep);
 	r->traced[0] = traced[0];
 	r->traced[1] = traced[1];
 	struct vg_view view;
 	vg_view_init(&view, &scene->camera, width, height);
 	r->maps = caustics_build_kept(scene, w, &view, threads, progress_out,
-				      known ? r->keep : NULL, st);
+				      keeps ? r->keep : NULL, st);
 	if (r->maps && known && !r->maps->beams) {
 		keep(r, scene, st);
 		r->hash[0] = hash[0];

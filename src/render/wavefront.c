@@ -1045,7 +1045,8 @@ void lp_splat_traced(const struct lp_scene *S, const struct lp_light *L,
 		     const struct lp_block *b, struct lp_scratch *s,
 		     const struct lp_traced *t, struct lp_result *out)
 {
-	assert(lp_traced_fits(t, L, b) && !S->beams);
+	assert(t->block.face == b->face && t->block.x0 == b->x0 &&
+	       t->block.y0 == b->y0 && t->nwaves == L->nwaves && !S->beams);
 	CS_GROW(s->recs, s->cap_recs, t->nrecs);
 	memcpy(s->recs, t->recs, t->nrecs * sizeof *t->recs);
 	s->nrecs = t->nrecs;
