@@ -971,7 +971,8 @@ static struct lp_traced *keep_traced(const struct lp_light *L,
 					  g->y0 + (int32_t)i / g->w);
 	t->nrecs = s->nrecs;
 	t->recs = cs_malloc((s->nrecs ? s->nrecs : 1) * sizeof *t->recs);
-	memcpy(t->recs, s->recs, s->nrecs * sizeof *t->recs);
+	if (s->nrecs)	/* s->recs is NULL before a block's first record */
+		memcpy(t->recs, s->recs, s->nrecs * sizeof *t->recs);
 	t->rays_shot = out->rays_shot - before->rays_shot;
 	t->rays_to_casters = out->rays_to_casters - before->rays_to_casters;
 	for (int k = 0; k < 3; k++)
@@ -1047,8 +1048,10 @@ void lp_splat_traced(const struct lp_scene *S, const struct lp_light *L,
 {
 	assert(t->block.face == b->face && t->block.x0 == b->x0 &&
 	       t->block.y0 == b->y0 && t->nwaves == L->nwaves && !S->beams);
-	CS_GROW(s->recs, s->cap_recs, t->nrecs);
-	memcpy(s->recs, t->recs, t->nrecs * sizeof *t->recs);
+	if (t->nrecs) {
+		CS_GROW(s->recs, s->cap_recs, t->nrecs);
+		memcpy(s->recs, t->recs, t->nrecs * sizeof *t->recs);
+	}
 	s->nrecs = t->nrecs;
 	bm_scratch_reset(s->beams);
 	out->rays_shot += t->rays_shot;

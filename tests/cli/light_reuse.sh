@@ -77,7 +77,8 @@ check inside 2 '#declare Inside = 0.2 + 0.3 * clock;'
 moved camera all '#declare Eye = <clock, 1, -4>;'
 moved spectral all '#declare Eye = <clock, 1, -4>; #declare Dispersion = 1.1;
 #declare Density = 2e4;'
-moved graded some '#declare Eye = <clock, 1, -4>; #declare Density = 5e5;'
+# (the costliest case: not in the sanitizer pass)
+sanitized || moved graded some '#declare Eye = <clock, 1, -4>; #declare Density = 5e5;'
 # media (which the dump does not write) trace every frame
 moved media none '#declare Eye = <clock, 1, -4>; #declare Media = 0.3 + 0.1 * clock;
 #declare Density = 1e4;'
