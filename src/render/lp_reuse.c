@@ -5,11 +5,14 @@
  * it all), then the numbers it reads besides (the globals it consults,
  * the view, the film's size).  Two 64-bit
  * FNV-1a lanes of different primes make an accidental match of two
- * different texts a 2^-128 chance.
+ * different texts a 2^-128 chance.  A second hash leaves out the camera,
+ * the view and the film: equal, the frame's pass splats again the blocks
+ * the last one traced (lp_keep.h).
  *
  * Not reused, for now: maps that hold beams (media; bm_beam names its
  * medium by address, which is the previous frame's), scenes with media at
- * all, whose blocks the dump does not write, and mesh cameras.  Files the
+ * all, whose blocks the dump does not write, and mesh cameras' maps (their
+ * traced blocks are kept: the second hash has no camera).  Files the
  * scene reads (image maps, height fields, fonts) count by their names: a
  * file rewritten under the same name between two frames is not seen.  Reused maps are carried
  * over to the new frame's scene: their casters are found again in it (the
@@ -26,11 +29,14 @@
 #include "base/alloc.h"
 #include "render/casters.h"
 #include "render/caustics_pass.h"
+#include "render/lp_keep.h"
 #include "render/lp_reuse.h"
 #include "scene/dump.h"
 
 struct lp_reuse {
 	uint64_t hash[2];
+	uint64_t traced[2];	/* the hash without the view, of keep's */
+	struct lp_keep *keep;	/* the last pass's traced blocks */
 	struct caustic_maps *maps;	/* the last call's (NULL: none) */
 	bool reusable;		/* maps, hash and covering are for the next */
 	size_t *covering;	/* the maps' covering lights by number */
@@ -39,7 +45,9 @@ struct lp_reuse {
 
 struct lp_reuse *lp_reuse_new(void)
 {
-	return cs_calloc(1, sizeof(struct lp_reuse));
+	struct lp_reuse *r = cs_calloc(1, sizeof(struct lp_reuse));
+	r->keep = lp_keep_new();
+	return r;
 }
 
 static void forget(struct lp_reuse *r)
@@ -56,6 +64,7 @@ void lp_reuse_free(struct lp_reuse *r)
 	if (!r)
 		return;
 	forget(r);
+	lp_keep_free(r->keep);
 	cs_free(r);
 }
 
@@ -92,8 +101,8 @@ static bool scene_has_media(const struct sc_scene *s)
  * for the noise of the casters' normals; the other globals, the
  * background and radiosity only the eye pass reads), the lights' media
  * flags, the view and the film. */
-static void put_numbers(FILE *f, const struct sc_scene *s, int width,
-			int height)
+static void put_numbers(FILE *f, const struct sc_scene *s, bool view,
+			int width, int height)
 {
 	const struct sc_global *g = &s->global;
 	const struct sc_caustics *k = &g->caustics;
@@ -106,6 +115,8 @@ static void put_numbers(FILE *f, const struct sc_scene *s, int width,
 		fprintf(f, "light %zu media %d %d\n", i,
 			s->lights[i].media_attenuation,
 			s->lights[i].media_interaction);
+	if (!view)
+		return;
 	struct vg_view v;
 	vg_view_init(&v, &s->camera, width, height);
 	fprintf(f, "view %d %a %a %a %a %a %a %a film %d %d\n", v.ortho,
@@ -125,21 +136,22 @@ static void fnv1a(const char *text, size_t n, uint64_t hash[2])
 	hash[1] = b;
 }
 
-/* The hash of what the light pass of s reads; false when it cannot tell
- * (media; a mesh camera, whose meshes the dump counts but does not write;
- * no memory for the text). */
-static bool pass_hash(const struct sc_scene *s, int width, int height,
-		      uint64_t hash[2])
+/* The hash of what the light pass of s reads, or (view false) of what it
+ * reads but the view; false when it cannot tell (media; with the view, a
+ * mesh camera, whose meshes the dump counts but does not write; no
+ * memory for the text). */
+static bool pass_hash(const struct sc_scene *s, bool view, int width,
+		      int height, uint64_t hash[2])
 {
-	if (scene_has_media(s) || s->camera.kind == CAM_MESH)
+	if (scene_has_media(s) || (view && s->camera.kind == CAM_MESH))
 		return false;
 	char *text = NULL;
 	size_t n = 0;
 	FILE *f = open_memstream(&text, &n);
 	if (!f)
 		return false;
-	sc_scene_dump_exact(f, s, s->global.caustics.view_density);
-	put_numbers(f, s, width, height);
+	sc_scene_dump_exact(f, s, view && s->global.caustics.view_density);
+	put_numbers(f, s, view, width, height);
 	bool ok = fclose(f) == 0;
 	if (ok)
 		fnv1a(text, n, hash);
@@ -181,7 +193,7 @@ struct caustic_maps *lp_reuse_build(struct lp_reuse *r,
 				    struct caustics_stats *st, bool *reused)
 {
 	uint64_t hash[2] = { 0, 0 };
-	bool known = pass_hash(scene, width, height, hash);
+	bool known = pass_hash(scene, true, width, height, hash);
 	*reused = known && r->reusable && hash[0] == r->hash[0] &&
 		  hash[1] == r->hash[1];
 	if (*reused) {
@@ -190,10 +202,18 @@ struct caustic_maps *lp_reuse_build(struct lp_reuse *r,
 		return r->maps;
 	}
 	forget(r);
+	/* the view changed, or something else: the blocks traced under the
+	 * last view are kept where the rest is the same */
+	uint64_t traced[2] = { 0, 0 };
+	bool keeps = pass_hash(scene, false, width, height, traced);
+	if (!keeps || traced[0] != r->traced[0] || traced[1] != r->traced[1])
+		lp_keep_clear(r->keep);
+	r->traced[0] = traced[0];
+	r->traced[1] = traced[1];
 	struct vg_view view;
 	vg_view_init(&view, &scene->camera, width, height);
-	r->maps = caustics_build_viewed(scene, w, &view, threads, progress_out,
-					st);
+	r->maps = caustics_build_kept(scene, w, &view, threads, progress_out,
+				      keeps ? r->keep : NULL, st);
 	if (r->maps && known && !r->maps->beams) {
 		keep(r, scene, st);
 		r->hash[0] = hash[0];
