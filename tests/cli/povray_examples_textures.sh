@@ -62,6 +62,7 @@ textures/patterns/pigment_pattern.pov	0.006
 textures/pigments/filtfun.pov		0.001
 textures/pigments/skies/stars.pov	0
 textures/pigments/warp1.pov		0
+textures/pigments/blkhole.pov		0
 incdemo/texture1.pov			0.005
 textures/noise_generator.pov		0
 "
@@ -85,7 +86,6 @@ textures/pigments/warp2.pov		the gamma macro's average of pigment functions (mae
 # scenes cscene does not read yet: the feature they lack
 FAIL="
 textures/patterns/tiling.pov		tiling
-textures/pigments/blkhole.pov		function
 textures/pigments/matmap.pov		material_map
 "
 
