@@ -4,8 +4,10 @@
 # tube, so this also checks that a closed parametric refracts outside in
 # (before, its caustic was 6 % short and its far rim black).
 . "$(dirname "$0")/lib.sh"
-rays=600
-sanitized && rays=150
+# the sanitizer pass traces a quarter of the rays, whose noise the
+# plain pass's 3 % would not hold
+rays=600 tol=0.03
+sanitized && rays=150 tol=0.1
 cat >"$TEST_TMP/gl.pov" <<POV
 global_settings { caustics { max_rays $rays } }
 camera { location <0, 4, -4> look_at 0 }
@@ -35,8 +37,9 @@ expect_status 0
 par=$(caustic)
 [ -n "$torus" ] && [ -n "$par" ] || die "no caustics line"
 echo "caustic power: torus $torus, parametric $par"
-awk -v a="$torus" -v b="$par" 'BEGIN { d = (b - a) / a; exit !(d < 0.03 && d > -0.03) }' ||
-	die "the caustic powers differ by more than 3 %"
+awk -v a="$torus" -v b="$par" -v t="$tol" \
+	'BEGIN { d = (b - a) / a; exit !(d < t && d > -t) }' ||
+	die "the caustic powers differ by more than $tol"
 "$IMGDIFF" --metric mae --tol 0.002 "$TEST_TMP/t.png" "$TEST_TMP/p.png" ||
 	die "the images differ"
 exit 0
