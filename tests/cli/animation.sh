@@ -63,11 +63,14 @@ sphere { <clock, 1, 0>, 0.3 pigment { rgb 1 } }
 SCENE
 "$CSCENE" -q +W8 +H6 +KFI1 +KFF3 +Oslow.png slow.pov 2>/dev/null || die "slow.pov fails"
 rm -f slow*.png
-"$CSCENE" -q -j 2 +W200 +H150 --samples 8 +KFI1 +KFF3 +Oslow.png slow.pov 2>stderr &
+# (a frame takes ~0.95 s on two idle cores: the stop comes at most 0.2 s
+# into frame 2; at --samples 8 a frame took 0.24 s, and frame 2 was
+# sometimes written before the stop came)
+"$CSCENE" -q -j 2 +W200 +H150 --samples 32 +KFI1 +KFF3 +Oslow.png slow.pov 2>stderr &
 pid=$!
 i=0
-while [ ! -e slow1.png ] && [ $i -lt 600 ]; do sleep 0.1; i=$((i + 1)); done
-sleep 0.3
+while [ ! -e slow1.png ] && [ $i -lt 1200 ]; do sleep 0.05; i=$((i + 1)); done
+sleep 0.1
 kill -INT $pid
 wait $pid
 status=$?
