@@ -101,10 +101,11 @@ test: test-programs
 	tests/run --build $(BUILD)
 
 # The README's test command and CI's: the suite, then the same suite under
-# the sanitizers (after, not beside it: both use the two cores).
-check: test
+# the sanitizers (after, not beside it: both use the two cores).  The
+# sanitizer and clang builds run beside the plain suite, in the time that
+# its POV-Ray renders and signal tests leave a core idle.
+check: test asan-programs check-clang
 	$(MAKE) --no-print-directory test-asan
-	$(MAKE) --no-print-directory check-clang
 
 # The program built by clang with the house warnings as errors: the second
 # compiler catches what gcc lets through (-Wdouble-promotion above all).
@@ -115,8 +116,11 @@ check-clang:
 
 # The same suite under AddressSanitizer and UndefinedBehaviorSanitizer.
 SAN = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+SAN_MAKE = $(MAKE) --no-print-directory BUILD=build-asan CFLAGS="-O1 -g $(SAN)" LDFLAGS="$(SAN)"
+asan-programs:
+	$(SAN_MAKE) test-programs
 test-asan:
-	TEST_SANITIZED=1 $(MAKE) BUILD=build-asan CFLAGS="-O1 -g $(SAN)" LDFLAGS="$(SAN)" test
+	TEST_SANITIZED=1 $(SAN_MAKE) test
 
 check-heavy: test-programs
 	tests/run --build $(BUILD) --heavy
@@ -152,7 +156,7 @@ uninstall:
 clean:
 	rm -rf build build-asan build-clang cscene
 
-.PHONY: all test check test-asan check-clang check-heavy test-programs bench lint-man install uninstall clean
+.PHONY: all test check test-asan asan-programs check-clang check-heavy test-programs bench lint-man install uninstall clean
 
 # The libFuzzer harness of tests/fuzz (clang; tests/fuzz/README runs it).
 FUZZ_SAN = -fsanitize=address,undefined -fno-sanitize-recover=all
