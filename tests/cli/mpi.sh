@@ -26,14 +26,21 @@ mpi() { mpirun --oversubscribe -n 2 "$CSCENE" "$@"; }
 # sanitizer pass, tests/README, runs the prism alone: cli/mpi is the
 # costliest test there)
 stdlib_scenes="pool prism"
+# (the sanitizer pass: the prism alone, at a tenth of its rays, the same
+# code on less work)
 sanitized && stdlib_scenes=prism
 for s in $stdlib_scenes; do
-	out=$s.png layers=()
+	out=$s.png layers=() file=$here/stdlib/$s.csc
 	[ $s = prism ] && out=$s.exr layers=(--aov direct,caustics,emission,background,Z,N,albedo,object_id)
+	if sanitized; then
+		sed 's/density 8e7 \*/density 8e6 */' "$file" >"$s.csc"
+		grep -q 'density 8e6' "$s.csc" || die "$s.csc: its density line changed"
+		file=$s.csc layers+=(-I "$here/stdlib")
+	fi
 	"$CSCENE" -q -j 1 -D quality=draft -W 64 -H 48 "${layers[@]}" -o "one.$out" \
-		"$here/stdlib/$s.csc" || die "$s: one process failed"
+		"$file" || die "$s: one process failed"
 	mpi --stats -j 1 -D quality=draft -W 64 -H 48 "${layers[@]}" -o "two.$out" \
-		"$here/stdlib/$s.csc" >stdout 2>stderr || die "$s: mpirun failed"
+		"$file" >stdout 2>stderr || die "$s: mpirun failed"
 	cmp -s "one.$out" "two.$out" || die "$s: two ranks wrote other bytes than one process"
 done
 mv stderr prism.stats
